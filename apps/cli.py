@@ -1,0 +1,130 @@
+"""``pc4novis``: a thin command line over the Python API.
+
+Exit codes: 0 success, 1 bad input (one ``error: ...`` line), 2 bad usage
+(argparse), 130 interrupted.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+
+from nvs.errors import UserError
+
+EPILOG_RENDER = """example:
+  pc4novis render examples/meshes out/renders --size 128 --workers 2
+  (one folder per mesh with rgba_NNN.png, depth_NNN.png, cameras.json; see docs/data.md)"""
+
+EPILOG_DATA = """example:
+  pc4novis data sweethome3d data/sh3d-chairs --category chairs
+  pc4novis render data/sh3d-chairs out/chairs --size 64"""
+
+
+def _int_list(text: str) -> tuple[float, ...]:
+    try:
+        return tuple(float(x) for x in text.split(",") if x.strip())
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected comma-separated numbers, got {text!r}")
+
+
+def _positive_int(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}")
+    if v <= 0:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {v}")
+    return v
+
+
+def cmd_render(a) -> int:
+    from nvs.data.batch import RenderSettings, render_mesh_dir
+
+    if a.size < 8 or a.size > 4096:
+        raise UserError(f"--size must be in 8..4096, got {a.size}")
+    azimuths = tuple(float(x) for x in (a.azimuth_list or [i * 360.0 / a.azimuths for i in range(a.azimuths)]))
+    settings = RenderSettings(size=a.size, azimuths=azimuths, elevations=a.elevations, fov_deg=a.fov,
+                              distance=a.distance, up=a.up, front=a.front)
+    res = render_mesh_dir(a.mesh_dir, a.out_dir, settings, workers=a.workers, overwrite=a.overwrite,
+                          limit=a.limit, progress=not a.quiet)
+    if res["objects"] == 0 and res["kept"] == 0:
+        raise UserError(f"no mesh in {a.mesh_dir} could be rendered ({len(res['skipped'])} skipped)")
+    rate = res["views"] / res["seconds"] if res["seconds"] > 0 else 0.0
+    print(f"rendered {res['objects']} objects ({res['views']} views, {rate:.1f} views/s), "
+          f"kept {res['kept']} already rendered, skipped {len(res['skipped'])} -> {a.out_dir}")
+    return 0
+
+
+def cmd_data_sweethome3d(a) -> int:
+    from nvs.data.sweethome3d import import_catalogs
+
+    m = import_catalogs(a.out_dir, a.category, a.deb, progress=not a.quiet)
+    counts: dict[str, int] = {}
+    for o in m["objects"]:
+        counts[o["class"]] = counts.get(o["class"], 0) + 1
+    summary = ", ".join(f"{v} {k}" for k, v in sorted(counts.items()))
+    print(f"wrote {len(m['objects'])} models ({summary}) and manifest.json -> {a.out_dir}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="pc4novis", description="Novel views and 3D point clouds from one image.")
+    p.add_argument("--version", action="version", version=f"pc4novis {__import__('nvs').__version__}")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND")
+    sub.required = True
+
+    r = sub.add_parser("render", help="render meshes into view folders (RGBA, depth, cameras)",
+                       epilog=EPILOG_RENDER, formatter_class=argparse.RawDescriptionHelpFormatter)
+    r.add_argument("mesh_dir", help="folder of OBJ/GLB/PLY meshes (recursively), or a 'pc4novis data' folder")
+    r.add_argument("out_dir", help="output folder; one sub-folder per object")
+    r.add_argument("--size", type=_positive_int, default=256, help="image size in pixels (default 256)")
+    r.add_argument("--azimuths", type=_positive_int, default=18,
+                   help="number of azimuths evenly over 360 degrees (default 18: 0, 20, ..., 340)")
+    r.add_argument("--azimuth-list", type=_int_list, default=None, help="explicit azimuths in degrees, e.g. 0,40")
+    r.add_argument("--elevations", type=_int_list, default=(0.0, 10.0, 20.0), help="degrees (default 0,10,20)")
+    r.add_argument("--fov", type=float, default=40.0, help="vertical field of view in degrees (default 40)")
+    r.add_argument("--distance", type=float, default=3.0, help="camera distance in object units (default 3)")
+    r.add_argument("--up", default="y", choices=("y", "z", "-y"), help="up axis of meshes without a manifest")
+    r.add_argument("--front", default="+z", choices=("+z", "-z", "+x", "-x"),
+                   help="front axis of meshes without a manifest (refined by the detected mirror plane)")
+    r.add_argument("--workers", type=_positive_int, default=1, help="parallel processes (default 1)")
+    r.add_argument("--limit", type=_positive_int, default=None, help="render only the first N meshes")
+    r.add_argument("--overwrite", action="store_true", help="re-render objects already rendered")
+    r.add_argument("--quiet", action="store_true", help="no progress bar")
+    r.set_defaults(func=cmd_render)
+
+    d = sub.add_parser("data", help="obtain training meshes")
+    dsub = d.add_subparsers(dest="source", metavar="SOURCE")
+    dsub.required = True
+    s = dsub.add_parser("sweethome3d", help="Debian's sweethome3d-furniture catalogues (CC0 / CC-BY)",
+                        epilog=EPILOG_DATA, formatter_class=argparse.RawDescriptionHelpFormatter)
+    s.add_argument("out_dir")
+    s.add_argument("--category", default="all", choices=("chairs", "cars", "sofas", "all"))
+    s.add_argument("--deb", default=None, help="a downloaded sweethome3d-furniture .deb (default: installed "
+                                              "package, else 'apt-get download')")
+    s.add_argument("--quiet", action="store_true")
+    s.set_defaults(func=cmd_data_sweethome3d)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except UserError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print("error: interrupted", file=sys.stderr)
+        return 130
+    except Exception as exc:  # no tracebacks for users; PC4NOVIS_DEBUG=1 shows one
+        if os.environ.get("PC4NOVIS_DEBUG"):
+            raise
+        print(f"error: {type(exc).__name__}: {exc} (set PC4NOVIS_DEBUG=1 for details)", file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

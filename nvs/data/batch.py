@@ -1,0 +1,151 @@
+"""Render every mesh of a folder into render folders (``pc4novis render``)."""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import os
+import re
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+
+from tqdm import tqdm
+
+from ..errors import UserError
+from ..geometry.camera import DEFAULT_DISTANCE, DEFAULT_FOV_DEG
+from .layout import is_render_folder, write_render_folder
+from .mesh import MESH_SUFFIXES, canonicalize, load_mesh
+from .render import PAPER_AZIMUTHS, PAPER_ELEVATIONS, render_views
+
+
+@dataclass
+class MeshJob:
+    object_id: str
+    path: str
+    rotation: list | None = None
+    meta: dict | None = None
+
+
+def _slug(text: str) -> str:
+    return re.sub(r"[^A-Za-z0-9._-]+", "_", text).strip("_") or "object"
+
+
+def find_meshes(mesh_dir: str) -> list[MeshJob]:
+    """The meshes to render: a ``manifest.json`` (``pc4novis data``) if present, else every mesh file.
+
+    Without a manifest each mesh file below mesh_dir is one object, named by
+    its folder when the folder holds only that mesh (ShapeNet's
+    ``synset/model/models/model_normalized.obj``), else by its path.
+    """
+    if not os.path.isdir(mesh_dir):
+        raise UserError(f"mesh folder not found: {mesh_dir}")
+    manifest = os.path.join(mesh_dir, "manifest.json")
+    if os.path.isfile(manifest):
+        try:
+            with open(manifest) as f:
+                entries = json.load(f)["objects"]
+            return [MeshJob(e["id"], os.path.join(mesh_dir, e["mesh"]), e.get("model_rotation"),
+                            {k: e[k] for k in ("name", "category", "class", "licence") if k in e}) for e in entries]
+        except (OSError, ValueError, KeyError, TypeError) as exc:
+            raise UserError(f"bad manifest {manifest}: {type(exc).__name__}: {exc}")
+    found: dict[str, list[str]] = {}
+    for root, dirs, files in os.walk(mesh_dir):
+        dirs[:] = sorted(d for d in dirs if not d.startswith("."))
+        meshes = sorted(f for f in files if f.lower().endswith(MESH_SUFFIXES) and not f.startswith("."))
+        if meshes:
+            found[root] = meshes
+    jobs = []
+    for root, meshes in sorted(found.items()):
+        rel = os.path.relpath(root, mesh_dir)
+        for m in meshes:
+            if len(meshes) == 1 and rel != ".":
+                oid = rel
+            else:
+                oid = os.path.splitext(m)[0] if rel == "." else os.path.join(rel, os.path.splitext(m)[0])
+            jobs.append(MeshJob(_slug(oid.replace(os.sep, "__")), os.path.join(root, m)))
+    return jobs
+
+
+@dataclass
+class RenderSettings:
+    size: int = 256
+    azimuths: tuple = PAPER_AZIMUTHS
+    elevations: tuple = PAPER_ELEVATIONS
+    fov_deg: float = DEFAULT_FOV_DEG
+    distance: float = DEFAULT_DISTANCE
+    up: str = "y"
+    front: str = "+z"
+    threads: int = 0
+
+
+def render_one(job: MeshJob, out_dir: str, s: RenderSettings) -> tuple[str, int, str | None]:
+    """Render one mesh; returns (object_id, views written, warning or None)."""
+    try:
+        mesh = canonicalize(load_mesh(job.path), rotation=job.rotation, up=s.up, front=s.front)
+        views = render_views(mesh, s.size, s.azimuths, s.elevations, s.fov_deg, s.distance, s.threads)
+        if not views.alpha.any():
+            return job.object_id, 0, f"skipping {job.path}: nothing visible in any view"
+        meta = {
+            "source_mesh": os.path.abspath(job.path),
+            "fov_deg": s.fov_deg,
+            "distance": s.distance,
+            "normalization": {k: mesh.info[k] for k in ("rotation", "center", "scale")},
+            "normalization_formula": "p_object = scale * (rotation @ p_file - center)",
+            "symmetry": mesh.info["symmetry"],
+            **({"catalog": job.meta} if job.meta else {}),
+        }
+        write_render_folder(out_dir, job.object_id, views, meta)
+        return job.object_id, len(views.rgb), None
+    except UserError as exc:
+        return job.object_id, 0, f"skipping {job.path}: {exc}"
+    except MemoryError:
+        return job.object_id, 0, f"skipping {job.path}: out of memory"
+    except Exception as exc:  # a broken file must not stop the batch
+        return job.object_id, 0, f"skipping {job.path}: {type(exc).__name__}: {exc}"
+
+
+def _render_star(args):
+    return render_one(*args)
+
+
+def render_mesh_dir(mesh_dir: str, out_dir: str, settings: RenderSettings, workers: int = 1,
+                    overwrite: bool = False, limit: int | None = None, progress: bool = True) -> dict:
+    """Render all meshes of mesh_dir into out_dir/OBJECT_ID/.
+
+    Already complete folders are kept unless ``overwrite`` (so a killed run
+    resumes). Broken meshes are skipped with one warning line each.
+
+    Returns:
+        {"objects": rendered, "skipped": [...warnings], "views": n, "seconds": t, "kept": already there}
+    """
+    jobs = find_meshes(mesh_dir)
+    if limit:
+        jobs = jobs[:limit]
+    if not jobs:
+        raise UserError(f"no meshes ({', '.join(MESH_SUFFIXES)}) found in {mesh_dir}")
+    os.makedirs(out_dir, exist_ok=True)
+    todo = [j for j in jobs if overwrite or not is_render_folder(os.path.join(out_dir, j.object_id))]
+    kept = len(jobs) - len(todo)
+    t0 = time.perf_counter()
+    warnings, n_views, n_obj = [], 0, 0
+    bar = tqdm(total=len(todo), desc="render", unit="obj", disable=not progress, file=sys.stderr)
+    args = [(j, out_dir, settings) for j in todo]
+    with contextlib.ExitStack() as stack:
+        if workers > 1:
+            # Each worker ray-casts with one thread; the pool spreads objects over cores.
+            settings.threads = 1
+            results = stack.enter_context(ProcessPoolExecutor(workers)).map(_render_star, args)
+        else:
+            results = map(_render_star, args)
+        for _oid, n, warn in results:
+            n_views += n
+            n_obj += n > 0
+            if warn:
+                warnings.append(warn)
+                tqdm.write(f"warning: {warn}", file=sys.stderr)
+            bar.update(1)
+    bar.close()
+    return {"objects": n_obj, "kept": kept, "skipped": warnings, "views": n_views,
+            "seconds": time.perf_counter() - t0}

@@ -1,0 +1,128 @@
+"""Source/target view pairs from render folders, with an object-level split."""
+
+from __future__ import annotations
+
+import json
+import os
+
+import numpy as np
+import torch
+from torch.utils.data import Dataset
+
+from ..errors import UserError
+from ..geometry.camera import relative_transform
+from .layout import RenderFolder, list_render_folders
+
+PAIR_MODES = ("same-elevation", "cross-elevation", "all")
+
+
+def split_objects(object_ids: list[str], test_fraction: float = 0.2, seed: int = 0) -> dict[str, list[str]]:
+    """Seeded object-level split (the paper's 80/20): {"train": [...], "test": [...]}.
+
+    Depends only on the set of ids and the seed, not on their order.
+    """
+    ids = sorted(set(object_ids))
+    if not ids:
+        raise UserError("no objects to split")
+    rng = np.random.default_rng(seed)
+    order = rng.permutation(len(ids))
+    n_test = int(round(test_fraction * len(ids)))
+    if len(ids) > 1:
+        n_test = min(max(n_test, 1 if test_fraction > 0 else 0), len(ids) - 1)
+    test = sorted(ids[i] for i in order[:n_test])
+    train = sorted(ids[i] for i in order[n_test:])
+    return {"train": train, "test": test, "seed": seed, "test_fraction": test_fraction}
+
+
+def load_split(root: str, test_fraction: float = 0.2, seed: int = 0) -> dict:
+    """The split of a render root: ``root/split.json`` if present, else computed."""
+    path = os.path.join(root, "split.json")
+    if os.path.isfile(path):
+        with open(path) as f:
+            return json.load(f)
+    return split_objects(list_render_folders(root), test_fraction, seed)
+
+
+def view_pairs(azimuths: np.ndarray, elevations: np.ndarray, mode: str = "same-elevation") -> list[tuple[int, int]]:
+    """Ordered (source, target) view index pairs, s != t.
+
+    same-elevation: both views at one elevation (paper: 18 x 17 per elevation);
+    cross-elevation: different elevations; all: every ordered pair.
+    """
+    if mode not in PAIR_MODES:
+        raise UserError(f"unknown pair mode {mode!r}; choose one of {', '.join(PAIR_MODES)}")
+    n = len(azimuths)
+    pairs = []
+    for s in range(n):
+        for t in range(n):
+            if s == t:
+                continue
+            same = abs(elevations[s] - elevations[t]) < 1e-6
+            if mode == "all" or (mode == "same-elevation") == same:
+                pairs.append((s, t))
+    return pairs
+
+
+class PairDataset(Dataset):
+    """(source, target) pairs of rendered views of the given objects.
+
+    Each item is a dict of tensors:
+      src_rgb, tgt_rgb: (3, H, W) in 0..1 composited on ``background``;
+      src_mask, tgt_mask: (1, H, W) float {0, 1}, depth > 0 (the pixel centre sees the object);
+      src_depth, tgt_depth: (1, H, W) z-depth (0 = background);
+      K: (3, 3); theta: (4, 4) theta_{s->t}; src_pose, tgt_pose: (4, 4);
+      src_azimuth, tgt_azimuth, src_elevation, tgt_elevation: () degrees;
+    plus "object" (str) and "views" (s, t).
+
+    Args:
+        root: folder of render folders.
+        objects: object ids (default: all under root).
+        mode: pair mode (``view_pairs``).
+        max_pairs_per_object: keep a seeded random subset of pairs per object.
+    """
+
+    def __init__(self, root: str, objects: list[str] | None = None, mode: str = "same-elevation",
+                 background: float = 1.0, max_pairs_per_object: int | None = None, seed: int = 0):
+        objects = list_render_folders(root) if objects is None else list(objects)
+        if not objects:
+            raise UserError(f"no render folders in {root}")
+        self.folders = [RenderFolder(os.path.join(root, o)) for o in objects]
+        self.background = background
+        rng = np.random.default_rng(seed)
+        self.index: list[tuple[int, int, int]] = []
+        for k, f in enumerate(self.folders):
+            pairs = view_pairs(f.azimuths, f.elevations, mode)
+            if max_pairs_per_object is not None and len(pairs) > max_pairs_per_object:
+                pick = rng.choice(len(pairs), max_pairs_per_object, replace=False)
+                pairs = [pairs[i] for i in sorted(pick)]
+            self.index.extend((k, s, t) for s, t in pairs)
+
+    def __len__(self) -> int:
+        return len(self.index)
+
+    def _view(self, f: RenderFolder, i: int):
+        rgba = f.rgba(i)
+        a = rgba[..., 3:4]
+        rgb = rgba[..., :3] * a + self.background * (1 - a)
+        depth = f.depth(i)
+        return (torch.from_numpy(np.ascontiguousarray(rgb.transpose(2, 0, 1))),
+                torch.from_numpy((depth > 0).astype(np.float32))[None],
+                torch.from_numpy(depth)[None])
+
+    def __getitem__(self, idx: int) -> dict:
+        k, s, t = self.index[idx]
+        f = self.folders[k]
+        src_rgb, src_mask, src_depth = self._view(f, s)
+        tgt_rgb, tgt_mask, tgt_depth = self._view(f, t)
+        Ts = torch.from_numpy(f.poses[s]).float()
+        Tt = torch.from_numpy(f.poses[t]).float()
+        return {
+            "src_rgb": src_rgb, "src_mask": src_mask, "src_depth": src_depth,
+            "tgt_rgb": tgt_rgb, "tgt_mask": tgt_mask, "tgt_depth": tgt_depth,
+            "K": torch.from_numpy(f.K).float(),
+            "theta": relative_transform(Ts, Tt),
+            "src_pose": Ts, "tgt_pose": Tt,
+            "src_azimuth": torch.tensor(float(f.azimuths[s])), "tgt_azimuth": torch.tensor(float(f.azimuths[t])),
+            "src_elevation": torch.tensor(float(f.elevations[s])), "tgt_elevation": torch.tensor(float(f.elevations[t])),
+            "object": f.object_id, "views": (s, t),
+        }

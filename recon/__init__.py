@@ -1,0 +1,1 @@
+"""Reconstruction stages: orbit generation, fusion, meshing, export (see the reconstruction issue)."""

@@ -1,0 +1,46 @@
+import os
+
+import numpy as np
+import pytest
+import torch
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+EXAMPLES = os.path.join(ROOT, "examples", "meshes")
+CHAIR = os.path.join(EXAMPLES, "BlendSwap-CC-0__chair", "chair.obj")
+CAR = os.path.join(EXAMPLES, "Scopia__smart-car", "smart-car.obj")
+
+torch.set_num_threads(2)
+
+
+def render_pair(mesh, azimuths, elevations, size=256, samples=1):
+    """Render views of a canonical mesh; returns torch tensors and the raw dict."""
+    from nvs.data.render import Renderer
+    from nvs.geometry import intrinsics_from_fov, pose_from_angles
+
+    K = intrinsics_from_fov(40.0, size, size, dtype=torch.float64)
+    T = pose_from_angles(torch.tensor(azimuths, dtype=torch.float64), torch.tensor(elevations, dtype=torch.float64))
+    out = Renderer(mesh).render(T.numpy(), K.numpy(), size, size, samples)
+    # Depth as stored on disk (16-bit, 1e-4 units), so tests see what training sees.
+    depth = np.round(out["depth"] * 10000.0) / 10000.0
+    return {
+        "rgb": torch.from_numpy(out["rgb"]).permute(0, 3, 1, 2).float(),
+        "mask": torch.from_numpy(out["hit"])[:, None].float(),
+        "depth": torch.from_numpy(depth)[:, None].float(),
+        "normal": torch.from_numpy(out["normal"]).float(),  # object frame, facing the camera
+        "K": K.float(),
+        "T": T.float(),
+    }
+
+
+@pytest.fixture(scope="session")
+def chair_mesh():
+    from nvs.data.mesh import canonicalize, load_mesh
+
+    return canonicalize(load_mesh(CHAIR))
+
+
+@pytest.fixture(scope="session")
+def car_mesh():
+    from nvs.data.mesh import canonicalize, load_mesh
+
+    return canonicalize(load_mesh(CAR))
