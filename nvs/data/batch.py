@@ -15,7 +15,7 @@ from tqdm import tqdm
 
 from ..errors import UserError
 from ..geometry.camera import DEFAULT_DISTANCE, DEFAULT_FOV_DEG
-from .layout import is_render_folder, write_render_folder
+from .layout import clean_stale, is_render_folder, write_render_folder
 from .mesh import MESH_SUFFIXES, canonicalize, load_mesh
 from .render import PAPER_AZIMUTHS, PAPER_ELEVATIONS, render_views
 
@@ -126,6 +126,7 @@ def render_mesh_dir(mesh_dir: str, out_dir: str, settings: RenderSettings, worke
     if not jobs:
         raise UserError(f"no meshes ({', '.join(MESH_SUFFIXES)}) found in {mesh_dir}")
     os.makedirs(out_dir, exist_ok=True)
+    clean_stale(out_dir)
     todo = [j for j in jobs if overwrite or not is_render_folder(os.path.join(out_dir, j.object_id))]
     kept = len(jobs) - len(todo)
     t0 = time.perf_counter()

@@ -4,6 +4,7 @@
       cameras.json        K, image size, every view's world-to-camera pose,
                           azimuth/elevation, depth encoding, mesh normalisation
       rgba_000.png ...    8-bit RGBA, straight alpha = pixel coverage (RGB white where 0)
+      preview.png         a contact sheet of the first elevation's views
       depth_000.png ...   16-bit grey, z-depth * depth_scale at the pixel centre,
                           0 = background; depth > 0 is the geometric mask
 
@@ -15,6 +16,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import shutil
 import tempfile
 
@@ -35,7 +37,7 @@ def write_render_folder(out_dir: str, object_id: str, views: Views, meta: dict) 
     """
     os.makedirs(out_dir, exist_ok=True)
     final = os.path.join(out_dir, object_id)
-    tmp = tempfile.mkdtemp(prefix=f".tmp-{object_id}-", dir=out_dir)
+    tmp = tempfile.mkdtemp(prefix=f".tmp-{os.getpid()}-", dir=out_dir)
     try:
         records = []
         for i in range(len(views.rgb)):
@@ -67,8 +69,9 @@ def write_render_folder(out_dir: str, object_id: str, views: Views, meta: dict) 
         }
         with open(os.path.join(tmp, "cameras.json"), "w") as f:
             json.dump(cams, f, indent=1)
+        preview_sheet(views).save(os.path.join(tmp, "preview.png"))
         if os.path.exists(final):
-            trash = tempfile.mkdtemp(prefix=f".old-{object_id}-", dir=out_dir)
+            trash = tempfile.mkdtemp(prefix=f".tmp-{os.getpid()}-old-", dir=out_dir)
             os.replace(final, os.path.join(trash, "x"))
             os.replace(tmp, final)
             shutil.rmtree(trash, ignore_errors=True)
@@ -78,6 +81,41 @@ def write_render_folder(out_dir: str, object_id: str, views: Views, meta: dict) 
         shutil.rmtree(tmp, ignore_errors=True)
         raise
     return final
+
+
+def preview_sheet(views: Views, max_views: int = 9, tile: int = 128) -> Image.Image:
+    """Up to ``max_views`` views of the first elevation side by side, on white."""
+    first = np.nonzero(np.isclose(views.elevations, views.elevations[0]))[0]
+    pick = first[np.linspace(0, len(first) - 1, min(max_views, len(first))).round().astype(int)]
+    tiles = []
+    for i in pick:
+        rgb = views.rgb[i] * views.alpha[i][..., None] + (1.0 - views.alpha[i][..., None])
+        im = Image.fromarray(np.round(rgb * 255).astype(np.uint8))
+        tiles.append(np.asarray(im.resize((tile, tile), Image.BILINEAR) if im.size[0] > tile else im))
+    return Image.fromarray(np.concatenate(tiles, 1))
+
+
+def clean_stale(out_dir: str) -> int:
+    """Remove temp folders left by killed writers (their pid is gone). Returns how many."""
+    n = 0
+    if not os.path.isdir(out_dir):
+        return 0
+    for d in os.listdir(out_dir):
+        m = re.match(r"\.tmp-(\d+)-", d)
+        if not m:
+            continue
+        pid = int(m.group(1))
+        try:
+            os.kill(pid, 0)
+            alive = True
+        except ProcessLookupError:
+            alive = False
+        except PermissionError:
+            alive = True
+        if not alive:
+            shutil.rmtree(os.path.join(out_dir, d), ignore_errors=True)
+            n += 1
+    return n
 
 
 def is_render_folder(path: str) -> bool:

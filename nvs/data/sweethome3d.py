@@ -188,6 +188,10 @@ def import_catalogs(out_dir: str, category: str = "all", deb: str | None = None,
                 raise UserError(f"corrupt catalogue {path}")
             with zf:
                 names = set(zf.namelist())
+                by_folder: dict[str, list[str]] = {}
+                for n in sorted(names):
+                    if not n.endswith("/"):
+                        by_folder.setdefault("/".join(n.split("/")[:2]), []).append(n)
                 props = parse_properties(zf.read("PluginFurnitureCatalog.properties").decode("latin-1"))
                 cat_licence = zf.read("LICENSE.TXT").decode("utf-8", "replace") if "LICENSE.TXT" in names else ""
                 entries = [e for e in catalog_entries(props) if category == "all" or classify(e) == category]
@@ -200,8 +204,8 @@ def import_catalogs(out_dir: str, category: str = "all", deb: str | None = None,
                     shutil.rmtree(tmp, ignore_errors=True)
                     os.makedirs(tmp)
                     own_licences = []
-                    for n in sorted(names):
-                        if n.startswith(folder + "/") and not n.endswith("/"):
+                    for n in by_folder.get("/".join(folder.split("/")[:2]), []):
+                        if n.startswith(folder + "/"):
                             rel = n[len(folder) + 1:]
                             target = os.path.join(tmp, rel)
                             os.makedirs(os.path.dirname(target), exist_ok=True)

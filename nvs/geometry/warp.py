@@ -13,9 +13,11 @@ import torch
 import torch.nn.functional as F
 
 from .camera import invert_pose
-from .depth import _batch_K, _check_depth, normals_from_depth, project, rotate_vectors, transform_points, unproject
+from .depth import _batch_K, _check_depth, normals_from_depth, pixel_grid, project, transform_points, unproject
 
-_NO_HIT = torch.iinfo(torch.int64).max
+# Empty z-buffer cell: z bits 0x7FFFFFFF sort above every finite positive float
+# (inf is 0x7F800000) and the index bits are 0, a valid gather index.
+_NO_HIT = 0x7FFFFFFF << 32
 
 
 @dataclass
@@ -58,31 +60,52 @@ def splat(points: torch.Tensor, values: torch.Tensor, K: torch.Tensor, height: i
     B, N, _ = points.shape
     if values.shape[:2] != (B, N):
         raise ValueError(f"values must be (B, N, C) matching points {B}x{N}, got {tuple(values.shape)}")
+    hom = _batch_K(K, B).to(points.dtype) @ points.transpose(1, 2)
+    return _splat_hom(hom, values.transpose(1, 2), height, width, valid)
+
+
+def _splat_hom(hom: torch.Tensor, values: torch.Tensor, height: int, width: int,
+               valid: torch.Tensor | None = None) -> Splat:
+    """``splat`` on homogeneous pixel coordinates.
+
+    Args:
+        hom: (B, 3, N) = K @ P, so (u, v) = hom[:2] / hom[2] and z = hom[2]
+            (K's last row is [0, 0, 1]).
+        values: (B, C, N) (a strided view is fine).
+        valid: (B, N) bool or None.
+    """
+    B, _, N = hom.shape
     if N >= 2**31:
         raise ValueError("too many points for one splat (N must be < 2^31)")
-    uv, z = project(points, K)
-    ui = torch.round(uv[..., 0]).long()
-    vi = torch.round(uv[..., 1]).long()
-    ok = (z > 1e-6) & (ui >= 0) & (ui < width) & (vi >= 0) & (vi < height) & torch.isfinite(z)
+    hom = hom.detach()
+    z = hom[:, 2]
+    inv_z = 1.0 / z
+    ui = torch.round(hom[:, 0] * inv_z)
+    vi = torch.round(hom[:, 1] * inv_z)
+    ok = (z > 1e-6) & (ui >= 0) & (ui < width) & (vi >= 0) & (vi < height)
     if valid is not None:
-        ok = ok & valid
+        ok &= valid
+    notok = ~ok
     HW = height * width
-    pix = torch.where(ok, vi * width + ui, 0) + torch.arange(B, device=points.device).unsqueeze(1) * HW
-    zbits = z.detach().float().contiguous().view(torch.int32).long()
-    key = torch.where(ok, (zbits << 32) | torch.arange(N, device=points.device), _NO_HIT)
-    buf = torch.full((B * HW,), _NO_HIT, dtype=torch.int64, device=points.device)
+    # Pixel index in float (exact below 2^24 per image), zeroed where invalid: in range for the scatter.
+    pix = (vi * width + ui).masked_fill_(notok, 0).long()
+    pix += torch.arange(B, device=hom.device, dtype=torch.int64).unsqueeze(1) * HW
+    key = z.float().view(torch.int32).long()
+    key <<= 32
+    key |= torch.arange(N, device=hom.device)
+    key.masked_fill_(notok, _NO_HIT)
+    buf = torch.full((B * HW,), _NO_HIT, dtype=torch.int64, device=hom.device)
     buf.scatter_reduce_(0, pix.reshape(-1), key.reshape(-1), reduce="amin", include_self=True)
-    hit = buf != _NO_HIT
-    winner = torch.where(hit, buf & 0xFFFFFFFF, 0).reshape(B, HW)
-    zwin = torch.where(hit, buf >> 32, 0).int().view(torch.float32).reshape(B, 1, height, width)
-    hit = hit.reshape(B, HW)
-    C = values.shape[-1]
-    gathered = torch.gather(values, 1, winner.unsqueeze(-1).expand(B, HW, C))
-    image = (gathered * hit.unsqueeze(-1).to(values.dtype)).permute(0, 2, 1).reshape(B, C, height, width)
-    mask = hit.reshape(B, 1, height, width).to(values.dtype)
-    depth = zwin.to(points.dtype) * mask.to(points.dtype)
-    index = torch.where(hit, winner, -1).reshape(B, height, width)
-    return Splat(image=image, mask=mask, depth=depth, index=index)
+    buf = buf.reshape(B, HW)
+    empty = buf == _NO_HIT
+    winner = buf & 0xFFFFFFFF  # 0 where empty
+    mask = (~empty).to(values.dtype).reshape(B, 1, HW)
+    C = values.shape[1]
+    image = torch.gather(values, 2, winner.unsqueeze(1).expand(B, C, HW)) * mask
+    depth = (buf >> 32).int().view(torch.float32).masked_fill_(empty, 0.0).to(hom.dtype)
+    index = winner.masked_fill(empty, -1).reshape(B, height, width)
+    return Splat(image=image.reshape(B, C, height, width), mask=mask.reshape(B, 1, height, width),
+                 depth=depth.reshape(B, 1, height, width), index=index)
 
 
 def splat_reference(points, values, K, height, width, valid=None) -> Splat:
@@ -187,29 +210,45 @@ def coarse_view(
     if depth.shape[0] != B or depth.shape[-2:] != (H, W):
         raise ValueError(f"depth {tuple(depth.shape)} does not match image {tuple(image.shape)}")
     Ht, Wt = out_size or (H, W)
-    Kt = K if K_target is None else K_target
-    valid = depth[:, 0] > 0
+    Ks = _batch_K(K, B).to(depth.dtype)
+    Kt = Ks if K_target is None else _batch_K(K_target, B).to(depth.dtype)
+    HW = H * W
+    valid = depth.reshape(B, HW) > 0
     if mask is not None:
-        valid = valid & (mask[:, 0] > 0.5)
-    P = unproject(depth, K).reshape(B, -1, 3)
-    vals = image.permute(0, 2, 3, 1).reshape(B, -1, C)
-    valid = valid.reshape(B, -1)
-    normals = normals_from_depth(depth, K, mask).reshape(B, -1, 3) if cull else None
-    clouds = [(P, normals)]
+        valid = valid & (mask.reshape(B, HW) > 0.5)
+    # Every cloud below is an affine map of the source points P_s = D K^-1 p,
+    # written as (A @ p) * D + c with the pixel grid p shared by the batch: one
+    # plain matmul instead of batched 3x3 products over all points.
+    grid = pixel_grid(H, W, dtype=depth.dtype, device=depth.device).reshape(HW, 3).T.contiguous()
+    D = depth.reshape(B, 1, HW)
+    vals = image.reshape(B, C, HW)
+
+    def affine(A: torch.Tensor, c: torch.Tensor) -> torch.Tensor:  # (B,3,3), (B,3,1) -> (B,3,HW)
+        return (A.reshape(B * 3, 3) @ grid).reshape(B, 3, HW) * D + c
+
+    Kinv = torch.linalg.inv(Ks)
+    R, t = theta[:, :3, :3].to(D), theta[:, :3, 3:].to(D)
+    maps = [(R, t)]  # source camera -> target camera
     if mirror is not None:
-        clouds.append((transform_points(mirror, P), None if normals is None else rotate_vectors(mirror, normals)))
-    pts_all, keep_all = [], []
-    for pts, nrm in clouds:
-        pts_t = transform_points(theta, pts)
-        keep = valid
+        Mr, Mt = mirror[:, :3, :3].to(D), mirror[:, :3, 3:].to(D)
+        maps.append((R @ Mr, R @ Mt + t))
+    normals = normals_from_depth(depth, K, mask).reshape(B, HW, 3).transpose(1, 2) if cull else None
+    homs, keeps = [], []
+    for Rm, tm in maps:
         if cull:
-            keep = keep & backface_keep(pts_t, rotate_vectors(theta, nrm), cos_threshold)
-        pts_all.append(pts_t)
-        keep_all.append(keep)
-    n_clouds = len(clouds)
-    s = splat(torch.cat(pts_all, 1), vals.repeat(1, n_clouds, 1), Kt, Ht, Wt, torch.cat(keep_all, 1))
+            pts_t = affine(Rm @ Kinv, tm)
+            view = -pts_t / pts_t.norm(dim=1, keepdim=True).clamp_min(1e-12)
+            keeps.append(valid & (((Rm @ normals) * view).sum(1) > cos_threshold))
+            homs.append(Kt @ pts_t)
+        else:
+            keeps.append(valid)
+            homs.append(affine(Kt @ Rm @ Kinv, Kt @ tm))  # eq. 3: K theta K^-1 D p
+    if len(maps) == 1:
+        s = _splat_hom(homs[0], vals, Ht, Wt, keeps[0])
+    else:
+        s = _splat_hom(torch.cat(homs, 2), torch.cat([vals, vals], 2), Ht, Wt, torch.cat(keeps, 1))
     return CoarseView(image=s.image, mask=s.mask, depth=s.depth, index=s.index,
-                      source_visible=keep_all[0].reshape(B, 1, H, W))
+                      source_visible=keeps[0].reshape(B, 1, H, W))
 
 
 def forward_warp(image, depth, K, theta, mask=None, out_size=None) -> Splat:
@@ -255,7 +294,8 @@ def backward_warp(
     gy = uv[..., 1] / max(Ht - 1, 1) * 2 - 1
     grid = torch.stack([gx, gy], -1)
     warped = F.grid_sample(target_image, grid, mode="bilinear", padding_mode="zeros", align_corners=True)
-    inside = (uv[..., 0] >= 0) & (uv[..., 0] <= Wt - 1) & (uv[..., 1] >= 0) & (uv[..., 1] <= Ht - 1)
+    e = 1e-3  # rounding slack, so the identity warp keeps its border pixels
+    inside = (uv[..., 0] >= -e) & (uv[..., 0] <= Wt - 1 + e) & (uv[..., 1] >= -e) & (uv[..., 1] <= Ht - 1 + e)
     ok = inside & (z > 1e-6) & (source_depth[:, 0] > 0)
     if min_footprint > 0:
         ok = ok & (flow_footprint(uv.detach()) >= min_footprint)

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Idempotent set-up for a fresh machine: system libraries, a virtual environment
+# in .venv, and this package (editable) with its test extras. Re-running is fast.
+#   PYTHON=python3.11 bash scripts/setup.sh     # pick the interpreter
+#   PC4NOVIS_NO_APT=1 bash scripts/setup.sh     # skip the system-library step
+set -euo pipefail
+cd "$(dirname "$0")/.."
+PY=${PYTHON:-python3}
+
+have_lib() { ldconfig -p 2>/dev/null | grep -q "$1" || [ -e "/usr/lib/x86_64-linux-gnu/$1" ] || [ -e "/usr/lib/aarch64-linux-gnu/$1" ]; }
+
+# open3d's Python module links libusb-1.0 and libgomp (Debian: libusb-1.0-0, libgomp1).
+if [ -z "${PC4NOVIS_NO_APT:-}" ] && ! { have_lib libusb-1.0.so.0 && have_lib libgomp.so.1; }; then
+  if command -v apt-get >/dev/null 2>&1; then
+    SUDO=""; [ "$(id -u)" = 0 ] || SUDO="sudo"
+    echo "setup: installing libusb-1.0-0 libgomp1 (open3d needs them)" >&2
+    $SUDO apt-get install -y -qq libusb-1.0-0 libgomp1 >/dev/null 2>&1 \
+      || { $SUDO apt-get update -qq >/dev/null && $SUDO apt-get install -y -qq libusb-1.0-0 libgomp1 >/dev/null; }
+  else
+    echo "setup: warning: install libusb-1.0 and libgomp with your package manager (open3d needs them)" >&2
+  fi
+fi
+
+[ -x .venv/bin/python ] || "$PY" -m venv .venv
+. .venv/bin/activate
+
+stamp=.venv/.pc4novis-setup
+want=$(cat setup.cfg pyproject.toml | sha1sum | cut -c1-40)
+if [ "$(cat "$stamp" 2>/dev/null || true)" != "$want" ]; then
+  if ! python -c "import torch" >/dev/null 2>&1; then
+    # A torch wheel already on this machine (pip's find-links, e.g. a CPU build) is
+    # taken first; without one, pip installs the registry's default build below.
+    if pip install -q --no-index --no-deps "torch>=2.2" >/dev/null 2>&1; then
+      pip install -q "torch==$(python -c 'import torch; print(torch.__version__)')"
+    fi
+  fi
+  pip install -q -e ".[test]"
+  echo "$want" > "$stamp"
+fi

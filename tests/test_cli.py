@@ -1,0 +1,58 @@
+"""The command line: help, exit codes, one-line errors, an end-to-end render of the bundled examples."""
+
+import os
+import subprocess
+import sys
+
+import pytest
+
+from conftest import EXAMPLES, ROOT
+
+
+def run(*args, **kw):
+    return subprocess.run([sys.executable, "-m", "apps.cli", *args], capture_output=True, text=True, cwd=ROOT,
+                          timeout=300, **kw)
+
+
+def test_help_lists_subcommands_with_examples():
+    r = run("--help")
+    assert r.returncode == 0 and "render" in r.stdout and "data" in r.stdout
+    r = run("render", "--help")
+    assert r.returncode == 0 and "example:" in r.stdout
+    r = run("data", "sweethome3d", "--help")
+    assert r.returncode == 0 and "example:" in r.stdout
+
+
+@pytest.mark.parametrize("args", [(), ("render",), ("render", "a", "b", "--size", "x"), ("nope",),
+                                  ("render", "a", "b", "--workers", "0")])
+def test_bad_usage_exits_2(args):
+    r = run(*args)
+    assert r.returncode == 2 and "usage:" in r.stderr and "Traceback" not in r.stderr
+
+
+@pytest.mark.parametrize("args,msg", [
+    (("render", "/no/such/dir", "OUT"), "mesh folder not found"),
+    (("render", EXAMPLES, "OUT", "--size", "4"), "--size"),
+    (("data", "sweethome3d", "OUT", "--deb", "/no/such.deb"), "not found"),
+])
+def test_bad_input_one_error_line_exit_1(tmp_path, args, msg):
+    args = tuple(str(tmp_path / a) if a == "OUT" else a for a in args)
+    r = run(*args)
+    assert r.returncode == 1, r.stderr
+    lines = [l for l in r.stderr.splitlines() if l.strip()]
+    assert len(lines) == 1 and lines[0].startswith("error: ") and msg in lines[0]
+
+
+def test_empty_folder_is_an_error(tmp_path):
+    r = run("render", str(tmp_path), str(tmp_path / "o"))
+    assert r.returncode == 1 and r.stderr.startswith("error: no meshes")
+
+
+def test_render_examples_end_to_end(tmp_path):
+    out = tmp_path / "renders"
+    r = run("render", EXAMPLES, str(out), "--size", "32", "--azimuths", "4", "--elevations", "0,20", "--quiet")
+    assert r.returncode == 0, r.stderr
+    assert "rendered 2 objects (16 views" in r.stdout
+    for oid in ("BlendSwap-CC-0__chair", "Scopia__smart-car"):
+        files = os.listdir(out / oid)
+        assert "cameras.json" in files and sum(f.startswith("rgba_") for f in files) == 8

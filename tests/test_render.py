@@ -1,0 +1,138 @@
+"""Renderer, render folders, batch rendering and its failure modes."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from conftest import CAR, CHAIR, EXAMPLES, render_pair
+from nvs.data.batch import RenderSettings, find_meshes, render_mesh_dir
+from nvs.data.layout import RenderFolder, list_render_folders
+from nvs.data.mesh import canonicalize, detect_symmetry_yaw, load_mesh, yaw_matrix
+from nvs.errors import UserError
+
+SMALL = RenderSettings(size=32, azimuths=(0.0, 120.0, 240.0), elevations=(0.0, 20.0))
+
+
+def test_canonical_mesh_is_normalised(car_mesh):
+    lo, hi = car_mesh.vertices.min(0), car_mesh.vertices.max(0)
+    assert np.allclose((lo + hi) / 2, 0, atol=1e-9)
+    assert np.isclose(np.linalg.norm(hi - lo) / 2, 1.0)
+    # a car is longer (z, front-back) than wide (x) and than tall (y)
+    ext = hi - lo
+    assert ext[2] > ext[0] and ext[2] > ext[1]
+
+
+def test_symmetry_plane_detected_after_a_turn(car_mesh):
+    """A car turned by 12 degrees about y is turned back by canonicalize (no catalogue rotation)."""
+    turned = car_mesh.transformed(yaw_matrix(12.0))
+    assert abs(detect_symmetry_yaw(turned)["yaw_deg"] - 12.0) < 1.0
+    fixed = canonicalize(turned)
+    assert abs(fixed.info["symmetry"]["applied_yaw_deg"] - 12.0) < 1.0
+    assert abs(detect_symmetry_yaw(fixed)["yaw_deg"]) < 1.0
+
+
+def test_azimuth_zero_sees_the_front(car_mesh):
+    """The front of the car (the +z end) is nearer to the azimuth-0 camera than the back is to azimuth 180."""
+    v = render_pair(car_mesh, [0.0, 180.0], [0.0, 0.0], size=64)
+    d0 = v["depth"][0][v["mask"][0] > 0].min()
+    zmax = car_mesh.vertices[:, 2].max()
+    assert abs(float(d0) - (3.0 - zmax)) < 0.02
+
+
+def test_render_folder_layout_and_reader(tmp_path):
+    res = render_mesh_dir(EXAMPLES, str(tmp_path), SMALL, progress=False)
+    assert res["objects"] == 2 and res["views"] == 12 and not res["skipped"]
+    ids = list_render_folders(str(tmp_path))
+    assert ids == ["BlendSwap-CC-0__chair", "Scopia__smart-car"]
+    f = RenderFolder(str(tmp_path / ids[1]))
+    cams = f.cameras
+    assert cams["image_size"] == [32, 32] and len(f) == 6
+    assert cams["catalog"]["class"] == "cars"
+    assert f.rgba(0).shape == (32, 32, 4) and f.depth(0).dtype == np.float32
+    # the depth re-projects with nothing but cameras.json
+    d = f.depth(3)
+    assert d.max() > 2.0 and d.max() < 4.0
+    assert f.find(120.0, 20.0) == 4
+    with pytest.raises(UserError):
+        f.find(33.0, 0.0)
+    # a second run keeps what is there
+    res2 = render_mesh_dir(EXAMPLES, str(tmp_path), SMALL, progress=False)
+    assert res2["kept"] == 2 and res2["objects"] == 0
+
+
+def test_bad_meshes_are_skipped_with_a_warning(tmp_path, capsys):
+    src = tmp_path / "meshes"
+    src.mkdir()
+    (src / "empty.obj").write_bytes(b"")
+    (src / "corrupt.glb").write_bytes(b"glTF\x02\x00\x00\x00garbage" * 3)
+    (src / "nofaces.obj").write_text("v 0 0 0\nv 1 0 0\n")
+    import trimesh
+
+    trimesh.creation.box().export(src / "box.ply")
+    res = render_mesh_dir(str(src), str(tmp_path / "out"), SMALL, progress=True)
+    assert res["objects"] == 1 and len(res["skipped"]) == 3
+    err = capsys.readouterr().err
+    warnings = [line for line in err.splitlines() if line.startswith("warning:")]
+    assert len(warnings) == 3 and all(".obj" in w or ".glb" in w for w in warnings)
+    assert list_render_folders(str(tmp_path / "out")) == ["box"]
+
+
+def test_find_meshes_names_shapenet_like_trees(tmp_path):
+    import trimesh
+
+    for syn, model in [("02958343", "a1"), ("02958343", "b2")]:
+        d = tmp_path / syn / model / "models"
+        d.mkdir(parents=True)
+        trimesh.creation.icosphere(1).export(d / "model_normalized.obj")
+    jobs = find_meshes(str(tmp_path))
+    assert [j.object_id for j in jobs] == ["02958343__a1__models", "02958343__b2__models"]
+    with pytest.raises(UserError):
+        find_meshes(str(tmp_path / "missing"))
+
+
+def test_vertex_coloured_ply_renders_its_colours(tmp_path):
+    import trimesh
+
+    box = trimesh.creation.box()
+    box.visual.vertex_colors = np.tile([255, 0, 0, 255], (len(box.vertices), 1))
+    box.export(tmp_path / "red.ply")
+    m = canonicalize(load_mesh(str(tmp_path / "red.ply")))
+    v = render_pair(m, [30.0], [20.0], size=32)
+    rgb = v["rgb"][0][:, v["mask"][0, 0] > 0]
+    assert (rgb[0] > 0.3).all() and (rgb[1] < 0.05).all() and (rgb[2] < 0.05).all()
+
+
+def test_killed_render_leaves_no_half_written_object(tmp_path):
+    """SIGKILL in the middle of a run: every object folder present is complete; a rerun finishes the rest."""
+    src = tmp_path / "meshes"
+    src.mkdir()
+    import trimesh
+
+    for i in range(12):
+        trimesh.creation.icosphere(3).export(src / f"s{i:02d}.ply")
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-m", "apps.cli", "render", str(src), str(out), "--size", "96", "--quiet"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 120
+    while time.time() < deadline and not (out.exists() and len(list_render_folders(str(out))) >= 2):
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    done = list_render_folders(str(out))
+    assert 0 < len(done) < 12, "kill landed outside the run; make the run longer"
+    for oid in done:
+        cams = json.load(open(out / oid / "cameras.json"))
+        for v in cams["views"]:
+            assert (out / oid / v["rgba"]).is_file() and (out / oid / v["depth"]).is_file()
+    # a rerun cleans the dead writer's temp folder and renders only the rest
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert f"kept {len(done)} already rendered" in r.stdout
+    assert len(list_render_folders(str(out))) == 12
+    assert not [d for d in os.listdir(out) if d.startswith(".tmp-")]
