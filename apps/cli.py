@@ -45,7 +45,7 @@ def cmd_render(a) -> int:
         raise UserError(f"--size must be in 8..4096, got {a.size}")
     azimuths = tuple(float(x) for x in (a.azimuth_list or [i * 360.0 / a.azimuths for i in range(a.azimuths)]))
     settings = RenderSettings(size=a.size, azimuths=azimuths, elevations=a.elevations, fov_deg=a.fov,
-                              distance=a.distance, up=a.up, front=a.front)
+                              distance=a.distance, up=a.up, front=a.front, samples=a.samples)
     res = render_mesh_dir(a.mesh_dir, a.out_dir, settings, workers=a.workers, overwrite=a.overwrite,
                           limit=a.limit, progress=not a.quiet)
     if res["objects"] == 0 and res["kept"] == 0:
@@ -65,6 +65,22 @@ def cmd_data_sweethome3d(a) -> int:
         counts[o["class"]] = counts.get(o["class"], 0) + 1
     summary = ", ".join(f"{v} {k}" for k, v in sorted(counts.items()))
     print(f"wrote {len(m['objects'])} models ({summary}) and manifest.json -> {a.out_dir}")
+    return 0
+
+
+def cmd_warp(a) -> int:
+    from nvs.data.layout import RenderFolder
+    from nvs.export import atomic_save_image
+    from nvs.visualize import coarse_strip
+
+    f = RenderFolder(a.render_folder)
+    s = f.find(a.source_azimuth, a.elevation)
+    t = f.find(a.target_azimuth, a.target_elevation if a.target_elevation is not None else a.elevation)
+    img, stats = coarse_strip(a.render_folder, s, t)
+    atomic_save_image(img, a.output)
+    for name, st in stats.items():
+        print(f"{name:16s} coverage {st['coverage']:.3f}  L1 vs target {st['l1']:.4f}")
+    print(f"wrote {a.output} (source | naive | occlusion removal | + symmetry | target)")
     return 0
 
 
@@ -88,11 +104,25 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--up", default="y", choices=("y", "z", "-y"), help="up axis of meshes without a manifest")
     r.add_argument("--front", default="+z", choices=("+z", "-z", "+x", "-x"),
                    help="front axis of meshes without a manifest (refined by the detected mirror plane)")
+    r.add_argument("--samples", type=_positive_int, default=1,
+                   help="rays per pixel side for colour and alpha (2 = 2x2 anti-aliasing, ~4x slower; default 1)")
     r.add_argument("--workers", type=_positive_int, default=1, help="parallel processes (default 1)")
     r.add_argument("--limit", type=_positive_int, default=None, help="render only the first N meshes")
     r.add_argument("--overwrite", action="store_true", help="re-render objects already rendered")
     r.add_argument("--quiet", action="store_true", help="no progress bar")
     r.set_defaults(func=cmd_render)
+
+    w = sub.add_parser("warp", help="coarse views from ground-truth depth (naive, culled, + symmetry) as a picture",
+                       epilog="example:\n  pc4novis warp out/demo/Scopia__smart-car --source-azimuth 0 "
+                              "--target-azimuth 60 -o coarse.png",
+                       formatter_class=argparse.RawDescriptionHelpFormatter)
+    w.add_argument("render_folder", help="one object's render folder (with cameras.json)")
+    w.add_argument("--source-azimuth", type=float, default=0.0)
+    w.add_argument("--target-azimuth", type=float, default=60.0)
+    w.add_argument("--elevation", type=float, default=0.0, help="source elevation (and target's by default)")
+    w.add_argument("--target-elevation", type=float, default=None)
+    w.add_argument("-o", "--output", default="coarse.png")
+    w.set_defaults(func=cmd_warp)
 
     d = sub.add_parser("data", help="obtain training meshes")
     dsub = d.add_subparsers(dest="source", metavar="SOURCE")

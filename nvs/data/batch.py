@@ -78,13 +78,15 @@ class RenderSettings:
     up: str = "y"
     front: str = "+z"
     threads: int = 0
+    samples: int = 1  # 2: 2x2 anti-aliased colour and alpha, about 4x the ray casting
 
 
 def render_one(job: MeshJob, out_dir: str, s: RenderSettings) -> tuple[str, int, str | None]:
     """Render one mesh; returns (object_id, views written, warning or None)."""
     try:
         mesh = canonicalize(load_mesh(job.path), rotation=job.rotation, up=s.up, front=s.front)
-        views = render_views(mesh, s.size, s.azimuths, s.elevations, s.fov_deg, s.distance, s.threads)
+        views = render_views(mesh, s.size, s.azimuths, s.elevations, s.fov_deg, s.distance, s.threads,
+                             samples=s.samples)
         if not views.alpha.any():
             return job.object_id, 0, f"skipping {job.path}: nothing visible in any view"
         meta = {

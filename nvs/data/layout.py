@@ -43,9 +43,9 @@ def write_render_folder(out_dir: str, object_id: str, views: Views, meta: dict) 
         for i in range(len(views.rgb)):
             rgb8 = np.round(views.rgb[i] * 255).astype(np.uint8)
             a8 = np.round(views.alpha[i] * 255).astype(np.uint8)
-            Image.fromarray(np.dstack([rgb8, a8]), "RGBA").save(os.path.join(tmp, f"rgba_{i:03d}.png"))
+            Image.fromarray(np.dstack([rgb8, a8]), "RGBA").save(os.path.join(tmp, f"rgba_{i:03d}.png"), compress_level=3)
             d16 = np.clip(np.round(views.depth[i] * DEPTH_SCALE), 0, 65535).astype(np.uint16)
-            Image.fromarray(d16).save(os.path.join(tmp, f"depth_{i:03d}.png"))
+            Image.fromarray(d16).save(os.path.join(tmp, f"depth_{i:03d}.png"), compress_level=3)
             records.append({
                 "index": i,
                 "rgba": f"rgba_{i:03d}.png",

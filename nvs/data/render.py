@@ -201,7 +201,7 @@ class Renderer:
                               footprint)
         return rgb, hit, nrm
 
-    def render(self, poses: np.ndarray, K: np.ndarray, height: int, width: int, samples: int = 2) -> dict:
+    def render(self, poses: np.ndarray, K: np.ndarray, height: int, width: int, samples: int = 1) -> dict:
         """Ray-cast N views. poses: (N, 4, 4) world-to-camera; K: (3, 3).
 
         Depth, mask and normals come from one ray through each pixel centre;
@@ -259,7 +259,7 @@ def _accepts_nthreads() -> bool:
 
 def render_views(mesh: MeshData, size: int = 256, azimuths=PAPER_AZIMUTHS, elevations=PAPER_ELEVATIONS,
                  fov_deg: float = DEFAULT_FOV_DEG, distance: float = DEFAULT_DISTANCE, threads: int = 0,
-                 chunk: int = 18, samples: int = 2) -> Views:
+                 chunk: int = 18, samples: int = 1) -> Views:
     """Render the view grid of a canonical mesh (elevation-major order)."""
     az, el = view_grid(azimuths, elevations)
     K = intrinsics_from_fov(fov_deg, size, size, dtype=torch.float64).numpy()

@@ -1,0 +1,27 @@
+"""Atomic file writes: a temp file in the same folder, renamed into place."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+
+from PIL import Image
+
+from .errors import UserError
+
+
+def atomic_save_image(img: Image.Image, path: str, **kw) -> None:
+    """Save a PIL image so that ``path`` is either the old file or the complete new one."""
+    d = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(d):
+        raise UserError(f"output folder does not exist: {d}")
+    ext = os.path.splitext(path)[1].lower() or ".png"
+    fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=ext, dir=d)
+    os.close(fd)
+    try:
+        img.save(tmp, **kw)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+        raise
