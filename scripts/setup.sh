@@ -31,7 +31,7 @@ if [ "$(cat "$stamp" 2>/dev/null || true)" != "$want" ]; then
     # A torch wheel already on this machine (pip's find-links, e.g. a CPU build) is
     # taken first; without one, pip installs the registry's default build below.
     if pip install -q --no-index --no-deps "torch>=2.2" >/dev/null 2>&1; then
-      pip install -q "torch==$(python -c 'import torch; print(torch.__version__)')"
+      pip install -q "torch==$(python -c 'import importlib.metadata as m; print(m.version("torch"))')"
     fi
   fi
   pip install -q -e ".[test]"

@@ -61,6 +61,9 @@ def test_render_folder_layout_and_reader(tmp_path):
     assert f.find(120.0, 20.0) == 4
     with pytest.raises(UserError):
         f.find(33.0, 0.0)
+    index = json.load(open(tmp_path / "renders.json"))
+    assert [o["object_id"] for o in index["objects"]] == ids and index["objects"][0]["views"] == 6
+    assert "yaw_deg" in index["objects"][1]["symmetry"]
     # a second run keeps what is there
     res2 = render_mesh_dir(EXAMPLES, str(tmp_path), SMALL, progress=False)
     assert res2["kept"] == 2 and res2["objects"] == 0
@@ -136,3 +139,31 @@ def test_killed_render_leaves_no_half_written_object(tmp_path):
     assert f"kept {len(done)} already rendered" in r.stdout
     assert len(list_render_folders(str(out))) == 12
     assert not [d for d in os.listdir(out) if d.startswith(".tmp-")]
+
+
+@pytest.mark.parametrize("fmt", ["glb", "obj"])
+def test_textured_quad_renders_its_texture_the_right_way_round(tmp_path, fmt):
+    """A +z-facing quad, texture left half red / right half blue: at azimuth 0 red is on the image's left."""
+    import trimesh
+    from PIL import Image
+
+    tex = np.zeros((8, 16, 3), np.uint8)
+    tex[:, :8] = [255, 0, 0]
+    tex[:, 8:] = [0, 0, 255]
+    v = np.array([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]], float)
+    f = np.array([[0, 1, 2], [0, 2, 3]])
+    uv = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], float)
+    quad = trimesh.Trimesh(v, f, visual=trimesh.visual.TextureVisuals(uv=uv, image=Image.fromarray(tex)), process=False)
+    path = tmp_path / f"quad.{fmt}"
+    quad.export(path)
+    m = load_mesh(str(path))
+    assert any(mat.texture is not None for mat in m.materials)
+    m = canonicalize(m, align_symmetry=False)
+    r = render_pair(m, [0.0], [0.0], size=64)
+    rgb, mask = r["rgb"][0], r["mask"][0, 0] > 0
+    rows = mask.any(1).nonzero()[:, 0]
+    mid = int(rows.float().mean())
+    cols = mask[mid].nonzero()[:, 0]
+    left, right = rgb[:, mid, int(cols.min()) + 2], rgb[:, mid, int(cols.max()) - 2]
+    assert left[0] > 0.3 and left[2] < 0.1, left
+    assert right[2] > 0.3 and right[0] < 0.1, right

@@ -15,7 +15,7 @@ from tqdm import tqdm
 
 from ..errors import UserError
 from ..geometry.camera import DEFAULT_DISTANCE, DEFAULT_FOV_DEG
-from .layout import clean_stale, is_render_folder, write_render_folder
+from .layout import clean_stale, is_render_folder, write_index, write_render_folder
 from .mesh import MESH_SUFFIXES, canonicalize, load_mesh
 from .render import PAPER_AZIMUTHS, PAPER_ELEVATIONS, render_views
 
@@ -150,5 +150,6 @@ def render_mesh_dir(mesh_dir: str, out_dir: str, settings: RenderSettings, worke
                 tqdm.write(f"warning: {warn}", file=sys.stderr)
             bar.update(1)
     bar.close()
+    write_index(out_dir)
     return {"objects": n_obj, "kept": kept, "skipped": warnings, "views": n_views,
             "seconds": time.perf_counter() - t0}

@@ -118,6 +118,25 @@ def clean_stale(out_dir: str) -> int:
     return n
 
 
+def write_index(out_dir: str) -> dict:
+    """Write ``out_dir/renders.json``: one line of facts per complete render folder.
+
+    Rebuilt from the folders themselves, so it is right after resumed or partial runs.
+    """
+    objects = []
+    for oid in list_render_folders(out_dir):
+        with open(os.path.join(out_dir, oid, "cameras.json")) as f:
+            c = json.load(f)
+        objects.append({k: c[k] for k in ("object_id", "image_size", "source_mesh", "symmetry", "catalog") if k in c}
+                       | {"views": len(c["views"])})
+    index = {"format_version": FORMAT_VERSION, "objects": objects}
+    fd, tmp = tempfile.mkstemp(prefix=f".tmp-{os.getpid()}-", suffix=".json", dir=out_dir)
+    with os.fdopen(fd, "w") as f:
+        json.dump(index, f, indent=1)
+    os.replace(tmp, os.path.join(out_dir, "renders.json"))
+    return index
+
+
 def is_render_folder(path: str) -> bool:
     return os.path.isfile(os.path.join(path, "cameras.json"))
 
