@@ -27,13 +27,17 @@ fi
 stamp=.venv/.pc4novis-setup
 want=$(cat setup.cfg pyproject.toml | sha1sum | cut -c1-40)
 if [ "$(cat "$stamp" 2>/dev/null || true)" != "$want" ]; then
+  log=.venv/setup.log
+  : > "$log"
+  echo "setup: installing pc4novis and its dependencies into .venv (log: $log)" >&2
   if ! python -c "import torch" >/dev/null 2>&1; then
     # A torch wheel already on this machine (pip's find-links, e.g. a CPU build) is
     # taken first; without one, pip installs the registry's default build below.
-    if pip install -q --no-index --no-deps "torch>=2.2" >/dev/null 2>&1; then
-      pip install -q "torch==$(python -c 'import importlib.metadata as m; print(m.version("torch"))')"
+    if pip install --no-index --no-deps "torch>=2.2" >>"$log" 2>&1; then
+      pip install "torch==$(python -c 'import importlib.metadata as m; print(m.version("torch"))')" >>"$log" 2>&1 \
+        || { tail -20 "$log" >&2; exit 1; }
     fi
   fi
-  pip install -q -e ".[test]"
+  pip install -e ".[test]" >>"$log" 2>&1 || { tail -20 "$log" >&2; echo "setup: pip failed (see $log)" >&2; exit 1; }
   echo "$want" > "$stamp"
 fi

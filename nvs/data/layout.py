@@ -4,9 +4,10 @@
       cameras.json        K, image size, every view's world-to-camera pose,
                           azimuth/elevation, depth encoding, mesh normalisation
       rgba_000.png ...    8-bit RGBA, straight alpha = pixel coverage (RGB white where 0)
-      preview.png         a contact sheet of the first elevation's views
       depth_000.png ...   16-bit grey, z-depth * depth_scale at the pixel centre,
                           0 = background; depth > 0 is the geometric mask
+      preview.png         a contact sheet of the first elevation's views
+    renders.json          (in the root) one entry per complete object folder
 
 Everything needed to re-project the depth is in cameras.json; the
 convention is docs/camera.md.
