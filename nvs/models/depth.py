@@ -1,0 +1,65 @@
+"""Depth network: ResNet-style encoder - decoder with skips, as monodepth2 (no pretrained weights)."""
+
+from __future__ import annotations
+
+import torch
+import torch.nn as nn
+
+from .layers import BasicBlock, ConvBlock, UpBlock
+
+
+def disp_to_depth(sigmoid: torch.Tensor, min_depth: float, max_depth: float) -> torch.Tensor:
+    """Map a sigmoid output to depth through disparity (monodepth2): 1/max .. 1/min."""
+    lo, hi = 1.0 / max_depth, 1.0 / min_depth
+    return 1.0 / (lo + (hi - lo) * sigmoid)
+
+
+class DepthNet(nn.Module):
+    """Predicts per-pixel z-depth from an RGB image.
+
+    Depth lies in (min_depth, max_depth): around the object at camera distance
+    3 with radius 1 the scene spans 2..4; the default range 1.5..4.5 leaves a
+    margin. The encoder downsamples 4 times (stride 2 each), so H and W must
+    be multiples of 16.
+
+    Args:
+        channels: encoder widths per scale, e.g. (16, 32, 64, 128).
+    Forward:
+        image (B, 3, H, W) -> {"depth": (B, 1, H, W), "features": (B, channels[-1], H/16, W/16)}
+    """
+
+    def __init__(self, channels=(16, 32, 64, 128), min_depth: float = 1.5, max_depth: float = 4.5):
+        super().__init__()
+        self.channels = tuple(channels)
+        self.min_depth, self.max_depth = min_depth, max_depth
+        c = self.channels
+        self.stem = ConvBlock(3, c[0])
+        self.enc = nn.ModuleList()
+        cin = c[0]
+        for cout in c:
+            self.enc.append(nn.Sequential(BasicBlock(cin, cout, 2), BasicBlock(cout, cout)))
+            cin = cout
+        skips = [c[0]] + list(c[:-1])  # resolutions H, H/2, H/4, H/8
+        self.dec = nn.ModuleList()
+        cin = c[-1]
+        for cs in reversed(skips):
+            self.dec.append(UpBlock(cin, cs, cs))
+            cin = cs
+        self.head = nn.Conv2d(c[0], 1, 3, 1, 1)
+        self.feature_channels = c[-1]
+
+    def forward(self, image: torch.Tensor) -> dict:
+        if image.ndim != 4 or image.shape[1] != 3:
+            raise ValueError(f"image must be (B, 3, H, W), got {tuple(image.shape)}")
+        if image.shape[-1] % 16 or image.shape[-2] % 16:
+            raise ValueError(f"image size must be a multiple of 16, got {tuple(image.shape[-2:])}")
+        x = self.stem(image * 2 - 1)
+        skips = [x]
+        for e in self.enc:
+            x = e(x)
+            skips.append(x)
+        feats = x
+        for d, s in zip(self.dec, reversed(skips[:-1])):
+            x = d(x, s)
+        depth = disp_to_depth(torch.sigmoid(self.head(x)), self.min_depth, self.max_depth)
+        return {"depth": depth, "features": feats}
