@@ -84,6 +84,62 @@ def cmd_warp(a) -> int:
     return 0
 
 
+def cmd_train(a) -> int:
+    from nvs.config import Config, load_config
+    from nvs.train import train
+
+    cfg = load_config(a.config) if a.config else Config()
+    if a.data:
+        cfg.data.root = a.data
+    if a.out:
+        cfg.train.out_dir = a.out
+    for attr, section, key in (("steps", "train", "steps"), ("batch_size", "train", "batch_size"),
+                               ("device", "train", "device"), ("seed", "train", "seed"),
+                               ("image_size", "model", "image_size"), ("vgg_weights", "loss", "vgg_weights")):
+        v = getattr(a, attr)
+        if v is not None:
+            setattr(getattr(cfg, section), key, v)
+    # Table 1b ablation switches
+    for flag, section, key in (("no_ls", "loss", "lsgan"), ("no_pl", "loss", "perceptual"), ("no_sym", "model", "symmetry"),
+                               ("no_ic", "model", "ic"), ("no_sl", "loss", "ssim")):
+        if getattr(a, flag):
+            setattr(getattr(cfg, section), key, False)
+    if a.vgg_weights and not os.path.isfile(a.vgg_weights):
+        raise UserError(f"VGG weights not found: {a.vgg_weights}")
+    res = train(cfg, progress=not a.quiet, log=lambda m: print(m, file=sys.stderr))
+    print(f"trained to step {res['steps']} in {res['seconds']:.0f} s -> {cfg.train.out_dir}/model.safetensors")
+    return 0
+
+
+def cmd_evaluate(a) -> int:
+    import json
+
+    from nvs.evaluate import evaluate, format_table
+
+    objects = None
+    if a.objects not in (None, "test"):
+        from nvs.data.layout import list_render_folders
+
+        objects = list_render_folders(a.data_dir) if a.objects == "all" else a.objects.split(",")
+    rows = []
+    for k in a.inputs:
+        rows.append(evaluate(a.data_dir, a.weights, a.protocol, k, objects, a.max_pairs, a.batch_size, a.seed,
+                             a.device, progress=not a.quiet, sample_png=a.samples if k == a.inputs[0] else None))
+    print(format_table(rows))
+    if a.json:
+        import tempfile
+
+        out = rows[0] if len(rows) == 1 else {"rows": rows}
+        d = os.path.dirname(os.path.abspath(a.json))
+        if not os.path.isdir(d):
+            raise UserError(f"output folder does not exist: {d}")
+        fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=".json", dir=d)
+        with os.fdopen(fd, "w") as f:
+            json.dump(out, f, indent=1)
+        os.replace(tmp, a.json)
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="pc4novis", description="Novel views and 3D point clouds from one image.")
     p.add_argument("--version", action="version", version=f"pc4novis {__import__('nvs').__version__}")
@@ -123,6 +179,45 @@ def build_parser() -> argparse.ArgumentParser:
     w.add_argument("--target-elevation", type=float, default=None)
     w.add_argument("-o", "--output", default="coarse.png")
     w.set_defaults(func=cmd_warp)
+
+    t = sub.add_parser("train", help="train depth + completion end to end (resumes from OUT/checkpoint.pt)",
+                       epilog="example:\n  pc4novis train --config configs/chairs64.yaml\n"
+                              "  torchrun --nproc_per_node 2 -m apps.cli train --config configs/chairs64.yaml",
+                       formatter_class=argparse.RawDescriptionHelpFormatter)
+    t.add_argument("--config", default=None, help="YAML with sections data / model / loss / train (see configs/)")
+    t.add_argument("--data", default=None, help="render folder root (data.root)")
+    t.add_argument("--out", default=None, help="run folder (train.out_dir): checkpoint, log.csv, model.safetensors")
+    t.add_argument("--steps", type=_positive_int, default=None)
+    t.add_argument("--batch-size", type=_positive_int, default=None)
+    t.add_argument("--image-size", type=_positive_int, default=None)
+    t.add_argument("--device", default=None, help="auto | cpu | cuda | cuda:N")
+    t.add_argument("--seed", type=int, default=None)
+    t.add_argument("--vgg-weights", default=None, help="local VGG16 weights (safetensors or state dict) for eq. 8")
+    for flag, what in (("--no-ls", "DCGAN loss instead of LSGAN"), ("--no-pl", "no perceptual loss"),
+                       ("--no-sym", "no symmetry"), ("--no-ic", "no bottleneck inter-connection"),
+                       ("--no-sl", "no SSIM term in the generator loss")):
+        t.add_argument(flag, action="store_true", help=f"ablation: {what}")
+    t.add_argument("--quiet", action="store_true")
+    t.set_defaults(func=cmd_train)
+
+    e = sub.add_parser("evaluate", help="L1 / SSIM on held-out objects, with input and coarse-view baselines",
+                       epilog="example:\n  pc4novis evaluate data/r64-chairs --weights runs/chairs64/model.safetensors "
+                              "--protocol same-elevation --inputs 1,2,4,8 --json eval.json",
+                       formatter_class=argparse.RawDescriptionHelpFormatter)
+    e.add_argument("data_dir", help="render folder root (its test split is evaluated)")
+    e.add_argument("--weights", required=True, help="model .safetensors (with its .json card)")
+    e.add_argument("--protocol", default="same-elevation", choices=("same-elevation", "cross-elevation"))
+    e.add_argument("--inputs", type=lambda t: [int(x) for x in _int_list(t)], default=[1],
+                   help="input views merged before projecting, e.g. 1,2,4,8 (paper Table 3)")
+    e.add_argument("--objects", default="test", help="test (the split's held-out objects), all, or ID,ID,...")
+    e.add_argument("--max-pairs", type=_positive_int, default=None, help="seeded subset of pairs per object")
+    e.add_argument("--batch-size", type=_positive_int, default=32)
+    e.add_argument("--seed", type=int, default=0)
+    e.add_argument("--device", default="cpu")
+    e.add_argument("--json", default=None, help="write the metrics here")
+    e.add_argument("--samples", default=None, help="PNG of input | coarse | final | target for a few pairs")
+    e.add_argument("--quiet", action="store_true")
+    e.set_defaults(func=cmd_evaluate)
 
     d = sub.add_parser("data", help="obtain training meshes")
     dsub = d.add_subparsers(dest="source", metavar="SOURCE")

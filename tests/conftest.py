@@ -44,3 +44,26 @@ def car_mesh():
     from nvs.data.mesh import canonicalize, load_mesh
 
     return canonicalize(load_mesh(CAR))
+
+
+TINY_MODEL = {"image_size": 32, "depth_channels": [8, 8, 16, 16], "completion_channels": [8, 16, 16, 16],
+              "disc_channels": [8, 16], "theta_dim": 8}
+
+
+@pytest.fixture(scope="session")
+def tiny_renders(tmp_path_factory):
+    """32 px renders of the two bundled meshes, 6 azimuths x 2 elevations."""
+    from nvs.data.batch import RenderSettings, render_mesh_dir
+
+    out = tmp_path_factory.mktemp("tiny_renders")
+    render_mesh_dir(EXAMPLES, str(out), RenderSettings(size=32, azimuths=tuple(range(0, 360, 60)), elevations=(0.0, 20.0)),
+                    progress=False)
+    return str(out)
+
+
+def tiny_config(root, out_dir, steps=4, **train):
+    from nvs.config import config_from_dict
+
+    return config_from_dict({"data": {"root": root}, "model": dict(TINY_MODEL),
+                             "train": {"out_dir": str(out_dir), "steps": steps, "batch_size": 2, "log_every": 1,
+                                       "checkpoint_every": 1, "threads": 1, **train}})

@@ -79,15 +79,18 @@ class PairDataset(Dataset):
         objects: object ids (default: all under root).
         mode: pair mode (``view_pairs``).
         max_pairs_per_object: keep a seeded random subset of pairs per object.
+        cache: keep decoded views in memory (training at small sizes).
     """
 
     def __init__(self, root: str, objects: list[str] | None = None, mode: str = "same-elevation",
-                 background: float = 1.0, max_pairs_per_object: int | None = None, seed: int = 0):
+                 background: float = 1.0, max_pairs_per_object: int | None = None, seed: int = 0,
+                 cache: bool = False):
         objects = list_render_folders(root) if objects is None else list(objects)
         if not objects:
             raise UserError(f"no render folders in {root}")
         self.folders = [RenderFolder(os.path.join(root, o)) for o in objects]
         self.background = background
+        self._cache: dict | None = {} if cache else None
         rng = np.random.default_rng(seed)
         self.index: list[tuple[int, int, int]] = []
         for k, f in enumerate(self.folders):
@@ -100,7 +103,19 @@ class PairDataset(Dataset):
     def __len__(self) -> int:
         return len(self.index)
 
+    @property
+    def image_size(self) -> tuple[int, int]:
+        return tuple(self.folders[0].cameras["image_size"])
+
     def _view(self, f: RenderFolder, i: int):
+        if self._cache is not None:
+            key = (f.object_id, i)
+            if key not in self._cache:
+                self._cache[key] = self._load_view(f, i)
+            return self._cache[key]
+        return self._load_view(f, i)
+
+    def _load_view(self, f: RenderFolder, i: int):
         rgba = f.rgba(i)
         a = rgba[..., 3:4]
         rgb = rgba[..., :3] * a + self.background * (1 - a)

@@ -20,6 +20,7 @@ from .warp import (
     backface_keep,
     backward_warp,
     coarse_view,
+    coarse_view_multi,
     forward_warp,
     mirror_transform,
     splat,

@@ -205,11 +205,41 @@ def coarse_view(
         CoarseView; ``index`` indexes the 2*H*W stacked (original, mirrored)
         points when ``mirror`` is given, else the H*W source pixels.
     """
+    homs, vals, keeps, visible = _coarse_terms(image, depth, K, theta, mask, cull, mirror, cos_threshold, K_target)
+    Ht, Wt = out_size or tuple(image.shape[-2:])
+    s = _splat_hom(homs, vals, Ht, Wt, keeps)
+    return CoarseView(image=s.image, mask=s.mask, depth=s.depth, index=s.index, source_visible=visible)
+
+
+def coarse_view_multi(images: torch.Tensor, depths: torch.Tensor, K: torch.Tensor, thetas: torch.Tensor,
+                      masks: torch.Tensor | None = None, *, cull: bool = True, mirrors: torch.Tensor | None = None,
+                      cos_threshold: float = 0.0, out_size: tuple[int, int] | None = None) -> Splat:
+    """One coarse target view from S source views (paper Table 3): their clouds are merged before splatting.
+
+    Args:
+        images: (B, S, C, H, W); depths, masks: (B, S, 1, H, W); thetas: (B, S, 4, 4)
+        (each source's theta_{s->t}); mirrors: (B, S, 4, 4) or None; K: (3, 3).
+    Returns:
+        Splat into (B, C, H_t, W_t); ``index`` runs over the S stacked sources.
+    """
+    B, S, C, H, W = images.shape
+    flat = lambda t: None if t is None else t.reshape(B * S, *t.shape[2:])  # noqa: E731
+    homs, vals, keeps, _ = _coarse_terms(flat(images), flat(depths), K, flat(thetas), flat(masks), cull,
+                                         flat(mirrors), cos_threshold, None)
+    M = homs.shape[-1]
+    homs = homs.reshape(B, S, 3, M).permute(0, 2, 1, 3).reshape(B, 3, S * M)
+    vals = vals.reshape(B, S, C, M).permute(0, 2, 1, 3).reshape(B, C, S * M)
+    keeps = keeps.reshape(B, S * M)
+    Ht, Wt = out_size or (H, W)
+    return _splat_hom(homs, vals, Ht, Wt, keeps)
+
+
+def _coarse_terms(image, depth, K, theta, mask, cull, mirror, cos_threshold, K_target):
+    """Homogeneous target coordinates (B, 3, M), values (B, C, M), keep (B, M), source_visible (B, 1, H, W)."""
     _check_depth(depth)
     B, C, H, W = image.shape
     if depth.shape[0] != B or depth.shape[-2:] != (H, W):
         raise ValueError(f"depth {tuple(depth.shape)} does not match image {tuple(image.shape)}")
-    Ht, Wt = out_size or (H, W)
     Ks = _batch_K(K, B).to(depth.dtype)
     Kt = Ks if K_target is None else _batch_K(K_target, B).to(depth.dtype)
     HW = H * W
@@ -243,12 +273,11 @@ def coarse_view(
         else:
             keeps.append(valid)
             homs.append(affine(Kt @ Rm @ Kinv, Kt @ tm))  # eq. 3: K theta K^-1 D p
-    if len(maps) == 1:
-        s = _splat_hom(homs[0], vals, Ht, Wt, keeps[0])
-    else:
-        s = _splat_hom(torch.cat(homs, 2), torch.cat([vals, vals], 2), Ht, Wt, torch.cat(keeps, 1))
-    return CoarseView(image=s.image, mask=s.mask, depth=s.depth, index=s.index,
-                      source_visible=keeps[0].reshape(B, 1, H, W))
+    n = len(maps)
+    return (homs[0] if n == 1 else torch.cat(homs, 2), vals if n == 1 else torch.cat([vals] * n, 2),
+            keeps[0] if n == 1 else torch.cat(keeps, 1), keeps[0].reshape(B, 1, H, W))
+
+
 
 
 def forward_warp(image, depth, K, theta, mask=None, out_size=None) -> Splat:

@@ -1,0 +1,141 @@
+"""Typed configs (dataclasses) with strict YAML / dict loading.
+
+A config file is YAML with up to four sections (data, model, loss, train);
+unknown keys and wrong types are errors that name the key.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import typing
+from dataclasses import dataclass, field
+
+from .errors import UserError
+
+
+@dataclass
+class ModelConfig:
+    image_size: int = 64
+    depth_channels: tuple = (16, 32, 64, 128)
+    completion_channels: tuple = (32, 64, 128, 192)
+    disc_channels: tuple = (32, 64, 128)
+    theta_dim: int = 64
+    min_depth: float = 1.5
+    max_depth: float = 4.5
+    ic: bool = True  # bottleneck inter-connection: depth features + theta embedding (Table 1b "IC")
+    symmetry: bool = True  # mirror the cloud across x = 0 (Table 1b "Sym")
+    cull: bool = True  # occlusion removal by normals
+
+
+@dataclass
+class LossConfig:
+    w_adv: float = 1.0  # w1
+    w_gen: float = 100.0  # w2
+    w_perc: float = 100.0  # w3
+    w_depth: float = 1.0
+    w_smooth: float = 1e-3  # w_d
+    alpha: float = 0.85
+    lsgan: bool = True  # "LS": LSGAN, else DCGAN (BCE)
+    perceptual: bool = True  # "PL"
+    ssim: bool = True  # "SL": the [1 - SSIM] term of eq. 7
+    vgg_weights: str = ""  # local VGG16 weights for the VGG half of eq. 8 (none can be downloaded)
+
+
+@dataclass
+class DataConfig:
+    root: str = ""
+    pair_mode: str = "same-elevation"
+    test_fraction: float = 0.2
+    split_seed: int = 0
+    objects: list = field(default_factory=list)  # train objects; empty = the split's train part
+    background: float = 1.0
+    num_workers: int = 0
+
+
+@dataclass
+class TrainConfig:
+    out_dir: str = "runs/default"
+    steps: int = 1000
+    batch_size: int = 8
+    lr: float = 2e-4
+    lr_disc: float = 2e-4
+    beta1: float = 0.5
+    seed: int = 0
+    log_every: int = 10
+    checkpoint_every: int = 100
+    device: str = "auto"
+    threads: int = 0  # torch CPU threads (0 = default)
+
+
+@dataclass
+class Config:
+    data: DataConfig = field(default_factory=DataConfig)
+    model: ModelConfig = field(default_factory=ModelConfig)
+    loss: LossConfig = field(default_factory=LossConfig)
+    train: TrainConfig = field(default_factory=TrainConfig)
+
+
+def _coerce(name: str, value, typ):
+    origin = typing.get_origin(typ) or typ
+    if typ is bool or origin is bool:
+        if isinstance(value, bool):
+            return value
+        raise UserError(f"config key {name}: expected true/false, got {value!r}")
+    if origin is int:
+        if isinstance(value, int) and not isinstance(value, bool):
+            return value
+        raise UserError(f"config key {name}: expected an integer, got {value!r}")
+    if origin is float:
+        if isinstance(value, (int, float)) and not isinstance(value, bool):
+            return float(value)
+        raise UserError(f"config key {name}: expected a number, got {value!r}")
+    if origin is str:
+        if isinstance(value, str):
+            return value
+        raise UserError(f"config key {name}: expected a string, got {value!r}")
+    if origin in (tuple, list):
+        if isinstance(value, (list, tuple)):
+            return origin(value)
+        raise UserError(f"config key {name}: expected a list, got {value!r}")
+    return value
+
+
+def _fill(obj, values: dict, prefix: str):
+    if not isinstance(values, dict):
+        raise UserError(f"config section {prefix.rstrip('.') or 'top'}: expected a mapping, got {values!r}")
+    hints = typing.get_type_hints(type(obj))
+    names = {f.name for f in dataclasses.fields(obj)}
+    for k, v in values.items():
+        if k not in names:
+            raise UserError(f"unknown config key {prefix}{k} (known: {', '.join(sorted(names))})")
+        cur = getattr(obj, k)
+        if dataclasses.is_dataclass(cur):
+            _fill(cur, v, f"{prefix}{k}.")
+        else:
+            setattr(obj, k, _coerce(prefix + k, v, hints[k]))
+    return obj
+
+
+def config_from_dict(d: dict) -> Config:
+    return _fill(Config(), d or {}, "")
+
+
+def load_config(path: str) -> Config:
+    import yaml
+
+    try:
+        with open(path) as f:
+            d = yaml.safe_load(f)
+    except OSError as exc:
+        raise UserError(f"cannot read config {path}: {exc.strerror}")
+    except yaml.YAMLError as exc:
+        raise UserError(f"config {path} is not valid YAML: {str(exc).splitlines()[0]}")
+    return config_from_dict(d or {})
+
+
+def to_dict(cfg) -> dict:
+    return dataclasses.asdict(cfg)
+
+
+def model_config_from_dict(d: dict) -> ModelConfig:
+    return _fill(ModelConfig(), d, "model.")

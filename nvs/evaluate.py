@@ -1,0 +1,134 @@
+"""The paper's evaluation protocol on held-out objects, with baselines and multi-view inputs.
+
+For each source/target pair: L1 (on [0, 1]) and SSIM (Gaussian 11x11,
+sigma 1.5, as skimage) of the final view, of the coarse view alone
+(composited on white) and of the input image itself, averaged over pairs.
+
+Protocols:
+  same-elevation  all 18 x 17 ordered azimuth pairs at each elevation (or a
+                  seeded subset with max_pairs_per_object);
+  cross-elevation the same azimuth pairs and target views, with the source
+                  elevation drawn (seeded) from the other elevations (paper Table 2).
+Multi-view (Table 3): with K inputs, the source at azimuth a is joined by the
+views at a + j * 360 / K (same elevation); their predicted clouds are merged
+before splatting; the completion network is conditioned on the first source.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+from PIL import Image
+from torch.utils.data import DataLoader
+
+from . import losses as L
+from .data.dataset import PairDataset, load_split
+from .errors import UserError
+from .geometry import coarse_view_multi, mirror_transform, reflection_matrix, relative_transform
+from .weights import load_model
+
+PROTOCOLS = ("same-elevation", "cross-elevation")
+
+
+def _pairs_dataset(root, objects, protocol, max_pairs, seed) -> PairDataset:
+    if protocol not in PROTOCOLS:
+        raise UserError(f"unknown protocol {protocol!r}; choose one of {', '.join(PROTOCOLS)}")
+    ds = PairDataset(root, objects, "same-elevation", max_pairs_per_object=max_pairs, seed=seed, cache=True)
+    if protocol == "cross-elevation":
+        rng = np.random.default_rng(seed)
+        new = []
+        for k, s, t in ds.index:
+            f = ds.folders[k]
+            others = sorted(set(f.elevations.tolist()) - {f.elevations[t]})
+            if not others:
+                raise UserError(f"{f.object_id} has one elevation only; cross-elevation needs several")
+            new.append((k, f.find(f.azimuths[s], float(rng.choice(others))), t))
+        ds.index = new
+    return ds
+
+
+def _extra_sources(ds: PairDataset, batch: dict, idx: list[int], inputs: int) -> list[list[int]]:
+    """View indices of the K-1 extra inputs for each pair of the batch."""
+    out = []
+    for i in idx:
+        k, s, _ = ds.index[i]
+        f = ds.folders[k]
+        out.append([f.find((f.azimuths[s] + j * 360.0 / inputs) % 360.0, f.elevations[s]) for j in range(1, inputs)])
+    return out
+
+
+@torch.no_grad()
+def evaluate(root: str, weights: str, protocol: str = "same-elevation", inputs: int = 1, objects=None,
+             max_pairs_per_object: int | None = None, batch_size: int = 32, seed: int = 0, device: str = "cpu",
+             progress: bool = True, sample_png: str | None = None) -> dict:
+    """Run the protocol; returns the metrics dict (see module doc)."""
+    model, card = load_model(weights, device)
+    if objects is None:
+        objects = load_split(root)["test"]
+    ds = _pairs_dataset(root, objects, protocol, max_pairs_per_object, seed)
+    if ds.image_size != (model.cfg.image_size, model.cfg.image_size):
+        raise UserError(f"renders are {ds.image_size[0]}px, the model expects {model.cfg.image_size}px")
+    if inputs < 1 or 360 % inputs:
+        raise UserError(f"--inputs must divide 360 (1, 2, 4, 8, ...), got {inputs}")
+    sums = {k: 0.0 for k in ("l1", "ssim", "coarse_l1", "coarse_ssim", "input_l1", "input_ssim")}
+    n = 0
+    order = list(range(len(ds)))
+    from tqdm import tqdm
+
+    samples = []
+    for start in tqdm(range(0, len(order), batch_size), desc=f"evaluate {protocol} x{inputs}", disable=not progress):
+        idx = order[start:start + batch_size]
+        items = [ds[i] for i in idx]
+        b = {k: torch.stack([it[k] for it in items]).to(device) for k in items[0] if torch.is_tensor(items[0][k])}
+        src, tgt, ms = b["src_rgb"], b["tgt_rgb"], b["src_mask"]
+        d = model.depth(src)
+        imgs, deps, masks, thetas, poses = [src], [d["depth"] * ms], [ms], [b["theta"]], [b["src_pose"]]
+        if inputs > 1:
+            for j, views in enumerate(zip(*_extra_sources(ds, b, idx, inputs))):
+                ex = [ds._view(ds.folders[ds.index[i][0]], v) for i, v in zip(idx, views)]
+                e_rgb = torch.stack([e[0] for e in ex]).to(device)
+                e_mask = torch.stack([e[1] for e in ex]).to(device)
+                e_pose = torch.stack([torch.from_numpy(ds.folders[ds.index[i][0]].poses[v]).float()
+                                      for i, v in zip(idx, views)]).to(device)
+                imgs.append(e_rgb)
+                masks.append(e_mask)
+                deps.append(model.depth(e_rgb)["depth"] * e_mask)
+                poses.append(e_pose)
+                thetas.append(relative_transform(e_pose, b["tgt_pose"]))
+        mirrors = None
+        if model.cfg.symmetry:
+            M = reflection_matrix(device=device)
+            mirrors = torch.stack([mirror_transform(p, M) for p in poses], 1)
+        cv = coarse_view_multi(torch.stack(imgs, 1), torch.stack(deps, 1), b["K"][0], torch.stack(thetas, 1),
+                               torch.stack(masks, 1), cull=model.cfg.cull, mirrors=mirrors)
+        out = model.completion(cv.image, cv.mask, d["features"] if model.cfg.ic else None,
+                               b["theta"] if model.cfg.ic else None)
+        coarse = cv.image * cv.mask + (1 - cv.mask)
+        for key, img in (("", out), ("coarse_", coarse), ("input_", src)):
+            sums[key + "l1"] += float(L.l1(img, tgt).sum())
+            sums[key + "ssim"] += float(L.ssim(img, tgt).sum())
+        n += len(idx)
+        if sample_png and len(samples) < 6:
+            for j in range(0, len(idx), max(1, len(idx) // 2)):
+                if len(samples) < 6:
+                    samples.append(torch.cat([src[j], coarse[j], out[j], tgt[j]], 2))
+    if n == 0:
+        raise UserError("no pairs to evaluate")
+    res = {k: v / n for k, v in sums.items()}
+    res.update({"pairs": n, "objects": len(ds.folders), "protocol": protocol, "inputs": inputs,
+                "weights": weights, "steps": card.get("training", {}).get("steps")})
+    if sample_png and samples:
+        from .export import atomic_save_image
+
+        sheet = torch.cat(samples, 1).clamp(0, 1).permute(1, 2, 0).cpu().numpy()
+        atomic_save_image(Image.fromarray(np.round(sheet * 255).astype(np.uint8)), sample_png)
+    return res
+
+
+def format_table(rows: list[dict]) -> str:
+    head = f"{'protocol':16s} {'in':>3s} {'pairs':>6s} | {'input L1':>8s} {'SSIM':>6s} | {'coarse L1':>9s} {'SSIM':>6s} | {'final L1':>8s} {'SSIM':>6s}"
+    lines = [head, "-" * len(head)]
+    for r in rows:
+        lines.append(f"{r['protocol']:16s} {r['inputs']:3d} {r['pairs']:6d} | {r['input_l1']:8.4f} {r['input_ssim']:6.4f} | "
+                     f"{r['coarse_l1']:9.4f} {r['coarse_ssim']:6.4f} | {r['l1']:8.4f} {r['ssim']:6.4f}")
+    return "\n".join(lines)

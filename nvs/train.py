@@ -1,0 +1,339 @@
+"""End-to-end training: depth (self-supervised) + completion GAN, DDP-ready, resumable.
+
+One step:
+  1. depth D_s = DepthNet(I_s); backward-warp I_t into the source with D_s,
+     loss L_d (photometric + auto-mask + smoothness) on the object;
+  2. coarse view from D_s (occlusion removal, symmetry), completion G;
+  3. discriminator step: LSGAN (or DCGAN) on (I_t, G.detach());
+  4. generator step: w1 adversarial + w2 ([1-SSIM] + L1) + w3 perceptual(F^D [+ VGG]) + w_depth L_d.
+
+Batches are drawn from a generator seeded by (seed, step), so a run resumed
+from a checkpoint sees exactly the batches an uninterrupted run would, and
+under DDP each rank takes its share of the same global batch.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import sys
+import tempfile
+import time
+
+import torch
+import torch.distributed as dist
+from torch.utils.data import DataLoader, Sampler, default_collate
+
+from . import losses as L
+from .config import Config, to_dict
+from .data.dataset import PairDataset, load_split
+from .errors import UserError
+from .geometry import backward_warp
+from .models import NVSModel
+from .models.nvs_model import build_discriminator
+from .weights import save_weights
+
+CHECKPOINT = "checkpoint.pt"
+
+
+class StepBatches(Sampler):
+    """Yields, for steps start..steps-1, this rank's indices of a global batch seeded by (seed, step)."""
+
+    def __init__(self, n: int, global_batch: int, steps: int, start: int, seed: int, rank: int = 0, world: int = 1):
+        self.n, self.b, self.steps, self.start, self.seed, self.rank, self.world = n, global_batch, steps, start, seed, rank, world
+
+    def __len__(self) -> int:
+        return max(self.steps - self.start, 0)
+
+    def __iter__(self):
+        for step in range(self.start, self.steps):
+            g = torch.Generator().manual_seed(self.seed * 1_000_003 + step)
+            idx = torch.randint(self.n, (self.b,), generator=g).tolist()
+            yield idx[self.rank::self.world]
+
+
+def _collate(items):
+    out = default_collate([{k: v for k, v in it.items() if k not in ("object", "views")} for it in items])
+    out["object"] = [it["object"] for it in items]
+    return out
+
+
+def distributed_env() -> tuple[int, int, int]:
+    """(rank, world size, local rank) from torchrun's environment; (0, 1, 0) without it."""
+    return int(os.environ.get("RANK", 0)), int(os.environ.get("WORLD_SIZE", 1)), int(os.environ.get("LOCAL_RANK", 0))
+
+
+def pick_device(name: str, local_rank: int = 0) -> torch.device:
+    if name == "auto":
+        return torch.device(f"cuda:{local_rank}" if torch.cuda.is_available() else "cpu")
+    if name.startswith("cuda") and not torch.cuda.is_available():
+        raise UserError(f"device {name} requested but CUDA is not available")
+    return torch.device(name)
+
+
+def atomic_torch_save(obj, path: str) -> None:
+    fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=".pt", dir=os.path.dirname(os.path.abspath(path)))
+    os.close(fd)
+    try:
+        torch.save(obj, tmp)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+
+
+class VGGFeatures(torch.nn.Module):
+    """VGG16 conv layers up to relu3_3, loaded from a local file (safetensors, or a state dict read with weights_only)."""
+
+    CFG = [64, 64, "M", 128, 128, "M", 256, 256, 256]
+
+    def __init__(self, path: str):
+        super().__init__()
+        layers, cin = [], 3
+        for c in self.CFG:
+            if c == "M":
+                layers.append(torch.nn.MaxPool2d(2))
+            else:
+                layers += [torch.nn.Conv2d(cin, c, 3, padding=1), torch.nn.ReLU(inplace=False)]
+                cin = c
+        self.features = torch.nn.Sequential(*layers)
+        try:
+            if path.endswith(".safetensors"):
+                from safetensors.torch import load_file
+
+                state = load_file(path)
+            else:
+                state = torch.load(path, map_location="cpu", weights_only=True)
+        except Exception as exc:
+            raise UserError(f"cannot read VGG weights {path}: {type(exc).__name__}")
+        state = {k[len("features."):]: v for k, v in state.items() if k.startswith("features.")}
+        own = self.features.state_dict()
+        if not set(own) <= set(state) or any(state[k].shape != own[k].shape for k in own):
+            raise UserError(f"{path} does not hold VGG16 'features.*' weights")
+        self.features.load_state_dict({k: state[k] for k in own})
+        self.requires_grad_(False).eval()
+        self.register_buffer("mean", torch.tensor([0.485, 0.456, 0.406]).view(1, 3, 1, 1))
+        self.register_buffer("std", torch.tensor([0.229, 0.224, 0.225]).view(1, 3, 1, 1))
+
+    def forward(self, x):
+        x = (x - self.mean) / self.std
+        feats = []
+        for layer in self.features:
+            x = layer(x)
+            if isinstance(layer, torch.nn.ReLU):
+                feats.append(x)
+        return feats[1::2]
+
+
+class Trainer:
+    """Holds models, optimisers and the step loop. ``Trainer(cfg).fit()``."""
+
+    def __init__(self, cfg: Config, log=print):
+        self.cfg = cfg
+        self.log = log
+        self.rank, self.world, local = distributed_env()
+        if self.world > 1 and not dist.is_initialized():
+            dist.init_process_group("nccl" if torch.cuda.is_available() and cfg.train.device != "cpu" else "gloo")
+        self.device = pick_device(cfg.train.device, local)
+        if cfg.train.threads:
+            torch.set_num_threads(cfg.train.threads)
+        self.main = self.rank == 0
+        root = cfg.data.root
+        if not root or not os.path.isdir(root):
+            raise UserError(f"data folder not found: {root or '(data.root is empty)'}")
+        split = load_split(root, cfg.data.test_fraction, cfg.data.split_seed)
+        self.split = split
+        train_objects = cfg.data.objects or split["train"]
+        self.data = PairDataset(root, train_objects, cfg.data.pair_mode, cfg.data.background, cache=True)
+        if self.data.image_size != (cfg.model.image_size, cfg.model.image_size):
+            raise UserError(f"renders in {root} are {self.data.image_size[0]}x{self.data.image_size[1]}, the model "
+                            f"expects {cfg.model.image_size}; render with --size {cfg.model.image_size}")
+        if cfg.train.batch_size % self.world:
+            raise UserError(f"batch size {cfg.train.batch_size} does not split over {self.world} processes")
+        torch.manual_seed(cfg.train.seed)
+        self.G = NVSModel(cfg.model).to(self.device)
+        self.D = build_discriminator(cfg.model).to(self.device)
+        self.vgg = VGGFeatures(cfg.loss.vgg_weights).to(self.device) if cfg.loss.vgg_weights else None
+        betas = (cfg.train.beta1, 0.999)
+        self.opt_g = torch.optim.Adam(self.G.parameters(), lr=cfg.train.lr, betas=betas)
+        self.opt_d = torch.optim.Adam(self.D.parameters(), lr=cfg.train.lr_disc, betas=betas)
+        self.step = 0
+        self.out = cfg.train.out_dir
+        os.makedirs(self.out, exist_ok=True)
+        self.ckpt_path = os.path.join(self.out, CHECKPOINT)
+        if os.path.isfile(self.ckpt_path):
+            self._load_checkpoint()
+        self.g_ddp, self.d_ddp = self.G, self.D
+        if self.world > 1:
+            from torch.nn.parallel import DistributedDataParallel as DDP
+
+            ids = [self.device.index] if self.device.type == "cuda" else None
+            self.g_ddp = DDP(self.G, device_ids=ids)
+            self.d_ddp = DDP(self.D, device_ids=ids)
+
+    # -- checkpoints -------------------------------------------------------
+    def _state(self) -> dict:
+        return {"G": self.G.state_dict(), "D": self.D.state_dict(), "opt_g": self.opt_g.state_dict(),
+                "opt_d": self.opt_d.state_dict(), "step": self.step, "config": to_dict(self.cfg)}
+
+    def save_checkpoint(self) -> None:
+        if self.main:
+            atomic_torch_save(self._state(), self.ckpt_path)
+
+    def _load_checkpoint(self) -> None:
+        try:
+            # weights_only: tensors and plain containers only; nothing else is unpickled.
+            st = torch.load(self.ckpt_path, map_location=self.device, weights_only=True)
+            self.G.load_state_dict(st["G"])
+            self.D.load_state_dict(st["D"])
+            self.opt_g.load_state_dict(st["opt_g"])
+            self.opt_d.load_state_dict(st["opt_d"])
+            self.step = int(st["step"])
+        except UserError:
+            raise
+        except Exception as exc:
+            raise UserError(f"cannot resume from {self.ckpt_path}: {type(exc).__name__}: {str(exc)[:200]} "
+                            "(delete it to start over)")
+        if self.main:
+            self.log(f"resumed from {self.ckpt_path} at step {self.step}")
+
+    # -- one step ------------------------------------------------------------
+    def losses(self, b: dict) -> tuple[torch.Tensor, torch.Tensor, dict]:
+        cfg = self.cfg
+        src, tgt, ms, mt = b["src_rgb"], b["tgt_rgb"], b["src_mask"], b["tgt_mask"]
+        out = self.g_ddp(src, ms, b["K"], b["theta"], b["src_pose"])
+        fake = out["output"]
+        # depth: reconstruct the source from the target through the predicted depth
+        warped, valid = backward_warp(tgt, out["depth"], b["K"], b["theta"], mt)
+        ld, dstats = L.depth_loss(src, warped, tgt, out["depth"], ms * valid, cfg.loss.w_smooth, cfg.loss.alpha)
+        # discriminator on real and (detached) fake in one forward
+        logits, _ = self.d_ddp(torch.cat([tgt, fake.detach()]))
+        real_l, fake_l = logits.chunk(2)
+        d_loss = (L.lsgan_d if cfg.loss.lsgan else L.bce_d)([real_l], [fake_l])
+        # generator
+        logits_g, feats = self.d_ddp(torch.cat([tgt, fake]))
+        g_adv = (L.lsgan_g if cfg.loss.lsgan else L.bce_g)([logits_g.chunk(2)[1]])
+        g_rec = L.generator_loss(tgt, fake, cfg.loss.ssim)
+        g_perc = torch.zeros((), device=src.device)
+        if cfg.loss.perceptual:
+            pairs = [f.chunk(2) for f in feats]
+            g_perc = L.feature_loss([p[0] for p in pairs], [p[1] for p in pairs])
+            if self.vgg is not None:
+                g_perc = g_perc + L.feature_loss(self.vgg(tgt), self.vgg(fake))
+        g_loss = cfg.loss.w_adv * g_adv + cfg.loss.w_gen * g_rec + cfg.loss.w_perc * g_perc + cfg.loss.w_depth * ld
+        with torch.no_grad():
+            stats = {"g": g_loss.item(), "d": d_loss.item(), "adv": g_adv.item(), "rec": g_rec.item(),
+                     "perc": g_perc.item(), "depth": ld.item(), **dstats,
+                     "l1": (fake - tgt).abs().mean().item(),
+                     "coarse_l1": ((out["coarse"] * out["coarse_mask"] + (1 - out["coarse_mask"])) - tgt).abs().mean().item()}
+        return g_loss, d_loss, stats
+
+    def train_step(self, b: dict) -> dict:
+        b = {k: (v.to(self.device, non_blocking=True) if torch.is_tensor(v) else v) for k, v in b.items()}
+        g_loss, d_loss, stats = self.losses(b)
+        # D first (its loss used the detached fake), then G; grads that G's loss left in D are cleared.
+        self.opt_d.zero_grad(set_to_none=True)
+        self.opt_g.zero_grad(set_to_none=True)
+        d_loss.backward(retain_graph=True)
+        d_grads = [p.grad.clone() if p.grad is not None else None for p in self.D.parameters()]
+        self.opt_d.zero_grad(set_to_none=True)
+        g_loss.backward()
+        for p, g in zip(self.D.parameters(), d_grads):
+            p.grad = g
+        self.opt_d.step()
+        self.opt_g.step()
+        self.step += 1
+        return stats
+
+    # -- the loop ------------------------------------------------------------
+    def fit(self, progress: bool = True) -> dict:
+        cfg = self.cfg.train
+        if self.main and self.cfg.loss.perceptual and self.vgg is None:
+            self.log("perceptual loss: discriminator features only (no --vgg-weights given; the VGG term of eq. 8 is off)")
+        sampler = StepBatches(len(self.data), cfg.batch_size, cfg.steps, self.step, cfg.seed, self.rank, self.world)
+        loader = DataLoader(self.data, batch_sampler=sampler, collate_fn=_collate, num_workers=self.cfg.data.num_workers)
+        log_path = os.path.join(self.out, "log.csv")
+        tb = None
+        if self.main:
+            try:
+                from torch.utils.tensorboard import SummaryWriter
+
+                tb = SummaryWriter(os.path.join(self.out, "tb"))
+            except Exception:
+                tb = None
+        from tqdm import tqdm
+
+        bar = tqdm(total=cfg.steps, initial=self.step, desc="train", disable=not (progress and self.main), file=sys.stderr)
+        t0 = time.perf_counter()
+        start_step = self.step
+        stats = {}
+        writer = None
+        fh = None
+        try:
+            if self.main:
+                new = not os.path.isfile(log_path)
+                fh = open(log_path, "a", newline="")
+            for b in loader:
+                stats = self.train_step(b)
+                bar.update(1)
+                if self.main and (self.step % cfg.log_every == 0 or self.step == cfg.steps):
+                    row = {"step": self.step, "time": round(time.perf_counter() - t0, 3), **{k: round(v, 6) for k, v in stats.items()}}
+                    if writer is None:
+                        writer = csv.DictWriter(fh, fieldnames=list(row))
+                        if new:
+                            writer.writeheader()
+                    writer.writerow(row)
+                    fh.flush()
+                    bar.set_postfix(l1=f"{stats['l1']:.3f}", depth=f"{stats['photometric']:.3f}")
+                    if tb is not None:
+                        for k, v in stats.items():
+                            tb.add_scalar(k, v, self.step)
+                if self.step % cfg.checkpoint_every == 0 or self.step == cfg.steps:
+                    self.save_checkpoint()
+        finally:
+            bar.close()
+            if fh:
+                fh.close()
+            if tb is not None:
+                tb.close()
+        wall = time.perf_counter() - t0
+        if self.main:
+            self.export(wall, start_step)
+        if self.world > 1:
+            # A record per rank, so anyone can check that DDP kept the replicas identical.
+            with open(os.path.join(self.out, f"rank{self.rank}.sha256"), "w") as f:
+                f.write(params_digest(self.G, self.D) + "\n")
+            dist.barrier()
+        return {"steps": self.step, "seconds": wall, "last": stats}
+
+    def export(self, wall: float, start_step: int) -> None:
+        info_path = os.path.join(self.out, "train_info.json")
+        prev = json.load(open(info_path)) if os.path.isfile(info_path) else {"wall_seconds": 0.0}
+        total_wall = prev["wall_seconds"] + wall
+        with open(info_path + ".tmp", "w") as f:
+            json.dump({"wall_seconds": total_wall, "steps": self.step}, f)
+        os.replace(info_path + ".tmp", info_path)
+        card = {
+            "data": {"root": os.path.abspath(self.cfg.data.root), "train_objects": self.data and sorted({f.object_id for f in self.data.folders}),
+                     "test_objects": self.split["test"], "split_seed": self.split.get("seed"), "pair_mode": self.cfg.data.pair_mode},
+            "training": {"steps": self.step, "wall_seconds": round(total_wall, 1), "world_size": self.world,
+                         "device": str(self.device), "config": to_dict(self.cfg)},
+            "metrics": {},
+        }
+        save_weights(self.G, os.path.join(self.out, "model"), card)
+
+
+def params_digest(*modules) -> str:
+    import hashlib
+
+    h = hashlib.sha256()
+    for m in modules:
+        for k, v in m.state_dict().items():
+            h.update(k.encode())
+            h.update(v.detach().cpu().contiguous().numpy().tobytes())
+    return h.hexdigest()
+
+
+def train(cfg: Config, progress: bool = True, log=print) -> dict:
+    return Trainer(cfg, log).fit(progress)

@@ -1,0 +1,108 @@
+"""Shipped weights: ``NAME.safetensors`` + ``NAME.json`` model card.
+
+The card holds the model config needed to rebuild the networks, the data and
+training facts, metrics and the file's sha256; loading rebuilds the model
+from the card, checks the hash and refuses any mismatch with one clear
+message. Nothing is unpickled.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import tempfile
+
+import torch
+try:
+    from safetensors import SafetensorError as _STError
+except ImportError:  # older releases
+    _STError = Exception
+from safetensors.torch import load_file, save_file
+
+from .config import model_config_from_dict, to_dict
+from .errors import UserError
+
+CARD_FORMAT = "pc4novis-weights/1"
+
+
+def _paths(path: str) -> tuple[str, str]:
+    base = path[:-len(".safetensors")] if path.endswith(".safetensors") else (path[:-5] if path.endswith(".json") else path)
+    return base + ".safetensors", base + ".json"
+
+
+def sha256(path: str) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def save_weights(model, path: str, card: dict) -> tuple[str, str]:
+    """Write model.state_dict() and its card atomically. Returns (safetensors path, card path)."""
+    st, js = _paths(path)
+    d = os.path.dirname(os.path.abspath(st))
+    os.makedirs(d, exist_ok=True)
+    state = {k: v.detach().cpu().contiguous() for k, v in model.state_dict().items()}
+    fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=".safetensors", dir=d)
+    os.close(fd)
+    try:
+        save_file(state, tmp)
+        full = {"format": CARD_FORMAT, "model": to_dict(model.cfg), **card, "sha256": sha256(tmp),
+                "parameters": int(sum(v.numel() for v in state.values()))}
+        fdj, tmpj = tempfile.mkstemp(prefix=".tmp-", suffix=".json", dir=d)
+        with os.fdopen(fdj, "w") as f:
+            json.dump(full, f, indent=1)
+        os.replace(tmp, st)
+        os.replace(tmpj, js)
+    finally:
+        for t in (tmp,):
+            if os.path.exists(t):
+                os.remove(t)
+    return st, js
+
+
+def read_card(path: str) -> dict:
+    st, js = _paths(path)
+    if not os.path.isfile(st):
+        raise UserError(f"weights not found: {st}")
+    if not os.path.isfile(js):
+        raise UserError(f"model card not found next to the weights: {js}")
+    try:
+        with open(js) as f:
+            card = json.load(f)
+    except ValueError as exc:
+        raise UserError(f"model card {js} is not valid JSON: {exc}")
+    if card.get("format") != CARD_FORMAT:
+        raise UserError(f"{js} is not a pc4novis model card (format {card.get('format')!r}, expected {CARD_FORMAT})")
+    return card
+
+
+def load_model(path: str, device: str | torch.device = "cpu"):
+    """Rebuild the NVSModel described by the card and load its weights (eval mode)."""
+    from .models import NVSModel
+
+    st, js = _paths(path)
+    card = read_card(path)
+    if card.get("sha256") and sha256(st) != card["sha256"]:
+        raise UserError(f"weights {st} do not match their model card's sha256 (file changed or corrupt)")
+    try:
+        cfg = model_config_from_dict(card["model"])
+    except KeyError:
+        raise UserError(f"model card {js} has no model config")
+    model = NVSModel(cfg)
+    try:
+        state = load_file(st, device="cpu")
+    except (_STError, OSError, ValueError, RuntimeError) as exc:
+        raise UserError(f"cannot read weights {st}: {exc}")
+    own = model.state_dict()
+    missing = sorted(set(own) - set(state))
+    extra = sorted(set(state) - set(own))
+    shape = [k for k in own if k in state and own[k].shape != state[k].shape]
+    if missing or extra or shape:
+        what = (f"{len(missing)} missing" if missing else "") + (f" {len(extra)} unexpected" if extra else "") + \
+               (f" {len(shape)} of another shape (e.g. {shape[0]})" if shape else "")
+        raise UserError(f"weights {st} do not fit the architecture in their card: {what.strip()} tensors")
+    model.load_state_dict(state)
+    return model.to(device).eval(), card

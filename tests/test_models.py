@@ -1,0 +1,148 @@
+"""Networks, losses, the end-to-end step: shapes, gradients, reference values, learning on a toy scene."""
+
+import numpy as np
+import pytest
+import torch
+
+from conftest import TINY_MODEL, render_pair, tiny_config
+from nvs import losses as L
+from nvs.config import model_config_from_dict
+from nvs.geometry import coarse_view, coarse_view_multi, relative_transform
+from nvs.models import CompletionNet, DepthNet, Discriminator, NVSModel
+
+
+def test_ssim_matches_skimage():
+    from skimage.metrics import structural_similarity
+
+    g = torch.Generator().manual_seed(0)
+    for shape, noise in [((3, 40, 37), 0.2), ((3, 64, 64), 0.05), ((1, 20, 25), 0.5)]:
+        x = torch.rand(shape, generator=g)
+        y = (x + noise * torch.randn(shape, generator=g)).clamp(0, 1)
+        ours = float(L.ssim(x[None], y[None]))
+        ref = structural_similarity(x.numpy(), y.numpy(), data_range=1.0, channel_axis=0, gaussian_weights=True,
+                                    sigma=1.5, use_sample_covariance=False)
+        assert abs(ours - ref) < 1e-3, (shape, ours, ref)
+    assert float(L.ssim(x[None], x[None])) == pytest.approx(1.0, abs=1e-6)
+
+
+def test_network_shapes():
+    d = DepthNet((8, 8, 16, 16))
+    out = d(torch.rand(2, 3, 32, 32))
+    assert out["depth"].shape == (2, 1, 32, 32) and out["features"].shape == (2, 16, 2, 2)
+    assert (out["depth"] > 1.5).all() and (out["depth"] < 4.5).all()
+    with pytest.raises(ValueError, match="multiple of 16"):
+        d(torch.rand(1, 3, 30, 30))
+    c = CompletionNet((8, 16, 16, 16), depth_features=16, theta_dim=8)
+    y = c(torch.rand(2, 3, 32, 32), torch.ones(2, 1, 32, 32), out["features"], torch.eye(4).expand(2, 4, 4))
+    assert y.shape == (2, 3, 32, 32) and y.min() >= 0 and y.max() <= 1
+    with pytest.raises(ValueError, match="depth features"):
+        c(torch.rand(2, 3, 32, 32), torch.ones(2, 1, 32, 32))
+    logits, feats = Discriminator((8, 16))(torch.rand(2, 3, 32, 32))
+    assert logits.shape == (2, 1, 8, 8) and len(feats) == 2
+
+
+def _batch(tiny_renders, n=2):
+    from nvs.data.dataset import PairDataset
+
+    ds = PairDataset(tiny_renders, mode="same-elevation")
+    items = [ds[i] for i in range(n)]
+    return {k: torch.stack([it[k] for it in items]) for k in items[0] if torch.is_tensor(items[0][k])}
+
+
+def test_every_loss_is_finite_and_reaches_its_parameters(tiny_renders, tmp_path):
+    from nvs.train import Trainer
+
+    t = Trainer(tiny_config(tiny_renders, tmp_path / "run"), log=lambda m: None)
+    b = _batch(tiny_renders)
+    g_loss, d_loss, stats = t.losses(b)
+    assert all(np.isfinite(v) for v in stats.values()), stats
+    t.G.zero_grad(), t.D.zero_grad()
+    d_loss.backward(retain_graph=True)
+    assert all(p.grad is not None and p.grad.abs().sum() > 0 for p in t.D.parameters())
+    assert all(p.grad is None for p in t.G.parameters())
+    t.G.zero_grad(), t.D.zero_grad()
+    g_loss.backward()
+
+    def reached(module):
+        return sum(p.grad is not None and float(p.grad.abs().sum()) > 0 for p in module.parameters()) / len(list(module.parameters()))
+
+    assert reached(t.G.completion) == 1.0
+    assert reached(t.G.depth) == 1.0  # photometric + smoothness, and the IC features
+    # each named term on its own
+    out = t.G(b["src_rgb"], b["src_mask"], b["K"], b["theta"], b["src_pose"])
+    for name, term in {"gen": L.generator_loss(b["tgt_rgb"], out["output"]),
+                       "perc": L.feature_loss(t.D(b["tgt_rgb"])[1], t.D(out["output"])[1]),
+                       "lsgan_g": L.lsgan_g([t.D(out["output"])[0]]),
+                       "bce_g": L.bce_g([t.D(out["output"])[0]])}.items():
+        t.G.zero_grad()
+        term.backward(retain_graph=True)
+        assert torch.isfinite(term) and reached(t.G.completion) == 1.0, name
+
+
+def test_ablation_switches_change_the_model():
+    on = NVSModel(model_config_from_dict(dict(TINY_MODEL)))
+    off = NVSModel(model_config_from_dict(dict(TINY_MODEL, ic=False)))
+    assert on.completion.theta is not None and off.completion.theta is None
+    assert sum(p.numel() for p in off.parameters()) < sum(p.numel() for p in on.parameters())
+
+
+def test_coarse_view_multi_matches_single_and_densifies(tiny_renders):
+    b = _batch(tiny_renders, 1)
+    one = coarse_view(b["src_rgb"], b["src_depth"], b["K"][0], b["theta"], b["src_mask"])
+    multi = coarse_view_multi(b["src_rgb"][:, None], b["src_depth"][:, None], b["K"][0], b["theta"][:, None],
+                              b["src_mask"][:, None])
+    assert torch.equal(one.image, multi.image) and torch.equal(one.mask, multi.mask)
+    # the target view itself as a second input fills the target
+    th_tt = relative_transform(b["tgt_pose"], b["tgt_pose"])
+    two = coarse_view_multi(torch.stack([b["src_rgb"], b["tgt_rgb"]], 1), torch.stack([b["src_depth"], b["tgt_depth"]], 1),
+                            b["K"][0], torch.stack([b["theta"], th_tt], 1), torch.stack([b["src_mask"], b["tgt_mask"]], 1))
+    assert two.mask.sum() > one.mask.sum()
+    assert torch.equal(two.mask[0, 0] >= b["tgt_mask"][0, 0], torch.ones_like(two.mask[0, 0], dtype=torch.bool))
+
+
+def _toy_plane():
+    """A fronto-parallel textured plane through the origin (depth 3 from azimuth 0)."""
+    from PIL import Image
+    from scipy.ndimage import gaussian_filter
+
+    from nvs.data.mesh import Material, MeshData
+
+    rng = np.random.default_rng(0)
+    tex = gaussian_filter(rng.random((64, 64, 3)), (1.5, 1.5, 0)).astype(np.float32)
+    tex = (tex - tex.min()) / (tex.max() - tex.min())
+    v = np.array([[-1.2, -1.2, 0], [1.2, -1.2, 0], [1.2, 1.2, 0], [-1.2, 1.2, 0]], float)
+    f = np.array([[0, 1, 2], [0, 2, 3]])
+    uv = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], float)[f]
+    return MeshData(v, f, np.zeros(2, np.int64), [Material(np.ones(3, np.float32), tex)], uv)
+
+
+def test_depth_learns_from_the_photometric_loss_alone():
+    from nvs.geometry import backward_warp
+
+    torch.manual_seed(0)
+    azs = [0.0, 8.0, -8.0, 16.0, -16.0]
+    v = render_pair(_toy_plane(), azs, [0.0] * 5, size=32)
+    src = v["rgb"][:1].expand(4, -1, -1, -1)
+    ms = v["mask"][:1].expand(4, -1, -1, -1)
+    tgt, mt = v["rgb"][1:], v["mask"][1:]
+    theta = relative_transform(v["T"][:1].expand(4, 4, 4), v["T"][1:])
+    net = DepthNet((8, 8, 16, 16))
+    opt = torch.optim.Adam(net.parameters(), lr=2e-3)
+    true = v["depth"][:1]
+    fg = (v["mask"][0, 0] > 0)
+
+    def err():
+        with torch.no_grad():
+            return float((net(src[:1])["depth"][0, 0] - true[0, 0]).abs()[fg].mean())
+
+    e0 = err()
+    for _ in range(300):
+        d = net(src)["depth"]
+        warped, valid = backward_warp(tgt, d, v["K"], theta, mt)
+        loss, _ = L.depth_loss(src, warped, tgt, d, ms * valid)
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+    e1 = err()
+    print(f"toy plane: mean depth error {e0:.3f} -> {e1:.3f}")
+    assert e1 <= 0.5 * e0
