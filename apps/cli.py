@@ -114,7 +114,7 @@ def cmd_train(a) -> int:
 def cmd_evaluate(a) -> int:
     import json
 
-    from nvs.evaluate import evaluate, format_table
+    from nvs.evaluate import evaluate, format_table, format_variants
 
     objects = None
     if a.objects not in (None, "test"):
@@ -124,8 +124,10 @@ def cmd_evaluate(a) -> int:
     rows = []
     for k in a.inputs:
         rows.append(evaluate(a.data_dir, a.weights, a.protocol, k, objects, a.max_pairs, a.batch_size, a.seed,
-                             a.device, progress=not a.quiet, sample_png=a.samples if k == a.inputs[0] else None))
+                             a.device, progress=not a.quiet, sample_png=a.samples if k == a.inputs[0] else None,
+                             gt_depth=a.gt_depth))
     print(format_table(rows))
+    print(format_variants(rows, "ground-truth" if a.gt_depth else "predicted"))
     if a.json:
         import tempfile
 
@@ -216,6 +218,7 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--device", default="cpu")
     e.add_argument("--json", default=None, help="write the metrics here")
     e.add_argument("--samples", default=None, help="PNG of input | coarse | final | target for a few pairs")
+    e.add_argument("--gt-depth", action="store_true", help="coarse views from the rendered depth (diagnostic)")
     e.add_argument("--quiet", action="store_true")
     e.set_defaults(func=cmd_evaluate)
 

@@ -60,8 +60,12 @@ def _extra_sources(ds: PairDataset, batch: dict, idx: list[int], inputs: int) ->
 @torch.no_grad()
 def evaluate(root: str, weights: str, protocol: str = "same-elevation", inputs: int = 1, objects=None,
              max_pairs_per_object: int | None = None, batch_size: int = 32, seed: int = 0, device: str = "cpu",
-             progress: bool = True, sample_png: str | None = None) -> dict:
-    """Run the protocol; returns the metrics dict (see module doc)."""
+             progress: bool = True, sample_png: str | None = None, gt_depth: bool = False) -> dict:
+    """Run the protocol; returns the metrics dict (see module doc).
+
+    gt_depth: build coarse views from the rendered depth instead of the
+    predicted one (separates depth errors from completion errors).
+    """
     model, card = load_model(weights, device)
     if objects is None:
         objects = load_split(root)["test"]
@@ -82,17 +86,19 @@ def evaluate(root: str, weights: str, protocol: str = "same-elevation", inputs: 
         b = {k: torch.stack([it[k] for it in items]).to(device) for k in items[0] if torch.is_tensor(items[0][k])}
         src, tgt, ms = b["src_rgb"], b["tgt_rgb"], b["src_mask"]
         d = model.depth(src)
-        imgs, deps, masks, thetas, poses = [src], [d["depth"] * ms], [ms], [b["theta"]], [b["src_pose"]]
+        d0 = b["src_depth"] if gt_depth else d["depth"] * ms
+        imgs, deps, masks, thetas, poses = [src], [d0], [ms], [b["theta"]], [b["src_pose"]]
         if inputs > 1:
             for j, views in enumerate(zip(*_extra_sources(ds, b, idx, inputs))):
                 ex = [ds._view(ds.folders[ds.index[i][0]], v) for i, v in zip(idx, views)]
                 e_rgb = torch.stack([e[0] for e in ex]).to(device)
                 e_mask = torch.stack([e[1] for e in ex]).to(device)
+                e_depth = torch.stack([e[2] for e in ex]).to(device)
                 e_pose = torch.stack([torch.from_numpy(ds.folders[ds.index[i][0]].poses[v]).float()
                                       for i, v in zip(idx, views)]).to(device)
                 imgs.append(e_rgb)
                 masks.append(e_mask)
-                deps.append(model.depth(e_rgb)["depth"] * e_mask)
+                deps.append(e_depth if gt_depth else model.depth(e_rgb)["depth"] * e_mask)
                 poses.append(e_pose)
                 thetas.append(relative_transform(e_pose, b["tgt_pose"]))
         mirrors = None
@@ -107,6 +113,19 @@ def evaluate(root: str, weights: str, protocol: str = "same-elevation", inputs: 
         for key, img in (("", out), ("coarse_", coarse), ("input_", src)):
             sums[key + "l1"] += float(L.l1(img, tgt).sum())
             sums[key + "ssim"] += float(L.ssim(img, tgt).sum())
+        # Fig. 4 rows 3-5: the coarse view from the predicted depth, naive / culled / culled + symmetry
+        for name, cull, mir in (("naive", False, None), ("culled", True, None), ("culled+symmetry", True, mirrors)):
+            v = coarse_view_multi(torch.stack(imgs, 1), torch.stack(deps, 1), b["K"][0], torch.stack(thetas, 1),
+                                  torch.stack(masks, 1), cull=cull, mirrors=mir)
+            img = v.image * v.mask + (1 - v.mask)
+            err = (v.image - tgt).abs().mean(1, keepdim=True) * v.mask
+            stats = {"l1": L.l1(img, tgt), "ssim": L.ssim(img, tgt),
+                     # accuracy where points landed, and the share of the target's object they cover
+                     "hit_l1": err.sum((1, 2, 3)) / v.mask.sum((1, 2, 3)).clamp_min(1),
+                     "coverage": (v.mask * b["tgt_mask"]).sum((1, 2, 3)) / b["tgt_mask"].sum((1, 2, 3)).clamp_min(1)}
+            for k2, val in stats.items():
+                key = f"variant_{name}_{k2}"
+                sums[key] = sums.get(key, 0.0) + float(val.sum())
         n += len(idx)
         if sample_png and len(samples) < 6:
             for j in range(0, len(idx), max(1, len(idx) // 2)):
@@ -114,8 +133,11 @@ def evaluate(root: str, weights: str, protocol: str = "same-elevation", inputs: 
                     samples.append(torch.cat([src[j], coarse[j], out[j], tgt[j]], 2))
     if n == 0:
         raise UserError("no pairs to evaluate")
-    res = {k: v / n for k, v in sums.items()}
+    res = {k: v / n for k, v in sums.items() if not k.startswith("variant_")}
+    res["coarse_variants"] = {name: {k: sums[f"variant_{name}_{k}"] / n for k in ("l1", "ssim", "hit_l1", "coverage")}
+                              for name in ("naive", "culled", "culled+symmetry")}
     res.update({"pairs": n, "objects": len(ds.folders), "protocol": protocol, "inputs": inputs,
+                "depth": "ground-truth" if gt_depth else "predicted",
                 "weights": weights, "steps": card.get("training", {}).get("steps")})
     if sample_png and samples:
         from .export import atomic_save_image
@@ -123,6 +145,15 @@ def evaluate(root: str, weights: str, protocol: str = "same-elevation", inputs: 
         sheet = torch.cat(samples, 1).clamp(0, 1).permute(1, 2, 0).cpu().numpy()
         atomic_save_image(Image.fromarray(np.round(sheet * 255).astype(np.uint8)), sample_png)
     return res
+
+
+def format_variants(rows: list[dict], depth: str = "predicted") -> str:
+    lines = [f"coarse views from {depth} depth (paper Fig. 4 rows 3-5); hit L1 = error where points landed:",
+             f"{'in':>3s} {'variant':16s} {'L1':>7s} {'SSIM':>7s} {'hit L1':>7s} {'coverage':>8s}"]
+    for r in rows:
+        for name, v in r["coarse_variants"].items():
+            lines.append(f"{r['inputs']:3d} {name:16s} {v['l1']:7.4f} {v['ssim']:7.4f} {v['hit_l1']:7.4f} {v['coverage']:8.3f}")
+    return "\n".join(lines)
 
 
 def format_table(rows: list[dict]) -> str:

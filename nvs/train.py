@@ -315,7 +315,7 @@ class Trainer:
             json.dump({"wall_seconds": total_wall, "steps": self.step}, f)
         os.replace(info_path + ".tmp", info_path)
         card = {
-            "data": {"root": os.path.abspath(self.cfg.data.root), "train_objects": self.data and sorted({f.object_id for f in self.data.folders}),
+            "data": {"root": os.path.abspath(self.cfg.data.root), "train_objects": sorted(f.object_id for f in self.data.folders),
                      "test_objects": self.split["test"], "split_seed": self.split.get("seed"), "pair_mode": self.cfg.data.pair_mode},
             "training": {"steps": self.step, "wall_seconds": round(total_wall, 1), "world_size": self.world,
                          "device": str(self.device), "config": to_dict(self.cfg)},
