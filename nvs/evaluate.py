@@ -10,7 +10,8 @@ Protocols:
   cross-elevation the same azimuth pairs and target views, with the source
                   elevation drawn (seeded) from the other elevations (paper Table 2).
 Multi-view (Table 3): with K inputs, the source at azimuth a is joined by the
-views at a + j * 360 / K (same elevation); their predicted clouds are merged
+views nearest to a + j * 360 / K (same elevation; on the paper's 20 degree
+grid, K = 4 takes a + 80/180/280); their predicted clouds are merged
 before splatting; the completion network is conditioned on the first source.
 """
 
@@ -53,7 +54,18 @@ def _extra_sources(ds: PairDataset, batch: dict, idx: list[int], inputs: int) ->
     for i in idx:
         k, s, _ = ds.index[i]
         f = ds.folders[k]
-        out.append([f.find((f.azimuths[s] + j * 360.0 / inputs) % 360.0, f.elevations[s]) for j in range(1, inputs)])
+        same = np.nonzero(np.isclose(f.elevations, f.elevations[s]))[0]
+        chosen = []
+        for j in range(1, inputs):
+            want = (f.azimuths[s] + j * 360.0 / inputs) % 360.0
+            gap = np.abs((f.azimuths[same] - want + 180.0) % 360.0 - 180.0)
+            for c in same[np.argsort(gap, kind="stable")]:
+                if c != s and c not in chosen:
+                    chosen.append(int(c))
+                    break
+        if len(chosen) < inputs - 1:
+            raise UserError(f"{f.object_id}: fewer than {inputs} views at elevation {f.elevations[s]}")
+        out.append(chosen)
     return out
 
 
