@@ -128,6 +128,12 @@ def cmd_evaluate(a) -> int:
                              gt_depth=a.gt_depth))
     print(format_table(rows))
     print(format_variants(rows, "ground-truth" if a.gt_depth else "predicted"))
+    if a.record:
+        from nvs.weights import record_metrics
+
+        for r in rows:
+            record_metrics(a.weights, f"{r['protocol']}, {r['inputs']} input(s), {r['pairs']} pairs"
+                                      f"{', ground-truth depth' if a.gt_depth else ''}", r)
     if a.json:
         import tempfile
 
@@ -138,6 +144,9 @@ def cmd_evaluate(a) -> int:
         fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=".json", dir=d)
         with os.fdopen(fd, "w") as f:
             json.dump(out, f, indent=1)
+        from nvs.export import publish_mode
+
+        publish_mode(tmp)
         os.replace(tmp, a.json)
     return 0
 
@@ -219,6 +228,7 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--json", default=None, help="write the metrics here")
     e.add_argument("--samples", default=None, help="PNG of input | coarse | final | target for a few pairs")
     e.add_argument("--gt-depth", action="store_true", help="coarse views from the rendered depth (diagnostic)")
+    e.add_argument("--record", action="store_true", help="also write the metrics into the weights' model card")
     e.add_argument("--quiet", action="store_true")
     e.set_defaults(func=cmd_evaluate)
 

@@ -20,8 +20,20 @@ def atomic_save_image(img: Image.Image, path: str, **kw) -> None:
     os.close(fd)
     try:
         img.save(tmp, **kw)
+        publish_mode(tmp)
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
             os.remove(tmp)
         raise
+
+
+def _umask() -> int:
+    m = os.umask(0)
+    os.umask(m)
+    return m
+
+
+def publish_mode(path: str) -> None:
+    """Give a temp file/folder (created 0600/0700 by tempfile) the usual mode under the umask."""
+    os.chmod(path, (0o777 if os.path.isdir(path) else 0o666) & ~_umask())

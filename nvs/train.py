@@ -29,6 +29,7 @@ from . import losses as L
 from .config import Config, to_dict
 from .data.dataset import PairDataset, load_split
 from .errors import UserError
+from .export import publish_mode
 from .geometry import backward_warp
 from .models import NVSModel
 from .models.nvs_model import build_discriminator
@@ -77,6 +78,7 @@ def atomic_torch_save(obj, path: str) -> None:
     os.close(fd)
     try:
         torch.save(obj, tmp)
+        publish_mode(tmp)
         os.replace(tmp, path)
     finally:
         if os.path.exists(tmp):

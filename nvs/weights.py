@@ -22,6 +22,7 @@ from safetensors.torch import load_file, save_file
 
 from .config import model_config_from_dict, to_dict
 from .errors import UserError
+from .export import publish_mode
 
 CARD_FORMAT = "pc4novis-weights/1"
 
@@ -54,6 +55,8 @@ def save_weights(model, path: str, card: dict) -> tuple[str, str]:
         fdj, tmpj = tempfile.mkstemp(prefix=".tmp-", suffix=".json", dir=d)
         with os.fdopen(fdj, "w") as f:
             json.dump(full, f, indent=1)
+        publish_mode(tmp)
+        publish_mode(tmpj)
         os.replace(tmp, st)
         os.replace(tmpj, js)
     finally:
@@ -106,3 +109,17 @@ def load_model(path: str, device: str | torch.device = "cpu"):
         raise UserError(f"weights {st} do not fit the architecture in their card: {what.strip()} tensors")
     model.load_state_dict(state)
     return model.to(device).eval(), card
+
+
+def record_metrics(path: str, key: str, metrics: dict) -> None:
+    """Add one evaluation's figures to the model card (atomically; the weights file is untouched)."""
+    _, js = _paths(path)
+    card = read_card(path)
+    card.setdefault("metrics", {})[key] = {k: (round(v, 5) if isinstance(v, float) else v) for k, v in metrics.items()
+                                           if k not in ("weights",)}
+    d = os.path.dirname(os.path.abspath(js))
+    fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=".json", dir=d)
+    with os.fdopen(fd, "w") as f:
+        json.dump(card, f, indent=1)
+    publish_mode(tmp)
+    os.replace(tmp, js)

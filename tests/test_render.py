@@ -167,3 +167,14 @@ def test_textured_quad_renders_its_texture_the_right_way_round(tmp_path, fmt):
     left, right = rgb[:, mid, int(cols.min()) + 2], rgb[:, mid, int(cols.max()) - 2]
     assert left[0] > 0.3 and left[2] < 0.1, left
     assert right[2] > 0.3 and right[0] < 0.1, right
+
+
+def test_outputs_get_normal_permissions(tmp_path):
+    """Temp-then-rename writes must not leave tempfile's private 0600/0700 modes behind."""
+    render_mesh_dir(EXAMPLES, str(tmp_path), RenderSettings(size=16, azimuths=(0.0,), elevations=(0.0,)), progress=False)
+    um = os.umask(0)
+    os.umask(um)
+    folder = tmp_path / "Scopia__smart-car"
+    assert (os.stat(folder).st_mode & 0o777) == (0o777 & ~um)
+    assert (os.stat(folder / "cameras.json").st_mode & 0o777) == (0o666 & ~um)
+    assert (os.stat(tmp_path / "renders.json").st_mode & 0o777) == (0o666 & ~um)

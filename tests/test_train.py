@@ -166,3 +166,29 @@ def test_evaluate_cli_end_to_end(tiny_renders, tmp_path):
     r = cli("evaluate", tiny_renders, "--weights", str(run / "model.safetensors"), "--protocol", "cross-elevation",
             "--quiet")
     assert r.returncode == 0 and "cross-elevation" in r.stdout
+
+
+def test_vgg_weights_from_a_local_file(tiny_renders, tmp_path):
+    """The VGG half of eq. 8 loads a local safetensors file; a wrong file is one error line."""
+    from safetensors.torch import save_file
+
+    from nvs.train import VGGFeatures
+
+    cin, state, i = 3, {}, 0
+    for c in VGGFeatures.CFG:
+        if c == "M":
+            i += 1
+            continue
+        state[f"features.{i}.weight"] = torch.randn(c, cin, 3, 3) * 0.05
+        state[f"features.{i}.bias"] = torch.zeros(c)
+        cin, i = c, i + 2
+    save_file(state, str(tmp_path / "vgg.safetensors"))
+    cfg = tiny_config(tiny_renders, tmp_path / "run", steps=1)
+    cfg.loss.vgg_weights = str(tmp_path / "vgg.safetensors")
+    t = Trainer(cfg, log=lambda m: None)
+    assert t.vgg is not None
+    _, _, stats = t.losses(next(iter(torch.utils.data.DataLoader(t.data, batch_size=2, collate_fn=__import__("nvs.train").train._collate))))
+    assert stats["perc"] > 0
+    save_file({"x": torch.zeros(2)}, str(tmp_path / "bad.safetensors"))
+    y = _yaml(tmp_path / "c.yaml", tiny_renders, tmp_path / "o", 1)
+    _one_error_line(cli("train", "--config", y, "--vgg-weights", str(tmp_path / "bad.safetensors")), "VGG16")

@@ -25,6 +25,7 @@ import numpy as np
 from PIL import Image
 
 from ..errors import UserError
+from ..export import publish_mode
 from .render import Views
 
 DEPTH_SCALE = 10000.0  # uint16 / DEPTH_SCALE = depth in object units (max 6.55)
@@ -71,6 +72,7 @@ def write_render_folder(out_dir: str, object_id: str, views: Views, meta: dict) 
         with open(os.path.join(tmp, "cameras.json"), "w") as f:
             json.dump(cams, f, indent=1)
         preview_sheet(views).save(os.path.join(tmp, "preview.png"))
+        publish_mode(tmp)
         if os.path.exists(final):
             trash = tempfile.mkdtemp(prefix=f".tmp-{os.getpid()}-old-", dir=out_dir)
             os.replace(final, os.path.join(trash, "x"))
@@ -134,6 +136,7 @@ def write_index(out_dir: str) -> dict:
     fd, tmp = tempfile.mkstemp(prefix=f".tmp-{os.getpid()}-", suffix=".json", dir=out_dir)
     with os.fdopen(fd, "w") as f:
         json.dump(index, f, indent=1)
+    publish_mode(tmp)
     os.replace(tmp, os.path.join(out_dir, "renders.json"))
     return index
 
