@@ -112,8 +112,6 @@ def cmd_train(a) -> int:
 
 
 def cmd_evaluate(a) -> int:
-    import json
-
     from nvs.evaluate import evaluate, format_table, format_variants
 
     objects = None
@@ -135,19 +133,9 @@ def cmd_evaluate(a) -> int:
             record_metrics(a.weights, f"{r['protocol']}, {r['inputs']} input(s), {r['pairs']} pairs"
                                       f"{', ground-truth depth' if a.gt_depth else ''}", r)
     if a.json:
-        import tempfile
+        from nvs.export import atomic_write_json
 
-        out = rows[0] if len(rows) == 1 else {"rows": rows}
-        d = os.path.dirname(os.path.abspath(a.json))
-        if not os.path.isdir(d):
-            raise UserError(f"output folder does not exist: {d}")
-        fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=".json", dir=d)
-        with os.fdopen(fd, "w") as f:
-            json.dump(out, f, indent=1)
-        from nvs.export import publish_mode
-
-        publish_mode(tmp)
-        os.replace(tmp, a.json)
+        atomic_write_json(a.json, rows[0] if len(rows) == 1 else {"rows": rows})
     return 0
 
 

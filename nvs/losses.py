@@ -5,7 +5,6 @@ Images are (B, C, H, W) in [0, 1]; masks (B, 1, H, W) in {0, 1}.
 
 from __future__ import annotations
 
-import math
 
 import torch
 import torch.nn.functional as F
@@ -158,6 +157,3 @@ def feature_loss(real_feats: list[torch.Tensor], fake_feats: list[torch.Tensor])
 def psnr(x: torch.Tensor, y: torch.Tensor) -> torch.Tensor:
     mse = ((x - y) ** 2).mean(dim=(1, 2, 3)).clamp_min(1e-12)
     return -10 * torch.log10(mse)
-
-
-__all__ = [n for n in dir() if not n.startswith("_") and n not in ("math", "torch", "F", "annotations")]

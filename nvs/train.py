@@ -29,7 +29,7 @@ from . import losses as L
 from .config import Config, to_dict
 from .data.dataset import PairDataset, load_split
 from .errors import UserError
-from .export import publish_mode
+from .export import atomic_write_json, publish_mode
 from .geometry import backward_warp
 from .models import NVSModel
 from .models.nvs_model import build_discriminator
@@ -313,9 +313,7 @@ class Trainer:
         info_path = os.path.join(self.out, "train_info.json")
         prev = json.load(open(info_path)) if os.path.isfile(info_path) else {"wall_seconds": 0.0}
         total_wall = prev["wall_seconds"] + wall
-        with open(info_path + ".tmp", "w") as f:
-            json.dump({"wall_seconds": total_wall, "steps": self.step}, f)
-        os.replace(info_path + ".tmp", info_path)
+        atomic_write_json(info_path, {"wall_seconds": total_wall, "steps": self.step})
         card = {
             "data": {"root": os.path.abspath(self.cfg.data.root), "train_objects": sorted(f.object_id for f in self.data.folders),
                      "test_objects": self.split["test"], "split_seed": self.split.get("seed"), "pair_mode": self.cfg.data.pair_mode},

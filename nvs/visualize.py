@@ -6,17 +6,14 @@ import numpy as np
 import torch
 from PIL import Image
 
+from .data.dataset import load_view
 from .data.layout import RenderFolder
 from .geometry import coarse_view, mirror_transform, reflection_matrix, relative_transform
 
 
-def _tensor_view(f: RenderFolder, i: int, background: float = 1.0):
-    rgba = f.rgba(i)
-    a = rgba[..., 3:4]
-    rgb = rgba[..., :3] * a + background * (1 - a)
-    depth = f.depth(i)
-    return (torch.from_numpy(np.ascontiguousarray(rgb.transpose(2, 0, 1)))[None],
-            torch.from_numpy(depth)[None, None], torch.from_numpy((depth > 0).astype(np.float32))[None, None])
+def _tensor_view(f: RenderFolder, i: int):
+    rgb, mask, depth = load_view(f, i)
+    return rgb[None], depth[None], mask[None]
 
 
 def coarse_strip(folder: str, source: int, target: int) -> tuple[Image.Image, dict]:

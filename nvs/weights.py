@@ -22,7 +22,7 @@ from safetensors.torch import load_file, save_file
 
 from .config import model_config_from_dict, to_dict
 from .errors import UserError
-from .export import publish_mode
+from .export import atomic_write_json, publish_mode
 
 CARD_FORMAT = "pc4novis-weights/1"
 
@@ -117,9 +117,4 @@ def record_metrics(path: str, key: str, metrics: dict) -> None:
     card = read_card(path)
     card.setdefault("metrics", {})[key] = {k: (round(v, 5) if isinstance(v, float) else v) for k, v in metrics.items()
                                            if k not in ("weights",)}
-    d = os.path.dirname(os.path.abspath(js))
-    fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=".json", dir=d)
-    with os.fdopen(fd, "w") as f:
-        json.dump(card, f, indent=1)
-    publish_mode(tmp)
-    os.replace(tmp, js)
+    atomic_write_json(js, card)

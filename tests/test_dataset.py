@@ -1,6 +1,5 @@
 """Object-level split and the pair loader."""
 
-import numpy as np
 import pytest
 import torch
 

@@ -102,7 +102,6 @@ def test_coarse_view_multi_matches_single_and_densifies(tiny_renders):
 
 def _toy_plane():
     """A fronto-parallel textured plane through the origin (depth 3 from azimuth 0)."""
-    from PIL import Image
     from scipy.ndimage import gaussian_filter
 
     from nvs.data.mesh import Material, MeshData

@@ -10,7 +10,7 @@ import time
 import numpy as np
 import pytest
 
-from conftest import CAR, CHAIR, EXAMPLES, render_pair
+from conftest import EXAMPLES, render_pair
 from nvs.data.batch import RenderSettings, find_meshes, render_mesh_dir
 from nvs.data.layout import RenderFolder, list_render_folders
 from nvs.data.mesh import canonicalize, detect_symmetry_yaw, load_mesh, yaw_matrix

@@ -16,6 +16,17 @@ from .layout import RenderFolder, list_render_folders
 PAIR_MODES = ("same-elevation", "cross-elevation", "all")
 
 
+def load_view(f: RenderFolder, i: int, background: float = 1.0) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    """One view as tensors: rgb (3, H, W) composited on ``background``, mask (1, H, W) = depth > 0, depth (1, H, W)."""
+    rgba = f.rgba(i)
+    a = rgba[..., 3:4]
+    rgb = rgba[..., :3] * a + background * (1 - a)
+    depth = f.depth(i)
+    return (torch.from_numpy(np.ascontiguousarray(rgb.transpose(2, 0, 1))),
+            torch.from_numpy((depth > 0).astype(np.float32))[None],
+            torch.from_numpy(depth)[None])
+
+
 def split_objects(object_ids: list[str], test_fraction: float = 0.2, seed: int = 0) -> dict[str, list[str]]:
     """Seeded object-level split (the paper's 80/20): {"train": [...], "test": [...]}.
 
@@ -116,13 +127,7 @@ class PairDataset(Dataset):
         return self._load_view(f, i)
 
     def _load_view(self, f: RenderFolder, i: int):
-        rgba = f.rgba(i)
-        a = rgba[..., 3:4]
-        rgb = rgba[..., :3] * a + self.background * (1 - a)
-        depth = f.depth(i)
-        return (torch.from_numpy(np.ascontiguousarray(rgb.transpose(2, 0, 1))),
-                torch.from_numpy((depth > 0).astype(np.float32))[None],
-                torch.from_numpy(depth)[None])
+        return load_view(f, i, self.background)
 
     def __getitem__(self, idx: int) -> dict:
         k, s, t = self.index[idx]

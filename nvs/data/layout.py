@@ -25,7 +25,7 @@ import numpy as np
 from PIL import Image
 
 from ..errors import UserError
-from ..export import publish_mode
+from ..export import atomic_write_json, publish_mode
 from .render import Views
 
 DEPTH_SCALE = 10000.0  # uint16 / DEPTH_SCALE = depth in object units (max 6.55)
@@ -133,11 +133,7 @@ def write_index(out_dir: str) -> dict:
         objects.append({k: c[k] for k in ("object_id", "image_size", "source_mesh", "symmetry", "catalog") if k in c}
                        | {"views": len(c["views"])})
     index = {"format_version": FORMAT_VERSION, "objects": objects}
-    fd, tmp = tempfile.mkstemp(prefix=f".tmp-{os.getpid()}-", suffix=".json", dir=out_dir)
-    with os.fdopen(fd, "w") as f:
-        json.dump(index, f, indent=1)
-    publish_mode(tmp)
-    os.replace(tmp, os.path.join(out_dir, "renders.json"))
+    atomic_write_json(os.path.join(out_dir, "renders.json"), index)
     return index
 
 
