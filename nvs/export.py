@@ -2,30 +2,14 @@
 
 from __future__ import annotations
 
+import contextlib
+import json
 import os
 import tempfile
 
 from PIL import Image
 
 from .errors import UserError
-
-
-def atomic_save_image(img: Image.Image, path: str, **kw) -> None:
-    """Save a PIL image so that ``path`` is either the old file or the complete new one."""
-    d = os.path.dirname(os.path.abspath(path))
-    if not os.path.isdir(d):
-        raise UserError(f"output folder does not exist: {d}")
-    ext = os.path.splitext(path)[1].lower() or ".png"
-    fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=ext, dir=d)
-    os.close(fd)
-    try:
-        img.save(tmp, **kw)
-        publish_mode(tmp)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.remove(tmp)
-        raise
 
 
 def _umask() -> int:
@@ -39,20 +23,34 @@ def publish_mode(path: str) -> None:
     os.chmod(path, (0o777 if os.path.isdir(path) else 0o666) & ~_umask())
 
 
-def atomic_write_json(path: str, obj) -> None:
-    """Write JSON so that ``path`` is either the old file or the complete new one."""
-    import json
+@contextlib.contextmanager
+def atomic_path(path: str):
+    """Yield a temp path next to ``path``; on success it replaces ``path``, on failure it is removed.
 
+    So ``path`` is always either the old file or the complete new one.
+    """
     d = os.path.dirname(os.path.abspath(path))
     if not os.path.isdir(d):
         raise UserError(f"output folder does not exist: {d}")
-    fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=".json", dir=d)
+    fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=os.path.splitext(path)[1], dir=d)
+    os.close(fd)
     try:
-        with os.fdopen(fd, "w") as f:
-            json.dump(obj, f, indent=1)
+        yield tmp
         publish_mode(tmp)
         os.replace(tmp, path)
-    except BaseException:
+    finally:
         if os.path.exists(tmp):
             os.remove(tmp)
-        raise
+
+
+def atomic_save_image(img: Image.Image, path: str, **kw) -> None:
+    """Save a PIL image atomically; the format follows the extension (PNG without one)."""
+    fmt = kw.pop("format", None) or (None if os.path.splitext(path)[1] else "PNG")
+    with atomic_path(path) as tmp:
+        img.save(tmp, format=fmt, **kw)
+
+
+def atomic_write_json(path: str, obj) -> None:
+    with atomic_path(path) as tmp:
+        with open(tmp, "w") as f:
+            json.dump(obj, f, indent=1)

@@ -18,7 +18,6 @@ import csv
 import json
 import os
 import sys
-import tempfile
 import time
 
 import torch
@@ -29,7 +28,7 @@ from . import losses as L
 from .config import Config, to_dict
 from .data.dataset import PairDataset, load_split
 from .errors import UserError
-from .export import atomic_write_json, publish_mode
+from .export import atomic_path, atomic_write_json
 from .geometry import backward_warp
 from .models import NVSModel
 from .models.nvs_model import build_discriminator
@@ -74,15 +73,8 @@ def pick_device(name: str, local_rank: int = 0) -> torch.device:
 
 
 def atomic_torch_save(obj, path: str) -> None:
-    fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=".pt", dir=os.path.dirname(os.path.abspath(path)))
-    os.close(fd)
-    try:
+    with atomic_path(path) as tmp:
         torch.save(obj, tmp)
-        publish_mode(tmp)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
 
 
 class VGGFeatures(torch.nn.Module):
