@@ -1,1 +1,1 @@
-"""Reconstruction stages: orbit generation, fusion, meshing, export (see the reconstruction issue)."""
+"""Reconstruction stages: fusion and metrics now; orbit generation, meshing, export next (reconstruction issue)."""
