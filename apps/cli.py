@@ -200,7 +200,7 @@ def build_parser() -> argparse.ArgumentParser:
     t.set_defaults(func=cmd_train)
 
     e = sub.add_parser("evaluate", help="L1 / SSIM on held-out objects, with input and coarse-view baselines",
-                       epilog="example:\n  pc4novis evaluate data/r64-chairs --weights runs/chairs64/model.safetensors "
+                       epilog="example:\n  pc4novis evaluate data/r64-chairs --weights weights/chairs64-cpu.safetensors "
                               "--protocol same-elevation --inputs 1,2,4,8 --json eval.json",
                        formatter_class=argparse.RawDescriptionHelpFormatter)
     e.add_argument("data_dir", help="render folder root (its test split is evaluated)")

@@ -126,8 +126,11 @@ def evaluate(root: str, weights: str, protocol: str = "same-elevation", inputs: 
             sums[key + "ssim"] += float(L.ssim(img, tgt).sum())
         # Fig. 4 rows 3-5: the coarse view from the predicted depth, naive / culled / culled + symmetry
         for name, cull, mir in (("naive", False, None), ("culled", True, None), ("culled+symmetry", True, mirrors)):
-            v = coarse_view_multi(torch.stack(imgs, 1), torch.stack(deps, 1), b["K"][0], torch.stack(thetas, 1),
-                                  torch.stack(masks, 1), cull=cull, mirrors=mir)
+            if cull == model.cfg.cull and mir is mirrors:
+                v = cv  # the model's own coarse view, built above
+            else:
+                v = coarse_view_multi(torch.stack(imgs, 1), torch.stack(deps, 1), b["K"][0], torch.stack(thetas, 1),
+                                      torch.stack(masks, 1), cull=cull, mirrors=mir)
             img = v.image * v.mask + (1 - v.mask)
             err = (v.image - tgt).abs().mean(1, keepdim=True) * v.mask
             stats = {"l1": L.l1(img, tgt), "ssim": L.ssim(img, tgt),

@@ -57,17 +57,12 @@ def visible_surface_samples(vertices: np.ndarray, faces: np.ndarray, centres: np
     """
     import open3d as o3d
 
-    rng = np.random.default_rng(seed)
-    tri = vertices[faces]
-    area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
-    idx = rng.choice(len(tri), size=n, p=area / area.sum())
-    r1, r2 = rng.random(n), rng.random(n)
-    s1 = np.sqrt(r1)
-    w = np.stack([1 - s1, s1 * (1 - r2), s1 * r2], 1)
-    pts = (tri[idx] * w[..., None]).sum(1)
+    from nvs.data.mesh import sample_triangles
+
+    pts = sample_triangles(vertices, faces, n, seed)
     scene = o3d.t.geometry.RaycastingScene()
     scene.add_triangles(o3d.core.Tensor(vertices.astype(np.float32)), o3d.core.Tensor(faces.astype(np.uint32)))
-    seen = np.zeros(n, bool)
+    seen = np.zeros(len(pts), bool)
     for c in np.asarray(centres, np.float64):
         d = pts - c
         dist = np.linalg.norm(d, axis=1)

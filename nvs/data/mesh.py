@@ -195,8 +195,13 @@ def normalisation(vertices: np.ndarray) -> tuple[np.ndarray, float]:
 
 def sample_surface(mesh: MeshData, n: int = 4000, seed: int = 0) -> np.ndarray:
     """Area-weighted random points on the surface: (n, 3)."""
+    return sample_triangles(mesh.vertices, mesh.faces, n, seed)
+
+
+def sample_triangles(vertices: np.ndarray, faces: np.ndarray, n: int, seed: int = 0) -> np.ndarray:
+    """Area-weighted random points on a triangle mesh given as arrays: (n, 3)."""
     rng = np.random.default_rng(seed)
-    tri = mesh.vertices[mesh.faces]
+    tri = vertices[faces]
     area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
     if area.sum() <= 0:
         return tri.reshape(-1, 3)[:n]

@@ -9,6 +9,7 @@ and a mirror-symmetric object is lit mirror-symmetrically.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -249,6 +250,7 @@ class Renderer:
                 "depth": depth.reshape(shape), "normal": normal.reshape(shape + (3,))}
 
 
+@functools.lru_cache(maxsize=1)
 def _accepts_nthreads() -> bool:
     try:
         o3d.t.geometry.RaycastingScene(nthreads=1)

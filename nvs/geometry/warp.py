@@ -137,17 +137,19 @@ def splat_reference(points, values, K, height, width, valid=None) -> Splat:
     return Splat(image=image, mask=mask, depth=depth, index=index)
 
 
-def backface_keep(points_t: torch.Tensor, normals_t: torch.Tensor, cos_threshold: float = 0.0) -> torch.Tensor:
+def backface_keep(points_t: torch.Tensor, normals_t: torch.Tensor, cos_threshold: float = 0.0,
+                  dim: int = -1) -> torch.Tensor:
     """Occlusion removal: keep points whose normal faces the target camera.
 
     Args:
-        points_t, normals_t: (B, ..., 3) in the target camera frame.
+        points_t, normals_t: (B, ..., 3) in the target camera frame (the
+            coordinates along ``dim``; -1 by default, 1 for (B, 3, N)).
         cos_threshold: keep where cos(angle(normal, direction to camera)) > this.
     Returns:
-        (B, ...) bool.
+        the input shape without ``dim``, bool.
     """
-    view = F.normalize(-points_t, dim=-1, eps=1e-12)
-    return (normals_t * view).sum(-1) > cos_threshold
+    view = F.normalize(-points_t, dim=dim, eps=1e-12)
+    return (normals_t * view).sum(dim) > cos_threshold
 
 
 def mirror_transform(T_source: torch.Tensor, plane: torch.Tensor) -> torch.Tensor:
@@ -267,8 +269,7 @@ def _coarse_terms(image, depth, K, theta, mask, cull, mirror, cos_threshold, K_t
     for Rm, tm in maps:
         if cull:
             pts_t = affine(Rm @ Kinv, tm)
-            view = -pts_t / pts_t.norm(dim=1, keepdim=True).clamp_min(1e-12)
-            keeps.append(valid & (((Rm @ normals) * view).sum(1) > cos_threshold))
+            keeps.append(valid & backface_keep(pts_t, Rm @ normals, cos_threshold, dim=1))
             homs.append(Kt @ pts_t)
         else:
             keeps.append(valid)
