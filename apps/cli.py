@@ -139,6 +139,158 @@ def cmd_evaluate(a) -> int:
     return 0
 
 
+DEFAULT_WEIGHTS = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "weights", "pc4novis64.safetensors")
+
+
+def _weights_path(a) -> str:
+    w = a.weights or os.environ.get("PC4NOVIS_WEIGHTS") or DEFAULT_WEIGHTS
+    return w
+
+
+def _load(a):
+    import torch
+
+    from nvs.weights import load_model
+
+    if getattr(a, "threads", None):
+        torch.set_num_threads(a.threads)
+    model, card = load_model(_weights_path(a), getattr(a, "device", "cpu") or "cpu")
+    return model, card
+
+
+def _recon_options(a):
+    from recon.reconstruct import ReconOptions
+
+    if not -89 <= a.elevation <= 89:
+        raise UserError(f"--elevation must be in -89..89, got {a.elevation}")
+    if not 5 <= a.fov <= 120:
+        raise UserError(f"--fov must be in 5..120 degrees, got {a.fov}")
+    return ReconOptions(views=getattr(a, "views", 18), elevations=tuple(getattr(a, "orbit_elevations", None) or ()),
+                        azimuth=a.azimuth_in, elevation=a.elevation, fov=a.fov, symmetry=not a.no_symmetry,
+                        align=not getattr(a, "no_align", False), fusion=getattr(a, "fusion", "points"),
+                        voxel=getattr(a, "voxel", 0.02))
+
+
+def _shard(items: list) -> tuple[list, int, int]:
+    """This rank's share of a list under torchrun (every WORLD_SIZE-th item from RANK)."""
+    from nvs.train import distributed_env
+
+    rank, world, _ = distributed_env()
+    return items[rank::world], rank, world
+
+
+def cmd_reconstruct(a) -> int:
+    from recon.pipeline import list_images, write_reconstruction
+
+    images = list_images(a.images)
+    if a.views < 1 or a.views > 360:
+        raise UserError(f"--views must be in 1..360, got {a.views}")
+    opts = _recon_options(a)
+    model, _ = _load(a)
+    mine, rank, world = _shard(images)
+    several = len(images) > 1
+    if several:
+        os.makedirs(a.output, exist_ok=True)
+    rows, failed = [], 0
+    from tqdm import tqdm
+
+    for img in tqdm(mine, desc=f"reconstruct (rank {rank}/{world})" if world > 1 else "reconstruct",
+                    disable=a.quiet or not several, file=sys.stderr):
+        out = os.path.join(a.output, os.path.splitext(os.path.basename(img))[0]) if several else a.output
+        try:
+            s = write_reconstruction(model, img, out, opts, a.mesh, a.format, _weights_path(a), a.mask)
+            rows.append((img, out, s["points"], s["seconds"], s.get("mesh", {}).get("faces", "-"), "ok"))
+        except UserError as exc:
+            if not several:
+                raise
+            failed += 1
+            print(f"error: {exc}", file=sys.stderr)
+            rows.append((img, out, 0, 0.0, "-", "failed"))
+    if several:
+        print(f"{'image':40s} {'points':>7s} {'faces':>7s} {'s':>6s}  status")
+        for img, out, n, sec, faces, st in rows:
+            print(f"{os.path.basename(img)[:40]:40s} {n:7d} {str(faces):>7s} {sec:6.2f}  {st}")
+        print(f"{len(rows) - failed} of {len(rows)} reconstructed -> {a.output}" + (f" (rank {rank} of {world})" if world > 1 else ""))
+        return 1 if failed else 0
+    n, sec = rows[0][2], rows[0][3]
+    print(f"wrote {a.output}/cloud.ply ({n} points), views.png, preview.png"
+          f"{f', mesh.{a.format}' if a.mesh else ''} in {sec:.2f} s")
+    return 0
+
+
+def cmd_synthesize(a) -> int:
+    from recon.pipeline import write_novel_view
+
+    opts = _recon_options(a)
+    model, _ = _load(a)
+    write_novel_view(model, a.image, a.output, a.azimuth, a.target_elevation, opts, a.coarse, a.mask)
+    print(f"wrote {a.output}" + (f" and {a.coarse}" if a.coarse else ""))
+    return 0
+
+
+def cmd_mesh(a) -> int:
+    from recon.export import load_cloud, save_mesh
+    from recon.mesh import mesh_cloud, mesh_report
+
+    cloud = load_cloud(a.cloud)
+    m = mesh_cloud(cloud, a.method)
+    save_mesh(m, a.output)
+    r = mesh_report(m, cloud)
+    print(f"wrote {a.output}: {r['vertices']} vertices, {r['faces']} faces, {r['components']} component(s), "
+          f"mean distance to the cloud {100 * r['surface_to_cloud_mean_rel']:.2f} % of the diagonal")
+    return 0
+
+
+def cmd_fuse(a) -> int:
+    import torch
+
+    from recon.export import save_cloud
+    from recon.inputs import load_image
+    from recon.multiview import fuse_images, read_poses
+    from recon.outputs import staged_dir
+    from recon.preview import cloud_preview
+
+    import numpy as np
+
+    if len(a.images) < 2:
+        raise UserError("fuse needs at least two images (use reconstruct for one)")
+    poses = read_poses(a.poses, a.images) if a.poses else None
+    opts = _recon_options(a)
+    model, _ = _load(a)
+    inps = [load_image(p, model.cfg.image_size) for p in a.images]
+    cloud, info = fuse_images(model, torch.stack([i.rgb for i in inps]), torch.stack([i.mask for i in inps]),
+                              poses, opts, a.min_fitness, [os.path.basename(p) for p in a.images])
+    if len(cloud.points) < 10:
+        raise UserError(f"the fused cloud has only {len(cloud.points)} points")
+    import json
+
+    with staged_dir(a.output) as st:
+        save_cloud(cloud, os.path.join(st, "cloud.ply"))
+        cloud_preview(np.asarray(cloud.points), np.asarray(cloud.colors)).save(os.path.join(st, "preview.png"))
+        with open(os.path.join(st, "fuse.json"), "w") as f:
+            json.dump({"images": [os.path.abspath(p) for p in a.images], **info}, f, indent=1)
+    for v in info["views"]:
+        print(f"{v['image']:32s} fitness {v['fitness']:.3f}" + (" (reference)" if v.get("reference") else ""))
+    print(f"wrote {a.output}/cloud.ply ({len(cloud.points)} points), preview.png, fuse.json")
+    return 0
+
+
+def cmd_evaluate_recon(a) -> int:
+    from recon.evaluate import evaluate_recon, format_recon_table
+
+    opts = _recon_options(a)
+    model, _ = _load(a)
+    res = evaluate_recon(model, a.data_dir, a.meshes, tuple(int(k) for k in a.inputs), a.objects,
+                         tuple(a.input_azimuths), a.elevation, opts, progress=not a.quiet)
+    res["weights"] = _weights_path(a)
+    print(format_recon_table(res))
+    if a.json:
+        from nvs.export import atomic_write_json
+
+        atomic_write_json(a.json, res)
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="pc4novis", description="Novel views and 3D point clouds from one image.")
     p.add_argument("--version", action="version", version=f"pc4novis {__import__('nvs').__version__}")
@@ -219,6 +371,87 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--record", action="store_true", help="also write the metrics into the weights' model card")
     e.add_argument("--quiet", action="store_true")
     e.set_defaults(func=cmd_evaluate)
+
+    def common(q, azimuth_flag="--azimuth"):
+        q.add_argument("--weights", default=None, help="model .safetensors (default: weights/pc4novis64.safetensors "
+                                                       "or $PC4NOVIS_WEIGHTS)")
+        q.add_argument(azimuth_flag, dest="azimuth_in", type=float, default=0.0,
+                       help="input camera azimuth in the object frame, degrees (default 0: the camera faces the object's front; "
+                            "its symmetry plane is x = 0 of this frame)")
+        q.add_argument("--elevation", type=float, default=10.0, help="input camera elevation, degrees (default 10)")
+        q.add_argument("--fov", type=float, default=40.0, help="input camera vertical field of view (default 40)")
+        q.add_argument("--no-symmetry", action="store_true", help="do not mirror the cloud across the symmetry plane")
+        q.add_argument("--threads", type=_positive_int, default=None, help="torch CPU threads")
+        q.add_argument("--device", default="cpu", help="cpu | cuda | cuda:N")
+
+    rc = sub.add_parser("reconstruct", help="one image -> 360-degree views -> fused point cloud (+ mesh)",
+                        epilog="examples:\n  pc4novis reconstruct examples/images/chair.png -o out/chair --mesh poisson\n"
+                               "  pc4novis reconstruct photos/ -o out/batch     (one folder per image)\n"
+                               "  torchrun --nproc_per_node 4 -m apps.cli reconstruct photos/ -o out/batch",
+                        formatter_class=argparse.RawDescriptionHelpFormatter)
+    rc.add_argument("images", nargs="+", help="image file(s) or folder(s)")
+    rc.add_argument("-o", "--output", required=True, help="output folder (one sub-folder per image when several)")
+    rc.add_argument("--views", type=int, default=18, help="azimuths in the orbit (default 18: every 20 degrees)")
+    rc.add_argument("--orbit-elevations", type=_int_list, default=None,
+                    help="orbit elevations, e.g. 0,20 (default: the input's)")
+    rc.add_argument("--mesh", default=None, choices=("poisson", "screened-poisson", "ball-pivoting"))
+    rc.add_argument("--format", default="ply", choices=("ply", "obj", "glb"), help="mesh file format (default ply)")
+    rc.add_argument("--fusion", default="points", choices=("points", "tsdf"),
+                    help="points: merge + voxel + outlier removal (default); tsdf: Open3D ScalableTSDFVolume")
+    rc.add_argument("--voxel", type=float, default=0.02, help="fusion voxel size in object units (default 0.02)")
+    rc.add_argument("--no-align", action="store_true", help="do not align each view's depth to the cloud so far")
+    rc.add_argument("--mask", default=None, help="foreground mask image (white = object) for a single input")
+    rc.add_argument("--quiet", action="store_true")
+    common(rc, "--input-azimuth")
+    rc.set_defaults(func=cmd_reconstruct)
+
+    sy = sub.add_parser("synthesize", help="one novel view of the object in an image",
+                        epilog="example:\n  pc4novis synthesize chair.png --azimuth 90 -o chair_90.png --coarse coarse_90.png",
+                        formatter_class=argparse.RawDescriptionHelpFormatter)
+    sy.add_argument("image")
+    sy.add_argument("--azimuth", type=float, required=True, help="turn the camera by this many degrees about the vertical axis")
+    sy.add_argument("--target-elevation", type=float, default=None, help="target elevation (default: the input's)")
+    sy.add_argument("-o", "--output", required=True)
+    sy.add_argument("--coarse", default=None, help="also write the coarse (warped) view here")
+    sy.add_argument("--mask", default=None)
+    common(sy, "--input-azimuth")
+    sy.set_defaults(func=cmd_synthesize)
+
+    me = sub.add_parser("mesh", help="mesh a point cloud (PLY) and write PLY / OBJ / GLB",
+                        epilog="example:\n  pc4novis mesh out/chair/cloud.ply -o out/chair/mesh.glb --method poisson",
+                        formatter_class=argparse.RawDescriptionHelpFormatter)
+    me.add_argument("cloud")
+    me.add_argument("-o", "--output", required=True, help="mesh file: .ply, .obj or .glb")
+    me.add_argument("--method", default="poisson", choices=("poisson", "screened-poisson", "ball-pivoting"))
+    me.set_defaults(func=cmd_mesh)
+
+    fu = sub.add_parser("fuse", help="several real photos of one object -> one cloud",
+                        epilog="examples:\n  pc4novis fuse a.png b.png c.png -o out/multi --poses poses.json\n"
+                               "  pc4novis fuse a.png b.png -o out/multi      (poses by FPFH + RANSAC + coloured ICP)\n"
+                               'poses.json: {"views": [{"image": "a.png", "azimuth": 0, "elevation": 10}, ...]}',
+                        formatter_class=argparse.RawDescriptionHelpFormatter)
+    fu.add_argument("images", nargs="+")
+    fu.add_argument("-o", "--output", required=True)
+    fu.add_argument("--poses", default=None, help="JSON with azimuth/elevation or world_to_camera per image")
+    fu.add_argument("--min-fitness", type=float, default=0.3, help="refuse registrations below this fitness")
+    fu.add_argument("--voxel", type=float, default=0.02)
+    common(fu, "--input-azimuth")
+    fu.set_defaults(func=cmd_fuse)
+
+    er = sub.add_parser("evaluate-recon", help="Chamfer / F-score of reconstructions of held-out rendered objects",
+                        epilog="example:\n  pc4novis evaluate-recon data/r64-chairs --meshes data/sh3d-chairs "
+                               "--inputs 1,2,4,8 --json recon_eval.json",
+                        formatter_class=argparse.RawDescriptionHelpFormatter)
+    er.add_argument("data_dir", help="render folder root (its test split is evaluated)")
+    er.add_argument("--meshes", default=None, help="folder of the source meshes (default: the paths in cameras.json)")
+    er.add_argument("--inputs", type=_int_list, default=(1, 2, 4, 8), help="real input views per row (default 1,2,4,8)")
+    er.add_argument("--objects", default="test", help="test, all, or ID,ID,...")
+    er.add_argument("--input-azimuths", type=_int_list, default=(40.0, 160.0, 280.0),
+                    help="azimuths of the input views per object (default 40,160,280)")
+    er.add_argument("--json", default=None)
+    er.add_argument("--quiet", action="store_true")
+    common(er, "--frame-azimuth")
+    er.set_defaults(func=cmd_evaluate_recon)
 
     d = sub.add_parser("data", help="obtain training meshes")
     dsub = d.add_subparsers(dest="source", metavar="SOURCE")

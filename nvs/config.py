@@ -50,6 +50,8 @@ class DataConfig:
     objects: list = field(default_factory=list)  # train objects; empty = the split's train part
     background: float = 1.0
     num_workers: int = 0
+    mirror: float = 0.0  # probability of mirroring a training pair (exact geometry, nvs.data.augment)
+    hue: float = 0.0  # max hue rotation in degrees, both views alike
 
 
 @dataclass
@@ -65,6 +67,7 @@ class TrainConfig:
     checkpoint_every: int = 100
     device: str = "auto"
     threads: int = 0  # torch CPU threads (0 = default)
+    init_weights: str = ""  # start the generator from these safetensors weights (fine-tuning); ignored on resume
 
 
 @dataclass

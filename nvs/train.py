@@ -26,6 +26,7 @@ from torch.utils.data import DataLoader, Sampler, default_collate
 
 from . import losses as L
 from .config import Config, to_dict
+from .data.augment import augment_batch
 from .data.dataset import PairDataset, load_split
 from .errors import UserError
 from .export import atomic_path, atomic_write_json
@@ -158,6 +159,8 @@ class Trainer:
         self.ckpt_path = os.path.join(self.out, CHECKPOINT)
         if os.path.isfile(self.ckpt_path):
             self._load_checkpoint()
+        elif cfg.train.init_weights:
+            self._init_from(cfg.train.init_weights)
         self.g_ddp, self.d_ddp = self.G, self.D
         if self.world > 1:
             from torch.nn.parallel import DistributedDataParallel as DDP
@@ -192,6 +195,16 @@ class Trainer:
         if self.main:
             self.log(f"resumed from {self.ckpt_path} at step {self.step}")
 
+    def _init_from(self, path: str) -> None:
+        from .weights import load_model
+
+        model, card = load_model(path)
+        if to_dict(model.cfg) != to_dict(self.cfg.model):
+            raise UserError(f"init weights {path} have another model config than this run's model section")
+        self.G.load_state_dict(model.state_dict())
+        if self.main:
+            self.log(f"generator initialised from {path} ({card.get('training', {}).get('steps', '?')} steps)")
+
     # -- one step ------------------------------------------------------------
     def losses(self, b: dict) -> tuple[torch.Tensor, torch.Tensor, dict]:
         cfg = self.cfg
@@ -225,6 +238,11 @@ class Trainer:
 
     def train_step(self, b: dict) -> dict:
         b = {k: (v.to(self.device, non_blocking=True) if torch.is_tensor(v) else v) for k, v in b.items()}
+        dc = self.cfg.data
+        if dc.mirror > 0 or dc.hue > 0:
+            # seeded by the step, so a resumed run augments exactly as an uninterrupted one
+            g = torch.Generator().manual_seed(self.cfg.train.seed * 7_919 + self.step + 1)
+            b = augment_batch(b, dc.mirror, dc.hue, g)
         g_loss, d_loss, stats = self.losses(b)
         # D first (its loss used the detached fake), then G; grads that G's loss left in D are cleared.
         self.opt_d.zero_grad(set_to_none=True)

@@ -100,3 +100,113 @@ def fuse(vp: ViewPoints, voxel: float = 0.01, nb_neighbors: int = 20, std_ratio:
         pc, _ = pc.remove_statistical_outlier(nb_neighbors=nb_neighbors, std_ratio=std_ratio)
     pc.normalize_normals()
     return pc
+
+
+def cloud_depth(points: torch.Tensor, pose: torch.Tensor, K: torch.Tensor, height: int, width: int) -> torch.Tensor:
+    """Z-buffer depth (H, W) of object-frame points (N, 3) seen from ``pose`` (4, 4); 0 where none lands."""
+    from nvs.geometry import splat
+
+    if len(points) == 0:
+        return torch.zeros(height, width)
+    pc = transform_points(pose[None], points[None].to(pose.dtype))
+    s = splat(pc, torch.zeros(1, pc.shape[1], 1, dtype=pc.dtype), K.to(pc.dtype), height, width)
+    return s.depth[0, 0]
+
+
+def front_surface(ref: torch.Tensor, tol: float = 0.05) -> torch.Tensor:
+    """Drop splatted pixels that see through gaps to a farther surface: (H, W) -> (H, W), 0 where dropped.
+
+    A sparse cloud lets back-surface points land between front-surface ones;
+    such a pixel is much deeper than the nearest depth in its 3x3 neighbourhood.
+    """
+    big = torch.where(ref > 0, ref, torch.full_like(ref, float("inf")))
+    near = -F.max_pool2d(-big[None, None], 3, 1, 1)[0, 0]
+    return torch.where((ref > 0) & (ref <= near + tol), ref, torch.zeros_like(ref))
+
+
+def align_depth(depth: torch.Tensor, mask: torch.Tensor, ref: torch.Tensor, min_overlap: int = 20,
+                scale_range: tuple[float, float] = (0.8, 1.25), trim: float = 3.0) -> tuple[float, float, int]:
+    """Scale and shift (s, b) with s * depth + b ~ ref on overlapping pixels.
+
+    Robust in two steps: the scale from the median depth ratio, then least
+    squares for (s, b) on the pixels within ``trim`` MADs of that fit
+    (surfaces the cloud hides behind its own front stay out). Over an object's
+    small depth range s and b are nearly confounded, so the shift is only
+    kept when the inliers span enough depth (> 0.1) to tell them apart.
+
+    Args:
+        depth, mask, ref: (H, W); ref = 0 where the cloud so far has nothing.
+    Returns:
+        (s, b, overlap pixels); (1, 0, n) when the overlap is under ``min_overlap``
+        or the fit leaves ``scale_range`` (too little evidence to move a view).
+    """
+    ref = front_surface(ref)
+    ok = (mask > 0.5) & (depth > 0) & (ref > 0)
+    n = int(ok.sum())
+    if n < min_overlap:
+        return 1.0, 0.0, n
+    x, y = depth[ok].double(), ref[ok].double()
+    s, b = float((y / x).median()), 0.0
+    r = (s * x - y).abs()
+    keep = r <= trim * max(1.4826 * float(r.median()), 1e-4)
+    if int(keep.sum()) >= min_overlap and float(x[keep].std()) > 0.1:
+        A = torch.stack([x[keep], torch.ones_like(x[keep])], 1)
+        sol = torch.linalg.lstsq(A, y[keep, None]).solution[:, 0]
+        s, b = float(sol[0]), float(sol[1])
+    elif int(keep.sum()) >= min_overlap:
+        s = float((y[keep] / x[keep]).median())
+    if not (scale_range[0] <= s <= scale_range[1]):
+        return 1.0, 0.0, n
+    return s, b, n
+
+
+def input_colours(points: np.ndarray, colors: np.ndarray, rgb: torch.Tensor, depth: torch.Tensor, mask: torch.Tensor,
+                  K: torch.Tensor, pose: torch.Tensor, tol: float = 0.05) -> tuple[np.ndarray, np.ndarray]:
+    """Give points that the input view sees the input's colour (the real pixels win over generated ones).
+
+    A point is seen when it projects inside the input's mask and its depth
+    there agrees with the input depth within ``tol`` (object units).
+
+    Args:
+        points (M, 3), colors (M, 3); rgb (3, H, W); depth, mask (1, H, W); K (3, 3); pose (4, 4).
+    Returns:
+        (new colours (M, 3), seen (M,) bool).
+    """
+    from nvs.geometry import project
+
+    H, W = depth.shape[-2:]
+    P = torch.from_numpy(points).double()
+    pc = transform_points(pose.double()[None], P[None])[0]
+    uv, z = project(pc[None], K.double())
+    u = uv[0, :, 0].round().long()
+    v = uv[0, :, 1].round().long()
+    inside = (u >= 0) & (u < W) & (v >= 0) & (v < H) & (z[0] > 0)
+    uc, vc = u.clamp(0, W - 1), v.clamp(0, H - 1)
+    d = depth[0, vc, uc].double()
+    seen = inside & (mask[0, vc, uc] > 0.5) & (d > 0) & ((z[0] - d).abs() < tol)
+    out = colors.copy()
+    s = seen.numpy()
+    out[s] = rgb[:, vc[seen], uc[seen]].T.double().numpy()
+    return out, s
+
+
+def tsdf_fuse(rgb: torch.Tensor, depth: torch.Tensor, mask: torch.Tensor, K: torch.Tensor, poses: torch.Tensor,
+              voxel: float = 0.02, trunc: float | None = None) -> o3d.geometry.PointCloud:
+    """TSDF fusion of V RGB-D views (Open3D ``ScalableTSDFVolume``); returns the extracted surface points.
+
+    Args:
+        rgb (V, 3, H, W); depth, mask (V, 1, H, W); K (3, 3); poses (V, 4, 4) world-to-camera.
+    """
+    vol = o3d.pipelines.integration.ScalableTSDFVolume(
+        voxel_length=voxel, sdf_trunc=trunc or 4 * voxel, color_type=o3d.pipelines.integration.TSDFVolumeColorType.RGB8)
+    V, _, H, W = rgb.shape
+    Kn = K.double().numpy()
+    intr = o3d.camera.PinholeCameraIntrinsic(W, H, Kn[0, 0], Kn[1, 1], Kn[0, 2], Kn[1, 2])
+    for i in range(V):
+        col = np.ascontiguousarray((rgb[i].permute(1, 2, 0).clamp(0, 1).numpy() * 255).astype(np.uint8))
+        dep = np.ascontiguousarray((depth[i, 0] * (mask[i, 0] > 0.5)).float().numpy())
+        rgbd = o3d.geometry.RGBDImage.create_from_color_and_depth(
+            o3d.geometry.Image(col), o3d.geometry.Image(dep), depth_scale=1.0, depth_trunc=10.0,
+            convert_rgb_to_intensity=False)
+        vol.integrate(rgbd, intr, poses[i].double().numpy())
+    return vol.extract_point_cloud()

@@ -45,13 +45,44 @@ def split_objects(object_ids: list[str], test_fraction: float = 0.2, seed: int =
     return {"train": train, "test": test, "seed": seed, "test_fraction": test_fraction}
 
 
+def object_classes(root: str, ids: list[str]) -> dict[str, str]:
+    """Object id -> class ("chairs", "cars", ...) from ``root/renders.json`` (catalog.class); "" if unknown."""
+    classes = {i: "" for i in ids}
+    try:
+        with open(os.path.join(root, "renders.json")) as f:
+            for o in json.load(f).get("objects", []):
+                if o.get("object_id") in classes:
+                    classes[o["object_id"]] = (o.get("catalog") or {}).get("class", "") or ""
+    except (OSError, ValueError, AttributeError):
+        pass
+    return classes
+
+
 def load_split(root: str, test_fraction: float = 0.2, seed: int = 0) -> dict:
-    """The split of a render root: ``root/split.json`` if present, else computed."""
+    """The split of a render root: ``root/split.json`` if present, else computed.
+
+    Stratified by class: each class is split on its own with the same seed, so
+    a mixed root (chairs + cars + other furniture) holds out exactly the
+    objects that the single-class roots hold out, and no model fine-tuned
+    from one sees the other's test objects.
+    """
     path = os.path.join(root, "split.json")
     if os.path.isfile(path):
         with open(path) as f:
             return json.load(f)
-    return split_objects(list_render_folders(root), test_fraction, seed)
+    ids = list_render_folders(root)
+    if not ids:
+        raise UserError(f"no render folders in {root}")
+    groups: dict[str, list[str]] = {}
+    for i, c in object_classes(root, ids).items():
+        groups.setdefault(c, []).append(i)
+    train, test = [], []
+    for c in sorted(groups):
+        part = split_objects(groups[c], test_fraction, seed)
+        train += part["train"]
+        test += part["test"]
+    return {"train": sorted(train), "test": sorted(test), "seed": seed, "test_fraction": test_fraction,
+            "classes": {c: len(v) for c, v in sorted(groups.items())}}
 
 
 def view_pairs(azimuths: np.ndarray, elevations: np.ndarray, mode: str = "same-elevation") -> list[tuple[int, int]]:

@@ -1,0 +1,143 @@
+"""``evaluate-recon``: reconstructed clouds of held-out rendered objects against their true surface.
+
+For each held-out object and each input view (elevation 10 by default, three
+azimuths), rows:
+  input view    the input's own predicted-depth cloud;
+  360 fused     the orbit of generated views, fused (``reconstruct``);
+  K views       K real rendered views (K = 2, 4, 8: the grid views nearest to
+                input + j * 360 / K), predicted depth, known poses, aligned and fused.
+The ground truth is the object's mesh, put in the object frame by the
+normalisation the renderer recorded in cameras.json, sampled where at least
+one render camera sees it. Nothing is fitted per object beyond what the
+method does itself (the depth alignment between views).
+"""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+import torch
+from scipy.spatial import cKDTree
+
+from nvs.data.dataset import load_split, load_view
+from nvs.data.layout import RenderFolder, list_render_folders
+from nvs.errors import UserError
+
+from .fusion import fuse
+from .metrics import chamfer_fscore, visible_surface_samples
+from .reconstruct import ReconOptions, azimuth_order, reconstruct, views_to_points
+
+
+def find_mesh(folder: RenderFolder, mesh_dir: str | None) -> str:
+    """The object's source mesh: under ``mesh_dir`` (same relative place or file name), else the recorded path."""
+    src = folder.cameras.get("source_mesh", "")
+    if mesh_dir:
+        base = os.path.basename(src)
+        for cand in (os.path.join(mesh_dir, folder.object_id, base), os.path.join(mesh_dir, base)):
+            if base and os.path.isfile(cand):
+                return cand
+        for dirpath, _, files in os.walk(mesh_dir):
+            if base in files and os.path.basename(dirpath) == folder.object_id:
+                return os.path.join(dirpath, base)
+        raise UserError(f"mesh of {folder.object_id} ({base or '?'}) not found under {mesh_dir}")
+    if src and os.path.isfile(src):
+        return src
+    raise UserError(f"mesh of {folder.object_id} not found (give --meshes)")
+
+
+def ground_truth_points(folder: RenderFolder, mesh_dir: str | None, n: int = 30000) -> np.ndarray:
+    """Visible-surface samples of the object's mesh in the object frame (M, 3)."""
+    from nvs.data.mesh import load_mesh
+
+    mesh = load_mesh(find_mesh(folder, mesh_dir))
+    norm = folder.cameras["normalization"]
+    R, c, s = np.asarray(norm["rotation"]), np.asarray(norm["center"]), float(norm["scale"])
+    v = s * (mesh.vertices @ R.T - c)
+    centres = np.linalg.inv(folder.poses)[:, :3, 3]
+    return visible_surface_samples(v, mesh.faces, centres, n)
+
+
+def _view_index(f: RenderFolder, az: float, el: float) -> int:
+    d = np.abs((f.azimuths - az + 180) % 360 - 180) + 10 * np.abs(f.elevations - el)
+    return int(np.argmin(d))
+
+
+def _generated_share(points: np.ndarray, raw_points: np.ndarray, raw_view: np.ndarray, gt: np.ndarray,
+                     tau: float) -> float:
+    """Share of GT points within tau of the cloud whose nearest cloud point came from a generated view."""
+    d, j = cKDTree(points).query(gt)
+    near = d <= tau
+    if not near.any():
+        return 0.0
+    _, k = cKDTree(raw_points).query(points[j[near]])
+    return float((raw_view[k] != 0).mean())
+
+
+def evaluate_recon(model, data_dir: str, mesh_dir: str | None = None, inputs=(1, 2, 4, 8), objects: str = "test",
+                   azimuths=(40.0, 160.0, 280.0), elevation: float = 10.0, opts: ReconOptions | None = None,
+                   progress: bool = True) -> dict:
+    """Per-row means of Chamfer-L1, precision / recall / F-score at 1 % and 2 %, over objects x input views."""
+    from tqdm import tqdm
+
+    ids = list_render_folders(data_dir) if objects == "all" else (
+        load_split(data_dir)["test"] if objects == "test" else [o for o in objects.split(",") if o])
+    if not ids:
+        raise UserError(f"no objects to evaluate in {data_dir}")
+    opts = opts or ReconOptions()
+    S = model.cfg.image_size
+    rows: dict[str, list[dict]] = {}
+    per_object = []
+    for oid in tqdm(ids, desc="evaluate-recon", disable=not progress):
+        f = RenderFolder(os.path.join(data_dir, oid))
+        if tuple(f.cameras["image_size"]) != (S, S):
+            raise UserError(f"renders in {data_dir} are {f.cameras['image_size'][0]} px, the model expects {S}")
+        gt = ground_truth_points(f, mesh_dir)
+        diag = float(np.linalg.norm(gt.max(0) - gt.min(0)))
+        K = torch.from_numpy(f.K).float()
+        for az in azimuths:
+            i = _view_index(f, az, elevation)
+            rgb, mask, _ = load_view(f, i)
+            o = ReconOptions(**{**opts.__dict__, "azimuth": float(f.azimuths[i]), "elevation": float(f.elevations[i])})
+            res = {}
+            single = reconstruct(model, rgb, mask, ReconOptions(**{**o.__dict__, "input_only": True}))
+            res["input view"] = chamfer_fscore(np.asarray(single.cloud.points), gt)
+            full = reconstruct(model, rgb, mask, o)
+            pts = np.asarray(full.cloud.points)
+            res["360 fused"] = chamfer_fscore(pts, gt)
+            res["360 fused"]["generated_share@2%"] = _generated_share(pts, full.points.points, full.points.view, gt,
+                                                                    0.02 * diag)
+            for k in inputs:
+                if k < 2:
+                    continue
+                idx = [i] + [_view_index(f, f.azimuths[i] + j * 360.0 / k, f.elevations[i]) for j in range(1, k)]
+                views = [load_view(f, j) for j in idx]
+                rgbs = torch.stack([v[0] for v in views])
+                masks = torch.stack([v[1] for v in views])
+                with torch.no_grad():
+                    d = model.depth(rgbs)["depth"] * masks
+                poses = torch.from_numpy(f.poses[idx]).float()
+                az_t = torch.from_numpy(f.azimuths[idx]).float()
+                order = azimuth_order(az_t, torch.from_numpy(f.elevations[idx]).float())
+                vp, _, _ = views_to_points(rgbs, d, masks, K, poses, order, align=opts.align, max_jump=opts.max_jump)
+                res[f"{k} views"] = chamfer_fscore(np.asarray(fuse(vp, voxel=opts.voxel).points), gt)
+            for name, m in res.items():
+                rows.setdefault(name, []).append(m)
+            per_object.append({"object": oid, "view": i, **{n: {"fscore@1%": round(m["fscore@1%"], 4),
+                                                                 "chamfer_l1": round(m["chamfer_l1"], 4)}
+                                                             for n, m in res.items()}})
+    summary = {name: {k: float(np.mean([m[k] for m in ms])) for k in ms[0]} for name, ms in rows.items()}
+    for name in summary:
+        summary[name]["n"] = len(rows[name])
+    return {"data": os.path.abspath(data_dir), "objects": ids, "azimuths": list(azimuths), "elevation": elevation,
+            "rows": summary, "per_object": per_object}
+
+
+def format_recon_table(res: dict) -> str:
+    cols = ("chamfer_l1", "precision@1%", "recall@1%", "fscore@1%", "fscore@2%")
+    lines = [f"{'cloud':12s} " + " ".join(f"{c:>12s}" for c in cols) + f" {'from gen.@2%':>13s} {'n':>4s}"]
+    for name, r in res["rows"].items():
+        g = r.get("generated_share@2%")
+        lines.append(f"{name:12s} " + " ".join(f"{r[c]:12.4f}" for c in cols) +
+                     f" {('%.3f' % g) if g is not None else '-':>13s} {r['n']:4d}")
+    return "\n".join(lines)

@@ -1,0 +1,120 @@
+"""Meshing a coloured, oriented point cloud: Open3D Poisson (density-trimmed), PyMeshLab screened
+Poisson, Open3D ball pivoting. Vertex colours are carried over."""
+
+from __future__ import annotations
+
+import numpy as np
+import open3d as o3d
+import trimesh
+from scipy.spatial import cKDTree
+
+from nvs.errors import UserError
+
+# PoissonRecon prints "Found bad data" warnings for duplicate points; they are harmless here.
+o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
+
+METHODS = ("poisson", "screened-poisson", "ball-pivoting")
+MIN_POINTS = 10
+
+
+def _check(cloud: o3d.geometry.PointCloud) -> None:
+    n = len(cloud.points)
+    if n < MIN_POINTS:
+        raise UserError(f"the cloud has {n} points; meshing needs at least {MIN_POINTS}")
+    if not cloud.has_normals():
+        cloud.estimate_normals(o3d.geometry.KDTreeSearchParamKNN(20))
+        cloud.orient_normals_towards_camera_location(cloud.get_center())
+        cloud.normals = o3d.utility.Vector3dVector(-np.asarray(cloud.normals))
+
+
+def point_spacing(cloud: o3d.geometry.PointCloud) -> float:
+    """Median nearest-neighbour distance."""
+    return float(np.median(np.asarray(cloud.compute_nearest_neighbor_distance())))
+
+
+def _to_trimesh(v: np.ndarray, f: np.ndarray, cloud: o3d.geometry.PointCloud) -> trimesh.Trimesh:
+    """trimesh with vertex colours taken from the nearest cloud point (meshers may move or add vertices)."""
+    m = trimesh.Trimesh(vertices=v, faces=f, process=False)
+    if cloud.has_colors() and len(v):
+        _, j = cKDTree(np.asarray(cloud.points)).query(v)
+        c = np.asarray(cloud.colors)[j]
+        m.visual.vertex_colors = np.concatenate([np.round(c * 255), np.full((len(c), 1), 255)], 1).astype(np.uint8)
+    return m
+
+
+def _largest_component(m: trimesh.Trimesh) -> trimesh.Trimesh:
+    if len(m.faces) == 0:
+        return m
+    parts = m.split(only_watertight=False)
+    return max(parts, key=lambda p: len(p.faces)) if len(parts) > 1 else m
+
+
+def _trim_to_cloud(m: trimesh.Trimesh, cloud: o3d.geometry.PointCloud, max_dist: float) -> trimesh.Trimesh:
+    """Drop faces whose centre is farther than ``max_dist`` from every cloud point (Poisson balloons)."""
+    d, _ = cKDTree(np.asarray(cloud.points)).query(m.triangles_center)
+    keep = d <= max_dist
+    m.update_faces(keep)
+    m.remove_unreferenced_vertices()
+    return m
+
+
+def poisson(cloud: o3d.geometry.PointCloud, depth: int = 8, density_quantile: float = 0.05,
+            trim_factor: float = 3.0) -> trimesh.Trimesh:
+    """Open3D screened Poisson, then trimming: low-density vertices (the ``density_quantile`` least
+    supported), faces far from the cloud (> trim_factor x point spacing), all but the largest component."""
+    _check(cloud)
+    mesh, dens = o3d.geometry.TriangleMesh.create_from_point_cloud_poisson(cloud, depth=depth, linear_fit=True)
+    dens = np.asarray(dens)
+    if len(dens):
+        mesh.remove_vertices_by_mask(dens < np.quantile(dens, density_quantile))
+    m = _to_trimesh(np.asarray(mesh.vertices), np.asarray(mesh.triangles), cloud)
+    m = _trim_to_cloud(m, cloud, trim_factor * point_spacing(cloud))
+    return _largest_component(m)
+
+
+def screened_poisson(cloud: o3d.geometry.PointCloud, depth: int = 8, trim_factor: float = 3.0) -> trimesh.Trimesh:
+    """PyMeshLab's screened Poisson (``generate_surface_reconstruction_screened_poisson``), trimmed as ``poisson``."""
+    import pymeshlab
+
+    _check(cloud)
+    ms = pymeshlab.MeshSet()
+    pts = np.asarray(cloud.points, np.float64)
+    cols = np.asarray(cloud.colors) if cloud.has_colors() else np.ones_like(pts)
+    vc = np.concatenate([cols, np.ones((len(pts), 1))], 1)
+    ms.add_mesh(pymeshlab.Mesh(vertex_matrix=pts, v_normals_matrix=np.asarray(cloud.normals, np.float64),
+                               v_color_matrix=vc))
+    ms.generate_surface_reconstruction_screened_poisson(depth=depth, preclean=True)
+    out = ms.current_mesh()
+    m = _to_trimesh(out.vertex_matrix(), out.face_matrix(), cloud)
+    m = _trim_to_cloud(m, cloud, trim_factor * point_spacing(cloud))
+    return _largest_component(m)
+
+
+def ball_pivoting(cloud: o3d.geometry.PointCloud, radii_factors=(1.0, 2.0, 4.0)) -> trimesh.Trimesh:
+    """Open3D ball pivoting with radii = factors x the median point spacing."""
+    _check(cloud)
+    s = point_spacing(cloud)
+    radii = o3d.utility.DoubleVector([f * s for f in radii_factors])
+    mesh = o3d.geometry.TriangleMesh.create_from_point_cloud_ball_pivoting(cloud, radii)
+    return _to_trimesh(np.asarray(mesh.vertices), np.asarray(mesh.triangles), cloud)
+
+
+def mesh_cloud(cloud: o3d.geometry.PointCloud, method: str = "poisson", **kw) -> trimesh.Trimesh:
+    if method not in METHODS:
+        raise UserError(f"unknown meshing method {method!r}; choose one of {', '.join(METHODS)}")
+    m = {"poisson": poisson, "screened-poisson": screened_poisson, "ball-pivoting": ball_pivoting}[method](cloud, **kw)
+    if len(m.faces) == 0:
+        raise UserError(f"{method} produced an empty mesh from {len(cloud.points)} points")
+    return m
+
+
+def mesh_report(m: trimesh.Trimesh, cloud: o3d.geometry.PointCloud, n: int = 20000) -> dict:
+    """Components, watertightness and the mean distance mesh surface -> cloud (a balloon shows up here)."""
+    pts = np.asarray(cloud.points)
+    diag = float(np.linalg.norm(pts.max(0) - pts.min(0)))
+    samples, _ = trimesh.sample.sample_surface(m, n, seed=0)
+    d, _ = cKDTree(pts).query(samples)
+    return {"vertices": int(len(m.vertices)), "faces": int(len(m.faces)),
+            "components": int(len(m.split(only_watertight=False))), "watertight": bool(m.is_watertight),
+            "surface_to_cloud_mean": float(d.mean()), "surface_to_cloud_mean_rel": float(d.mean() / diag),
+            "diagonal": diag}

@@ -1,0 +1,199 @@
+"""Several real photos of one object -> one cloud (paper 4.3, "Multi-view inputs").
+
+With poses (azimuth / elevation per image, or full world-to-camera matrices)
+the views are back-projected, depth-aligned and fused directly. Without
+them, the first image's 360-degree reconstruction is the reference and every
+other image's own cloud is registered to it: FPFH features + RANSAC
+(global), then coloured ICP (Open3D). A registration whose fitness is below
+``min_fitness`` is refused rather than fused wrongly.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import dataclass
+
+import numpy as np
+import open3d as o3d
+import torch
+
+from nvs.errors import UserError
+from nvs.geometry import intrinsics_from_fov, invert_pose, pose_from_angles
+
+from .fusion import ViewPoints, fuse
+from .reconstruct import ReconOptions, azimuth_order, reconstruct, views_to_points
+
+
+def read_poses(path: str, images: list[str]) -> torch.Tensor:
+    """Poses (V, 4, 4) world-to-camera, in the order of ``images``, from a JSON file.
+
+    Accepted: ``{"views": [{"image": NAME, "azimuth": DEG, "elevation": DEG} | {"image": NAME,
+    "world_to_camera": 4x4}, ...]}`` or the bare list; entries are matched to the
+    images by file name, or taken in order when they have no "image".
+    """
+    try:
+        with open(path) as f:
+            d = json.load(f)
+    except OSError as exc:
+        raise UserError(f"cannot read poses {path}: {exc.strerror}")
+    except ValueError as exc:
+        raise UserError(f"poses file {path} is not valid JSON: {exc}")
+    views = d.get("views") if isinstance(d, dict) else d
+    if not isinstance(views, list) or not all(isinstance(v, dict) for v in views):
+        raise UserError(f"poses file {path}: expected a list of views (or {{'views': [...]}})")
+    if len(views) != len(images):
+        raise UserError(f"poses file {path} has {len(views)} views for {len(images)} images")
+    if all("image" in v for v in views):
+        by_name = {os.path.basename(str(v["image"])): v for v in views}
+        missing = [os.path.basename(p) for p in images if os.path.basename(p) not in by_name]
+        if missing:
+            raise UserError(f"poses file {path} has no entry for {', '.join(missing[:3])}")
+        views = [by_name[os.path.basename(p)] for p in images]
+    out = []
+    for i, v in enumerate(views):
+        if "world_to_camera" in v:
+            T = np.asarray(v["world_to_camera"], dtype=np.float64)
+            if T.shape == (3, 4):
+                T = np.vstack([T, [0, 0, 0, 1]])
+            if T.shape != (4, 4) or not np.isfinite(T).all() or abs(np.linalg.det(T[:3, :3]) - 1) > 1e-3:
+                raise UserError(f"poses file {path}, view {i}: world_to_camera must be a 4x4 rigid transform")
+            out.append(torch.from_numpy(T).float())
+        elif "azimuth" in v:
+            try:
+                a, e = float(v["azimuth"]), float(v.get("elevation", 10.0))
+                dist = float(v.get("distance", 3.0))
+            except (TypeError, ValueError):
+                raise UserError(f"poses file {path}, view {i}: azimuth / elevation must be numbers")
+            if not (np.isfinite([a, e, dist]).all() and -90 < e < 90 and dist > 0):
+                raise UserError(f"poses file {path}, view {i}: elevation must be in (-90, 90), distance > 0")
+            out.append(pose_from_angles(torch.tensor([a]), torch.tensor([e]), dist)[0])
+        else:
+            raise UserError(f"poses file {path}, view {i}: needs 'azimuth' (and 'elevation') or 'world_to_camera'")
+    return torch.stack(out)
+
+
+@dataclass
+class Registration:
+    transform: np.ndarray  # (4, 4) maps the image's assumed-frame cloud onto the reference
+    fitness: float
+    rmse: float
+
+
+def _features(pc: o3d.geometry.PointCloud, voxel: float):
+    pc.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=2.5 * voxel, max_nn=30))
+    return o3d.pipelines.registration.compute_fpfh_feature(
+        pc, o3d.geometry.KDTreeSearchParamHybrid(radius=5 * voxel, max_nn=100))
+
+
+def _yaw(deg: float) -> np.ndarray:
+    a = np.deg2rad(deg)
+    T = np.eye(4)
+    T[:3, :3] = [[np.cos(a), 0, np.sin(a)], [0, 1, 0], [-np.sin(a), 0, np.cos(a)]]
+    return T
+
+
+def _score(s: o3d.geometry.PointCloud, t: o3d.geometry.PointCloud, tree: o3d.geometry.KDTreeFlann, T: np.ndarray,
+           dist: float, colour_tol: float = 0.15) -> float:
+    """Share of source points with a target point within ``dist`` whose colour also agrees (a boxy shape
+    fits a partial view in several places; its colours rarely do)."""
+    P = np.asarray(s.points) @ T[:3, :3].T + T[:3, 3]
+    cs, ct = np.asarray(s.colors), np.asarray(t.colors)
+    tp = np.asarray(t.points)
+    good = 0
+    for k, p in enumerate(P):
+        n, idx, _ = tree.search_knn_vector_3d(p, 1)
+        if n and np.sum((tp[idx[0]] - p) ** 2) <= dist * dist and                 (not len(cs) or np.abs(ct[idx[0]] - cs[k]).max() <= colour_tol):
+            good += 1
+    return good / max(len(P), 1)
+
+
+def register(source: o3d.geometry.PointCloud, target: o3d.geometry.PointCloud, voxel: float = 0.05,
+             seed: int = 0, yaw_step: float = 15.0) -> Registration:
+    """Rigid transform source -> target.
+
+    Candidates: FPFH + RANSAC (global), and turns about the vertical axis
+    every ``yaw_step`` degrees (photos are upright, so the unknown is mostly
+    the azimuth); each is refined by point-to-plane ICP and scored by
+    geometric + colour agreement; the best is refined by coloured ICP.
+    Fitness is the share of source points within 2 voxels of the target.
+    """
+    reg = o3d.pipelines.registration
+    o3d.utility.random.seed(seed)
+    s, t = source.voxel_down_sample(voxel), target.voxel_down_sample(voxel)
+    if len(s.points) < 10 or len(t.points) < 10:
+        return Registration(np.eye(4), 0.0, float("inf"))
+    fs, ft = _features(s, voxel), _features(t, voxel)
+    glob = reg.registration_ransac_based_on_feature_matching(
+        s, t, fs, ft, True, 1.5 * voxel, reg.TransformationEstimationPointToPoint(False), 3,
+        [reg.CorrespondenceCheckerBasedOnEdgeLength(0.9), reg.CorrespondenceCheckerBasedOnDistance(1.5 * voxel)],
+        reg.RANSACConvergenceCriteria(100000, 0.999))
+    inits = [glob.transformation] + [_yaw(a) for a in np.arange(0, 360, yaw_step)]
+    tree = o3d.geometry.KDTreeFlann(t)
+    best, best_score = np.eye(4), -1.0
+    for T0 in inits:
+        icp = reg.registration_icp(s, t, 2 * voxel, T0, reg.TransformationEstimationPointToPlane(),
+                                   reg.ICPConvergenceCriteria(max_iteration=20))
+        sc = _score(s, t, tree, icp.transformation, 1.5 * voxel)
+        if sc > best_score:
+            best, best_score = icp.transformation, sc
+    fine = voxel / 2
+    s2, t2 = source.voxel_down_sample(fine), target.voxel_down_sample(fine)
+    for pc in (s2, t2):
+        pc.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=2.5 * fine, max_nn=30))
+    try:
+        icp = reg.registration_colored_icp(s2, t2, 2 * fine, best, reg.TransformationEstimationForColoredICP(),
+                                           reg.ICPConvergenceCriteria(max_iteration=50))
+    except RuntimeError:  # no colour or too few correspondences: plain point-to-plane
+        icp = reg.registration_icp(s2, t2, 2 * fine, best, reg.TransformationEstimationPointToPlane())
+    ev = reg.evaluate_registration(s2, t2, 2 * fine, icp.transformation)
+    return Registration(np.asarray(icp.transformation), float(ev.fitness), float(ev.inlier_rmse))
+
+
+@torch.no_grad()
+def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Tensor | None = None,
+                opts: ReconOptions | None = None, min_fitness: float = 0.3, names: list[str] | None = None,
+                ) -> tuple[o3d.geometry.PointCloud, dict]:
+    """Fuse V real views (V, 3, S, S) / (V, 1, S, S). Returns (cloud, info with per-view poses and fitness)."""
+    opts = opts or ReconOptions()
+    V, _, S, _ = rgbs.shape
+    names = names or [f"view {i}" for i in range(V)]
+    K = intrinsics_from_fov(opts.fov, S, S)
+    depth = model.depth(rgbs)["depth"] * masks
+    info = {"views": []}
+    extra = None
+    if poses is None:
+        ref = reconstruct(model, rgbs[0], masks[0], opts)
+        assumed = pose_from_angles(torch.tensor([opts.azimuth]), torch.tensor([opts.elevation]))[0]
+        est = [assumed]
+        info["views"].append({"image": names[0], "fitness": 1.0, "reference": True})
+        for i in range(1, V):
+            single = views_to_points(rgbs[i:i + 1], depth[i:i + 1], masks[i:i + 1], K, assumed[None], align=False,
+                                     max_jump=opts.max_jump)[0]
+            pc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(single.points))
+            pc.colors = o3d.utility.Vector3dVector(single.colors)
+            r = register(pc, ref.cloud, voxel=max(4 * opts.voxel, 0.05))
+            info["views"].append({"image": names[i], "fitness": round(r.fitness, 4), "rmse": round(r.rmse, 4)})
+            if r.fitness < min_fitness:
+                raise UserError(f"could not register {names[i]} to {names[0]} (fitness {r.fitness:.2f} < "
+                                f"{min_fitness}); give their poses with --poses")
+            # points x_obj' = M x_obj, so the camera that sees x' where it saw x is T M^-1
+            est.append(assumed @ torch.from_numpy(np.linalg.inv(r.transform)).float())
+        poses = torch.stack(est)
+        extra = ref.points
+    order = azimuth_order(*_angles(poses))
+    vp, _, _ = views_to_points(rgbs, depth, masks, K, poses, order, align=opts.align, max_jump=opts.max_jump)
+    if extra is not None:
+        gen = extra.view != 0  # the reference's generated views fill what no photo saw
+        vp = ViewPoints(np.concatenate([vp.points, extra.points[gen]]), np.concatenate([vp.colors, extra.colors[gen]]),
+                        np.concatenate([vp.view, extra.view[gen] + V]), np.concatenate([vp.centres, extra.centres]))
+    info["poses"] = poses.tolist()
+    return fuse(vp, voxel=opts.voxel), info
+
+
+def _angles(poses: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """Azimuth / elevation (degrees) of the camera centres of (V, 4, 4) poses."""
+    c = invert_pose(poses)[:, :3, 3]
+    az = torch.rad2deg(torch.atan2(c[:, 0], c[:, 2]))
+    el = torch.rad2deg(torch.atan2(c[:, 1], c[:, [0, 2]].norm(dim=1)))
+    return az, el

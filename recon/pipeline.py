@@ -1,0 +1,104 @@
+"""File-level jobs behind the CLI: image(s) in, output folder out."""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+
+import numpy as np
+import torch
+
+from nvs.errors import UserError
+from nvs.export import atomic_save_image
+
+from .export import save_cloud, save_mesh
+from .inputs import load_image
+from .mesh import mesh_cloud, mesh_report
+from .outputs import staged_dir
+from .preview import cloud_preview, contact_sheet, to_pil
+from .reconstruct import ReconOptions, reconstruct
+
+IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".webp", ".tif", ".tiff", ".bmp", ".gif")
+
+
+def list_images(paths: list[str]) -> list[str]:
+    """Expand folders into their image files (sorted); files are kept as given."""
+    out = []
+    for p in paths:
+        if os.path.isdir(p):
+            found = sorted(os.path.join(p, n) for n in os.listdir(p)
+                           if n.lower().endswith(IMAGE_SUFFIXES) and not n.startswith("."))
+            if not found:
+                raise UserError(f"no images in folder {p}")
+            out += found
+        else:
+            out.append(p)
+    if not out:
+        raise UserError("no input images")
+    return out
+
+
+def write_reconstruction(model, image: str, out_dir: str, opts: ReconOptions, mesh: str | None = None,
+                         fmt: str = "ply", weights: str = "", mask: str | None = None) -> dict:
+    """Run ``reconstruct`` on one image file and write OUT_DIR/{cloud.ply, views.png, preview.png,
+    recon.json[, mesh.FMT]}. Returns the summary (timings, points, mesh report)."""
+    t0 = time.perf_counter()
+    inp = load_image(image, model.cfg.image_size, mask)
+    r = reconstruct(model, inp.rgb, inp.mask, opts)
+    pts, cols = np.asarray(r.cloud.points), np.asarray(r.cloud.colors)
+    if len(pts) < 10:
+        raise UserError(f"{image}: the reconstruction has only {len(pts)} points (is the object visible?)")
+    summary = {"image": os.path.abspath(image), "weights": weights, "points": int(len(pts)),
+               "views": int(len(r.orbit.images)), "options": {k: (list(v) if isinstance(v, tuple) else v)
+                                                              for k, v in opts.__dict__.items()},
+               "alignment": r.alignment, "frame": "object frame of docs/camera.md (y up, input camera at "
+                                                   f"azimuth {opts.azimuth:g}, elevation {opts.elevation:g}, distance 3)"}
+    with staged_dir(out_dir) as st:
+        save_cloud(r.cloud, os.path.join(st, "cloud.ply"))
+        labels = [f"{'input' if i == 0 else ''} {a:.0f}/{e:.0f}".strip() for i, (a, e) in
+                  enumerate(zip(r.orbit.azimuths.tolist(), r.orbit.elevations.tolist()))]
+        contact_sheet(r.orbit.images, labels).save(os.path.join(st, "views.png"))
+        contact_sheet(r.orbit.coarse, labels).save(os.path.join(st, "coarse.png"))
+        to_pil(inp.mask.expand(3, -1, -1)).save(os.path.join(st, "mask.png"))
+        cloud_preview(pts, cols).save(os.path.join(st, "preview.png"))
+        if mesh:
+            tm = time.perf_counter()
+            m = mesh_cloud(r.cloud, mesh)
+            save_mesh(m, os.path.join(st, f"mesh.{fmt}"))
+            summary["mesh"] = {"method": mesh, "file": f"mesh.{fmt}", "seconds": round(time.perf_counter() - tm, 3),
+                               **mesh_report(m, r.cloud)}
+        summary["timings"] = {k: round(v, 4) for k, v in r.timings.items()}
+        summary["seconds"] = round(time.perf_counter() - t0, 3)
+        with open(os.path.join(st, "recon.json"), "w") as f:
+            json.dump(summary, f, indent=1)
+    return summary
+
+
+def write_novel_view(model, image: str, out: str, azimuth: float, elevation: float | None, opts: ReconOptions,
+                     coarse: str | None = None, mask: str | None = None) -> dict:
+    """One novel view: the camera turned by ``azimuth`` degrees about the vertical axis from the input's,
+    at ``elevation`` (default the input's). Writes OUT (and the coarse view if asked)."""
+    from nvs.geometry import intrinsics_from_fov, pose_from_angles, relative_transform
+
+    el = opts.elevation if elevation is None else elevation
+    if not -89 <= el <= 89:
+        raise UserError(f"--elevation must be in -89..89, got {el}")
+    inp = load_image(image, model.cfg.image_size, mask)
+    S = model.cfg.image_size
+    K = intrinsics_from_fov(opts.fov, S, S)
+    Ts = pose_from_angles(torch.tensor([opts.azimuth]), torch.tensor([opts.elevation]))
+    Tt = pose_from_angles(torch.tensor([opts.azimuth + azimuth]), torch.tensor([el]))
+    theta = relative_transform(Ts, Tt)
+    sym = model.cfg.symmetry
+    model.cfg.symmetry = sym and opts.symmetry
+    try:
+        with torch.no_grad():
+            o = model(inp.rgb[None], inp.mask[None], K, theta, Ts)
+    finally:
+        model.cfg.symmetry = sym
+    atomic_save_image(to_pil(o["output"][0]), out)
+    if coarse:
+        cm = o["coarse_mask"][0]
+        atomic_save_image(to_pil(o["coarse"][0] * cm + (1 - cm)), coarse)
+    return {"output": out, "coarse": coarse}

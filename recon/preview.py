@@ -1,0 +1,77 @@
+"""Pictures without a display: point clouds splatted from a few cameras, contact sheets of views."""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+from PIL import Image, ImageDraw
+
+from nvs.geometry import intrinsics_from_fov, pose_from_angles, splat, transform_points
+
+
+def render_cloud(points: np.ndarray, colors: np.ndarray, azimuths, elevations, size: int = 192,
+                 fov_deg: float = 40.0, distance: float = 3.0, point_px: int = 3) -> torch.Tensor:
+    """Z-buffered splat of a coloured cloud (N, 3) from cameras on the viewing sphere, on white.
+
+    Each point covers a ``point_px`` x ``point_px`` footprint (nearest depth wins),
+    so a cloud from 64 px views still reads as a surface at 192 px.
+    Returns (V, 3, size, size) in 0..1.
+    """
+    az = torch.as_tensor(azimuths, dtype=torch.float32).reshape(-1)
+    el = torch.as_tensor(elevations, dtype=torch.float32).reshape(-1).expand_as(az)
+    T = pose_from_angles(az, el, distance)
+    K = intrinsics_from_fov(fov_deg, size, size)
+    V = len(az)
+    if len(points) == 0:
+        return torch.ones(V, 3, size, size)
+    P = torch.from_numpy(np.asarray(points, np.float32))[None].expand(V, -1, -1)
+    C = torch.from_numpy(np.asarray(colors, np.float32))[None].expand(V, -1, -1)
+    pc = transform_points(T, P)
+    offs = [(dx, dy) for dx in range(point_px) for dy in range(point_px)]
+    shift = torch.tensor(offs, dtype=torch.float32) - (point_px - 1) / 2
+    # replicate each point at sub-footprint offsets in the image plane (offset scaled by depth / f)
+    z = pc[..., 2:3]
+    rep = []
+    for dx, dy in shift.tolist():
+        q = pc.clone()
+        q[..., 0] = q[..., 0] + dx * z[..., 0] / K[0, 0]
+        q[..., 1] = q[..., 1] + dy * z[..., 0] / K[1, 1]
+        rep.append(q)
+    pts = torch.cat(rep, 1)
+    cols = C.repeat(1, len(offs), 1)
+    s = splat(pts, cols, K, size, size)
+    return s.image * s.mask + (1 - s.mask)
+
+
+def to_pil(img: torch.Tensor) -> Image.Image:
+    """(3, H, W) 0..1 -> PIL RGB."""
+    return Image.fromarray(np.round(img.clamp(0, 1).permute(1, 2, 0).numpy() * 255).astype(np.uint8))
+
+
+def contact_sheet(images: torch.Tensor, labels: list[str] | None = None, cols: int = 6, scale: int = 2,
+                  highlight: int | None = 0) -> Image.Image:
+    """A grid of (N, 3, H, W) images, enlarged ``scale`` x (nearest), optional labels, the input framed."""
+    N, _, H, W = images.shape
+    if scale != 1:
+        images = F.interpolate(images, scale_factor=scale, mode="nearest")
+    h, w = H * scale, W * scale
+    rows = (N + cols - 1) // cols
+    pad, lab = 4, 12 if labels else 0
+    sheet = Image.new("RGB", (cols * (w + pad) + pad, rows * (h + pad + lab) + pad), (235, 235, 235))
+    draw = ImageDraw.Draw(sheet)
+    for i in range(N):
+        x = pad + (i % cols) * (w + pad)
+        y = pad + (i // cols) * (h + pad + lab)
+        sheet.paste(to_pil(images[i]), (x, y + lab))
+        if labels:
+            draw.text((x + 1, y), labels[i], fill=(40, 40, 40))
+        if highlight is not None and i == highlight:
+            draw.rectangle([x - 2, y + lab - 2, x + w + 1, y + lab + h + 1], outline=(220, 60, 40), width=2)
+    return sheet
+
+
+def cloud_preview(points: np.ndarray, colors: np.ndarray, azimuths=(0, 60, 120, 180, 240, 300),
+                  elevation: float = 20.0, size: int = 192) -> Image.Image:
+    imgs = render_cloud(points, colors, azimuths, [elevation] * len(azimuths), size)
+    return contact_sheet(imgs, [f"az {a:g}" for a in azimuths], cols=len(azimuths), scale=1, highlight=None)

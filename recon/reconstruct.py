@@ -1,0 +1,146 @@
+"""One image -> orbit of generated views -> per-view depth -> aligned, fused point cloud (paper 4.3).
+
+Output frame: the object frame of docs/camera.md (y up, front +z when the
+input azimuth is 0, units such that the object's bounding sphere has radius
+~1, cameras at distance 3). The input camera is ``pose_from_angles(azimuth,
+elevation)``.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import open3d as o3d
+import torch
+
+from nvs.geometry import DEFAULT_FOV_DEG, intrinsics_from_fov, invert_pose, pose_from_angles, transform_points, unproject
+
+from .fusion import ViewPoints, align_depth, cloud_depth, fuse, input_colours, reliable_mask, tsdf_fuse
+from .orbit import Orbit, generate_orbit
+
+
+@dataclass
+class ReconOptions:
+    """Options of ``reconstruct`` (the CLI flags of ``pc4novis reconstruct``)."""
+
+    views: int = 18  # azimuths per orbit elevation
+    elevations: tuple = ()  # orbit elevations in degrees; () = the input's
+    azimuth: float = 0.0  # input camera azimuth in the object frame (its symmetry plane is x = 0)
+    elevation: float = 10.0  # input camera elevation (degrees)
+    fov: float = DEFAULT_FOV_DEG
+    symmetry: bool = True
+    align: bool = True  # scale/shift each view's depth to the cloud built so far
+    fusion: str = "points"  # points | tsdf
+    voxel: float = 0.02  # object units (the object spans ~2)
+    max_jump: float = 0.06  # depth discontinuity threshold for reliable pixels
+    input_only: bool = False  # no orbit: the input view's cloud alone (baseline)
+
+
+@dataclass
+class Reconstruction:
+    cloud: o3d.geometry.PointCloud
+    orbit: Orbit
+    depths: torch.Tensor  # (N, 1, H, W) aligned depth per orbit view
+    points: ViewPoints  # the merged cloud before down-sampling (view 0 = the input)
+    alignment: list = field(default_factory=list)  # per view: {"view", "scale", "shift", "overlap"}
+    timings: dict = field(default_factory=dict)
+
+
+def views_to_points(rgb: torch.Tensor, depth: torch.Tensor, mask: torch.Tensor, K: torch.Tensor, poses: torch.Tensor,
+                    order: list[int] | None = None, align: bool = True, max_jump: float = 0.06,
+                    ) -> tuple[ViewPoints, torch.Tensor, list[dict]]:
+    """Back-project V views into one object-frame cloud, aligning each view's depth to the cloud so far.
+
+    Views are taken in ``order`` (default 0..V-1); the first one anchors the
+    frame and is never moved. Returns (points, aligned depth (V, 1, H, W), alignment log).
+    """
+    V, _, H, W = rgb.shape
+    order = list(range(V)) if order is None else list(order)
+    ok = reliable_mask(depth, mask, max_jump)[:, 0]
+    cam_pts = unproject(depth, K)  # (V, H, W, 3)
+    world = invert_pose(poses)
+    pts, cols, ids, log = [], [], [], []
+    aligned = depth.clone()
+    current = torch.zeros(0, 3)
+    for k, v in enumerate(order):
+        s, b, n = 1.0, 0.0, 0
+        if align and k > 0:
+            ref = cloud_depth(current, poses[v], K, H, W)
+            s, b, n = align_depth(depth[v, 0], ok[v].float(), ref)
+        d = depth[v] * s + b * (depth[v] > 0)
+        aligned[v] = d
+        P = transform_points(world[v][None], unproject(d[None], K))[0] if (s, b) != (1.0, 0.0) else \
+            transform_points(world[v][None], cam_pts[v][None])[0]
+        sel = ok[v]
+        p = P[sel]
+        pts.append(p)
+        cols.append(rgb[v].permute(1, 2, 0)[sel])
+        ids.append(torch.full((len(p),), v, dtype=torch.long))
+        current = torch.cat([current, p.float()])
+        log.append({"view": int(v), "scale": round(s, 4), "shift": round(b, 4), "overlap": int(n)})
+    vp = ViewPoints(torch.cat(pts).double().numpy(), torch.cat(cols).double().numpy().clip(0, 1),
+                    torch.cat(ids).numpy(), world[:, :3, 3].double().numpy())
+    return vp, aligned, log
+
+
+def azimuth_order(azimuths: torch.Tensor, elevations: torch.Tensor) -> list[int]:
+    """View 0 first, then by angular distance from it (so each view overlaps the cloud built so far)."""
+    da = ((azimuths - azimuths[0] + 180) % 360 - 180).abs()
+    de = (elevations - elevations[0]).abs()
+    return [0] + [int(i) for i in torch.argsort(da + 0.5 * de + 1e-3 * torch.arange(len(da)))[1:]] \
+        if len(da) > 1 else [0]
+
+
+@torch.no_grad()
+def reconstruct(model, rgb: torch.Tensor, mask: torch.Tensor, opts: ReconOptions | None = None) -> Reconstruction:
+    """The full single-image pipeline.
+
+    Args:
+        model: trained NVSModel (eval); rgb (3, S, S) on white; mask (1, S, S), S = model resolution.
+    """
+    opts = opts or ReconOptions()
+    t = {}
+    t0 = time.perf_counter()
+    if opts.input_only:
+        S = rgb.shape[-1]
+        K = intrinsics_from_fov(opts.fov, S, S)
+        pose = pose_from_angles(torch.tensor([opts.azimuth]), torch.tensor([opts.elevation]))
+        img = (rgb * mask + (1 - mask))[None]
+        orbit = Orbit(img, mask[None], img, mask[None], pose, torch.tensor([opts.azimuth]),
+                      torch.tensor([opts.elevation]), K, torch.zeros(1, dtype=torch.bool))
+    else:
+        orbit = generate_orbit(model, rgb, mask, views=opts.views, elevations=opts.elevations or None,
+                               src_azimuth=opts.azimuth, src_elevation=opts.elevation, fov_deg=opts.fov,
+                               symmetry=opts.symmetry)
+    t["orbit"] = time.perf_counter() - t0
+    t1 = time.perf_counter()
+    dev = next(model.parameters()).device
+    depth = torch.cat([model.depth(orbit.images[i:i + 36].to(dev))["depth"].cpu()
+                       for i in range(0, len(orbit.images), 36)]) * orbit.masks
+    t["depth"] = time.perf_counter() - t1
+    t2 = time.perf_counter()
+    order = azimuth_order(orbit.azimuths, orbit.elevations)
+    vp, aligned, log = views_to_points(orbit.images, depth, orbit.masks, orbit.K, orbit.poses, order,
+                                       align=opts.align, max_jump=opts.max_jump)
+    # the input's real pixels colour every point it sees
+    gen = vp.view != 0
+    if gen.any():
+        cols, _ = input_colours(vp.points[gen], vp.colors[gen], orbit.images[0], aligned[0], orbit.masks[0],
+                                orbit.K, orbit.poses[0])
+        vp.colors[gen] = cols
+    t["backproject"] = time.perf_counter() - t2
+    t3 = time.perf_counter()
+    if opts.fusion == "tsdf":
+        cloud = tsdf_fuse(orbit.images, aligned, orbit.masks, orbit.K, orbit.poses, voxel=opts.voxel)
+        cloud.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=3 * opts.voxel, max_nn=30))
+        cloud.orient_normals_towards_camera_location(np.zeros(3))
+        cloud.normals = o3d.utility.Vector3dVector(-np.asarray(cloud.normals))  # outwards: away from the centre
+    elif opts.fusion == "points":
+        cloud = fuse(vp, voxel=opts.voxel)
+    else:
+        raise ValueError(f"unknown fusion {opts.fusion!r} (points | tsdf)")
+    t["fusion"] = time.perf_counter() - t3
+    t["total"] = time.perf_counter() - t0
+    return Reconstruction(cloud=cloud, orbit=orbit, depths=aligned, points=vp, alignment=log, timings=t)

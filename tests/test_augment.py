@@ -1,0 +1,61 @@
+"""Augmentations keep the geometry exact: the mirrored pair warps like the mirror image of the pair."""
+
+import torch
+
+from conftest import render_pair
+from nvs.data.augment import augment_batch, hue_rotate, mirror_pair
+from nvs.geometry import coarse_view, mirror_transform, reflection_matrix, relative_transform
+
+
+def _batch(r, s, t):
+    Ts, Tt = r["T"][s:s + 1], r["T"][t:t + 1]
+    return {"src_rgb": r["rgb"][s:s + 1], "tgt_rgb": r["rgb"][t:t + 1], "src_mask": r["mask"][s:s + 1],
+            "tgt_mask": r["mask"][t:t + 1], "src_depth": r["depth"][s:s + 1], "tgt_depth": r["depth"][t:t + 1],
+            "theta": relative_transform(Ts, Tt), "src_pose": Ts, "tgt_pose": Tt, "K": r["K"]}
+
+
+def _coarse(b):
+    mirror = mirror_transform(b["src_pose"], reflection_matrix())
+    return coarse_view(b["src_rgb"], b["src_depth"] * b["src_mask"], b["K"], b["theta"], b["src_mask"], mirror=mirror)
+
+
+def test_mirrored_pair_is_the_mirror_image_of_the_pair(chair_mesh):
+    r = render_pair(chair_mesh, [30.0, 100.0], [10.0, 20.0], size=96)
+    b = _batch(r, 0, 1)
+    m = mirror_pair(b, torch.tensor([True]))
+    # poses stay proper rotations and theta stays their relative transform
+    assert torch.allclose(torch.linalg.det(m["src_pose"][:, :3, :3]), torch.ones(1), atol=1e-5)
+    assert torch.allclose(m["theta"], relative_transform(m["src_pose"], m["tgt_pose"]), atol=1e-5)
+    a, f = _coarse(b), _coarse(m)
+    both = a.mask.flip(-1).bool() & f.mask.bool()
+    union = a.mask.flip(-1).bool() | f.mask.bool()
+    assert both.sum() / union.sum() > 0.97  # ties in the z-buffer may round either way
+    diff = (a.image.flip(-1) - f.image).abs().amax(1, keepdim=True)[both]
+    assert (diff < 0.02).float().mean() > 0.97
+    # the mirrored coarse view reproduces the mirrored target where points land
+    err = (f.image - m["tgt_rgb"]).abs().amax(1, keepdim=True)[f.mask.bool() & (m["tgt_mask"] > 0)]
+    assert (err < 0.1).float().mean() > 0.8
+
+
+def test_hue_rotation_keeps_greys_and_is_periodic():
+    g = torch.Generator().manual_seed(0)
+    x = torch.rand(2, 3, 8, 8, generator=g) * 0.8 + 0.1
+    grey = torch.full((2, 3, 4, 4), 0.7)
+    assert torch.allclose(hue_rotate(grey, torch.tensor([50.0, -120.0])), grey, atol=1e-5)
+    assert torch.allclose(hue_rotate(x, torch.tensor([360.0, 0.0])), x, atol=1e-4)
+    y = hue_rotate(x, torch.tensor([90.0, 90.0]))
+    assert (y - x).abs().mean() > 0.02
+    # luma is kept (before clamping)
+    w = torch.tensor([0.299, 0.587, 0.114]).view(1, 3, 1, 1)
+    inside = ((y > 0) & (y < 1)).all(1)
+    assert torch.allclose((y * w).sum(1)[inside], (x * w).sum(1)[inside], atol=1e-4)
+
+
+def test_augment_batch_is_seeded():
+    b = {"src_rgb": torch.rand(4, 3, 8, 8), "tgt_rgb": torch.rand(4, 3, 8, 8), "src_mask": torch.ones(4, 1, 8, 8),
+         "tgt_mask": torch.ones(4, 1, 8, 8), "theta": torch.eye(4).repeat(4, 1, 1),
+         "src_pose": torch.eye(4).repeat(4, 1, 1), "tgt_pose": torch.eye(4).repeat(4, 1, 1)}
+    a1 = augment_batch(b, 0.5, 30.0, torch.Generator().manual_seed(3))
+    a2 = augment_batch(b, 0.5, 30.0, torch.Generator().manual_seed(3))
+    assert all(torch.equal(a1[k], a2[k]) for k in a1)
+    assert not torch.equal(a1["src_rgb"], b["src_rgb"])

@@ -1,0 +1,246 @@
+"""Reconstruction: depth alignment, meshing, registration, the single-image pipeline and its CLIs."""
+
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import torch
+
+from conftest import ROOT, TINY_MODEL, render_pair
+from recon.fusion import align_depth, backproject_views, cloud_depth, fuse, input_colours
+from recon.reconstruct import ReconOptions, azimuth_order, reconstruct, views_to_points
+
+
+@pytest.fixture(scope="module")
+def chair_views(chair_mesh):
+    az = [float(a) for a in range(0, 360, 30)]
+    return render_pair(chair_mesh, az, [10.0] * len(az), size=64), az
+
+
+@pytest.fixture(scope="module")
+def tiny_weights(tmp_path_factory):
+    """A randomly initialised tiny model saved as shipped weights (the pipeline must run with any weights).
+
+    Its depth head is zeroed (a flat depth map), so a random model still yields reliable points."""
+    from nvs.config import model_config_from_dict
+    from nvs.models import NVSModel
+    from nvs.weights import save_weights
+
+    torch.manual_seed(0)
+    cfg = model_config_from_dict({**TINY_MODEL, "image_size": 32})
+    path = str(tmp_path_factory.mktemp("w") / "tiny")
+    model = NVSModel(cfg)
+    with torch.no_grad():
+        model.depth.head.weight.zero_()
+        model.depth.head.bias.zero_()
+    save_weights(model, path, {"data": {}, "training": {}, "metrics": {}})
+    return path + ".safetensors"
+
+
+@pytest.fixture(scope="module")
+def input_png(tmp_path_factory, chair_mesh):
+    from PIL import Image
+
+    v = render_pair(chair_mesh, [40.0], [10.0], size=96)
+    rgba = torch.cat([v["rgb"][0] * v["mask"][0] + (1 - v["mask"][0]), v["mask"][0]]).permute(1, 2, 0).numpy()
+    p = tmp_path_factory.mktemp("img") / "chair.png"
+    Image.fromarray(np.round(rgba * 255).astype(np.uint8)).save(p)
+    return str(p)
+
+
+def test_align_depth_recovers_scale_and_shift(chair_views):
+    v, _ = chair_views
+    d = v["depth"][1, 0]
+    m = v["mask"][1, 0]
+    ref = d.clone()
+    ref[:20] = 0  # partial overlap, as with the cloud built so far
+    s, b, n = align_depth((d - 0.1) / 1.1 * m, m, ref)
+    assert n > 200 and s == pytest.approx(1.1, abs=1e-3) and b == pytest.approx(0.1, abs=2e-3)
+    assert align_depth(d, m, torch.zeros_like(d)) == (1.0, 0.0, 0)
+
+
+def test_views_to_points_undoes_a_depth_error(chair_views):
+    """With one view's depth scaled by 8 %, alignment to the others puts its points back on the surface."""
+    v, az = chair_views
+    bad = v["depth"].clone()
+    bad[3] = bad[3] * 1.08
+    order = azimuth_order(torch.tensor(az), torch.full((len(az),), 10.0))
+    assert order[:3] == [0, 1, 11]
+    good, _, _ = views_to_points(v["rgb"], v["depth"], v["mask"], v["K"], v["T"], order, align=False)
+    raw, _, _ = views_to_points(v["rgb"], bad, v["mask"], v["K"], v["T"], order, align=False)
+    fixed, depth, log = views_to_points(v["rgb"], bad, v["mask"], v["K"], v["T"], order, align=True)
+    from scipy.spatial import cKDTree
+
+    tree = cKDTree(good.points)
+
+    def err(vp):
+        return float(tree.query(vp.points[vp.view == 3])[0].mean())
+
+    entry = next(e for e in log if e["view"] == 3)
+    print(f"view 3 mean error: unaligned {err(raw):.4f}, aligned {err(fixed):.4f}, fit {entry}")
+    assert err(fixed) < 0.3 * err(raw)
+
+
+def test_cloud_depth_and_input_colours(chair_views):
+    v, _ = chair_views
+    vp = backproject_views(v["rgb"][:1], v["depth"][:1], v["mask"][:1], v["K"], v["T"][:1], erode=0)
+    d = cloud_depth(torch.from_numpy(vp.points).float(), v["T"][0], v["K"], 64, 64)
+    hit = (d > 0) & (v["depth"][0, 0] > 0)
+    assert hit.sum() > 0.9 * (vp.points.shape[0]) and (d[hit] - v["depth"][0, 0][hit]).abs().max() < 1e-3
+    cols, seen = input_colours(vp.points, np.zeros_like(vp.colors), v["rgb"][0], v["depth"][0], v["mask"][0],
+                               v["K"], v["T"][0])
+    assert seen.mean() > 0.99 and np.abs(cols[seen] - vp.colors[seen]).max() < 1e-5
+
+
+def test_poisson_mesh_of_the_fused_chair_has_no_balloon(chair_mesh):
+    from recon.mesh import mesh_cloud, mesh_report
+
+    az = [a for a in range(0, 360, 30) for _ in range(2)]
+    v = render_pair(chair_mesh, az, [10.0, 30.0] * 12, size=64)
+    pc = fuse(backproject_views(v["rgb"], v["depth"], v["mask"], v["K"], v["T"]), voxel=0.02)
+    for method in ("poisson", "screened-poisson", "ball-pivoting"):
+        m = mesh_cloud(pc, method)
+        r = mesh_report(m, pc)
+        print(method, {k: (round(x, 4) if isinstance(x, float) else x) for k, x in r.items()})
+        assert r["surface_to_cloud_mean_rel"] < 0.02
+        if method != "ball-pivoting":
+            assert r["components"] == 1
+        assert m.visual.vertex_colors.shape == (len(m.vertices), 4)
+
+
+def test_register_recovers_a_known_rotation(car_mesh):
+    import open3d as o3d
+
+    from recon.multiview import register
+
+    az = [float(a) for a in range(0, 360, 30)]
+    v = render_pair(car_mesh, az, [15.0] * len(az), size=64)
+    full = fuse(backproject_views(v["rgb"], v["depth"], v["mask"], v["K"], v["T"]), voxel=0.02)
+    one = backproject_views(v["rgb"][1:2], v["depth"][1:2], v["mask"][1:2], v["K"], v["T"][1:2])
+    a = np.deg2rad(25.0)
+    R = np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [-np.sin(a), 0, np.cos(a)]])
+    M = np.eye(4)
+    M[:3, :3], M[:3, 3] = R, [0.1, 0.0, -0.05]
+    src = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(one.points @ R.T + M[:3, 3]))
+    src.colors = o3d.utility.Vector3dVector(one.colors)
+    r = register(src, full)
+    E = r.transform @ M  # should be identity
+    angle = np.rad2deg(np.arccos(np.clip((np.trace(E[:3, :3]) - 1) / 2, -1, 1)))
+    print(f"fitness {r.fitness:.3f}, residual rotation {angle:.2f} deg, translation {np.linalg.norm(E[:3, 3]):.4f}")
+    assert r.fitness > 0.5 and angle < 5 and np.linalg.norm(E[:3, 3]) < 0.05
+
+
+def test_reconstruct_runs_with_any_weights(tiny_weights, chair_views):
+    from nvs.weights import load_model
+    from recon.inputs import load_image
+
+    model, _ = load_model(tiny_weights)
+    v, _ = chair_views
+    rgb = torch.nn.functional.interpolate(v["rgb"][:1], size=32, mode="area")[0]
+    mask = (torch.nn.functional.interpolate(v["mask"][:1], size=32, mode="area")[0] > 0.5).float()
+    r = reconstruct(model, rgb, mask, ReconOptions(views=6, elevations=(10.0, 30.0)))
+    assert r.orbit.images.shape == (12, 3, 32, 32) and r.orbit.masks.shape == (12, 1, 32, 32)
+    assert r.orbit.generated.sum() == 11 and torch.equal(r.orbit.images[0], rgb * mask + (1 - mask))
+    assert len(r.alignment) == 12 and set(r.timings) >= {"orbit", "depth", "fusion", "total"}
+    single = reconstruct(model, rgb, mask, ReconOptions(input_only=True))
+    assert len(single.orbit.images) == 1 and not single.orbit.generated.any()
+    assert torch.equal(single.orbit.images[0], r.orbit.images[0])
+
+
+def _cli(*args, cwd=None):
+    return subprocess.run([sys.executable, "-m", "apps.cli", *args], cwd=cwd or ROOT, capture_output=True, text=True,
+                          timeout=300)
+
+
+def test_cli_reconstruct_mesh_synthesize(tiny_weights, input_png, tmp_path):
+    out = tmp_path / "out"
+    r = _cli("reconstruct", input_png, "-o", str(out), "--weights", tiny_weights, "--views", "6",
+             "--mesh", "poisson", "--format", "glb", "--input-azimuth", "40", "--threads", "1")
+    assert r.returncode == 0, r.stderr
+    assert {"cloud.ply", "views.png", "preview.png", "mesh.glb", "recon.json", "mask.png", "coarse.png"} <= set(os.listdir(out))
+    info = json.load(open(out / "recon.json"))
+    assert info["views"] == 6 and info["points"] >= 10 and info["mesh"]["faces"] > 0
+    import trimesh
+
+    assert len(trimesh.load(out / "mesh.glb", force="mesh").faces) == info["mesh"]["faces"]
+    r = _cli("mesh", str(out / "cloud.ply"), "-o", str(tmp_path / "m.obj"), "--method", "ball-pivoting")
+    assert r.returncode == 0, r.stderr
+    r = _cli("synthesize", input_png, "--azimuth", "90", "-o", str(tmp_path / "n.png"), "--coarse",
+             str(tmp_path / "c.png"), "--weights", tiny_weights)
+    assert r.returncode == 0, r.stderr
+    from PIL import Image
+
+    assert Image.open(tmp_path / "n.png").size == (32, 32)
+
+
+def test_cli_reconstruct_shards_over_ranks(tiny_weights, input_png, tmp_path):
+    import shutil
+
+    d = tmp_path / "imgs"
+    d.mkdir()
+    for i in range(3):
+        shutil.copy(input_png, d / f"img{i}.png")
+    env = {**os.environ, "RANK": "1", "WORLD_SIZE": "2"}
+    r = subprocess.run([sys.executable, "-m", "apps.cli", "reconstruct", str(d), "-o", str(tmp_path / "o"), "--weights",
+                        tiny_weights, "--views", "4", "--quiet"], cwd=ROOT, capture_output=True, text=True, env=env,
+                       timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert sorted(os.listdir(tmp_path / "o")) == ["img1"] and "1 of 1 reconstructed" in r.stdout
+
+
+@pytest.mark.parametrize("case", ["missing", "empty", "garbage", "white", "poses", "tiny_cloud", "bad_cloud"])
+def test_cli_bad_input_one_line_no_partial_files(case, tiny_weights, input_png, tmp_path):
+    from PIL import Image
+
+    out = tmp_path / "out"
+    w = ["--weights", tiny_weights]
+    if case == "missing":
+        args = ["reconstruct", str(tmp_path / "nope.png"), "-o", str(out), *w]
+    elif case == "empty":
+        (tmp_path / "e.png").write_bytes(b"")
+        args = ["reconstruct", str(tmp_path / "e.png"), "-o", str(out), *w]
+    elif case == "garbage":
+        (tmp_path / "g.png").write_bytes(b"\x89PNG\r\n\x1a\n" + os.urandom(200))
+        args = ["reconstruct", str(tmp_path / "g.png"), "-o", str(out), *w]
+    elif case == "white":
+        Image.new("RGB", (64, 64), "white").save(tmp_path / "w.png")
+        args = ["reconstruct", str(tmp_path / "w.png"), "-o", str(out), *w]
+    elif case == "poses":
+        (tmp_path / "p.json").write_text(json.dumps({"views": [{"image": "chair.png", "azimuth": 0}]}))
+        args = ["fuse", input_png, input_png, "-o", str(out), "--poses", str(tmp_path / "p.json"), *w]
+    elif case == "tiny_cloud":
+        import open3d as o3d
+
+        pc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(np.random.rand(5, 3)))
+        o3d.io.write_point_cloud(str(tmp_path / "c.ply"), pc)
+        args = ["mesh", str(tmp_path / "c.ply"), "-o", str(out / "m.ply")]
+        out.mkdir()
+    else:
+        (tmp_path / "c.ply").write_text("not a cloud")
+        args = ["mesh", str(tmp_path / "c.ply"), "-o", str(out / "m.ply")]
+        out.mkdir()
+    r = _cli(*args)
+    assert r.returncode == 1, (r.stdout, r.stderr)
+    lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
+    assert len(lines) == 1 and lines[0].startswith("error: ") and "Traceback" not in r.stderr, r.stderr
+    assert not out.exists() or os.listdir(out) == []
+    assert not [p for p in os.listdir(tmp_path) if ".tmp-" in p]
+
+
+def test_read_poses_formats(tmp_path):
+    from nvs.errors import UserError
+    from nvs.geometry import pose_from_angles
+    from recon.multiview import read_poses
+
+    p = tmp_path / "p.json"
+    T = pose_from_angles(torch.tensor([30.0]), torch.tensor([20.0]))[0]
+    p.write_text(json.dumps([{"image": "b.png", "world_to_camera": T.tolist()}, {"image": "a.png", "azimuth": 90}]))
+    P = read_poses(str(p), ["x/a.png", "y/b.png"])
+    assert torch.allclose(P[1], T, atol=1e-6)
+    assert torch.allclose(P[0], pose_from_angles(torch.tensor([90.0]), torch.tensor([10.0]))[0], atol=1e-6)
+    p.write_text(json.dumps([{"image": "a.png", "world_to_camera": [[2, 0, 0, 0]] * 4}, {"azimuth": 1}]))
+    with pytest.raises(UserError):
+        read_poses(str(p), ["a.png", "b.png"])
