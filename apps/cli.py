@@ -291,6 +291,21 @@ def cmd_evaluate_recon(a) -> int:
     return 0
 
 
+def cmd_finetune_depth(a) -> int:
+    from nvs.finetune import FinetuneOptions, finetune_depth
+
+    out = a.output if a.output.endswith(".safetensors") else a.output + ".safetensors"
+    if not 0 < abs(a.azimuth_step) <= 180:
+        raise UserError(f"--azimuth-step must be in (0, 180] degrees (negative: clockwise), got {a.azimuth_step}")
+    opts = FinetuneOptions(azimuth_step=a.azimuth_step, elevation=a.elevation, fov=a.fov, steps=a.steps,
+                           batch_size=a.batch_size, lr=a.lr, threads=a.threads or 0)
+    info = finetune_depth(_weights_path(a), a.images_dir, out, opts, progress=not a.quiet,
+                          log=lambda m: print(m, file=sys.stderr))
+    print(f"photometric error on the photos: {info['photometric_before']:.4f} -> {info['photometric_after']:.4f} "
+          f"({info['pairs']} pairs); wrote {out}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="pc4novis", description="Novel views and 3D point clouds from one image.")
     p.add_argument("--version", action="version", version=f"pc4novis {__import__('nvs').__version__}")
@@ -452,6 +467,24 @@ def build_parser() -> argparse.ArgumentParser:
     er.add_argument("--quiet", action="store_true")
     common(er, "--frame-azimuth")
     er.set_defaults(func=cmd_evaluate_recon)
+
+    ft = sub.add_parser("finetune-depth", help="fine-tune only the depth network on unlabelled turntable photos",
+                        epilog="example:\n  pc4novis finetune-depth photos/mug --azimuth-step 20 --elevation 15 "
+                               "-o weights/mug.safetensors\n(consecutive images DEG apart; one object per sub-folder "
+                               "or the folder itself; optional masks in masks/NAME.png)",
+                        formatter_class=argparse.RawDescriptionHelpFormatter)
+    ft.add_argument("images_dir")
+    ft.add_argument("--azimuth-step", type=float, required=True, help="degrees between consecutive images")
+    ft.add_argument("--elevation", type=float, default=10.0)
+    ft.add_argument("--fov", type=float, default=40.0)
+    ft.add_argument("--steps", type=_positive_int, default=300)
+    ft.add_argument("--batch-size", type=_positive_int, default=8)
+    ft.add_argument("--lr", type=float, default=1e-4)
+    ft.add_argument("--weights", default=None, help="start from these weights (default: the shipped model)")
+    ft.add_argument("-o", "--output", required=True, help="new weights (.safetensors, with its .json card)")
+    ft.add_argument("--threads", type=_positive_int, default=None)
+    ft.add_argument("--quiet", action="store_true")
+    ft.set_defaults(func=cmd_finetune_depth)
 
     d = sub.add_parser("data", help="obtain training meshes")
     dsub = d.add_subparsers(dest="source", metavar="SOURCE")

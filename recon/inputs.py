@@ -1,96 +1,313 @@
-"""Input images -> (rgb, mask) tensors at the model's resolution.
+"""Input images -> (rgb, mask) tensors at the model's resolution, framed like the training renders.
 
-The camera of an input image is the training camera (docs/camera.md):
-vertical fov 40 deg, distance 3, looking at the object's centre, azimuth 0
-and elevation ``elevation`` unless told otherwise. The object is assumed to
-be framed as in the renders (the bounding sphere of radius 1 fills the view).
+Reading: PNG, JPEG (EXIF orientation applied), WebP, TIFF, BMP, GIF (first
+frame); 8/16-bit, float, grayscale, palette, CMYK, RGBA; decompression
+bombs and absurd sizes are refused from the header, before decoding.
+
+Foreground: the alpha channel when it has one; else ``--mask``; else
+``remove_background`` (scikit-image).
+
+Framing: the object's box is centred and scaled so that its longer side
+fills ``fill`` of the image (0.73 = the median over the Sweet Home 3D
+training renders), on white, then resized to the model's resolution. The
+crop transform is kept (``InputImage.frame``) so outputs map back to the photo.
+
+The camera of an input is the training camera (docs/camera.md): vertical fov
+40 deg, distance 3, azimuth 0 and elevation 10 unless told otherwise.
 """
 
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass
+import struct
+import warnings
+from dataclasses import dataclass, field
 
 import numpy as np
 import torch
-from PIL import Image, UnidentifiedImageError
+from PIL import Image, ImageOps, ImageSequence, UnidentifiedImageError
 
 from nvs.errors import UserError
 
-MAX_PIXELS = 64_000_000  # refuse decompression bombs early (PIL's own guard warns only)
+MAX_PIXELS = 64_000_000  # 8k x 8k
+MAX_SIDE = 20_000
+MIN_SIDE = 8
+FILL = 0.73
 
 
 @dataclass
 class InputImage:
-    """rgb (3, S, S) 0..1 composited on white; mask (1, S, S) {0, 1}; path; original size (W, H)."""
+    """rgb (3, S, S) 0..1 on white; mask (1, S, S) {0, 1}; the path; the original (W, H);
+    frame: {"scale", "offset"} mapping original pixel (x, y) -> model pixel (scale * x + ox, scale * y + oy);
+    mask_source: "alpha" | "file" | "auto"; notes: anything the user should know (e.g. "first of 12 frames")."""
 
     rgb: torch.Tensor
     mask: torch.Tensor
     path: str
     original_size: tuple[int, int]
+    frame: dict = field(default_factory=dict)
+    mask_source: str = "alpha"
+    notes: list = field(default_factory=list)
 
 
-def read_rgba(path: str) -> np.ndarray:
-    """An image file as float RGBA (H, W, 4) in 0..1; alpha = 1 where the file has none."""
-    if not os.path.isfile(path):
-        raise UserError(f"image not found: {path}")
-    if os.path.getsize(path) == 0:
-        raise UserError(f"image file is empty: {path}")
-    try:
-        with Image.open(path) as im:
-            if im.width * im.height > MAX_PIXELS:
-                raise UserError(f"image {path} is {im.width}x{im.height}, over the {MAX_PIXELS // 1_000_000} MP limit")
-            if im.width < 8 or im.height < 8:
-                raise UserError(f"image {path} is {im.width}x{im.height}; need at least 8x8 pixels")
-            im.load()
-            has_alpha = "A" in im.getbands() or (im.mode == "P" and "transparency" in im.info)
-            arr = np.asarray(im.convert("RGBA" if has_alpha else "RGB"), dtype=np.float32) / 255.0
-    except UserError:
-        raise
-    except (UnidentifiedImageError, OSError, ValueError, SyntaxError, Image.DecompressionBombError) as exc:
-        raise UserError(f"cannot read image {path}: {type(exc).__name__}: {str(exc)[:120]}")
+def _to_float_rgba(im: Image.Image) -> np.ndarray:
+    """Any PIL mode -> float32 RGBA (H, W, 4) in 0..1 (16-bit and float kept at full precision)."""
+    mode = im.mode
+    if mode in ("I;16", "I;16L", "I;16B", "I;16N", "I"):
+        a = np.asarray(im, dtype=np.float64)
+        hi = 65535.0 if mode.startswith("I;16") or a.max() > 255 else 255.0
+        g = (a / hi).astype(np.float32)
+        return np.stack([g, g, g, np.ones_like(g)], -1)
+    if mode == "F":
+        g = np.asarray(im, dtype=np.float32)
+        if not np.isfinite(g).all():
+            raise UserError("the image has NaN or infinite pixel values")
+        lo, hi = float(g.min()), float(g.max())
+        g = (g - lo) / (hi - lo) if hi > lo else np.zeros_like(g)
+        return np.stack([g, g, g, np.ones_like(g)], -1)
+    has_alpha = "A" in im.getbands() or (mode == "P" and "transparency" in im.info) or mode in ("LA", "PA")
+    arr = np.asarray(im.convert("RGBA" if has_alpha else "RGB"), dtype=np.float32) / 255.0
     if arr.shape[-1] == 3:
         arr = np.concatenate([arr, np.ones_like(arr[..., :1])], -1)
     return arr
 
 
-def foreground_mask(rgba: np.ndarray, threshold: float = 0.06) -> np.ndarray:
-    """Alpha if the image has a non-trivial one, else pixels that differ from white (H, W) bool."""
-    a = rgba[..., 3]
-    if (a < 0.5).any():
-        return a >= 0.5
-    return (1.0 - rgba[..., :3]).max(-1) > threshold
+def read_rgba(path: str, notes: list | None = None) -> np.ndarray:
+    """An image file as float RGBA (H, W, 4) in 0..1; alpha = 1 where the file has none."""
+    if not os.path.exists(path):
+        raise UserError(f"image not found: {path}")
+    if os.path.isdir(path):
+        raise UserError(f"{path} is a folder, not an image")
+    if os.path.getsize(path) == 0:
+        raise UserError(f"image file is empty: {path}")
+    notes = notes if notes is not None else []
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", Image.DecompressionBombWarning)
+            with Image.open(path) as im:
+                w, h = im.size
+                if w > MAX_SIDE or h > MAX_SIDE or w * h > MAX_PIXELS:
+                    raise UserError(f"image {path} is {w}x{h}; the limit is {MAX_PIXELS // 1_000_000} MP "
+                                    f"and {MAX_SIDE} px a side")
+                if w < MIN_SIDE or h < MIN_SIDE:
+                    raise UserError(f"image {path} is {w}x{h}; need at least {MIN_SIDE}x{MIN_SIDE} pixels")
+                frames = getattr(im, "n_frames", 1)
+                if frames > 1:
+                    im = next(ImageSequence.Iterator(im))
+                    notes.append(f"{os.path.basename(path)} has {frames} frames; the first is used")
+                im.load()
+                im = ImageOps.exif_transpose(im) or im
+                arr = _to_float_rgba(im)
+    except UserError as exc:
+        msg = str(exc)
+        raise UserError(msg if path in msg else f"{path}: {msg}")
+    except (UnidentifiedImageError, Image.DecompressionBombError, Image.DecompressionBombWarning) as exc:
+        raise UserError(f"cannot read image {path}: {type(exc).__name__}: {str(exc)[:120]}")
+    except (OSError, ValueError, SyntaxError, EOFError, TypeError, KeyError, IndexError, MemoryError,
+            ZeroDivisionError, struct.error) as exc:
+        raise UserError(f"cannot read image {path} (truncated or corrupt?): {type(exc).__name__}: {str(exc)[:120]}")
+    if not np.isfinite(arr).all():
+        raise UserError(f"image {path} has NaN or infinite pixel values")
+    return arr
 
 
-def load_image(path: str, size: int, mask_path: str | None = None) -> InputImage:
-    """Read ``path``, find the object, resize to ``size`` x ``size`` (the image is padded to a square first)."""
-    rgba = read_rgba(path)
+def remove_background(rgb: np.ndarray, threshold: float | None = None, segments: int = 400) -> np.ndarray:
+    """Foreground mask (H, W) bool of an object photographed on a background (scikit-image).
+
+    The background's colours are learnt from the image border (k-means in
+    CIE Lab, a few clusters, so gradients and two-colour textures are
+    covered); each pixel's distance to the nearest border colour (or mix of
+    two border colours: anti-aliased texture edges) is averaged
+    over SLIC superpixels (textures average out, object edges stay); the
+    threshold is Otsu's on that map (at least ``threshold`` Delta-E if given,
+    else 10); then morphological clean-up and the largest connected
+    component; pixels above 0.8 x the threshold that connect to it are added
+    (hysteresis: thin legs are narrower than a superpixel); holes filled.
+    """
+    from scipy import ndimage
+    from skimage import color, filters, measure, morphology, segmentation
+
+    H, W = rgb.shape[:2]
+    lab = color.rgb2lab(np.clip(rgb, 0, 1))
+    b = max(2, min(H, W) // 50)
+    border = np.concatenate([lab[:b].reshape(-1, 3), lab[-b:].reshape(-1, 3), lab[:, :b].reshape(-1, 3),
+                             lab[:, -b:].reshape(-1, 3)])
+    centres = _kmeans(border, k=6)
+    d = _distance_to_colours(lab.reshape(-1, 3), centres).reshape(H, W)
+    seg = segmentation.slic(np.clip(rgb, 0, 1), n_segments=segments, compactness=10, start_label=0, channel_axis=-1)
+    means = ndimage.mean(d, labels=seg, index=np.arange(seg.max() + 1))
+    dseg = np.asarray(means)[seg]
+    try:
+        t = filters.threshold_otsu(dseg)
+    except ValueError:
+        t = 0.0
+    t = max(t, threshold if threshold is not None else 10.0)
+    # strong evidence: superpixels (textures average out); cleaned, its largest component
+    fg = dseg > t
+    r = max(1, min(H, W) // 128)
+    disk = morphology.disk(r).astype(bool)
+    fg = ndimage.binary_closing(ndimage.binary_opening(fg, structure=disk), structure=disk)
+    lbl = measure.label(fg)
+    if lbl.max() == 0:
+        return np.zeros((H, W), bool)
+    sizes = np.bincount(lbl.ravel())
+    sizes[0] = 0
+    fg = lbl == int(sizes.argmax())
+    # weak evidence: single pixels unlike the background, kept where connected to the strong part
+    # (hysteresis; thin legs and straps are narrower than a superpixel)
+    grow = measure.label(fg | (d > 0.8 * t))
+    fg = np.isin(grow, np.unique(grow[fg]))
+    return ndimage.binary_fill_holes(fg)
+
+
+def _distance_to_colours(x: np.ndarray, centres: np.ndarray) -> np.ndarray:
+    """Lab distance (N,) from each colour to the nearest border colour or to a mix of two of them
+    (the segment between two centres: anti-aliased edges of a two-colour texture, gradients)."""
+    d = np.sqrt(((x[:, None, :] - centres[None]) ** 2).sum(-1)).min(-1)
+    for i in range(len(centres)):
+        for j in range(i + 1, len(centres)):
+            a, b = centres[i], centres[j]
+            ab = b - a
+            L = float(ab @ ab)
+            if L <= 1e-9:
+                continue
+            t = np.clip((x - a) @ ab / L, 0, 1)
+            d = np.minimum(d, np.sqrt(((x - a - t[:, None] * ab) ** 2).sum(-1)))
+    return d
+
+
+def _kmeans(x: np.ndarray, k: int = 6, iters: int = 10, seed: int = 0) -> np.ndarray:
+    """Tiny seeded k-means (k-means++ start) for border colours."""
+    rng = np.random.default_rng(seed)
+    if len(x) > 4000:
+        x = x[rng.choice(len(x), 4000, replace=False)]
+    c = [x[rng.integers(len(x))]]
+    for _ in range(1, k):
+        d = np.min([((x - ci) ** 2).sum(1) for ci in c], 0)
+        if d.sum() <= 0:
+            break
+        c.append(x[rng.choice(len(x), p=d / d.sum())])
+    c = np.array(c)
+    for _ in range(iters):
+        lab = ((x[:, None] - c[None]) ** 2).sum(-1).argmin(1)
+        c = np.array([x[lab == j].mean(0) if (lab == j).any() else c[j] for j in range(len(c))])
+    return c
+
+
+def foreground(rgba: np.ndarray, mask_path: str | None = None) -> tuple[np.ndarray, str]:
+    """(mask (H, W) bool, source): the file's alpha, the given mask file, or automatic background removal."""
     H, W = rgba.shape[:2]
     if mask_path:
         m = read_rgba(mask_path)
         if m.shape[:2] != (H, W):
             raise UserError(f"mask {mask_path} is {m.shape[1]}x{m.shape[0]}, the image is {W}x{H}")
-        mask = m[..., :3].mean(-1) * m[..., 3] > 0.5
-    else:
-        mask = foreground_mask(rgba)
-    if mask.sum() < 16:
-        raise UserError(f"no foreground object found in {path} (the image is empty or all background)")
-    rgb = rgba[..., :3] * rgba[..., 3:] + (1 - rgba[..., 3:])
-    rgb = np.where(mask[..., None], rgb, 1.0)
-    # pad to a square around the centre, keeping the framing
-    s = max(H, W)
-    canvas = np.ones((s, s, 3), np.float32)
-    mcanvas = np.zeros((s, s), np.float32)
-    y0, x0 = (s - H) // 2, (s - W) // 2
-    canvas[y0:y0 + H, x0:x0 + W] = rgb
-    mcanvas[y0:y0 + H, x0:x0 + W] = mask
+        return (m[..., :3].mean(-1) * m[..., 3]) > 0.5, "file"
+    a = rgba[..., 3]
+    if (a < 0.5).any() and (a >= 0.5).any():
+        return a >= 0.5, "alpha"
+    return remove_background(rgba[..., :3]), "auto"
+
+
+def frame_object(rgb: np.ndarray, mask: np.ndarray, size: int, fill: float = FILL,
+                 box: tuple[int, int, int, int] | None = None) -> tuple[torch.Tensor, torch.Tensor, dict]:
+    """Centre the mask's box, scale its longer side to ``fill`` x size, paste on white, resize.
+
+    ``box`` (y0, y1, x0, x1) replaces the mask's own box (one frame for a whole sequence).
+    Returns rgb (3, size, size), mask (1, size, size) and the frame transform
+    {"scale", "offset"}: original pixel (x, y) -> (scale * x + offset[0], scale * y + offset[1]).
+    """
+    if box is None:
+        ys, xs = np.nonzero(mask)
+        box = (ys.min(), ys.max() + 1, xs.min(), xs.max() + 1)
+    y0, y1, x0, x1 = box
+    side = max(y1 - y0, x1 - x0)
+    canvas_side = int(np.ceil(side / fill))
+    cy, cx = (y0 + y1) / 2, (x0 + x1) / 2
+    oy, ox = int(round(canvas_side / 2 - cy)), int(round(canvas_side / 2 - cx))
+    canvas = np.ones((canvas_side, canvas_side, 3), np.float32)
+    mcanvas = np.zeros((canvas_side, canvas_side), np.float32)
+    # paste the intersection of the image and the canvas window
+    sy0, sx0 = max(0, -oy), max(0, -ox)
+    sy1, sx1 = min(rgb.shape[0], canvas_side - oy), min(rgb.shape[1], canvas_side - ox)
+    comp = np.where(mask[..., None], rgb, 1.0)
+    canvas[sy0 + oy:sy1 + oy, sx0 + ox:sx1 + ox] = comp[sy0:sy1, sx0:sx1]
+    mcanvas[sy0 + oy:sy1 + oy, sx0 + ox:sx1 + ox] = mask[sy0:sy1, sx0:sx1]
     t = torch.from_numpy(canvas).permute(2, 0, 1)[None]
     m = torch.from_numpy(mcanvas)[None, None]
-    if s != size:
-        t = torch.nn.functional.interpolate(t, size=(size, size), mode="area" if s > size else "bilinear",
-                                            align_corners=None if s > size else False)
-        m = torch.nn.functional.interpolate(m, size=(size, size), mode="area" if s > size else "bilinear",
-                                            align_corners=None if s > size else False)
+    down = canvas_side > size
+    kw = {"mode": "area"} if down else {"mode": "bilinear", "align_corners": False}
+    t = torch.nn.functional.interpolate(t, size=(size, size), **kw)
+    m = torch.nn.functional.interpolate(m, size=(size, size), **kw)
     m = (m > 0.5).float()
     t = t.clamp(0, 1) * m + (1 - m)
-    return InputImage(rgb=t[0], mask=m[0], path=path, original_size=(W, H))
+    s = size / canvas_side
+    return t[0], m[0], {"scale": s, "offset": [ox * s + 0.5 * s - 0.5, oy * s + 0.5 * s - 0.5], "fill": fill}
+
+
+def load_image(path: str, size: int, mask_path: str | None = None, fill: float | None = FILL) -> InputImage:
+    """Read ``path``, find the object, frame it like the training renders, resize to ``size``.
+
+    ``fill=None`` keeps the photo's own framing (padded to a square) -- for
+    inputs that already are renders with the training camera.
+    """
+    notes: list = []
+    rgba = read_rgba(path, notes)
+    H, W = rgba.shape[:2]
+    mask, source = foreground(rgba, mask_path)
+    if mask.sum() < 16:
+        raise UserError(f"no foreground object found in {path} (the image is empty or all background)")
+    if mask.mean() > 0.97:
+        raise UserError(f"{path}: the whole image looks like foreground; give --mask or an image with background")
+    rgb = rgba[..., :3] * rgba[..., 3:] + (1 - rgba[..., 3:]) if source == "alpha" else rgba[..., :3]
+    if fill is None:
+        s = max(H, W)
+        full = np.zeros((s, s), bool)
+        full[(s - H) // 2:(s - H) // 2 + H, (s - W) // 2:(s - W) // 2 + W] = True
+        img = np.ones((s, s, 3), np.float32)
+        msk = np.zeros((s, s), bool)
+        img[full] = rgb.reshape(-1, 3)
+        msk[full] = mask.reshape(-1)
+        t = torch.from_numpy(np.where(msk[..., None], img, 1.0)).permute(2, 0, 1)[None]
+        m = torch.from_numpy(msk.astype(np.float32))[None, None]
+        kw = {"mode": "area"} if s > size else {"mode": "bilinear", "align_corners": False}
+        t = torch.nn.functional.interpolate(t, size=(size, size), **kw)
+        m = (torch.nn.functional.interpolate(m, size=(size, size), **kw) > 0.5).float()
+        rgb_t, mask_t = (t.clamp(0, 1) * m + (1 - m))[0], m[0]
+        sc = size / s
+        frame = {"scale": sc, "offset": [(s - W) // 2 * sc + 0.5 * sc - 0.5, (s - H) // 2 * sc + 0.5 * sc - 0.5],
+                 "fill": None}
+    else:
+        if not 0.2 <= fill <= 1.0:
+            raise UserError(f"--fill must be in 0.2..1, got {fill}")
+        rgb_t, mask_t, frame = frame_object(rgb, mask, size, fill)
+    if mask_t.sum() < 4:
+        raise UserError(f"the object in {path} is too small to see at {size}x{size} pixels")
+    return InputImage(rgb=rgb_t, mask=mask_t, path=path, original_size=(W, H), frame=frame, mask_source=source,
+                      notes=notes)
+
+
+def load_sequence(paths: list[str], size: int, masks: list[str | None] | None = None,
+                  fill: float = FILL) -> list[InputImage]:
+    """Images of one object taken with one camera (a turntable): one frame for all, from the union of
+    their object boxes, so the object keeps its scale from image to image."""
+    masks = masks or [None] * len(paths)
+    data = []
+    for p, mp in zip(paths, masks):
+        rgba = read_rgba(p)
+        m, src = foreground(rgba, mp)
+        if m.sum() < 16:
+            raise UserError(f"no foreground object found in {p}")
+        data.append((rgba, m, src))
+    shapes = {d[0].shape[:2] for d in data}
+    if len(shapes) > 1:
+        raise UserError(f"the images of one sequence must have one size; got {sorted(shapes)}")
+    union = np.any([d[1] for d in data], axis=0)
+    ys, xs = np.nonzero(union)
+    box = (ys.min(), ys.max() + 1, xs.min(), xs.max() + 1)
+    out = []
+    for p, (rgba, m, src) in zip(paths, data):
+        rgb = rgba[..., :3] * rgba[..., 3:] + (1 - rgba[..., 3:]) if src == "alpha" else rgba[..., :3]
+        t, mt, frame = frame_object(rgb, m, size, fill, box)
+        out.append(InputImage(rgb=t, mask=mt, path=p, original_size=(rgba.shape[1], rgba.shape[0]), frame=frame,
+                              mask_source=src))
+    return out

@@ -24,7 +24,7 @@ def chair_views(chair_mesh):
 def tiny_weights(tmp_path_factory):
     """A randomly initialised tiny model saved as shipped weights (the pipeline must run with any weights).
 
-    Its depth head is zeroed (a flat depth map), so a random model still yields reliable points."""
+    Its depth head gives a flat depth map through the object's centre, so a random model still yields reliable points."""
     from nvs.config import model_config_from_dict
     from nvs.models import NVSModel
     from nvs.weights import save_weights
@@ -35,7 +35,7 @@ def tiny_weights(tmp_path_factory):
     model = NVSModel(cfg)
     with torch.no_grad():
         model.depth.head.weight.zero_()
-        model.depth.head.bias.zero_()
+        model.depth.head.bias.fill_(-1.0986)  # sigmoid -> 0.25 -> depth 3, the object's centre
     save_weights(model, path, {"data": {}, "training": {}, "metrics": {}})
     return path + ".safetensors"
 
@@ -244,3 +244,35 @@ def test_read_poses_formats(tmp_path):
     p.write_text(json.dumps([{"image": "a.png", "world_to_camera": [[2, 0, 0, 0]] * 4}, {"azimuth": 1}]))
     with pytest.raises(UserError):
         read_poses(str(p), ["a.png", "b.png"])
+
+
+def test_evaluate_recon_rows(tiny_renders, tiny_weights):
+    from nvs.weights import load_model
+    from recon.evaluate import evaluate_recon, format_recon_table
+
+    model, _ = load_model(tiny_weights)
+    res = evaluate_recon(model, tiny_renders, inputs=(1, 2), objects="all", azimuths=(60.0,), elevation=0.0,
+                         opts=ReconOptions(views=6), progress=False)
+    assert set(res["rows"]) == {"input view", "360 fused", "2 views"}
+    for r in res["rows"].values():
+        assert r["n"] == 2 and 0 <= r["fscore@1%"] <= 1 and r["chamfer_l1"] > 0
+    assert 0 <= res["rows"]["360 fused"]["generated_share@2%"] <= 1
+    assert "360 fused" in format_recon_table(res)
+
+
+def test_fuse_with_poses_and_refused_registration(tiny_weights, input_png, tmp_path):
+    from nvs.errors import UserError
+    from nvs.weights import load_model
+    from recon.inputs import load_image
+    from recon.multiview import fuse_images
+
+    (tmp_path / "p.json").write_text(json.dumps([{"azimuth": 40, "elevation": 10}, {"azimuth": 100, "elevation": 10}]))
+    r = _cli("fuse", input_png, input_png, "-o", str(tmp_path / "f"), "--poses", str(tmp_path / "p.json"),
+             "--weights", tiny_weights)
+    assert r.returncode == 0, r.stderr
+    assert {"cloud.ply", "preview.png", "fuse.json"} <= set(os.listdir(tmp_path / "f"))
+    model, _ = load_model(tiny_weights)
+    inp = load_image(input_png, 32)
+    rgbs, masks = torch.stack([inp.rgb, inp.rgb]), torch.stack([inp.mask, inp.mask])
+    with pytest.raises(UserError, match="could not register"):
+        fuse_images(model, rgbs, masks, None, ReconOptions(views=4), min_fitness=1.01)

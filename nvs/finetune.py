@@ -1,0 +1,181 @@
+"""Fine-tune only the depth network on unlabelled turntable photos (paper 4.4).
+
+Consecutive images of a folder are ``azimuth_step`` degrees apart around the
+object's vertical axis, at one elevation, with the training camera (fov,
+distance 3). Each consecutive pair, both ways, gives a backward-warping
+photometric loss (eq. 11, with the auto-mask and edge-aware smoothness); the
+completion network is not touched. Checkpoints are atomic and a killed run
+resumes where it stopped; the result is written as new safetensors weights
+with a card that records the fine-tuning.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+import time
+from dataclasses import asdict, dataclass
+
+import torch
+
+from . import losses as L
+from .errors import UserError
+from .export import atomic_path
+from .geometry import backward_warp, intrinsics_from_fov, pose_from_angles, relative_transform
+from .weights import load_model, save_weights
+
+IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".webp", ".tif", ".tiff", ".bmp")
+
+
+@dataclass
+class FinetuneOptions:
+    azimuth_step: float = 20.0
+    elevation: float = 10.0
+    fov: float = 40.0
+    steps: int = 300
+    batch_size: int = 8
+    lr: float = 1e-4
+    w_smooth: float = 1e-3
+    alpha: float = 0.85
+    seed: int = 0
+    checkpoint_every: int = 50
+    threads: int = 0
+    wrap: bool | None = None  # is the last image next to the first? default: when the steps cover 360
+
+
+def _sequences(root: str) -> list[list[str]]:
+    """Image sequences: the root's images, or one sequence per sub-folder (one object each)."""
+    def images(d):
+        return sorted(os.path.join(d, n) for n in os.listdir(d)
+                      if n.lower().endswith(IMAGE_SUFFIXES) and not n.startswith(".") and os.path.isfile(os.path.join(d, n)))
+
+    if not os.path.isdir(root):
+        raise UserError(f"image folder not found: {root}")
+    seqs = [images(root)] if images(root) else []
+    for n in sorted(os.listdir(root)):
+        d = os.path.join(root, n)
+        if os.path.isdir(d) and n not in ("masks",) and not n.startswith("."):
+            s = images(d)
+            if s:
+                seqs.append(s)
+    seqs = [s for s in seqs if len(s) >= 2]
+    if not seqs:
+        raise UserError(f"no turntable sequence (2+ images) in {root}")
+    return seqs
+
+
+def _mask_for(path: str) -> str | None:
+    """``masks/NAME.png`` beside the image, if there is one."""
+    d, n = os.path.split(path)
+    for cand in (os.path.join(d, "masks", n), os.path.join(d, "masks", os.path.splitext(n)[0] + ".png")):
+        if os.path.isfile(cand):
+            return cand
+    return None
+
+
+def load_turntables(root: str, size: int, opts: FinetuneOptions, fill: float = 0.73):
+    """Images (N, 3, S, S), masks (N, 1, S, S), and (i, j, azimuth_i, azimuth_j) pairs of consecutive views.
+
+    Each sequence is framed as one (``recon.inputs.load_sequence``) so the object keeps its scale."""
+    from recon.inputs import load_sequence
+
+    rgbs, masks, pairs = [], [], []
+    for seq in _sequences(root):
+        base = len(rgbs)
+        for inp in load_sequence(seq, size, [_mask_for(p) for p in seq], fill):
+            rgbs.append(inp.rgb)
+            masks.append(inp.mask)
+        n = len(seq)
+        wrap = opts.wrap if opts.wrap is not None else abs(n * opts.azimuth_step - 360.0) < 1e-6
+        for k in range(n - 1 + int(wrap and n > 2)):
+            i, j = base + k, base + (k + 1) % n
+            a_i, a_j = k * opts.azimuth_step, (k + 1) * opts.azimuth_step
+            pairs += [(i, j, a_i, a_j), (j, i, a_j, a_i)]
+    return torch.stack(rgbs), torch.stack(masks), pairs
+
+
+def photometric_eval(model, rgbs, masks, pairs, opts: FinetuneOptions) -> float:
+    """Mean photometric error (eq. 11's term, on the object, where the warp is valid) over the pairs."""
+    S = rgbs.shape[-1]
+    K = intrinsics_from_fov(opts.fov, S, S)
+    errs, weights = [], []
+    with torch.no_grad():
+        for k in range(0, len(pairs), 32):
+            idx = pairs[k:k + 32]
+            s = torch.tensor([p[0] for p in idx])
+            t = torch.tensor([p[1] for p in idx])
+            Ts = pose_from_angles(torch.tensor([p[2] for p in idx]), torch.full((len(idx),), opts.elevation))
+            Tt = pose_from_angles(torch.tensor([p[3] for p in idx]), torch.full((len(idx),), opts.elevation))
+            d = model.depth(rgbs[s])["depth"]
+            warped, valid = backward_warp(rgbs[t], d, K, relative_transform(Ts, Tt), masks[t])
+            m = masks[s] * valid
+            pe = L.photometric_error(rgbs[s], warped, opts.alpha)
+            errs.append(float((pe * m).sum()))
+            weights.append(float(m.sum()))
+    return sum(errs) / max(sum(weights), 1.0)
+
+
+def finetune_depth(weights: str, images_dir: str, out: str, opts: FinetuneOptions, progress: bool = True,
+                   log=print) -> dict:
+    """Fine-tune ``weights``' depth network on the turntables under ``images_dir``; write ``out`` (.safetensors)."""
+    from tqdm import tqdm
+
+    if opts.threads:
+        torch.set_num_threads(opts.threads)
+    if opts.steps < 1:
+        raise UserError("--steps must be at least 1")
+    model, card = load_model(weights)
+    S = model.cfg.image_size
+    rgbs, masks, pairs = load_turntables(images_dir, S, opts)
+    K = intrinsics_from_fov(opts.fov, S, S)
+    model.train()
+    params = list(model.depth.parameters())
+    opt = torch.optim.Adam(params, lr=opts.lr)
+    base = out[:-len(".safetensors")] if out.endswith(".safetensors") else out
+    ckpt = base + ".finetune.pt"
+    step = 0
+    if os.path.isfile(ckpt):
+        try:
+            st = torch.load(ckpt, map_location="cpu", weights_only=True)
+            model.depth.load_state_dict(st["depth"])
+            opt.load_state_dict(st["opt"])
+            step = int(st["step"])
+        except Exception as exc:
+            raise UserError(f"cannot resume from {ckpt}: {type(exc).__name__} (delete it to start over)")
+        log(f"resumed fine-tuning from {ckpt} at step {step}")
+    before = photometric_eval(model.eval(), rgbs, masks, pairs, opts)
+    model.depth.train()
+    bar = tqdm(total=opts.steps, initial=step, desc="finetune-depth", disable=not progress, file=sys.stderr)
+    t0 = time.perf_counter()
+    while step < opts.steps:
+        g = torch.Generator().manual_seed(opts.seed * 1_000_003 + step)
+        idx = [pairs[i] for i in torch.randint(len(pairs), (opts.batch_size,), generator=g).tolist()]
+        s = torch.tensor([p[0] for p in idx])
+        t = torch.tensor([p[1] for p in idx])
+        Ts = pose_from_angles(torch.tensor([p[2] for p in idx]), torch.full((len(idx),), opts.elevation))
+        Tt = pose_from_angles(torch.tensor([p[3] for p in idx]), torch.full((len(idx),), opts.elevation))
+        d = model.depth(rgbs[s])["depth"]
+        warped, valid = backward_warp(rgbs[t], d, K, relative_transform(Ts, Tt), masks[t])
+        loss, stats = L.depth_loss(rgbs[s], warped, rgbs[t], d, masks[s] * valid, opts.w_smooth, opts.alpha)
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        opt.step()
+        step += 1
+        bar.update(1)
+        bar.set_postfix(photometric=f"{stats['photometric']:.4f}")
+        if step % opts.checkpoint_every == 0 or step == opts.steps:
+            with atomic_path(ckpt) as tmp:
+                torch.save({"depth": model.depth.state_dict(), "opt": opt.state_dict(), "step": step}, tmp)
+    bar.close()
+    model.eval()
+    after = photometric_eval(model, rgbs, masks, pairs, opts)
+    info = {"from": os.path.abspath(weights), "images": os.path.abspath(images_dir), "pairs": len(pairs),
+            "options": asdict(opts), "photometric_before": before, "photometric_after": after,
+            "seconds": round(time.perf_counter() - t0, 1), "only": "depth network (completion untouched)"}
+    new_card = {k: v for k, v in card.items() if k not in ("format", "model", "sha256", "parameters")}
+    new_card["finetune"] = list(new_card.get("finetune") or []) + [info]
+    save_weights(model, base, new_card)
+    if os.path.isfile(ckpt):
+        os.remove(ckpt)
+    return info

@@ -1,0 +1,117 @@
+"""Input images: every format in, a corpus of malformed files out with one clear line, masks, framing."""
+
+import os
+import signal
+
+import numpy as np
+import pytest
+import torch
+from PIL import Image
+
+from malformed import build_corpus
+from test_recon import input_png, tiny_weights  # noqa: F401  (fixtures)
+
+
+@pytest.fixture(scope="module")
+def corpus(tmp_path_factory):
+    return build_corpus(str(tmp_path_factory.mktemp("corpus")))
+
+
+def test_corpus_is_large_enough(corpus):
+    assert len(corpus) >= 30
+
+
+def test_every_malformed_input_ends_cleanly(corpus, tiny_weights, tmp_path, capsys):  # noqa: F811
+    """Each file: exit 0 with a valid output, or exit 1 with one 'error:' line; never a traceback,
+    a hang (alarm), or a partial file."""
+    from apps.cli import main
+
+    def alarm(*_):
+        raise TimeoutError("input took over 60 s")
+
+    old = signal.signal(signal.SIGALRM, alarm)
+    results = {}
+    try:
+        for name, path in sorted(corpus.items()):
+            out = tmp_path / f"{name}.out.png"
+            signal.alarm(60)
+            try:
+                rc = main(["synthesize", path, "--azimuth", "30", "-o", str(out), "--weights", tiny_weights])
+            finally:
+                signal.alarm(0)
+            err = [ln for ln in capsys.readouterr().err.splitlines() if ln.strip() and not ln.startswith("note:")]
+            results[name] = rc
+            if rc == 0:
+                assert out.is_file() and Image.open(out).size == (32, 32), name
+                assert not err, (name, err)
+            else:
+                assert rc == 1, (name, rc)
+                assert len(err) == 1 and err[0].startswith("error: ") and "Traceback" not in err[0], (name, err)
+                assert not out.exists(), name
+                assert "Error:" not in err[0].split(":", 2)[1] or "cannot read" in err[0], (name, err)
+            assert not [p for p in os.listdir(tmp_path) if p.startswith(".tmp")], name
+    finally:
+        signal.signal(signal.SIGALRM, old)
+    valid = {"gray16.png", "gray8.png", "palette_transparent.png", "rgba_cutout.png", "la.png", "cmyk.jpg",
+             "photo.webp", "photo.bmp", "photo.tiff", "png_named.jpg", "animated.gif", "exif_rotated.jpg",
+             "trailing_garbage.jpg"}
+    ok = {n for n, rc in results.items() if rc == 0}
+    assert valid <= ok and ok - valid <= {"full_frame_object.png"}, ok ^ valid  # noise: either answer is fair
+    print(f"{len(results)} inputs: {len(ok)} valid results, {len(results) - len(ok)} clear errors")
+
+
+def test_exif_orientation_and_16_bit(corpus):
+    from recon.inputs import read_rgba
+
+    a = read_rgba(corpus["exif_rotated.jpg"])
+    b = read_rgba(corpus["png_named.jpg"])
+    assert a.shape == b.shape and np.abs(a - b).mean() < 0.05  # turned back upright
+    g = read_rgba(corpus["gray16.png"])
+    assert g.dtype == np.float32 and 0.0 <= g.min() and g.max() <= 1.0 and len(np.unique(g[..., 0])) > 2
+
+
+def _paste(rgba: np.ndarray, bg: np.ndarray, scale: float, oy: int, ox: int):
+    from skimage.transform import resize
+
+    h = int(rgba.shape[0] * scale)
+    small = resize(rgba, (h, h), order=1, anti_aliasing=True)
+    out = bg.copy()
+    a = small[..., 3:]
+    out[oy:oy + h, ox:ox + h] = small[..., :3] * a + out[oy:oy + h, ox:ox + h] * (1 - a)
+    gt = np.zeros(bg.shape[:2], bool)
+    gt[oy:oy + h, ox:ox + h] = a[..., 0] > 0.5
+    return out, gt
+
+
+def test_background_removal_on_a_coloured_checker(input_png):  # noqa: F811
+    from recon.inputs import remove_background
+
+    rgba = np.asarray(Image.open(input_png).convert("RGBA"), np.float32) / 255
+    yy, xx = np.mgrid[:240, :240]
+    ch = ((yy // 30 + xx // 30) % 2)[..., None]
+    bg = ch * np.array([0.2, 0.5, 0.3]) + (1 - ch) * np.array([0.85, 0.75, 0.3])
+    img, gt = _paste(rgba, bg.astype(np.float32), 2.0, 30, 25)
+    m = remove_background(img)
+    iou = (m & gt).sum() / (m | gt).sum()
+    assert iou > 0.9, iou
+
+
+def test_framing_centres_and_fills(input_png):  # noqa: F811
+    from recon.inputs import load_image
+
+    rgba = np.asarray(Image.open(input_png).convert("RGBA"), np.float32) / 255
+    bg = np.full((200, 300, 3), (0.3, 0.4, 0.8), np.float32)
+    img, gt = _paste(rgba, bg, 0.9, 100, 10)  # off-centre, partly small
+    p = os.path.join(os.path.dirname(input_png), "offcentre.png")
+    Image.fromarray(np.round(img * 255).astype(np.uint8)).save(p)
+    inp = load_image(p, 64)
+    assert inp.mask_source == "auto"
+    ys, xs = np.nonzero(inp.mask[0].numpy())
+    side = max(ys.max() - ys.min() + 1, xs.max() - xs.min() + 1)
+    assert abs(side / 64 - 0.73) < 0.06
+    assert abs((ys.max() + ys.min()) / 2 - 31.5) <= 1.5 and abs((xs.max() + xs.min()) / 2 - 31.5) <= 1.5
+    # the frame transform maps the original box centre to the model image centre
+    gy, gx = np.nonzero(gt)
+    cx, cy = (gx.min() + gx.max() + 1) / 2 - 0.5, (gy.min() + gy.max() + 1) / 2 - 0.5
+    s, (ox, oy) = inp.frame["scale"], inp.frame["offset"]
+    assert abs(s * cx + ox - 31.5) < 1.5 and abs(s * cy + oy - 31.5) < 1.5
