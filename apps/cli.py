@@ -28,6 +28,16 @@ def _int_list(text: str) -> tuple[float, ...]:
         raise argparse.ArgumentTypeError(f"expected comma-separated numbers, got {text!r}")
 
 
+def _azimuth(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an angle in degrees, got {text!r}")
+    if v != v or abs(v) == float("inf"):
+        raise argparse.ArgumentTypeError(f"expected a finite angle, got {text!r}")
+    return v
+
+
 def _positive_int(text: str) -> int:
     try:
         v = int(text)
@@ -198,7 +208,14 @@ def cmd_reconstruct(a) -> int:
                     disable=a.quiet or not several, file=sys.stderr):
         out = os.path.join(a.output, os.path.splitext(os.path.basename(img))[0]) if several else a.output
         try:
-            s = write_reconstruction(model, img, out, opts, a.mesh, a.format, _weights_path(a), a.mask)
+            s = write_reconstruction(model, img, out, opts, a.mesh, a.format, _weights_path(a), a.mask,
+                                     None if a.keep_framing else a.fill, gif=a.gif)
+            for note in s.get("notes", []):
+                print(f"note: {note}", file=sys.stderr)
+            if s.get("symmetry_estimate") and not a.quiet:
+                e = s["symmetry_estimate"]
+                print(f"note: {os.path.basename(img)}: symmetry plane estimated at input azimuth {e['azimuth']:g} "
+                      f"(score {e['score']:.2f}, margin {e['margin']:.2f}); --input-azimuth sets it", file=sys.stderr)
             rows.append((img, out, s["points"], s["seconds"], s.get("mesh", {}).get("faces", "-"), "ok"))
         except UserError as exc:
             if not several:
@@ -212,6 +229,12 @@ def cmd_reconstruct(a) -> int:
             print(f"{os.path.basename(img)[:40]:40s} {n:7d} {str(faces):>7s} {sec:6.2f}  {st}")
         print(f"{len(rows) - failed} of {len(rows)} reconstructed -> {a.output}" + (f" (rank {rank} of {world})" if world > 1 else ""))
         return 1 if failed else 0
+    if a.open:
+        from recon.export import load_cloud
+        from recon.preview import show
+
+        if not show(load_cloud(os.path.join(a.output, "cloud.ply"))):
+            print("note: no display; --open skipped (see preview.png / turntable.gif)", file=sys.stderr)
     n, sec = rows[0][2], rows[0][3]
     print(f"wrote {a.output}/cloud.ply ({n} points), views.png, preview.png"
           f"{f', mesh.{a.format}' if a.mesh else ''} in {sec:.2f} s")
@@ -306,6 +329,14 @@ def cmd_finetune_depth(a) -> int:
     return 0
 
 
+def cmd_train_azimuth(a) -> int:
+    from nvs.azimuth import train_azimuth
+
+    card = train_azimuth(a.data_dir, a.output, steps=a.steps, threads=a.threads or 0, progress=not a.quiet)
+    print(f"trained on {card['views']} views of {card['train_objects']} objects in {card['seconds']:.0f} s -> {a.output}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="pc4novis", description="Novel views and 3D point clouds from one image.")
     p.add_argument("--version", action="version", version=f"pc4novis {__import__('nvs').__version__}")
@@ -390,10 +421,14 @@ def build_parser() -> argparse.ArgumentParser:
     def common(q, azimuth_flag="--azimuth"):
         q.add_argument("--weights", default=None, help="model .safetensors (default: weights/pc4novis64.safetensors "
                                                        "or $PC4NOVIS_WEIGHTS)")
-        q.add_argument(azimuth_flag, dest="azimuth_in", type=float, default=0.0,
-                       help="input camera azimuth in the object frame, degrees (default 0: the camera faces the object's front; "
-                            "its symmetry plane is x = 0 of this frame)")
-        q.add_argument("--elevation", type=float, default=10.0, help="input camera elevation, degrees (default 10)")
+        if azimuth_flag:
+            q.add_argument(azimuth_flag, dest="azimuth_in", type=_azimuth, default=None,
+                           help="input camera azimuth in the object frame, degrees (the symmetry plane is x = 0 of "
+                                "that frame); default: estimated from the image (symmetry-plane search)")
+        else:
+            q.set_defaults(azimuth_in=None)
+        q.add_argument("--elevation", type=float, default=10.0,
+                       help="input camera elevation, degrees (default 10; evaluate-recon: the input views' elevation)")
         q.add_argument("--fov", type=float, default=40.0, help="input camera vertical field of view (default 40)")
         q.add_argument("--no-symmetry", action="store_true", help="do not mirror the cloud across the symmetry plane")
         q.add_argument("--threads", type=_positive_int, default=None, help="torch CPU threads")
@@ -416,6 +451,12 @@ def build_parser() -> argparse.ArgumentParser:
     rc.add_argument("--voxel", type=float, default=0.02, help="fusion voxel size in object units (default 0.02)")
     rc.add_argument("--no-align", action="store_true", help="do not align each view's depth to the cloud so far")
     rc.add_argument("--mask", default=None, help="foreground mask image (white = object) for a single input")
+    rc.add_argument("--fill", type=float, default=0.73,
+                    help="the object's longer side fills this share of the model's image (default 0.73, as the renders)")
+    rc.add_argument("--keep-framing", action="store_true",
+                    help="keep the photo's framing (inputs already taken with the training camera)")
+    rc.add_argument("--gif", action="store_true", help="also write turntable.gif of the fused cloud")
+    rc.add_argument("--open", action="store_true", help="show the cloud in Open3D's viewer (needs a display)")
     rc.add_argument("--quiet", action="store_true")
     common(rc, "--input-azimuth")
     rc.set_defaults(func=cmd_reconstruct)
@@ -465,7 +506,7 @@ def build_parser() -> argparse.ArgumentParser:
                     help="azimuths of the input views per object (default 40,160,280)")
     er.add_argument("--json", default=None)
     er.add_argument("--quiet", action="store_true")
-    common(er, "--frame-azimuth")
+    common(er, None)  # the input azimuths are the renders' own
     er.set_defaults(func=cmd_evaluate_recon)
 
     ft = sub.add_parser("finetune-depth", help="fine-tune only the depth network on unlabelled turntable photos",
@@ -485,6 +526,16 @@ def build_parser() -> argparse.ArgumentParser:
     ft.add_argument("--threads", type=_positive_int, default=None)
     ft.add_argument("--quiet", action="store_true")
     ft.set_defaults(func=cmd_finetune_depth)
+
+    ta = sub.add_parser("train-azimuth", help="train the symmetry-plane prior (azimuth mod 180 from the image)",
+                        epilog="example:\n  pc4novis train-azimuth data/r64-all -o weights/azimuth64.safetensors",
+                        formatter_class=argparse.RawDescriptionHelpFormatter)
+    ta.add_argument("data_dir", help="render folder root (its training split is used)")
+    ta.add_argument("-o", "--output", required=True)
+    ta.add_argument("--steps", type=_positive_int, default=1500)
+    ta.add_argument("--threads", type=_positive_int, default=None)
+    ta.add_argument("--quiet", action="store_true")
+    ta.set_defaults(func=cmd_train_azimuth)
 
     d = sub.add_parser("data", help="obtain training meshes")
     dsub = d.add_subparsers(dest="source", metavar="SOURCE")

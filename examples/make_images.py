@@ -43,6 +43,17 @@ def main() -> None:
         sources[f"{name}.png"] = {"object": oid, "name": e["name"], "licence": e["licence"], "creator": e["creator"],
                                   "source": "Debian sweethome3d-furniture 1.8-1", "azimuth": AZIMUTH,
                                   "elevation": ELEVATION, "fov": 40.0, "distance": 3.0, "held_out": True}
+    # the same renders on non-white backgrounds, as a photo would have them (masks found automatically)
+    sys.path.insert(0, os.path.join(ROOT, "bench"))
+    from bench_photos import background, paste
+
+    rng = np.random.default_rng(7)
+    for name, kind, fmt in (("car", "blobs", "jpg"), ("armchair", "checker", "png")):
+        rgba = np.asarray(Image.open(os.path.join(out_dir, f"{name}.png")).convert("RGBA"), np.float32) / 255
+        img, _ = paste(rgba, background(kind, rng), rng)
+        out = f"{name}_on_{kind}.{fmt}"
+        Image.fromarray(np.round(img * 255).astype(np.uint8)).save(os.path.join(out_dir, out), quality=92)
+        sources[out] = {**sources[f"{name}.png"], "background": kind, "note": "pasted at a random scale and offset"}
     with open(os.path.join(out_dir, "sources.json"), "w") as f:
         json.dump(sources, f, indent=1)
 

@@ -163,8 +163,8 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
     info = {"views": []}
     extra = None
     if poses is None:
-        ref = reconstruct(model, rgbs[0], masks[0], opts)
-        assumed = pose_from_angles(torch.tensor([opts.azimuth]), torch.tensor([opts.elevation]))[0]
+        ref = reconstruct(model, rgbs[0], masks[0], opts)  # estimates the first photo's azimuth if not given
+        assumed = pose_from_angles(torch.tensor([ref.azimuth]), torch.tensor([opts.elevation]))[0]
         est = [assumed]
         info["views"].append({"image": names[0], "fitness": 1.0, "reference": True})
         for i in range(1, V):

@@ -40,11 +40,12 @@ def list_images(paths: list[str]) -> list[str]:
 
 
 def write_reconstruction(model, image: str, out_dir: str, opts: ReconOptions, mesh: str | None = None,
-                         fmt: str = "ply", weights: str = "", mask: str | None = None) -> dict:
-    """Run ``reconstruct`` on one image file and write OUT_DIR/{cloud.ply, views.png, preview.png,
-    recon.json[, mesh.FMT]}. Returns the summary (timings, points, mesh report)."""
+                         fmt: str = "ply", weights: str = "", mask: str | None = None, fill: float | None = 0.73,
+                         gif: bool = False, mesh_glb_cloud: bool = False) -> dict:
+    """Run ``reconstruct`` on one image file and write OUT_DIR/{cloud.ply, views.png, coarse.png, mask.png,
+    preview.png, recon.json[, mesh.FMT][, turntable.gif]}. Returns the summary (timings, points, mesh report)."""
     t0 = time.perf_counter()
-    inp = load_image(image, model.cfg.image_size, mask)
+    inp = load_image(image, model.cfg.image_size, mask, fill=fill)
     r = reconstruct(model, inp.rgb, inp.mask, opts)
     pts, cols = np.asarray(r.cloud.points), np.asarray(r.cloud.colors)
     if len(pts) < 10:
@@ -52,8 +53,10 @@ def write_reconstruction(model, image: str, out_dir: str, opts: ReconOptions, me
     summary = {"image": os.path.abspath(image), "weights": weights, "points": int(len(pts)),
                "views": int(len(r.orbit.images)), "options": {k: (list(v) if isinstance(v, tuple) else v)
                                                               for k, v in opts.__dict__.items()},
-               "alignment": r.alignment, "frame": "object frame of docs/camera.md (y up, input camera at "
-                                                   f"azimuth {opts.azimuth:g}, elevation {opts.elevation:g}, distance 3)"}
+               "alignment": r.alignment, "input_azimuth": r.azimuth, "symmetry_estimate": r.symmetry_estimate,
+               "input_frame": inp.frame, "mask_source": inp.mask_source, "notes": inp.notes,
+               "frame": "object frame of docs/camera.md (y up, input camera at "
+                        f"azimuth {r.azimuth:g}, elevation {opts.elevation:g}, distance 3)"}
     with staged_dir(out_dir) as st:
         save_cloud(r.cloud, os.path.join(st, "cloud.ply"))
         labels = [f"{'input' if i == 0 else ''} {a:.0f}/{e:.0f}".strip() for i, (a, e) in
@@ -62,6 +65,10 @@ def write_reconstruction(model, image: str, out_dir: str, opts: ReconOptions, me
         contact_sheet(r.orbit.coarse, labels).save(os.path.join(st, "coarse.png"))
         to_pil(inp.mask.expand(3, -1, -1)).save(os.path.join(st, "mask.png"))
         cloud_preview(pts, cols).save(os.path.join(st, "preview.png"))
+        if gif:
+            from .preview import turntable_gif
+
+            turntable_gif(pts, cols, os.path.join(st, "turntable.gif"))
         if mesh:
             tm = time.perf_counter()
             m = mesh_cloud(r.cloud, mesh)
@@ -85,6 +92,18 @@ def write_novel_view(model, image: str, out: str, azimuth: float, elevation: flo
     if not -89 <= el <= 89:
         raise UserError(f"--elevation must be in -89..89, got {el}")
     inp = load_image(image, model.cfg.image_size, mask)
+    if opts.azimuth is None:
+        from dataclasses import replace
+
+        from .symmetry import estimate_input_azimuth, prior_azimuth
+        from nvs.geometry import intrinsics_from_fov as _K
+
+        with torch.no_grad():
+            d0 = model.depth(inp.rgb[None])["depth"][0] * inp.mask
+        az = estimate_input_azimuth(d0, inp.mask, _K(opts.fov, model.cfg.image_size, model.cfg.image_size),
+                                    opts.elevation, rgb=inp.rgb, prior=prior_azimuth(inp.rgb))["azimuth"] \
+            if opts.symmetry else 0.0
+        opts = replace(opts, azimuth=az)
     S = model.cfg.image_size
     K = intrinsics_from_fov(opts.fov, S, S)
     Ts = pose_from_angles(torch.tensor([opts.azimuth]), torch.tensor([opts.elevation]))

@@ -75,3 +75,24 @@ def cloud_preview(points: np.ndarray, colors: np.ndarray, azimuths=(0, 60, 120, 
                   elevation: float = 20.0, size: int = 192) -> Image.Image:
     imgs = render_cloud(points, colors, azimuths, [elevation] * len(azimuths), size)
     return contact_sheet(imgs, [f"az {a:g}" for a in azimuths], cols=len(azimuths), scale=1, highlight=None)
+
+
+def turntable_gif(points: np.ndarray, colors: np.ndarray, path: str, frames: int = 36, elevation: float = 20.0,
+                  size: int = 192, ms: int = 80) -> None:
+    """A looping GIF of the cloud turning once about the vertical axis (headless; written by the caller's stage)."""
+    az = np.arange(frames) * 360.0 / frames
+    imgs = render_cloud(points, colors, az, [elevation] * frames, size)
+    pil = [to_pil(i) for i in imgs]
+    pil[0].save(path, save_all=True, append_images=pil[1:], duration=ms, loop=0, optimize=True)
+
+
+def show(cloud) -> bool:
+    """Open Open3D's viewer where a display exists; False (nothing shown) otherwise."""
+    import os
+
+    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        return False
+    import open3d as o3d
+
+    o3d.visualization.draw_geometries([cloud], window_name="pc4novis")
+    return True

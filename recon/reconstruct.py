@@ -27,7 +27,8 @@ class ReconOptions:
 
     views: int = 18  # azimuths per orbit elevation
     elevations: tuple = ()  # orbit elevations in degrees; () = the input's
-    azimuth: float = 0.0  # input camera azimuth in the object frame (its symmetry plane is x = 0)
+    azimuth: float | None = 0.0  # input camera azimuth in the object frame (its symmetry plane is x = 0);
+    # None: estimate it from the input's predicted cloud (recon.symmetry), or 0 without symmetry
     elevation: float = 10.0  # input camera elevation (degrees)
     fov: float = DEFAULT_FOV_DEG
     symmetry: bool = True
@@ -46,6 +47,8 @@ class Reconstruction:
     points: ViewPoints  # the merged cloud before down-sampling (view 0 = the input)
     alignment: list = field(default_factory=list)  # per view: {"view", "scale", "shift", "overlap"}
     timings: dict = field(default_factory=dict)
+    azimuth: float = 0.0  # the input azimuth used (given or estimated)
+    symmetry_estimate: dict | None = None  # {"azimuth", "score", "margin"} when estimated
 
 
 def views_to_points(rgb: torch.Tensor, depth: torch.Tensor, mask: torch.Tensor, K: torch.Tensor, poses: torch.Tensor,
@@ -103,6 +106,22 @@ def reconstruct(model, rgb: torch.Tensor, mask: torch.Tensor, opts: ReconOptions
     opts = opts or ReconOptions()
     t = {}
     t0 = time.perf_counter()
+    estimate = None
+    if opts.azimuth is None:
+        from dataclasses import replace
+
+        from .symmetry import estimate_input_azimuth, prior_azimuth
+
+        if opts.symmetry:
+            S = rgb.shape[-1]
+            d0 = model.depth(rgb[None].to(next(model.parameters()).device))["depth"][0].cpu() * mask
+            img = rgb * mask + (1 - mask)
+            estimate = estimate_input_azimuth(d0, mask, intrinsics_from_fov(opts.fov, S, S), opts.elevation,
+                                              rgb=img, prior=prior_azimuth(img))
+            opts = replace(opts, azimuth=estimate["azimuth"])
+        else:
+            opts = replace(opts, azimuth=0.0)
+        t["symmetry"] = time.perf_counter() - t0
     if opts.input_only:
         S = rgb.shape[-1]
         K = intrinsics_from_fov(opts.fov, S, S)
@@ -143,4 +162,5 @@ def reconstruct(model, rgb: torch.Tensor, mask: torch.Tensor, opts: ReconOptions
         raise ValueError(f"unknown fusion {opts.fusion!r} (points | tsdf)")
     t["fusion"] = time.perf_counter() - t3
     t["total"] = time.perf_counter() - t0
-    return Reconstruction(cloud=cloud, orbit=orbit, depths=aligned, points=vp, alignment=log, timings=t)
+    return Reconstruction(cloud=cloud, orbit=orbit, depths=aligned, points=vp, alignment=log, timings=t,
+                          azimuth=float(opts.azimuth), symmetry_estimate=estimate)

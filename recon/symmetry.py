@@ -6,8 +6,9 @@ camera at ``pose_from_angles(a, elevation)`` the plane is x = 0. For each
 candidate a the visible cloud is mirrored across that plane (in the camera
 frame, ``mirror_transform``) and scored:
 
-  + share of mirrored points within ``tau`` of the cloud (parts that the
-    input sees on both sides, e.g. the front of a car seen at 3/4);
+  + share of mirrored points that land on the visible surface with the colour
+    of their source point (parts that the input sees on both sides, e.g. the
+    front of a car seen at 3/4);
   - share of mirrored points that the input camera would have seen but did
     not: projecting onto background pixels, or in front of the observed
     surface (free-space violations; a mirrored point of a symmetric object
@@ -20,7 +21,8 @@ matter for the symmetry step.
 
 from __future__ import annotations
 
-import numpy as np
+import os
+
 import torch
 
 from nvs.geometry import mirror_transform, pose_from_angles, project, reflection_matrix, transform_points, unproject
@@ -28,54 +30,81 @@ from nvs.geometry import mirror_transform, pose_from_angles, project, reflection
 
 @torch.no_grad()
 def symmetry_scores(depth: torch.Tensor, mask: torch.Tensor, K: torch.Tensor, elevation: float = 10.0,
-                    azimuths: torch.Tensor | None = None, tau: float = 0.04, margin: float = 0.05,
-                    max_points: int = 3000, reliable_source: bool = False) -> tuple[torch.Tensor, torch.Tensor]:
+                    azimuths: torch.Tensor | None = None, rgb: torch.Tensor | None = None, tol: float = 0.3,
+                    colour_tol: float = 0.1, max_points: int = 4000) -> tuple[torch.Tensor, torch.Tensor]:
     """Scores (A,) of candidate input azimuths (A,) (default 0, 2, ..., 178 degrees).
 
+    score = share of mirrored points that land on the visible surface (inside the
+    mask, within ``tol`` of its depth) with the colour of the point they came
+    from (within ``colour_tol``; without ``rgb`` any colour) minus the share that
+    violate free space (outside the image or the mask, or more than ``tol`` in
+    front of the surface). The tolerances are loose because predicted depth is.
+
     Args:
-        depth, mask: (1, H, W) predicted depth and foreground of the input; K (3, 3).
+        depth, mask: (1, H, W) predicted depth and foreground of the input; K (3, 3);
+        rgb: (3, H, W) the input image, optional.
     """
-    from scipy.spatial import cKDTree
-
-    from .fusion import reliable_mask
-
     az = torch.arange(0.0, 180.0, 2.0) if azimuths is None else azimuths.float()
     H, W = depth.shape[-2:]
     fg = (mask[0] > 0.5) & (depth[0] > 0)
-    cam = unproject(depth[None], K)[0]
-    ok = reliable_mask(depth[None], mask[None])[0, 0] if reliable_source else fg
-    P = cam[ok]  # (N, 3) camera frame: the points mirrored
-    target = cam[fg]  # what they may match: every foreground point
+    P = unproject(depth[None], K)[0][fg]  # (N, 3) camera frame
+    C = rgb.permute(1, 2, 0)[fg] if rgb is not None else None
     if len(P) < 20:
         return az, torch.zeros_like(az)
-    g = torch.Generator().manual_seed(0)
     if len(P) > max_points:
-        P = P[torch.randperm(len(P), generator=g)[:max_points]]
+        pick = torch.randperm(len(P), generator=torch.Generator().manual_seed(0))[:max_points]
+        P = P[pick]
+        C = C[pick] if C is not None else None
     T = pose_from_angles(az, torch.full_like(az, float(elevation)))
     S = mirror_transform(T, reflection_matrix())  # (A, 4, 4) camera-frame mirrors
     Q = transform_points(S, P[None].expand(len(az), -1, -1))  # (A, N, 3)
-    tree = cKDTree(target.double().numpy())
-    d, _ = tree.query(Q.reshape(-1, 3).double().numpy())
-    match = torch.from_numpy(d.reshape(len(az), -1) <= tau).float().mean(1)
     uv, z = project(Q, K)
     u, v = uv[..., 0].round().long(), uv[..., 1].round().long()
     inside = (u >= 0) & (u < W) & (v >= 0) & (v < H) & (z > 0)
     uc, vc = u.clamp(0, W - 1), v.clamp(0, H - 1)
     m = mask[0][vc, uc] > 0.5
     dd = depth[0][vc, uc]
-    violate = (~inside) | (~m) | (m & (z < dd - margin))
-    score = match - violate.float().mean(1)
-    return az, score
+    on_surface = inside & m & ((z - dd).abs() < tol)
+    if C is not None:
+        col = rgb[:, vc, uc].permute(1, 2, 0)  # (A, N, 3)
+        on_surface = on_surface & ((col - C[None]).abs().amax(-1) < colour_tol)
+    violate = (~inside) | (~m) | (m & (z < dd - tol))
+    return az, on_surface.float().mean(1) - violate.float().mean(1)
 
 
 def estimate_input_azimuth(depth: torch.Tensor, mask: torch.Tensor, K: torch.Tensor, elevation: float = 10.0,
-                           step: float = 2.0) -> dict:
-    """The best candidate: {"azimuth": degrees in [0, 180), "score", "margin" over the best plane 20+ degrees away}."""
-    az, s = symmetry_scores(depth, mask, K, elevation, torch.arange(0.0, 180.0, step))
-    i = int(torch.argmax(s))
+                           step: float = 2.0, rgb: torch.Tensor | None = None, prior: float | None = None,
+                           window: float = 0.0) -> dict:
+    """The best candidate: {"azimuth": degrees in [0, 180), "score", "margin" over the best plane 20+ degrees
+    away, "prior"}. With ``prior`` (an azimuth from ``nvs.azimuth``) only planes within ``window`` of it
+    are searched; the default window 0 takes the prior as it is (on held-out renders the cloud's
+    refinement made it worse: bench/bench_symmetry.py)."""
+    az, s = symmetry_scores(depth, mask, K, elevation, torch.arange(0.0, 180.0, step), rgb=rgb)
+    dist = torch.tensor([plane_error(float(a), prior) for a in az]) if prior is not None else None
+    if prior is not None and window > 0:
+        s = torch.where(dist <= window, s, torch.full_like(s, float("-inf")))
+    i = int(torch.argmax(s)) if prior is None or window > 0 else int(torch.argmin(dist))
     far = ((az - az[i] + 90) % 180 - 90).abs() >= 20
     second = float(s[far].max()) if far.any() else float("-inf")
-    return {"azimuth": float(az[i]), "score": float(s[i]), "margin": float(s[i]) - second}
+    best = float(az[i]) if prior is None or window > 0 else float(prior % 180.0)
+    return {"azimuth": best, "score": float(s[i]), "margin": float(s[i]) - second, "prior": prior}
+
+
+_PRIOR = {}
+
+
+def prior_azimuth(rgb: torch.Tensor, path: str | None = None) -> float | None:
+    """The image-based azimuth prior (``nvs.azimuth``) from the shipped ``weights/azimuth64.safetensors``
+    (or ``path``); None when no such weights exist or the resolution differs."""
+    from nvs.azimuth import load_azimuth_net, predict_azimuth
+
+    path = path or os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "weights",
+                                "azimuth64.safetensors")
+    if path not in _PRIOR:
+        _PRIOR[path] = load_azimuth_net(path) if os.path.isfile(path) else None
+    if _PRIOR[path] is None or _PRIOR[path][1].get("image_size") != rgb.shape[-1]:
+        return None
+    return predict_azimuth(_PRIOR[path][0], rgb)[0]
 
 
 def plane_error(a: float, b: float) -> float:

@@ -74,3 +74,16 @@ def test_pair_dataset_errors(tmp_path):
         PairDataset(str(tmp_path / "nope"))
     with pytest.raises(UserError):
         PairDataset(str(tmp_path))
+
+
+def test_stratified_split_holds_out_each_class_as_its_own_split():
+    from nvs.data.dataset import split_objects, stratified_split
+
+    classes = {**{f"chair{i}": "chairs" for i in range(20)}, **{f"car{i}": "cars" for i in range(6)}, "lamp": "other"}
+    s = stratified_split(classes, 0.2, seed=3)
+    chairs = split_objects([k for k, c in classes.items() if c == "chairs"], 0.2, 3)
+    cars = split_objects([k for k, c in classes.items() if c == "cars"], 0.2, 3)
+    assert set(chairs["test"]) <= set(s["test"]) and set(cars["test"]) <= set(s["test"])
+    assert set(s["train"]) | set(s["test"]) == set(classes) and not set(s["train"]) & set(s["test"])
+    # two singleton classes are pooled and still give a test object
+    assert len(stratified_split({"a": "x", "b": "y"})["test"]) == 1

@@ -276,3 +276,17 @@ def test_fuse_with_poses_and_refused_registration(tiny_weights, input_png, tmp_p
     rgbs, masks = torch.stack([inp.rgb, inp.rgb]), torch.stack([inp.mask, inp.mask])
     with pytest.raises(UserError, match="could not register"):
         fuse_images(model, rgbs, masks, None, ReconOptions(views=4), min_fitness=1.01)
+
+
+def test_symmetry_plane_from_ground_truth_depth(chair_mesh):
+    from recon.symmetry import estimate_input_azimuth, plane_error
+
+    az = [30.0, 50.0, 140.0, 220.0, 320.0]
+    v = render_pair(chair_mesh, az, [10.0] * len(az), size=64)
+    errs = []
+    for i, a in enumerate(az):
+        e = estimate_input_azimuth(v["depth"][i], v["mask"][i], v["K"], 10.0, rgb=v["rgb"][i])
+        errs.append(plane_error(e["azimuth"], a))
+    print("plane errors", errs)
+    assert sum(err <= 10 for err in errs) >= 4
+    assert plane_error(170.0, -5.0) == 5.0 and plane_error(0.0, 90.0) == 90.0

@@ -73,9 +73,19 @@ def load_split(root: str, test_fraction: float = 0.2, seed: int = 0) -> dict:
     ids = list_render_folders(root)
     if not ids:
         raise UserError(f"no render folders in {root}")
+    return stratified_split(object_classes(root, ids), test_fraction, seed)
+
+
+def stratified_split(classes: dict[str, str], test_fraction: float = 0.2, seed: int = 0) -> dict:
+    """``split_objects`` per class (object id -> class), singleton classes pooled; the union of the parts."""
     groups: dict[str, list[str]] = {}
-    for i, c in object_classes(root, ids).items():
+    for i, c in classes.items():
         groups.setdefault(c, []).append(i)
+    # a class of one object cannot be split: such objects are pooled and split together
+    single = sorted(i for c, v in groups.items() if len(v) < 2 for i in v)
+    groups = {c: v for c, v in groups.items() if len(v) >= 2}
+    if single:
+        groups.setdefault("", []).extend(single)
     train, test = [], []
     for c in sorted(groups):
         part = split_objects(groups[c], test_fraction, seed)

@@ -1,0 +1,166 @@
+"""Real-photo robustness (issue: real photos): automatic masks and reconstruction on pasted renders.
+
+    python bench/bench_photos.py [--weights W] [--views-per-object 3] [--json docs/results/photos.json]
+
+For every held-out chair and car (the test splits of data/r64-chairs and
+data/r64-cars; meshes from data/sh3d-*), renders RGBA views at 256 px
+(azimuths 40, 160, 280; elevation 10) and pastes each on a random
+background (solid colour, linear gradient, two-colour checker, smooth
+colour noise, or a photo-like blur of colour blobs) at a random scale
+(0.45-0.9 of a 320 px canvas) and offset, seeded. Reports:
+  * the automatic mask's IoU with the true mask (share of images >= 0.9);
+  * F-score@2 % of ``reconstruct`` from the pasted image (automatic mask,
+    framing) vs from the clean RGBA render (alpha mask, framing), both
+    against the visible ground-truth surface scaled by the framing factor
+    (the object fills 0.73 of the model's image in both; at distance 3 the
+    cloud is that much larger than the native-framing object);
+  * the symmetry-plane estimate on the clean renders (share within 10 deg).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import time
+
+import numpy as np
+import torch
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, ROOT)
+
+
+def background(kind: str, rng, H=320, W=320) -> np.ndarray:
+    yy, xx = np.mgrid[:H, :W] / max(H, W)
+    c1, c2 = rng.uniform(0, 1, 3), rng.uniform(0, 1, 3)
+    if kind == "solid":
+        return np.broadcast_to(c1, (H, W, 3)).copy()
+    if kind == "gradient":
+        a = rng.uniform(0, 2 * np.pi)
+        t = (np.cos(a) * xx + np.sin(a) * yy)
+        t = (t - t.min()) / (t.max() - t.min())
+        return c1 * (1 - t[..., None]) + c2 * t[..., None]
+    if kind == "checker":
+        n = rng.integers(6, 16)
+        ch = ((np.floor(yy * n) + np.floor(xx * n)) % 2)[..., None]
+        return c1 * ch + c2 * (1 - ch)
+    from scipy.ndimage import gaussian_filter
+
+    noise = rng.uniform(0, 1, (H, W, 3))
+    sigma = 6 if kind == "noise" else 25
+    img = np.stack([gaussian_filter(noise[..., k], sigma) for k in range(3)], -1)
+    img = (img - img.min((0, 1))) / (img.max((0, 1)) - img.min((0, 1)) + 1e-9)
+    return 0.15 + 0.7 * img
+
+
+KINDS = ("solid", "gradient", "checker", "noise", "blobs")
+
+
+def paste(rgba: np.ndarray, bg: np.ndarray, rng) -> tuple[np.ndarray, np.ndarray]:
+    from skimage.transform import resize
+
+    H = bg.shape[0]
+    side = int(rng.uniform(0.45, 0.9) * H)
+    small = resize(rgba, (side, side), order=1, anti_aliasing=True)
+    oy, ox = rng.integers(0, H - side + 1, 2)
+    out = bg.copy()
+    a = small[..., 3:]
+    out[oy:oy + side, ox:ox + side] = small[..., :3] * a + out[oy:oy + side, ox:ox + side] * (1 - a)
+    gt = np.zeros(bg.shape[:2], bool)
+    gt[oy:oy + side, ox:ox + side] = a[..., 0] > 0.5
+    return out.astype(np.float32), gt
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--weights", default=os.path.join(ROOT, "weights", "pc4novis64.safetensors"))
+    p.add_argument("--azimuths", default="40,160,280")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--json", default=None)
+    p.add_argument("--save-examples", default=None, help="folder for a few pasted inputs (PNG)")
+    a = p.parse_args()
+    torch.set_num_threads(a.threads)
+    from PIL import Image
+
+    from nvs.data.dataset import load_split
+    from nvs.data.layout import RenderFolder
+    from nvs.data.mesh import canonicalize, load_mesh
+    from nvs.data.render import Renderer
+    from nvs.geometry import intrinsics_from_fov, pose_from_angles
+    from nvs.weights import load_model
+    from recon.evaluate import ground_truth_points
+    from recon.inputs import load_image, remove_background
+    from recon.metrics import chamfer_fscore
+    from recon.reconstruct import ReconOptions, reconstruct
+    from recon.symmetry import estimate_input_azimuth, plane_error, prior_azimuth
+
+    model, _ = load_model(a.weights)
+    S = model.cfg.image_size
+    rng = np.random.default_rng(a.seed)
+    az_list = [float(x) for x in a.azimuths.split(",")]
+    rows = []
+    tmp = os.path.join(ROOT, "out", "bench_photos")
+    os.makedirs(tmp, exist_ok=True)
+    t0 = time.time()
+    for cls in ("chairs", "cars"):
+        r64, sh = os.path.join(ROOT, f"data/r64-{cls}"), os.path.join(ROOT, f"data/sh3d-{cls}")
+        manifest = {o["id"]: o for o in json.load(open(os.path.join(sh, "manifest.json")))["objects"]}
+        for oid in load_split(r64)["test"]:
+            e = manifest[oid]
+            rot = np.asarray(e["model_rotation"]) if e.get("model_rotation") else None
+            mesh = canonicalize(load_mesh(os.path.join(sh, e["mesh"])), rotation=rot)
+            f = RenderFolder(os.path.join(r64, oid))
+            gt = ground_truth_points(f, sh)
+            K = intrinsics_from_fov(40.0, 256, 256, dtype=torch.float64).numpy()
+            T = pose_from_angles(torch.tensor(az_list, dtype=torch.float64),
+                                 torch.tensor([10.0] * len(az_list), dtype=torch.float64)).numpy()
+            ren = Renderer(mesh).render(T, K, 256, 256, samples=1)
+            for k, az in enumerate(az_list):
+                rgba = np.concatenate([ren["rgb"][k], ren["alpha"][k][..., None]], -1).astype(np.float32)
+                kind = KINDS[len(rows) % len(KINDS)]
+                img, true_mask = paste(rgba, background(kind, rng), rng)
+                m = remove_background(img)
+                iou = float((m & true_mask).sum() / max((m | true_mask).sum(), 1))
+                clean_p = os.path.join(tmp, f"{oid}_{int(az)}_clean.png")
+                paste_p = os.path.join(tmp, f"{oid}_{int(az)}_{kind}.png")
+                Image.fromarray(np.round(rgba * 255).astype(np.uint8)).save(clean_p)
+                Image.fromarray(np.round(img * 255).astype(np.uint8)).save(paste_p)
+                # framing factor: the object's box side at 64 px natively vs after framing (0.73 x S)
+                ys, xs = np.nonzero(ren["hit"][k])
+                native = max(ys.max() - ys.min() + 1, xs.max() - xs.min() + 1) * S / 256
+                scale = 0.73 * S / native
+                res = {"object": oid, "class": cls, "azimuth": az, "background": kind, "mask_iou": iou}
+                for name, path in (("clean", clean_p), ("pasted", paste_p)):
+                    inp = load_image(path, S)
+                    rec = reconstruct(model, inp.rgb, inp.mask, ReconOptions(azimuth=az, elevation=10.0))
+                    res[f"fscore2_{name}"] = chamfer_fscore(np.asarray(rec.cloud.points), gt * scale)["fscore@2%"]
+                    if name == "clean":
+                        with torch.no_grad():
+                            d = model.depth(inp.rgb[None])["depth"][0] * inp.mask
+                        est = estimate_input_azimuth(d, inp.mask, intrinsics_from_fov(40.0, S, S), 10.0, rgb=inp.rgb,
+                                                     prior=prior_azimuth(inp.rgb))
+                        res["plane_error"] = plane_error(est["azimuth"], az)
+                rows.append(res)
+                print(f"[{time.time() - t0:5.0f} s] {oid[:28]:28s} az {az:5.0f} {kind:8s} IoU {iou:.3f}  "
+                      f"F@2% clean {res['fscore2_clean']:.3f} pasted {res['fscore2_pasted']:.3f}  "
+                      f"plane err {res['plane_error']:.0f}", flush=True)
+    ious = np.array([r["mask_iou"] for r in rows])
+    fc = np.array([r["fscore2_clean"] for r in rows])
+    fp = np.array([r["fscore2_pasted"] for r in rows])
+    pe = np.array([r["plane_error"] for r in rows])
+    summary = {"images": len(rows), "mask_iou_median": float(np.median(ious)),
+               "share_iou_ge_0.9": float((ious >= 0.9).mean()), "fscore2_clean_mean": float(fc.mean()),
+               "fscore2_pasted_mean": float(fp.mean()), "fscore2_ratio": float(fp.mean() / max(fc.mean(), 1e-9)),
+               "share_plane_within_10deg": float((pe <= 10).mean()), "plane_error_median": float(np.median(pe))}
+    print(json.dumps(summary, indent=1))
+    if a.json:
+        from nvs.export import atomic_write_json
+
+        atomic_write_json(a.json, {"summary": summary, "rows": rows, "weights": a.weights})
+
+
+if __name__ == "__main__":
+    main()

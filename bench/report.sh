@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# The README's benchmark report (issue: default models), every figure from these commands.
+# Needs the renders: pc4novis data sweethome3d data/sh3d-{chairs,cars,all} --category {chairs,cars,all}
+#                    pc4novis render data/sh3d-X data/r64-X --size 64 --workers 2
+set -euo pipefail
+cd "$(dirname "$0")/.."
+P=.venv/bin/pc4novis
+R=docs/results
+mkdir -p $R
+for W in pc4novis64 pc4novis-cars64 chairs64-cpu; do
+  $P evaluate data/r64-chairs --weights weights/$W.safetensors --max-pairs 30 --json $R/${W}_chairs_same.json --quiet --record
+  $P evaluate data/r64-chairs --weights weights/$W.safetensors --max-pairs 30 --protocol cross-elevation --json $R/${W}_chairs_cross.json --quiet --record
+  $P evaluate data/r64-cars --weights weights/$W.safetensors --max-pairs 150 --json $R/${W}_cars_same.json --quiet --record
+  $P evaluate data/r64-cars --weights weights/$W.safetensors --max-pairs 150 --protocol cross-elevation --json $R/${W}_cars_cross.json --quiet --record
+done
+# paper Table 3: 1, 2, 4, 8 input views
+$P evaluate data/r64-chairs --weights weights/pc4novis64.safetensors --max-pairs 30 --inputs 1,2,4,8 --json $R/table3_chairs.json --quiet --samples $R/samples_chairs.png
+$P evaluate data/r64-cars --weights weights/pc4novis-cars64.safetensors --max-pairs 150 --inputs 1,2,4,8 --json $R/table3_cars.json --quiet --samples $R/samples_cars.png
+# reconstruction (issue: reconstruction): input view alone, 360-degree fused, 2/4/8 real views
+$P evaluate-recon data/r64-chairs --meshes data/sh3d-chairs --inputs 1,2,4,8 --json $R/recon_chairs.json --quiet
+$P evaluate-recon data/r64-cars --meshes data/sh3d-cars --inputs 1,2,4,8 --json $R/recon_cars.json --quiet
+$P evaluate-recon data/r64-cars --meshes data/sh3d-cars --inputs 1,2,4,8 --weights weights/pc4novis-cars64.safetensors --json $R/recon_cars_carsmodel.json --quiet

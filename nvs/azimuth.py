@@ -1,0 +1,146 @@
+"""A small CNN that tells where the symmetry plane is from the image alone (a prior for recon.symmetry).
+
+Why: the plane search over the predicted cloud needs accurate depth; at 64 px
+our depth is rough and the search alone finds the plane for about a third of
+held-out renders. The renders carry the answer for free: each view's azimuth
+in the object frame, whose symmetry plane is x = 0. The network classifies
+the input azimuth modulo 180 degrees (the plane of azimuth a and a + 180 is
+the same) into ``bins`` classes; a left-right flip of the image is the view
+of the mirrored object from azimuth -a, so flips are exact augmentation.
+The estimate is the circular mean (angles doubled) of the top classes.
+
+Trained by ``pc4novis train-azimuth RENDER_ROOT -o weights/azimuth64.safetensors``
+on the training split only; shipped as safetensors with a JSON card.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import sys
+import time
+
+import numpy as np
+import torch
+import torch.nn as nn
+import torch.nn.functional as F
+
+from .errors import UserError
+
+FORMAT = "pc4novis-azimuth/1"
+
+
+class AzimuthNet(nn.Module):
+    """image (B, 3, S, S) in 0..1 -> logits (B, bins) over azimuth mod 180 (bin k = k * 180 / bins degrees)."""
+
+    def __init__(self, bins: int = 9, channels=(16, 32, 64, 128)):
+        super().__init__()
+        self.bins = bins
+        layers, cin = [], 3
+        for c in channels:
+            layers += [nn.Conv2d(cin, c, 3, 2, 1), nn.GroupNorm(4, c), nn.ReLU(inplace=True),
+                       nn.Conv2d(c, c, 3, 1, 1), nn.GroupNorm(4, c), nn.ReLU(inplace=True)]
+            cin = c
+        self.features = nn.Sequential(*layers)
+        self.head = nn.Linear(cin * 4, bins)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        f = self.features(x * 2 - 1)
+        f = F.adaptive_avg_pool2d(f, 2).flatten(1)
+        return self.head(f)
+
+
+def logits_to_azimuth(logits: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """(B, bins) -> (azimuth mod 180 in degrees (B,), confidence = resultant length (B,))."""
+    p = logits.softmax(-1)
+    bins = logits.shape[-1]
+    ang = torch.arange(bins, dtype=p.dtype) * (2 * math.pi / bins)  # doubled angles
+    c, s = (p * ang.cos()).sum(-1), (p * ang.sin()).sum(-1)
+    az = (torch.atan2(s, c) * (180 / math.pi) / 2) % 180
+    return az, torch.sqrt(c * c + s * s)
+
+
+def _label(az: np.ndarray, bins: int) -> np.ndarray:
+    return np.round((az % 180.0) / (180.0 / bins)).astype(np.int64) % bins
+
+
+def train_azimuth(root: str, out: str, steps: int = 1500, batch: int = 64, lr: float = 2e-3, seed: int = 0,
+                  bins: int = 9, threads: int = 0, progress: bool = True) -> dict:
+    """Train on the split's training objects of ``root`` (all views); write ``out`` (.safetensors + .json)."""
+    from safetensors.torch import save_file
+    from tqdm import tqdm
+
+    from .data.dataset import load_split, load_view
+    from .data.layout import RenderFolder
+    from .export import atomic_path, atomic_write_json
+
+    if threads:
+        torch.set_num_threads(threads)
+    split = load_split(root)
+    imgs, labels = [], []
+    for oid in tqdm(split["train"], desc="load renders", disable=not progress, file=sys.stderr):
+        f = RenderFolder(os.path.join(root, oid))
+        for i in range(len(f.azimuths)):
+            imgs.append(load_view(f, i)[0])
+            labels.append(float(f.azimuths[i]))
+    if not imgs:
+        raise UserError(f"no training views in {root}")
+    X = torch.stack(imgs)
+    A = np.asarray(labels)
+    S = X.shape[-1]
+    torch.manual_seed(seed)
+    net = AzimuthNet(bins)
+    opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=1e-4)
+    sched = torch.optim.lr_scheduler.OneCycleLR(opt, lr, total_steps=steps)
+    g = torch.Generator().manual_seed(seed)
+    t0 = time.perf_counter()
+    bar = tqdm(range(steps), desc="train-azimuth", disable=not progress, file=sys.stderr)
+    for step in bar:
+        idx = torch.randint(len(X), (batch,), generator=g)
+        x = X[idx]
+        a = A[idx.numpy()]
+        flip = torch.rand(batch, generator=g) < 0.5
+        x = torch.where(flip.view(-1, 1, 1, 1), x.flip(-1), x)
+        a = np.where(flip.numpy(), -a, a)
+        # colour jitter: the plane does not depend on the object's colours
+        x = (x * (0.8 + 0.4 * torch.rand(batch, 3, 1, 1, generator=g))).clamp(0, 1)
+        y = torch.from_numpy(_label(a, bins))
+        loss = F.cross_entropy(net(x), y, label_smoothing=0.05)
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        opt.step()
+        sched.step()
+        if step % 50 == 0:
+            bar.set_postfix(loss=f"{loss.item():.3f}")
+    net.eval()
+    base = out[:-len(".safetensors")] if out.endswith(".safetensors") else out
+    with atomic_path(base + ".safetensors") as tmp:
+        save_file({k: v.contiguous() for k, v in net.state_dict().items()}, tmp)
+    card = {"format": FORMAT, "bins": bins, "image_size": S, "data": os.path.abspath(root),
+            "train_objects": len(split["train"]), "views": len(X), "steps": steps, "batch": batch,
+            "seconds": round(time.perf_counter() - t0, 1)}
+    atomic_write_json(base + ".json", card)
+    return card
+
+
+def load_azimuth_net(path: str) -> tuple[AzimuthNet, dict]:
+    from safetensors.torch import load_file
+
+    base = path[:-len(".safetensors")] if path.endswith(".safetensors") else path
+    try:
+        card = json.load(open(base + ".json"))
+        if card.get("format") != FORMAT:
+            raise ValueError("not an azimuth card")
+        net = AzimuthNet(int(card["bins"]))
+        net.load_state_dict(load_file(base + ".safetensors"))
+    except (OSError, ValueError, KeyError, RuntimeError) as exc:
+        raise UserError(f"cannot load azimuth weights {path}: {type(exc).__name__}: {str(exc)[:120]}")
+    return net.eval(), card
+
+
+@torch.no_grad()
+def predict_azimuth(net: AzimuthNet, rgb: torch.Tensor) -> tuple[float, float]:
+    """rgb (3, S, S) on white -> (azimuth mod 180 degrees, confidence 0..1)."""
+    az, conf = logits_to_azimuth(net(rgb[None]))
+    return float(az[0]), float(conf[0])
