@@ -3,7 +3,7 @@
     python bench/bench_recon.py [--weights W] [--image examples/images/chair.png] [--views 18] [--runs 5] [--threads 2]
 
 In a fresh subprocess (so peak memory is the job's own): Python start-up and
-imports are excluded; each run times load weights -> load image -> orbit ->
+imports are excluded; each run times load weights -> load image -> symmetry plane (prior) -> orbit ->
 depth -> back-projection -> fusion -> write cloud.ply, and the stage split.
 Prints medians of ``--runs`` runs (after one warm-up) and the peak resident memory.
 """
@@ -42,7 +42,7 @@ def worker(weights: str, image: str, views: int, runs: int, threads: int) -> dic
         t_load = time.perf_counter() - t0
         inp = load_image(image, model.cfg.image_size)
         t_img = time.perf_counter() - t0 - t_load
-        r = reconstruct(model, inp.rgb, inp.mask, ReconOptions(views=views))
+        r = reconstruct(model, inp.rgb, inp.mask, ReconOptions(views=views, azimuth=None))  # as the CLI: plane estimated
         t1 = time.perf_counter()
         save_cloud(r.cloud, os.path.join(out, "cloud.ply"))
         t_save = time.perf_counter() - t1
@@ -76,7 +76,8 @@ def main() -> None:
     m = json.loads(r.stdout.strip().splitlines()[-1])
     print(f"reconstruct, {m['views']} views at {m['image_size']}x{m['image_size']}, {a.threads} threads, "
           f"median of {a.runs} runs (after a warm-up):")
-    for k in ("load_weights", "load_image", "orbit", "depth", "backproject", "fusion", "write_ply", "end_to_end"):
+    for k in ("load_weights", "load_image", "symmetry", "orbit", "depth", "backproject", "fusion", "write_ply",
+              "end_to_end"):
         print(f"  {k:14s} {1000 * m[k]:8.1f} ms")
     print(f"  points         {m['points']:8.0f}")
     print(f"  peak RSS       {m['peak_rss_mib']:8.0f} MiB")

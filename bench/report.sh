@@ -20,3 +20,4 @@ $P evaluate data/r64-cars --weights weights/pc4novis-cars64.safetensors --max-pa
 $P evaluate-recon data/r64-chairs --meshes data/sh3d-chairs --inputs 1,2,4,8 --json $R/recon_chairs.json --quiet
 $P evaluate-recon data/r64-cars --meshes data/sh3d-cars --inputs 1,2,4,8 --json $R/recon_cars.json --quiet
 $P evaluate-recon data/r64-cars --meshes data/sh3d-cars --inputs 1,2,4,8 --weights weights/pc4novis-cars64.safetensors --json $R/recon_cars_carsmodel.json --quiet
+.venv/bin/python bench/compose_samples.py

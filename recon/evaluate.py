@@ -126,18 +126,24 @@ def evaluate_recon(model, data_dir: str, mesh_dir: str | None = None, inputs=(1,
             per_object.append({"object": oid, "view": i, **{n: {"fscore@1%": round(m["fscore@1%"], 4),
                                                                  "chamfer_l1": round(m["chamfer_l1"], 4)}
                                                              for n, m in res.items()}})
-    summary = {name: {k: float(np.mean([m[k] for m in ms])) for k in ms[0]} for name, ms in rows.items()}
+    # distances: median (an empty cloud, e.g. a thin chair whose every pixel is unreliable, has inf);
+    # shares and F-scores: mean (an empty cloud counts 0)
+    dist_keys = ("chamfer_l1", "accuracy", "completeness")
+    summary = {name: {k: float(np.median([m[k] for m in ms]) if k in dist_keys else np.mean([m[k] for m in ms]))
+                      for k in ms[0]} for name, ms in rows.items()}
     for name in summary:
         summary[name]["n"] = len(rows[name])
+        summary[name]["empty"] = int(sum(not np.isfinite(m["chamfer_l1"]) for m in rows[name]))
     return {"data": os.path.abspath(data_dir), "objects": ids, "azimuths": list(azimuths), "elevation": elevation,
             "rows": summary, "per_object": per_object}
 
 
 def format_recon_table(res: dict) -> str:
     cols = ("chamfer_l1", "precision@1%", "recall@1%", "fscore@1%", "fscore@2%")
-    lines = [f"{'cloud':12s} " + " ".join(f"{c:>12s}" for c in cols) + f" {'from gen.@2%':>13s} {'n':>4s}"]
+    lines = [f"{'cloud':12s} " + " ".join(f"{c:>12s}" for c in cols) + f" {'from gen.@2%':>13s} {'n':>4s} {'empty':>5s}"
+             + "   (chamfer: median; the rest: means)"]
     for name, r in res["rows"].items():
         g = r.get("generated_share@2%")
         lines.append(f"{name:12s} " + " ".join(f"{r[c]:12.4f}" for c in cols) +
-                     f" {('%.3f' % g) if g is not None else '-':>13s} {r['n']:4d}")
+                     f" {('%.3f' % g) if g is not None else '-':>13s} {r['n']:4d} {r.get('empty', 0):5d}")
     return "\n".join(lines)

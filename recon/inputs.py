@@ -111,53 +111,48 @@ def read_rgba(path: str, notes: list | None = None) -> np.ndarray:
     return arr
 
 
-def remove_background(rgb: np.ndarray, threshold: float | None = None, segments: int = 400) -> np.ndarray:
+def remove_background(rgb: np.ndarray, threshold: float | None = None, clusters: int = 10,
+                      hole_fraction: float = 0.002, keep_fraction: float = 0.05) -> np.ndarray:
     """Foreground mask (H, W) bool of an object photographed on a background (scikit-image).
 
-    The background's colours are learnt from the image border (k-means in
-    CIE Lab, a few clusters, so gradients and two-colour textures are
-    covered); each pixel's distance to the nearest border colour (or mix of
-    two border colours: anti-aliased texture edges) is averaged
-    over SLIC superpixels (textures average out, object edges stay); the
-    threshold is Otsu's on that map (at least ``threshold`` Delta-E if given,
-    else 10); then morphological clean-up and the largest connected
-    component; pixels above 0.8 x the threshold that connect to it are added
-    (hysteresis: thin legs are narrower than a superpixel); holes filled.
+    The background's colours are learnt from the image border (k-means in CIE
+    Lab, ``clusters`` centres, so gradients and two-colour textures are
+    covered); a pixel is foreground when its distance to the nearest border
+    colour, or to a mix of two of them (anti-aliased texture edges), exceeds
+    half Otsu's threshold of that distance map (at least ``threshold``
+    Delta-E, default 10). Clean-up: a 2x2 opening, components smaller than
+    ``keep_fraction`` of the largest dropped, holes smaller than
+    ``hole_fraction`` of the image filled (the gaps of a chair's back stay open).
     """
     from scipy import ndimage
-    from skimage import color, filters, measure, morphology, segmentation
+    from skimage import color, filters, measure, morphology
 
     H, W = rgb.shape[:2]
     lab = color.rgb2lab(np.clip(rgb, 0, 1))
     b = max(2, min(H, W) // 50)
     border = np.concatenate([lab[:b].reshape(-1, 3), lab[-b:].reshape(-1, 3), lab[:, :b].reshape(-1, 3),
                              lab[:, -b:].reshape(-1, 3)])
-    centres = _kmeans(border, k=6)
+    centres = _kmeans(border, k=clusters)
     d = _distance_to_colours(lab.reshape(-1, 3), centres).reshape(H, W)
-    seg = segmentation.slic(np.clip(rgb, 0, 1), n_segments=segments, compactness=10, start_label=0, channel_axis=-1)
-    means = ndimage.mean(d, labels=seg, index=np.arange(seg.max() + 1))
-    dseg = np.asarray(means)[seg]
     try:
-        t = filters.threshold_otsu(dseg)
+        t = filters.threshold_otsu(d)
     except ValueError:
         t = 0.0
-    t = max(t, threshold if threshold is not None else 10.0)
-    # strong evidence: superpixels (textures average out); cleaned, its largest component
-    fg = dseg > t
-    r = max(1, min(H, W) // 128)
-    disk = morphology.disk(r).astype(bool)
-    fg = ndimage.binary_closing(ndimage.binary_opening(fg, structure=disk), structure=disk)
+    t = max(0.5 * t, threshold if threshold is not None else 10.0)
+    fg = ndimage.binary_opening(d > t, structure=np.ones((2, 2), bool))
     lbl = measure.label(fg)
     if lbl.max() == 0:
         return np.zeros((H, W), bool)
     sizes = np.bincount(lbl.ravel())
     sizes[0] = 0
-    fg = lbl == int(sizes.argmax())
-    # weak evidence: single pixels unlike the background, kept where connected to the strong part
-    # (hysteresis; thin legs and straps are narrower than a superpixel)
-    grow = measure.label(fg | (d > 0.8 * t))
-    fg = np.isin(grow, np.unique(grow[fg]))
-    return ndimage.binary_fill_holes(fg)
+    fg = np.isin(lbl, np.nonzero(sizes >= keep_fraction * sizes.max())[0])
+    holes = ndimage.binary_fill_holes(fg) & ~fg
+    n = max(1, int(hole_fraction * H * W))
+    try:
+        big = morphology.remove_small_objects(holes, max_size=n)  # scikit-image >= 0.26
+    except TypeError:
+        big = morphology.remove_small_objects(holes, min_size=n + 1)
+    return fg | (holes & ~big)
 
 
 def _distance_to_colours(x: np.ndarray, centres: np.ndarray) -> np.ndarray:
