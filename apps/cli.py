@@ -332,7 +332,8 @@ def cmd_finetune_depth(a) -> int:
 def cmd_train_azimuth(a) -> int:
     from nvs.azimuth import train_azimuth
 
-    card = train_azimuth(a.data_dir, a.output, steps=a.steps, threads=a.threads or 0, progress=not a.quiet)
+    card = train_azimuth(a.data_dir, a.output, steps=a.steps, threads=a.threads or 0, progress=not a.quiet,
+                         frame=a.framed)
     print(f"trained on {card['views']} views of {card['train_objects']} objects in {card['seconds']:.0f} s -> {a.output}")
     return 0
 
@@ -532,7 +533,9 @@ def build_parser() -> argparse.ArgumentParser:
                         formatter_class=argparse.RawDescriptionHelpFormatter)
     ta.add_argument("data_dir", help="render folder root (its training split is used)")
     ta.add_argument("-o", "--output", required=True)
-    ta.add_argument("--steps", type=_positive_int, default=1500)
+    ta.add_argument("--steps", type=_positive_int, default=4000)
+    ta.add_argument("--framed", action="store_true",
+                    help="train (and predict) on renders re-framed like photos (fill 0.73)")
     ta.add_argument("--threads", type=_positive_int, default=None)
     ta.add_argument("--quiet", action="store_true")
     ta.set_defaults(func=cmd_train_azimuth)

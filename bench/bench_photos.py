@@ -141,7 +141,7 @@ def main() -> None:
                         with torch.no_grad():
                             d = model.depth(inp.rgb[None])["depth"][0] * inp.mask
                         est = estimate_input_azimuth(d, inp.mask, intrinsics_from_fov(40.0, S, S), 10.0, rgb=inp.rgb,
-                                                     prior=prior_azimuth(inp.rgb))
+                                                     prior=prior_azimuth(inp.rgb, mask=inp.mask))
                         res["plane_error"] = plane_error(est["azimuth"], az)
                 rows.append(res)
                 print(f"[{time.time() - t0:5.0f} s] {oid[:28]:28s} az {az:5.0f} {kind:8s} IoU {iou:.3f}  "

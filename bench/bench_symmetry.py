@@ -60,7 +60,7 @@ def main() -> None:
                 el, az = float(f.elevations[i]), float(f.azimuths[i])
                 with torch.no_grad():
                     d = model.depth(rgb[None])["depth"][0] * mask
-                pr = prior_azimuth(rgb)
+                pr = prior_azimuth(rgb, mask=mask)
                 e = {"cloud": estimate_input_azimuth(d, mask, K, el, rgb=rgb)["azimuth"],
                      "prior": pr if pr is not None else float("nan"),
                      "prior (shipped)": estimate_input_azimuth(d, mask, K, el, rgb=rgb, prior=pr)["azimuth"],

@@ -61,12 +61,24 @@ def logits_to_azimuth(logits: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]
     return az, torch.sqrt(c * c + s * s)
 
 
+def framed(rgb: torch.Tensor, mask: torch.Tensor, fill: float = 0.73) -> torch.Tensor:
+    """The object re-framed as every photo is (``recon.inputs.frame_object``), so the prior does not
+    depend on how large the object appears: (3, S, S), (1, S, S) -> (3, S, S)."""
+    from recon.inputs import frame_object
+
+    m = mask[0].numpy() > 0.5
+    if m.sum() < 4:
+        return rgb
+    img, _, _ = frame_object(rgb.permute(1, 2, 0).numpy(), m, rgb.shape[-1], fill)
+    return img
+
+
 def _label(az: np.ndarray, bins: int) -> np.ndarray:
     return np.round((az % 180.0) / (180.0 / bins)).astype(np.int64) % bins
 
 
 def train_azimuth(root: str, out: str, steps: int = 1500, batch: int = 64, lr: float = 2e-3, seed: int = 0,
-                  bins: int = 9, threads: int = 0, progress: bool = True) -> dict:
+                  bins: int = 9, threads: int = 0, progress: bool = True, frame: bool = False) -> dict:
     """Train on the split's training objects of ``root`` (all views); write ``out`` (.safetensors + .json)."""
     from safetensors.torch import save_file
     from tqdm import tqdm
@@ -82,7 +94,8 @@ def train_azimuth(root: str, out: str, steps: int = 1500, batch: int = 64, lr: f
     for oid in tqdm(split["train"], desc="load renders", disable=not progress, file=sys.stderr):
         f = RenderFolder(os.path.join(root, oid))
         for i in range(len(f.azimuths)):
-            imgs.append(load_view(f, i)[0])
+            rgb, mask, _ = load_view(f, i)
+            imgs.append(framed(rgb, mask) if frame else rgb)
             labels.append(float(f.azimuths[i]))
     if not imgs:
         raise UserError(f"no training views in {root}")
@@ -119,7 +132,7 @@ def train_azimuth(root: str, out: str, steps: int = 1500, batch: int = 64, lr: f
         save_file({k: v.contiguous() for k, v in net.state_dict().items()}, tmp)
     card = {"format": FORMAT, "bins": bins, "image_size": S, "data": os.path.abspath(root),
             "train_objects": len(split["train"]), "views": len(X), "steps": steps, "batch": batch,
-            "seconds": round(time.perf_counter() - t0, 1)}
+            "seconds": round(time.perf_counter() - t0, 1), "framed": frame}
     atomic_write_json(base + ".json", card)
     return card
 
@@ -140,7 +153,10 @@ def load_azimuth_net(path: str) -> tuple[AzimuthNet, dict]:
 
 
 @torch.no_grad()
-def predict_azimuth(net: AzimuthNet, rgb: torch.Tensor) -> tuple[float, float]:
-    """rgb (3, S, S) on white -> (azimuth mod 180 degrees, confidence 0..1)."""
+def predict_azimuth(net: AzimuthNet, rgb: torch.Tensor, mask: torch.Tensor | None = None) -> tuple[float, float]:
+    """rgb (3, S, S) on white [, mask (1, S, S): re-frame first, for nets trained framed]
+    -> (azimuth mod 180 degrees, confidence 0..1)."""
+    if mask is not None:
+        rgb = framed(rgb, mask)
     az, conf = logits_to_azimuth(net(rgb[None]))
     return float(az[0]), float(conf[0])

@@ -101,7 +101,7 @@ def write_novel_view(model, image: str, out: str, azimuth: float, elevation: flo
         with torch.no_grad():
             d0 = model.depth(inp.rgb[None])["depth"][0] * inp.mask
         az = estimate_input_azimuth(d0, inp.mask, _K(opts.fov, model.cfg.image_size, model.cfg.image_size),
-                                    opts.elevation, rgb=inp.rgb, prior=prior_azimuth(inp.rgb))["azimuth"] \
+                                    opts.elevation, rgb=inp.rgb, prior=prior_azimuth(inp.rgb, mask=inp.mask))["azimuth"] \
             if opts.symmetry else 0.0
         opts = replace(opts, azimuth=az)
     S = model.cfg.image_size

@@ -117,7 +117,7 @@ def reconstruct(model, rgb: torch.Tensor, mask: torch.Tensor, opts: ReconOptions
             d0 = model.depth(rgb[None].to(next(model.parameters()).device))["depth"][0].cpu() * mask
             img = rgb * mask + (1 - mask)
             estimate = estimate_input_azimuth(d0, mask, intrinsics_from_fov(opts.fov, S, S), opts.elevation,
-                                              rgb=img, prior=prior_azimuth(img))
+                                              rgb=img, prior=prior_azimuth(img, mask=mask))
             opts = replace(opts, azimuth=estimate["azimuth"])
         else:
             opts = replace(opts, azimuth=0.0)

@@ -93,7 +93,7 @@ def estimate_input_azimuth(depth: torch.Tensor, mask: torch.Tensor, K: torch.Ten
 _PRIOR = {}
 
 
-def prior_azimuth(rgb: torch.Tensor, path: str | None = None) -> float | None:
+def prior_azimuth(rgb: torch.Tensor, path: str | None = None, mask: torch.Tensor | None = None) -> float | None:
     """The image-based azimuth prior (``nvs.azimuth``) from the shipped ``weights/azimuth64.safetensors``
     (or ``path``); None when no such weights exist or the resolution differs."""
     from nvs.azimuth import load_azimuth_net, predict_azimuth
@@ -104,7 +104,10 @@ def prior_azimuth(rgb: torch.Tensor, path: str | None = None) -> float | None:
         _PRIOR[path] = load_azimuth_net(path) if os.path.isfile(path) else None
     if _PRIOR[path] is None or _PRIOR[path][1].get("image_size") != rgb.shape[-1]:
         return None
-    return predict_azimuth(_PRIOR[path][0], rgb)[0]
+    net, card = _PRIOR[path]
+    if mask is None:
+        mask = ((1.0 - rgb).amax(0, keepdim=True) > 0.02).float()
+    return predict_azimuth(net, rgb, mask if card.get("framed") else None)[0]
 
 
 def plane_error(a: float, b: float) -> float:
