@@ -200,7 +200,10 @@ def cmd_reconstruct(a) -> int:
     mine, rank, world = _shard(images)
     several = len(images) > 1
     if several:
-        os.makedirs(a.output, exist_ok=True)
+        try:
+            os.makedirs(a.output, exist_ok=True)
+        except OSError as exc:
+            raise UserError(f"cannot create {a.output}: {exc.strerror}")
     rows, failed = [], 0
     from tqdm import tqdm
 

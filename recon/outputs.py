@@ -21,10 +21,12 @@ def staged_dir(out_dir: str):
     """Yield a temp folder; on success its files replace those of the same name in ``out_dir``."""
     out = os.path.abspath(out_dir)
     parent = os.path.dirname(out)
-    if not os.path.isdir(parent):
-        raise UserError(f"output folder's parent does not exist: {parent}")
     if os.path.exists(out) and not os.path.isdir(out):
         raise UserError(f"output path exists and is not a folder: {out_dir}")
+    try:
+        os.makedirs(parent, exist_ok=True)  # like `mkdir -p`: -o out/chair works on a fresh clone
+    except OSError as exc:
+        raise UserError(f"cannot create the output folder's parent {parent}: {exc.strerror}")
     stage = tempfile.mkdtemp(prefix=f".{os.path.basename(out)}.tmp-", dir=parent)
     try:
         yield stage

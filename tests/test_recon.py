@@ -290,3 +290,10 @@ def test_symmetry_plane_from_ground_truth_depth(chair_mesh):
     print("plane errors", errs)
     assert sum(err <= 10 for err in errs) >= 4
     assert plane_error(170.0, -5.0) == 5.0 and plane_error(0.0, 90.0) == 90.0
+
+
+def test_reconstruct_creates_missing_parent_folders(tiny_weights, input_png, tmp_path):
+    out = tmp_path / "not" / "yet" / "there"
+    r = _cli("reconstruct", input_png, "-o", str(out), "--weights", tiny_weights, "--views", "4")
+    assert r.returncode == 0, r.stderr
+    assert (out / "cloud.ply").is_file()
