@@ -21,3 +21,8 @@ $P evaluate-recon data/r64-chairs --meshes data/sh3d-chairs --inputs 1,2,4,8 --j
 $P evaluate-recon data/r64-cars --meshes data/sh3d-cars --inputs 1,2,4,8 --json $R/recon_cars.json --quiet
 $P evaluate-recon data/r64-cars --meshes data/sh3d-cars --inputs 1,2,4,8 --weights weights/pc4novis-cars64.safetensors --json $R/recon_cars_carsmodel.json --quiet
 .venv/bin/python bench/compose_samples.py
+# paper Table 1b: six rows from scratch, one budget (configs/ablation64.yaml), then the PL check on more pairs
+.venv/bin/python bench/ablation.py --parallel 2 --max-pairs 20
+for r in full no-PL; do for p in same-elevation cross-elevation; do
+  $P evaluate data/r64-chairs --weights runs/ablation/$r/model.safetensors --max-pairs 60 --protocol $p --seed 1 --json $R/ablation_${r}_${p}_780pairs.json --quiet
+done; done

@@ -13,6 +13,10 @@ model:
   image_size: 64
 loss:
   w_depth: 10.0  # the completion loss (w2 = 100) reaches the depth encoder through IC; keep depth in the game
+  # The perceptual term (discriminator features; the VGG half needs weights we cannot download) did not help
+  # in the Table 1b ablation (README), so it is off from now on. The shipped weights were trained with it on
+  # (perceptual: true) before that measurement; set it to reproduce them exactly.
+  perceptual: false
 train:
   out_dir: runs/all64
   init_weights: weights/chairs64-cpu.safetensors
