@@ -215,10 +215,11 @@ def cmd_reconstruct(a) -> int:
                                      None if a.keep_framing else a.fill, gif=a.gif)
             for note in s.get("notes", []):
                 print(f"note: {note}", file=sys.stderr)
-            if s.get("symmetry_estimate") and not a.quiet:
-                e = s["symmetry_estimate"]
-                print(f"note: {os.path.basename(img)}: symmetry plane estimated at input azimuth {e['azimuth']:g} "
-                      f"(score {e['score']:.2f}, margin {e['margin']:.2f}); --input-azimuth sets it", file=sys.stderr)
+            e = s.get("symmetry_estimate")
+            if e and e["source"] != "none" and not a.quiet:
+                print(f"note: {os.path.basename(img)}: symmetry plane estimated at input azimuth {e['azimuth']:.0f} "
+                      f"(from the {'image prior' if e['source'] == 'prior' else 'predicted cloud'}); "
+                      "--input-azimuth sets it", file=sys.stderr)
             rows.append((img, out, s["points"], s["seconds"], s.get("mesh", {}).get("faces", "-"), "ok"))
         except UserError as exc:
             if not several:
@@ -271,7 +272,7 @@ def cmd_fuse(a) -> int:
     import torch
 
     from recon.export import save_cloud
-    from recon.inputs import load_image
+    from nvs.data.images import load_image
     from recon.multiview import fuse_images, read_poses
     from recon.outputs import staged_dir
     from recon.preview import cloud_preview

@@ -92,7 +92,7 @@ def main() -> None:
     from nvs.geometry import intrinsics_from_fov, pose_from_angles
     from nvs.weights import load_model
     from recon.evaluate import ground_truth_points
-    from recon.inputs import load_image, remove_background
+    from nvs.data.images import load_image, remove_background
     from recon.metrics import chamfer_fscore
     from recon.reconstruct import ReconOptions, reconstruct
     from recon.symmetry import estimate_input_azimuth, plane_error, prior_azimuth

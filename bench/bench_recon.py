@@ -30,7 +30,7 @@ def worker(weights: str, image: str, views: int, runs: int, threads: int) -> dic
     sys.path.insert(0, ROOT)
     from nvs.weights import load_model
     from recon.export import save_cloud
-    from recon.inputs import load_image
+    from nvs.data.images import load_image
     from recon.reconstruct import ReconOptions, reconstruct
 
     torch.set_num_threads(threads)

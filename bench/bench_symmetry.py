@@ -14,7 +14,6 @@ true plane + 0.003: round stools and four-fold chairs have several).
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import sys
 

@@ -13,7 +13,7 @@ sys.path.insert(0, ROOT)
 
 from nvs.weights import load_model  # noqa: E402
 from recon.export import save_cloud, save_mesh  # noqa: E402
-from recon.inputs import load_image  # noqa: E402
+from nvs.data.images import load_image  # noqa: E402
 from recon.mesh import mesh_cloud  # noqa: E402
 from recon.preview import cloud_preview, contact_sheet  # noqa: E402
 from recon.reconstruct import ReconOptions, reconstruct  # noqa: E402

@@ -11,7 +11,6 @@ with a card that records the fine-tuning.
 
 from __future__ import annotations
 
-import json
 import os
 import sys
 import time
@@ -20,12 +19,12 @@ from dataclasses import asdict, dataclass
 import torch
 
 from . import losses as L
+from .data.images import IMAGE_SUFFIXES
 from .errors import UserError
 from .export import atomic_path
 from .geometry import backward_warp, intrinsics_from_fov, pose_from_angles, relative_transform
 from .weights import load_model, save_weights
 
-IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".webp", ".tif", ".tiff", ".bmp")
 
 
 @dataclass
@@ -77,8 +76,8 @@ def _mask_for(path: str) -> str | None:
 def load_turntables(root: str, size: int, opts: FinetuneOptions, fill: float = 0.73):
     """Images (N, 3, S, S), masks (N, 1, S, S), and (i, j, azimuth_i, azimuth_j) pairs of consecutive views.
 
-    Each sequence is framed as one (``recon.inputs.load_sequence``) so the object keeps its scale."""
-    from recon.inputs import load_sequence
+    Each sequence is framed as one (``nvs.data.images.load_sequence``) so the object keeps its scale."""
+    from nvs.data.images import load_sequence
 
     rgbs, masks, pairs = [], [], []
     for seq in _sequences(root):
@@ -95,22 +94,28 @@ def load_turntables(root: str, size: int, opts: FinetuneOptions, fill: float = 0
     return torch.stack(rgbs), torch.stack(masks), pairs
 
 
+def _warp_pairs(model, rgbs, masks, idx, opts: FinetuneOptions):
+    """For pairs ``idx`` [(i, j, a_i, a_j)]: source images, masks, predicted depth, and the target
+    backward-warped into each source with its validity."""
+    S = rgbs.shape[-1]
+    s = torch.tensor([p[0] for p in idx])
+    t = torch.tensor([p[1] for p in idx])
+    el = torch.full((len(idx),), opts.elevation)
+    theta = relative_transform(pose_from_angles(torch.tensor([p[2] for p in idx]), el),
+                               pose_from_angles(torch.tensor([p[3] for p in idx]), el))
+    d = model.depth(rgbs[s])["depth"]
+    warped, valid = backward_warp(rgbs[t], d, intrinsics_from_fov(opts.fov, S, S), theta, masks[t])
+    return rgbs[s], masks[s], rgbs[t], d, warped, valid
+
+
 def photometric_eval(model, rgbs, masks, pairs, opts: FinetuneOptions) -> float:
     """Mean photometric error (eq. 11's term, on the object, where the warp is valid) over the pairs."""
-    S = rgbs.shape[-1]
-    K = intrinsics_from_fov(opts.fov, S, S)
     errs, weights = [], []
     with torch.no_grad():
         for k in range(0, len(pairs), 32):
-            idx = pairs[k:k + 32]
-            s = torch.tensor([p[0] for p in idx])
-            t = torch.tensor([p[1] for p in idx])
-            Ts = pose_from_angles(torch.tensor([p[2] for p in idx]), torch.full((len(idx),), opts.elevation))
-            Tt = pose_from_angles(torch.tensor([p[3] for p in idx]), torch.full((len(idx),), opts.elevation))
-            d = model.depth(rgbs[s])["depth"]
-            warped, valid = backward_warp(rgbs[t], d, K, relative_transform(Ts, Tt), masks[t])
-            m = masks[s] * valid
-            pe = L.photometric_error(rgbs[s], warped, opts.alpha)
+            src, src_mask, _, _, warped, valid = _warp_pairs(model, rgbs, masks, pairs[k:k + 32], opts)
+            m = src_mask * valid
+            pe = L.photometric_error(src, warped, opts.alpha)
             errs.append(float((pe * m).sum()))
             weights.append(float(m.sum()))
     return sum(errs) / max(sum(weights), 1.0)
@@ -128,7 +133,6 @@ def finetune_depth(weights: str, images_dir: str, out: str, opts: FinetuneOption
     model, card = load_model(weights)
     S = model.cfg.image_size
     rgbs, masks, pairs = load_turntables(images_dir, S, opts)
-    K = intrinsics_from_fov(opts.fov, S, S)
     model.train()
     params = list(model.depth.parameters())
     opt = torch.optim.Adam(params, lr=opts.lr)
@@ -151,13 +155,8 @@ def finetune_depth(weights: str, images_dir: str, out: str, opts: FinetuneOption
     while step < opts.steps:
         g = torch.Generator().manual_seed(opts.seed * 1_000_003 + step)
         idx = [pairs[i] for i in torch.randint(len(pairs), (opts.batch_size,), generator=g).tolist()]
-        s = torch.tensor([p[0] for p in idx])
-        t = torch.tensor([p[1] for p in idx])
-        Ts = pose_from_angles(torch.tensor([p[2] for p in idx]), torch.full((len(idx),), opts.elevation))
-        Tt = pose_from_angles(torch.tensor([p[3] for p in idx]), torch.full((len(idx),), opts.elevation))
-        d = model.depth(rgbs[s])["depth"]
-        warped, valid = backward_warp(rgbs[t], d, K, relative_transform(Ts, Tt), masks[t])
-        loss, stats = L.depth_loss(rgbs[s], warped, rgbs[t], d, masks[s] * valid, opts.w_smooth, opts.alpha)
+        src, src_mask, tgt, d, warped, valid = _warp_pairs(model, rgbs, masks, idx, opts)
+        loss, stats = L.depth_loss(src, warped, tgt, d, src_mask * valid, opts.w_smooth, opts.alpha)
         opt.zero_grad(set_to_none=True)
         loss.backward()
         opt.step()

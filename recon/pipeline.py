@@ -13,13 +13,11 @@ from nvs.errors import UserError
 from nvs.export import atomic_save_image
 
 from .export import save_cloud, save_mesh
-from .inputs import load_image
+from nvs.data.images import IMAGE_SUFFIXES, load_image
 from .mesh import mesh_cloud, mesh_report
 from .outputs import staged_dir
 from .preview import cloud_preview, contact_sheet, to_pil
 from .reconstruct import ReconOptions, reconstruct
-
-IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".webp", ".tif", ".tiff", ".bmp", ".gif")
 
 
 def list_images(paths: list[str]) -> list[str]:
@@ -41,7 +39,7 @@ def list_images(paths: list[str]) -> list[str]:
 
 def write_reconstruction(model, image: str, out_dir: str, opts: ReconOptions, mesh: str | None = None,
                          fmt: str = "ply", weights: str = "", mask: str | None = None, fill: float | None = 0.73,
-                         gif: bool = False, mesh_glb_cloud: bool = False) -> dict:
+                         gif: bool = False) -> dict:
     """Run ``reconstruct`` on one image file and write OUT_DIR/{cloud.ply, views.png, coarse.png, mask.png,
     preview.png, recon.json[, mesh.FMT][, turntable.gif]}. Returns the summary (timings, points, mesh report)."""
     t0 = time.perf_counter()
@@ -95,15 +93,10 @@ def write_novel_view(model, image: str, out: str, azimuth: float, elevation: flo
     if opts.azimuth is None:
         from dataclasses import replace
 
-        from .symmetry import estimate_input_azimuth, prior_azimuth
-        from nvs.geometry import intrinsics_from_fov as _K
+        from .symmetry import resolve_azimuth
 
-        with torch.no_grad():
-            d0 = model.depth(inp.rgb[None])["depth"][0] * inp.mask
-        az = estimate_input_azimuth(d0, inp.mask, _K(opts.fov, model.cfg.image_size, model.cfg.image_size),
-                                    opts.elevation, rgb=inp.rgb, prior=prior_azimuth(inp.rgb, mask=inp.mask))["azimuth"] \
-            if opts.symmetry else 0.0
-        opts = replace(opts, azimuth=az)
+        opts = replace(opts, azimuth=resolve_azimuth(model, inp.rgb, inp.mask, opts.elevation, opts.fov,
+                                                     opts.symmetry)["azimuth"])
     S = model.cfg.image_size
     K = intrinsics_from_fov(opts.fov, S, S)
     Ts = pose_from_angles(torch.tensor([opts.azimuth]), torch.tensor([opts.elevation]))

@@ -48,7 +48,7 @@ class Reconstruction:
     alignment: list = field(default_factory=list)  # per view: {"view", "scale", "shift", "overlap"}
     timings: dict = field(default_factory=dict)
     azimuth: float = 0.0  # the input azimuth used (given or estimated)
-    symmetry_estimate: dict | None = None  # {"azimuth", "score", "margin"} when estimated
+    symmetry_estimate: dict | None = None  # resolve_azimuth's answer when estimated
 
 
 def views_to_points(rgb: torch.Tensor, depth: torch.Tensor, mask: torch.Tensor, K: torch.Tensor, poses: torch.Tensor,
@@ -62,7 +62,6 @@ def views_to_points(rgb: torch.Tensor, depth: torch.Tensor, mask: torch.Tensor, 
     V, _, H, W = rgb.shape
     order = list(range(V)) if order is None else list(order)
     ok = reliable_mask(depth, mask, max_jump)[:, 0]
-    cam_pts = unproject(depth, K)  # (V, H, W, 3)
     world = invert_pose(poses)
     pts, cols, ids, log = [], [], [], []
     aligned = depth.clone()
@@ -74,8 +73,7 @@ def views_to_points(rgb: torch.Tensor, depth: torch.Tensor, mask: torch.Tensor, 
             s, b, n = align_depth(depth[v, 0], ok[v].float(), ref)
         d = depth[v] * s + b * (depth[v] > 0)
         aligned[v] = d
-        P = transform_points(world[v][None], unproject(d[None], K))[0] if (s, b) != (1.0, 0.0) else \
-            transform_points(world[v][None], cam_pts[v][None])[0]
+        P = transform_points(world[v][None], unproject(d[None], K))[0]
         sel = ok[v]
         p = P[sel]
         pts.append(p)
@@ -110,17 +108,10 @@ def reconstruct(model, rgb: torch.Tensor, mask: torch.Tensor, opts: ReconOptions
     if opts.azimuth is None:
         from dataclasses import replace
 
-        from .symmetry import estimate_input_azimuth, prior_azimuth
+        from .symmetry import resolve_azimuth
 
-        if opts.symmetry:
-            S = rgb.shape[-1]
-            d0 = model.depth(rgb[None].to(next(model.parameters()).device))["depth"][0].cpu() * mask
-            img = rgb * mask + (1 - mask)
-            estimate = estimate_input_azimuth(d0, mask, intrinsics_from_fov(opts.fov, S, S), opts.elevation,
-                                              rgb=img, prior=prior_azimuth(img, mask=mask))
-            opts = replace(opts, azimuth=estimate["azimuth"])
-        else:
-            opts = replace(opts, azimuth=0.0)
+        estimate = resolve_azimuth(model, rgb, mask, opts.elevation, opts.fov, opts.symmetry)
+        opts = replace(opts, azimuth=estimate["azimuth"])
         t["symmetry"] = time.perf_counter() - t0
     if opts.input_only:
         S = rgb.shape[-1]

@@ -114,3 +114,25 @@ def plane_error(a: float, b: float) -> float:
     """Angle between the symmetry planes of input azimuths a and b (degrees, 0..90)."""
     d = (a - b) % 180.0
     return float(min(d, 180.0 - d))
+
+
+@torch.no_grad()
+def resolve_azimuth(model, rgb: torch.Tensor, mask: torch.Tensor, elevation: float, fov: float,
+                    symmetry: bool = True) -> dict:
+    """The input azimuth when the user gave none: {"azimuth", "source": "prior" | "cloud" | "none", ...}.
+
+    The image prior when its weights exist (no depth pass needed); else the plane
+    search over the input's predicted cloud; 0 when symmetry is off (the plane is unused).
+    """
+    from nvs.geometry import intrinsics_from_fov
+
+    if not symmetry:
+        return {"azimuth": 0.0, "source": "none"}
+    img = rgb * mask + (1 - mask)
+    prior = prior_azimuth(img, mask=mask)
+    if prior is not None:
+        return {"azimuth": float(prior % 180.0), "source": "prior"}
+    S = rgb.shape[-1]
+    dev = next(model.parameters()).device
+    d = model.depth(img[None].to(dev))["depth"][0].cpu() * mask
+    return {**estimate_input_azimuth(d, mask, intrinsics_from_fov(fov, S, S), elevation, rgb=img), "source": "cloud"}

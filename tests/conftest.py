@@ -67,3 +67,34 @@ def tiny_config(root, out_dir, steps=4, **train):
     return config_from_dict({"data": {"root": root}, "model": dict(TINY_MODEL),
                              "train": {"out_dir": str(out_dir), "steps": steps, "batch_size": 2, "log_every": 1,
                                        "checkpoint_every": 1, "threads": 1, **train}})
+
+
+@pytest.fixture(scope="session")
+def tiny_weights(tmp_path_factory):
+    """A randomly initialised tiny model saved as shipped weights (the pipeline must run with any weights).
+
+    Its depth head gives a flat depth map through the object's centre, so a random model still yields reliable points."""
+    from nvs.config import model_config_from_dict
+    from nvs.models import NVSModel
+    from nvs.weights import save_weights
+
+    torch.manual_seed(0)
+    cfg = model_config_from_dict({**TINY_MODEL, "image_size": 32})
+    path = str(tmp_path_factory.mktemp("w") / "tiny")
+    model = NVSModel(cfg)
+    with torch.no_grad():
+        model.depth.head.weight.zero_()
+        model.depth.head.bias.fill_(-1.0986)  # sigmoid -> 0.25 -> depth 3, the object's centre
+    save_weights(model, path, {"data": {}, "training": {}, "metrics": {}})
+    return path + ".safetensors"
+
+
+@pytest.fixture(scope="session")
+def input_png(tmp_path_factory, chair_mesh):
+    from PIL import Image
+
+    v = render_pair(chair_mesh, [40.0], [10.0], size=96)
+    rgba = torch.cat([v["rgb"][0] * v["mask"][0] + (1 - v["mask"][0]), v["mask"][0]]).permute(1, 2, 0).numpy()
+    p = tmp_path_factory.mktemp("img") / "chair.png"
+    Image.fromarray(np.round(rgba * 255).astype(np.uint8)).save(p)
+    return str(p)

@@ -7,7 +7,6 @@ import torch
 from PIL import Image
 
 from nvs.data.layout import RenderFolder
-from test_recon import tiny_weights  # noqa: F401
 
 
 def _write_turntable(folder: RenderFolder, out: str, bg=(0.55, 0.6, 0.7), tint=(1.1, 0.95, 0.8), gamma=0.8):
@@ -25,7 +24,7 @@ def _write_turntable(folder: RenderFolder, out: str, bg=(0.55, 0.6, 0.7), tint=(
     return float(np.diff(sorted(folder.azimuths[views]))[0])
 
 
-def test_finetune_depth_lowers_held_out_photometric_error(tiny_renders, tiny_weights, tmp_path):  # noqa: F811
+def test_finetune_depth_lowers_held_out_photometric_error(tiny_renders, tiny_weights, tmp_path):
     from apps.cli import main
     from nvs.finetune import FinetuneOptions, load_turntables, photometric_eval
     from nvs.weights import load_model

@@ -5,11 +5,9 @@ import signal
 
 import numpy as np
 import pytest
-import torch
 from PIL import Image
 
 from malformed import build_corpus
-from test_recon import input_png, tiny_weights  # noqa: F401  (fixtures)
 
 
 @pytest.fixture(scope="module")
@@ -21,7 +19,7 @@ def test_corpus_is_large_enough(corpus):
     assert len(corpus) >= 30
 
 
-def test_every_malformed_input_ends_cleanly(corpus, tiny_weights, tmp_path, capsys):  # noqa: F811
+def test_every_malformed_input_ends_cleanly(corpus, tiny_weights, tmp_path, capsys):
     """Each file: exit 0 with a valid output, or exit 1 with one 'error:' line; never a traceback,
     a hang (alarm), or a partial file."""
     from apps.cli import main
@@ -61,7 +59,7 @@ def test_every_malformed_input_ends_cleanly(corpus, tiny_weights, tmp_path, caps
 
 
 def test_exif_orientation_and_16_bit(corpus):
-    from recon.inputs import read_rgba
+    from nvs.data.images import read_rgba
 
     a = read_rgba(corpus["exif_rotated.jpg"])
     b = read_rgba(corpus["png_named.jpg"])
@@ -83,8 +81,8 @@ def _paste(rgba: np.ndarray, bg: np.ndarray, scale: float, oy: int, ox: int):
     return out, gt
 
 
-def test_background_removal_on_a_coloured_checker(input_png):  # noqa: F811
-    from recon.inputs import remove_background
+def test_background_removal_on_a_coloured_checker(input_png):
+    from nvs.data.images import remove_background
 
     rgba = np.asarray(Image.open(input_png).convert("RGBA"), np.float32) / 255
     yy, xx = np.mgrid[:240, :240]
@@ -96,8 +94,8 @@ def test_background_removal_on_a_coloured_checker(input_png):  # noqa: F811
     assert iou > 0.9, iou
 
 
-def test_framing_centres_and_fills(input_png):  # noqa: F811
-    from recon.inputs import load_image
+def test_framing_centres_and_fills(input_png):
+    from nvs.data.images import load_image
 
     rgba = np.asarray(Image.open(input_png).convert("RGBA"), np.float32) / 255
     bg = np.full((200, 300, 3), (0.3, 0.4, 0.8), np.float32)

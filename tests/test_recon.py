@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import torch
 
-from conftest import ROOT, TINY_MODEL, render_pair
+from conftest import ROOT, render_pair
 from recon.fusion import align_depth, backproject_views, cloud_depth, fuse, input_colours
 from recon.reconstruct import ReconOptions, azimuth_order, reconstruct, views_to_points
 
@@ -18,37 +18,6 @@ from recon.reconstruct import ReconOptions, azimuth_order, reconstruct, views_to
 def chair_views(chair_mesh):
     az = [float(a) for a in range(0, 360, 30)]
     return render_pair(chair_mesh, az, [10.0] * len(az), size=64), az
-
-
-@pytest.fixture(scope="module")
-def tiny_weights(tmp_path_factory):
-    """A randomly initialised tiny model saved as shipped weights (the pipeline must run with any weights).
-
-    Its depth head gives a flat depth map through the object's centre, so a random model still yields reliable points."""
-    from nvs.config import model_config_from_dict
-    from nvs.models import NVSModel
-    from nvs.weights import save_weights
-
-    torch.manual_seed(0)
-    cfg = model_config_from_dict({**TINY_MODEL, "image_size": 32})
-    path = str(tmp_path_factory.mktemp("w") / "tiny")
-    model = NVSModel(cfg)
-    with torch.no_grad():
-        model.depth.head.weight.zero_()
-        model.depth.head.bias.fill_(-1.0986)  # sigmoid -> 0.25 -> depth 3, the object's centre
-    save_weights(model, path, {"data": {}, "training": {}, "metrics": {}})
-    return path + ".safetensors"
-
-
-@pytest.fixture(scope="module")
-def input_png(tmp_path_factory, chair_mesh):
-    from PIL import Image
-
-    v = render_pair(chair_mesh, [40.0], [10.0], size=96)
-    rgba = torch.cat([v["rgb"][0] * v["mask"][0] + (1 - v["mask"][0]), v["mask"][0]]).permute(1, 2, 0).numpy()
-    p = tmp_path_factory.mktemp("img") / "chair.png"
-    Image.fromarray(np.round(rgba * 255).astype(np.uint8)).save(p)
-    return str(p)
 
 
 def test_align_depth_recovers_scale_and_shift(chair_views):
@@ -135,7 +104,6 @@ def test_register_recovers_a_known_rotation(car_mesh):
 
 def test_reconstruct_runs_with_any_weights(tiny_weights, chair_views):
     from nvs.weights import load_model
-    from recon.inputs import load_image
 
     model, _ = load_model(tiny_weights)
     v, _ = chair_views
@@ -263,7 +231,7 @@ def test_evaluate_recon_rows(tiny_renders, tiny_weights):
 def test_fuse_with_poses_and_refused_registration(tiny_weights, input_png, tmp_path):
     from nvs.errors import UserError
     from nvs.weights import load_model
-    from recon.inputs import load_image
+    from nvs.data.images import load_image
     from recon.multiview import fuse_images
 
     (tmp_path / "p.json").write_text(json.dumps([{"azimuth": 40, "elevation": 10}, {"azimuth": 100, "elevation": 10}]))
@@ -297,3 +265,26 @@ def test_reconstruct_creates_missing_parent_folders(tiny_weights, input_png, tmp
     r = _cli("reconstruct", input_png, "-o", str(out), "--weights", tiny_weights, "--views", "4")
     assert r.returncode == 0, r.stderr
     assert (out / "cloud.ply").is_file()
+
+
+def test_azimuth_prior_reference_values_and_round_trip(tiny_renders, tmp_path):
+    import math
+
+    from nvs.azimuth import AzimuthNet, load_azimuth_net, logits_to_azimuth, predict_azimuth, train_azimuth
+
+    # one-hot bins decode to their centres; 170 and 10 degrees average to 0 (planes wrap at 180)
+    big = torch.full((3, 9), -1e4)
+    big[0, 2], big[1, 8] = 1e4, 1e4
+    big[2, 0] = big[2, 8] = 0.0
+    big[2, 1:8] = -1e4
+    az, conf = logits_to_azimuth(big)
+    assert az[0] == pytest.approx(40.0, abs=1e-3) and az[1] == pytest.approx(160.0, abs=1e-3)
+    assert min(float(az[2]), 180 - float(az[2])) == pytest.approx(10.0, abs=1e-3)
+    assert conf[0] == pytest.approx(1.0, abs=1e-4) and conf[2] < 1.0
+    out = str(tmp_path / "az.safetensors")
+    card = train_azimuth(tiny_renders, out, steps=3, batch=4, progress=False)
+    assert card["views"] == 12 and card["framed"] is False  # one training object x 12 views
+    net, card2 = load_azimuth_net(out)
+    assert isinstance(net, AzimuthNet) and card2["bins"] == 9
+    a, c = predict_azimuth(net, torch.rand(3, 32, 32))
+    assert 0 <= a < 180 and 0 <= c <= 1 + 1e-6 and math.isfinite(a)

@@ -27,8 +27,9 @@ import numpy as np
 import torch
 from PIL import Image, ImageOps, ImageSequence, UnidentifiedImageError
 
-from nvs.errors import UserError
+from ..errors import UserError
 
+IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".webp", ".tif", ".tiff", ".bmp", ".gif")
 MAX_PIXELS = 64_000_000  # 8k x 8k
 MAX_SIDE = 20_000
 MIN_SIDE = 8
@@ -254,23 +255,9 @@ def load_image(path: str, size: int, mask_path: str | None = None, fill: float |
     if mask.mean() > 0.97:
         raise UserError(f"{path}: the whole image looks like foreground; give --mask or an image with background")
     rgb = rgba[..., :3] * rgba[..., 3:] + (1 - rgba[..., 3:]) if source == "alpha" else rgba[..., :3]
-    if fill is None:
-        s = max(H, W)
-        full = np.zeros((s, s), bool)
-        full[(s - H) // 2:(s - H) // 2 + H, (s - W) // 2:(s - W) // 2 + W] = True
-        img = np.ones((s, s, 3), np.float32)
-        msk = np.zeros((s, s), bool)
-        img[full] = rgb.reshape(-1, 3)
-        msk[full] = mask.reshape(-1)
-        t = torch.from_numpy(np.where(msk[..., None], img, 1.0)).permute(2, 0, 1)[None]
-        m = torch.from_numpy(msk.astype(np.float32))[None, None]
-        kw = {"mode": "area"} if s > size else {"mode": "bilinear", "align_corners": False}
-        t = torch.nn.functional.interpolate(t, size=(size, size), **kw)
-        m = (torch.nn.functional.interpolate(m, size=(size, size), **kw) > 0.5).float()
-        rgb_t, mask_t = (t.clamp(0, 1) * m + (1 - m))[0], m[0]
-        sc = size / s
-        frame = {"scale": sc, "offset": [(s - W) // 2 * sc + 0.5 * sc - 0.5, (s - H) // 2 * sc + 0.5 * sc - 0.5],
-                 "fill": None}
+    if fill is None:  # the whole photo, padded to a square: its box, filling the canvas
+        rgb_t, mask_t, frame = frame_object(rgb, mask, size, 1.0, box=(0, H, 0, W))
+        frame["fill"] = None
     else:
         if not 0.2 <= fill <= 1.0:
             raise UserError(f"--fill must be in 0.2..1, got {fill}")
