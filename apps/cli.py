@@ -212,7 +212,7 @@ def cmd_reconstruct(a) -> int:
         out = os.path.join(a.output, os.path.splitext(os.path.basename(img))[0]) if several else a.output
         try:
             s = write_reconstruction(model, img, out, opts, a.mesh, a.format, _weights_path(a), a.mask,
-                                     None if a.keep_framing else a.fill, gif=a.gif)
+                                     None if a.keep_framing else a.fill, gif=a.gif, matte=a.matte)
             for note in s.get("notes", []):
                 print(f"note: {note}", file=sys.stderr)
             e = s.get("symmetry_estimate")
@@ -250,7 +250,7 @@ def cmd_synthesize(a) -> int:
 
     opts = _recon_options(a)
     model, _ = _load(a)
-    write_novel_view(model, a.image, a.output, a.azimuth, a.target_elevation, opts, a.coarse, a.mask)
+    write_novel_view(model, a.image, a.output, a.azimuth, a.target_elevation, opts, a.coarse, a.mask, a.matte)
     print(f"wrote {a.output}" + (f" and {a.coarse}" if a.coarse else ""))
     return 0
 
@@ -284,7 +284,7 @@ def cmd_fuse(a) -> int:
     poses = read_poses(a.poses, a.images) if a.poses else None
     opts = _recon_options(a)
     model, _ = _load(a)
-    inps = [load_image(p, model.cfg.image_size) for p in a.images]
+    inps = [load_image(p, model.cfg.image_size, matte=a.matte) for p in a.images]
     cloud, info = fuse_images(model, torch.stack([i.rgb for i in inps]), torch.stack([i.mask for i in inps]),
                               poses, opts, a.min_fitness, [os.path.basename(p) for p in a.images])
     if len(cloud.points) < 10:
@@ -333,11 +333,38 @@ def cmd_finetune_depth(a) -> int:
     return 0
 
 
+def cmd_train_matte(a) -> int:
+    from nvs.data.dataset import load_split
+    from nvs.matte import render_cutouts, train_matte
+
+    out = a.output if a.output.endswith(".safetensors") else a.output + ".safetensors"
+    cut = a.cutouts or out[:-len(".safetensors")] + ".cutouts.npz"
+    if not all(os.path.isfile(c) for c in cut.split(",")):
+        exclude = set()
+        for root in a.exclude_test or []:
+            exclude |= set(load_split(root)["test"])
+        if "," in cut:
+            raise UserError(f"cut-out files not found: {cut}")
+        info = render_cutouts(a.mesh_dir, cut, size=a.size, views=a.views, exclude=exclude, limit=a.limit,
+                              seed=a.render_seed, progress=not a.quiet)
+        for w in info["skipped"]:
+            print(f"warning: skipped {w}", file=sys.stderr)
+        print(f"rendered {info['cutouts']} cut-outs of {info['objects']} objects ({len(exclude)} excluded) -> {cut}",
+              file=sys.stderr)
+    if a.render_only:
+        return 0
+    card = train_matte(cut, out, steps=a.steps, batch=a.batch_size, size=a.train_size, threads=a.threads or 0,
+                       progress=not a.quiet, lr=a.lr, init=a.init)
+    print(f"wrote {out} ({card['steps']} steps on {card['images']} cut-outs of {card['objects']} objects, "
+          f"{card['seconds']:.0f} s)")
+    return 0
+
+
 def cmd_train_azimuth(a) -> int:
     from nvs.azimuth import train_azimuth
 
     card = train_azimuth(a.data_dir, a.output, steps=a.steps, threads=a.threads or 0, progress=not a.quiet,
-                         frame=a.framed)
+                         frame=a.framed, augment=not a.no_augment, cutouts=a.cutouts)
     print(f"trained on {card['views']} views of {card['train_objects']} objects in {card['seconds']:.0f} s -> {a.output}")
     return 0
 
@@ -436,6 +463,10 @@ def build_parser() -> argparse.ArgumentParser:
                        help="input camera elevation, degrees (default 10; evaluate-recon: the input views' elevation)")
         q.add_argument("--fov", type=float, default=40.0, help="input camera vertical field of view (default 40)")
         q.add_argument("--no-symmetry", action="store_true", help="do not mirror the cloud across the symmetry plane")
+        q.add_argument("--matte", default="auto", choices=("auto", "net", "colour"),
+                       help="background removal for images without alpha or --mask: net = the learnt matting "
+                            "network (weights/matte.safetensors), colour = border colours (scikit-image); "
+                            "auto (default) = net when its weights exist")
         q.add_argument("--threads", type=_positive_int, default=None, help="torch CPU threads")
         q.add_argument("--device", default="cpu", help="cpu | cuda | cuda:N")
 
@@ -540,9 +571,39 @@ def build_parser() -> argparse.ArgumentParser:
     ta.add_argument("--steps", type=_positive_int, default=4000)
     ta.add_argument("--framed", action="store_true",
                     help="train (and predict) on renders re-framed like photos (fill 0.73)")
+    ta.add_argument("--cutouts", default=None,
+                    help="also train on these RGBA cut-outs framed like photos (.npz of train-matte / render_cutouts)")
+    ta.add_argument("--no-augment", action="store_true",
+                    help="no zoom / shift / blur augmentation (the photo-like variation; on by default)")
     ta.add_argument("--threads", type=_positive_int, default=None)
     ta.add_argument("--quiet", action="store_true")
     ta.set_defaults(func=cmd_train_azimuth)
+
+    tm = sub.add_parser("train-matte", help="train the background-removal network on renders pasted on random "
+                                            "backgrounds",
+                        epilog="example:\n  pc4novis train-matte data/sh3d-all --exclude-test data/r64-all "
+                               "-o weights/matte.safetensors\n(cut-outs are rendered once and cached next to "
+                               "the output as NAME.cutouts.npz; training resumes after a kill)",
+                        formatter_class=argparse.RawDescriptionHelpFormatter)
+    tm.add_argument("mesh_dir", help="folder of meshes (a pc4novis data folder, ShapeNet, any OBJ/GLB/PLY files)")
+    tm.add_argument("-o", "--output", required=True)
+    tm.add_argument("--exclude-test", action="append", default=None, metavar="RENDER_ROOT",
+                    help="leave out the test split's objects of this render root (repeatable)")
+    tm.add_argument("--cutouts", default=None,
+                    help="cut-out cache (.npz, or several joined by commas; default next to the output)")
+    tm.add_argument("--init", default=None, help="start from these matte weights (fine-tuning)")
+    tm.add_argument("--lr", type=float, default=2e-3)
+    tm.add_argument("--size", type=_positive_int, default=160, help="cut-out render size (default 160)")
+    tm.add_argument("--views", type=_positive_int, default=6, help="random views per object (default 6)")
+    tm.add_argument("--limit", type=_positive_int, default=None, help="only the first N meshes")
+    tm.add_argument("--render-seed", type=int, default=0, help="seed of the cut-outs' random views")
+    tm.add_argument("--render-only", action="store_true", help="only render the cut-outs")
+    tm.add_argument("--steps", type=_positive_int, default=4000)
+    tm.add_argument("--batch-size", type=_positive_int, default=10)
+    tm.add_argument("--train-size", type=_positive_int, default=128, help="training image side (default 128)")
+    tm.add_argument("--threads", type=_positive_int, default=None)
+    tm.add_argument("--quiet", action="store_true")
+    tm.set_defaults(func=cmd_train_matte)
 
     d = sub.add_parser("data", help="obtain training meshes")
     dsub = d.add_subparsers(dest="source", metavar="SOURCE")

@@ -6,9 +6,16 @@ For every held-out chair and car (the test splits of data/r64-chairs and
 data/r64-cars; meshes from data/sh3d-*), renders RGBA views at 256 px
 (azimuths 40, 160, 280; elevation 10) and pastes each on a random
 background (solid colour, linear gradient, two-colour checker, smooth
-colour noise, or a photo-like blur of colour blobs) at a random scale
-(0.45-0.9 of a 320 px canvas) and offset, seeded. Reports:
-  * the automatic mask's IoU with the true mask (share of images >= 0.9);
+colour noise, or a photo-like blur of colour blobs; ``--kinds photo``:
+crops of scikit-image's bundled photographs) at a random scale (0.45-0.9
+of a 320 px canvas) and offset, seeded. Reports:
+  * the automatic mask's IoU with the true mask (share of images >= 0.9),
+    for the default method (the matting net when weights/matte.safetensors
+    exists) and for the colour method on the same images. The net trains on
+    other objects (the test objects are excluded) and on backgrounds from its
+    own generator (nvs.matte.random_background: the same families plus
+    stripes, shapes, grain, mixtures; never photographs), so ``photo`` is a
+    family it has never seen;
   * F-score@2 % of ``reconstruct`` from the pasted image (automatic mask,
     framing) vs from the clean RGBA render (alpha mask, framing), both
     against the visible ground-truth surface scaled by the framing factor
@@ -32,7 +39,29 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 
 
+PHOTOS = ("brick", "grass", "gravel", "coffee", "chelsea", "rocket", "astronaut", "stereo_motorcycle",
+          "immunohistochemistry", "camera", "coins")
+
+
+def photo_background(rng, H=320, W=320) -> np.ndarray:
+    """A random crop of one of scikit-image's bundled photographs (a family the matting net never saw:
+    it trains on procedural backgrounds only)."""
+    from skimage import data
+    from skimage.color import gray2rgb
+    from skimage.transform import rescale
+
+    img = getattr(data, PHOTOS[rng.integers(len(PHOTOS))])()
+    img = img[0] if isinstance(img, tuple) else img  # stereo_motorcycle: (left, right, disparity)
+    img = (gray2rgb(img) if img.ndim == 2 else img[..., :3]).astype(np.float32) / 255.0
+    s = max(H / img.shape[0], W / img.shape[1]) * rng.uniform(1.0, 1.6)
+    img = rescale(img, s, channel_axis=-1, anti_aliasing=True)
+    y, x = rng.integers(0, img.shape[0] - H + 1), rng.integers(0, img.shape[1] - W + 1)
+    return img[y:y + H, x:x + W].astype(np.float32)
+
+
 def background(kind: str, rng, H=320, W=320) -> np.ndarray:
+    if kind == "photo":
+        return photo_background(rng, H, W)
     yy, xx = np.mgrid[:H, :W] / max(H, W)
     c1, c2 = rng.uniform(0, 1, 3), rng.uniform(0, 1, 3)
     if kind == "solid":
@@ -79,8 +108,10 @@ def main() -> None:
     p.add_argument("--azimuths", default="40,160,280")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--prior", default=None, help="azimuth prior weights (default: weights/azimuth64.safetensors)")
     p.add_argument("--json", default=None)
-    p.add_argument("--save-examples", default=None, help="folder for a few pasted inputs (PNG)")
+    p.add_argument("--kinds", default=",".join(KINDS),
+                   help=f"background kinds, cycled over the images (default {','.join(KINDS)}; also: photo)")
     a = p.parse_args()
     torch.set_num_threads(a.threads)
     from PIL import Image
@@ -100,6 +131,10 @@ def main() -> None:
     model, _ = load_model(a.weights)
     S = model.cfg.image_size
     rng = np.random.default_rng(a.seed)
+    kinds = tuple(a.kinds.split(","))
+    bad = [k for k in kinds if k not in KINDS + ("photo",)]
+    if bad:
+        sys.exit(f"error: unknown background kind(s) {bad}")
     az_list = [float(x) for x in a.azimuths.split(",")]
     rows = []
     tmp = os.path.join(ROOT, "out", "bench_photos")
@@ -120,10 +155,14 @@ def main() -> None:
             ren = Renderer(mesh).render(T, K, 256, 256, samples=1)
             for k, az in enumerate(az_list):
                 rgba = np.concatenate([ren["rgb"][k], ren["alpha"][k][..., None]], -1).astype(np.float32)
-                kind = KINDS[len(rows) % len(KINDS)]
+                kind = kinds[len(rows) % len(kinds)]
                 img, true_mask = paste(rgba, background(kind, rng), rng)
-                m = remove_background(img)
+                tm = time.perf_counter()
+                m = remove_background(img)  # what load_image does: the net when its weights exist
+                t_mask = time.perf_counter() - tm
                 iou = float((m & true_mask).sum() / max((m | true_mask).sum(), 1))
+                mc = remove_background(img, "colour")
+                iou_colour = float((mc & true_mask).sum() / max((mc | true_mask).sum(), 1))
                 clean_p = os.path.join(tmp, f"{oid}_{int(az)}_clean.png")
                 paste_p = os.path.join(tmp, f"{oid}_{int(az)}_{kind}.png")
                 Image.fromarray(np.round(rgba * 255).astype(np.uint8)).save(clean_p)
@@ -132,7 +171,8 @@ def main() -> None:
                 ys, xs = np.nonzero(ren["hit"][k])
                 native = max(ys.max() - ys.min() + 1, xs.max() - xs.min() + 1) * S / 256
                 scale = 0.73 * S / native
-                res = {"object": oid, "class": cls, "azimuth": az, "background": kind, "mask_iou": iou}
+                res = {"object": oid, "class": cls, "azimuth": az, "background": kind, "mask_iou": iou,
+                       "mask_iou_colour": iou_colour, "mask_seconds": t_mask}
                 for name, path in (("clean", clean_p), ("pasted", paste_p)):
                     inp = load_image(path, S)
                     rec = reconstruct(model, inp.rgb, inp.mask, ReconOptions(azimuth=az, elevation=10.0))
@@ -141,18 +181,29 @@ def main() -> None:
                         with torch.no_grad():
                             d = model.depth(inp.rgb[None])["depth"][0] * inp.mask
                         est = estimate_input_azimuth(d, inp.mask, intrinsics_from_fov(40.0, S, S), 10.0, rgb=inp.rgb,
-                                                     prior=prior_azimuth(inp.rgb, mask=inp.mask))
+                                                     prior=prior_azimuth(inp.rgb, a.prior, mask=inp.mask))
                         res["plane_error"] = plane_error(est["azimuth"], az)
                 rows.append(res)
-                print(f"[{time.time() - t0:5.0f} s] {oid[:28]:28s} az {az:5.0f} {kind:8s} IoU {iou:.3f}  "
+                print(f"[{time.time() - t0:5.0f} s] {oid[:28]:28s} az {az:5.0f} {kind:8s} IoU {iou:.3f} "
+                      f"(colour {iou_colour:.3f})  "
                       f"F@2% clean {res['fscore2_clean']:.3f} pasted {res['fscore2_pasted']:.3f}  "
                       f"plane err {res['plane_error']:.0f}", flush=True)
     ious = np.array([r["mask_iou"] for r in rows])
     fc = np.array([r["fscore2_clean"] for r in rows])
     fp = np.array([r["fscore2_pasted"] for r in rows])
     pe = np.array([r["plane_error"] for r in rows])
-    summary = {"images": len(rows), "mask_iou_median": float(np.median(ious)),
-               "share_iou_ge_0.9": float((ious >= 0.9).mean()), "fscore2_clean_mean": float(fc.mean()),
+    icol = np.array([r["mask_iou_colour"] for r in rows])
+    from nvs.data.images import _matte_net
+
+    summary = {"images": len(rows), "kinds": list(kinds),
+               "mask_method": "net" if _matte_net(None) is not None else "colour",
+               "mask_iou_median": float(np.median(ious)), "share_iou_ge_0.9": float((ious >= 0.9).mean()),
+               "mask_ms_median_320px": 1000 * float(np.median([r["mask_seconds"] for r in rows[1:]])),
+               "colour_method": {"mask_iou_median": float(np.median(icol)),
+                                 "share_iou_ge_0.9": float((icol >= 0.9).mean())},
+               "share_iou_ge_0.9_by_background": {k: float(np.mean([r["mask_iou"] >= 0.9 for r in rows
+                                                                    if r["background"] == k])) for k in kinds},
+               "fscore2_ratio_median": float(np.median(fp / np.maximum(fc, 1e-9))), "fscore2_clean_mean": float(fc.mean()),
                "fscore2_pasted_mean": float(fp.mean()), "fscore2_ratio": float(fp.mean() / max(fc.mean(), 1e-9)),
                "share_plane_within_10deg": float((pe <= 10).mean()), "plane_error_median": float(np.median(pe))}
     print(json.dumps(summary, indent=1))

@@ -28,6 +28,7 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--weights", default=os.path.join(ROOT, "weights", "pc4novis64.safetensors"))
     p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--prior", default=None, help="azimuth prior weights (default: weights/azimuth64.safetensors)")
     p.add_argument("--json", default=None)
     a = p.parse_args()
     torch.set_num_threads(a.threads)
@@ -41,7 +42,14 @@ def main() -> None:
     from recon.symmetry import estimate_input_azimuth, plane_error, prior_azimuth
 
     model, _ = load_model(a.weights)
-    errs = {"cloud": [], "prior": [], "prior (shipped)": [], "prior+cloud (+-10 deg)": [], "cloud, rendered depth": []}
+    from nvs.azimuth import framed
+
+    from nvs.data.images import frame_object
+    from recon.evaluate import find_mesh
+    from nvs.data.mesh import load_mesh
+    from nvs.data.render import Renderer
+
+    errs = {"cloud": [], "prior": [], "prior, framed input": [], "prior, photo-framed": [], "prior (shipped)": [], "prior+cloud (+-10 deg)": [], "cloud, rendered depth": []}
     sym_ok = {k: [] for k in errs}
     per_class = {}
     for cls in ("chairs", "cars"):
@@ -52,16 +60,30 @@ def main() -> None:
             pts = ground_truth_points(f, os.path.join(ROOT, f"data/sh3d-{cls}"), 6000)
             tree = cKDTree(pts)
             e_true = mirror_error(pts, 0.0, tree)
-            for i in range(len(f.azimuths)):
-                if f.elevations[i] not in (0.0, 10.0):
-                    continue
+            sel = [i for i in range(len(f.azimuths)) if f.elevations[i] in (0.0, 10.0)]
+            # the same views rendered at 256 px and framed as a photo is (sharp, fill 0.73)
+            mesh = load_mesh(find_mesh(f, os.path.join(ROOT, f"data/sh3d-{cls}")))
+            nm = f.cameras["normalization"]
+            mesh.vertices = float(nm["scale"]) * (mesh.vertices @ np.asarray(nm["rotation"]).T - np.asarray(nm["center"]))
+            from nvs.geometry import intrinsics_from_fov
+
+            K256 = intrinsics_from_fov(float(f.cameras.get("fov_deg", 40.0)), 256, 256, dtype=torch.float64).numpy()
+            hi = Renderer(mesh).render(f.poses[sel], K256, 256, 256, samples=1)
+            for j, i in enumerate(sel):
                 rgb, mask, dgt = load_view(f, i)
                 el, az = float(f.elevations[i]), float(f.azimuths[i])
+                hrgb, hm = hi["rgb"][j], hi["hit"][j]
+                prgb, pmask, _ = frame_object(np.where(hm[..., None], hrgb, 1.0), hm, rgb.shape[-1])
                 with torch.no_grad():
                     d = model.depth(rgb[None])["depth"][0] * mask
-                pr = prior_azimuth(rgb, mask=mask)
+                pr = prior_azimuth(rgb, a.prior, mask=mask)
+                # as reconstruct sees a photo: re-framed to fill 0.73 (nvs.data.images.frame_object)
+                prf = prior_azimuth(framed(rgb, mask), a.prior, mask=mask)
+                prp = prior_azimuth(prgb, a.prior, mask=pmask)
                 e = {"cloud": estimate_input_azimuth(d, mask, K, el, rgb=rgb)["azimuth"],
                      "prior": pr if pr is not None else float("nan"),
+                     "prior, framed input": prf if prf is not None else float("nan"),
+                     "prior, photo-framed": prp if prp is not None else float("nan"),
                      "prior (shipped)": estimate_input_azimuth(d, mask, K, el, rgb=rgb, prior=pr)["azimuth"],
                      "prior+cloud (+-10 deg)": estimate_input_azimuth(d, mask, K, el, rgb=rgb, prior=pr, window=10)["azimuth"],
                      "cloud, rendered depth": estimate_input_azimuth(dgt, mask, K, el, rgb=rgb)["azimuth"]}

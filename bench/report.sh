@@ -26,3 +26,7 @@ $P evaluate-recon data/r64-cars --meshes data/sh3d-cars --inputs 1,2,4,8 --weigh
 for r in full no-PL; do for p in same-elevation cross-elevation; do
   $P evaluate data/r64-chairs --weights runs/ablation/$r/model.safetensors --max-pairs 60 --protocol $p --seed 1 --json $R/ablation_${r}_${p}_780pairs.json --quiet
 done; done
+# real photos (issue: real photos): masks + reconstruction on pasted held-out renders; symmetry plane
+.venv/bin/python bench/bench_photos.py --json $R/photos.json
+.venv/bin/python bench/bench_photos.py --kinds photo --seed 1 --json $R/photos_photobg.json
+.venv/bin/python bench/bench_symmetry.py --json $R/symmetry.json

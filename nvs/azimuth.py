@@ -73,13 +73,49 @@ def framed(rgb: torch.Tensor, mask: torch.Tensor, fill: float = 0.73) -> torch.T
     return img
 
 
+def photo_augment(x: torch.Tensor, g: torch.Generator, zoom=(0.8, 1.3), shift: float = 0.06,
+                  blur: float = 0.7) -> torch.Tensor:
+    """Photo-like variation of renders on white (B, 3, S, S): zoom about the centre, shift, blur.
+
+    Why: photos are framed by ``frame_object`` (resampled from the photo's
+    resolution, object filling 0.73), renders are native 64 px ray casts;
+    a prior that saw only the latter loses a quarter of its accuracy on the
+    former. None of these changes the azimuth."""
+    B = x.shape[0]
+    z = torch.empty(B).uniform_(*zoom, generator=g)
+    t = torch.empty(B, 2).uniform_(-shift, shift, generator=g)
+    A = torch.zeros(B, 2, 3)
+    A[:, 0, 0], A[:, 1, 1] = 1 / z, 1 / z
+    A[:, :, 2] = t
+    grid = F.affine_grid(A, list(x.shape), align_corners=False)
+    x = F.grid_sample(x - 1, grid, mode="bilinear", padding_mode="zeros", align_corners=False) + 1
+    if blur > 0:
+        s = torch.empty(B).uniform_(0, blur, generator=g).clamp_min(1e-3)
+        k = torch.arange(-2, 3, dtype=x.dtype)
+        w = torch.exp(-k[None] ** 2 / (2 * s[:, None] ** 2))
+        w = w / w.sum(1, keepdim=True)  # (B, 5)
+        C = x.shape[1]
+        xp = F.pad(x.reshape(1, B * C, *x.shape[-2:]), (2, 2, 2, 2), mode="replicate")
+        wk = w.repeat_interleave(C, 0)
+        xp = F.conv2d(xp, wk[:, None, None, :], groups=B * C)
+        xp = F.conv2d(xp, wk[:, None, :, None], groups=B * C)
+        x = xp.reshape(x.shape)
+    return x.clamp(0, 1)
+
+
 def _label(az: np.ndarray, bins: int) -> np.ndarray:
     return np.round((az % 180.0) / (180.0 / bins)).astype(np.int64) % bins
 
 
 def train_azimuth(root: str, out: str, steps: int = 1500, batch: int = 64, lr: float = 2e-3, seed: int = 0,
-                  bins: int = 9, threads: int = 0, progress: bool = True, frame: bool = False) -> dict:
-    """Train on the split's training objects of ``root`` (all views); write ``out`` (.safetensors + .json)."""
+                  bins: int = 9, threads: int = 0, progress: bool = True, frame: bool = False,
+                  augment: bool = True, cutouts: str | None = None) -> dict:
+    """Train on the split's training objects of ``root`` (all views); write ``out`` (.safetensors + .json).
+
+    ``cutouts``: also the RGBA cut-outs of ``nvs.matte.render_cutouts`` (higher resolution, with their
+    azimuths), each framed exactly as a photo is (``frame_object``, fill 0.73); half of every batch
+    comes from them. Their objects must be training objects too (render_cutouts' ``exclude``).
+    """
     from safetensors.torch import save_file
     from tqdm import tqdm
 
@@ -102,6 +138,22 @@ def train_azimuth(root: str, out: str, steps: int = 1500, batch: int = 64, lr: f
     X = torch.stack(imgs)
     A = np.asarray(labels)
     S = X.shape[-1]
+    n_render = len(X)
+    if cutouts:
+        from .data.images import frame_object
+
+        try:
+            with np.load(cutouts) as z:
+                cut, caz = z["rgba"], z["azimuths"]
+        except (OSError, ValueError, KeyError) as exc:
+            raise UserError(f"cannot read cut-outs with azimuths {cutouts}: {type(exc).__name__}: {str(exc)[:100]}")
+        framed_cut = []
+        for c in tqdm(cut, desc="frame cut-outs", disable=not progress, file=sys.stderr):
+            a = c[..., 3:].astype(np.float32) / 255
+            rgb = c[..., :3].astype(np.float32) / 255 * a + (1 - a)
+            framed_cut.append(frame_object(rgb, a[..., 0] > 0.5, S)[0])
+        X = torch.cat([X, torch.stack(framed_cut)])
+        A = np.concatenate([A, caz.astype(np.float64)])
     torch.manual_seed(seed)
     net = AzimuthNet(bins)
     opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=1e-4)
@@ -110,7 +162,9 @@ def train_azimuth(root: str, out: str, steps: int = 1500, batch: int = 64, lr: f
     t0 = time.perf_counter()
     bar = tqdm(range(steps), desc="train-azimuth", disable=not progress, file=sys.stderr)
     for step in bar:
-        idx = torch.randint(len(X), (batch,), generator=g)
+        idx = torch.randint(n_render, (batch,), generator=g)
+        if len(X) > n_render:  # half the batch from the photo-framed cut-outs
+            idx[batch // 2:] = n_render + torch.randint(len(X) - n_render, (batch - batch // 2,), generator=g)
         x = X[idx]
         a = A[idx.numpy()]
         flip = torch.rand(batch, generator=g) < 0.5
@@ -118,6 +172,8 @@ def train_azimuth(root: str, out: str, steps: int = 1500, batch: int = 64, lr: f
         a = np.where(flip.numpy(), -a, a)
         # colour jitter: the plane does not depend on the object's colours
         x = (x * (0.8 + 0.4 * torch.rand(batch, 3, 1, 1, generator=g))).clamp(0, 1)
+        if augment:
+            x = photo_augment(x, g)
         y = torch.from_numpy(_label(a, bins))
         loss = F.cross_entropy(net(x), y, label_smoothing=0.05)
         opt.zero_grad(set_to_none=True)
@@ -131,8 +187,10 @@ def train_azimuth(root: str, out: str, steps: int = 1500, batch: int = 64, lr: f
     with atomic_path(base + ".safetensors") as tmp:
         save_file({k: v.contiguous() for k, v in net.state_dict().items()}, tmp)
     card = {"format": FORMAT, "bins": bins, "image_size": S, "data": os.path.abspath(root),
-            "train_objects": len(split["train"]), "views": len(X), "steps": steps, "batch": batch,
-            "seconds": round(time.perf_counter() - t0, 1), "framed": frame}
+            "train_objects": len(split["train"]), "views": n_render, "cutouts": os.path.abspath(cutouts) if cutouts else None,
+            "cutout_views": len(X) - n_render, "steps": steps, "batch": batch,
+            "seconds": round(time.perf_counter() - t0, 1), "framed": frame,
+            "augment": "zoom 0.8-1.3, shift 6 %, blur sigma 0-0.7" if augment else None}
     atomic_write_json(base + ".json", card)
     return card
 

@@ -39,11 +39,11 @@ def list_images(paths: list[str]) -> list[str]:
 
 def write_reconstruction(model, image: str, out_dir: str, opts: ReconOptions, mesh: str | None = None,
                          fmt: str = "ply", weights: str = "", mask: str | None = None, fill: float | None = 0.73,
-                         gif: bool = False) -> dict:
+                         gif: bool = False, matte: str = "auto") -> dict:
     """Run ``reconstruct`` on one image file and write OUT_DIR/{cloud.ply, views.png, coarse.png, mask.png,
     preview.png, recon.json[, mesh.FMT][, turntable.gif]}. Returns the summary (timings, points, mesh report)."""
     t0 = time.perf_counter()
-    inp = load_image(image, model.cfg.image_size, mask, fill=fill)
+    inp = load_image(image, model.cfg.image_size, mask, fill=fill, matte=matte)
     r = reconstruct(model, inp.rgb, inp.mask, opts)
     pts, cols = np.asarray(r.cloud.points), np.asarray(r.cloud.colors)
     if len(pts) < 10:
@@ -81,7 +81,7 @@ def write_reconstruction(model, image: str, out_dir: str, opts: ReconOptions, me
 
 
 def write_novel_view(model, image: str, out: str, azimuth: float, elevation: float | None, opts: ReconOptions,
-                     coarse: str | None = None, mask: str | None = None) -> dict:
+                     coarse: str | None = None, mask: str | None = None, matte: str = "auto") -> dict:
     """One novel view: the camera turned by ``azimuth`` degrees about the vertical axis from the input's,
     at ``elevation`` (default the input's). Writes OUT (and the coarse view if asked)."""
     from nvs.geometry import intrinsics_from_fov, pose_from_angles, relative_transform
@@ -89,7 +89,7 @@ def write_novel_view(model, image: str, out: str, azimuth: float, elevation: flo
     el = opts.elevation if elevation is None else elevation
     if not -89 <= el <= 89:
         raise UserError(f"--elevation must be in -89..89, got {el}")
-    inp = load_image(image, model.cfg.image_size, mask)
+    inp = load_image(image, model.cfg.image_size, mask, matte=matte)
     if opts.azimuth is None:
         from dataclasses import replace
 

@@ -89,9 +89,10 @@ def test_background_removal_on_a_coloured_checker(input_png):
     ch = ((yy // 30 + xx // 30) % 2)[..., None]
     bg = ch * np.array([0.2, 0.5, 0.3]) + (1 - ch) * np.array([0.85, 0.75, 0.3])
     img, gt = _paste(rgba, bg.astype(np.float32), 2.0, 30, 25)
-    m = remove_background(img)
-    iou = (m & gt).sum() / (m | gt).sum()
-    assert iou > 0.9, iou
+    for method in ("colour", "net"):  # the shipped matting net (weights/matte.safetensors) must be there
+        m = remove_background(img, method)
+        iou = (m & gt).sum() / (m | gt).sum()
+        assert iou > 0.9, (method, iou)
 
 
 def test_framing_centres_and_fills(input_png):
@@ -103,7 +104,7 @@ def test_framing_centres_and_fills(input_png):
     p = os.path.join(os.path.dirname(input_png), "offcentre.png")
     Image.fromarray(np.round(img * 255).astype(np.uint8)).save(p)
     inp = load_image(p, 64)
-    assert inp.mask_source == "auto"
+    assert inp.mask_source == "auto-net"
     ys, xs = np.nonzero(inp.mask[0].numpy())
     side = max(ys.max() - ys.min() + 1, xs.max() - xs.min() + 1)
     assert abs(side / 64 - 0.73) < 0.06
@@ -113,3 +114,24 @@ def test_framing_centres_and_fills(input_png):
     cx, cy = (gx.min() + gx.max() + 1) / 2 - 0.5, (gy.min() + gy.max() + 1) / 2 - 0.5
     s, (ox, oy) = inp.frame["scale"], inp.frame["offset"]
     assert abs(s * cx + ox - 31.5) < 1.5 and abs(s * cy + oy - 31.5) < 1.5
+
+
+def test_a_mask_reaching_the_borders_is_flagged(tmp_path, monkeypatch):
+    from nvs.data import images
+    from nvs.data.images import borders_touched, load_image
+
+    m = np.zeros((100, 100), bool)
+    m[30:70, 30:70] = True
+    assert borders_touched(m) == 0
+    m[0:70, 30:100] = True
+    assert borders_touched(m) == 2
+    img = np.full((120, 160, 3), 0.9, np.float32)
+    img[40:80, 50:110] = (0.2, 0.3, 0.7)
+    p = str(tmp_path / "box.png")
+    Image.fromarray(np.round(img * 255).astype(np.uint8)).save(p)
+    assert not any("image borders" in n for n in load_image(p, 32, matte="colour").notes)
+    band = np.zeros((120, 160), bool)
+    band[40:80, :] = True  # an automatic mask across the whole image: the note says so
+    monkeypatch.setattr(images, "remove_background", lambda rgb, method="auto", weights=None: band)
+    inp = load_image(p, 32, matte="colour")
+    assert inp.mask_source == "auto-colour" and any("image borders" in n for n in inp.notes)

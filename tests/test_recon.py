@@ -288,3 +288,24 @@ def test_azimuth_prior_reference_values_and_round_trip(tiny_renders, tmp_path):
     assert isinstance(net, AzimuthNet) and card2["bins"] == 9
     a, c = predict_azimuth(net, torch.rand(3, 32, 32))
     assert 0 <= a < 180 and 0 <= c <= 1 + 1e-6 and math.isfinite(a)
+
+
+def test_azimuth_prior_photo_augmentation_and_cutouts(tiny_renders, tmp_path):
+    from nvs.azimuth import photo_augment, train_azimuth
+    from nvs.matte import render_cutouts
+
+    from conftest import EXAMPLES
+
+    x = torch.rand(4, 3, 32, 32)
+    g = torch.Generator().manual_seed(0)
+    same = photo_augment(x, g, zoom=(1.0, 1.0), shift=0.0, blur=0.0)
+    assert torch.allclose(same, x, atol=1e-5)  # the identity transform leaves the image alone
+    y = photo_augment(torch.ones(4, 3, 32, 32), g)
+    assert torch.allclose(y, torch.ones_like(y))  # white stays white (zoomed-out borders are white)
+    z = photo_augment(x, g)
+    assert z.shape == x.shape and 0 <= z.min() and z.max() <= 1 and not torch.allclose(z, x)
+    cut = str(tmp_path / "cut.npz")
+    render_cutouts(EXAMPLES, cut, size=48, views=3, progress=False)
+    card = train_azimuth(tiny_renders, str(tmp_path / "az.safetensors"), steps=2, batch=4, progress=False,
+                         cutouts=cut)
+    assert card["views"] == 12 and card["cutout_views"] == 6 and card["augment"]

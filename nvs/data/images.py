@@ -5,7 +5,8 @@ frame); 8/16-bit, float, grayscale, palette, CMYK, RGBA; decompression
 bombs and absurd sizes are refused from the header, before decoding.
 
 Foreground: the alpha channel when it has one; else ``--mask``; else
-``remove_background`` (scikit-image).
+``remove_background``: the learnt matting net (``nvs.matte``) or, without
+its weights or with ``--matte colour``, colours from the border (scikit-image).
 
 Framing: the object's box is centred and scaled so that its longer side
 fills ``fill`` of the image (0.73 = the median over the Sweet Home 3D
@@ -40,7 +41,7 @@ FILL = 0.73
 class InputImage:
     """rgb (3, S, S) 0..1 on white; mask (1, S, S) {0, 1}; the path; the original (W, H);
     frame: {"scale", "offset"} mapping original pixel (x, y) -> model pixel (scale * x + ox, scale * y + oy);
-    mask_source: "alpha" | "file" | "auto"; notes: anything the user should know (e.g. "first of 12 frames")."""
+    mask_source: "alpha" | "file" | "auto-net" | "auto-colour"; notes: anything the user should know (e.g. "first of 12 frames")."""
 
     rgb: torch.Tensor
     mask: torch.Tensor
@@ -112,35 +113,52 @@ def read_rgba(path: str, notes: list | None = None) -> np.ndarray:
     return arr
 
 
-def remove_background(rgb: np.ndarray, threshold: float | None = None, clusters: int = 10,
-                      hole_fraction: float = 0.002, keep_fraction: float = 0.05) -> np.ndarray:
-    """Foreground mask (H, W) bool of an object photographed on a background (scikit-image).
+MATTE_METHODS = ("auto", "net", "colour")
+DEFAULT_MATTE = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
+                             "weights", "matte.safetensors")
+_MATTE_NETS: dict = {}
 
-    The background's colours are learnt from the image border (k-means in CIE
-    Lab, ``clusters`` centres, so gradients and two-colour textures are
-    covered); a pixel is foreground when its distance to the nearest border
-    colour, or to a mix of two of them (anti-aliased texture edges), exceeds
-    half Otsu's threshold of that distance map (at least ``threshold``
-    Delta-E, default 10). Clean-up: a 2x2 opening, components smaller than
-    ``keep_fraction`` of the largest dropped, holes smaller than
-    ``hole_fraction`` of the image filled (the gaps of a chair's back stay open).
+
+def _matte_net(path: str | None):
+    """The learnt matting net (``nvs.matte``), loaded once; None when the weights are not there."""
+    path = path or os.environ.get("PC4NOVIS_MATTE") or DEFAULT_MATTE
+    if path not in _MATTE_NETS:
+        from ..matte import load_matte_net
+
+        _MATTE_NETS[path] = load_matte_net(path) if os.path.isfile(path) else None
+    return _MATTE_NETS[path]
+
+
+def remove_background(rgb: np.ndarray, method: str = "auto", weights: str | None = None) -> np.ndarray:
+    """Foreground mask (H, W) bool of an object photographed on a background.
+
+    method "net": the learnt matting network (``nvs.matte``, shipped as
+    ``weights/matte.safetensors``; ``weights`` or $PC4NOVIS_MATTE for
+    another); "colour": ``remove_background_colour`` (scikit-image, no
+    weights); "auto": the net when its weights exist, else colour.
+    Both are cleaned up the same way (``clean_mask``).
     """
-    from scipy import ndimage
-    from skimage import color, filters, measure, morphology
+    if method not in MATTE_METHODS:
+        raise UserError(f"background removal must be one of {', '.join(MATTE_METHODS)}; got {method!r}")
+    if float(np.ptp(rgb)) < 2.0 / 255:  # one flat colour: there is no object to find
+        return np.zeros(rgb.shape[:2], bool)
+    net = _matte_net(weights) if method in ("auto", "net") else None
+    if method == "net" and net is None:
+        raise UserError(f"matte weights not found: {weights or DEFAULT_MATTE} (train them with pc4novis train-matte)")
+    if net is None:
+        return remove_background_colour(rgb)
+    from ..matte import predict_mask_probability
 
-    H, W = rgb.shape[:2]
-    lab = color.rgb2lab(np.clip(rgb, 0, 1))
-    b = max(2, min(H, W) // 50)
-    border = np.concatenate([lab[:b].reshape(-1, 3), lab[-b:].reshape(-1, 3), lab[:, :b].reshape(-1, 3),
-                             lab[:, -b:].reshape(-1, 3)])
-    centres = _kmeans(border, k=clusters)
-    d = _distance_to_colours(lab.reshape(-1, 3), centres).reshape(H, W)
-    try:
-        t = filters.threshold_otsu(d)
-    except ValueError:
-        t = 0.0
-    t = max(0.5 * t, threshold if threshold is not None else 10.0)
-    fg = ndimage.binary_opening(d > t, structure=np.ones((2, 2), bool))
+    return clean_mask(predict_mask_probability(net[0], rgb, net[1].get("work_size", 160)) > 0.5)
+
+
+def clean_mask(fg: np.ndarray, hole_fraction: float = 0.002, keep_fraction: float = 0.05) -> np.ndarray:
+    """Components smaller than ``keep_fraction`` of the largest dropped, holes smaller than
+    ``hole_fraction`` of the image filled (the gaps of a chair's back stay open)."""
+    from scipy import ndimage
+    from skimage import measure, morphology
+
+    H, W = fg.shape
     lbl = measure.label(fg)
     if lbl.max() == 0:
         return np.zeros((H, W), bool)
@@ -154,6 +172,34 @@ def remove_background(rgb: np.ndarray, threshold: float | None = None, clusters:
     except TypeError:
         big = morphology.remove_small_objects(holes, min_size=n + 1)
     return fg | (holes & ~big)
+
+
+def remove_background_colour(rgb: np.ndarray, threshold: float | None = None, clusters: int = 10) -> np.ndarray:
+    """Foreground mask (H, W) bool from colours alone (scikit-image; no weights needed).
+
+    The background's colours are learnt from the image border (k-means in CIE
+    Lab, ``clusters`` centres, so gradients and two-colour textures are
+    covered); a pixel is foreground when its distance to the nearest border
+    colour, or to a mix of two of them (anti-aliased texture edges), exceeds
+    half Otsu's threshold of that distance map (at least ``threshold``
+    Delta-E, default 10). Then a 2x2 opening and ``clean_mask``.
+    """
+    from scipy import ndimage
+    from skimage import color, filters
+
+    H, W = rgb.shape[:2]
+    lab = color.rgb2lab(np.clip(rgb, 0, 1))
+    b = max(2, min(H, W) // 50)
+    border = np.concatenate([lab[:b].reshape(-1, 3), lab[-b:].reshape(-1, 3), lab[:, :b].reshape(-1, 3),
+                             lab[:, -b:].reshape(-1, 3)])
+    centres = _kmeans(border, k=clusters)
+    d = _distance_to_colours(lab.reshape(-1, 3), centres).reshape(H, W)
+    try:
+        t = filters.threshold_otsu(d)
+    except ValueError:
+        t = 0.0
+    t = max(0.5 * t, threshold if threshold is not None else 10.0)
+    return clean_mask(ndimage.binary_opening(d > t, structure=np.ones((2, 2), bool)))
 
 
 def _distance_to_colours(x: np.ndarray, centres: np.ndarray) -> np.ndarray:
@@ -190,8 +236,9 @@ def _kmeans(x: np.ndarray, k: int = 6, iters: int = 10, seed: int = 0) -> np.nda
     return c
 
 
-def foreground(rgba: np.ndarray, mask_path: str | None = None) -> tuple[np.ndarray, str]:
-    """(mask (H, W) bool, source): the file's alpha, the given mask file, or automatic background removal."""
+def foreground(rgba: np.ndarray, mask_path: str | None = None, matte: str = "auto") -> tuple[np.ndarray, str]:
+    """(mask (H, W) bool, source): the file's alpha ("alpha"), the given mask file ("file"), or automatic
+    background removal by ``matte`` (``remove_background``; source "auto-net" or "auto-colour")."""
     H, W = rgba.shape[:2]
     if mask_path:
         m = read_rgba(mask_path)
@@ -199,9 +246,18 @@ def foreground(rgba: np.ndarray, mask_path: str | None = None) -> tuple[np.ndarr
             raise UserError(f"mask {mask_path} is {m.shape[1]}x{m.shape[0]}, the image is {W}x{H}")
         return (m[..., :3].mean(-1) * m[..., 3]) > 0.5, "file"
     a = rgba[..., 3]
-    if (a < 0.5).any() and (a >= 0.5).any():
+    if (a < 0.5).any():  # a cut-out (or, all transparent, nothing at all)
         return a >= 0.5, "alpha"
-    return remove_background(rgba[..., :3]), "auto"
+    used = "net" if matte != "colour" and _matte_net(None) is not None else "colour"
+    if matte == "net" and used != "net":
+        remove_background(rgba[..., :3], "net")  # raises the missing-weights error
+    return remove_background(rgba[..., :3], used), f"auto-{used}"
+
+
+def borders_touched(mask: np.ndarray) -> int:
+    """How many of the image's four borders (a 1 % strip) the mask reaches (0..4)."""
+    b = max(1, min(mask.shape) // 100)
+    return int(mask[:b].any()) + int(mask[-b:].any()) + int(mask[:, :b].any()) + int(mask[:, -b:].any())
 
 
 def frame_object(rgb: np.ndarray, mask: np.ndarray, size: int, fill: float = FILL,
@@ -240,7 +296,8 @@ def frame_object(rgb: np.ndarray, mask: np.ndarray, size: int, fill: float = FIL
     return t[0], m[0], {"scale": s, "offset": [ox * s + 0.5 * s - 0.5, oy * s + 0.5 * s - 0.5], "fill": fill}
 
 
-def load_image(path: str, size: int, mask_path: str | None = None, fill: float | None = FILL) -> InputImage:
+def load_image(path: str, size: int, mask_path: str | None = None, fill: float | None = FILL,
+               matte: str = "auto") -> InputImage:
     """Read ``path``, find the object, frame it like the training renders, resize to ``size``.
 
     ``fill=None`` keeps the photo's own framing (padded to a square) -- for
@@ -249,9 +306,13 @@ def load_image(path: str, size: int, mask_path: str | None = None, fill: float |
     notes: list = []
     rgba = read_rgba(path, notes)
     H, W = rgba.shape[:2]
-    mask, source = foreground(rgba, mask_path)
+    mask, source = foreground(rgba, mask_path, matte)
     if mask.sum() < 16:
         raise UserError(f"no foreground object found in {path} (the image is empty or all background)")
+    if source.startswith("auto") and borders_touched(mask) >= 2:
+        # on busy photographic backgrounds the automatic mask tends to take in background objects
+        notes.append(f"{os.path.basename(path)}: the automatic mask reaches {borders_touched(mask)} image borders "
+                     "and may include background; check mask.png, or give --mask / an RGBA cut-out")
     if mask.mean() > 0.97:
         raise UserError(f"{path}: the whole image looks like foreground; give --mask or an image with background")
     rgb = rgba[..., :3] * rgba[..., 3:] + (1 - rgba[..., 3:]) if source == "alpha" else rgba[..., :3]
@@ -269,14 +330,14 @@ def load_image(path: str, size: int, mask_path: str | None = None, fill: float |
 
 
 def load_sequence(paths: list[str], size: int, masks: list[str | None] | None = None,
-                  fill: float = FILL) -> list[InputImage]:
+                  fill: float = FILL, matte: str = "auto") -> list[InputImage]:
     """Images of one object taken with one camera (a turntable): one frame for all, from the union of
     their object boxes, so the object keeps its scale from image to image."""
     masks = masks or [None] * len(paths)
     data = []
     for p, mp in zip(paths, masks):
         rgba = read_rgba(p)
-        m, src = foreground(rgba, mp)
+        m, src = foreground(rgba, mp, matte)
         if m.sum() < 16:
             raise UserError(f"no foreground object found in {p}")
         data.append((rgba, m, src))

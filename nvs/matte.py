@@ -1,0 +1,470 @@
+"""A small learnt matting network: photo (3, H, W) -> foreground probability (1, H, W).
+
+Why: the colour-based background removal (``nvs.data.images.remove_background``)
+only knows the colours it sees on the image border; it fails on thin objects
+(chair legs, stools) and on backgrounds whose colours change across the image.
+Training data is free: RGBA cut-outs of the training objects rendered with
+Open3D's RaycastingScene (``render_cutouts``), pasted at random scale and
+offset on procedurally generated backgrounds (``random_background``: solid,
+gradients, stripes, checkers, multi-scale colour noise, blobs, random
+shapes, mixtures of these; never photographs), with colour, blur, noise and
+JPEG augmentation. The test objects of the render roots are excluded.
+
+Trained by ``pc4novis train-matte MESH_DIR --exclude-test RENDER_ROOT ... -o weights/matte.safetensors``;
+shipped as safetensors with a JSON card. ``predict_mask`` runs it at a fixed
+working size (longer side ``card["work_size"]``) and upsamples the probability.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import sys
+import time
+
+import numpy as np
+import torch
+import torch.nn as nn
+import torch.nn.functional as F
+
+from .errors import UserError
+
+FORMAT = "pc4novis-matte/1"
+WORK_SIZE = 160
+
+
+# ---------------------------------------------------------------------------------------------- network
+def _block(cin: int, cout: int) -> nn.Sequential:
+    return nn.Sequential(nn.Conv2d(cin, cout, 3, 1, 1), nn.GroupNorm(4, cout), nn.ReLU(inplace=True),
+                         nn.Conv2d(cout, cout, 3, 1, 1), nn.GroupNorm(4, cout), nn.ReLU(inplace=True))
+
+
+class MatteNet(nn.Module):
+    """U-Net. image (B, 3, H, W) in 0..1, H and W multiples of 2**len(channels) -> logits (B, 1, H, W)."""
+
+    def __init__(self, channels=(16, 32, 48, 64, 96)):
+        super().__init__()
+        self.channels = tuple(channels)
+        self.down = nn.ModuleList()
+        cin = 3
+        for c in channels:
+            self.down.append(_block(cin, c))
+            cin = c
+        self.up = nn.ModuleList()
+        for c_skip, c in zip(channels[-2::-1], channels[:0:-1]):
+            self.up.append(_block(c + c_skip, c_skip))
+        self.head = nn.Conv2d(channels[0], 1, 1)
+
+    @property
+    def multiple(self) -> int:
+        return 2 ** (len(self.channels) - 1)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        f = x * 2 - 1
+        skips = []
+        for i, blk in enumerate(self.down):
+            if i:
+                f = F.max_pool2d(f, 2)
+            f = blk(f)
+            skips.append(f)
+        for blk, s in zip(self.up, skips[-2::-1]):
+            f = F.interpolate(f, size=s.shape[-2:], mode="bilinear", align_corners=False)
+            f = blk(torch.cat([f, s], 1))
+        return self.head(f)
+
+
+# ---------------------------------------------------------------------------------------------- data
+def render_cutouts(mesh_dir: str, out: str, size: int = 160, views: int = 6, exclude: set | None = None,
+                   seed: int = 0, limit: int | None = None, progress: bool = True) -> dict:
+    """RGBA cut-outs (N, size, size, 4) uint8 of every mesh of ``mesh_dir`` not in ``exclude``, from
+    random azimuths (0..360) and elevations (-5..40 degrees), 2x2 anti-aliased; saved to ``out`` (.npz:
+    rgba, ids, azimuths, elevations in degrees; the azimuth prior trains on them too)."""
+    from tqdm import tqdm
+
+    from .data.batch import find_meshes
+    from .data.mesh import canonicalize, load_mesh
+    from .data.render import Renderer
+    from .export import atomic_path
+    from .geometry import intrinsics_from_fov, pose_from_angles
+
+    jobs = [j for j in find_meshes(mesh_dir) if j.object_id not in (exclude or set())]
+    if limit:
+        jobs = jobs[:limit]
+    if not jobs:
+        raise UserError(f"no meshes to render in {mesh_dir}")
+    rng = np.random.default_rng(seed)
+    K = intrinsics_from_fov(40.0, size, size, dtype=torch.float64).numpy()
+    rgba, ids, angles, skipped = [], [], [], []
+    for j in tqdm(jobs, desc="render cut-outs", disable=not progress, file=sys.stderr):
+        az, el = rng.uniform(0, 360, views), rng.uniform(-5, 40, views)
+        try:
+            mesh = canonicalize(load_mesh(j.path), rotation=j.rotation)
+            r = Renderer(mesh).render(pose_from_angles(torch.tensor(az), torch.tensor(el)).numpy(), K, size, size,
+                                      samples=2)
+        except Exception as exc:  # a broken mesh must not stop the set
+            skipped.append(f"{j.object_id}: {type(exc).__name__}: {str(exc)[:80]}")
+            continue
+        for k in range(views):
+            if r["alpha"][k].sum() < 16:
+                continue
+            a = r["alpha"][k][..., None]
+            rgba.append(np.round(np.concatenate([r["rgb"][k], a], -1) * 255).clip(0, 255).astype(np.uint8))
+            ids.append(j.object_id)
+            angles.append((az[k], el[k]))
+    if not rgba:
+        raise UserError(f"nothing visible in any render of {mesh_dir}")
+    with atomic_path(out) as tmp:
+        with open(tmp, "wb") as f:
+            np.savez_compressed(f, rgba=np.stack(rgba), ids=np.asarray(ids),
+                                azimuths=np.asarray([x[0] for x in angles]), elevations=np.asarray([x[1] for x in angles]))
+    return {"cutouts": len(rgba), "objects": len(set(ids)), "skipped": skipped}
+
+
+def _smooth_noise(rng, H: int, W: int, sigma: float) -> np.ndarray:
+    from scipy.ndimage import gaussian_filter
+
+    n = rng.uniform(0, 1, (H, W, 3))
+    img = np.stack([gaussian_filter(n[..., k], sigma, mode="wrap") for k in range(3)], -1)
+    lo, hi = img.min((0, 1)), img.max((0, 1))
+    return (img - lo) / (hi - lo + 1e-9)
+
+
+def _palette(rng, n: int) -> np.ndarray:
+    """n colours, sometimes all of one hue family (harder: background close to the object)."""
+    if rng.random() < 0.5:
+        return rng.uniform(0, 1, (n, 3))
+    base = rng.uniform(0, 1, 3)
+    return np.clip(base + rng.normal(0, 0.12, (n, 3)), 0, 1)
+
+
+def random_background(rng, H: int, W: int) -> np.ndarray:
+    """A procedural background (H, W, 3) float32 0..1; sometimes a blend of two kinds."""
+    yy, xx = np.mgrid[:H, :W].astype(np.float32)
+    yy, xx = yy / max(H, W), xx / max(H, W)
+    kind = rng.choice(["solid", "gradient", "radial", "stripes", "checker", "noise", "blobs", "shapes",
+                       "grain", "mix"], p=[.08, .1, .06, .1, .08, .14, .12, .14, .08, .10])
+    if kind == "mix":
+        a, b = random_background(rng, H, W), random_background(rng, H, W)
+        t = _smooth_noise(rng, H, W, rng.uniform(10, 40))[..., :1]
+        return (a * t + b * (1 - t)).astype(np.float32)
+    c = _palette(rng, 4)
+    if kind == "solid":
+        img = np.broadcast_to(c[0], (H, W, 3)).copy()
+    elif kind in ("gradient", "radial"):
+        if kind == "gradient":
+            ang = rng.uniform(0, 2 * np.pi)
+            t = np.cos(ang) * xx + np.sin(ang) * yy
+        else:
+            cy, cx = rng.uniform(-0.2, 1.2, 2)
+            t = np.sqrt((yy - cy) ** 2 + (xx - cx) ** 2)
+        t = ((t - t.min()) / (t.max() - t.min() + 1e-9))[..., None]
+        img = c[0] * (1 - t) + c[1] * t
+    elif kind in ("stripes", "checker"):
+        ang = rng.uniform(0, np.pi)
+        u, v = np.cos(ang) * xx + np.sin(ang) * yy, -np.sin(ang) * xx + np.cos(ang) * yy
+        n = rng.uniform(3, 30)
+        m = (np.floor(u * n) % 2) if kind == "stripes" else ((np.floor(u * n) + np.floor(v * n)) % 2)
+        img = np.where(m[..., None] > 0, c[0], c[1])
+    elif kind == "noise":
+        img = c[0] + (c[1] - c[0]) * _smooth_noise(rng, H, W, rng.uniform(1.5, 12))
+        if rng.random() < 0.5:
+            img = _smooth_noise(rng, H, W, rng.uniform(2, 12))
+    elif kind == "blobs":
+        img = 0.1 + 0.8 * _smooth_noise(rng, H, W, rng.uniform(12, 40))
+    elif kind == "grain":  # wood / fabric-like: anisotropic noise
+        from scipy.ndimage import gaussian_filter
+
+        n = rng.uniform(0, 1, (H, W))
+        s = (rng.uniform(0.5, 2), rng.uniform(6, 30))
+        g = gaussian_filter(n, s if rng.random() < 0.5 else s[::-1], mode="wrap")
+        g = (g - g.min()) / (g.max() - g.min() + 1e-9)
+        img = c[0] * (1 - g[..., None]) + c[1] * g[..., None]
+    else:  # shapes: clutter of rectangles and ellipses
+        img = np.broadcast_to(c[0], (H, W, 3)).copy()
+        for _ in range(rng.integers(3, 25)):
+            col = rng.uniform(0, 1, 3)
+            cy, cx, ry, rx = rng.uniform(0, 1), rng.uniform(0, 1), rng.uniform(.02, .3), rng.uniform(.02, .3)
+            if rng.random() < 0.5:
+                m = (np.abs(yy - cy) < ry) & (np.abs(xx - cx) < rx)
+            else:
+                m = ((yy - cy) / ry) ** 2 + ((xx - cx) / rx) ** 2 < 1
+            img[m] = col
+    if rng.random() < 0.3:  # vignette / uneven light
+        t = 1 - rng.uniform(0, 0.5) * ((yy - rng.uniform(0, 1)) ** 2 + (xx - rng.uniform(0, 1)) ** 2)
+        img = img * t[..., None]
+    return np.clip(img, 0, 1).astype(np.float32)
+
+
+def _jitter_object(rgb: np.ndarray, rng) -> np.ndarray:
+    """Brightness, contrast, saturation, gamma: other lights than the renderer's."""
+    g = rgb.mean(-1, keepdims=True)
+    rgb = g + (rgb - g) * rng.uniform(0.5, 1.4)
+    rgb = (rgb - 0.5) * rng.uniform(0.7, 1.3) + 0.5 + rng.uniform(-0.15, 0.15)
+    rgb = rgb * rng.uniform(0.85, 1.15, 3)
+    return np.clip(rgb, 0, 1) ** rng.uniform(0.7, 1.4)
+
+
+def synth_example(cutouts: np.ndarray, rng, size: int) -> tuple[np.ndarray, np.ndarray]:
+    """One training pair: image (size, size, 3) float32 and true coverage (size, size) float32 0..1."""
+    from skimage.transform import resize
+
+    bg = random_background(rng, size, size)
+    n = rng.integers(1, 3) if rng.random() < 0.15 else 1  # sometimes a second object: keep both
+    alpha_all = np.zeros((size, size), np.float32)
+    img = bg
+    for _ in range(n):
+        c = cutouts[rng.integers(len(cutouts))].astype(np.float32) / 255.0
+        if rng.random() < 0.5:
+            c = c[:, ::-1]
+        ys, xs = np.nonzero(c[..., 3] > 0.02)
+        c = c[ys.min():ys.max() + 1, xs.min():xs.max() + 1]
+        side = rng.uniform(0.3, 1.1) * size
+        s = side / max(c.shape[:2])
+        h, w = max(2, int(round(c.shape[0] * s))), max(2, int(round(c.shape[1] * s)))
+        c = resize(c, (h, w), order=1, anti_aliasing=s < 1)
+        oy, ox = rng.integers(-h // 6, size - h + h // 6 + 1), rng.integers(-w // 6, size - w + w // 6 + 1)
+        y0, x0, y1, x1 = max(oy, 0), max(ox, 0), min(oy + h, size), min(ox + w, size)
+        if y1 <= y0 or x1 <= x0:
+            continue
+        patch = c[y0 - oy:y1 - oy, x0 - ox:x1 - ox]
+        a = patch[..., 3:]
+        rgb = _jitter_object(patch[..., :3], rng)
+        if rng.random() < 0.3:  # soft contact shadow below the object on the background
+            sh = np.zeros((size, size), np.float32)
+            sh[y0:y1, x0:x1] = a[..., 0]
+            from scipy.ndimage import gaussian_filter, shift
+
+            sh = gaussian_filter(shift(sh, (rng.uniform(0, 0.08) * h, rng.uniform(-.05, .05) * w), order=0),
+                                 rng.uniform(2, 8))
+            img = img * (1 - rng.uniform(0.2, 0.6) * np.clip(sh, 0, 1))[..., None]
+        img = img.copy()
+        img[y0:y1, x0:x1] = rgb * a + img[y0:y1, x0:x1] * (1 - a)
+        alpha_all[y0:y1, x0:x1] = np.maximum(alpha_all[y0:y1, x0:x1] * (1 - a[..., 0]), a[..., 0])
+    if rng.random() < 0.3:
+        from scipy.ndimage import gaussian_filter
+
+        img = np.stack([gaussian_filter(img[..., k], rng.uniform(0.3, 1.2)) for k in range(3)], -1)
+    if rng.random() < 0.4:
+        img = img + rng.normal(0, rng.uniform(0.005, 0.04), img.shape)
+    img = np.clip(img, 0, 1).astype(np.float32)
+    if rng.random() < 0.3:
+        from PIL import Image
+
+        buf = io.BytesIO()
+        Image.fromarray(np.round(img * 255).astype(np.uint8)).save(buf, "JPEG", quality=int(rng.integers(40, 95)))
+        img = np.asarray(Image.open(buf), np.float32) / 255.0
+    return img, alpha_all
+
+
+def _batch(cutouts, rng, n: int, size: int) -> tuple[torch.Tensor, torch.Tensor]:
+    pairs = [synth_example(cutouts, rng, size) for _ in range(n)]
+    x = torch.from_numpy(np.stack([p[0] for p in pairs])).permute(0, 3, 1, 2).contiguous()
+    y = torch.from_numpy(np.stack([p[1] for p in pairs]))[:, None]
+    return x, y
+
+
+def matte_loss(logits: torch.Tensor, alpha: torch.Tensor) -> torch.Tensor:
+    """BCE on the coverage + soft IoU loss on the mask (the benchmark's measure)."""
+    bce = F.binary_cross_entropy_with_logits(logits, alpha)
+    p, t = logits.sigmoid(), (alpha > 0.5).float()
+    inter = (p * t).sum((1, 2, 3))
+    union = (p + t - p * t).sum((1, 2, 3))
+    return bce + (1 - (inter + 1) / (union + 1)).mean()
+
+
+# ---------------------------------------------------------------------------------------------- training
+def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, size: int = 160, lr: float = 2e-3,
+                seed: int = 0, threads: int = 0, progress: bool = True, ckpt_every: int = 250,
+                channels=(16, 32, 48, 64, 96), init: str | None = None) -> dict:
+    """Train on cut-outs (``render_cutouts``) pasted on random backgrounds; write ``out`` (.safetensors + .json).
+
+    ``cutouts_npz`` may be several files joined by commas; ``init``: start from these matte weights
+    (their channels are used).
+
+    Resumes from ``out``'s checkpoint (``.ckpt.safetensors`` + ``.ckpt.json``) after a kill.
+    """
+    from safetensors.torch import load_file, save_file
+    from tqdm import tqdm
+
+    from .export import atomic_path, atomic_write_json
+
+    if threads:
+        torch.set_num_threads(threads)
+    parts = []
+    for path in cutouts_npz.split(","):
+        try:
+            with np.load(path) as z:
+                parts.append((z["rgba"], z["ids"]))
+        except (OSError, ValueError, KeyError) as exc:
+            raise UserError(f"cannot read cut-outs {path}: {type(exc).__name__}: {str(exc)[:100]}")
+    if len({p[0].shape[1:] for p in parts}) > 1:
+        raise UserError(f"cut-out files of different sizes: {cutouts_npz}")
+    cut, ids = np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])
+    base = out[:-len(".safetensors")] if out.endswith(".safetensors") else out
+    ck, ckj = base + ".ckpt.safetensors", base + ".ckpt.json"
+    torch.manual_seed(seed)
+    if init:
+        net, init_card = load_matte_net(init)
+        channels = tuple(init_card["channels"])
+        net.train()
+    else:
+        net = MatteNet(channels)
+    opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=1e-4)
+    sched = torch.optim.lr_scheduler.OneCycleLR(opt, lr, total_steps=steps, pct_start=0.1)
+    start, seconds = 0, 0.0
+    if os.path.isfile(ck) and os.path.isfile(ckj):
+        state = load_file(ck)
+        meta = json.load(open(ckj))
+        net.load_state_dict({k[4:]: v for k, v in state.items() if k.startswith("net.")})
+        opt_state = opt.state_dict()
+        for i, p in enumerate(opt_state["param_groups"][0]["params"]):
+            if f"opt.{i}.exp_avg" in state:
+                opt_state["state"][p] = {"step": torch.tensor(float(meta["step"])),
+                                         "exp_avg": state[f"opt.{i}.exp_avg"], "exp_avg_sq": state[f"opt.{i}.exp_avg_sq"]}
+        opt.load_state_dict(opt_state)
+        import warnings
+
+        with warnings.catch_warnings():  # replaying the schedule, not skipping an optimiser step
+            warnings.simplefilter("ignore", UserWarning)
+            for _ in range(meta["step"]):
+                sched.step()
+        start, seconds = int(meta["step"]), float(meta["seconds"])
+    bar = tqdm(range(start, steps), desc="train-matte", disable=not progress, file=sys.stderr, initial=start,
+               total=steps)
+    t0 = time.perf_counter()
+    for step in bar:
+        rng = np.random.default_rng([seed, step])  # the batch depends only on the step: resuming is exact
+        x, y = _batch(cut, rng, batch, size)
+        loss = matte_loss(net(x), y)
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        opt.step()
+        sched.step()
+        if step % 20 == 0:
+            bar.set_postfix(loss=f"{loss.item():.3f}")
+        if (step + 1) % ckpt_every == 0 and step + 1 < steps:
+            state = {f"net.{k}": v.contiguous() for k, v in net.state_dict().items()}
+            for i, p in enumerate(opt.param_groups[0]["params"]):
+                s = opt.state.get(p)
+                if s:
+                    state[f"opt.{i}.exp_avg"], state[f"opt.{i}.exp_avg_sq"] = s["exp_avg"], s["exp_avg_sq"]
+            with atomic_path(ck) as tmp:
+                save_file(state, tmp)
+            atomic_write_json(ckj, {"step": step + 1, "seconds": seconds + time.perf_counter() - t0})
+    net.eval()
+    with atomic_path(base + ".safetensors") as tmp:
+        save_file({k: v.contiguous() for k, v in net.state_dict().items()}, tmp)
+    card = {"format": FORMAT, "channels": list(channels), "work_size": WORK_SIZE, "train_size": size,
+            "cutouts": [os.path.abspath(p) for p in cutouts_npz.split(",")], "init": init, "images": int(len(cut)), "objects": int(len(set(ids.tolist()))),
+            "steps": steps, "batch": batch, "lr": lr, "seed": seed,
+            "seconds": round(seconds + time.perf_counter() - t0, 1),
+            "backgrounds": "procedural only (nvs.matte.random_background); no photographs"}
+    atomic_write_json(base + ".json", card)
+    for p in (ck, ckj):
+        if os.path.exists(p):
+            os.remove(p)
+    return card
+
+
+# ---------------------------------------------------------------------------------------------- inference
+def load_matte_net(path: str) -> tuple[MatteNet, dict]:
+    from safetensors.torch import load_file
+
+    from .weights import _STError
+
+    base = path[:-len(".safetensors")] if path.endswith(".safetensors") else path
+    try:
+        card = json.load(open(base + ".json"))
+        if card.get("format") != FORMAT:
+            raise ValueError("not a matte card")
+        net = MatteNet(tuple(card["channels"]))
+        net.load_state_dict(load_file(base + ".safetensors"))
+    except (OSError, ValueError, KeyError, RuntimeError, TypeError, _STError) as exc:
+        raise UserError(f"cannot load matte weights {path}: {type(exc).__name__}: {str(exc)[:120]}")
+    return net.eval(), card
+
+
+@torch.no_grad()
+def predict_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WORK_SIZE) -> np.ndarray:
+    """rgb (H, W, 3) 0..1 -> foreground probability (H, W) float32.
+
+    The image is resized so its longer side is ``work_size``, padded by
+    edge replication to a multiple the U-Net needs, and the probability is
+    resized back (bilinear) to the photo's size.
+    """
+    H, W = rgb.shape[:2]
+    s = work_size / max(H, W)
+    h, w = max(1, round(H * s)), max(1, round(W * s))
+    x = torch.from_numpy(np.ascontiguousarray(rgb, dtype=np.float32)).permute(2, 0, 1)[None]
+    x = F.interpolate(x, size=(h, w), mode="area" if s < 1 else "bilinear", **({} if s < 1 else
+                                                                                {"align_corners": False}))
+    m = net.multiple
+    ph, pw = (-h) % m, (-w) % m
+    x = F.pad(x, (pw // 2, pw - pw // 2, ph // 2, ph - ph // 2), mode="replicate")
+    p = net(x).sigmoid()[:, :, ph // 2:ph // 2 + h, pw // 2:pw // 2 + w]
+    p = F.interpolate(p, size=(H, W), mode="bilinear", align_corners=False)
+    return p[0, 0].numpy()
+
+
+def guided_filter(guide: np.ndarray, p: np.ndarray, r: int, eps: float = 1e-3) -> np.ndarray:
+    """He et al.'s guided filter with a colour guide: edge-aware smoothing of ``p`` (H, W) that follows
+    the edges of ``guide`` (H, W, 3) 0..1; box radius ``r`` px, regulariser ``eps``. (H, W) float32."""
+    from scipy.ndimage import uniform_filter
+
+    I, p = guide.astype(np.float64), p.astype(np.float64)
+
+    def box(x):
+        return uniform_filter(x, 2 * r + 1, mode="reflect")
+
+    mI = np.stack([box(I[..., k]) for k in range(3)], -1)
+    mp = box(p)
+    cov = np.stack([box(I[..., k] * p) for k in range(3)], -1) - mI * mp[..., None]
+    var = np.empty(I.shape[:2] + (3, 3))
+    for i in range(3):
+        for j in range(i, 3):
+            var[..., i, j] = var[..., j, i] = box(I[..., i] * I[..., j]) - mI[..., i] * mI[..., j]
+    var += eps * np.eye(3)
+    a = np.linalg.solve(var, cov[..., None])[..., 0]
+    b = mp - (a * mI).sum(-1)
+    q = (np.stack([box(a[..., k]) for k in range(3)], -1) * I).sum(-1) + box(b)
+    return q.astype(np.float32)
+
+
+def predict_mask_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WORK_SIZE, object_px: int = 200,
+                             margin: float = 0.15, refine: bool = True) -> np.ndarray:
+    """Foreground probability (H, W) of a photo at any resolution, coarse to fine.
+
+    Pass 1 at ``work_size`` finds the object; pass 2 runs on the object's box
+    (plus ``margin``) resized so the object spans about ``object_px`` pixels
+    (the scales the net trained on), whatever the photo's resolution or the
+    object's size in it; then a guided filter (the photo as guide, radius 2 %
+    of the object) snaps the probability to the photo's edges -- thin legs
+    and wires the half-resolution net blurs. Outside the box: 0.
+    """
+    from skimage.transform import resize
+
+    H, W = rgb.shape[:2]
+    p1 = predict_probability(net, rgb, work_size)
+    m = p1 > 0.5
+    if not m.any():
+        return p1
+    ys, xs = np.nonzero(m)
+    y0, y1, x0, x1 = ys.min(), ys.max() + 1, xs.min(), xs.max() + 1
+    side = max(y1 - y0, x1 - x0)
+    g = int(margin * side) + 4
+    y0, y1, x0, x1 = max(0, y0 - g), min(H, y1 + g), max(0, x0 - g), min(W, x1 + g)
+    crop = rgb[y0:y1, x0:x1]
+    ws2 = max(16, int(round(max(crop.shape[:2]) * object_px / side)))
+    p2 = predict_probability(net, crop, ws2)
+    if refine:
+        # filter at most at twice the pass-2 resolution (a 24 MP photo stays cheap), then back to the photo
+        s = min(1.0, 2.0 * ws2 / max(crop.shape[:2]))
+        h, w = max(1, round(crop.shape[0] * s)), max(1, round(crop.shape[1] * s))
+        small = crop if s == 1.0 else resize(crop, (h, w), order=1, anti_aliasing=True).astype(np.float32)
+        ps = p2 if s == 1.0 else resize(p2, (h, w), order=1, anti_aliasing=True)
+        q = guided_filter(small, ps, max(2, int(round(0.02 * side * s))))
+        p2 = q if s == 1.0 else resize(q, crop.shape[:2], order=1)
+    p = np.zeros((H, W), np.float32)
+    p[y0:y1, x0:x1] = np.clip(p2, 0, 1)
+    return p

@@ -1,0 +1,158 @@
+"""The learnt matting net (nvs.matte): shapes, data synthesis, training that helps, exact resume, errors."""
+
+import os
+
+import numpy as np
+import pytest
+import torch
+
+from conftest import EXAMPLES
+
+
+@pytest.fixture(scope="module")
+def cutouts(tmp_path_factory):
+    from nvs.matte import render_cutouts
+
+    p = str(tmp_path_factory.mktemp("matte") / "cut.npz")
+    info = render_cutouts(EXAMPLES, p, size=48, views=4, progress=False)
+    assert info["objects"] == 2 and info["cutouts"] == 8
+    return p
+
+
+def test_net_shapes_any_image_size():
+    from nvs.matte import MatteNet, predict_probability
+
+    net = MatteNet((4, 8, 8)).eval()
+    assert net(torch.rand(2, 3, 16, 24)).shape == (2, 1, 16, 24)
+    for H, W in ((37, 61), (200, 90), (9, 9)):
+        p = predict_probability(net, np.random.rand(H, W, 3).astype(np.float32), work_size=40)
+        assert p.shape == (H, W) and p.dtype == np.float32 and 0 <= p.min() and p.max() <= 1
+
+
+def test_backgrounds_and_examples_are_valid_and_seeded(cutouts):
+    from nvs.matte import random_background, synth_example
+
+    cut = np.load(cutouts)["rgba"]
+    for s in range(20):
+        bg = random_background(np.random.default_rng(s), 40, 56)
+        assert bg.shape == (40, 56, 3) and bg.dtype == np.float32 and 0 <= bg.min() and bg.max() <= 1
+    a = synth_example(cut, np.random.default_rng(3), 48)
+    b = synth_example(cut, np.random.default_rng(3), 48)
+    assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
+    covered = [synth_example(cut, np.random.default_rng(s), 48)[1].mean() for s in range(10)]
+    assert all(0 <= c <= 1 for c in covered) and np.mean(covered) > 0.05
+
+
+def test_cutouts_exclude_objects(tmp_path):
+    from nvs.matte import render_cutouts
+
+    info = render_cutouts(EXAMPLES, str(tmp_path / "c.npz"), size=32, views=2, exclude={"Scopia__smart-car"},
+                          progress=False)
+    ids = set(np.load(tmp_path / "c.npz")["ids"].tolist())
+    assert ids == {"BlendSwap-CC-0__chair"} and info["objects"] == 1
+
+
+def _iou_on_synthetic(net, cut, n=16, size=48):
+    from nvs.matte import predict_probability, synth_example
+
+    ious = []
+    for s in range(n):
+        img, a = synth_example(cut, np.random.default_rng(1000 + s), size)
+        m, t = predict_probability(net, img, work_size=size) > 0.5, a > 0.5
+        ious.append((m & t).sum() / max((m | t).sum(), 1))
+    return float(np.mean(ious))
+
+
+def test_training_learns_the_foreground(cutouts, tmp_path):
+    from nvs.matte import MatteNet, load_matte_net, train_matte
+
+    cut = np.load(cutouts)["rgba"]
+    torch.manual_seed(0)
+    before = _iou_on_synthetic(MatteNet((8, 16, 16, 16)).eval(), cut)
+    card = train_matte(cutouts, str(tmp_path / "m.safetensors"), steps=150, batch=6, size=48, lr=5e-3,
+                       threads=2, progress=False, channels=(8, 16, 16, 16))
+    net, c2 = load_matte_net(str(tmp_path / "m.safetensors"))
+    after = _iou_on_synthetic(net, cut)
+    assert card["steps"] == 150 and c2["format"] == "pc4novis-matte/1"
+    assert after > before + 0.2 and after > 0.5, (before, after)
+
+
+def test_training_resumes_exactly_after_a_kill(cutouts, tmp_path, monkeypatch):
+    import nvs.matte as M
+    from safetensors.torch import load_file
+
+    kw = dict(steps=12, batch=2, size=32, threads=1, progress=False, ckpt_every=4, channels=(4, 8, 8))
+    M.train_matte(cutouts, str(tmp_path / "a.safetensors"), **kw)
+    real, calls = M._batch, {"n": 0}
+
+    def dying(*args, **kwargs):
+        calls["n"] += 1
+        if calls["n"] == 7:
+            raise KeyboardInterrupt
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(M, "_batch", dying)
+    with pytest.raises(KeyboardInterrupt):
+        M.train_matte(cutouts, str(tmp_path / "b.safetensors"), **kw)
+    assert os.path.isfile(tmp_path / "b.ckpt.safetensors") and not os.path.exists(tmp_path / "b.safetensors")
+    monkeypatch.setattr(M, "_batch", real)
+    M.train_matte(cutouts, str(tmp_path / "b.safetensors"), **kw)
+    a, b = load_file(tmp_path / "a.safetensors"), load_file(tmp_path / "b.safetensors")
+    assert all(torch.allclose(a[k], b[k], atol=1e-6) for k in a)
+    assert not os.path.exists(tmp_path / "b.ckpt.safetensors")
+
+
+def test_method_errors_and_colour_fallback(tmp_path, monkeypatch):
+    from nvs.data import images
+    from nvs.errors import UserError
+    from nvs.matte import load_matte_net
+
+    img = np.ones((40, 40, 3), np.float32)
+    img[10:30, 12:28] = (0.8, 0.1, 0.1)
+    with pytest.raises(UserError, match="must be one of"):
+        images.remove_background(img, "magic")
+    missing = str(tmp_path / "none.safetensors")
+    with pytest.raises(UserError, match="matte weights not found"):
+        images.remove_background(img, "net", weights=missing)
+    monkeypatch.setenv("PC4NOVIS_MATTE", missing)
+    m = images.remove_background(img, "auto")  # no weights -> the colour method
+    assert m[10:30, 12:28].all() and m.sum() == 20 * 16
+    (tmp_path / "bad.json").write_text('{"format": "pc4novis-matte/1", "channels": [4, 8]}')
+    (tmp_path / "bad.safetensors").write_bytes(b"not safetensors")
+    with pytest.raises(UserError, match="cannot load matte weights"):
+        load_matte_net(str(tmp_path / "bad.safetensors"))
+
+
+def test_guided_filter_reference_and_edges():
+    from scipy.ndimage import uniform_filter
+
+    from nvs.matte import guided_filter
+
+    rng = np.random.default_rng(0)
+    guide = rng.uniform(0, 1, (40, 50, 3))
+    q = guided_filter(guide, np.full((40, 50), 0.3), 3)
+    assert q.shape == (40, 50) and np.allclose(q, 0.3, atol=1e-5)  # a constant input stays constant
+    step = np.zeros((40, 50))
+    step[:, 25:] = 1.0
+    noisy = step + rng.normal(0, 0.3, step.shape)
+    guide = np.repeat(step[..., None], 3, -1) * 0.8 + 0.1
+    q = guided_filter(guide, noisy, 4, 1e-4)
+    box = uniform_filter(noisy, 9, mode="reflect")  # the same window without the guide smears the edge
+    err_q, err_box, err_in = (np.abs(x - step).mean() for x in (q, box, noisy))
+    assert err_q < 0.5 * err_in and err_q < 0.5 * err_box, (err_q, err_box, err_in)
+
+
+def test_coarse_to_fine_probability_shapes():
+    from nvs.matte import MatteNet, predict_mask_probability
+
+    torch.manual_seed(0)
+    net = MatteNet((4, 8, 8)).eval()
+    with torch.no_grad():
+        net.head.bias.fill_(5.0)  # everything foreground: the box is the whole image
+    for H, W in ((61, 37), (300, 120)):
+        p = predict_mask_probability(net, np.random.rand(H, W, 3).astype(np.float32), work_size=40, object_px=48)
+        assert p.shape == (H, W) and p.dtype == np.float32 and 0 <= p.min() and p.max() <= 1 and p.mean() > 0.9
+    with torch.no_grad():
+        net.head.bias.fill_(-5.0)  # nothing found: pass 1 is returned
+    p = predict_mask_probability(net, np.random.rand(50, 50, 3).astype(np.float32), work_size=40)
+    assert p.max() < 0.5
