@@ -250,7 +250,9 @@ def cmd_synthesize(a) -> int:
 
     opts = _recon_options(a)
     model, _ = _load(a)
-    write_novel_view(model, a.image, a.output, a.azimuth, a.target_elevation, opts, a.coarse, a.mask, a.matte)
+    r = write_novel_view(model, a.image, a.output, a.azimuth, a.target_elevation, opts, a.coarse, a.mask, a.matte)
+    for note in r["notes"]:
+        print(f"note: {note}", file=sys.stderr)
     print(f"wrote {a.output}" + (f" and {a.coarse}" if a.coarse else ""))
     return 0
 
@@ -285,6 +287,8 @@ def cmd_fuse(a) -> int:
     opts = _recon_options(a)
     model, _ = _load(a)
     inps = [load_image(p, model.cfg.image_size, matte=a.matte) for p in a.images]
+    for note in (n for i in inps for n in i.notes):
+        print(f"note: {note}", file=sys.stderr)
     cloud, info = fuse_images(model, torch.stack([i.rgb for i in inps]), torch.stack([i.mask for i in inps]),
                               poses, opts, a.min_fitness, [os.path.basename(p) for p in a.images])
     if len(cloud.points) < 10:

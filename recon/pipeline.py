@@ -113,4 +113,4 @@ def write_novel_view(model, image: str, out: str, azimuth: float, elevation: flo
     if coarse:
         cm = o["coarse_mask"][0]
         atomic_save_image(to_pil(o["coarse"][0] * cm + (1 - cm)), coarse)
-    return {"output": out, "coarse": coarse}
+    return {"output": out, "coarse": coarse, "notes": inp.notes}

@@ -111,6 +111,8 @@ def test_method_errors_and_colour_fallback(tmp_path, monkeypatch):
     img[10:30, 12:28] = (0.8, 0.1, 0.1)
     with pytest.raises(UserError, match="must be one of"):
         images.remove_background(img, "magic")
+    with pytest.raises(UserError, match="must be one of"):
+        images.foreground(np.concatenate([img, np.ones_like(img[..., :1])], -1), matte="magic")
     missing = str(tmp_path / "none.safetensors")
     with pytest.raises(UserError, match="matte weights not found"):
         images.remove_background(img, "net", weights=missing)

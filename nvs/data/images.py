@@ -248,6 +248,8 @@ def foreground(rgba: np.ndarray, mask_path: str | None = None, matte: str = "aut
     a = rgba[..., 3]
     if (a < 0.5).any():  # a cut-out (or, all transparent, nothing at all)
         return a >= 0.5, "alpha"
+    if matte not in MATTE_METHODS:
+        raise UserError(f"background removal must be one of {', '.join(MATTE_METHODS)}; got {matte!r}")
     used = "net" if matte != "colour" and _matte_net(None) is not None else "colour"
     if matte == "net" and used != "net":
         remove_background(rgba[..., :3], "net")  # raises the missing-weights error
