@@ -358,7 +358,7 @@ def cmd_train_matte(a) -> int:
     if a.render_only:
         return 0
     card = train_matte(cut, out, steps=a.steps, batch=a.batch_size, size=a.train_size, threads=a.threads or 0,
-                       progress=not a.quiet, lr=a.lr, init=a.init)
+                       progress=not a.quiet, lr=a.lr, init=a.init, clutter=a.clutter)
     print(f"wrote {out} ({card['steps']} steps on {card['images']} cut-outs of {card['objects']} objects, "
           f"{card['seconds']:.0f} s)")
     return 0
@@ -597,6 +597,8 @@ def build_parser() -> argparse.ArgumentParser:
                     help="cut-out cache (.npz, or several joined by commas; default next to the output)")
     tm.add_argument("--init", default=None, help="start from these matte weights (fine-tuning)")
     tm.add_argument("--lr", type=float, default=2e-3)
+    tm.add_argument("--clutter", type=float, default=0.0,
+                    help="probability of other, non-foreground objects in a training background (default 0)")
     tm.add_argument("--size", type=_positive_int, default=160, help="cut-out render size (default 160)")
     tm.add_argument("--views", type=_positive_int, default=6, help="random views per object (default 6)")
     tm.add_argument("--limit", type=_positive_int, default=None, help="only the first N meshes")

@@ -205,21 +205,52 @@ def _jitter_object(rgb: np.ndarray, rng) -> np.ndarray:
     return np.clip(rgb, 0, 1) ** rng.uniform(0.7, 1.4)
 
 
-def synth_example(cutouts: np.ndarray, rng, size: int) -> tuple[np.ndarray, np.ndarray]:
-    """One training pair: image (size, size, 3) float32 and true coverage (size, size) float32 0..1."""
+def _clutter(img: np.ndarray, cutouts: np.ndarray, rng, max_side: float) -> np.ndarray:
+    """Other objects behind the subject (smaller, often out of focus, often cut by the border): a
+    photo's background has objects of its own, and they are not the foreground."""
+    from scipy.ndimage import gaussian_filter
+    from skimage.transform import resize
+
+    size = img.shape[0]
+    img = img.copy()
+    for _ in range(rng.integers(2, 7)):
+        c = cutouts[rng.integers(len(cutouts))].astype(np.float32) / 255.0
+        ys, xs = np.nonzero(c[..., 3] > 0.02)
+        c = c[ys.min():ys.max() + 1, xs.min():xs.max() + 1]
+        s = rng.uniform(0.25, 0.7) * max_side / max(c.shape[:2])
+        h, w = max(2, int(round(c.shape[0] * s))), max(2, int(round(c.shape[1] * s)))
+        c = resize(c, (h, w), order=1, anti_aliasing=s < 1)
+        if rng.random() < 0.75:
+            sig = rng.uniform(0.8, 3.0)
+            c = np.stack([gaussian_filter(c[..., k], sig) for k in range(4)], -1)
+        oy, ox = rng.integers(-h // 2, size - h // 2), rng.integers(-w // 2, size - w // 2)
+        y0, x0, y1, x1 = max(oy, 0), max(ox, 0), min(oy + h, size), min(ox + w, size)
+        if y1 <= y0 or x1 <= x0:
+            continue
+        patch = c[y0 - oy:y1 - oy, x0 - ox:x1 - ox]
+        a = patch[..., 3:]
+        img[y0:y1, x0:x1] = _jitter_object(patch[..., :3], rng) * a + img[y0:y1, x0:x1] * (1 - a)
+    return img
+
+
+def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """One training pair: image (size, size, 3) float32 and true coverage (size, size) float32 0..1.
+    ``clutter``: probability of other (non-foreground) objects in the background."""
     from skimage.transform import resize
 
     bg = random_background(rng, size, size)
     n = rng.integers(1, 3) if rng.random() < 0.15 else 1  # sometimes a second object: keep both
     alpha_all = np.zeros((size, size), np.float32)
     img = bg
-    for _ in range(n):
+    for i in range(n):
         c = cutouts[rng.integers(len(cutouts))].astype(np.float32) / 255.0
         if rng.random() < 0.5:
             c = c[:, ::-1]
         ys, xs = np.nonzero(c[..., 3] > 0.02)
         c = c[ys.min():ys.max() + 1, xs.min():xs.max() + 1]
         side = rng.uniform(0.3, 1.1) * size
+        if i == 0 and clutter and rng.random() < clutter:  # (no extra draws without clutter: same batches)
+            img = _clutter(img, cutouts, rng, side)
         s = side / max(c.shape[:2])
         h, w = max(2, int(round(c.shape[0] * s))), max(2, int(round(c.shape[1] * s)))
         c = resize(c, (h, w), order=1, anti_aliasing=s < 1)
@@ -257,8 +288,8 @@ def synth_example(cutouts: np.ndarray, rng, size: int) -> tuple[np.ndarray, np.n
     return img, alpha_all
 
 
-def _batch(cutouts, rng, n: int, size: int) -> tuple[torch.Tensor, torch.Tensor]:
-    pairs = [synth_example(cutouts, rng, size) for _ in range(n)]
+def _batch(cutouts, rng, n: int, size: int, clutter: float = 0.0) -> tuple[torch.Tensor, torch.Tensor]:
+    pairs = [synth_example(cutouts, rng, size, clutter) for _ in range(n)]
     x = torch.from_numpy(np.stack([p[0] for p in pairs])).permute(0, 3, 1, 2).contiguous()
     y = torch.from_numpy(np.stack([p[1] for p in pairs]))[:, None]
     return x, y
@@ -276,7 +307,7 @@ def matte_loss(logits: torch.Tensor, alpha: torch.Tensor) -> torch.Tensor:
 # ---------------------------------------------------------------------------------------------- training
 def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, size: int = 160, lr: float = 2e-3,
                 seed: int = 0, threads: int = 0, progress: bool = True, ckpt_every: int = 250,
-                channels=(16, 32, 48, 64, 96), init: str | None = None) -> dict:
+                channels=(16, 32, 48, 64, 96), init: str | None = None, clutter: float = 0.0) -> dict:
     """Train on cut-outs (``render_cutouts``) pasted on random backgrounds; write ``out`` (.safetensors + .json).
 
     ``cutouts_npz`` may be several files joined by commas; ``init``: start from these matte weights
@@ -335,7 +366,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
     t0 = time.perf_counter()
     for step in bar:
         rng = np.random.default_rng([seed, step])  # the batch depends only on the step: resuming is exact
-        x, y = _batch(cut, rng, batch, size)
+        x, y = _batch(cut, rng, batch, size, clutter)
         loss = matte_loss(net(x), y)
         opt.zero_grad(set_to_none=True)
         loss.backward()
@@ -357,7 +388,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
         save_file({k: v.contiguous() for k, v in net.state_dict().items()}, tmp)
     card = {"format": FORMAT, "channels": list(channels), "work_size": WORK_SIZE, "train_size": size,
             "cutouts": [os.path.abspath(p) for p in cutouts_npz.split(",")], "init": init, "images": int(len(cut)), "objects": int(len(set(ids.tolist()))),
-            "steps": steps, "batch": batch, "lr": lr, "seed": seed,
+            "steps": steps, "batch": batch, "lr": lr, "seed": seed, "clutter": clutter,
             "seconds": round(seconds + time.perf_counter() - t0, 1),
             "backgrounds": "procedural only (nvs.matte.random_background); no photographs"}
     atomic_write_json(base + ".json", card)

@@ -158,3 +158,18 @@ def test_coarse_to_fine_probability_shapes():
         net.head.bias.fill_(-5.0)  # nothing found: pass 1 is returned
     p = predict_mask_probability(net, np.random.rand(50, 50, 3).astype(np.float32), work_size=40)
     assert p.max() < 0.5
+
+
+def test_clutter_adds_background_objects_not_foreground(cutouts):
+    from nvs.matte import synth_example
+
+    cut = np.load(cutouts)["rgba"]
+    plain = [synth_example(cut, np.random.default_rng(s), 48) for s in range(6)]
+    again = [synth_example(cut, np.random.default_rng(s), 48, clutter=0.0) for s in range(6)]
+    assert all(np.array_equal(a[0], b[0]) for a, b in zip(plain, again))  # off: the same batches as before
+    busy = [synth_example(cut, np.random.default_rng(s), 48, clutter=1.0) for s in range(6)]
+    assert sum(not np.array_equal(a[0], b[0]) for a, b in zip(plain, busy)) >= 5  # clutter was drawn
+    for img, a in busy:
+        assert img.shape == (48, 48, 3) and 0 <= img.min() and img.max() <= 1 and 0 <= a.min() and a.max() <= 1
+    # the clutter objects are in the image but not in the coverage: same share of foreground on average
+    assert abs(np.mean([a.mean() for _, a in busy]) - np.mean([a.mean() for _, a in plain])) < 0.2
