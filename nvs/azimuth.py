@@ -15,7 +15,6 @@ on the training split only; shipped as safetensors with a JSON card.
 
 from __future__ import annotations
 
-import json
 import math
 import os
 import sys
@@ -116,12 +115,11 @@ def train_azimuth(root: str, out: str, steps: int = 1500, batch: int = 64, lr: f
     azimuths), each framed exactly as a photo is (``frame_object``, fill 0.73); half of every batch
     comes from them. Their objects must be training objects too (render_cutouts' ``exclude``).
     """
-    from safetensors.torch import save_file
     from tqdm import tqdm
 
     from .data.dataset import load_split, load_view
     from .data.layout import RenderFolder
-    from .export import atomic_path, atomic_write_json
+    from .weights import save_helper_net
 
     if threads:
         torch.set_num_threads(threads)
@@ -183,31 +181,19 @@ def train_azimuth(root: str, out: str, steps: int = 1500, batch: int = 64, lr: f
         if step % 50 == 0:
             bar.set_postfix(loss=f"{loss.item():.3f}")
     net.eval()
-    base = out[:-len(".safetensors")] if out.endswith(".safetensors") else out
-    with atomic_path(base + ".safetensors") as tmp:
-        save_file({k: v.contiguous() for k, v in net.state_dict().items()}, tmp)
     card = {"format": FORMAT, "bins": bins, "image_size": S, "data": os.path.abspath(root),
             "train_objects": len(split["train"]), "views": n_render, "cutouts": os.path.abspath(cutouts) if cutouts else None,
             "cutout_views": len(X) - n_render, "steps": steps, "batch": batch,
             "seconds": round(time.perf_counter() - t0, 1), "framed": frame,
             "augment": "zoom 0.8-1.3, shift 6 %, blur sigma 0-0.7" if augment else None}
-    atomic_write_json(base + ".json", card)
+    save_helper_net(net, out, card)
     return card
 
 
 def load_azimuth_net(path: str) -> tuple[AzimuthNet, dict]:
-    from safetensors.torch import load_file
+    from .weights import load_helper_net
 
-    base = path[:-len(".safetensors")] if path.endswith(".safetensors") else path
-    try:
-        card = json.load(open(base + ".json"))
-        if card.get("format") != FORMAT:
-            raise ValueError("not an azimuth card")
-        net = AzimuthNet(int(card["bins"]))
-        net.load_state_dict(load_file(base + ".safetensors"))
-    except (OSError, ValueError, KeyError, RuntimeError) as exc:
-        raise UserError(f"cannot load azimuth weights {path}: {type(exc).__name__}: {str(exc)[:120]}")
-    return net.eval(), card
+    return load_helper_net(path, FORMAT, lambda card: AzimuthNet(int(card["bins"])), "azimuth")
 
 
 @torch.no_grad()

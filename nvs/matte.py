@@ -319,6 +319,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
     from tqdm import tqdm
 
     from .export import atomic_path, atomic_write_json
+    from .weights import save_helper_net
 
     if threads:
         torch.set_num_threads(threads)
@@ -384,14 +385,12 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
                 save_file(state, tmp)
             atomic_write_json(ckj, {"step": step + 1, "seconds": seconds + time.perf_counter() - t0})
     net.eval()
-    with atomic_path(base + ".safetensors") as tmp:
-        save_file({k: v.contiguous() for k, v in net.state_dict().items()}, tmp)
     card = {"format": FORMAT, "channels": list(channels), "work_size": WORK_SIZE, "train_size": size,
             "cutouts": [os.path.abspath(p) for p in cutouts_npz.split(",")], "init": init, "images": int(len(cut)), "objects": int(len(set(ids.tolist()))),
             "steps": steps, "batch": batch, "lr": lr, "seed": seed, "clutter": clutter,
             "seconds": round(seconds + time.perf_counter() - t0, 1),
             "backgrounds": "procedural only (nvs.matte.random_background); no photographs"}
-    atomic_write_json(base + ".json", card)
+    save_helper_net(net, out, card)
     for p in (ck, ckj):
         if os.path.exists(p):
             os.remove(p)
@@ -400,20 +399,9 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
 
 # ---------------------------------------------------------------------------------------------- inference
 def load_matte_net(path: str) -> tuple[MatteNet, dict]:
-    from safetensors.torch import load_file
+    from .weights import load_helper_net
 
-    from .weights import _STError
-
-    base = path[:-len(".safetensors")] if path.endswith(".safetensors") else path
-    try:
-        card = json.load(open(base + ".json"))
-        if card.get("format") != FORMAT:
-            raise ValueError("not a matte card")
-        net = MatteNet(tuple(card["channels"]))
-        net.load_state_dict(load_file(base + ".safetensors"))
-    except (OSError, ValueError, KeyError, RuntimeError, TypeError, _STError) as exc:
-        raise UserError(f"cannot load matte weights {path}: {type(exc).__name__}: {str(exc)[:120]}")
-    return net.eval(), card
+    return load_helper_net(path, FORMAT, lambda card: MatteNet(tuple(card["channels"])), "matte")
 
 
 @torch.no_grad()

@@ -118,3 +118,31 @@ def record_metrics(path: str, key: str, metrics: dict) -> None:
     card.setdefault("metrics", {})[key] = {k: (round(v, 5) if isinstance(v, float) else v) for k, v in metrics.items()
                                            if k not in ("weights",)}
     atomic_write_json(js, card)
+
+
+def save_helper_net(net: torch.nn.Module, path: str, card: dict) -> str:
+    """A helper network (azimuth prior, matting net): state dict + ``card`` (which names its format),
+    each written atomically. Returns the .safetensors path."""
+    from .export import atomic_path
+
+    st, js = _paths(path)
+    with atomic_path(st) as tmp:
+        save_file({k: v.detach().cpu().contiguous() for k, v in net.state_dict().items()}, tmp)
+    atomic_write_json(js, card)
+    return st
+
+
+def load_helper_net(path: str, fmt: str, build, what: str):
+    """(net in eval mode, card) from ``save_helper_net`` files; ``build(card)`` makes the empty network.
+    Anything wrong (missing, another format, bad tensors) is one UserError naming ``what``."""
+    st, js = _paths(path)
+    try:
+        with open(js) as f:
+            card = json.load(f)
+        if card.get("format") != fmt:
+            raise ValueError(f"not a {fmt} card")
+        net = build(card)
+        net.load_state_dict(load_file(st))
+    except (OSError, ValueError, KeyError, RuntimeError, TypeError, _STError) as exc:
+        raise UserError(f"cannot load {what} weights {path}: {type(exc).__name__}: {str(exc)[:120]}")
+    return net.eval(), card

@@ -129,6 +129,20 @@ def _matte_net(path: str | None):
     return _MATTE_NETS[path]
 
 
+def resolve_matte(method: str, weights: str | None = None) -> str:
+    """The method ``remove_background`` will use: "net" or "colour" (auto: net when its weights exist)."""
+    if method not in MATTE_METHODS:
+        raise UserError(f"background removal must be one of {', '.join(MATTE_METHODS)}; got {method!r}")
+    if method == "colour":
+        return "colour"
+    if _matte_net(weights) is None:
+        if method == "net":
+            raise UserError(f"matte weights not found: {weights or DEFAULT_MATTE} "
+                            "(train them with pc4novis train-matte)")
+        return "colour"
+    return "net"
+
+
 def remove_background(rgb: np.ndarray, method: str = "auto", weights: str | None = None) -> np.ndarray:
     """Foreground mask (H, W) bool of an object photographed on a background.
 
@@ -138,17 +152,14 @@ def remove_background(rgb: np.ndarray, method: str = "auto", weights: str | None
     weights); "auto": the net when its weights exist, else colour.
     Both are cleaned up the same way (``clean_mask``).
     """
-    if method not in MATTE_METHODS:
-        raise UserError(f"background removal must be one of {', '.join(MATTE_METHODS)}; got {method!r}")
+    used = resolve_matte(method, weights)
     if float(np.ptp(rgb)) < 2.0 / 255:  # one flat colour: there is no object to find
         return np.zeros(rgb.shape[:2], bool)
-    net = _matte_net(weights) if method in ("auto", "net") else None
-    if method == "net" and net is None:
-        raise UserError(f"matte weights not found: {weights or DEFAULT_MATTE} (train them with pc4novis train-matte)")
-    if net is None:
+    if used == "colour":
         return remove_background_colour(rgb)
     from ..matte import predict_mask_probability
 
+    net = _matte_net(weights)
     return clean_mask(predict_mask_probability(net[0], rgb, net[1].get("work_size", 160)) > 0.5)
 
 
@@ -248,11 +259,7 @@ def foreground(rgba: np.ndarray, mask_path: str | None = None, matte: str = "aut
     a = rgba[..., 3]
     if (a < 0.5).any():  # a cut-out (or, all transparent, nothing at all)
         return a >= 0.5, "alpha"
-    if matte not in MATTE_METHODS:
-        raise UserError(f"background removal must be one of {', '.join(MATTE_METHODS)}; got {matte!r}")
-    used = "net" if matte != "colour" and _matte_net(None) is not None else "colour"
-    if matte == "net" and used != "net":
-        remove_background(rgba[..., :3], "net")  # raises the missing-weights error
+    used = resolve_matte(matte)
     return remove_background(rgba[..., :3], used), f"auto-{used}"
 
 
