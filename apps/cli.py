@@ -358,7 +358,8 @@ def cmd_train_matte(a) -> int:
     if a.render_only:
         return 0
     card = train_matte(cut, out, steps=a.steps, batch=a.batch_size, size=a.train_size, threads=a.threads or 0,
-                       progress=not a.quiet, lr=a.lr, init=a.init, clutter=a.clutter)
+                       progress=not a.quiet, lr=a.lr, init=a.init, clutter=a.clutter, context=a.context,
+                       seed=a.seed)
     print(f"wrote {out} ({card['steps']} steps on {card['images']} cut-outs of {card['objects']} objects, "
           f"{card['seconds']:.0f} s)")
     return 0
@@ -597,6 +598,9 @@ def build_parser() -> argparse.ArgumentParser:
                     help="cut-out cache (.npz, or several joined by commas; default next to the output)")
     tm.add_argument("--init", default=None, help="start from these matte weights (fine-tuning)")
     tm.add_argument("--lr", type=float, default=2e-3)
+    tm.add_argument("--context", action=argparse.BooleanOptionalAction, default=None,
+                    help="the extra context level (deeper + image-wide feature; default: as --init, else off); "
+                         "--context on a plain --init grows it")
     tm.add_argument("--clutter", type=float, default=0.0,
                     help="probability of other, non-foreground objects in a training background (default 0)")
     tm.add_argument("--size", type=_positive_int, default=160, help="cut-out render size (default 160)")
@@ -604,6 +608,8 @@ def build_parser() -> argparse.ArgumentParser:
     tm.add_argument("--limit", type=_positive_int, default=None, help="only the first N meshes")
     tm.add_argument("--render-seed", type=int, default=0, help="seed of the cut-outs' random views")
     tm.add_argument("--render-only", action="store_true", help="only render the cut-outs")
+    tm.add_argument("--seed", type=int, default=0,
+                    help="training seed (the batches depend on it and the step: give another one when fine-tuning)")
     tm.add_argument("--steps", type=_positive_int, default=4000)
     tm.add_argument("--batch-size", type=_positive_int, default=10)
     tm.add_argument("--train-size", type=_positive_int, default=128, help="training image side (default 128)")

@@ -1,6 +1,7 @@
 """Real-photo robustness (issue: real photos): automatic masks and reconstruction on pasted renders.
 
-    python bench/bench_photos.py [--weights W] [--views-per-object 3] [--json docs/results/photos.json]
+    python bench/bench_photos.py [--weights W] [--objects test|val] [--mask-only] [--json docs/results/photos.json]
+    PC4NOVIS_MATTE=other/matte.safetensors python bench/bench_photos.py ...   (another matting net)
 
 For every held-out chair and car (the test splits of data/r64-chairs and
 data/r64-cars; meshes from data/sh3d-*), renders RGBA views at 256 px
@@ -110,6 +111,10 @@ def main() -> None:
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--prior", default=None, help="azimuth prior weights (default: weights/azimuth64.safetensors)")
     p.add_argument("--json", default=None)
+    p.add_argument("--objects", default="test", choices=("test", "val"),
+                   help="test: the held-out chairs and cars (the reported figures); val: the other test objects of "
+                        "data/r64-all (also unseen by the matting net; for choosing settings without the test set)")
+    p.add_argument("--mask-only", action="store_true", help="only the masks (no reconstruction, no symmetry plane)")
     p.add_argument("--kinds", default=",".join(KINDS),
                    help=f"background kinds, cycled over the images (default {','.join(KINDS)}; also: photo)")
     a = p.parse_args()
@@ -140,15 +145,22 @@ def main() -> None:
     tmp = os.path.join(ROOT, "out", "bench_photos")
     os.makedirs(tmp, exist_ok=True)
     t0 = time.time()
-    for cls in ("chairs", "cars"):
-        r64, sh = os.path.join(ROOT, f"data/r64-{cls}"), os.path.join(ROOT, f"data/sh3d-{cls}")
+    if a.objects == "test":
+        sources = [(c, f"data/r64-{c}", f"data/sh3d-{c}", load_split(os.path.join(ROOT, f"data/r64-{c}"))["test"])
+                   for c in ("chairs", "cars")]
+    else:
+        seen = set().union(*(load_split(os.path.join(ROOT, f"data/r64-{c}"))["test"] for c in ("chairs", "cars")))
+        sources = [("other", "data/r64-all", "data/sh3d-all",
+                    [o for o in load_split(os.path.join(ROOT, "data/r64-all"))["test"] if o not in seen])]
+    for cls, r64, sh, oids in sources:
+        r64, sh = os.path.join(ROOT, r64), os.path.join(ROOT, sh)
         manifest = {o["id"]: o for o in json.load(open(os.path.join(sh, "manifest.json")))["objects"]}
-        for oid in load_split(r64)["test"]:
+        for oid in oids:
             e = manifest[oid]
             rot = np.asarray(e["model_rotation"]) if e.get("model_rotation") else None
             mesh = canonicalize(load_mesh(os.path.join(sh, e["mesh"])), rotation=rot)
             f = RenderFolder(os.path.join(r64, oid))
-            gt = ground_truth_points(f, sh)
+            gt = None if a.mask_only else ground_truth_points(f, sh)
             K = intrinsics_from_fov(40.0, 256, 256, dtype=torch.float64).numpy()
             T = pose_from_angles(torch.tensor(az_list, dtype=torch.float64),
                                  torch.tensor([10.0] * len(az_list), dtype=torch.float64)).numpy()
@@ -163,6 +175,13 @@ def main() -> None:
                 iou = float((m & true_mask).sum() / max((m | true_mask).sum(), 1))
                 mc = remove_background(img, "colour")
                 iou_colour = float((mc & true_mask).sum() / max((mc | true_mask).sum(), 1))
+                res = {"object": oid, "class": cls, "azimuth": az, "background": kind, "mask_iou": iou,
+                       "mask_iou_colour": iou_colour, "mask_seconds": t_mask}
+                if a.mask_only:
+                    rows.append(res)
+                    print(f"[{time.time() - t0:5.0f} s] {oid[:28]:28s} az {az:5.0f} {kind:8s} IoU {iou:.3f} "
+                          f"(colour {iou_colour:.3f})", flush=True)
+                    continue
                 clean_p = os.path.join(tmp, f"{oid}_{int(az)}_clean.png")
                 paste_p = os.path.join(tmp, f"{oid}_{int(az)}_{kind}.png")
                 Image.fromarray(np.round(rgba * 255).astype(np.uint8)).save(clean_p)
@@ -171,8 +190,6 @@ def main() -> None:
                 ys, xs = np.nonzero(ren["hit"][k])
                 native = max(ys.max() - ys.min() + 1, xs.max() - xs.min() + 1) * S / 256
                 scale = 0.73 * S / native
-                res = {"object": oid, "class": cls, "azimuth": az, "background": kind, "mask_iou": iou,
-                       "mask_iou_colour": iou_colour, "mask_seconds": t_mask}
                 for name, path in (("clean", clean_p), ("pasted", paste_p)):
                     inp = load_image(path, S)
                     rec = reconstruct(model, inp.rgb, inp.mask, ReconOptions(azimuth=az, elevation=10.0))
@@ -189,28 +206,35 @@ def main() -> None:
                       f"F@2% clean {res['fscore2_clean']:.3f} pasted {res['fscore2_pasted']:.3f}  "
                       f"plane err {res['plane_error']:.0f}", flush=True)
     ious = np.array([r["mask_iou"] for r in rows])
-    fc = np.array([r["fscore2_clean"] for r in rows])
-    fp = np.array([r["fscore2_pasted"] for r in rows])
-    pe = np.array([r["plane_error"] for r in rows])
     icol = np.array([r["mask_iou_colour"] for r in rows])
     from nvs.data.images import _matte_net
 
-    summary = {"images": len(rows), "kinds": list(kinds),
+    summary = {"images": len(rows), "objects": a.objects, "kinds": list(kinds),
                "mask_method": "net" if _matte_net(None) is not None else "colour",
-               "mask_iou_median": float(np.median(ious)), "share_iou_ge_0.9": float((ious >= 0.9).mean()),
+               "mask_iou_median": float(np.median(ious)), "mask_iou_mean": float(ious.mean()),
+               "share_iou_ge_0.9": float((ious >= 0.9).mean()),
                "mask_ms_median_320px": 1000 * float(np.median([r["mask_seconds"] for r in rows[1:]])),
                "colour_method": {"mask_iou_median": float(np.median(icol)),
                                  "share_iou_ge_0.9": float((icol >= 0.9).mean())},
                "share_iou_ge_0.9_by_background": {k: float(np.mean([r["mask_iou"] >= 0.9 for r in rows
-                                                                    if r["background"] == k])) for k in kinds},
-               "fscore2_ratio_median": float(np.median(fp / np.maximum(fc, 1e-9))), "fscore2_clean_mean": float(fc.mean()),
-               "fscore2_pasted_mean": float(fp.mean()), "fscore2_ratio": float(fp.mean() / max(fc.mean(), 1e-9)),
-               "share_plane_within_10deg": float((pe <= 10).mean()), "plane_error_median": float(np.median(pe))}
+                                                                    if r["background"] == k])) for k in kinds}}
+    if not a.mask_only:
+        fc = np.array([r["fscore2_clean"] for r in rows])
+        fp = np.array([r["fscore2_pasted"] for r in rows])
+        pe = np.array([r["plane_error"] for r in rows])
+        summary.update({"fscore2_ratio_median": float(np.median(fp / np.maximum(fc, 1e-9))),
+                        "fscore2_clean_mean": float(fc.mean()), "fscore2_pasted_mean": float(fp.mean()),
+                        "fscore2_ratio": float(fp.mean() / max(fc.mean(), 1e-9)),
+                        "share_plane_within_10deg": float((pe <= 10).mean()),
+                        "plane_error_median": float(np.median(pe))})
     print(json.dumps(summary, indent=1))
     if a.json:
         from nvs.export import atomic_write_json
 
-        atomic_write_json(a.json, {"summary": summary, "rows": rows, "weights": a.weights})
+        from nvs.data.images import DEFAULT_MATTE
+
+        atomic_write_json(a.json, {"summary": summary, "rows": rows, "weights": a.weights,
+                                   "matte_weights": os.environ.get("PC4NOVIS_MATTE") or DEFAULT_MATTE})
 
 
 if __name__ == "__main__":

@@ -41,11 +41,20 @@ def _block(cin: int, cout: int) -> nn.Sequential:
 
 
 class MatteNet(nn.Module):
-    """U-Net. image (B, 3, H, W) in 0..1, H and W multiples of 2**len(channels) -> logits (B, 1, H, W)."""
+    """U-Net. image (B, 3, H, W) in 0..1, H and W multiples of ``multiple`` -> logits (B, 1, H, W).
 
-    def __init__(self, channels=(16, 32, 48, 64, 96)):
+    ``context``: one more level below the bottleneck plus an image-wide
+    (global average) feature, added to the bottleneck through a 1x1 conv that
+    starts at zero. Why: a large plain object (a lamp shade, a potty) is far
+    wider than what the plain U-Net sees; its interior looked like background.
+    Starting at zero, a context net initialised from a plain one computes the
+    same mask until training changes it (``train_matte(init=..., context=True)``).
+    """
+
+    def __init__(self, channels=(16, 32, 48, 64, 96), context: bool = False):
         super().__init__()
         self.channels = tuple(channels)
+        self.context = bool(context)
         self.down = nn.ModuleList()
         cin = 3
         for c in channels:
@@ -55,10 +64,18 @@ class MatteNet(nn.Module):
         for c_skip, c in zip(channels[-2::-1], channels[:0:-1]):
             self.up.append(_block(c + c_skip, c_skip))
         self.head = nn.Conv2d(channels[0], 1, 1)
+        if self.context:
+            c, cc = channels[-1], 2 * channels[-1]
+            self.ctx_down = _block(c, cc)
+            self.ctx_global = nn.Linear(cc, cc)
+            self.ctx_up = _block(cc + c, c)
+            self.ctx_out = nn.Conv2d(c, c, 1)
+            nn.init.zeros_(self.ctx_out.weight)
+            nn.init.zeros_(self.ctx_out.bias)
 
     @property
     def multiple(self) -> int:
-        return 2 ** (len(self.channels) - 1)
+        return 2 ** (len(self.channels) - 1 + self.context)
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         f = x * 2 - 1
@@ -68,6 +85,11 @@ class MatteNet(nn.Module):
                 f = F.max_pool2d(f, 2)
             f = blk(f)
             skips.append(f)
+        if self.context:
+            g = self.ctx_down(F.max_pool2d(f, 2))
+            g = g + self.ctx_global(g.mean((2, 3)))[:, :, None, None]
+            g = F.interpolate(g, size=f.shape[-2:], mode="bilinear", align_corners=False)
+            f = f + self.ctx_out(self.ctx_up(torch.cat([g, f], 1)))
         for blk, s in zip(self.up, skips[-2::-1]):
             f = F.interpolate(f, size=s.shape[-2:], mode="bilinear", align_corners=False)
             f = blk(torch.cat([f, s], 1))
@@ -163,7 +185,7 @@ def random_background(rng, H: int, W: int) -> np.ndarray:
     elif kind in ("stripes", "checker"):
         ang = rng.uniform(0, np.pi)
         u, v = np.cos(ang) * xx + np.sin(ang) * yy, -np.sin(ang) * xx + np.cos(ang) * yy
-        n = rng.uniform(3, 30)
+        n = rng.uniform(2, 30)  # down to 2: a photo's crop around the object can zoom a checker up a lot
         m = (np.floor(u * n) % 2) if kind == "stripes" else ((np.floor(u * n) + np.floor(v * n)) % 2)
         img = np.where(m[..., None] > 0, c[0], c[1])
     elif kind == "noise":
@@ -261,6 +283,9 @@ def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0) -> 
         patch = c[y0 - oy:y1 - oy, x0 - ox:x1 - ox]
         a = patch[..., 3:]
         rgb = _jitter_object(patch[..., :3], rng)
+        if rng.random() < 0.15:  # plain one-colour object with its shading: big plain parts are foreground too
+            lum = rgb.mean(-1, keepdims=True)
+            rgb = np.clip(rng.uniform(0.03, 1, 3) * (0.6 + 0.4 * lum / max(float(lum.max()), 1e-3)), 0, 1)
         if rng.random() < 0.3:  # soft contact shadow below the object on the background
             sh = np.zeros((size, size), np.float32)
             sh[y0:y1, x0:x1] = a[..., 0]
@@ -307,11 +332,13 @@ def matte_loss(logits: torch.Tensor, alpha: torch.Tensor) -> torch.Tensor:
 # ---------------------------------------------------------------------------------------------- training
 def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, size: int = 160, lr: float = 2e-3,
                 seed: int = 0, threads: int = 0, progress: bool = True, ckpt_every: int = 250,
-                channels=(16, 32, 48, 64, 96), init: str | None = None, clutter: float = 0.0) -> dict:
+                channels=(16, 32, 48, 64, 96), init: str | None = None, clutter: float = 0.0,
+                context: bool | None = None) -> dict:
     """Train on cut-outs (``render_cutouts``) pasted on random backgrounds; write ``out`` (.safetensors + .json).
 
     ``cutouts_npz`` may be several files joined by commas; ``init``: start from these matte weights
-    (their channels are used).
+    (their channels are used). ``context`` (default: as ``init``, else off): the extra context level of
+    ``MatteNet``; asked for on a plain ``init``, the net grows it (zero-initialised: same mask at step 0).
 
     Resumes from ``out``'s checkpoint (``.ckpt.safetensors`` + ``.ckpt.json``) after a kill.
     """
@@ -337,11 +364,17 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
     ck, ckj = base + ".ckpt.safetensors", base + ".ckpt.json"
     torch.manual_seed(seed)
     if init:
-        net, init_card = load_matte_net(init)
+        plain, init_card = load_matte_net(init)
         channels = tuple(init_card["channels"])
+        context = bool(init_card.get("context", False)) if context is None else bool(context)
+        net = MatteNet(channels, context)
+        missing, unexpected = net.load_state_dict(plain.state_dict(), strict=False)
+        if unexpected or any(not k.startswith("ctx_") for k in missing):
+            raise UserError(f"cannot grow {init} into a net with context={context}")
         net.train()
     else:
-        net = MatteNet(channels)
+        context = bool(context)
+        net = MatteNet(channels, context)
     opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=1e-4)
     sched = torch.optim.lr_scheduler.OneCycleLR(opt, lr, total_steps=steps, pct_start=0.1)
     start, seconds = 0, 0.0
@@ -385,7 +418,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
                 save_file(state, tmp)
             atomic_write_json(ckj, {"step": step + 1, "seconds": seconds + time.perf_counter() - t0})
     net.eval()
-    card = {"format": FORMAT, "channels": list(channels), "work_size": WORK_SIZE, "train_size": size,
+    card = {"format": FORMAT, "channels": list(channels), "context": context, "work_size": WORK_SIZE, "train_size": size,
             "cutouts": [os.path.abspath(p) for p in cutouts_npz.split(",")], "init": init, "images": int(len(cut)), "objects": int(len(set(ids.tolist()))),
             "steps": steps, "batch": batch, "lr": lr, "seed": seed, "clutter": clutter,
             "seconds": round(seconds + time.perf_counter() - t0, 1),
@@ -401,7 +434,8 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
 def load_matte_net(path: str) -> tuple[MatteNet, dict]:
     from .weights import load_helper_net
 
-    return load_helper_net(path, FORMAT, lambda card: MatteNet(tuple(card["channels"])), "matte")
+    return load_helper_net(path, FORMAT, lambda card: MatteNet(tuple(card["channels"]), bool(card.get("context", False))),
+                           "matte")
 
 
 @torch.no_grad()

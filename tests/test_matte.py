@@ -29,6 +29,35 @@ def test_net_shapes_any_image_size():
         assert p.shape == (H, W) and p.dtype == np.float32 and 0 <= p.min() and p.max() <= 1
 
 
+def test_context_net_shapes_and_grows_from_a_plain_net(cutouts, tmp_path):
+    from nvs.errors import UserError
+    from nvs.matte import MatteNet, load_matte_net, predict_probability, train_matte
+    from nvs.weights import save_helper_net
+
+    torch.manual_seed(0)
+    plain = MatteNet((4, 8, 8)).eval()
+    grown = MatteNet((4, 8, 8), context=True).eval()
+    assert grown.multiple == 2 * plain.multiple
+    missing, unexpected = grown.load_state_dict(plain.state_dict(), strict=False)
+    assert not unexpected and missing and all(k.startswith("ctx_") for k in missing)
+    x = torch.rand(2, 3, 32, 40)
+    with torch.no_grad():  # the context branch starts at zero: the same logits as the plain net
+        assert torch.equal(grown(x), plain(x))
+    for p in grown.parameters():  # and it does take part once trained
+        p.data.add_(0.01)
+    with torch.no_grad():
+        assert not torch.allclose(grown(x), plain(x))
+    assert predict_probability(grown, np.random.rand(37, 61, 3).astype(np.float32), work_size=40).shape == (37, 61)
+    save_helper_net(plain, str(tmp_path / "plain.safetensors"), {"format": "pc4novis-matte/1", "channels": [4, 8, 8]})
+    card = train_matte(cutouts, str(tmp_path / "g.safetensors"), steps=2, batch=2, size=32, threads=1,
+                       progress=False, init=str(tmp_path / "plain.safetensors"), context=True)
+    net, c2 = load_matte_net(str(tmp_path / "g.safetensors"))
+    assert card["context"] is True and c2["context"] is True and net.context
+    with pytest.raises(UserError, match="cannot grow"):  # a context net cannot lose its level
+        train_matte(cutouts, str(tmp_path / "h.safetensors"), steps=2, batch=2, size=32, threads=1,
+                    progress=False, init=str(tmp_path / "g.safetensors"), context=False)
+
+
 def test_backgrounds_and_examples_are_valid_and_seeded(cutouts):
     from nvs.matte import random_background, synth_example
 

@@ -150,7 +150,7 @@ def remove_background(rgb: np.ndarray, method: str = "auto", weights: str | None
     ``weights/matte.safetensors``; ``weights`` or $PC4NOVIS_MATTE for
     another); "colour": ``remove_background_colour`` (scikit-image, no
     weights); "auto": the net when its weights exist, else colour.
-    Both are cleaned up the same way (``clean_mask``).
+    Both are cleaned up by ``clean_mask`` (the colour mask's small holes filled too).
     """
     used = resolve_matte(method, weights)
     if float(np.ptp(rgb)) < 2.0 / 255:  # one flat colour: there is no object to find
@@ -160,12 +160,14 @@ def remove_background(rgb: np.ndarray, method: str = "auto", weights: str | None
     from ..matte import predict_mask_probability
 
     net = _matte_net(weights)
-    return clean_mask(predict_mask_probability(net[0], rgb, net[1].get("work_size", 160)) > 0.5)
+    # no hole filling: the net leaves no pinholes, and the holes it leaves are real gaps (grilles, railings,
+    # the space between legs); filling the small ones cost 0.02 of the validation share >= 0.9
+    return clean_mask(predict_mask_probability(net[0], rgb, net[1].get("work_size", 160)) > 0.5, hole_fraction=0)
 
 
 def clean_mask(fg: np.ndarray, hole_fraction: float = 0.002, keep_fraction: float = 0.05) -> np.ndarray:
     """Components smaller than ``keep_fraction`` of the largest dropped, holes smaller than
-    ``hole_fraction`` of the image filled (the gaps of a chair's back stay open)."""
+    ``hole_fraction`` of the image filled (the gaps of a chair's back stay open; 0: none)."""
     from scipy import ndimage
     from skimage import measure, morphology
 
@@ -176,6 +178,8 @@ def clean_mask(fg: np.ndarray, hole_fraction: float = 0.002, keep_fraction: floa
     sizes = np.bincount(lbl.ravel())
     sizes[0] = 0
     fg = np.isin(lbl, np.nonzero(sizes >= keep_fraction * sizes.max())[0])
+    if hole_fraction <= 0:
+        return fg
     holes = ndimage.binary_fill_holes(fg) & ~fg
     n = max(1, int(hole_fraction * H * W))
     try:
