@@ -229,12 +229,11 @@ def main() -> None:
                         "plane_error_median": float(np.median(pe))})
     print(json.dumps(summary, indent=1))
     if a.json:
+        from nvs.data.images import matte_weights_path
         from nvs.export import atomic_write_json
 
-        from nvs.data.images import DEFAULT_MATTE
-
         atomic_write_json(a.json, {"summary": summary, "rows": rows, "weights": a.weights,
-                                   "matte_weights": os.environ.get("PC4NOVIS_MATTE") or DEFAULT_MATTE})
+                                   "matte_weights": matte_weights_path()})
 
 
 if __name__ == "__main__":

@@ -119,9 +119,14 @@ DEFAULT_MATTE = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.
 _MATTE_NETS: dict = {}
 
 
+def matte_weights_path(weights: str | None = None) -> str:
+    """The matting net's weights: ``weights``, else $PC4NOVIS_MATTE, else ``DEFAULT_MATTE``."""
+    return weights or os.environ.get("PC4NOVIS_MATTE") or DEFAULT_MATTE
+
+
 def _matte_net(path: str | None):
     """The learnt matting net (``nvs.matte``), loaded once; None when the weights are not there."""
-    path = path or os.environ.get("PC4NOVIS_MATTE") or DEFAULT_MATTE
+    path = matte_weights_path(path)
     if path not in _MATTE_NETS:
         from ..matte import load_matte_net
 
@@ -137,7 +142,7 @@ def resolve_matte(method: str, weights: str | None = None) -> str:
         return "colour"
     if _matte_net(weights) is None:
         if method == "net":
-            raise UserError(f"matte weights not found: {weights or DEFAULT_MATTE} "
+            raise UserError(f"matte weights not found: {matte_weights_path(weights)} "
                             "(train them with pc4novis train-matte)")
         return "colour"
     return "net"
