@@ -359,7 +359,7 @@ def cmd_train_matte(a) -> int:
         return 0
     card = train_matte(cut, out, steps=a.steps, batch=a.batch_size, size=a.train_size, threads=a.threads or 0,
                        progress=not a.quiet, lr=a.lr, init=a.init, clutter=a.clutter, context=a.context,
-                       seed=a.seed)
+                       border=a.border_colours, seed=a.seed)
     print(f"wrote {out} ({card['steps']} steps on {card['images']} cut-outs of {card['objects']} objects, "
           f"{card['seconds']:.0f} s)")
     return 0
@@ -601,6 +601,9 @@ def build_parser() -> argparse.ArgumentParser:
     tm.add_argument("--context", action=argparse.BooleanOptionalAction, default=None,
                     help="the extra context level (deeper + image-wide feature; default: as --init, else off); "
                          "--context on a plain --init grows it")
+    tm.add_argument("--border-colours", action=argparse.BooleanOptionalAction, default=None,
+                    help="a fourth input: distance to the colours on the image border (default: as --init, else "
+                         "off); on a 3-input --init it grows the channel")
     tm.add_argument("--clutter", type=float, default=0.0,
                     help="probability of other, non-foreground objects in a training background (default 0)")
     tm.add_argument("--size", type=_positive_int, default=160, help="cut-out render size (default 160)")

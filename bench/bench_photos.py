@@ -129,6 +129,7 @@ def main() -> None:
     from nvs.weights import load_model
     from recon.evaluate import ground_truth_points
     from nvs.data.images import load_image, remove_background
+    from nvs.errors import UserError
     from recon.metrics import chamfer_fscore
     from recon.reconstruct import ReconOptions, reconstruct
     from recon.symmetry import estimate_input_azimuth, plane_error, prior_azimuth
@@ -191,7 +192,11 @@ def main() -> None:
                 native = max(ys.max() - ys.min() + 1, xs.max() - xs.min() + 1) * S / 256
                 scale = 0.73 * S / native
                 for name, path in (("clean", clean_p), ("pasted", paste_p)):
-                    inp = load_image(path, S)
+                    try:
+                        inp = load_image(path, S)
+                    except UserError as exc:  # e.g. the automatic mask found too little: nothing reconstructed
+                        res[f"fscore2_{name}"], res[f"error_{name}"] = 0.0, str(exc)
+                        continue
                     rec = reconstruct(model, inp.rgb, inp.mask, ReconOptions(azimuth=az, elevation=10.0))
                     res[f"fscore2_{name}"] = chamfer_fscore(np.asarray(rec.cloud.points), gt * scale)["fscore@2%"]
                     if name == "clean":
@@ -225,6 +230,7 @@ def main() -> None:
         summary.update({"fscore2_ratio_median": float(np.median(fp / np.maximum(fc, 1e-9))),
                         "fscore2_clean_mean": float(fc.mean()), "fscore2_pasted_mean": float(fp.mean()),
                         "fscore2_ratio": float(fp.mean() / max(fc.mean(), 1e-9)),
+                        "pasted_errors": sum("error_pasted" in r for r in rows),
                         "share_plane_within_10deg": float((pe <= 10).mean()),
                         "plane_error_median": float(np.median(pe))})
     print(json.dumps(summary, indent=1))

@@ -49,14 +49,23 @@ class MatteNet(nn.Module):
     wider than what the plain U-Net sees; its interior looked like background.
     Starting at zero, a context net initialised from a plain one computes the
     same mask until training changes it (``train_matte(init=..., context=True)``).
+
+    ``border``: a fourth input channel, ``border_channel``: how far each pixel's
+    colour is from the background colours seen on the image border (the colour
+    method's evidence, nvs.data.images.border_colours). Why: the RGB-only net
+    lost large plain parts (a green lamp shade, a bed cover) and saw big
+    checker squares as objects, where the colour method is right; given the
+    distance, the net learns when to trust it (not on noisy backgrounds). Its
+    input weights start at zero when grown from a 3-channel net.
     """
 
-    def __init__(self, channels=(16, 32, 48, 64, 96), context: bool = False):
+    def __init__(self, channels=(16, 32, 48, 64, 96), context: bool = False, border: bool = False):
         super().__init__()
         self.channels = tuple(channels)
         self.context = bool(context)
+        self.border = bool(border)
         self.down = nn.ModuleList()
-        cin = 3
+        cin = 3 + self.border
         for c in channels:
             self.down.append(_block(cin, c))
             cin = c
@@ -78,7 +87,8 @@ class MatteNet(nn.Module):
         return 2 ** (len(self.channels) - 1 + self.context)
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
-        f = x * 2 - 1
+        """x (B, 3 + border, H, W): RGB in 0..1 (and ``border_channel`` in -1..1)."""
+        f = torch.cat([x[:, :3] * 2 - 1, x[:, 3:]], 1)
         skips = []
         for i, blk in enumerate(self.down):
             if i:
@@ -313,9 +323,36 @@ def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0) -> 
     return img, alpha_all
 
 
-def _batch(cutouts, rng, n: int, size: int, clutter: float = 0.0) -> tuple[torch.Tensor, torch.Tensor]:
+def _border_colours(rgb: np.ndarray):
+    from .data.images import border_colours
+
+    return border_colours(rgb, segments=False)
+
+
+def border_background(rgb: np.ndarray) -> tuple[np.ndarray, float]:
+    """(centres (k, 3) Lab, threshold) of the background colours on ``rgb``'s border, for ``border_channel``."""
+    return _border_colours(rgb)[:2]
+
+
+def border_channel(rgb: np.ndarray, background: tuple | None = None) -> np.ndarray:
+    """MatteNet's fourth input (H, W) float32 in -1..1: the Lab distance of each pixel to the nearest
+    background colour, over twice its threshold, clipped. ``background`` (centres, threshold) from
+    ``border_background``; default: that of ``rgb``'s own border. (Nearest colour only, not the colour
+    method's mixes of two: a few times cheaper, and it is computed for every training image.)"""
+    from .data.images import distance_to_border_colours
+
+    if background is None:
+        _, t, d = _border_colours(rgb)
+    else:
+        t, d = background[1], distance_to_border_colours(rgb, background[0], segments=False)
+    return (np.clip(d / (2 * t), 0, 1) * 2 - 1).astype(np.float32)
+
+
+def _batch(cutouts, rng, n: int, size: int, clutter: float = 0.0,
+           border: bool = False) -> tuple[torch.Tensor, torch.Tensor]:
     pairs = [synth_example(cutouts, rng, size, clutter) for _ in range(n)]
-    x = torch.from_numpy(np.stack([p[0] for p in pairs])).permute(0, 3, 1, 2).contiguous()
+    imgs = [np.concatenate([p[0], border_channel(p[0])[..., None]], -1) if border else p[0] for p in pairs]
+    x = torch.from_numpy(np.stack(imgs)).permute(0, 3, 1, 2).contiguous()
     y = torch.from_numpy(np.stack([p[1] for p in pairs]))[:, None]
     return x, y
 
@@ -333,12 +370,13 @@ def matte_loss(logits: torch.Tensor, alpha: torch.Tensor) -> torch.Tensor:
 def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, size: int = 160, lr: float = 2e-3,
                 seed: int = 0, threads: int = 0, progress: bool = True, ckpt_every: int = 250,
                 channels=(16, 32, 48, 64, 96), init: str | None = None, clutter: float = 0.0,
-                context: bool | None = None) -> dict:
+                context: bool | None = None, border: bool | None = None) -> dict:
     """Train on cut-outs (``render_cutouts``) pasted on random backgrounds; write ``out`` (.safetensors + .json).
 
     ``cutouts_npz`` may be several files joined by commas; ``init``: start from these matte weights
     (their channels are used). ``context`` (default: as ``init``, else off): the extra context level of
     ``MatteNet``; asked for on a plain ``init``, the net grows it (zero-initialised: same mask at step 0).
+    ``border`` (default: as ``init``, else off): the border-colour input channel; grown the same way.
 
     Resumes from ``out``'s checkpoint (``.ckpt.safetensors`` + ``.ckpt.json``) after a kill.
     """
@@ -367,14 +405,22 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
         plain, init_card = load_matte_net(init)
         channels = tuple(init_card["channels"])
         context = bool(init_card.get("context", False)) if context is None else bool(context)
-        net = MatteNet(channels, context)
-        missing, unexpected = net.load_state_dict(plain.state_dict(), strict=False)
+        had_border = bool(init_card.get("border", False))
+        border = had_border if border is None else bool(border)
+        if had_border and not border:
+            raise UserError(f"cannot grow {init} into a net with border=False")
+        net = MatteNet(channels, context, border)
+        sd = plain.state_dict()
+        if border and not had_border:  # the new input channel starts at zero: the same logits at step 0
+            w = sd["down.0.0.weight"]
+            sd["down.0.0.weight"] = torch.cat([w, torch.zeros_like(w[:, :1])], 1)
+        missing, unexpected = net.load_state_dict(sd, strict=False)
         if unexpected or any(not k.startswith("ctx_") for k in missing):
             raise UserError(f"cannot grow {init} into a net with context={context}")
         net.train()
     else:
-        context = bool(context)
-        net = MatteNet(channels, context)
+        context, border = bool(context), bool(border)
+        net = MatteNet(channels, context, border)
     opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=1e-4)
     sched = torch.optim.lr_scheduler.OneCycleLR(opt, lr, total_steps=steps, pct_start=0.1)
     start, seconds = 0, 0.0
@@ -400,7 +446,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
     t0 = time.perf_counter()
     for step in bar:
         rng = np.random.default_rng([seed, step])  # the batch depends only on the step: resuming is exact
-        x, y = _batch(cut, rng, batch, size, clutter)
+        x, y = _batch(cut, rng, batch, size, clutter, border)
         loss = matte_loss(net(x), y)
         opt.zero_grad(set_to_none=True)
         loss.backward()
@@ -418,7 +464,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
                 save_file(state, tmp)
             atomic_write_json(ckj, {"step": step + 1, "seconds": seconds + time.perf_counter() - t0})
     net.eval()
-    card = {"format": FORMAT, "channels": list(channels), "context": context, "work_size": WORK_SIZE, "train_size": size,
+    card = {"format": FORMAT, "channels": list(channels), "context": context, "border": border, "work_size": WORK_SIZE, "train_size": size,
             "cutouts": [os.path.abspath(p) for p in cutouts_npz.split(",")], "init": init, "images": int(len(cut)), "objects": int(len(set(ids.tolist()))),
             "steps": steps, "batch": batch, "lr": lr, "seed": seed, "clutter": clutter,
             "seconds": round(seconds + time.perf_counter() - t0, 1),
@@ -434,24 +480,38 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
 def load_matte_net(path: str) -> tuple[MatteNet, dict]:
     from .weights import load_helper_net
 
-    return load_helper_net(path, FORMAT, lambda card: MatteNet(tuple(card["channels"]), bool(card.get("context", False))),
+    return load_helper_net(path, FORMAT, lambda card: MatteNet(tuple(card["channels"]), bool(card.get("context", False)),
+                                                                bool(card.get("border", False))),
                            "matte")
 
 
-@torch.no_grad()
-def predict_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WORK_SIZE) -> np.ndarray:
-    """rgb (H, W, 3) 0..1 -> foreground probability (H, W) float32.
-
-    The image is resized so its longer side is ``work_size``, padded by
-    edge replication to a multiple the U-Net needs, and the probability is
-    resized back (bilinear) to the photo's size.
-    """
+def _resized(rgb: np.ndarray, work_size: int) -> torch.Tensor:
+    """rgb (H, W, 3) -> (1, 3, h, w) float32 with the longer side ``work_size`` (area when shrinking)."""
     H, W = rgb.shape[:2]
     s = work_size / max(H, W)
     h, w = max(1, round(H * s)), max(1, round(W * s))
     x = torch.from_numpy(np.ascontiguousarray(rgb, dtype=np.float32)).permute(2, 0, 1)[None]
-    x = F.interpolate(x, size=(h, w), mode="area" if s < 1 else "bilinear", **({} if s < 1 else
-                                                                                {"align_corners": False}))
+    return F.interpolate(x, size=(h, w), mode="area" if s < 1 else "bilinear",
+                         **({} if s < 1 else {"align_corners": False}))
+
+
+@torch.no_grad()
+def predict_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WORK_SIZE,
+                        background: tuple | None = None) -> np.ndarray:
+    """rgb (H, W, 3) 0..1 -> foreground probability (H, W) float32.
+
+    The image is resized so its longer side is ``work_size``, padded by
+    edge replication to a multiple the U-Net needs, and the probability is
+    resized back (bilinear) to the photo's size. A ``border`` net gets its
+    ``border_channel`` at that size, against ``background`` (centres,
+    threshold; default: this image's own border).
+    """
+    H, W = rgb.shape[:2]
+    x = _resized(rgb, work_size)
+    h, w = x.shape[-2:]
+    if net.border:
+        ch = border_channel(x[0].permute(1, 2, 0).numpy(), background)
+        x = torch.cat([x, torch.from_numpy(ch)[None, None]], 1)
     m = net.multiple
     ph, pw = (-h) % m, (-w) % m
     x = F.pad(x, (pw // 2, pw - pw // 2, ph // 2, ph - ph // 2), mode="replicate")
@@ -484,8 +544,47 @@ def guided_filter(guide: np.ndarray, p: np.ndarray, r: int, eps: float = 1e-3) -
     return q.astype(np.float32)
 
 
+def colour_weight(rgb_small: np.ndarray, p_small: np.ndarray, weight: float = 12.0,
+                  conflict_scale: float = 0.05, foreground_scale: float = 0.4) -> tuple[float, tuple]:
+    """(weight of the colour evidence, background (centres, threshold)) for ``predict_mask_probability``.
+
+    The colour test (``nvs.data.images.border_colours``: far from every colour on
+    the border, and from mixes of two) is trusted as far as it agrees with the net
+    where the net is sure: ``conflict`` is the share of the net's confident
+    background (p < 0.1) that the colour test calls foreground; the weight falls
+    linearly from ``weight`` at no conflict to 0 at ``conflict_scale`` (solid,
+    gradient, checker backgrounds: ~0; noise, blobs, photographs: 0.04-0.2).
+    The other way round too: the share of the net's confident foreground
+    (p > 0.9) that the colour test calls background, over ``foreground_scale``
+    (a photo whose border has every colour: the colour test sees no object).
+    No confident background (< 1 % of the image): 0. Both at pass 1's size.
+    """
+    from .data.images import border_colours
+
+    centres, t, d = border_colours(rgb_small)
+    bg = p_small < 0.1
+    if bg.mean() < 0.01:
+        return 0.0, (centres, t)
+    fg = p_small > 0.9
+    conflict = max(float((bg & (d > t)).sum() / bg.sum()) / conflict_scale,
+                   float((fg & (d <= t)).sum() / max(fg.sum(), 1)) / foreground_scale)
+    return weight * float(np.clip(1 - conflict, 0, 1)), (centres, t)
+
+
+def add_colour_evidence(p: np.ndarray, rgb: np.ndarray, background: tuple, weight: float) -> np.ndarray:
+    """sigmoid(logit(p) + weight * c): ``c`` in -1..1 is the colour test's evidence (distance to the
+    background colours over twice its threshold, clipped, as ``border_channel`` but with the mixes of two
+    colours). p (H, W), rgb (H, W, 3) -> (H, W) float32."""
+    from .data.images import distance_to_border_colours
+
+    centres, t = background
+    c = np.clip(distance_to_border_colours(rgb, centres) / (2 * t), 0, 1) * 2 - 1
+    q = np.clip(p, 1e-3, 1 - 1e-3)
+    return (1 / (1 + np.exp(-(np.log(q / (1 - q)) + weight * c)))).astype(np.float32)
+
+
 def predict_mask_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WORK_SIZE, object_px: int = 200,
-                             margin: float = 0.15, refine: bool = True) -> np.ndarray:
+                             margin: float = 0.15, refine: bool = True, colour: float = 12.0) -> np.ndarray:
     """Foreground probability (H, W) of a photo at any resolution, coarse to fine.
 
     Pass 1 at ``work_size`` finds the object; pass 2 runs on the object's box
@@ -493,15 +592,28 @@ def predict_mask_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WO
     (the scales the net trained on), whatever the photo's resolution or the
     object's size in it; then a guided filter (the photo as guide, radius 2 %
     of the object) snaps the probability to the photo's edges -- thin legs
-    and wires the half-resolution net blurs. Outside the box: 0.
+    and wires the half-resolution net blurs; then the colour test's evidence
+    is added to the logit, weighted by how well that test agrees with the net
+    on this photo (``colour_weight``, at most ``colour``; 0: off). Why: on clean
+    backgrounds the colour test finds what the net misses on unseen objects
+    (large plain parts, thin legs) and rejects what it wrongly takes (big
+    checker squares); validation share IoU >= 0.9 0.821 -> 0.875. Outside the box: 0.
     """
     from skimage.transform import resize
 
     H, W = rgb.shape[:2]
-    p1 = predict_probability(net, rgb, work_size)
+    # a border net's background colours come from the whole photo's border, also for pass 2's crop
+    background = border_background(_resized(rgb, work_size)[0].permute(1, 2, 0).numpy()) if net.border else None
+    p1 = predict_probability(net, rgb, work_size, background)
     m = p1 > 0.5
     if not m.any():
         return p1
+    k, colours = 0.0, None
+    if colour > 0:
+        small1 = _resized(rgb, work_size)[0].permute(1, 2, 0).numpy()
+        iy = np.minimum(((np.arange(small1.shape[0]) + 0.5) * H / small1.shape[0]).astype(int), H - 1)
+        ix = np.minimum(((np.arange(small1.shape[1]) + 0.5) * W / small1.shape[1]).astype(int), W - 1)
+        k, colours = colour_weight(small1, p1[iy][:, ix], colour)
     ys, xs = np.nonzero(m)
     y0, y1, x0, x1 = ys.min(), ys.max() + 1, xs.min(), xs.max() + 1
     side = max(y1 - y0, x1 - x0)
@@ -509,14 +621,17 @@ def predict_mask_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WO
     y0, y1, x0, x1 = max(0, y0 - g), min(H, y1 + g), max(0, x0 - g), min(W, x1 + g)
     crop = rgb[y0:y1, x0:x1]
     ws2 = max(16, int(round(max(crop.shape[:2]) * object_px / side)))
-    p2 = predict_probability(net, crop, ws2)
-    if refine:
-        # filter at most at twice the pass-2 resolution (a 24 MP photo stays cheap), then back to the photo
+    p2 = predict_probability(net, crop, ws2, background)
+    if refine or k > 0:
+        # at most at twice the pass-2 resolution (a 24 MP photo stays cheap), then back to the photo
         s = min(1.0, 2.0 * ws2 / max(crop.shape[:2]))
         h, w = max(1, round(crop.shape[0] * s)), max(1, round(crop.shape[1] * s))
         small = crop if s == 1.0 else resize(crop, (h, w), order=1, anti_aliasing=True).astype(np.float32)
-        ps = p2 if s == 1.0 else resize(p2, (h, w), order=1, anti_aliasing=True)
-        q = guided_filter(small, ps, max(2, int(round(0.02 * side * s))))
+        q = p2 if s == 1.0 else resize(p2, (h, w), order=1, anti_aliasing=True)
+        if refine:
+            q = guided_filter(small, q, max(2, int(round(0.02 * side * s))))
+        if k > 0:
+            q = add_colour_evidence(q, small, colours, k)
         p2 = q if s == 1.0 else resize(q, crop.shape[:2], order=1)
     p = np.zeros((H, W), np.float32)
     p[y0:y1, x0:x1] = np.clip(p2, 0, 1)

@@ -202,3 +202,91 @@ def test_clutter_adds_background_objects_not_foreground(cutouts):
         assert img.shape == (48, 48, 3) and 0 <= img.min() and img.max() <= 1 and 0 <= a.min() and a.max() <= 1
     # the clutter objects are in the image but not in the coverage: same share of foreground on average
     assert abs(np.mean([a.mean() for _, a in busy]) - np.mean([a.mean() for _, a in plain])) < 0.2
+
+
+def _distance_reference(x, centres, segments=True):
+    """Obviously correct: nearest centre, then every segment between two centres, one at a time."""
+    d = np.array([min(np.linalg.norm(p - c) for c in centres) for p in x])
+    if segments:
+        for i in range(len(centres)):
+            for j in range(i + 1, len(centres)):
+                a, ab = centres[i], centres[j] - centres[i]
+                if ab @ ab <= 1e-9:
+                    continue
+                t = np.clip((x - a) @ ab / (ab @ ab), 0, 1)
+                d = np.minimum(d, np.linalg.norm(x - a - t[:, None] * ab, axis=1))
+    return d
+
+
+def test_distance_to_colours_matches_the_loop_reference():
+    from nvs.data.images import _distance_to_colours
+
+    rng = np.random.default_rng(0)
+    x = rng.uniform(-60, 100, (700, 3))
+    centres = rng.uniform(-60, 100, (6, 3))
+    centres[4] = centres[3]  # a repeated centre: a zero-length segment is skipped
+    for seg in (True, False):
+        d = _distance_to_colours(x, centres, seg, chunk=256)  # several chunks
+        np.testing.assert_allclose(d, _distance_reference(x, centres, seg), rtol=1e-6, atol=1e-6)
+    mid = (centres[0] + centres[1]) / 2  # a mix of two border colours is background only with segments
+    assert _distance_to_colours(mid[None], centres)[0] < 1e-6 < _distance_to_colours(mid[None], centres, False)[0]
+
+
+def test_border_channel_sees_what_the_border_does_not_have():
+    from nvs.matte import border_background, border_channel
+
+    img = np.zeros((40, 40, 3), np.float32)
+    img[:] = (0.2, 0.4, 0.8)
+    img[15:25, 15:25] = (0.9, 0.6, 0.1)  # an orange object on blue
+    ch = border_channel(img)
+    assert ch.shape == (40, 40) and ch.dtype == np.float32 and ch.min() >= -1 and ch.max() <= 1
+    assert ch[20, 20] == 1.0 and ch[2, 2] < -0.99
+    # pass 2 sees a crop whose border is the object: the whole photo's background still applies
+    crop = img[14:26, 14:26]
+    assert border_channel(crop, border_background(img))[6, 6] == 1.0 and border_channel(crop)[6, 6] < -0.99
+
+
+def test_border_net_grows_from_an_rgb_net(cutouts, tmp_path):
+    from nvs.errors import UserError
+    from nvs.matte import MatteNet, load_matte_net, predict_mask_probability, train_matte
+    from nvs.weights import save_helper_net
+
+    torch.manual_seed(0)
+    plain = MatteNet((4, 8, 8), context=True).eval()
+    save_helper_net(plain, str(tmp_path / "rgb.safetensors"),
+                    {"format": "pc4novis-matte/1", "channels": [4, 8, 8], "context": True})
+    card = train_matte(cutouts, str(tmp_path / "b.safetensors"), steps=1, batch=2, size=32, threads=1, lr=1e-12,
+                       progress=False, init=str(tmp_path / "rgb.safetensors"), border=True)
+    net, c2 = load_matte_net(str(tmp_path / "b.safetensors"))
+    assert card["border"] is True and c2["border"] is True and net.border and net.context
+    assert net.down[0][0].weight.shape[1] == 4
+    x = torch.rand(2, 3, 32, 40)
+    with torch.no_grad():  # the grown input starts at zero (lr ~0: one step barely moves it)
+        np.testing.assert_allclose(net(torch.cat([x, torch.rand(2, 1, 32, 40)], 1)).numpy(), plain(x).numpy(),
+                                   atol=1e-4)
+    p = predict_mask_probability(net, np.random.rand(70, 50, 3).astype(np.float32), work_size=40, object_px=48)
+    assert p.shape == (70, 50) and 0 <= p.min() and p.max() <= 1
+    with pytest.raises(UserError, match="cannot grow"):  # a border net cannot lose its input
+        train_matte(cutouts, str(tmp_path / "c.safetensors"), steps=1, batch=2, size=32, threads=1,
+                    progress=False, init=str(tmp_path / "b.safetensors"), border=False)
+
+
+def test_colour_evidence_is_weighted_by_its_agreement_with_the_net():
+    from nvs.matte import add_colour_evidence, colour_weight
+
+    img = np.zeros((60, 60, 3), np.float32)
+    img[:] = (0.2, 0.4, 0.8)
+    img[20:40, 20:40] = (0.9, 0.6, 0.1)
+    p = np.full((60, 60), 0.05, np.float32)
+    p[20:40, 20:40] = 0.95
+    w, bg = colour_weight(img, p, weight=12.0)  # a clean background that agrees with the net: full weight
+    assert w == 12.0
+    q = add_colour_evidence(np.full((60, 60), 0.5, np.float32), img, bg, w)  # an unsure net follows the colours
+    assert q.shape == (60, 60) and q.dtype == np.float32 and q[20:40, 20:40].min() > 0.99 and q[:15].max() < 0.01
+    assert np.allclose(add_colour_evidence(p, img, bg, 0.0), p, atol=1e-6)  # weight 0: the net's own
+    noisy = np.random.default_rng(0).uniform(0, 1, (60, 60, 3)).astype(np.float32)
+    assert colour_weight(noisy, p)[0] == 0.0  # the colour test calls much of the net's background foreground
+    assert colour_weight(img, np.full((60, 60), 0.9, np.float32))[0] == 0.0  # no background to check it on
+    same = np.zeros_like(img)
+    same[:] = (0.2, 0.4, 0.8)  # the object has the border's colour: the colour test sees nothing, the net does
+    assert colour_weight(same, p)[0] == 0.0

@@ -205,6 +205,17 @@ def remove_background_colour(rgb: np.ndarray, threshold: float | None = None, cl
     Delta-E, default 10). Then a 2x2 opening and ``clean_mask``.
     """
     from scipy import ndimage
+
+    _, t, d = border_colours(rgb, threshold, clusters)
+    return clean_mask(ndimage.binary_opening(d > t, structure=np.ones((2, 2), bool)))
+
+
+def border_colours(rgb: np.ndarray, threshold: float | None = None, clusters: int = 10,
+                   segments: bool = True) -> tuple[np.ndarray, float, np.ndarray]:
+    """The background as the image border shows it: (centres (k, 3) CIE Lab, k-means of the border
+    pixels, ``min(H, W) // 50`` px wide, at least 2; threshold Delta-E, half Otsu's threshold of the
+    distance map, at least ``threshold``, default 10; distance map (H, W) float32, see
+    ``distance_to_border_colours``)."""
     from skimage import color, filters
 
     H, W = rgb.shape[:2]
@@ -213,29 +224,46 @@ def remove_background_colour(rgb: np.ndarray, threshold: float | None = None, cl
     border = np.concatenate([lab[:b].reshape(-1, 3), lab[-b:].reshape(-1, 3), lab[:, :b].reshape(-1, 3),
                              lab[:, -b:].reshape(-1, 3)])
     centres = _kmeans(border, k=clusters)
-    d = _distance_to_colours(lab.reshape(-1, 3), centres).reshape(H, W)
+    d = _distance_to_colours(lab.reshape(-1, 3), centres, segments).reshape(H, W).astype(np.float32)
     try:
-        t = filters.threshold_otsu(d)
+        t = float(filters.threshold_otsu(d))
     except ValueError:
         t = 0.0
-    t = max(0.5 * t, threshold if threshold is not None else 10.0)
-    return clean_mask(ndimage.binary_opening(d > t, structure=np.ones((2, 2), bool)))
+    return centres, max(0.5 * t, threshold if threshold is not None else 10.0), d
 
 
-def _distance_to_colours(x: np.ndarray, centres: np.ndarray) -> np.ndarray:
-    """Lab distance (N,) from each colour to the nearest border colour or to a mix of two of them
-    (the segment between two centres: anti-aliased edges of a two-colour texture, gradients)."""
-    d = np.sqrt(((x[:, None, :] - centres[None]) ** 2).sum(-1)).min(-1)
-    for i in range(len(centres)):
-        for j in range(i + 1, len(centres)):
-            a, b = centres[i], centres[j]
-            ab = b - a
-            L = float(ab @ ab)
-            if L <= 1e-9:
-                continue
-            t = np.clip((x - a) @ ab / L, 0, 1)
-            d = np.minimum(d, np.sqrt(((x - a - t[:, None] * ab) ** 2).sum(-1)))
-    return d
+def distance_to_border_colours(rgb: np.ndarray, centres: np.ndarray, segments: bool = True) -> np.ndarray:
+    """(H, W) float32 Lab distance of every pixel of ``rgb`` (H, W, 3) 0..1 to the background colours
+    ``centres`` of ``border_colours`` (nearest centre or, with ``segments``, mix of two)."""
+    from skimage import color
+
+    lab = color.rgb2lab(np.clip(rgb, 0, 1))
+    return _distance_to_colours(lab.reshape(-1, 3), centres, segments).reshape(rgb.shape[:2]).astype(np.float32)
+
+
+def _distance_to_colours(x: np.ndarray, centres: np.ndarray, segments: bool = True,
+                         chunk: int = 65536) -> np.ndarray:
+    """Lab distance (N,) from each colour to the nearest border colour or (``segments``) to a mix of two
+    of them (the segment between two centres: anti-aliased edges of a two-colour texture, gradients).
+    All segments at once as (chunk, segments) matrices."""
+    i, j = np.triu_indices(len(centres) if segments else 0, 1)
+    a, ab = centres[i], centres[j] - centres[i]
+    L = (ab * ab).sum(1)
+    a, ab, L = a[L > 1e-9], ab[L > 1e-9], L[L > 1e-9]
+    out = np.empty(len(x), np.float64)
+    cc = (centres * centres).sum(1)
+    for s in range(0, len(x), chunk):
+        xs = x[s:s + chunk].astype(np.float64)
+        xx = (xs * xs).sum(1)[:, None]
+        d2 = (xx - 2 * xs @ centres.T + cc).min(1)  # nearest centre
+        if len(a):
+            xa = xs @ ab.T - (a * ab).sum(1)  # (x - a) . ab
+            t = np.clip(xa / L, 0, 1)
+            # |x - a - t ab|^2 = |x - a|^2 - 2 t (x - a).ab + t^2 |ab|^2
+            seg = xx - 2 * xs @ a.T + (a * a).sum(1) - 2 * t * xa + t * t * L
+            d2 = np.minimum(d2, seg.min(1))
+        out[s:s + chunk] = np.sqrt(np.maximum(d2, 0))
+    return out
 
 
 def _kmeans(x: np.ndarray, k: int = 6, iters: int = 10, seed: int = 0) -> np.ndarray:
