@@ -323,15 +323,17 @@ def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0) -> 
     return img, alpha_all
 
 
-def _border_colours(rgb: np.ndarray):
-    from .data.images import border_colours
-
-    return border_colours(rgb, segments=False)
-
-
 def border_background(rgb: np.ndarray) -> tuple[np.ndarray, float]:
     """(centres (k, 3) Lab, threshold) of the background colours on ``rgb``'s border, for ``border_channel``."""
-    return _border_colours(rgb)[:2]
+    from .data.images import border_colours
+
+    return border_colours(rgb, segments=False)[:2]
+
+
+def _evidence(d: np.ndarray, t: float) -> np.ndarray:
+    """Colour evidence -1..1 (float32) from a distance map to the background colours and its threshold:
+    -1 on a border colour, 0 at the threshold, 1 from twice the threshold on."""
+    return (np.clip(d / (2 * t), 0, 1) * 2 - 1).astype(np.float32)
 
 
 def border_channel(rgb: np.ndarray, background: tuple | None = None) -> np.ndarray:
@@ -339,13 +341,13 @@ def border_channel(rgb: np.ndarray, background: tuple | None = None) -> np.ndarr
     background colour, over twice its threshold, clipped. ``background`` (centres, threshold) from
     ``border_background``; default: that of ``rgb``'s own border. (Nearest colour only, not the colour
     method's mixes of two: a few times cheaper, and it is computed for every training image.)"""
-    from .data.images import distance_to_border_colours
+    from .data.images import border_colours, distance_to_border_colours
 
     if background is None:
-        _, t, d = _border_colours(rgb)
+        _, t, d = border_colours(rgb, segments=False)
     else:
         t, d = background[1], distance_to_border_colours(rgb, background[0], segments=False)
-    return (np.clip(d / (2 * t), 0, 1) * 2 - 1).astype(np.float32)
+    return _evidence(d, t)
 
 
 def _batch(cutouts, rng, n: int, size: int, clutter: float = 0.0,
@@ -575,12 +577,13 @@ def add_colour_evidence(p: np.ndarray, rgb: np.ndarray, background: tuple, weigh
     """sigmoid(logit(p) + weight * c): ``c`` in -1..1 is the colour test's evidence (distance to the
     background colours over twice its threshold, clipped, as ``border_channel`` but with the mixes of two
     colours). p (H, W), rgb (H, W, 3) -> (H, W) float32."""
+    from scipy.special import expit, logit
+
     from .data.images import distance_to_border_colours
 
     centres, t = background
-    c = np.clip(distance_to_border_colours(rgb, centres) / (2 * t), 0, 1) * 2 - 1
-    q = np.clip(p, 1e-3, 1 - 1e-3)
-    return (1 / (1 + np.exp(-(np.log(q / (1 - q)) + weight * c)))).astype(np.float32)
+    c = _evidence(distance_to_border_colours(rgb, centres), t)
+    return expit(logit(np.clip(p, 1e-3, 1 - 1e-3)) + weight * c).astype(np.float32)
 
 
 def predict_mask_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WORK_SIZE, object_px: int = 200,
@@ -602,15 +605,15 @@ def predict_mask_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WO
     from skimage.transform import resize
 
     H, W = rgb.shape[:2]
+    small1 = _resized(rgb, work_size)[0].permute(1, 2, 0).numpy()  # what pass 1 sees
     # a border net's background colours come from the whole photo's border, also for pass 2's crop
-    background = border_background(_resized(rgb, work_size)[0].permute(1, 2, 0).numpy()) if net.border else None
+    background = border_background(small1) if net.border else None
     p1 = predict_probability(net, rgb, work_size, background)
     m = p1 > 0.5
     if not m.any():
         return p1
     k, colours = 0.0, None
-    if colour > 0:
-        small1 = _resized(rgb, work_size)[0].permute(1, 2, 0).numpy()
+    if colour > 0:  # the pass-1 probability at pass 1's pixels (their centres in the photo)
         iy = np.minimum(((np.arange(small1.shape[0]) + 0.5) * H / small1.shape[0]).astype(int), H - 1)
         ix = np.minimum(((np.arange(small1.shape[1]) + 0.5) * W / small1.shape[1]).astype(int), W - 1)
         k, colours = colour_weight(small1, p1[iy][:, ix], colour)

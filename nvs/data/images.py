@@ -246,21 +246,22 @@ def _distance_to_colours(x: np.ndarray, centres: np.ndarray, segments: bool = Tr
     """Lab distance (N,) from each colour to the nearest border colour or (``segments``) to a mix of two
     of them (the segment between two centres: anti-aliased edges of a two-colour texture, gradients).
     All segments at once as (chunk, segments) matrices."""
-    i, j = np.triu_indices(len(centres) if segments else 0, 1)
+    i, j = np.triu_indices(len(centres), 1) if segments else (np.zeros(0, int),) * 2  # the pairs of centres
     a, ab = centres[i], centres[j] - centres[i]
     L = (ab * ab).sum(1)
-    a, ab, L = a[L > 1e-9], ab[L > 1e-9], L[L > 1e-9]
+    keep = L > 1e-9  # a repeated centre has no segment
+    a, ab, L = a[keep], ab[keep], L[keep]
+    a_ab, aa, cc = (a * ab).sum(1), (a * a).sum(1), (centres * centres).sum(1)
     out = np.empty(len(x), np.float64)
-    cc = (centres * centres).sum(1)
     for s in range(0, len(x), chunk):
         xs = x[s:s + chunk].astype(np.float64)
         xx = (xs * xs).sum(1)[:, None]
         d2 = (xx - 2 * xs @ centres.T + cc).min(1)  # nearest centre
         if len(a):
-            xa = xs @ ab.T - (a * ab).sum(1)  # (x - a) . ab
+            xa = xs @ ab.T - a_ab  # (x - a) . ab
             t = np.clip(xa / L, 0, 1)
             # |x - a - t ab|^2 = |x - a|^2 - 2 t (x - a).ab + t^2 |ab|^2
-            seg = xx - 2 * xs @ a.T + (a * a).sum(1) - 2 * t * xa + t * t * L
+            seg = xx - 2 * xs @ a.T + aa - 2 * t * xa + t * t * L
             d2 = np.minimum(d2, seg.min(1))
         out[s:s + chunk] = np.sqrt(np.maximum(d2, 0))
     return out
