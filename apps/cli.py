@@ -359,7 +359,7 @@ def cmd_train_matte(a) -> int:
         return 0
     card = train_matte(cut, out, steps=a.steps, batch=a.batch_size, size=a.train_size, threads=a.threads or 0,
                        progress=not a.quiet, lr=a.lr, init=a.init, clutter=a.clutter, context=a.context,
-                       border=a.border_colours, seed=a.seed)
+                       border=a.border_colours, seed=a.seed, wire=a.wire, holes=a.holes)
     print(f"wrote {out} ({card['steps']} steps on {card['images']} cut-outs of {card['objects']} objects, "
           f"{card['seconds']:.0f} s)")
     return 0
@@ -606,6 +606,10 @@ def build_parser() -> argparse.ArgumentParser:
                          "off); on a 3-input --init it grows the channel")
     tm.add_argument("--clutter", type=float, default=0.0,
                     help="probability of other, non-foreground objects in a training background (default 0)")
+    tm.add_argument("--wire", type=float, default=0.0,
+                    help="probability that a training object is a synthetic wire frame (default 0)")
+    tm.add_argument("--holes", type=float, default=0.0,
+                    help="probability that a training cut-out has holes or a grille punched in it (default 0)")
     tm.add_argument("--size", type=_positive_int, default=160, help="cut-out render size (default 160)")
     tm.add_argument("--views", type=_positive_int, default=6, help="random views per object (default 6)")
     tm.add_argument("--limit", type=_positive_int, default=None, help="only the first N meshes")

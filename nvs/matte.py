@@ -8,7 +8,8 @@ Open3D's RaycastingScene (``render_cutouts``), pasted at random scale and
 offset on procedurally generated backgrounds (``random_background``: solid,
 gradients, stripes, checkers, multi-scale colour noise, blobs, random
 shapes, mixtures of these; never photographs), with colour, blur, noise and
-JPEG augmentation. The test objects of the render roots are excluded.
+JPEG augmentation, holes punched in the cut-outs and synthetic wire frames
+(``punch_holes``, ``wire_object``). The test objects of the render roots are excluded.
 
 Trained by ``pc4novis train-matte MESH_DIR --exclude-test RENDER_ROOT ... -o weights/matte.safetensors``;
 shipped as safetensors with a JSON card. ``predict_mask`` runs it at a fixed
@@ -265,9 +266,75 @@ def _clutter(img: np.ndarray, cutouts: np.ndarray, rng, max_side: float) -> np.n
     return img
 
 
-def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+def wire_object(rng, side: int) -> np.ndarray:
+    """A synthetic wire-frame object (h, w, 4) float32 RGBA, longer side ``side`` px: a closed polygon
+    and chords of 1 px up to 4 % of ``side`` thick, anti-aliased, one shaded colour. Why: the net filled
+    the background enclosed by thin frames (folding chairs, stools); the rendered furniture has too few
+    such frames for it to learn that what a frame encloses is background."""
+    h = w = int(side)
+    if rng.random() < 0.5:
+        h = max(8, int(side * rng.uniform(0.4, 1.0)))
+    else:
+        w = max(8, int(side * rng.uniform(0.4, 1.0)))
+    pts = rng.uniform(0, 1, (rng.integers(3, 7), 2)) * [h - 1, w - 1]
+    ctr = pts.mean(0)
+    pts = pts[np.argsort(np.arctan2(*(pts - ctr).T))]  # a simple polygon: vertices by angle
+    segs = [(pts[i], pts[(i + 1) % len(pts)]) for i in range(len(pts))]
+    for _ in range(rng.integers(1, 8)):  # chords and legs
+        a = pts[rng.integers(len(pts))] if rng.random() < 0.5 else rng.uniform(0, 1, 2) * [h - 1, w - 1]
+        segs.append((a, rng.uniform(0, 1, 2) * [h - 1, w - 1]))
+    yy, xx = np.mgrid[:h, :w].astype(np.float32)
+    q = np.stack([yy, xx], -1)
+    dist = np.full((h, w), np.inf, np.float32)
+    for a, b in segs:
+        ab = (b - a).astype(np.float32)
+        t = np.clip(((q - a) @ ab) / max(float(ab @ ab), 1e-6), 0, 1)
+        dist = np.minimum(dist, np.linalg.norm(q - a - t[..., None] * ab, axis=-1))
+    r = rng.uniform(0.5, max(0.75, 0.02 * side))
+    alpha = np.clip(r + 0.5 - dist, 0, 1)
+    col = rng.uniform(0.02, 0.8, 3) if rng.random() < 0.6 else np.full(3, rng.uniform(0.02, 0.9))
+    shade = 0.6 + 0.4 * _smooth_noise(rng, h, w, rng.uniform(3, 15))[..., :1]
+    return np.concatenate([np.clip(col * shade, 0, 1), alpha[..., None]], -1).astype(np.float32)
+
+
+def punch_holes(c: np.ndarray, rng) -> np.ndarray:
+    """A cut-out (h, w, 4) with parts of its alpha taken away: random elliptic holes, or a grille /
+    lattice of the object's own surface inside a rim of its outline. Why: the net filled what railings,
+    frames and chair legs enclose (it learnt the hull, not the pixels); here the background shows
+    through the object's hull with the object's own texture and shading around it."""
+    from scipy.ndimage import binary_erosion
+
+    h, w = c.shape[:2]
+    yy, xx = np.mgrid[:h, :w].astype(np.float32)
+    keep = np.ones((h, w), np.float32)
+    side = max(h, w)
+    if rng.random() < 0.5:
+        for _ in range(rng.integers(1, 7)):
+            cy, cx = rng.uniform(0.1, 0.9) * h, rng.uniform(0.1, 0.9) * w
+            ry, rx = rng.uniform(0.05, 0.25, 2) * side
+            keep *= np.clip(np.sqrt(((yy - cy) / ry) ** 2 + ((xx - cx) / rx) ** 2) * min(ry, rx) - min(ry, rx) + 0.5,
+                            0, 1)
+    else:
+        period, duty = side / rng.uniform(3, 12), rng.uniform(0.12, 0.45)
+        bars = np.zeros((h, w), bool)
+        for _ in range(rng.integers(1, 3)):  # stripes, or a lattice of two
+            ang = rng.uniform(0, np.pi)
+            u = np.cos(ang) * xx + np.sin(ang) * yy + rng.uniform(0, period)
+            bars |= (u % period) < duty * period
+        solid = c[..., 3] > 0.5
+        rim = solid & ~binary_erosion(solid, iterations=max(1, int(rng.uniform(0.02, 0.06) * side)))
+        keep = (bars | rim).astype(np.float32)
+    out = c.copy()
+    out[..., 3] *= keep
+    return out
+
+
+def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0,
+                  wire: float = 0.0, holes: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     """One training pair: image (size, size, 3) float32 and true coverage (size, size) float32 0..1.
-    ``clutter``: probability of other (non-foreground) objects in the background."""
+    ``clutter``: probability of other (non-foreground) objects in the background; ``wire``: probability
+    that an object is a synthetic wire frame (``wire_object``) instead of a cut-out; ``holes``: that
+    a cut-out has holes punched in it (``punch_holes``)."""
     from skimage.transform import resize
 
     bg = random_background(rng, size, size)
@@ -283,9 +350,15 @@ def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0) -> 
         side = rng.uniform(0.3, 1.1) * size
         if i == 0 and clutter and rng.random() < clutter:  # (no extra draws without clutter: same batches)
             img = _clutter(img, cutouts, rng, side)
-        s = side / max(c.shape[:2])
-        h, w = max(2, int(round(c.shape[0] * s))), max(2, int(round(c.shape[1] * s)))
-        c = resize(c, (h, w), order=1, anti_aliasing=s < 1)
+        if wire and rng.random() < wire:  # (no extra draws without wire: same batches)
+            c = wire_object(rng, int(side))
+            h, w = c.shape[:2]
+        else:
+            s = side / max(c.shape[:2])
+            h, w = max(2, int(round(c.shape[0] * s))), max(2, int(round(c.shape[1] * s)))
+            c = resize(c, (h, w), order=1, anti_aliasing=s < 1)
+            if holes and rng.random() < holes:  # (no extra draws without holes)
+                c = punch_holes(c, rng)
         oy, ox = rng.integers(-h // 6, size - h + h // 6 + 1), rng.integers(-w // 6, size - w + w // 6 + 1)
         y0, x0, y1, x1 = max(oy, 0), max(ox, 0), min(oy + h, size), min(ox + w, size)
         if y1 <= y0 or x1 <= x0:
@@ -351,8 +424,8 @@ def border_channel(rgb: np.ndarray, background: tuple | None = None) -> np.ndarr
 
 
 def _batch(cutouts, rng, n: int, size: int, clutter: float = 0.0,
-           border: bool = False) -> tuple[torch.Tensor, torch.Tensor]:
-    pairs = [synth_example(cutouts, rng, size, clutter) for _ in range(n)]
+           border: bool = False, wire: float = 0.0, holes: float = 0.0) -> tuple[torch.Tensor, torch.Tensor]:
+    pairs = [synth_example(cutouts, rng, size, clutter, wire, holes) for _ in range(n)]
     imgs = [np.concatenate([p[0], border_channel(p[0])[..., None]], -1) if border else p[0] for p in pairs]
     x = torch.from_numpy(np.stack(imgs)).permute(0, 3, 1, 2).contiguous()
     y = torch.from_numpy(np.stack([p[1] for p in pairs]))[:, None]
@@ -369,10 +442,18 @@ def matte_loss(logits: torch.Tensor, alpha: torch.Tensor) -> torch.Tensor:
 
 
 # ---------------------------------------------------------------------------------------------- training
+def _card_path(path: str) -> str:
+    """``path`` relative to the working directory when it lies below it (a shipped card names no
+    machine's folders), else absolute."""
+    rel = os.path.relpath(os.path.abspath(path))
+    return os.path.abspath(path) if rel.startswith("..") else rel
+
+
 def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, size: int = 160, lr: float = 2e-3,
                 seed: int = 0, threads: int = 0, progress: bool = True, ckpt_every: int = 250,
                 channels=(16, 32, 48, 64, 96), init: str | None = None, clutter: float = 0.0,
-                context: bool | None = None, border: bool | None = None) -> dict:
+                context: bool | None = None, border: bool | None = None, wire: float = 0.0,
+                holes: float = 0.0) -> dict:
     """Train on cut-outs (``render_cutouts``) pasted on random backgrounds; write ``out`` (.safetensors + .json).
 
     ``cutouts_npz`` may be several files joined by commas; ``init``: start from these matte weights
@@ -448,7 +529,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
     t0 = time.perf_counter()
     for step in bar:
         rng = np.random.default_rng([seed, step])  # the batch depends only on the step: resuming is exact
-        x, y = _batch(cut, rng, batch, size, clutter, border)
+        x, y = _batch(cut, rng, batch, size, clutter, border, wire, holes)
         loss = matte_loss(net(x), y)
         opt.zero_grad(set_to_none=True)
         loss.backward()
@@ -467,8 +548,8 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
             atomic_write_json(ckj, {"step": step + 1, "seconds": seconds + time.perf_counter() - t0})
     net.eval()
     card = {"format": FORMAT, "channels": list(channels), "context": context, "border": border, "work_size": WORK_SIZE, "train_size": size,
-            "cutouts": [os.path.abspath(p) for p in cutouts_npz.split(",")], "init": init, "images": int(len(cut)), "objects": int(len(set(ids.tolist()))),
-            "steps": steps, "batch": batch, "lr": lr, "seed": seed, "clutter": clutter,
+            "cutouts": [_card_path(p) for p in cutouts_npz.split(",")], "init": init, "images": int(len(cut)), "objects": int(len(set(ids.tolist()))),
+            "steps": steps, "batch": batch, "lr": lr, "seed": seed, "clutter": clutter, "wire": wire, "holes": holes,
             "seconds": round(seconds + time.perf_counter() - t0, 1),
             "backgrounds": "procedural only (nvs.matte.random_background); no photographs"}
     save_helper_net(net, out, card)

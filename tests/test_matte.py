@@ -204,6 +204,48 @@ def test_clutter_adds_background_objects_not_foreground(cutouts):
     assert abs(np.mean([a.mean() for _, a in busy]) - np.mean([a.mean() for _, a in plain])) < 0.2
 
 
+
+def test_wire_objects_are_thin_frames_that_enclose_background(cutouts):
+    from scipy.ndimage import binary_fill_holes
+
+    from nvs.matte import synth_example, wire_object
+
+    enclosing = 0
+    for s in range(8):
+        w = wire_object(np.random.default_rng(s), 64)
+        assert w.dtype == np.float32 and w.shape[2] == 4 and max(w.shape[:2]) == 64 and min(w.shape[:2]) >= 8
+        assert np.array_equal(w, wire_object(np.random.default_rng(s), 64))  # seeded
+        a = w[..., 3]
+        assert 0 <= w.min() and w.max() <= 1 and 0.01 < (a > 0.5).mean() < 0.5  # thin lines, not a blob
+        enclosing += binary_fill_holes(a > 0.5).sum() > 1.3 * (a > 0.5).sum()
+    assert enclosing >= 6  # the closed polygon encloses background (unless it is a thin sliver)
+    cut = np.load(cutouts)["rgba"]
+    plain = [synth_example(cut, np.random.default_rng(s), 48) for s in range(6)]
+    off = [synth_example(cut, np.random.default_rng(s), 48, wire=0.0) for s in range(6)]
+    assert all(np.array_equal(a[0], b[0]) for a, b in zip(plain, off))  # off: the same batches as before
+    wired = [synth_example(cut, np.random.default_rng(s), 48, wire=1.0) for s in range(6)]
+    for img, a in wired:
+        assert img.shape == (48, 48, 3) and 0 <= a.min() and a.max() <= 1
+    assert np.mean([a.mean() for _, a in wired]) < 0.5 * np.mean([a.mean() for _, a in plain])
+
+
+def test_punched_holes_only_take_alpha_away(cutouts):
+    from nvs.matte import punch_holes, synth_example
+
+    raw = np.load(cutouts)["rgba"]
+    cut = raw.astype(np.float32) / 255.0
+    took = 0
+    for s in range(8):
+        c = cut[s % len(cut)]
+        out = punch_holes(c, np.random.default_rng(s))
+        assert out.shape == c.shape and np.array_equal(out[..., :3], c[..., :3])  # colours untouched
+        assert np.all(out[..., 3] <= c[..., 3] + 1e-6) and out[..., 3].min() >= 0
+        took += out[..., 3].sum() < 0.97 * c[..., 3].sum()
+    assert took >= 5  # most draws remove some of the object
+    plain = [synth_example(raw, np.random.default_rng(s), 48) for s in range(4)]
+    off = [synth_example(raw, np.random.default_rng(s), 48, holes=0.0) for s in range(4)]
+    assert all(np.array_equal(a[1], b[1]) for a, b in zip(plain, off))
+
 def _distance_reference(x, centres, segments=True):
     """Obviously correct: nearest centre, then every segment between two centres, one at a time."""
     d = np.array([min(np.linalg.norm(p - c) for c in centres) for p in x])
