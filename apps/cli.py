@@ -38,6 +38,16 @@ def _azimuth(text: str) -> float:
     return v
 
 
+def _probability(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a probability, got {text!r}")
+    if not 0 <= v <= 1:
+        raise argparse.ArgumentTypeError(f"expected a probability in 0..1, got {text!r}")
+    return v
+
+
 def _positive_int(text: str) -> int:
     try:
         v = int(text)
@@ -604,11 +614,11 @@ def build_parser() -> argparse.ArgumentParser:
     tm.add_argument("--border-colours", action=argparse.BooleanOptionalAction, default=None,
                     help="a fourth input: distance to the colours on the image border (default: as --init, else "
                          "off); on a 3-input --init it grows the channel")
-    tm.add_argument("--clutter", type=float, default=0.0,
+    tm.add_argument("--clutter", type=_probability, default=0.0,
                     help="probability of other, non-foreground objects in a training background (default 0)")
-    tm.add_argument("--wire", type=float, default=0.0,
+    tm.add_argument("--wire", type=_probability, default=0.0,
                     help="probability that a training object is a synthetic wire frame (default 0)")
-    tm.add_argument("--holes", type=float, default=0.0,
+    tm.add_argument("--holes", type=_probability, default=0.0,
                     help="probability that a training cut-out has holes or a grille punched in it (default 0)")
     tm.add_argument("--size", type=_positive_int, default=160, help="cut-out render size (default 160)")
     tm.add_argument("--views", type=_positive_int, default=6, help="random views per object (default 6)")

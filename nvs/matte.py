@@ -312,8 +312,8 @@ def punch_holes(c: np.ndarray, rng) -> np.ndarray:
         for _ in range(rng.integers(1, 7)):
             cy, cx = rng.uniform(0.1, 0.9) * h, rng.uniform(0.1, 0.9) * w
             ry, rx = rng.uniform(0.05, 0.25, 2) * side
-            keep *= np.clip(np.sqrt(((yy - cy) / ry) ** 2 + ((xx - cx) / rx) ** 2) * min(ry, rx) - min(ry, rx) + 0.5,
-                            0, 1)
+            r = np.sqrt(((yy - cy) / ry) ** 2 + ((xx - cx) / rx) ** 2)  # 1 on the ellipse
+            keep *= np.clip((r - 1) * min(ry, rx) + 0.5, 0, 1)  # a ~1 px soft edge
     else:
         period, duty = side / rng.uniform(3, 12), rng.uniform(0.12, 0.45)
         bars = np.zeros((h, w), bool)
@@ -548,7 +548,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
             atomic_write_json(ckj, {"step": step + 1, "seconds": seconds + time.perf_counter() - t0})
     net.eval()
     card = {"format": FORMAT, "channels": list(channels), "context": context, "border": border, "work_size": WORK_SIZE, "train_size": size,
-            "cutouts": [_card_path(p) for p in cutouts_npz.split(",")], "init": init, "images": int(len(cut)), "objects": int(len(set(ids.tolist()))),
+            "cutouts": [_card_path(p) for p in cutouts_npz.split(",")], "init": init and _card_path(init), "images": int(len(cut)), "objects": int(len(set(ids.tolist()))),
             "steps": steps, "batch": batch, "lr": lr, "seed": seed, "clutter": clutter, "wire": wire, "holes": holes,
             "seconds": round(seconds + time.perf_counter() - t0, 1),
             "backgrounds": "procedural only (nvs.matte.random_background); no photographs"}
