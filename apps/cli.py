@@ -48,6 +48,16 @@ def _probability(text: str) -> float:
     return v
 
 
+def _non_negative_float(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}")
+    if not v >= 0 or v == float("inf"):
+        raise argparse.ArgumentTypeError(f"expected a finite number >= 0, got {text!r}")
+    return v
+
+
 def _positive_int(text: str) -> int:
     try:
         v = int(text)
@@ -369,7 +379,8 @@ def cmd_train_matte(a) -> int:
         return 0
     card = train_matte(cut, out, steps=a.steps, batch=a.batch_size, size=a.train_size, threads=a.threads or 0,
                        progress=not a.quiet, lr=a.lr, init=a.init, clutter=a.clutter, context=a.context,
-                       border=a.border_colours, seed=a.seed, wire=a.wire, holes=a.holes)
+                       border=a.border_colours, seed=a.seed, wire=a.wire, holes=a.holes,
+                       enclosed=a.enclosed_weight)
     print(f"wrote {out} ({card['steps']} steps on {card['images']} cut-outs of {card['objects']} objects, "
           f"{card['seconds']:.0f} s)")
     return 0
@@ -620,6 +631,9 @@ def build_parser() -> argparse.ArgumentParser:
                     help="probability that a training object is a synthetic wire frame (default 0)")
     tm.add_argument("--holes", type=_probability, default=0.0,
                     help="probability that a training cut-out has holes or a grille punched in it (default 0)")
+    tm.add_argument("--enclosed-weight", type=_non_negative_float, default=0.0, metavar="W",
+                    help="weigh the background inside the object's convex hull (between legs, inside frames) "
+                         "1+W times in the loss (default 0)")
     tm.add_argument("--size", type=_positive_int, default=160, help="cut-out render size (default 160)")
     tm.add_argument("--views", type=_positive_int, default=6, help="random views per object (default 6)")
     tm.add_argument("--limit", type=_positive_int, default=None, help="only the first N meshes")

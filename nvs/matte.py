@@ -423,18 +423,39 @@ def border_channel(rgb: np.ndarray, background: tuple | None = None) -> np.ndarr
     return _evidence(d, t)
 
 
-def _batch(cutouts, rng, n: int, size: int, clutter: float = 0.0,
-           border: bool = False, wire: float = 0.0, holes: float = 0.0) -> tuple[torch.Tensor, torch.Tensor]:
+def enclosed_background(alpha: np.ndarray) -> np.ndarray:
+    """(H, W) bool: the background inside the convex hull of ``alpha`` > 0.5 (H, W) -- what frames,
+    legs and rails enclose, where the net's commonest error lies (it fills it)."""
+    from skimage.morphology import convex_hull_image
+
+    m = alpha > 0.5
+    if m.sum() < 3:
+        return np.zeros_like(m)
+    return convex_hull_image(m) & ~m
+
+
+def _batch(cutouts, rng, n: int, size: int, clutter: float = 0.0, border: bool = False, wire: float = 0.0,
+           holes: float = 0.0, enclosed: float = 0.0) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
+    """(x (n, 3 + border, size, size), alpha (n, 1, size, size), per-pixel BCE weight or None)."""
     pairs = [synth_example(cutouts, rng, size, clutter, wire, holes) for _ in range(n)]
     imgs = [np.concatenate([p[0], border_channel(p[0])[..., None]], -1) if border else p[0] for p in pairs]
     x = torch.from_numpy(np.stack(imgs)).permute(0, 3, 1, 2).contiguous()
     y = torch.from_numpy(np.stack([p[1] for p in pairs]))[:, None]
-    return x, y
+    w = None
+    if enclosed > 0:
+        w = torch.from_numpy(np.stack([1 + enclosed * enclosed_background(p[1]) for p in pairs]).astype(np.float32))
+        w = w[:, None]
+    return x, y, w
 
 
-def matte_loss(logits: torch.Tensor, alpha: torch.Tensor) -> torch.Tensor:
-    """BCE on the coverage + soft IoU loss on the mask (the benchmark's measure)."""
-    bce = F.binary_cross_entropy_with_logits(logits, alpha)
+def matte_loss(logits: torch.Tensor, alpha: torch.Tensor, weight: torch.Tensor | None = None) -> torch.Tensor:
+    """BCE on the coverage (per-pixel ``weight``, normalised to mean 1 per image) + soft IoU loss on the
+    mask (the benchmark's measure)."""
+    if weight is None:
+        bce = F.binary_cross_entropy_with_logits(logits, alpha)
+    else:
+        weight = weight / weight.mean((1, 2, 3), keepdim=True)
+        bce = F.binary_cross_entropy_with_logits(logits, alpha, weight)
     p, t = logits.sigmoid(), (alpha > 0.5).float()
     inter = (p * t).sum((1, 2, 3))
     union = (p + t - p * t).sum((1, 2, 3))
@@ -453,13 +474,15 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
                 seed: int = 0, threads: int = 0, progress: bool = True, ckpt_every: int = 250,
                 channels=(16, 32, 48, 64, 96), init: str | None = None, clutter: float = 0.0,
                 context: bool | None = None, border: bool | None = None, wire: float = 0.0,
-                holes: float = 0.0) -> dict:
+                holes: float = 0.0, enclosed: float = 0.0) -> dict:
     """Train on cut-outs (``render_cutouts``) pasted on random backgrounds; write ``out`` (.safetensors + .json).
 
     ``cutouts_npz`` may be several files joined by commas; ``init``: start from these matte weights
     (their channels are used). ``context`` (default: as ``init``, else off): the extra context level of
     ``MatteNet``; asked for on a plain ``init``, the net grows it (zero-initialised: same mask at step 0).
     ``border`` (default: as ``init``, else off): the border-colour input channel; grown the same way.
+    ``enclosed``: the BCE weighs the background inside the object's convex hull ``1 + enclosed`` times
+    (``enclosed_background``).
 
     Resumes from ``out``'s checkpoint (``.ckpt.safetensors`` + ``.ckpt.json``) after a kill.
     """
@@ -471,6 +494,10 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
 
     if threads:
         torch.set_num_threads(threads)
+    try:  # now, not at the first checkpoint minutes later
+        os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+    except OSError as exc:
+        raise UserError(f"cannot create the output folder of {out}: {exc.strerror}")
     parts = []
     for path in cutouts_npz.split(","):
         try:
@@ -529,8 +556,8 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
     t0 = time.perf_counter()
     for step in bar:
         rng = np.random.default_rng([seed, step])  # the batch depends only on the step: resuming is exact
-        x, y = _batch(cut, rng, batch, size, clutter, border, wire, holes)
-        loss = matte_loss(net(x), y)
+        x, y, w = _batch(cut, rng, batch, size, clutter, border, wire, holes, enclosed)
+        loss = matte_loss(net(x), y, w)
         opt.zero_grad(set_to_none=True)
         loss.backward()
         opt.step()
@@ -550,7 +577,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
     card = {"format": FORMAT, "channels": list(channels), "context": context, "border": border, "work_size": WORK_SIZE, "train_size": size,
             "cutouts": [_card_path(p) for p in cutouts_npz.split(",")], "init": init and _card_path(init), "images": int(len(cut)), "objects": int(len(set(ids.tolist()))),
             "steps": steps, "batch": batch, "lr": lr, "seed": seed, "clutter": clutter, "wire": wire, "holes": holes,
-            "seconds": round(seconds + time.perf_counter() - t0, 1),
+            "enclosed": enclosed, "seconds": round(seconds + time.perf_counter() - t0, 1),
             "backgrounds": "procedural only (nvs.matte.random_background); no photographs"}
     save_helper_net(net, out, card)
     for p in (ck, ckj):

@@ -111,7 +111,7 @@ def test_training_resumes_exactly_after_a_kill(cutouts, tmp_path, monkeypatch):
     from safetensors.torch import load_file
 
     kw = dict(steps=12, batch=2, size=32, threads=1, progress=False, ckpt_every=4, channels=(4, 8, 8))
-    M.train_matte(cutouts, str(tmp_path / "a.safetensors"), **kw)
+    M.train_matte(cutouts, str(tmp_path / "new" / "a.safetensors"), **kw)  # the folder is made first
     real, calls = M._batch, {"n": 0}
 
     def dying(*args, **kwargs):
@@ -126,7 +126,7 @@ def test_training_resumes_exactly_after_a_kill(cutouts, tmp_path, monkeypatch):
     assert os.path.isfile(tmp_path / "b.ckpt.safetensors") and not os.path.exists(tmp_path / "b.safetensors")
     monkeypatch.setattr(M, "_batch", real)
     M.train_matte(cutouts, str(tmp_path / "b.safetensors"), **kw)
-    a, b = load_file(tmp_path / "a.safetensors"), load_file(tmp_path / "b.safetensors")
+    a, b = load_file(tmp_path / "new" / "a.safetensors"), load_file(tmp_path / "b.safetensors")
     assert all(torch.allclose(a[k], b[k], atol=1e-6) for k in a)
     assert not os.path.exists(tmp_path / "b.ckpt.safetensors")
 
@@ -245,6 +245,28 @@ def test_punched_holes_only_take_alpha_away(cutouts):
     plain = [synth_example(raw, np.random.default_rng(s), 48) for s in range(4)]
     off = [synth_example(raw, np.random.default_rng(s), 48, holes=0.0) for s in range(4)]
     assert all(np.array_equal(a[1], b[1]) for a, b in zip(plain, off))
+
+
+def test_enclosed_background_is_what_frames_and_legs_enclose():
+    import torch
+
+    from nvs.matte import enclosed_background, matte_loss
+
+    a = np.zeros((40, 40), np.float32)
+    a[5:35, 5:8] = a[5:35, 32:35] = a[5:8, 5:35] = 1  # an upside-down U: a top rail on two legs
+    e = enclosed_background(a)
+    assert e[20, 20] and e[33, 20]  # between the legs, also where the U is open
+    assert not e[20, 2] and not e[38, 20] and not e[20, 6]  # outside, and the object itself
+    assert not enclosed_background(np.zeros((8, 8), np.float32)).any()
+    # weights of one are the plain loss; the weighted loss grows where the enclosed pixels are wrong
+    logits = torch.zeros(1, 1, 40, 40, requires_grad=True)
+    y = torch.from_numpy(a)[None, None]
+    assert torch.allclose(matte_loss(logits, y), matte_loss(logits, y, torch.ones_like(y)))
+    w = torch.from_numpy(1 + 4.0 * e.astype(np.float32))[None, None]
+    matte_loss(logits, y, w).backward()
+    g = logits.grad[0, 0].abs()
+    assert g[20, 20] > 2 * g[20, 2]  # an enclosed background pixel pulls harder than an outside one
+
 
 def _distance_reference(x, centres, segments=True):
     """Obviously correct: nearest centre, then every segment between two centres, one at a time."""
