@@ -380,7 +380,7 @@ def cmd_train_matte(a) -> int:
     card = train_matte(cut, out, steps=a.steps, batch=a.batch_size, size=a.train_size, threads=a.threads or 0,
                        progress=not a.quiet, lr=a.lr, init=a.init, clutter=a.clutter, context=a.context,
                        border=a.border_colours, seed=a.seed, wire=a.wire, holes=a.holes,
-                       enclosed=a.enclosed_weight)
+                       enclosed=a.enclosed_weight, stretch=a.stretch)
     print(f"wrote {out} ({card['steps']} steps on {card['images']} cut-outs of {card['objects']} objects, "
           f"{card['seconds']:.0f} s)")
     return 0
@@ -631,6 +631,8 @@ def build_parser() -> argparse.ArgumentParser:
                     help="probability that a training object is a synthetic wire frame (default 0)")
     tm.add_argument("--holes", type=_probability, default=0.0,
                     help="probability that a training cut-out has holes or a grille punched in it (default 0)")
+    tm.add_argument("--stretch", type=_probability, default=0.0,
+                    help="probability that a training cut-out's aspect ratio is changed, up to 1.5x (default 0)")
     tm.add_argument("--enclosed-weight", type=_non_negative_float, default=0.0, metavar="W",
                     help="weigh the background inside the object's convex hull (between legs, inside frames) "
                          "1+W times in the loss (default 0)")

@@ -330,11 +330,12 @@ def punch_holes(c: np.ndarray, rng) -> np.ndarray:
 
 
 def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0,
-                  wire: float = 0.0, holes: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+                  wire: float = 0.0, holes: float = 0.0, stretch: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     """One training pair: image (size, size, 3) float32 and true coverage (size, size) float32 0..1.
     ``clutter``: probability of other (non-foreground) objects in the background; ``wire``: probability
     that an object is a synthetic wire frame (``wire_object``) instead of a cut-out; ``holes``: that
-    a cut-out has holes punched in it (``punch_holes``)."""
+    a cut-out has holes punched in it (``punch_holes``); ``stretch``: that its aspect ratio is changed
+    (up to 1.5x; new silhouettes from the same objects)."""
     from skimage.transform import resize
 
     bg = random_background(rng, size, size)
@@ -354,9 +355,12 @@ def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0,
             c = wire_object(rng, int(side))
             h, w = c.shape[:2]
         else:
-            s = side / max(c.shape[:2])
-            h, w = max(2, int(round(c.shape[0] * s))), max(2, int(round(c.shape[1] * s)))
-            c = resize(c, (h, w), order=1, anti_aliasing=s < 1)
+            sy = sx = side / max(c.shape[:2])
+            if stretch and rng.random() < stretch:  # (no extra draws without stretch)
+                r = float(np.exp(rng.uniform(-0.4, 0.4)))  # new silhouettes: wider / taller, same longer side
+                sy, sx = (sy, sy / r) if r > 1 else (sy * r, sx)
+            h, w = max(2, int(round(c.shape[0] * sy))), max(2, int(round(c.shape[1] * sx)))
+            c = resize(c, (h, w), order=1, anti_aliasing=min(sy, sx) < 1)
             if holes and rng.random() < holes:  # (no extra draws without holes)
                 c = punch_holes(c, rng)
         oy, ox = rng.integers(-h // 6, size - h + h // 6 + 1), rng.integers(-w // 6, size - w + w // 6 + 1)
@@ -435,9 +439,10 @@ def enclosed_background(alpha: np.ndarray) -> np.ndarray:
 
 
 def _batch(cutouts, rng, n: int, size: int, clutter: float = 0.0, border: bool = False, wire: float = 0.0,
-           holes: float = 0.0, enclosed: float = 0.0) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
+           holes: float = 0.0, enclosed: float = 0.0,
+           stretch: float = 0.0) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
     """(x (n, 3 + border, size, size), alpha (n, 1, size, size), per-pixel BCE weight or None)."""
-    pairs = [synth_example(cutouts, rng, size, clutter, wire, holes) for _ in range(n)]
+    pairs = [synth_example(cutouts, rng, size, clutter, wire, holes, stretch) for _ in range(n)]
     imgs = [np.concatenate([p[0], border_channel(p[0])[..., None]], -1) if border else p[0] for p in pairs]
     x = torch.from_numpy(np.stack(imgs)).permute(0, 3, 1, 2).contiguous()
     y = torch.from_numpy(np.stack([p[1] for p in pairs]))[:, None]
@@ -474,7 +479,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
                 seed: int = 0, threads: int = 0, progress: bool = True, ckpt_every: int = 250,
                 channels=(16, 32, 48, 64, 96), init: str | None = None, clutter: float = 0.0,
                 context: bool | None = None, border: bool | None = None, wire: float = 0.0,
-                holes: float = 0.0, enclosed: float = 0.0) -> dict:
+                holes: float = 0.0, enclosed: float = 0.0, stretch: float = 0.0) -> dict:
     """Train on cut-outs (``render_cutouts``) pasted on random backgrounds; write ``out`` (.safetensors + .json).
 
     ``cutouts_npz`` may be several files joined by commas; ``init``: start from these matte weights
@@ -556,7 +561,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
     t0 = time.perf_counter()
     for step in bar:
         rng = np.random.default_rng([seed, step])  # the batch depends only on the step: resuming is exact
-        x, y, w = _batch(cut, rng, batch, size, clutter, border, wire, holes, enclosed)
+        x, y, w = _batch(cut, rng, batch, size, clutter, border, wire, holes, enclosed, stretch)
         loss = matte_loss(net(x), y, w)
         opt.zero_grad(set_to_none=True)
         loss.backward()
@@ -577,7 +582,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
     card = {"format": FORMAT, "channels": list(channels), "context": context, "border": border, "work_size": WORK_SIZE, "train_size": size,
             "cutouts": [_card_path(p) for p in cutouts_npz.split(",")], "init": init and _card_path(init), "images": int(len(cut)), "objects": int(len(set(ids.tolist()))),
             "steps": steps, "batch": batch, "lr": lr, "seed": seed, "clutter": clutter, "wire": wire, "holes": holes,
-            "enclosed": enclosed, "seconds": round(seconds + time.perf_counter() - t0, 1),
+            "enclosed": enclosed, "stretch": stretch, "seconds": round(seconds + time.perf_counter() - t0, 1),
             "backgrounds": "procedural only (nvs.matte.random_background); no photographs"}
     save_helper_net(net, out, card)
     for p in (ck, ckj):

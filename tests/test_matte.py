@@ -247,6 +247,23 @@ def test_punched_holes_only_take_alpha_away(cutouts):
     assert all(np.array_equal(a[1], b[1]) for a, b in zip(plain, off))
 
 
+def test_stretch_changes_the_silhouette_aspect_only_when_asked(cutouts):
+    from nvs.matte import synth_example
+
+    raw = np.load(cutouts)["rgba"][:1]  # one object: any change of aspect is the stretch's
+
+    def aspect(alpha):
+        ys, xs = np.nonzero(alpha > 0.5)
+        return (np.ptp(ys) + 1) / (np.ptp(xs) + 1)
+
+    plain = [synth_example(raw, np.random.default_rng(s), 64) for s in range(6)]
+    off = [synth_example(raw, np.random.default_rng(s), 64, stretch=0.0) for s in range(6)]
+    assert all(np.array_equal(a[1], b[1]) for a, b in zip(plain, off))  # stretch=0: the same batches
+    spread = [np.std([np.log(aspect(synth_example(raw, np.random.default_rng(s), 64, stretch=p)[1]))
+                      for s in range(24)]) for p in (0.0, 1.0)]
+    assert spread[1] > 1.5 * spread[0], spread  # one object: the stretch, not the cropping, spreads its aspect
+
+
 def test_enclosed_background_is_what_frames_and_legs_enclose():
     import torch
 
