@@ -7,6 +7,7 @@ Exit codes: 0 success, 1 bad input (one ``error: ...`` line), 2 bad usage
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import sys
 
@@ -28,34 +29,22 @@ def _int_list(text: str) -> tuple[float, ...]:
         raise argparse.ArgumentTypeError(f"expected comma-separated numbers, got {text!r}")
 
 
-def _azimuth(text: str) -> float:
-    try:
-        v = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected an angle in degrees, got {text!r}")
-    if v != v or abs(v) == float("inf"):
-        raise argparse.ArgumentTypeError(f"expected a finite angle, got {text!r}")
-    return v
+def _checked_float(what: str, ok, rule: str):
+    """An argparse type: a float for which ``ok(v)`` holds; else 'expected WHAT' / 'expected RULE'."""
+    def parse(text: str) -> float:
+        try:
+            v = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}")
+        if not ok(v):
+            raise argparse.ArgumentTypeError(f"expected {rule}, got {text!r}")
+        return v
+    return parse
 
 
-def _probability(text: str) -> float:
-    try:
-        v = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a probability, got {text!r}")
-    if not 0 <= v <= 1:
-        raise argparse.ArgumentTypeError(f"expected a probability in 0..1, got {text!r}")
-    return v
-
-
-def _non_negative_float(text: str) -> float:
-    try:
-        v = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}")
-    if not v >= 0 or v == float("inf"):
-        raise argparse.ArgumentTypeError(f"expected a finite number >= 0, got {text!r}")
-    return v
+_azimuth = _checked_float("an angle in degrees", math.isfinite, "a finite angle")
+_probability = _checked_float("a probability", lambda v: 0 <= v <= 1, "a probability in 0..1")
+_non_negative_float = _checked_float("a number", lambda v: 0 <= v < math.inf, "a finite number >= 0")
 
 
 def _positive_int(text: str) -> int:

@@ -119,10 +119,12 @@ def train_azimuth(root: str, out: str, steps: int = 1500, batch: int = 64, lr: f
 
     from .data.dataset import load_split, load_view
     from .data.layout import RenderFolder
+    from .export import make_output_folder
     from .weights import save_helper_net
 
     if threads:
         torch.set_num_threads(threads)
+    make_output_folder(out)
     split = load_split(root)
     imgs, labels = [], []
     for oid in tqdm(split["train"], desc="load renders", disable=not progress, file=sys.stderr):

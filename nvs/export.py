@@ -23,6 +23,15 @@ def publish_mode(path: str) -> None:
     os.chmod(path, (0o777 if os.path.isdir(path) else 0o666) & ~_umask())
 
 
+def make_output_folder(path: str) -> None:
+    """Create the folder ``path`` will be written to. Trainers call it first, so a bad output path
+    fails at once and not at the first checkpoint or at the end, minutes or hours in."""
+    try:
+        os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    except OSError as exc:
+        raise UserError(f"cannot create the output folder of {path}: {exc.strerror}")
+
+
 @contextlib.contextmanager
 def atomic_path(path: str):
     """Yield a temp path next to ``path``; on success it replaces ``path``, on failure it is removed.

@@ -21,7 +21,7 @@ import torch
 from . import losses as L
 from .data.images import IMAGE_SUFFIXES
 from .errors import UserError
-from .export import atomic_path
+from .export import atomic_path, make_output_folder
 from .geometry import backward_warp, intrinsics_from_fov, pose_from_angles, relative_transform
 from .weights import load_model, save_weights
 
@@ -130,6 +130,7 @@ def finetune_depth(weights: str, images_dir: str, out: str, opts: FinetuneOption
         torch.set_num_threads(opts.threads)
     if opts.steps < 1:
         raise UserError("--steps must be at least 1")
+    make_output_folder(out)
     model, card = load_model(weights)
     S = model.cfg.image_size
     rgbs, masks, pairs = load_turntables(images_dir, S, opts)

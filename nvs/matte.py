@@ -442,25 +442,24 @@ def _batch(cutouts, rng, n: int, size: int, clutter: float = 0.0, border: bool =
            holes: float = 0.0, enclosed: float = 0.0,
            stretch: float = 0.0) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
     """(x (n, 3 + border, size, size), alpha (n, 1, size, size), per-pixel BCE weight or None)."""
-    pairs = [synth_example(cutouts, rng, size, clutter, wire, holes, stretch) for _ in range(n)]
+    pairs = [synth_example(cutouts, rng, size, clutter=clutter, wire=wire, holes=holes, stretch=stretch)
+             for _ in range(n)]
     imgs = [np.concatenate([p[0], border_channel(p[0])[..., None]], -1) if border else p[0] for p in pairs]
     x = torch.from_numpy(np.stack(imgs)).permute(0, 3, 1, 2).contiguous()
     y = torch.from_numpy(np.stack([p[1] for p in pairs]))[:, None]
     w = None
     if enclosed > 0:
-        w = torch.from_numpy(np.stack([1 + enclosed * enclosed_background(p[1]) for p in pairs]).astype(np.float32))
-        w = w[:, None]
+        w = np.stack([1 + enclosed * enclosed_background(p[1]) for p in pairs]).astype(np.float32)
+        w = torch.from_numpy(w)[:, None]
     return x, y, w
 
 
 def matte_loss(logits: torch.Tensor, alpha: torch.Tensor, weight: torch.Tensor | None = None) -> torch.Tensor:
     """BCE on the coverage (per-pixel ``weight``, normalised to mean 1 per image) + soft IoU loss on the
     mask (the benchmark's measure)."""
-    if weight is None:
-        bce = F.binary_cross_entropy_with_logits(logits, alpha)
-    else:
+    if weight is not None:
         weight = weight / weight.mean((1, 2, 3), keepdim=True)
-        bce = F.binary_cross_entropy_with_logits(logits, alpha, weight)
+    bce = F.binary_cross_entropy_with_logits(logits, alpha, weight)
     p, t = logits.sigmoid(), (alpha > 0.5).float()
     inter = (p * t).sum((1, 2, 3))
     union = (p + t - p * t).sum((1, 2, 3))
@@ -494,15 +493,12 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
     from safetensors.torch import load_file, save_file
     from tqdm import tqdm
 
-    from .export import atomic_path, atomic_write_json
+    from .export import atomic_path, atomic_write_json, make_output_folder
     from .weights import save_helper_net
 
     if threads:
         torch.set_num_threads(threads)
-    try:  # now, not at the first checkpoint minutes later
-        os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
-    except OSError as exc:
-        raise UserError(f"cannot create the output folder of {out}: {exc.strerror}")
+    make_output_folder(out)
     parts = []
     for path in cutouts_npz.split(","):
         try:
@@ -561,7 +557,8 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
     t0 = time.perf_counter()
     for step in bar:
         rng = np.random.default_rng([seed, step])  # the batch depends only on the step: resuming is exact
-        x, y, w = _batch(cut, rng, batch, size, clutter, border, wire, holes, enclosed, stretch)
+        x, y, w = _batch(cut, rng, batch, size, clutter=clutter, border=border, wire=wire, holes=holes,
+                         enclosed=enclosed, stretch=stretch)
         loss = matte_loss(net(x), y, w)
         opt.zero_grad(set_to_none=True)
         loss.backward()

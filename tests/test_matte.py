@@ -204,7 +204,6 @@ def test_clutter_adds_background_objects_not_foreground(cutouts):
     assert abs(np.mean([a.mean() for _, a in busy]) - np.mean([a.mean() for _, a in plain])) < 0.2
 
 
-
 def test_wire_objects_are_thin_frames_that_enclose_background(cutouts):
     from scipy.ndimage import binary_fill_holes
 
@@ -262,6 +261,17 @@ def test_stretch_changes_the_silhouette_aspect_only_when_asked(cutouts):
     spread = [np.std([np.log(aspect(synth_example(raw, np.random.default_rng(s), 64, stretch=p)[1]))
                       for s in range(24)]) for p in (0.0, 1.0)]
     assert spread[1] > 1.5 * spread[0], spread  # one object: the stretch, not the cropping, spreads its aspect
+
+
+def test_output_folder_is_made_first_or_one_clear_error(tmp_path):
+    from nvs.errors import UserError
+    from nvs.export import make_output_folder
+
+    make_output_folder(str(tmp_path / "a" / "b" / "w.safetensors"))
+    assert (tmp_path / "a" / "b").is_dir()
+    (tmp_path / "file").write_text("x")
+    with pytest.raises(UserError, match="cannot create the output folder"):
+        make_output_folder(str(tmp_path / "file" / "w.safetensors"))
 
 
 def test_enclosed_background_is_what_frames_and_legs_enclose():
