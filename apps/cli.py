@@ -57,6 +57,17 @@ def _positive_int(text: str) -> int:
     return v
 
 
+def _widths(text: str) -> tuple[int, ...]:
+    """'192,96' -> (192, 96): positive multiples of 4 (the adapters' GroupNorm has 4 groups)."""
+    try:
+        ws = tuple(int(t) for t in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected widths like 192,96, got {text!r}")
+    if not ws or any(w <= 0 or w % 4 for w in ws):
+        raise argparse.ArgumentTypeError(f"expected positive multiples of 4, got {text!r}")
+    return ws
+
+
 def cmd_render(a) -> int:
     from nvs.data.batch import RenderSettings, render_mesh_dir
 
@@ -369,7 +380,7 @@ def cmd_train_matte(a) -> int:
     card = train_matte(cut, out, steps=a.steps, batch=a.batch_size, size=a.train_size, threads=a.threads or 0,
                        progress=not a.quiet, lr=a.lr, init=a.init, clutter=a.clutter, context=a.context,
                        border=a.border_colours, seed=a.seed, wire=a.wire, holes=a.holes,
-                       enclosed=a.enclosed_weight, stretch=a.stretch)
+                       enclosed=a.enclosed_weight, stretch=a.stretch, adapters=a.adapters)
     print(f"wrote {out} ({card['steps']} steps on {card['images']} cut-outs of {card['objects']} objects, "
           f"{card['seconds']:.0f} s)")
     return 0
@@ -614,6 +625,9 @@ def build_parser() -> argparse.ArgumentParser:
     tm.add_argument("--border-colours", action=argparse.BooleanOptionalAction, default=None,
                     help="a fourth input: distance to the colours on the image border (default: as --init, else "
                          "off); on a 3-input --init it grows the channel")
+    tm.add_argument("--adapters", type=_widths, default=None, metavar="W[,W...]",
+                    help="widths of residual blocks on the coarsest levels, bottleneck first (e.g. 192,96; "
+                         "default: as --init, else none); more than --init has grows them")
     tm.add_argument("--clutter", type=_probability, default=0.0,
                     help="probability of other, non-foreground objects in a training background (default 0)")
     tm.add_argument("--wire", type=_probability, default=0.0,

@@ -21,9 +21,9 @@ import torch
 from . import losses as L
 from .data.images import IMAGE_SUFFIXES
 from .errors import UserError
-from .export import atomic_path, make_output_folder
+from .export import make_output_folder
 from .geometry import backward_warp, intrinsics_from_fov, pose_from_angles, relative_transform
-from .weights import load_model, save_weights
+from .weights import load_model, load_resume_state, save_resume_state, save_weights
 
 
 
@@ -138,16 +138,10 @@ def finetune_depth(weights: str, images_dir: str, out: str, opts: FinetuneOption
     params = list(model.depth.parameters())
     opt = torch.optim.Adam(params, lr=opts.lr)
     base = out[:-len(".safetensors")] if out.endswith(".safetensors") else out
-    ckpt = base + ".finetune.pt"
+    ckpt = base + ".finetune.safetensors"
     step = 0
     if os.path.isfile(ckpt):
-        try:
-            st = torch.load(ckpt, map_location="cpu", weights_only=True)
-            model.depth.load_state_dict(st["depth"])
-            opt.load_state_dict(st["opt"])
-            step = int(st["step"])
-        except Exception as exc:
-            raise UserError(f"cannot resume from {ckpt}: {type(exc).__name__} (delete it to start over)")
+        step = load_resume_state(ckpt, {"depth": model.depth}, opt)
         log(f"resumed fine-tuning from {ckpt} at step {step}")
     before = photometric_eval(model.eval(), rgbs, masks, pairs, opts)
     model.depth.train()
@@ -165,8 +159,7 @@ def finetune_depth(weights: str, images_dir: str, out: str, opts: FinetuneOption
         bar.update(1)
         bar.set_postfix(photometric=f"{stats['photometric']:.4f}")
         if step % opts.checkpoint_every == 0 or step == opts.steps:
-            with atomic_path(ckpt) as tmp:
-                torch.save({"depth": model.depth.state_dict(), "opt": opt.state_dict(), "step": step}, tmp)
+            save_resume_state(ckpt, {"depth": model.depth}, opt, step)
     bar.close()
     model.eval()
     after = photometric_eval(model, rgbs, masks, pairs, opts)

@@ -41,6 +41,20 @@ def _block(cin: int, cout: int) -> nn.Sequential:
                          nn.Conv2d(cout, cout, 3, 1, 1), nn.GroupNorm(4, cout), nn.ReLU(inplace=True))
 
 
+class _Adapter(nn.Module):
+    """Residual block of width ``w`` on a ``c``-channel feature: f + out(body(f)), ``out`` starting at zero."""
+
+    def __init__(self, c: int, w: int):
+        super().__init__()
+        self.body = nn.Sequential(nn.Conv2d(c, w, 1), nn.GroupNorm(4, w), nn.ReLU(inplace=True), _block(w, w))
+        self.out = nn.Conv2d(w, c, 1)
+        nn.init.zeros_(self.out.weight)
+        nn.init.zeros_(self.out.bias)
+
+    def forward(self, f: torch.Tensor) -> torch.Tensor:
+        return f + self.out(self.body(f))
+
+
 class MatteNet(nn.Module):
     """U-Net. image (B, 3, H, W) in 0..1, H and W multiples of ``multiple`` -> logits (B, 1, H, W).
 
@@ -58,13 +72,25 @@ class MatteNet(nn.Module):
     checker squares as objects, where the colour method is right; given the
     distance, the net learns when to trust it (not on noisy backgrounds). Its
     input weights start at zero when grown from a 3-channel net.
+
+    ``adapters``: widths of residual blocks (``_Adapter``) on the coarsest
+    features, the first on the bottleneck, the next on the first decoder
+    level, and so on. Why: capacity where the feature maps are small (cheap)
+    and see the whole object -- the errors left are whole parts of unseen
+    objects (a plain table top, the background inside a frame), not edges.
+    Their outputs start at zero, so a net grown from one without them
+    computes the same mask until training changes it.
     """
 
-    def __init__(self, channels=(16, 32, 48, 64, 96), context: bool = False, border: bool = False):
+    def __init__(self, channels=(16, 32, 48, 64, 96), context: bool = False, border: bool = False,
+                 adapters=()):
         super().__init__()
         self.channels = tuple(channels)
         self.context = bool(context)
         self.border = bool(border)
+        self.adapters = tuple(int(w) for w in adapters)
+        if len(self.adapters) > len(self.channels):
+            raise ValueError(f"{len(self.adapters)} adapters for {len(self.channels)} levels")
         self.down = nn.ModuleList()
         cin = 3 + self.border
         for c in channels:
@@ -82,6 +108,7 @@ class MatteNet(nn.Module):
             self.ctx_out = nn.Conv2d(c, c, 1)
             nn.init.zeros_(self.ctx_out.weight)
             nn.init.zeros_(self.ctx_out.bias)
+        self.adapt = nn.ModuleList(_Adapter(c, w) for c, w in zip(channels[::-1], self.adapters))
 
     @property
     def multiple(self) -> int:
@@ -101,9 +128,13 @@ class MatteNet(nn.Module):
             g = g + self.ctx_global(g.mean((2, 3)))[:, :, None, None]
             g = F.interpolate(g, size=f.shape[-2:], mode="bilinear", align_corners=False)
             f = f + self.ctx_out(self.ctx_up(torch.cat([g, f], 1)))
-        for blk, s in zip(self.up, skips[-2::-1]):
+        if self.adapt:
+            f = self.adapt[0](f)
+        for i, (blk, s) in enumerate(zip(self.up, skips[-2::-1])):
             f = F.interpolate(f, size=s.shape[-2:], mode="bilinear", align_corners=False)
             f = blk(torch.cat([f, s], 1))
+            if i + 1 < len(self.adapt):
+                f = self.adapt[i + 1](f)
         return self.head(f)
 
 
@@ -478,13 +509,15 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
                 seed: int = 0, threads: int = 0, progress: bool = True, ckpt_every: int = 250,
                 channels=(16, 32, 48, 64, 96), init: str | None = None, clutter: float = 0.0,
                 context: bool | None = None, border: bool | None = None, wire: float = 0.0,
-                holes: float = 0.0, enclosed: float = 0.0, stretch: float = 0.0) -> dict:
+                holes: float = 0.0, enclosed: float = 0.0, stretch: float = 0.0, adapters=None) -> dict:
     """Train on cut-outs (``render_cutouts``) pasted on random backgrounds; write ``out`` (.safetensors + .json).
 
     ``cutouts_npz`` may be several files joined by commas; ``init``: start from these matte weights
     (their channels are used). ``context`` (default: as ``init``, else off): the extra context level of
     ``MatteNet``; asked for on a plain ``init``, the net grows it (zero-initialised: same mask at step 0).
     ``border`` (default: as ``init``, else off): the border-colour input channel; grown the same way.
+    ``adapters`` (default: as ``init``, else none): widths of ``MatteNet``'s residual adapters; more of them
+    than ``init`` has grows the new ones (zero output: the same mask at step 0).
     ``enclosed``: the BCE weighs the background inside the object's convex hull ``1 + enclosed`` times
     (``enclosed_background``).
 
@@ -520,18 +553,22 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
         border = had_border if border is None else bool(border)
         if had_border and not border:
             raise UserError(f"cannot grow {init} into a net with border=False")
-        net = MatteNet(channels, context, border)
+        had = tuple(init_card.get("adapters", ()))
+        adapters = had if adapters is None else tuple(int(w) for w in adapters)
+        if adapters[:len(had)] != had:
+            raise UserError(f"cannot grow {init} (adapters {list(had)}) into a net with adapters {list(adapters)}")
+        net = MatteNet(channels, context, border, adapters)
         sd = plain.state_dict()
         if border and not had_border:  # the new input channel starts at zero: the same logits at step 0
             w = sd["down.0.0.weight"]
             sd["down.0.0.weight"] = torch.cat([w, torch.zeros_like(w[:, :1])], 1)
         missing, unexpected = net.load_state_dict(sd, strict=False)
-        if unexpected or any(not k.startswith("ctx_") for k in missing):
+        if unexpected or any(not k.startswith(("ctx_", "adapt.")) for k in missing):
             raise UserError(f"cannot grow {init} into a net with context={context}")
         net.train()
     else:
-        context, border = bool(context), bool(border)
-        net = MatteNet(channels, context, border)
+        context, border, adapters = bool(context), bool(border), tuple(adapters or ())
+        net = MatteNet(channels, context, border, adapters)
     opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=1e-4)
     sched = torch.optim.lr_scheduler.OneCycleLR(opt, lr, total_steps=steps, pct_start=0.1)
     start, seconds = 0, 0.0
@@ -576,7 +613,8 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
                 save_file(state, tmp)
             atomic_write_json(ckj, {"step": step + 1, "seconds": seconds + time.perf_counter() - t0})
     net.eval()
-    card = {"format": FORMAT, "channels": list(channels), "context": context, "border": border, "work_size": WORK_SIZE, "train_size": size,
+    card = {"format": FORMAT, "channels": list(channels), "context": context, "border": border,
+            "adapters": list(adapters), "work_size": WORK_SIZE, "train_size": size,
             "cutouts": [_card_path(p) for p in cutouts_npz.split(",")], "init": init and _card_path(init), "images": int(len(cut)), "objects": int(len(set(ids.tolist()))),
             "steps": steps, "batch": batch, "lr": lr, "seed": seed, "clutter": clutter, "wire": wire, "holes": holes,
             "enclosed": enclosed, "stretch": stretch, "seconds": round(seconds + time.perf_counter() - t0, 1),
@@ -593,7 +631,8 @@ def load_matte_net(path: str) -> tuple[MatteNet, dict]:
     from .weights import load_helper_net
 
     return load_helper_net(path, FORMAT, lambda card: MatteNet(tuple(card["channels"]), bool(card.get("context", False)),
-                                                                bool(card.get("border", False))),
+                                                                bool(card.get("border", False)),
+                                                                tuple(card.get("adapters", ()))),
                            "matte")
 
 

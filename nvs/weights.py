@@ -146,3 +146,42 @@ def load_helper_net(path: str, fmt: str, build, what: str):
     except (OSError, ValueError, KeyError, RuntimeError, TypeError, _STError) as exc:
         raise UserError(f"cannot load {what} weights {path}: {type(exc).__name__}: {str(exc)[:120]}")
     return net.eval(), card
+
+
+def save_resume_state(path: str, modules: dict, opt: torch.optim.Optimizer, step: int) -> None:
+    """Atomically write a resume checkpoint as safetensors: ``modules`` ({prefix: nn.Module}) weights, the
+    optimiser's per-parameter state (``opt.<index>.<name>``) and ``step`` (in the file's metadata). Why
+    safetensors: a checkpoint is never unpickled, not even our own."""
+    from .export import atomic_path
+
+    tensors = {f"{prefix}.{k}": v.detach().contiguous() for prefix, m in modules.items()
+               for k, v in m.state_dict().items()}
+    for i, st in opt.state_dict()["state"].items():
+        for k, v in st.items():
+            tensors[f"opt.{i}.{k}"] = (v if torch.is_tensor(v) else torch.tensor(v)).contiguous()
+    with atomic_path(path) as tmp:
+        save_file(tensors, tmp, metadata={"step": str(int(step))})
+
+
+def load_resume_state(path: str, modules: dict, opt: torch.optim.Optimizer) -> int:
+    """Restore what ``save_resume_state`` wrote into ``modules`` and ``opt``; returns the step.
+    Anything wrong is one UserError (delete the file to start over)."""
+    from safetensors import safe_open
+
+    try:
+        with safe_open(path, "pt") as f:
+            step = int(f.metadata()["step"])
+            tensors = {k: f.get_tensor(k) for k in f.keys()}
+        for prefix, m in modules.items():
+            m.load_state_dict({k[len(prefix) + 1:]: v for k, v in tensors.items() if k.startswith(prefix + ".")})
+        sd = opt.state_dict()
+        state: dict = {}
+        for k, v in tensors.items():
+            if k.startswith("opt."):
+                _, i, name = k.split(".", 2)
+                state.setdefault(int(i), {})[name] = v
+        sd["state"] = state
+        opt.load_state_dict(sd)
+    except (OSError, ValueError, KeyError, RuntimeError, TypeError, _STError) as exc:
+        raise UserError(f"cannot resume from {path}: {type(exc).__name__}: {str(exc)[:100]} (delete it to start over)")
+    return step

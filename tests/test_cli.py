@@ -27,7 +27,9 @@ def test_help_lists_subcommands_with_examples():
                                   ("render", "a", "b", "--workers", "0"),
                                   ("train-matte", "a", "-o", "b", "--holes", "1.5"),
                                   ("train-matte", "a", "-o", "b", "--enclosed-weight", "-1"),
-                                  ("train-matte", "a", "-o", "b", "--enclosed-weight", "nan")])
+                                  ("train-matte", "a", "-o", "b", "--enclosed-weight", "nan"),
+                                  ("train-matte", "a", "-o", "b", "--adapters", "192,x"),
+                                  ("train-matte", "a", "-o", "b", "--adapters", "30")])
 def test_bad_usage_exits_2(args):
     r = run(*args)
     assert r.returncode == 2 and "usage:" in r.stderr and "Traceback" not in r.stderr

@@ -3,6 +3,7 @@
 import os
 
 import numpy as np
+import pytest
 import torch
 from PIL import Image
 
@@ -49,4 +50,43 @@ def test_finetune_depth_lowers_held_out_photometric_error(tiny_renders, tiny_wei
     assert all(torch.equal(sd0[k], sd1[k]) for k in sd0 if k.startswith("completion."))
     assert any(not torch.equal(sd0[k], sd1[k]) for k in sd0 if k.startswith("depth."))
     assert card["finetune"][0]["photometric_after"] < card["finetune"][0]["photometric_before"]
-    assert not os.path.exists(str(tmp_path / "ft.finetune.pt"))
+    assert not os.path.exists(str(tmp_path / "ft.finetune.safetensors"))
+
+
+def test_finetune_resumes_exactly_after_a_kill(tiny_renders, tiny_weights, tmp_path, monkeypatch):
+    import nvs.finetune as FT
+    from nvs.errors import UserError
+    from nvs.weights import load_model
+
+    ids = sorted(d for d in os.listdir(tiny_renders) if os.path.isdir(os.path.join(tiny_renders, d)))
+    photos = str(tmp_path / "photos")
+    step = _write_turntable(RenderFolder(os.path.join(tiny_renders, ids[0])), os.path.join(photos, "obj"))
+    opts = FT.FinetuneOptions(azimuth_step=step, elevation=0.0, steps=4, batch_size=2, lr=1e-3, checkpoint_every=2)
+    ref = str(tmp_path / "ref.safetensors")
+    FT.finetune_depth(tiny_weights, photos, ref, opts, progress=False, log=lambda *_: None)
+
+    real_save = FT.save_resume_state
+    calls = []
+
+    def killed_after_first_checkpoint(*args):
+        real_save(*args)
+        calls.append(args[-1])
+        raise KeyboardInterrupt
+
+    out = str(tmp_path / "k.safetensors")
+    monkeypatch.setattr(FT, "save_resume_state", killed_after_first_checkpoint)
+    with pytest.raises(KeyboardInterrupt):
+        FT.finetune_depth(tiny_weights, photos, out, opts, progress=False, log=lambda *_: None)
+    monkeypatch.setattr(FT, "save_resume_state", real_save)
+    ckpt = str(tmp_path / "k.finetune.safetensors")
+    assert calls == [2] and os.path.isfile(ckpt) and not os.path.exists(out)
+    logs = []
+    FT.finetune_depth(tiny_weights, photos, out, opts, progress=False, log=logs.append)
+    assert any("resumed" in m and "step 2" in m for m in logs) and not os.path.exists(ckpt)
+    a, b = load_model(ref)[0].state_dict(), load_model(out)[0].state_dict()
+    assert all(torch.equal(a[k], b[k]) for k in a)  # same batches, same optimiser state: the same weights
+
+    with open(ckpt, "wb") as f:  # a damaged checkpoint: one clear error, nothing unpickled
+        f.write(b"\x80\x04not a checkpoint")
+    with pytest.raises(UserError, match="cannot resume"):
+        FT.finetune_depth(tiny_weights, photos, out, opts, progress=False, log=lambda *_: None)

@@ -337,6 +337,41 @@ def test_border_channel_sees_what_the_border_does_not_have():
     assert border_channel(crop, border_background(img))[6, 6] == 1.0 and border_channel(crop)[6, 6] < -0.99
 
 
+def test_adapters_grow_from_a_net_without_them_and_train(cutouts, tmp_path):
+    from nvs.errors import UserError
+    from nvs.matte import MatteNet, load_matte_net, predict_mask_probability, train_matte
+    from nvs.weights import save_helper_net
+
+    torch.manual_seed(0)
+    plain = MatteNet((4, 8, 8), context=True).eval()
+    grown = MatteNet((4, 8, 8), context=True, adapters=(16, 8)).eval()
+    missing, unexpected = grown.load_state_dict(plain.state_dict(), strict=False)
+    assert not unexpected and missing and all(k.startswith("adapt.") for k in missing)
+    x = torch.rand(2, 3, 32, 40)
+    with torch.no_grad():  # zero outputs: the same logits as the net without adapters
+        assert torch.equal(grown(x), plain(x))
+    logits = grown.train()(x)  # the zero output convs get a gradient, so the adapters do learn
+    logits.square().mean().backward()
+    assert grown.adapt[0].out.weight.grad.abs().sum() > 0 and grown.adapt[1].out.weight.grad.abs().sum() > 0
+    with pytest.raises(ValueError, match="adapters"):
+        MatteNet((4, 8), adapters=(8, 8, 8))
+    save_helper_net(plain, str(tmp_path / "p.safetensors"),
+                    {"format": "pc4novis-matte/1", "channels": [4, 8, 8], "context": True})
+    card = train_matte(cutouts, str(tmp_path / "a.safetensors"), steps=2, batch=2, size=32, threads=1,
+                       progress=False, init=str(tmp_path / "p.safetensors"), adapters=(16, 8))
+    net, c2 = load_matte_net(str(tmp_path / "a.safetensors"))
+    assert card["adapters"] == c2["adapters"] == [16, 8] and net.adapters == (16, 8) and net.context
+    assert not torch.equal(net.adapt[0].out.weight, torch.zeros_like(net.adapt[0].out.weight))
+    p = predict_mask_probability(net, np.random.rand(70, 50, 3).astype(np.float32), work_size=40, object_px=48)
+    assert p.shape == (70, 50) and 0 <= p.min() and p.max() <= 1
+    card = train_matte(cutouts, str(tmp_path / "b.safetensors"), steps=1, batch=2, size=32, threads=1,
+                       progress=False, init=str(tmp_path / "a.safetensors"))  # default: as --init
+    assert card["adapters"] == [16, 8]
+    with pytest.raises(UserError, match="cannot grow"):  # adapters are kept, only added
+        train_matte(cutouts, str(tmp_path / "c.safetensors"), steps=1, batch=2, size=32, threads=1,
+                    progress=False, init=str(tmp_path / "a.safetensors"), adapters=(16,))
+
+
 def test_border_net_grows_from_an_rgb_net(cutouts, tmp_path):
     from nvs.errors import UserError
     from nvs.matte import MatteNet, load_matte_net, predict_mask_probability, train_matte
