@@ -435,7 +435,7 @@ def build_parser() -> argparse.ArgumentParser:
     w.add_argument("-o", "--output", default="coarse.png")
     w.set_defaults(func=cmd_warp)
 
-    t = sub.add_parser("train", help="train depth + completion end to end (resumes from OUT/checkpoint.pt)",
+    t = sub.add_parser("train", help="train depth + completion end to end (resumes from OUT/checkpoint.safetensors)",
                        epilog="example:\n  pc4novis train --config configs/chairs64.yaml\n"
                               "  torchrun --nproc_per_node 2 -m apps.cli train --config configs/chairs64.yaml",
                        formatter_class=argparse.RawDescriptionHelpFormatter)

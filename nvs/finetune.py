@@ -141,7 +141,7 @@ def finetune_depth(weights: str, images_dir: str, out: str, opts: FinetuneOption
     ckpt = base + ".finetune.safetensors"
     step = 0
     if os.path.isfile(ckpt):
-        step = load_resume_state(ckpt, {"depth": model.depth}, opt)
+        step = load_resume_state(ckpt, {"depth": model.depth}, {"opt": opt})
         log(f"resumed fine-tuning from {ckpt} at step {step}")
     before = photometric_eval(model.eval(), rgbs, masks, pairs, opts)
     model.depth.train()
@@ -159,7 +159,7 @@ def finetune_depth(weights: str, images_dir: str, out: str, opts: FinetuneOption
         bar.update(1)
         bar.set_postfix(photometric=f"{stats['photometric']:.4f}")
         if step % opts.checkpoint_every == 0 or step == opts.steps:
-            save_resume_state(ckpt, {"depth": model.depth}, opt, step)
+            save_resume_state(ckpt, {"depth": model.depth}, {"opt": opt}, step)
     bar.close()
     model.eval()
     after = photometric_eval(model, rgbs, masks, pairs, opts)

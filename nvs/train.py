@@ -29,13 +29,14 @@ from .config import Config, to_dict
 from .data.augment import augment_batch
 from .data.dataset import PairDataset, load_split
 from .errors import UserError
-from .export import atomic_path, atomic_write_json
+from .export import atomic_write_json
 from .geometry import backward_warp
 from .models import NVSModel
 from .models.nvs_model import build_discriminator
-from .weights import save_weights
+from .weights import load_resume_state, save_resume_state, save_weights
 
-CHECKPOINT = "checkpoint.pt"
+CHECKPOINT = "checkpoint.safetensors"
+LEGACY_CHECKPOINT = "checkpoint.pt"  # before safetensors checkpoints: refused, never unpickled
 
 
 class StepBatches(Sampler):
@@ -71,11 +72,6 @@ def pick_device(name: str, local_rank: int = 0) -> torch.device:
     if name.startswith("cuda") and not torch.cuda.is_available():
         raise UserError(f"device {name} requested but CUDA is not available")
     return torch.device(name)
-
-
-def atomic_torch_save(obj, path: str) -> None:
-    with atomic_path(path) as tmp:
-        torch.save(obj, tmp)
 
 
 class VGGFeatures(torch.nn.Module):
@@ -157,8 +153,12 @@ class Trainer:
         self.out = cfg.train.out_dir
         os.makedirs(self.out, exist_ok=True)
         self.ckpt_path = os.path.join(self.out, CHECKPOINT)
+        legacy = os.path.join(self.out, LEGACY_CHECKPOINT)
         if os.path.isfile(self.ckpt_path):
             self._load_checkpoint()
+        elif os.path.isfile(legacy):
+            raise UserError(f"{legacy} is an older, pickled checkpoint that this version does not read; "
+                            "delete it to start over, or finish that run with the version that wrote it")
         elif cfg.train.init_weights:
             self._init_from(cfg.train.init_weights)
         self.g_ddp, self.d_ddp = self.G, self.D
@@ -170,28 +170,15 @@ class Trainer:
             self.d_ddp = DDP(self.D, device_ids=ids)
 
     # -- checkpoints -------------------------------------------------------
-    def _state(self) -> dict:
-        return {"G": self.G.state_dict(), "D": self.D.state_dict(), "opt_g": self.opt_g.state_dict(),
-                "opt_d": self.opt_d.state_dict(), "step": self.step, "config": to_dict(self.cfg)}
+    def _resume_parts(self) -> tuple[dict, dict]:
+        return {"G": self.G, "D": self.D}, {"opt_g": self.opt_g, "opt_d": self.opt_d}
 
     def save_checkpoint(self) -> None:
         if self.main:
-            atomic_torch_save(self._state(), self.ckpt_path)
+            save_resume_state(self.ckpt_path, *self._resume_parts(), self.step, {"config": to_dict(self.cfg)})
 
     def _load_checkpoint(self) -> None:
-        try:
-            # weights_only: tensors and plain containers only; nothing else is unpickled.
-            st = torch.load(self.ckpt_path, map_location=self.device, weights_only=True)
-            self.G.load_state_dict(st["G"])
-            self.D.load_state_dict(st["D"])
-            self.opt_g.load_state_dict(st["opt_g"])
-            self.opt_d.load_state_dict(st["opt_d"])
-            self.step = int(st["step"])
-        except UserError:
-            raise
-        except Exception as exc:
-            raise UserError(f"cannot resume from {self.ckpt_path}: {type(exc).__name__}: {str(exc)[:200]} "
-                            "(delete it to start over)")
+        self.step = load_resume_state(self.ckpt_path, *self._resume_parts())
         if self.main:
             self.log(f"resumed from {self.ckpt_path} at step {self.step}")
 

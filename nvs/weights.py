@@ -148,23 +148,29 @@ def load_helper_net(path: str, fmt: str, build, what: str):
     return net.eval(), card
 
 
-def save_resume_state(path: str, modules: dict, opt: torch.optim.Optimizer, step: int) -> None:
-    """Atomically write a resume checkpoint as safetensors: ``modules`` ({prefix: nn.Module}) weights, the
-    optimiser's per-parameter state (``opt.<index>.<name>``) and ``step`` (in the file's metadata). Why
-    safetensors: a checkpoint is never unpickled, not even our own."""
+
+def save_resume_state(path: str, modules: dict, optimizers: dict, step: int, meta: dict | None = None) -> None:
+    """Atomically write a resume checkpoint as safetensors: the weights of ``modules`` ({prefix: nn.Module}),
+    the per-parameter state of ``optimizers`` ({prefix: Optimizer}, as ``<prefix>.<index>.<name>``), and
+    ``step`` plus ``meta`` (JSON) in the file's metadata. Why safetensors: a checkpoint is never unpickled,
+    not even our own. Prefixes must differ and none may start another followed by a dot."""
     from .export import atomic_path
 
     tensors = {f"{prefix}.{k}": v.detach().contiguous() for prefix, m in modules.items()
                for k, v in m.state_dict().items()}
-    for i, st in opt.state_dict()["state"].items():
-        for k, v in st.items():
-            tensors[f"opt.{i}.{k}"] = (v if torch.is_tensor(v) else torch.tensor(v)).contiguous()
+    for prefix, opt in optimizers.items():
+        for i, st in opt.state_dict()["state"].items():
+            for k, v in st.items():
+                tensors[f"{prefix}.{i}.{k}"] = (v if torch.is_tensor(v) else torch.tensor(v)).contiguous()
+    metadata = {"step": str(int(step))}
+    if meta:
+        metadata["meta"] = json.dumps(meta)
     with atomic_path(path) as tmp:
-        save_file(tensors, tmp, metadata={"step": str(int(step))})
+        save_file(tensors, tmp, metadata=metadata)
 
 
-def load_resume_state(path: str, modules: dict, opt: torch.optim.Optimizer) -> int:
-    """Restore what ``save_resume_state`` wrote into ``modules`` and ``opt``; returns the step.
+def load_resume_state(path: str, modules: dict, optimizers: dict) -> int:
+    """Restore what ``save_resume_state`` wrote into ``modules`` and ``optimizers``; returns the step.
     Anything wrong is one UserError (delete the file to start over)."""
     from safetensors import safe_open
 
@@ -174,14 +180,15 @@ def load_resume_state(path: str, modules: dict, opt: torch.optim.Optimizer) -> i
             tensors = {k: f.get_tensor(k) for k in f.keys()}
         for prefix, m in modules.items():
             m.load_state_dict({k[len(prefix) + 1:]: v for k, v in tensors.items() if k.startswith(prefix + ".")})
-        sd = opt.state_dict()
-        state: dict = {}
-        for k, v in tensors.items():
-            if k.startswith("opt."):
-                _, i, name = k.split(".", 2)
-                state.setdefault(int(i), {})[name] = v
-        sd["state"] = state
-        opt.load_state_dict(sd)
+        for prefix, opt in optimizers.items():
+            sd = opt.state_dict()
+            state: dict = {}
+            for k, v in tensors.items():
+                if k.startswith(prefix + "."):
+                    i, name = k[len(prefix) + 1:].split(".", 1)
+                    state.setdefault(int(i), {})[name] = v
+            sd["state"] = state
+            opt.load_state_dict(sd)
     except (OSError, ValueError, KeyError, RuntimeError, TypeError, _STError) as exc:
         raise UserError(f"cannot resume from {path}: {type(exc).__name__}: {str(exc)[:100]} (delete it to start over)")
     return step

@@ -57,16 +57,26 @@ def test_kill_then_resume(tiny_renders, tmp_path):
         time.sleep(0.05)
     proc.send_signal(signal.SIGKILL)
     proc.wait()
-    ck = torch.load(tmp_path / "k" / CHECKPOINT, weights_only=True)
-    assert 2 <= ck["step"] < 12, "kill landed outside the run"
+    assert 2 <= _checkpoint_step(tmp_path / "k" / CHECKPOINT) < 12, "kill landed outside the run"
     r = cli("train", "--config", cfg, "--quiet")
     assert r.returncode == 0, r.stderr
     assert "resumed" in r.stderr
-    a = torch.load(tmp_path / "ref" / CHECKPOINT, weights_only=True)
-    b = torch.load(tmp_path / "k" / CHECKPOINT, weights_only=True)
-    assert a["step"] == b["step"] == 12
-    assert all(torch.equal(a["G"][k], b["G"][k]) for k in a["G"])
-    assert all(torch.equal(a["D"][k], b["D"][k]) for k in a["D"])
+    from safetensors.torch import load_file
+
+    assert _checkpoint_step(tmp_path / "ref" / CHECKPOINT) == _checkpoint_step(tmp_path / "k" / CHECKPOINT) == 12
+    a, b = load_file(str(tmp_path / "ref" / CHECKPOINT)), load_file(str(tmp_path / "k" / CHECKPOINT))
+    assert set(a) == set(b) and any(k.startswith("G.") for k in a) and any(k.startswith("opt_d.") for k in a)
+    assert all(torch.equal(a[k], b[k]) for k in a)  # weights and optimiser states alike
+    (tmp_path / "k" / CHECKPOINT).rename(tmp_path / "k" / "checkpoint.pt")  # an old pickled one: refused
+    r = cli("train", "--config", cfg, "--quiet")
+    assert r.returncode == 1 and "older, pickled checkpoint" in r.stderr and "Traceback" not in r.stderr
+
+
+def _checkpoint_step(path) -> int:
+    from safetensors import safe_open
+
+    with safe_open(str(path), "pt") as f:
+        return int(f.metadata()["step"])
 
 
 def test_ddp_two_cpu_processes_agree(tiny_renders, tmp_path):
