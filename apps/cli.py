@@ -58,7 +58,7 @@ def _positive_int(text: str) -> int:
 
 
 def _widths(text: str) -> tuple[int, ...]:
-    """'192,96' -> (192, 96): positive multiples of 4 (the adapters' GroupNorm has 4 groups)."""
+    """'192,96' -> (192, 96): positive multiples of 4 (the matting net's GroupNorms have 4 groups)."""
     try:
         ws = tuple(int(t) for t in text.split(","))
     except ValueError:
@@ -361,6 +361,8 @@ def cmd_train_matte(a) -> int:
     from nvs.data.dataset import load_split
     from nvs.matte import render_cutouts, train_matte
 
+    if a.channels and a.init:
+        raise UserError("--channels is for a net trained from scratch; with --init its channels are used")
     out = a.output if a.output.endswith(".safetensors") else a.output + ".safetensors"
     cut = a.cutouts or out[:-len(".safetensors")] + ".cutouts.npz"
     if not all(os.path.isfile(c) for c in cut.split(",")):
@@ -380,7 +382,8 @@ def cmd_train_matte(a) -> int:
     card = train_matte(cut, out, steps=a.steps, batch=a.batch_size, size=a.train_size, threads=a.threads or 0,
                        progress=not a.quiet, lr=a.lr, init=a.init, clutter=a.clutter, context=a.context,
                        border=a.border_colours, seed=a.seed, wire=a.wire, holes=a.holes,
-                       enclosed=a.enclosed_weight, stretch=a.stretch, adapters=a.adapters)
+                       enclosed=a.enclosed_weight, stretch=a.stretch, adapters=a.adapters,
+                       **({"channels": a.channels} if a.channels else {}))
     print(f"wrote {out} ({card['steps']} steps on {card['images']} cut-outs of {card['objects']} objects, "
           f"{card['seconds']:.0f} s)")
     return 0
@@ -625,6 +628,9 @@ def build_parser() -> argparse.ArgumentParser:
     tm.add_argument("--border-colours", action=argparse.BooleanOptionalAction, default=None,
                     help="a fourth input: distance to the colours on the image border (default: as --init, else "
                          "off); on a 3-input --init it grows the channel")
+    tm.add_argument("--channels", type=_widths, default=None, metavar="C,C,...",
+                    help="U-Net channels per level, finest first, for a net trained from scratch (default "
+                         "16,32,48,64,96; with --init the init's channels are used)")
     tm.add_argument("--adapters", type=_widths, default=None, metavar="W[,W...]",
                     help="widths of residual blocks on the coarsest levels, bottleneck first (e.g. 192,96; "
                          "default: as --init, else none); more than --init has grows them")

@@ -29,7 +29,8 @@ def test_help_lists_subcommands_with_examples():
                                   ("train-matte", "a", "-o", "b", "--enclosed-weight", "-1"),
                                   ("train-matte", "a", "-o", "b", "--enclosed-weight", "nan"),
                                   ("train-matte", "a", "-o", "b", "--adapters", "192,x"),
-                                  ("train-matte", "a", "-o", "b", "--adapters", "30")])
+                                  ("train-matte", "a", "-o", "b", "--adapters", "30"),
+                                  ("train-matte", "a", "-o", "b", "--channels", "16,30")])
 def test_bad_usage_exits_2(args):
     r = run(*args)
     assert r.returncode == 2 and "usage:" in r.stderr and "Traceback" not in r.stderr
@@ -39,6 +40,7 @@ def test_bad_usage_exits_2(args):
     (("render", "/no/such/dir", "OUT"), "mesh folder not found"),
     (("render", EXAMPLES, "OUT", "--size", "4"), "--size"),
     (("data", "sweethome3d", "OUT", "--deb", "/no/such.deb"), "not found"),
+    (("train-matte", EXAMPLES, "-o", "OUT", "--init", "w.safetensors", "--channels", "8,16"), "--channels"),
 ])
 def test_bad_input_one_error_line_exit_1(tmp_path, args, msg):
     args = tuple(str(tmp_path / a) if a == "OUT" else a for a in args)
