@@ -141,7 +141,7 @@ def finetune_depth(weights: str, images_dir: str, out: str, opts: FinetuneOption
     ckpt = base + ".finetune.safetensors"
     step = 0
     if os.path.isfile(ckpt):
-        step = load_resume_state(ckpt, {"depth": model.depth}, {"opt": opt})
+        step, _ = load_resume_state(ckpt, {"depth": model.depth}, {"opt": opt})
         log(f"resumed fine-tuning from {ckpt} at step {step}")
     before = photometric_eval(model.eval(), rgbs, masks, pairs, opts)
     model.depth.train()

@@ -19,7 +19,6 @@ working size (longer side ``card["work_size"]``) and upsamples the probability.
 from __future__ import annotations
 
 import io
-import json
 import os
 import sys
 import time
@@ -521,13 +520,12 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
     ``enclosed``: the BCE weighs the background inside the object's convex hull ``1 + enclosed`` times
     (``enclosed_background``).
 
-    Resumes from ``out``'s checkpoint (``.ckpt.safetensors`` + ``.ckpt.json``) after a kill.
+    Resumes from ``out``'s checkpoint (``.ckpt.safetensors``: weights, AdamW state, step) after a kill.
     """
-    from safetensors.torch import load_file, save_file
     from tqdm import tqdm
 
-    from .export import atomic_path, atomic_write_json, make_output_folder
-    from .weights import save_helper_net
+    from .export import make_output_folder
+    from .weights import load_resume_state, save_helper_net, save_resume_state
 
     if threads:
         torch.set_num_threads(threads)
@@ -543,7 +541,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
         raise UserError(f"cut-out files of different sizes: {cutouts_npz}")
     cut, ids = np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])
     base = out[:-len(".safetensors")] if out.endswith(".safetensors") else out
-    ck, ckj = base + ".ckpt.safetensors", base + ".ckpt.json"
+    ck = base + ".ckpt.safetensors"
     torch.manual_seed(seed)
     if init:
         plain, init_card = load_matte_net(init)
@@ -572,23 +570,15 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
     opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=1e-4)
     sched = torch.optim.lr_scheduler.OneCycleLR(opt, lr, total_steps=steps, pct_start=0.1)
     start, seconds = 0, 0.0
-    if os.path.isfile(ck) and os.path.isfile(ckj):
-        state = load_file(ck)
-        meta = json.load(open(ckj))
-        net.load_state_dict({k[4:]: v for k, v in state.items() if k.startswith("net.")})
-        opt_state = opt.state_dict()
-        for i, p in enumerate(opt_state["param_groups"][0]["params"]):
-            if f"opt.{i}.exp_avg" in state:
-                opt_state["state"][p] = {"step": torch.tensor(float(meta["step"])),
-                                         "exp_avg": state[f"opt.{i}.exp_avg"], "exp_avg_sq": state[f"opt.{i}.exp_avg_sq"]}
-        opt.load_state_dict(opt_state)
+    if os.path.isfile(ck):
+        start, meta = load_resume_state(ck, {"net": net}, {"opt": opt})
+        seconds = float(meta.get("seconds", 0.0))
         import warnings
 
         with warnings.catch_warnings():  # replaying the schedule, not skipping an optimiser step
             warnings.simplefilter("ignore", UserWarning)
-            for _ in range(meta["step"]):
+            for _ in range(start):
                 sched.step()
-        start, seconds = int(meta["step"]), float(meta["seconds"])
     bar = tqdm(range(start, steps), desc="train-matte", disable=not progress, file=sys.stderr, initial=start,
                total=steps)
     t0 = time.perf_counter()
@@ -604,14 +594,8 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
         if step % 20 == 0:
             bar.set_postfix(loss=f"{loss.item():.3f}")
         if (step + 1) % ckpt_every == 0 and step + 1 < steps:
-            state = {f"net.{k}": v.contiguous() for k, v in net.state_dict().items()}
-            for i, p in enumerate(opt.param_groups[0]["params"]):
-                s = opt.state.get(p)
-                if s:
-                    state[f"opt.{i}.exp_avg"], state[f"opt.{i}.exp_avg_sq"] = s["exp_avg"], s["exp_avg_sq"]
-            with atomic_path(ck) as tmp:
-                save_file(state, tmp)
-            atomic_write_json(ckj, {"step": step + 1, "seconds": seconds + time.perf_counter() - t0})
+            save_resume_state(ck, {"net": net}, {"opt": opt}, step + 1,
+                              {"seconds": seconds + time.perf_counter() - t0})
     net.eval()
     card = {"format": FORMAT, "channels": list(channels), "context": context, "border": border,
             "adapters": list(adapters), "work_size": WORK_SIZE, "train_size": size,
@@ -620,9 +604,8 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
             "enclosed": enclosed, "stretch": stretch, "seconds": round(seconds + time.perf_counter() - t0, 1),
             "backgrounds": "procedural only (nvs.matte.random_background); no photographs"}
     save_helper_net(net, out, card)
-    for p in (ck, ckj):
-        if os.path.exists(p):
-            os.remove(p)
+    if os.path.exists(ck):
+        os.remove(ck)
     return card
 
 

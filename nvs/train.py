@@ -178,7 +178,7 @@ class Trainer:
             save_resume_state(self.ckpt_path, *self._resume_parts(), self.step, {"config": to_dict(self.cfg)})
 
     def _load_checkpoint(self) -> None:
-        self.step = load_resume_state(self.ckpt_path, *self._resume_parts())
+        self.step, _ = load_resume_state(self.ckpt_path, *self._resume_parts())
         if self.main:
             self.log(f"resumed from {self.ckpt_path} at step {self.step}")
 

@@ -148,7 +148,6 @@ def load_helper_net(path: str, fmt: str, build, what: str):
     return net.eval(), card
 
 
-
 def save_resume_state(path: str, modules: dict, optimizers: dict, step: int, meta: dict | None = None) -> None:
     """Atomically write a resume checkpoint as safetensors: the weights of ``modules`` ({prefix: nn.Module}),
     the per-parameter state of ``optimizers`` ({prefix: Optimizer}, as ``<prefix>.<index>.<name>``), and
@@ -169,14 +168,15 @@ def save_resume_state(path: str, modules: dict, optimizers: dict, step: int, met
         save_file(tensors, tmp, metadata=metadata)
 
 
-def load_resume_state(path: str, modules: dict, optimizers: dict) -> int:
-    """Restore what ``save_resume_state`` wrote into ``modules`` and ``optimizers``; returns the step.
+def load_resume_state(path: str, modules: dict, optimizers: dict) -> tuple[int, dict]:
+    """Restore what ``save_resume_state`` wrote into ``modules`` and ``optimizers``; returns (step, meta).
     Anything wrong is one UserError (delete the file to start over)."""
     from safetensors import safe_open
 
     try:
         with safe_open(path, "pt") as f:
-            step = int(f.metadata()["step"])
+            metadata = f.metadata()
+            step, meta = int(metadata["step"]), json.loads(metadata.get("meta", "{}"))
             tensors = {k: f.get_tensor(k) for k in f.keys()}
         for prefix, m in modules.items():
             m.load_state_dict({k[len(prefix) + 1:]: v for k, v in tensors.items() if k.startswith(prefix + ".")})
@@ -191,4 +191,4 @@ def load_resume_state(path: str, modules: dict, optimizers: dict) -> int:
             opt.load_state_dict(sd)
     except (OSError, ValueError, KeyError, RuntimeError, TypeError, _STError) as exc:
         raise UserError(f"cannot resume from {path}: {type(exc).__name__}: {str(exc)[:100]} (delete it to start over)")
-    return step
+    return step, meta

@@ -129,6 +129,15 @@ def test_training_resumes_exactly_after_a_kill(cutouts, tmp_path, monkeypatch):
     a, b = load_file(tmp_path / "new" / "a.safetensors"), load_file(tmp_path / "b.safetensors")
     assert all(torch.allclose(a[k], b[k], atol=1e-6) for k in a)
     assert not os.path.exists(tmp_path / "b.ckpt.safetensors")
+    # a checkpoint of the old two-file format (no step in its metadata) is one clear error, not a silent restart
+    from safetensors.torch import save_file
+
+    from nvs.errors import UserError
+
+    save_file({"net.x": torch.zeros(1)}, str(tmp_path / "c.ckpt.safetensors"))
+    with pytest.raises(UserError, match="cannot resume"):
+        M.train_matte(cutouts, str(tmp_path / "c.safetensors"), **kw)
+    assert not os.path.exists(tmp_path / "c.safetensors")
 
 
 def test_method_errors_and_colour_fallback(tmp_path, monkeypatch):
