@@ -382,8 +382,7 @@ def cmd_train_matte(a) -> int:
     card = train_matte(cut, out, steps=a.steps, batch=a.batch_size, size=a.train_size, threads=a.threads or 0,
                        progress=not a.quiet, lr=a.lr, init=a.init, clutter=a.clutter, context=a.context,
                        border=a.border_colours, seed=a.seed, wire=a.wire, holes=a.holes,
-                       enclosed=a.enclosed_weight, stretch=a.stretch, adapters=a.adapters,
-                       **({"channels": a.channels} if a.channels else {}))
+                       enclosed=a.enclosed_weight, stretch=a.stretch, adapters=a.adapters, channels=a.channels)
     print(f"wrote {out} ({card['steps']} steps on {card['images']} cut-outs of {card['objects']} objects, "
           f"{card['seconds']:.0f} s)")
     return 0

@@ -34,7 +34,7 @@ def main() -> None:
     p.add_argument("--json", default=None)
     a = p.parse_args()
     torch.set_num_threads(a.threads)
-    from bench_photos import KINDS, background, paste
+    from bench_photos import KINDS, background, mask_summary, paste
     from nvs.data.images import matte_weights_path, remove_background
     from nvs.export import atomic_write_json
 
@@ -51,12 +51,8 @@ def main() -> None:
         m = remove_background(img)
         rows.append({"object": str(ids[i]), "cutout": int(i), "background": kind,
                      "mask_iou": float((m & gt).sum() / max((m | gt).sum(), 1))})
-    v = np.array([r["mask_iou"] for r in rows])
     summary = {"images": len(rows), "cutouts": os.path.relpath(a.cutouts, ROOT), "matte_weights": matte_weights_path(),
-               "share_iou_ge_0.9": float((v >= 0.9).mean()), "mask_iou_median": float(np.median(v)),
-               "mask_iou_mean": float(v.mean()),
-               "share_iou_ge_0.9_by_background": {k: float(np.mean([r["mask_iou"] >= 0.9 for r in rows
-                                                                    if r["background"] == k])) for k in KINDS}}
+               **mask_summary(rows, KINDS)}
     print(summary)
     if a.json:
         atomic_write_json(a.json, {"summary": summary, "rows": rows})

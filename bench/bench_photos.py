@@ -103,6 +103,15 @@ def paste(rgba: np.ndarray, bg: np.ndarray, rng) -> tuple[np.ndarray, np.ndarray
     return out.astype(np.float32), gt
 
 
+def mask_summary(rows: list[dict], kinds) -> dict:
+    """The mask figures of ``rows`` (each with mask_iou, background): share >= 0.9, median, mean, by kind."""
+    v = np.array([r["mask_iou"] for r in rows])
+    return {"mask_iou_median": float(np.median(v)), "mask_iou_mean": float(v.mean()),
+            "share_iou_ge_0.9": float((v >= 0.9).mean()),
+            "share_iou_ge_0.9_by_background": {k: float(np.mean([r["mask_iou"] >= 0.9 for r in rows
+                                                                 if r["background"] == k])) for k in kinds}}
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--weights", default=os.path.join(ROOT, "weights", "pc4novis64.safetensors"))
@@ -210,19 +219,17 @@ def main() -> None:
                       f"(colour {iou_colour:.3f})  "
                       f"F@2% clean {res['fscore2_clean']:.3f} pasted {res['fscore2_pasted']:.3f}  "
                       f"plane err {res['plane_error']:.0f}", flush=True)
-    ious = np.array([r["mask_iou"] for r in rows])
     icol = np.array([r["mask_iou_colour"] for r in rows])
     from nvs.data.images import _matte_net
 
+    m = mask_summary(rows, kinds)
+    by_kind = m.pop("share_iou_ge_0.9_by_background")  # keeps the JSON's key order of earlier reports
     summary = {"images": len(rows), "objects": a.objects, "kinds": list(kinds),
-               "mask_method": "net" if _matte_net(None) is not None else "colour",
-               "mask_iou_median": float(np.median(ious)), "mask_iou_mean": float(ious.mean()),
-               "share_iou_ge_0.9": float((ious >= 0.9).mean()),
+               "mask_method": "net" if _matte_net(None) is not None else "colour", **m,
                "mask_ms_median_320px": 1000 * float(np.median([r["mask_seconds"] for r in rows[1:]])),
                "colour_method": {"mask_iou_median": float(np.median(icol)),
                                  "share_iou_ge_0.9": float((icol >= 0.9).mean())},
-               "share_iou_ge_0.9_by_background": {k: float(np.mean([r["mask_iou"] >= 0.9 for r in rows
-                                                                    if r["background"] == k])) for k in kinds}}
+               "share_iou_ge_0.9_by_background": by_kind}
     if not a.mask_only:
         fc = np.array([r["fscore2_clean"] for r in rows])
         fp = np.array([r["fscore2_pasted"] for r in rows])

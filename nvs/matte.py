@@ -32,6 +32,7 @@ from .errors import UserError
 
 FORMAT = "pc4novis-matte/1"
 WORK_SIZE = 160
+DEFAULT_CHANNELS = (16, 32, 48, 64, 96)
 
 
 # ---------------------------------------------------------------------------------------------- network
@@ -81,7 +82,7 @@ class MatteNet(nn.Module):
     computes the same mask until training changes it.
     """
 
-    def __init__(self, channels=(16, 32, 48, 64, 96), context: bool = False, border: bool = False,
+    def __init__(self, channels=DEFAULT_CHANNELS, context: bool = False, border: bool = False,
                  adapters=()):
         super().__init__()
         self.channels = tuple(channels)
@@ -506,13 +507,14 @@ def _card_path(path: str) -> str:
 
 def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, size: int = 160, lr: float = 2e-3,
                 seed: int = 0, threads: int = 0, progress: bool = True, ckpt_every: int = 250,
-                channels=(16, 32, 48, 64, 96), init: str | None = None, clutter: float = 0.0,
+                channels=None, init: str | None = None, clutter: float = 0.0,
                 context: bool | None = None, border: bool | None = None, wire: float = 0.0,
                 holes: float = 0.0, enclosed: float = 0.0, stretch: float = 0.0, adapters=None) -> dict:
     """Train on cut-outs (``render_cutouts``) pasted on random backgrounds; write ``out`` (.safetensors + .json).
 
-    ``cutouts_npz`` may be several files joined by commas; ``init``: start from these matte weights
-    (their channels are used). ``context`` (default: as ``init``, else off): the extra context level of
+    ``cutouts_npz`` may be several files joined by commas; ``channels``: U-Net widths per level, finest
+    first (default ``DEFAULT_CHANNELS``); ``init``: start from these matte weights (their channels are used;
+    giving ``channels`` too is an error). ``context`` (default: as ``init``, else off): the extra context level of
     ``MatteNet``; asked for on a plain ``init``, the net grows it (zero-initialised: same mask at step 0).
     ``border`` (default: as ``init``, else off): the border-colour input channel; grown the same way.
     ``adapters`` (default: as ``init``, else none): widths of ``MatteNet``'s residual adapters; more of them
@@ -543,6 +545,8 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
     base = out[:-len(".safetensors")] if out.endswith(".safetensors") else out
     ck = base + ".ckpt.safetensors"
     torch.manual_seed(seed)
+    if init and channels:
+        raise UserError("channels are for a net trained from scratch; with init its channels are used")
     if init:
         plain, init_card = load_matte_net(init)
         channels = tuple(init_card["channels"])
@@ -565,6 +569,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
             raise UserError(f"cannot grow {init} into a net with context={context}")
         net.train()
     else:
+        channels = tuple(channels or DEFAULT_CHANNELS)
         context, border, adapters = bool(context), bool(border), tuple(adapters or ())
         net = MatteNet(channels, context, border, adapters)
     opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=1e-4)

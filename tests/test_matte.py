@@ -379,6 +379,9 @@ def test_adapters_grow_from_a_net_without_them_and_train(cutouts, tmp_path):
     with pytest.raises(UserError, match="cannot grow"):  # adapters are kept, only added
         train_matte(cutouts, str(tmp_path / "c.safetensors"), steps=1, batch=2, size=32, threads=1,
                     progress=False, init=str(tmp_path / "a.safetensors"), adapters=(16,))
+    with pytest.raises(UserError, match="trained from scratch"):  # an init's channels are its own
+        train_matte(cutouts, str(tmp_path / "c.safetensors"), steps=1, batch=2, size=32, threads=1,
+                    progress=False, init=str(tmp_path / "a.safetensors"), channels=(8, 8))
 
 
 def test_border_net_grows_from_an_rgb_net(cutouts, tmp_path):
