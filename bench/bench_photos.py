@@ -222,14 +222,11 @@ def main() -> None:
     icol = np.array([r["mask_iou_colour"] for r in rows])
     from nvs.data.images import _matte_net
 
-    m = mask_summary(rows, kinds)
-    by_kind = m.pop("share_iou_ge_0.9_by_background")  # keeps the JSON's key order of earlier reports
     summary = {"images": len(rows), "objects": a.objects, "kinds": list(kinds),
-               "mask_method": "net" if _matte_net(None) is not None else "colour", **m,
+               "mask_method": "net" if _matte_net(None) is not None else "colour", **mask_summary(rows, kinds),
                "mask_ms_median_320px": 1000 * float(np.median([r["mask_seconds"] for r in rows[1:]])),
                "colour_method": {"mask_iou_median": float(np.median(icol)),
-                                 "share_iou_ge_0.9": float((icol >= 0.9).mean())},
-               "share_iou_ge_0.9_by_background": by_kind}
+                                 "share_iou_ge_0.9": float((icol >= 0.9).mean())}}
     if not a.mask_only:
         fc = np.array([r["fscore2_clean"] for r in rows])
         fp = np.array([r["fscore2_pasted"] for r in rows])

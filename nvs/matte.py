@@ -529,6 +529,8 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
     from .export import make_output_folder
     from .weights import load_resume_state, save_helper_net, save_resume_state
 
+    if init and channels:
+        raise UserError("channels are for a net trained from scratch; with init its channels are used")
     if threads:
         torch.set_num_threads(threads)
     make_output_folder(out)
@@ -545,8 +547,6 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
     base = out[:-len(".safetensors")] if out.endswith(".safetensors") else out
     ck = base + ".ckpt.safetensors"
     torch.manual_seed(seed)
-    if init and channels:
-        raise UserError("channels are for a net trained from scratch; with init its channels are used")
     if init:
         plain, init_card = load_matte_net(init)
         channels = tuple(init_card["channels"])
