@@ -231,8 +231,9 @@ def cmd_reconstruct(a) -> int:
                     disable=a.quiet or not several, file=sys.stderr):
         out = os.path.join(a.output, os.path.splitext(os.path.basename(img))[0]) if several else a.output
         try:
-            s = write_reconstruction(model, img, out, opts, a.mesh, a.format, _weights_path(a), a.mask,
-                                     None if a.keep_framing else a.fill, gif=a.gif, matte=a.matte)
+            s = write_reconstruction(model, img, out, opts, mesh=a.mesh, fmt=a.format, weights=_weights_path(a),
+                                     mask=a.mask, fill=None if a.keep_framing else a.fill, gif=a.gif,
+                                     matte=a.matte)
             for note in s.get("notes", []):
                 print(f"note: {note}", file=sys.stderr)
             e = s.get("symmetry_estimate")
@@ -270,7 +271,8 @@ def cmd_synthesize(a) -> int:
 
     opts = _recon_options(a)
     model, _ = _load(a)
-    r = write_novel_view(model, a.image, a.output, a.azimuth, a.target_elevation, opts, a.coarse, a.mask, a.matte)
+    r = write_novel_view(model, a.image, a.output, a.azimuth, a.target_elevation, opts, coarse=a.coarse,
+                         mask=a.mask, matte=a.matte)
     for note in r["notes"]:
         print(f"note: {note}", file=sys.stderr)
     print(f"wrote {a.output}" + (f" and {a.coarse}" if a.coarse else ""))

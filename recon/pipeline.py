@@ -37,7 +37,7 @@ def list_images(paths: list[str]) -> list[str]:
     return out
 
 
-def write_reconstruction(model, image: str, out_dir: str, opts: ReconOptions, mesh: str | None = None,
+def write_reconstruction(model, image: str, out_dir: str, opts: ReconOptions, *, mesh: str | None = None,
                          fmt: str = "ply", weights: str = "", mask: str | None = None, fill: float | None = 0.73,
                          gif: bool = False, matte: str = "auto") -> dict:
     """Run ``reconstruct`` on one image file and write OUT_DIR/{cloud.ply, views.png, coarse.png, mask.png,
@@ -81,7 +81,7 @@ def write_reconstruction(model, image: str, out_dir: str, opts: ReconOptions, me
 
 
 def write_novel_view(model, image: str, out: str, azimuth: float, elevation: float | None, opts: ReconOptions,
-                     coarse: str | None = None, mask: str | None = None, matte: str = "auto") -> dict:
+                     *, coarse: str | None = None, mask: str | None = None, matte: str = "auto") -> dict:
     """One novel view: the camera turned by ``azimuth`` degrees about the vertical axis from the input's,
     at ``elevation`` (default the input's). Writes OUT (and the coarse view if asked)."""
     from nvs.geometry import intrinsics_from_fov, pose_from_angles, relative_transform
