@@ -280,15 +280,24 @@ def cmd_synthesize(a) -> int:
 
 
 def cmd_mesh(a) -> int:
+    import numpy as np
+
     from recon.export import load_cloud, save_mesh
     from recon.mesh import mesh_cloud, mesh_report
+
+    from recon.viewer import write_viewer
 
     cloud = load_cloud(a.cloud)
     m = mesh_cloud(cloud, a.method)
     save_mesh(m, a.output)
     r = mesh_report(m, cloud)
+    page = os.path.join(os.path.dirname(os.path.abspath(a.output)), "viewer.html")
+    write_viewer(page, np.asarray(cloud.points), np.asarray(cloud.colors) if cloud.has_colors() else None, m,
+                 title=f"pc4novis: {os.path.basename(a.output)}", show="mesh",
+                 info=f"{os.path.basename(a.cloud)}: {len(cloud.points)} points; "
+                      f"{os.path.basename(a.output)}: {r['faces']} faces")
     print(f"wrote {a.output}: {r['vertices']} vertices, {r['faces']} faces, {r['components']} component(s), "
-          f"mean distance to the cloud {100 * r['surface_to_cloud_mean_rel']:.2f} % of the diagonal")
+          f"mean distance to the cloud {100 * r['surface_to_cloud_mean_rel']:.2f} % of the diagonal; viewer.html")
     return 0
 
 
@@ -300,6 +309,7 @@ def cmd_fuse(a) -> int:
     from recon.multiview import fuse_images, read_poses
     from recon.outputs import staged_dir
     from recon.preview import cloud_preview
+    from recon.viewer import write_viewer
 
     import numpy as np
 
@@ -320,11 +330,13 @@ def cmd_fuse(a) -> int:
     with staged_dir(a.output) as st:
         save_cloud(cloud, os.path.join(st, "cloud.ply"))
         cloud_preview(np.asarray(cloud.points), np.asarray(cloud.colors)).save(os.path.join(st, "preview.png"))
+        write_viewer(os.path.join(st, "viewer.html"), np.asarray(cloud.points), np.asarray(cloud.colors),
+                     title="pc4novis: fused views", info=f"{len(a.images)} views fused: {len(cloud.points)} points")
         with open(os.path.join(st, "fuse.json"), "w") as f:
             json.dump({"images": [os.path.abspath(p) for p in a.images], **info}, f, indent=1)
     for v in info["views"]:
         print(f"{v['image']:32s} fitness {v['fitness']:.3f}" + (" (reference)" if v.get("reference") else ""))
-    print(f"wrote {a.output}/cloud.ply ({len(cloud.points)} points), preview.png, fuse.json")
+    print(f"wrote {a.output}/cloud.ply ({len(cloud.points)} points), preview.png, viewer.html, fuse.json")
     return 0
 
 
@@ -396,6 +408,20 @@ def cmd_train_azimuth(a) -> int:
     card = train_azimuth(a.data_dir, a.output, steps=a.steps, threads=a.threads or 0, progress=not a.quiet,
                          frame=a.framed, augment=not a.no_augment, cutouts=a.cutouts)
     print(f"trained on {card['views']} views of {card['train_objects']} objects in {card['seconds']:.0f} s -> {a.output}")
+    return 0
+
+
+def cmd_app(a) -> int:
+    from apps.app import AppOptions, serve
+
+    try:
+        import gradio  # noqa: F401
+    except ImportError:
+        raise UserError("the web app needs the app extra: pip install -e \".[app]\" (Gradio)")
+    if a.weights and not os.path.isfile(a.weights):
+        raise UserError(f"weights not found: {a.weights}")
+    serve(AppOptions(host=a.host, port=a.port, weights=a.weights, max_upload_mb=a.max_upload_mb,
+                     queue_size=a.queue_size, workdir=a.workdir, device=a.device, threads=a.threads))
     return 0
 
 
@@ -659,6 +685,20 @@ def build_parser() -> argparse.ArgumentParser:
     tm.add_argument("--threads", type=_positive_int, default=None)
     tm.add_argument("--quiet", action="store_true")
     tm.set_defaults(func=cmd_train_matte)
+
+    ap = sub.add_parser("app", help="the web app: upload a photo, turn the cloud and mesh in 3D, download them",
+                        epilog="example:\n  pc4novis app --port 7860     (then open http://127.0.0.1:7860)",
+                        formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--host", default="127.0.0.1", help="address to serve on (default 127.0.0.1: this machine only)")
+    ap.add_argument("--port", type=_positive_int, default=7860)
+    ap.add_argument("--weights", default=None, help="default model (the page also lists the shipped ones)")
+    ap.add_argument("--max-upload-mb", type=_checked_float("a size in MB", lambda v: 0 < v < math.inf, "a size > 0"),
+                    default=25.0, help="uploads over this are refused (default 25)")
+    ap.add_argument("--queue-size", type=_positive_int, default=16, help="requests that may wait (default 16)")
+    ap.add_argument("--workdir", default=None, help="where run folders are kept (default: a temp folder)")
+    ap.add_argument("--device", default="cpu", help="cpu | cuda | cuda:N")
+    ap.add_argument("--threads", type=_positive_int, default=None, help="torch CPU threads")
+    ap.set_defaults(func=cmd_app)
 
     d = sub.add_parser("data", help="obtain training meshes")
     dsub = d.add_subparsers(dest="source", metavar="SOURCE")

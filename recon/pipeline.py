@@ -13,11 +13,12 @@ from nvs.errors import UserError
 from nvs.export import atomic_save_image
 
 from .export import save_cloud, save_mesh
-from nvs.data.images import IMAGE_SUFFIXES, load_image
+from nvs.data.images import IMAGE_SUFFIXES, InputImage, load_image
 from .mesh import mesh_cloud, mesh_report
 from .outputs import staged_dir
 from .preview import cloud_preview, contact_sheet, to_pil
 from .reconstruct import ReconOptions, reconstruct
+from .viewer import write_viewer
 
 
 def list_images(paths: list[str]) -> list[str]:
@@ -39,12 +40,29 @@ def list_images(paths: list[str]) -> list[str]:
 
 def write_reconstruction(model, image: str, out_dir: str, opts: ReconOptions, *, mesh: str | None = None,
                          fmt: str = "ply", weights: str = "", mask: str | None = None, fill: float | None = 0.73,
-                         gif: bool = False, matte: str = "auto") -> dict:
+                         gif: bool = False, matte: str = "auto", on_stage=None) -> dict:
     """Run ``reconstruct`` on one image file and write OUT_DIR/{cloud.ply, views.png, coarse.png, mask.png,
-    preview.png, recon.json[, mesh.FMT][, turntable.gif]}. Returns the summary (timings, points, mesh report)."""
+    preview.png, viewer.html, recon.json[, mesh.FMT][, turntable.gif]}. Returns the summary (timings, points, mesh report).
+
+    ``on_stage(name, fraction)``, when given, is called as each stage starts (for a progress display)."""
     t0 = time.perf_counter()
+    if on_stage:
+        on_stage("reading the image and its mask", 0.0)
     inp = load_image(image, model.cfg.image_size, mask, fill=fill, matte=matte)
+    return write_input_reconstruction(model, inp, out_dir, opts, mesh=mesh, fmt=fmt, weights=weights, gif=gif,
+                                      on_stage=on_stage, t0=t0)
+
+
+def write_input_reconstruction(model, inp: InputImage, out_dir: str, opts: ReconOptions, *, mesh: str | None = None,
+                               fmt: str = "ply", weights: str = "", gif: bool = False, on_stage=None,
+                               t0: float | None = None) -> dict:
+    """``write_reconstruction`` of an image already read by ``load_image`` (the web app shows its mask first)."""
+    stage = on_stage or (lambda name, fraction: None)
+    image = inp.path
+    t0 = time.perf_counter() if t0 is None else t0
+    stage("generating the views and fusing the cloud", 0.15)
     r = reconstruct(model, inp.rgb, inp.mask, opts)
+    stage("writing the cloud and pictures", 0.6)
     pts, cols = np.asarray(r.cloud.points), np.asarray(r.cloud.colors)
     if len(pts) < 10:
         raise UserError(f"{image}: the reconstruction has only {len(pts)} points (is the object visible?)")
@@ -66,13 +84,18 @@ def write_reconstruction(model, image: str, out_dir: str, opts: ReconOptions, *,
         if gif:
             from .preview import turntable_gif
 
+            stage("rendering the turntable", 0.7)
             turntable_gif(pts, cols, os.path.join(st, "turntable.gif"))
+        m = None
         if mesh:
+            stage(f"meshing ({mesh})", 0.85)
             tm = time.perf_counter()
             m = mesh_cloud(r.cloud, mesh)
             save_mesh(m, os.path.join(st, f"mesh.{fmt}"))
             summary["mesh"] = {"method": mesh, "file": f"mesh.{fmt}", "seconds": round(time.perf_counter() - tm, 3),
                                **mesh_report(m, r.cloud)}
+        write_viewer(os.path.join(st, "viewer.html"), pts, cols, m, title=f"pc4novis: {os.path.basename(image)}",
+                     info=f"{os.path.basename(image)}: {len(pts)} points" + (f", {len(m.faces)} faces" if m else ""))
         summary["timings"] = {k: round(v, 4) for k, v in r.timings.items()}
         summary["seconds"] = round(time.perf_counter() - t0, 3)
         with open(os.path.join(st, "recon.json"), "w") as f:

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Idempotent set-up for a fresh machine: system libraries, a virtual environment
-# in .venv, and this package (editable) with its test extras. Re-running is fast.
+# Idempotent set-up for a fresh machine: system libraries (and Chromium for the
+# browser tests), a virtual environment in .venv, and this package (editable)
+# with its test and app extras. Re-running is fast.
 #   PYTHON=python3.11 bash scripts/setup.sh     # pick the interpreter
 #   PC4NOVIS_NO_APT=1 bash scripts/setup.sh     # skip the system-library step
 set -euo pipefail
@@ -21,6 +22,16 @@ if [ -z "${PC4NOVIS_NO_APT:-}" ] && ! { have_lib libusb-1.0.so.0 && have_lib lib
   fi
 fi
 
+# The browser tests (web app, viewer.html) drive the system Chromium (Debian's chromium);
+# Playwright's own browser download cannot be used offline.
+if [ -z "${PC4NOVIS_NO_APT:-}" ] && ! command -v chromium >/dev/null 2>&1 && command -v apt-get >/dev/null 2>&1; then
+  SUDO=""; [ "$(id -u)" = 0 ] || SUDO="sudo"
+  echo "setup: installing chromium (for the browser tests)" >&2
+  $SUDO apt-get install -y -qq chromium >/dev/null 2>&1 \
+    || { $SUDO apt-get update -qq >/dev/null && $SUDO apt-get install -y -qq chromium >/dev/null; } \
+    || echo "setup: warning: could not install chromium; the browser tests will be skipped" >&2
+fi
+
 [ -x .venv/bin/python ] || "$PY" -m venv .venv
 . .venv/bin/activate
 
@@ -38,6 +49,6 @@ if [ "$(cat "$stamp" 2>/dev/null || true)" != "$want" ]; then
         || { tail -20 "$log" >&2; exit 1; }
     fi
   fi
-  pip install -e ".[test]" >>"$log" 2>&1 || { tail -20 "$log" >&2; echo "setup: pip failed (see $log)" >&2; exit 1; }
+  pip install -e ".[test,app]" >>"$log" 2>&1 || { tail -20 "$log" >&2; echo "setup: pip failed (see $log)" >&2; exit 1; }
   echo "$want" > "$stamp"
 fi

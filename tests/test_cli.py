@@ -19,6 +19,8 @@ def test_help_lists_subcommands_with_examples():
     assert r.returncode == 0 and "render" in r.stdout and "data" in r.stdout
     r = run("render", "--help")
     assert r.returncode == 0 and "example:" in r.stdout
+    r = run("app", "--help")
+    assert r.returncode == 0 and "example:" in r.stdout and "127.0.0.1" in r.stdout
     r = run("data", "sweethome3d", "--help")
     assert r.returncode == 0 and "example:" in r.stdout
 
@@ -30,7 +32,8 @@ def test_help_lists_subcommands_with_examples():
                                   ("train-matte", "a", "-o", "b", "--enclosed-weight", "nan"),
                                   ("train-matte", "a", "-o", "b", "--adapters", "192,x"),
                                   ("train-matte", "a", "-o", "b", "--adapters", "30"),
-                                  ("train-matte", "a", "-o", "b", "--channels", "16,30")])
+                                  ("train-matte", "a", "-o", "b", "--channels", "16,30"),
+                                  ("app", "--port", "0"), ("app", "--max-upload-mb", "nan")])
 def test_bad_usage_exits_2(args):
     r = run(*args)
     assert r.returncode == 2 and "usage:" in r.stderr and "Traceback" not in r.stderr
@@ -41,6 +44,7 @@ def test_bad_usage_exits_2(args):
     (("render", EXAMPLES, "OUT", "--size", "4"), "--size"),
     (("data", "sweethome3d", "OUT", "--deb", "/no/such.deb"), "not found"),
     (("train-matte", EXAMPLES, "-o", "OUT", "--init", "w.safetensors", "--channels", "8,16"), "--channels"),
+    (("app", "--weights", "/no/such.safetensors"), "weights not found"),
 ])
 def test_bad_input_one_error_line_exit_1(tmp_path, args, msg):
     args = tuple(str(tmp_path / a) if a == "OUT" else a for a in args)

@@ -128,7 +128,8 @@ def test_cli_reconstruct_mesh_synthesize(tiny_weights, input_png, tmp_path):
     r = _cli("reconstruct", input_png, "-o", str(out), "--weights", tiny_weights, "--views", "6",
              "--mesh", "poisson", "--format", "glb", "--input-azimuth", "40", "--threads", "1")
     assert r.returncode == 0, r.stderr
-    assert {"cloud.ply", "views.png", "preview.png", "mesh.glb", "recon.json", "mask.png", "coarse.png"} <= set(os.listdir(out))
+    assert {"cloud.ply", "views.png", "preview.png", "mesh.glb", "recon.json", "mask.png", "coarse.png",
+            "viewer.html"} <= set(os.listdir(out))
     info = json.load(open(out / "recon.json"))
     assert info["views"] == 6 and info["points"] >= 10 and info["mesh"]["faces"] > 0
     import trimesh
@@ -136,6 +137,10 @@ def test_cli_reconstruct_mesh_synthesize(tiny_weights, input_png, tmp_path):
     assert len(trimesh.load(out / "mesh.glb", force="mesh").faces) == info["mesh"]["faces"]
     r = _cli("mesh", str(out / "cloud.ply"), "-o", str(tmp_path / "m.obj"), "--method", "ball-pivoting")
     assert r.returncode == 0, r.stderr
+    from viewer_data import embedded
+
+    page = embedded(tmp_path / "viewer.html")  # beside the mesh: the cloud and the new mesh
+    assert page["cloud"] == info["points"] and page["faces"] == len(trimesh.load(tmp_path / "m.obj", force="mesh").faces)
     r = _cli("synthesize", input_png, "--azimuth", "90", "-o", str(tmp_path / "n.png"), "--coarse",
              str(tmp_path / "c.png"), "--weights", tiny_weights)
     assert r.returncode == 0, r.stderr
@@ -238,7 +243,7 @@ def test_fuse_with_poses_and_refused_registration(tiny_weights, input_png, tmp_p
     r = _cli("fuse", input_png, input_png, "-o", str(tmp_path / "f"), "--poses", str(tmp_path / "p.json"),
              "--weights", tiny_weights)
     assert r.returncode == 0, r.stderr
-    assert {"cloud.ply", "preview.png", "fuse.json"} <= set(os.listdir(tmp_path / "f"))
+    assert {"cloud.ply", "preview.png", "fuse.json", "viewer.html"} <= set(os.listdir(tmp_path / "f"))
     model, _ = load_model(tiny_weights)
     inp = load_image(input_png, 32)
     rgbs, masks = torch.stack([inp.rgb, inp.rgb]), torch.stack([inp.mask, inp.mask])
