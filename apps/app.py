@@ -20,11 +20,11 @@ import time
 import uuid
 from dataclasses import dataclass
 
-from nvs.errors import UserError
+from pc4novis import shipped
+from pc4novis.nvs.errors import UserError
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-EXAMPLES_DIR = os.path.join(ROOT, "examples", "images")
-WEIGHTS_DIR = os.path.join(ROOT, "weights")
+EXAMPLES_DIR = shipped("examples", "images")
+WEIGHTS_DIR = shipped("weights")
 AUX_WEIGHTS = ("matte", "azimuth64")  # shipped helpers, not view-synthesis models
 RUN_ID = re.compile(r"^[0-9a-f]{32}$")
 
@@ -39,7 +39,7 @@ class AppOptions:
     max_upload_mb: float = 25.0
     queue_size: int = 16  # requests waiting beyond the running one
     workdir: str | None = None  # where each run's output folder is kept (default: a temp folder)
-    device: str = "cpu"
+    device: str = "auto"
     threads: int | None = None
 
 
@@ -54,7 +54,7 @@ def shipped_weights() -> dict[str, str]:
 
 
 def example_images() -> list[str]:
-    from nvs.data.images import IMAGE_SUFFIXES
+    from pc4novis.nvs.data.images import IMAGE_SUFFIXES
 
     return [os.path.join(EXAMPLES_DIR, n) for n in sorted(os.listdir(EXAMPLES_DIR)) if n.lower().endswith(IMAGE_SUFFIXES)]
 
@@ -109,7 +109,7 @@ class Reconstructor:
 
     def model(self, weights: str):
         if weights not in self._models:
-            from nvs.weights import load_model
+            from pc4novis.nvs.weights import load_model
 
             self._models[weights] = load_model(weights, self.opts.device)[0]
         return self._models[weights]
@@ -130,9 +130,9 @@ class Reconstructor:
     def run(self, image: str, weights: str, views: int, elevations: str, mesh: str, azimuth: str,
             on_stage=None, on_mask=None) -> dict:
         """Reconstruct ``image`` into a new run folder; returns {run_id, out, summary, overlay}."""
-        from nvs.data.images import load_image
-        from recon.pipeline import write_input_reconstruction
-        from recon.reconstruct import ReconOptions
+        from pc4novis.nvs.data.images import load_image
+        from pc4novis.recon.pipeline import write_input_reconstruction
+        from pc4novis.recon.reconstruct import ReconOptions
 
         stage = on_stage or (lambda name, fraction: None)
         self.check_upload(image)
@@ -183,7 +183,7 @@ def build_app(opts: AppOptions):
     os.environ.setdefault("GRADIO_ANALYTICS_ENABLED", "False")
     import gradio as gr
 
-    from recon.mesh import METHODS
+    from pc4novis.recon.mesh import METHODS
 
     rec = Reconstructor(opts)
     models = shipped_weights()

@@ -11,7 +11,9 @@ import math
 import os
 import sys
 
-from nvs.errors import UserError
+from pc4novis import shipped
+from pc4novis.apps import args as A
+from pc4novis.nvs.errors import UserError
 
 EPILOG_RENDER = """example:
   pc4novis render examples/meshes out/renders --size 128 --workers 2
@@ -22,54 +24,20 @@ EPILOG_DATA = """example:
   pc4novis render data/sh3d-chairs out/chairs --size 64"""
 
 
-def _int_list(text: str) -> tuple[float, ...]:
-    try:
-        return tuple(float(x) for x in text.split(",") if x.strip())
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected comma-separated numbers, got {text!r}")
+_positive_int = A.positive_int
+_checked_float = A.checked_float
+_probability = A.probability
+_non_negative_float = A.non_negative
+_widths = A.widths
 
 
-def _checked_float(what: str, ok, rule: str):
-    """An argparse type: a float for which ``ok(v)`` holds; else 'expected WHAT' / 'expected RULE'."""
-    def parse(text: str) -> float:
-        try:
-            v = float(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}")
-        if not ok(v):
-            raise argparse.ArgumentTypeError(f"expected {rule}, got {text!r}")
-        return v
-    return parse
-
-
-_azimuth = _checked_float("an angle in degrees", math.isfinite, "a finite angle")
-_probability = _checked_float("a probability", lambda v: 0 <= v <= 1, "a probability in 0..1")
-_non_negative_float = _checked_float("a number", lambda v: 0 <= v < math.inf, "a finite number >= 0")
-
-
-def _positive_int(text: str) -> int:
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}")
-    if v <= 0:
-        raise argparse.ArgumentTypeError(f"expected a positive integer, got {v}")
-    return v
-
-
-def _widths(text: str) -> tuple[int, ...]:
-    """'192,96' -> (192, 96): positive multiples of 4 (the matting net's GroupNorms have 4 groups)."""
-    try:
-        ws = tuple(int(t) for t in text.split(","))
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected widths like 192,96, got {text!r}")
-    if not ws or any(w <= 0 or w % 4 for w in ws):
-        raise argparse.ArgumentTypeError(f"expected positive multiples of 4, got {text!r}")
-    return ws
+def _counts(text: str) -> list[int]:
+    """'1,2,4' -> [1, 2, 4] (positive integers)."""
+    return [A.positive_int(t.strip()) for t in text.split(",") if t.strip()]
 
 
 def cmd_render(a) -> int:
-    from nvs.data.batch import RenderSettings, render_mesh_dir
+    from pc4novis.nvs.data.batch import RenderSettings, render_mesh_dir
 
     if a.size < 8 or a.size > 4096:
         raise UserError(f"--size must be in 8..4096, got {a.size}")
@@ -87,7 +55,7 @@ def cmd_render(a) -> int:
 
 
 def cmd_data_sweethome3d(a) -> int:
-    from nvs.data.sweethome3d import import_catalogs
+    from pc4novis.nvs.data.sweethome3d import import_catalogs
 
     m = import_catalogs(a.out_dir, a.category, a.deb, progress=not a.quiet)
     counts: dict[str, int] = {}
@@ -99,9 +67,9 @@ def cmd_data_sweethome3d(a) -> int:
 
 
 def cmd_warp(a) -> int:
-    from nvs.data.layout import RenderFolder
-    from nvs.export import atomic_save_image
-    from nvs.visualize import coarse_strip
+    from pc4novis.nvs.data.layout import RenderFolder
+    from pc4novis.nvs.export import atomic_save_image
+    from pc4novis.nvs.visualize import coarse_strip
 
     f = RenderFolder(a.render_folder)
     s = f.find(a.source_azimuth, a.elevation)
@@ -115,8 +83,8 @@ def cmd_warp(a) -> int:
 
 
 def cmd_train(a) -> int:
-    from nvs.config import Config, load_config
-    from nvs.train import train
+    from pc4novis.nvs.config import Config, load_config
+    from pc4novis.nvs.train import train
 
     cfg = load_config(a.config) if a.config else Config()
     if a.data:
@@ -124,7 +92,7 @@ def cmd_train(a) -> int:
     if a.out:
         cfg.train.out_dir = a.out
     for attr, section, key in (("steps", "train", "steps"), ("batch_size", "train", "batch_size"),
-                               ("device", "train", "device"), ("seed", "train", "seed"),
+                               ("device", "train", "device"), ("seed", "train", "seed"), ("threads", "train", "threads"),
                                ("image_size", "model", "image_size"), ("vgg_weights", "loss", "vgg_weights")):
         v = getattr(a, attr)
         if v is not None:
@@ -142,11 +110,11 @@ def cmd_train(a) -> int:
 
 
 def cmd_evaluate(a) -> int:
-    from nvs.evaluate import evaluate, format_table, format_variants
+    from pc4novis.nvs.evaluate import evaluate, format_table, format_variants
 
     objects = None
     if a.objects not in (None, "test"):
-        from nvs.data.layout import list_render_folders
+        from pc4novis.nvs.data.layout import list_render_folders
 
         objects = list_render_folders(a.data_dir) if a.objects == "all" else a.objects.split(",")
     rows = []
@@ -157,19 +125,19 @@ def cmd_evaluate(a) -> int:
     print(format_table(rows))
     print(format_variants(rows, "ground-truth" if a.gt_depth else "predicted"))
     if a.record:
-        from nvs.weights import record_metrics
+        from pc4novis.nvs.weights import record_metrics
 
         for r in rows:
             record_metrics(a.weights, f"{r['protocol']}, {r['inputs']} input(s), {r['pairs']} pairs"
                                       f"{', ground-truth depth' if a.gt_depth else ''}", r)
     if a.json:
-        from nvs.export import atomic_write_json
+        from pc4novis.nvs.export import atomic_write_json
 
         atomic_write_json(a.json, rows[0] if len(rows) == 1 else {"rows": rows})
     return 0
 
 
-DEFAULT_WEIGHTS = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "weights", "pc4novis64.safetensors")
+DEFAULT_WEIGHTS = shipped("weights", "pc4novis64.safetensors")
 
 
 def _weights_path(a) -> str:
@@ -180,7 +148,7 @@ def _weights_path(a) -> str:
 def _load(a):
     import torch
 
-    from nvs.weights import load_model
+    from pc4novis.nvs.weights import load_model
 
     if getattr(a, "threads", None):
         torch.set_num_threads(a.threads)
@@ -189,7 +157,7 @@ def _load(a):
 
 
 def _recon_options(a):
-    from recon.reconstruct import ReconOptions
+    from pc4novis.recon.reconstruct import ReconOptions
 
     if not -89 <= a.elevation <= 89:
         raise UserError(f"--elevation must be in -89..89, got {a.elevation}")
@@ -203,22 +171,32 @@ def _recon_options(a):
 
 def _shard(items: list) -> tuple[list, int, int]:
     """This rank's share of a list under torchrun (every WORLD_SIZE-th item from RANK)."""
-    from nvs.train import distributed_env
+    from pc4novis.nvs.train import distributed_env
 
     rank, world, _ = distributed_env()
     return items[rank::world], rank, world
 
 
 def cmd_reconstruct(a) -> int:
-    from recon.pipeline import list_images, write_reconstruction
+    import contextlib
+
+    from pc4novis.recon.outputs import output_lock
+
+    with contextlib.ExitStack() as stack:
+        if os.environ.get("WORLD_SIZE", "1") == "1":  # torchrun's ranks share OUT; each locks its sub-folders
+            stack.enter_context(output_lock(a.output))  # a second run into OUT refuses now, not after the work
+        return _reconstruct(a)
+
+
+def _reconstruct(a) -> int:
+    from pc4novis.recon.pipeline import list_images, output_names, write_reconstruction
 
     images = list_images(a.images)
-    if a.views < 1 or a.views > 360:
-        raise UserError(f"--views must be in 1..360, got {a.views}")
     opts = _recon_options(a)
     model, _ = _load(a)
-    mine, rank, world = _shard(images)
     several = len(images) > 1
+    names = dict(zip(images, output_names(images)))
+    mine, rank, world = _shard(images)
     if several:
         try:
             os.makedirs(a.output, exist_ok=True)
@@ -229,12 +207,12 @@ def cmd_reconstruct(a) -> int:
 
     for img in tqdm(mine, desc=f"reconstruct (rank {rank}/{world})" if world > 1 else "reconstruct",
                     disable=a.quiet or not several, file=sys.stderr):
-        out = os.path.join(a.output, os.path.splitext(os.path.basename(img))[0]) if several else a.output
+        out = os.path.join(a.output, names[img]) if several else a.output
         try:
             s = write_reconstruction(model, img, out, opts, mesh=a.mesh, fmt=a.format, weights=_weights_path(a),
                                      mask=a.mask, fill=None if a.keep_framing else a.fill, gif=a.gif,
                                      matte=a.matte)
-            for note in s.get("notes", []):
+            for note in [] if a.quiet else s.get("notes", []):
                 print(f"note: {note}", file=sys.stderr)
             e = s.get("symmetry_estimate")
             if e and e["source"] != "none" and not a.quiet:
@@ -251,12 +229,12 @@ def cmd_reconstruct(a) -> int:
     if several:
         print(f"{'image':40s} {'points':>7s} {'faces':>7s} {'s':>6s}  status")
         for img, out, n, sec, faces, st in rows:
-            print(f"{os.path.basename(img)[:40]:40s} {n:7d} {str(faces):>7s} {sec:6.2f}  {st}")
+            print(f"{os.path.basename(img)[:40]:40s} {n:7d} {str(faces):>7s} {sec:6.2f}  {st} -> {os.path.basename(out)}/")
         print(f"{len(rows) - failed} of {len(rows)} reconstructed -> {a.output}" + (f" (rank {rank} of {world})" if world > 1 else ""))
         return 1 if failed else 0
     if a.open:
-        from recon.export import load_cloud
-        from recon.preview import show
+        from pc4novis.recon.export import load_cloud
+        from pc4novis.recon.preview import show
 
         if not show(load_cloud(os.path.join(a.output, "cloud.ply"))):
             print("note: no display; --open skipped (see preview.png / turntable.gif)", file=sys.stderr)
@@ -267,7 +245,7 @@ def cmd_reconstruct(a) -> int:
 
 
 def cmd_synthesize(a) -> int:
-    from recon.pipeline import write_novel_view
+    from pc4novis.recon.pipeline import write_novel_view
 
     opts = _recon_options(a)
     model, _ = _load(a)
@@ -282,10 +260,10 @@ def cmd_synthesize(a) -> int:
 def cmd_mesh(a) -> int:
     import numpy as np
 
-    from recon.export import load_cloud, save_mesh
-    from recon.mesh import mesh_cloud, mesh_report
+    from pc4novis.recon.export import load_cloud, save_mesh
+    from pc4novis.recon.mesh import mesh_cloud, mesh_report
 
-    from recon.viewer import write_viewer
+    from pc4novis.recon.viewer import write_viewer
 
     cloud = load_cloud(a.cloud)
     m = mesh_cloud(cloud, a.method)
@@ -302,32 +280,39 @@ def cmd_mesh(a) -> int:
 
 
 def cmd_fuse(a) -> int:
-    import torch
-
-    from recon.export import save_cloud
-    from nvs.data.images import load_image
-    from recon.multiview import fuse_images, read_poses
-    from recon.outputs import staged_dir
-    from recon.preview import cloud_preview
-    from recon.viewer import write_viewer
-
-    import numpy as np
+    from pc4novis.recon.multiview import read_poses
+    from pc4novis.recon.outputs import output_lock
 
     if len(a.images) < 2:
         raise UserError("fuse needs at least two images (use reconstruct for one)")
     poses = read_poses(a.poses, a.images) if a.poses else None
     opts = _recon_options(a)
+    with output_lock(a.output):  # a second run into OUT refuses now, not after the work
+        return _fuse(a, poses, opts)
+
+
+def _fuse(a, poses, opts) -> int:
+    import json
+
+    import numpy as np
+    import torch
+
+    from pc4novis.nvs.data.images import load_image
+    from pc4novis.recon.export import save_cloud
+    from pc4novis.recon.multiview import fuse_images
+    from pc4novis.recon.outputs import staged_dir
+    from pc4novis.recon.preview import cloud_preview
+    from pc4novis.recon.viewer import write_viewer
+
     model, _ = _load(a)
     inps = [load_image(p, model.cfg.image_size, matte=a.matte) for p in a.images]
-    for note in (n for i in inps for n in i.notes):
+    for note in [] if a.quiet else (n for i in inps for n in i.notes):
         print(f"note: {note}", file=sys.stderr)
     cloud, info = fuse_images(model, torch.stack([i.rgb for i in inps]), torch.stack([i.mask for i in inps]),
                               poses, opts, a.min_fitness, [os.path.basename(p) for p in a.images])
     if len(cloud.points) < 10:
         raise UserError(f"the fused cloud has only {len(cloud.points)} points")
-    import json
-
-    with staged_dir(a.output) as st:
+    with staged_dir(a.output, "fuse.json") as st:
         save_cloud(cloud, os.path.join(st, "cloud.ply"))
         cloud_preview(np.asarray(cloud.points), np.asarray(cloud.colors)).save(os.path.join(st, "preview.png"))
         write_viewer(os.path.join(st, "viewer.html"), np.asarray(cloud.points), np.asarray(cloud.colors),
@@ -341,7 +326,7 @@ def cmd_fuse(a) -> int:
 
 
 def cmd_evaluate_recon(a) -> int:
-    from recon.evaluate import evaluate_recon, format_recon_table
+    from pc4novis.recon.evaluate import evaluate_recon, format_recon_table
 
     opts = _recon_options(a)
     model, _ = _load(a)
@@ -350,14 +335,14 @@ def cmd_evaluate_recon(a) -> int:
     res["weights"] = _weights_path(a)
     print(format_recon_table(res))
     if a.json:
-        from nvs.export import atomic_write_json
+        from pc4novis.nvs.export import atomic_write_json
 
         atomic_write_json(a.json, res)
     return 0
 
 
 def cmd_finetune_depth(a) -> int:
-    from nvs.finetune import FinetuneOptions, finetune_depth
+    from pc4novis.nvs.finetune import FinetuneOptions, finetune_depth
 
     out = a.output if a.output.endswith(".safetensors") else a.output + ".safetensors"
     if not 0 < abs(a.azimuth_step) <= 180:
@@ -372,8 +357,8 @@ def cmd_finetune_depth(a) -> int:
 
 
 def cmd_train_matte(a) -> int:
-    from nvs.data.dataset import load_split
-    from nvs.matte import render_cutouts, train_matte
+    from pc4novis.nvs.data.dataset import load_split
+    from pc4novis.nvs.matte import render_cutouts, train_matte
 
     if a.channels and a.init:
         raise UserError("--channels is for a net trained from scratch; with --init its channels are used")
@@ -403,7 +388,7 @@ def cmd_train_matte(a) -> int:
 
 
 def cmd_train_azimuth(a) -> int:
-    from nvs.azimuth import train_azimuth
+    from pc4novis.nvs.azimuth import train_azimuth
 
     card = train_azimuth(a.data_dir, a.output, steps=a.steps, threads=a.threads or 0, progress=not a.quiet,
                          frame=a.framed, augment=not a.no_augment, cutouts=a.cutouts)
@@ -412,11 +397,11 @@ def cmd_train_azimuth(a) -> int:
 
 
 def cmd_app(a) -> int:
-    from apps.app import AppOptions, serve
+    from pc4novis.apps.app import AppOptions, serve
 
-    try:
-        import gradio  # noqa: F401
-    except ImportError:
+    import importlib.util
+
+    if importlib.util.find_spec("gradio") is None:
         raise UserError("the web app needs the app extra: pip install -e \".[app]\" (Gradio)")
     if a.weights and not os.path.isfile(a.weights):
         raise UserError(f"weights not found: {a.weights}")
@@ -427,7 +412,7 @@ def cmd_app(a) -> int:
 
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="pc4novis", description="Novel views and 3D point clouds from one image.")
-    p.add_argument("--version", action="version", version=f"pc4novis {__import__('nvs').__version__}")
+    p.add_argument("--version", action="version", version=f"pc4novis {__import__('pc4novis.nvs').nvs.__version__}")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
 
@@ -438,10 +423,10 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--size", type=_positive_int, default=256, help="image size in pixels (default 256)")
     r.add_argument("--azimuths", type=_positive_int, default=18,
                    help="number of azimuths evenly over 360 degrees (default 18: 0, 20, ..., 340)")
-    r.add_argument("--azimuth-list", type=_int_list, default=None, help="explicit azimuths in degrees, e.g. 0,40")
-    r.add_argument("--elevations", type=_int_list, default=(0.0, 10.0, 20.0), help="degrees (default 0,10,20)")
-    r.add_argument("--fov", type=float, default=40.0, help="vertical field of view in degrees (default 40)")
-    r.add_argument("--distance", type=float, default=3.0, help="camera distance in object units (default 3)")
+    r.add_argument("--azimuth-list", type=A.angles, default=None, help="explicit azimuths in degrees, e.g. 0,40")
+    r.add_argument("--elevations", type=A.elevations, default=(0.0, 10.0, 20.0), help="degrees (default 0,10,20)")
+    r.add_argument("--fov", type=A.fov, default=40.0, help="vertical field of view in degrees (default 40)")
+    r.add_argument("--distance", type=A.positive, default=3.0, help="camera distance in object units (default 3)")
     r.add_argument("--up", default="y", choices=("y", "z", "-y"), help="up axis of meshes without a manifest")
     r.add_argument("--front", default="+z", choices=("+z", "-z", "+x", "-x"),
                    help="front axis of meshes without a manifest (refined by the detected mirror plane)")
@@ -450,7 +435,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--workers", type=_positive_int, default=1, help="parallel processes (default 1)")
     r.add_argument("--limit", type=_positive_int, default=None, help="render only the first N meshes")
     r.add_argument("--overwrite", action="store_true", help="re-render objects already rendered")
-    r.add_argument("--quiet", action="store_true", help="no progress bar")
+    A.add_common(r, device_flag=False, threads=False)
     r.set_defaults(func=cmd_render)
 
     w = sub.add_parser("warp", help="coarse views from ground-truth depth (naive, culled, + symmetry) as a picture",
@@ -458,16 +443,17 @@ def build_parser() -> argparse.ArgumentParser:
                               "--target-azimuth 60 -o coarse.png",
                        formatter_class=argparse.RawDescriptionHelpFormatter)
     w.add_argument("render_folder", help="one object's render folder (with cameras.json)")
-    w.add_argument("--source-azimuth", type=float, default=0.0)
-    w.add_argument("--target-azimuth", type=float, default=60.0)
-    w.add_argument("--elevation", type=float, default=0.0, help="source elevation (and target's by default)")
-    w.add_argument("--target-elevation", type=float, default=None)
+    w.add_argument("--source-azimuth", type=A.angle, default=0.0)
+    w.add_argument("--target-azimuth", type=A.angle, default=60.0)
+    w.add_argument("--elevation", type=A.elevation, default=0.0, help="source elevation (and target's by default)")
+    w.add_argument("--target-elevation", type=A.elevation, default=None)
     w.add_argument("-o", "--output", default="coarse.png")
+    A.add_common(w, device_flag=False)
     w.set_defaults(func=cmd_warp)
 
     t = sub.add_parser("train", help="train depth + completion end to end (resumes from OUT/checkpoint.safetensors)",
                        epilog="example:\n  pc4novis train --config configs/chairs64.yaml\n"
-                              "  torchrun --nproc_per_node 2 -m apps.cli train --config configs/chairs64.yaml",
+                              "  torchrun --nproc_per_node 2 -m pc4novis.apps.cli train --config configs/chairs64.yaml",
                        formatter_class=argparse.RawDescriptionHelpFormatter)
     t.add_argument("--config", default=None, help="YAML with sections data / model / loss / train (see configs/)")
     t.add_argument("--data", default=None, help="render folder root (data.root)")
@@ -475,14 +461,13 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--steps", type=_positive_int, default=None)
     t.add_argument("--batch-size", type=_positive_int, default=None)
     t.add_argument("--image-size", type=_positive_int, default=None)
-    t.add_argument("--device", default=None, help="auto | cpu | cuda | cuda:N")
     t.add_argument("--seed", type=int, default=None)
     t.add_argument("--vgg-weights", default=None, help="local VGG16 weights (safetensors or state dict) for eq. 8")
     for flag, what in (("--no-ls", "DCGAN loss instead of LSGAN"), ("--no-pl", "no perceptual loss"),
                        ("--no-sym", "no symmetry"), ("--no-ic", "no bottleneck inter-connection"),
                        ("--no-sl", "no SSIM term in the generator loss")):
         t.add_argument(flag, action="store_true", help=f"ablation: {what}")
-    t.add_argument("--quiet", action="store_true")
+    A.add_common(t, device_default=None)
     t.set_defaults(func=cmd_train)
 
     e = sub.add_parser("evaluate", help="L1 / SSIM on held-out objects, with input and coarse-view baselines",
@@ -492,64 +477,61 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("data_dir", help="render folder root (its test split is evaluated)")
     e.add_argument("--weights", required=True, help="model .safetensors (with its .json card)")
     e.add_argument("--protocol", default="same-elevation", choices=("same-elevation", "cross-elevation"))
-    e.add_argument("--inputs", type=lambda t: [int(x) for x in _int_list(t)], default=[1],
+    e.add_argument("--inputs", type=_counts, default=[1],
                    help="input views merged before projecting, e.g. 1,2,4,8 (paper Table 3)")
     e.add_argument("--objects", default="test", help="test (the split's held-out objects), all, or ID,ID,...")
     e.add_argument("--max-pairs", type=_positive_int, default=None, help="seeded subset of pairs per object")
     e.add_argument("--batch-size", type=_positive_int, default=32)
     e.add_argument("--seed", type=int, default=0)
-    e.add_argument("--device", default="cpu")
     e.add_argument("--json", default=None, help="write the metrics here")
     e.add_argument("--samples", default=None, help="PNG of input | coarse | final | target for a few pairs")
     e.add_argument("--gt-depth", action="store_true", help="coarse views from the rendered depth (diagnostic)")
     e.add_argument("--record", action="store_true", help="also write the metrics into the weights' model card")
-    e.add_argument("--quiet", action="store_true")
+    A.add_common(e)
     e.set_defaults(func=cmd_evaluate)
 
     def common(q, azimuth_flag="--azimuth"):
         q.add_argument("--weights", default=None, help="model .safetensors (default: weights/pc4novis64.safetensors "
                                                        "or $PC4NOVIS_WEIGHTS)")
         if azimuth_flag:
-            q.add_argument(azimuth_flag, dest="azimuth_in", type=_azimuth, default=None,
+            q.add_argument(azimuth_flag, dest="azimuth_in", type=A.angle, default=None,
                            help="input camera azimuth in the object frame, degrees (the symmetry plane is x = 0 of "
                                 "that frame); default: estimated from the image (symmetry-plane search)")
         else:
             q.set_defaults(azimuth_in=None)
-        q.add_argument("--elevation", type=float, default=10.0,
+        q.add_argument("--elevation", type=A.elevation, default=10.0,
                        help="input camera elevation, degrees (default 10; evaluate-recon: the input views' elevation)")
-        q.add_argument("--fov", type=float, default=40.0, help="input camera vertical field of view (default 40)")
+        q.add_argument("--fov", type=A.fov, default=40.0, help="input camera vertical field of view (default 40)")
         q.add_argument("--no-symmetry", action="store_true", help="do not mirror the cloud across the symmetry plane")
         q.add_argument("--matte", default="auto", choices=("auto", "net", "colour"),
                        help="background removal for images without alpha or --mask: net = the learnt matting "
                             "network (weights/matte.safetensors), colour = border colours (scikit-image); "
                             "auto (default) = net when its weights exist")
-        q.add_argument("--threads", type=_positive_int, default=None, help="torch CPU threads")
-        q.add_argument("--device", default="cpu", help="cpu | cuda | cuda:N")
+        A.add_common(q)
 
     rc = sub.add_parser("reconstruct", help="one image -> 360-degree views -> fused point cloud (+ mesh)",
                         epilog="examples:\n  pc4novis reconstruct examples/images/chair.png -o out/chair --mesh poisson\n"
                                "  pc4novis reconstruct photos/ -o out/batch     (one folder per image)\n"
-                               "  torchrun --nproc_per_node 4 -m apps.cli reconstruct photos/ -o out/batch",
+                               "  torchrun --nproc_per_node 4 -m pc4novis.apps.cli reconstruct photos/ -o out/batch",
                         formatter_class=argparse.RawDescriptionHelpFormatter)
     rc.add_argument("images", nargs="+", help="image file(s) or folder(s)")
     rc.add_argument("-o", "--output", required=True, help="output folder (one sub-folder per image when several)")
-    rc.add_argument("--views", type=int, default=18, help="azimuths in the orbit (default 18: every 20 degrees)")
-    rc.add_argument("--orbit-elevations", type=_int_list, default=None,
+    rc.add_argument("--views", type=A.int_in(1, 360), default=18, help="azimuths in the orbit (default 18: every 20 degrees)")
+    rc.add_argument("--orbit-elevations", type=A.elevations, default=None,
                     help="orbit elevations, e.g. 0,20 (default: the input's)")
     rc.add_argument("--mesh", default=None, choices=("poisson", "screened-poisson", "ball-pivoting"))
     rc.add_argument("--format", default="ply", choices=("ply", "obj", "glb"), help="mesh file format (default ply)")
     rc.add_argument("--fusion", default="points", choices=("points", "tsdf"),
                     help="points: merge + voxel + outlier removal (default); tsdf: Open3D ScalableTSDFVolume")
-    rc.add_argument("--voxel", type=float, default=0.02, help="fusion voxel size in object units (default 0.02)")
+    rc.add_argument("--voxel", type=A.voxel, default=0.02, help="fusion voxel size in object units (default 0.02)")
     rc.add_argument("--no-align", action="store_true", help="do not align each view's depth to the cloud so far")
     rc.add_argument("--mask", default=None, help="foreground mask image (white = object) for a single input")
-    rc.add_argument("--fill", type=float, default=0.73,
+    rc.add_argument("--fill", type=A.fill, default=0.73,
                     help="the object's longer side fills this share of the model's image (default 0.73, as the renders)")
     rc.add_argument("--keep-framing", action="store_true",
                     help="keep the photo's framing (inputs already taken with the training camera)")
     rc.add_argument("--gif", action="store_true", help="also write turntable.gif of the fused cloud")
     rc.add_argument("--open", action="store_true", help="show the cloud in Open3D's viewer (needs a display)")
-    rc.add_argument("--quiet", action="store_true")
     common(rc, "--input-azimuth")
     rc.set_defaults(func=cmd_reconstruct)
 
@@ -557,8 +539,8 @@ def build_parser() -> argparse.ArgumentParser:
                         epilog="example:\n  pc4novis synthesize chair.png --azimuth 90 -o chair_90.png --coarse coarse_90.png",
                         formatter_class=argparse.RawDescriptionHelpFormatter)
     sy.add_argument("image")
-    sy.add_argument("--azimuth", type=float, required=True, help="turn the camera by this many degrees about the vertical axis")
-    sy.add_argument("--target-elevation", type=float, default=None, help="target elevation (default: the input's)")
+    sy.add_argument("--azimuth", type=A.angle, required=True, help="turn the camera by this many degrees about the vertical axis")
+    sy.add_argument("--target-elevation", type=A.elevation, default=None, help="target elevation (default: the input's)")
     sy.add_argument("-o", "--output", required=True)
     sy.add_argument("--coarse", default=None, help="also write the coarse (warped) view here")
     sy.add_argument("--mask", default=None)
@@ -571,6 +553,7 @@ def build_parser() -> argparse.ArgumentParser:
     me.add_argument("cloud")
     me.add_argument("-o", "--output", required=True, help="mesh file: .ply, .obj or .glb")
     me.add_argument("--method", default="poisson", choices=("poisson", "screened-poisson", "ball-pivoting"))
+    A.add_common(me, device_flag=False, threads=False)
     me.set_defaults(func=cmd_mesh)
 
     fu = sub.add_parser("fuse", help="several real photos of one object -> one cloud",
@@ -581,8 +564,8 @@ def build_parser() -> argparse.ArgumentParser:
     fu.add_argument("images", nargs="+")
     fu.add_argument("-o", "--output", required=True)
     fu.add_argument("--poses", default=None, help="JSON with azimuth/elevation or world_to_camera per image")
-    fu.add_argument("--min-fitness", type=float, default=0.3, help="refuse registrations below this fitness")
-    fu.add_argument("--voxel", type=float, default=0.02)
+    fu.add_argument("--min-fitness", type=A.probability, default=0.3, help="refuse registrations below this fitness")
+    fu.add_argument("--voxel", type=A.voxel, default=0.02, help="fusion voxel size in object units (default 0.02)")
     common(fu, "--input-azimuth")
     fu.set_defaults(func=cmd_fuse)
 
@@ -592,12 +575,11 @@ def build_parser() -> argparse.ArgumentParser:
                         formatter_class=argparse.RawDescriptionHelpFormatter)
     er.add_argument("data_dir", help="render folder root (its test split is evaluated)")
     er.add_argument("--meshes", default=None, help="folder of the source meshes (default: the paths in cameras.json)")
-    er.add_argument("--inputs", type=_int_list, default=(1, 2, 4, 8), help="real input views per row (default 1,2,4,8)")
+    er.add_argument("--inputs", type=_counts, default=(1, 2, 4, 8), help="real input views per row (default 1,2,4,8)")
     er.add_argument("--objects", default="test", help="test, all, or ID,ID,...")
-    er.add_argument("--input-azimuths", type=_int_list, default=(40.0, 160.0, 280.0),
+    er.add_argument("--input-azimuths", type=A.angles, default=(40.0, 160.0, 280.0),
                     help="azimuths of the input views per object (default 40,160,280)")
     er.add_argument("--json", default=None)
-    er.add_argument("--quiet", action="store_true")
     common(er, None)  # the input azimuths are the renders' own
     er.set_defaults(func=cmd_evaluate_recon)
 
@@ -607,16 +589,15 @@ def build_parser() -> argparse.ArgumentParser:
                                "or the folder itself; optional masks in masks/NAME.png)",
                         formatter_class=argparse.RawDescriptionHelpFormatter)
     ft.add_argument("images_dir")
-    ft.add_argument("--azimuth-step", type=float, required=True, help="degrees between consecutive images")
-    ft.add_argument("--elevation", type=float, default=10.0)
-    ft.add_argument("--fov", type=float, default=40.0)
+    ft.add_argument("--azimuth-step", type=A.angle, required=True, help="degrees between consecutive images")
+    ft.add_argument("--elevation", type=A.elevation, default=10.0)
+    ft.add_argument("--fov", type=A.fov, default=40.0)
     ft.add_argument("--steps", type=_positive_int, default=300)
     ft.add_argument("--batch-size", type=_positive_int, default=8)
-    ft.add_argument("--lr", type=float, default=1e-4)
+    ft.add_argument("--lr", type=A.positive, default=1e-4)
     ft.add_argument("--weights", default=None, help="start from these weights (default: the shipped model)")
     ft.add_argument("-o", "--output", required=True, help="new weights (.safetensors, with its .json card)")
-    ft.add_argument("--threads", type=_positive_int, default=None)
-    ft.add_argument("--quiet", action="store_true")
+    A.add_common(ft, device_flag=False)  # the fine-tuning loop runs on the CPU
     ft.set_defaults(func=cmd_finetune_depth)
 
     ta = sub.add_parser("train-azimuth", help="train the symmetry-plane prior (azimuth mod 180 from the image)",
@@ -631,8 +612,7 @@ def build_parser() -> argparse.ArgumentParser:
                     help="also train on these RGBA cut-outs framed like photos (.npz of train-matte / render_cutouts)")
     ta.add_argument("--no-augment", action="store_true",
                     help="no zoom / shift / blur augmentation (the photo-like variation; on by default)")
-    ta.add_argument("--threads", type=_positive_int, default=None)
-    ta.add_argument("--quiet", action="store_true")
+    A.add_common(ta, device_flag=False)  # CPU training
     ta.set_defaults(func=cmd_train_azimuth)
 
     tm = sub.add_parser("train-matte", help="train the background-removal network on renders pasted on random "
@@ -648,7 +628,7 @@ def build_parser() -> argparse.ArgumentParser:
     tm.add_argument("--cutouts", default=None,
                     help="cut-out cache (.npz, or several joined by commas; default next to the output)")
     tm.add_argument("--init", default=None, help="start from these matte weights (fine-tuning)")
-    tm.add_argument("--lr", type=float, default=2e-3)
+    tm.add_argument("--lr", type=A.positive, default=2e-3)
     tm.add_argument("--context", action=argparse.BooleanOptionalAction, default=None,
                     help="the extra context level (deeper + image-wide feature; default: as --init, else off); "
                          "--context on a plain --init grows it")
@@ -682,8 +662,7 @@ def build_parser() -> argparse.ArgumentParser:
     tm.add_argument("--steps", type=_positive_int, default=4000)
     tm.add_argument("--batch-size", type=_positive_int, default=10)
     tm.add_argument("--train-size", type=_positive_int, default=128, help="training image side (default 128)")
-    tm.add_argument("--threads", type=_positive_int, default=None)
-    tm.add_argument("--quiet", action="store_true")
+    A.add_common(tm, device_flag=False)  # the batches are made and trained on the CPU
     tm.set_defaults(func=cmd_train_matte)
 
     ap = sub.add_parser("app", help="the web app: upload a photo, turn the cloud and mesh in 3D, download them",
@@ -696,8 +675,7 @@ def build_parser() -> argparse.ArgumentParser:
                     default=25.0, help="uploads over this are refused (default 25)")
     ap.add_argument("--queue-size", type=_positive_int, default=16, help="requests that may wait (default 16)")
     ap.add_argument("--workdir", default=None, help="where run folders are kept (default: a temp folder)")
-    ap.add_argument("--device", default="cpu", help="cpu | cuda | cuda:N")
-    ap.add_argument("--threads", type=_positive_int, default=None, help="torch CPU threads")
+    A.add_common(ap)
     ap.set_defaults(func=cmd_app)
 
     d = sub.add_parser("data", help="obtain training meshes")
@@ -709,15 +687,44 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--category", default="all", choices=("chairs", "cars", "sofas", "all"))
     s.add_argument("--deb", default=None, help="a downloaded sweethome3d-furniture .deb (default: installed "
                                               "package, else 'apt-get download')")
-    s.add_argument("--quiet", action="store_true")
+    A.add_common(s, device_flag=False, threads=False)
     s.set_defaults(func=cmd_data_sweethome3d)
     return p
+
+
+# output paths each subcommand writes: checked right after parsing, before any work
+OUTPUTS = {"render": (("out_dir", "folder"),), "warp": (("output", "file"),), "train": (("out", "folder"),),
+           "evaluate": (("json", "file"), ("samples", "file")), "reconstruct": (("output", "folder"),),
+           "synthesize": (("output", "file"), ("coarse", "file")), "mesh": (("output", "file"),),
+           "fuse": (("output", "folder"),), "evaluate-recon": (("json", "file"),),
+           "finetune-depth": (("output", "file"),), "train-azimuth": (("output", "file"),),
+           "train-matte": (("output", "file"),), "app": (("workdir", "folder"),), "data": (("out_dir", "folder"),)}
+
+
+def prepare(a) -> None:
+    """Fail before any work: unusable output paths, CUDA asked for and absent; then torch's threads."""
+    from pc4novis.recon.outputs import check_writable_file, check_writable_folder
+
+    for attr, kind in OUTPUTS.get(a.command, ()):
+        path = getattr(a, attr, None)
+        if path:
+            (check_writable_folder if kind == "folder" else check_writable_file)(path)
+    if getattr(a, "device", None) is not None or getattr(a, "threads", None):
+        import torch
+
+        from pc4novis.nvs.device import resolve_device
+
+        if getattr(a, "device", None) is not None:
+            a.device = str(resolve_device(a.device))
+        if getattr(a, "threads", None):
+            torch.set_num_threads(a.threads)
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
+        prepare(args)
         return int(args.func(args) or 0)
     except UserError as exc:
         print(f"error: {exc}", file=sys.stderr)

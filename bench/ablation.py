@@ -36,7 +36,7 @@ def main() -> None:
 
     cfg = yaml.safe_load(open(a.config))
     data = cfg["data"]["root"]
-    exe = [sys.executable, "-m", "apps.cli"]
+    exe = [sys.executable, "-m", "pc4novis.apps.cli"]
     rows = [r for r in a.rows.split(",") if r]
     out = {r: os.path.join("runs", "ablation", r.replace(" ", "-")) for r in rows}
     pending = [r for r in rows if not os.path.isfile(os.path.join(out[r], "model.safetensors"))]
@@ -72,7 +72,7 @@ def main() -> None:
                             "coarse_ssim": m["coarse_ssim"], "input_l1": m["input_l1"], "input_ssim": m["input_ssim"],
                             "pairs": m["pairs"]}
         print(f"{r:8s} {m['l1']:9.4f} {m['ssim']:10.4f} {m['coarse_l1']:9.4f} {m['coarse_ssim']:11.4f}")
-    from nvs.export import atomic_write_json
+    from pc4novis.nvs.export import atomic_write_json
 
     atomic_write_json(a.json, table)
 

@@ -130,18 +130,18 @@ def main() -> None:
     torch.set_num_threads(a.threads)
     from PIL import Image
 
-    from nvs.data.dataset import load_split
-    from nvs.data.layout import RenderFolder
-    from nvs.data.mesh import canonicalize, load_mesh
-    from nvs.data.render import Renderer
-    from nvs.geometry import intrinsics_from_fov, pose_from_angles
-    from nvs.weights import load_model
-    from recon.evaluate import ground_truth_points
-    from nvs.data.images import load_image, remove_background
-    from nvs.errors import UserError
-    from recon.metrics import chamfer_fscore
-    from recon.reconstruct import ReconOptions, reconstruct
-    from recon.symmetry import estimate_input_azimuth, plane_error, prior_azimuth
+    from pc4novis.nvs.data.dataset import load_split
+    from pc4novis.nvs.data.layout import RenderFolder
+    from pc4novis.nvs.data.mesh import canonicalize, load_mesh
+    from pc4novis.nvs.data.render import Renderer
+    from pc4novis.nvs.geometry import intrinsics_from_fov, pose_from_angles
+    from pc4novis.nvs.weights import load_model
+    from pc4novis.recon.evaluate import ground_truth_points
+    from pc4novis.nvs.data.images import load_image, remove_background
+    from pc4novis.nvs.errors import UserError
+    from pc4novis.recon.metrics import chamfer_fscore
+    from pc4novis.recon.reconstruct import ReconOptions, reconstruct
+    from pc4novis.recon.symmetry import estimate_input_azimuth, plane_error, prior_azimuth
 
     model, _ = load_model(a.weights)
     S = model.cfg.image_size
@@ -220,7 +220,7 @@ def main() -> None:
                       f"F@2% clean {res['fscore2_clean']:.3f} pasted {res['fscore2_pasted']:.3f}  "
                       f"plane err {res['plane_error']:.0f}", flush=True)
     icol = np.array([r["mask_iou_colour"] for r in rows])
-    from nvs.data.images import _matte_net
+    from pc4novis.nvs.data.images import _matte_net
 
     summary = {"images": len(rows), "objects": a.objects, "kinds": list(kinds),
                "mask_method": "net" if _matte_net(None) is not None else "colour", **mask_summary(rows, kinds),
@@ -239,8 +239,8 @@ def main() -> None:
                         "plane_error_median": float(np.median(pe))})
     print(json.dumps(summary, indent=1))
     if a.json:
-        from nvs.data.images import matte_weights_path
-        from nvs.export import atomic_write_json
+        from pc4novis.nvs.data.images import matte_weights_path
+        from pc4novis.nvs.export import atomic_write_json
 
         atomic_write_json(a.json, {"summary": summary, "rows": rows, "weights": a.weights,
                                    "matte_weights": matte_weights_path()})

@@ -17,7 +17,7 @@ import os
 import shutil
 import tempfile
 
-from nvs.data.batch import RenderSettings, render_mesh_dir
+from pc4novis.nvs.data.batch import RenderSettings, render_mesh_dir
 
 
 def main() -> None:
@@ -31,7 +31,7 @@ def main() -> None:
     if meshes is None:
         meshes = os.path.join("data", "sh3d-chairs")
         if not os.path.isfile(os.path.join(meshes, "manifest.json")):
-            from nvs.data.sweethome3d import import_catalogs
+            from pc4novis.nvs.data.sweethome3d import import_catalogs
 
             import_catalogs(meshes, "chairs")
     for w in (int(x) for x in a.workers.split(",")):

@@ -32,22 +32,22 @@ def main() -> None:
     p.add_argument("--json", default=None)
     a = p.parse_args()
     torch.set_num_threads(a.threads)
-    from nvs.data.dataset import load_split, load_view
-    from nvs.data.layout import RenderFolder
-    from nvs.weights import load_model
+    from pc4novis.nvs.data.dataset import load_split, load_view
+    from pc4novis.nvs.data.layout import RenderFolder
+    from pc4novis.nvs.weights import load_model
     from scipy.spatial import cKDTree
 
-    from nvs.data.mesh import mirror_error
-    from recon.evaluate import ground_truth_points
-    from recon.symmetry import estimate_input_azimuth, plane_error, prior_azimuth
+    from pc4novis.nvs.data.mesh import mirror_error
+    from pc4novis.recon.evaluate import ground_truth_points
+    from pc4novis.recon.symmetry import estimate_input_azimuth, plane_error, prior_azimuth
 
     model, _ = load_model(a.weights)
-    from nvs.azimuth import framed
+    from pc4novis.nvs.azimuth import framed
 
-    from nvs.data.images import frame_object
-    from recon.evaluate import find_mesh
-    from nvs.data.mesh import load_mesh
-    from nvs.data.render import Renderer
+    from pc4novis.nvs.data.images import frame_object
+    from pc4novis.recon.evaluate import find_mesh
+    from pc4novis.nvs.data.mesh import load_mesh
+    from pc4novis.nvs.data.render import Renderer
 
     errs = {"cloud": [], "prior": [], "prior, framed input": [], "prior, photo-framed": [], "prior (shipped)": [], "prior+cloud (+-10 deg)": [], "cloud, rendered depth": []}
     sym_ok = {k: [] for k in errs}
@@ -65,7 +65,7 @@ def main() -> None:
             mesh = load_mesh(find_mesh(f, os.path.join(ROOT, f"data/sh3d-{cls}")))
             nm = f.cameras["normalization"]
             mesh.vertices = float(nm["scale"]) * (mesh.vertices @ np.asarray(nm["rotation"]).T - np.asarray(nm["center"]))
-            from nvs.geometry import intrinsics_from_fov
+            from pc4novis.nvs.geometry import intrinsics_from_fov
 
             K256 = intrinsics_from_fov(float(f.cameras.get("fov_deg", 40.0)), 256, 256, dtype=torch.float64).numpy()
             hi = Renderer(mesh).render(f.poses[sel], K256, 256, 256, samples=1)
@@ -104,7 +104,7 @@ def main() -> None:
               f"{out[k]['a_symmetry_plane']:.3f}  ({len(v)} views)")
         out[k]["by_class"] = byc
     if a.json:
-        from nvs.export import atomic_write_json
+        from pc4novis.nvs.export import atomic_write_json
 
         atomic_write_json(a.json, out)
 

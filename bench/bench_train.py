@@ -25,11 +25,11 @@ def worker(size: int, batch: int, steps: int, threads: int, device: str) -> dict
 
     import torch
 
-    from nvs.config import Config
-    from nvs.geometry import intrinsics_from_fov, pose_from_angles, relative_transform
-    from nvs.models import NVSModel
-    from nvs.models.nvs_model import build_discriminator
-    from nvs.train import Trainer
+    from pc4novis.nvs.config import Config
+    from pc4novis.nvs.geometry import intrinsics_from_fov, pose_from_angles, relative_transform
+    from pc4novis.nvs.models import NVSModel
+    from pc4novis.nvs.models.nvs_model import build_discriminator
+    from pc4novis.nvs.train import Trainer
 
     torch.set_num_threads(threads)
     cfg = Config()

@@ -18,7 +18,7 @@ import time
 
 import torch
 
-from nvs.geometry import forward_warp, intrinsics_from_fov, pose_from_angles, relative_transform, splat, transform_points, unproject
+from pc4novis.nvs.geometry import forward_warp, intrinsics_from_fov, pose_from_angles, relative_transform, splat, transform_points, unproject
 
 
 def timed(fn) -> float:

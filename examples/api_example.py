@@ -11,12 +11,12 @@ import numpy as np
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 
-from nvs.weights import load_model  # noqa: E402
-from recon.export import save_cloud, save_mesh  # noqa: E402
-from nvs.data.images import load_image  # noqa: E402
-from recon.mesh import mesh_cloud  # noqa: E402
-from recon.preview import cloud_preview, contact_sheet  # noqa: E402
-from recon.reconstruct import ReconOptions, reconstruct  # noqa: E402
+from pc4novis.nvs.weights import load_model  # noqa: E402
+from pc4novis.recon.export import save_cloud, save_mesh  # noqa: E402
+from pc4novis.nvs.data.images import load_image  # noqa: E402
+from pc4novis.recon.mesh import mesh_cloud  # noqa: E402
+from pc4novis.recon.preview import cloud_preview, contact_sheet  # noqa: E402
+from pc4novis.recon.reconstruct import ReconOptions, reconstruct  # noqa: E402
 
 image = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "examples", "images", "car_on_blobs.jpg")
 out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(ROOT, "out", "api_example")

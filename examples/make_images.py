@@ -17,9 +17,9 @@ from PIL import Image
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 
-from nvs.data.mesh import canonicalize, load_mesh  # noqa: E402
-from nvs.data.render import Renderer  # noqa: E402
-from nvs.geometry import intrinsics_from_fov, pose_from_angles  # noqa: E402
+from pc4novis.nvs.data.mesh import canonicalize, load_mesh  # noqa: E402
+from pc4novis.nvs.data.render import Renderer  # noqa: E402
+from pc4novis.nvs.geometry import intrinsics_from_fov, pose_from_angles  # noqa: E402
 
 PICKS = {"chair": ("data/sh3d-chairs", "BlendSwap-CC-0__oakChair"), "car": ("data/sh3d-cars", "Scopia__seat_leon"),
          "armchair": ("data/sh3d-chairs", "Scopia__armchair")}

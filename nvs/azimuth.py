@@ -63,7 +63,7 @@ def logits_to_azimuth(logits: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]
 def framed(rgb: torch.Tensor, mask: torch.Tensor, fill: float = 0.73) -> torch.Tensor:
     """The object re-framed as every photo is (``nvs.data.images.frame_object``), so the prior does not
     depend on how large the object appears: (3, S, S), (1, S, S) -> (3, S, S)."""
-    from nvs.data.images import frame_object
+    from pc4novis.nvs.data.images import frame_object
 
     m = mask[0].numpy() > 0.5
     if m.sum() < 4:

@@ -77,7 +77,7 @@ def load_turntables(root: str, size: int, opts: FinetuneOptions, fill: float = 0
     """Images (N, 3, S, S), masks (N, 1, S, S), and (i, j, azimuth_i, azimuth_j) pairs of consecutive views.
 
     Each sequence is framed as one (``nvs.data.images.load_sequence``) so the object keeps its scale."""
-    from nvs.data.images import load_sequence
+    from pc4novis.nvs.data.images import load_sequence
 
     rgbs, masks, pairs = [], [], []
     for seq in _sequences(root):

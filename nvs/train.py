@@ -67,11 +67,9 @@ def distributed_env() -> tuple[int, int, int]:
 
 
 def pick_device(name: str, local_rank: int = 0) -> torch.device:
-    if name == "auto":
-        return torch.device(f"cuda:{local_rank}" if torch.cuda.is_available() else "cpu")
-    if name.startswith("cuda") and not torch.cuda.is_available():
-        raise UserError(f"device {name} requested but CUDA is not available")
-    return torch.device(name)
+    from .device import resolve_device
+
+    return resolve_device(name, local_rank)
 
 
 class VGGFeatures(torch.nn.Module):

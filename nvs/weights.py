@@ -94,6 +94,9 @@ def load_model(path: str, device: str | torch.device = "cpu"):
         cfg = model_config_from_dict(card["model"])
     except KeyError:
         raise UserError(f"model card {js} has no model config")
+    from .device import resolve_device
+
+    device = resolve_device(device)
     model = NVSModel(cfg)
     try:
         state = load_file(st, device="cpu")

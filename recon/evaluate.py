@@ -20,9 +20,9 @@ import numpy as np
 import torch
 from scipy.spatial import cKDTree
 
-from nvs.data.dataset import load_split, load_view
-from nvs.data.layout import RenderFolder, list_render_folders
-from nvs.errors import UserError
+from pc4novis.nvs.data.dataset import load_split, load_view
+from pc4novis.nvs.data.layout import RenderFolder, list_render_folders
+from pc4novis.nvs.errors import UserError
 
 from .fusion import fuse
 from .metrics import chamfer_fscore, visible_surface_samples
@@ -48,7 +48,7 @@ def find_mesh(folder: RenderFolder, mesh_dir: str | None) -> str:
 
 def ground_truth_points(folder: RenderFolder, mesh_dir: str | None, n: int = 30000) -> np.ndarray:
     """Visible-surface samples of the object's mesh in the object frame (M, 3)."""
-    from nvs.data.mesh import load_mesh
+    from pc4novis.nvs.data.mesh import load_mesh
 
     mesh = load_mesh(find_mesh(folder, mesh_dir))
     norm = folder.cameras["normalization"]

@@ -12,8 +12,8 @@ import numpy as np
 import open3d as o3d
 import trimesh
 
-from nvs.errors import UserError
-from nvs.export import atomic_path
+from pc4novis.nvs.errors import UserError
+from pc4novis.nvs.export import atomic_path
 
 MESH_FORMATS = ("ply", "obj", "glb")
 

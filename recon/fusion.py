@@ -12,7 +12,7 @@ import open3d as o3d
 import torch
 import torch.nn.functional as F
 
-from nvs.geometry import invert_pose, transform_points, unproject
+from pc4novis.nvs.geometry import invert_pose, transform_points, unproject
 
 
 @dataclass
@@ -104,7 +104,7 @@ def fuse(vp: ViewPoints, voxel: float = 0.01, nb_neighbors: int = 20, std_ratio:
 
 def cloud_depth(points: torch.Tensor, pose: torch.Tensor, K: torch.Tensor, height: int, width: int) -> torch.Tensor:
     """Z-buffer depth (H, W) of object-frame points (N, 3) seen from ``pose`` (4, 4); 0 where none lands."""
-    from nvs.geometry import splat
+    from pc4novis.nvs.geometry import splat
 
     if len(points) == 0:
         return torch.zeros(height, width)
@@ -172,7 +172,7 @@ def input_colours(points: np.ndarray, colors: np.ndarray, rgb: torch.Tensor, dep
     Returns:
         (new colours (M, 3), seen (M,) bool).
     """
-    from nvs.geometry import project
+    from pc4novis.nvs.geometry import project
 
     H, W = depth.shape[-2:]
     P = torch.from_numpy(points).double()

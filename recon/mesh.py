@@ -8,7 +8,9 @@ import open3d as o3d
 import trimesh
 from scipy.spatial import cKDTree
 
-from nvs.errors import UserError
+from pc4novis.nvs.errors import UserError
+
+from .checks import check_cloud, native_message, native_output
 
 # PoissonRecon prints "Found bad data" warnings for duplicate points; they are harmless here.
 o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
@@ -17,10 +19,10 @@ METHODS = ("poisson", "screened-poisson", "ball-pivoting")
 MIN_POINTS = 10
 
 
-def _check(cloud: o3d.geometry.PointCloud) -> None:
-    n = len(cloud.points)
-    if n < MIN_POINTS:
-        raise UserError(f"the cloud has {n} points; meshing needs at least {MIN_POINTS}")
+def _check(cloud: o3d.geometry.PointCloud, allow_planar: bool = False) -> None:
+    check_cloud(np.asarray(cloud.points), min_points=MIN_POINTS, allow_planar=allow_planar)
+    if cloud.has_normals() and not np.isfinite(np.asarray(cloud.normals)).all():
+        raise UserError("the cloud has non-finite normals (NaN or infinite)")
     if not cloud.has_normals():
         cloud.estimate_normals(o3d.geometry.KDTreeSearchParamKNN(20))
         cloud.orient_normals_towards_camera_location(cloud.get_center())
@@ -63,7 +65,8 @@ def poisson(cloud: o3d.geometry.PointCloud, depth: int = 8, density_quantile: fl
     """Open3D screened Poisson, then trimming: low-density vertices (the ``density_quantile`` least
     supported), faces far from the cloud (> trim_factor x point spacing), all but the largest component."""
     _check(cloud)
-    mesh, dens = o3d.geometry.TriangleMesh.create_from_point_cloud_poisson(cloud, depth=depth, linear_fit=True)
+    with native_output():  # PoissonRecon's "Found bad data" warnings for duplicate points
+        mesh, dens = o3d.geometry.TriangleMesh.create_from_point_cloud_poisson(cloud, depth=depth, linear_fit=True)
     dens = np.asarray(dens)
     if len(dens):
         mesh.remove_vertices_by_mask(dens < np.quantile(dens, density_quantile))
@@ -83,7 +86,11 @@ def screened_poisson(cloud: o3d.geometry.PointCloud, depth: int = 8, trim_factor
     vc = np.concatenate([cols, np.ones((len(pts), 1))], 1)
     ms.add_mesh(pymeshlab.Mesh(vertex_matrix=pts, v_normals_matrix=np.asarray(cloud.normals, np.float64),
                                v_color_matrix=vc))
-    ms.generate_surface_reconstruction_screened_poisson(depth=depth, preclean=True)
+    try:
+        with native_output():
+            ms.generate_surface_reconstruction_screened_poisson(depth=depth, preclean=True)
+    except pymeshlab.PyMeshLabException as exc:
+        raise UserError(f"screened-poisson meshing failed: {native_message(exc)}")
     out = ms.current_mesh()
     m = _to_trimesh(out.vertex_matrix(), out.face_matrix(), cloud)
     m = _trim_to_cloud(m, cloud, trim_factor * point_spacing(cloud))
@@ -92,17 +99,21 @@ def screened_poisson(cloud: o3d.geometry.PointCloud, depth: int = 8, trim_factor
 
 def ball_pivoting(cloud: o3d.geometry.PointCloud, radii_factors=(1.0, 2.0, 4.0)) -> trimesh.Trimesh:
     """Open3D ball pivoting with radii = factors x the median point spacing."""
-    _check(cloud)
+    _check(cloud, allow_planar=True)
     s = point_spacing(cloud)
     radii = o3d.utility.DoubleVector([f * s for f in radii_factors])
-    mesh = o3d.geometry.TriangleMesh.create_from_point_cloud_ball_pivoting(cloud, radii)
+    with native_output():  # Open3D's own warnings, colour codes and all
+        mesh = o3d.geometry.TriangleMesh.create_from_point_cloud_ball_pivoting(cloud, radii)
     return _to_trimesh(np.asarray(mesh.vertices), np.asarray(mesh.triangles), cloud)
 
 
 def mesh_cloud(cloud: o3d.geometry.PointCloud, method: str = "poisson", **kw) -> trimesh.Trimesh:
     if method not in METHODS:
         raise UserError(f"unknown meshing method {method!r}; choose one of {', '.join(METHODS)}")
-    m = {"poisson": poisson, "screened-poisson": screened_poisson, "ball-pivoting": ball_pivoting}[method](cloud, **kw)
+    try:
+        m = {"poisson": poisson, "screened-poisson": screened_poisson, "ball-pivoting": ball_pivoting}[method](cloud, **kw)
+    except RuntimeError as exc:  # Open3D / PyMeshLab: one clean line, no colour codes
+        raise UserError(f"{method} meshing failed: {native_message(exc)}")
     if len(m.faces) == 0:
         raise UserError(f"{method} produced an empty mesh from {len(cloud.points)} points")
     return m

@@ -57,7 +57,7 @@ def visible_surface_samples(vertices: np.ndarray, faces: np.ndarray, centres: np
     """
     import open3d as o3d
 
-    from nvs.data.mesh import sample_triangles
+    from pc4novis.nvs.data.mesh import sample_triangles
 
     pts = sample_triangles(vertices, faces, n, seed)
     scene = o3d.t.geometry.RaycastingScene()

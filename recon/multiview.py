@@ -18,9 +18,10 @@ import numpy as np
 import open3d as o3d
 import torch
 
-from nvs.errors import UserError
-from nvs.geometry import intrinsics_from_fov, invert_pose, pose_from_angles
+from pc4novis.nvs.errors import UserError
+from pc4novis.nvs.geometry import intrinsics_from_fov, invert_pose, pose_from_angles
 
+from .checks import check_cloud
 from .fusion import ViewPoints, fuse
 from .reconstruct import ReconOptions, azimuth_order, reconstruct, views_to_points
 
@@ -170,6 +171,7 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
         for i in range(1, V):
             single = views_to_points(rgbs[i:i + 1], depth[i:i + 1], masks[i:i + 1], K, assumed[None], align=False,
                                      max_jump=opts.max_jump)[0]
+            check_cloud(single.points, f"the cloud of {names[i]}")  # degenerate clouds crash the registration
             pc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(single.points))
             pc.colors = o3d.utility.Vector3dVector(single.colors)
             r = register(pc, ref.cloud, voxel=max(4 * opts.voxel, 0.05))
@@ -188,6 +190,7 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
         vp = ViewPoints(np.concatenate([vp.points, extra.points[gen]]), np.concatenate([vp.colors, extra.colors[gen]]),
                         np.concatenate([vp.view, extra.view[gen] + V]), np.concatenate([vp.centres, extra.centres]))
     info["poses"] = poses.tolist()
+    check_cloud(vp.points, "the merged cloud of the views")
     return fuse(vp, voxel=opts.voxel), info
 
 

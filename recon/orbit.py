@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import torch
 import torch.nn.functional as F
 
-from nvs.geometry import (DEFAULT_FOV_DEG, coarse_view, intrinsics_from_fov, mirror_transform, pose_from_angles,
+from pc4novis.nvs.geometry import (DEFAULT_FOV_DEG, coarse_view, intrinsics_from_fov, mirror_transform, pose_from_angles,
                           reflection_matrix, relative_transform)
 
 

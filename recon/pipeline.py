@@ -9,11 +9,11 @@ import time
 import numpy as np
 import torch
 
-from nvs.errors import UserError
-from nvs.export import atomic_save_image
+from pc4novis.nvs.errors import UserError
+from pc4novis.nvs.export import atomic_save_image
 
 from .export import save_cloud, save_mesh
-from nvs.data.images import IMAGE_SUFFIXES, InputImage, load_image
+from pc4novis.nvs.data.images import IMAGE_SUFFIXES, InputImage, load_image
 from .mesh import mesh_cloud, mesh_report
 from .outputs import staged_dir
 from .preview import cloud_preview, contact_sheet, to_pil
@@ -36,6 +36,23 @@ def list_images(paths: list[str]) -> list[str]:
     if not out:
         raise UserError("no input images")
     return out
+
+
+def output_names(images: list[str]) -> list[str]:
+    """Sub-folder names for several inputs: the file stem, or stem_ext where stems clash (obj.png, obj.jpg ->
+    obj_png, obj_jpg), with -2, -3, ... where even those clash (same names in different folders)."""
+    stems = [os.path.splitext(os.path.basename(p))[0] for p in images]
+    clash = {s for s in stems if stems.count(s) > 1}
+    names, seen = [], set()
+    for p, s in zip(images, stems):
+        base = f"{s}_{os.path.splitext(p)[1].lstrip('.').lower()}" if s in clash else s
+        name, k = base, 1
+        while name in seen:
+            k += 1
+            name = f"{base}-{k}"
+        seen.add(name)
+        names.append(name)
+    return names
 
 
 def write_reconstruction(model, image: str, out_dir: str, opts: ReconOptions, *, mesh: str | None = None,
@@ -70,10 +87,11 @@ def write_input_reconstruction(model, inp: InputImage, out_dir: str, opts: Recon
                "views": int(len(r.orbit.images)), "options": {k: (list(v) if isinstance(v, tuple) else v)
                                                               for k, v in opts.__dict__.items()},
                "alignment": r.alignment, "input_azimuth": r.azimuth, "symmetry_estimate": r.symmetry_estimate,
-               "input_frame": inp.frame, "mask_source": inp.mask_source, "notes": inp.notes,
+               "input_frame": inp.frame, "mask_source": inp.mask_source,
+               "notes": inp.notes + ([r.symmetry_estimate["note"]] if (r.symmetry_estimate or {}).get("note") else []),
                "frame": "object frame of docs/camera.md (y up, input camera at "
                         f"azimuth {r.azimuth:g}, elevation {opts.elevation:g}, distance 3)"}
-    with staged_dir(out_dir) as st:
+    with staged_dir(out_dir, "recon.json") as st:
         save_cloud(r.cloud, os.path.join(st, "cloud.ply"))
         labels = [f"{'input' if i == 0 else ''} {a:.0f}/{e:.0f}".strip() for i, (a, e) in
                   enumerate(zip(r.orbit.azimuths.tolist(), r.orbit.elevations.tolist()))]
@@ -107,7 +125,7 @@ def write_novel_view(model, image: str, out: str, azimuth: float, elevation: flo
                      *, coarse: str | None = None, mask: str | None = None, matte: str = "auto") -> dict:
     """One novel view: the camera turned by ``azimuth`` degrees about the vertical axis from the input's,
     at ``elevation`` (default the input's). Writes OUT (and the coarse view if asked)."""
-    from nvs.geometry import intrinsics_from_fov, pose_from_angles, relative_transform
+    from pc4novis.nvs.geometry import intrinsics_from_fov, pose_from_angles, relative_transform
 
     el = opts.elevation if elevation is None else elevation
     if not -89 <= el <= 89:

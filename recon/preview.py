@@ -7,7 +7,7 @@ import torch
 import torch.nn.functional as F
 from PIL import Image, ImageDraw
 
-from nvs.geometry import intrinsics_from_fov, pose_from_angles, splat, transform_points
+from pc4novis.nvs.geometry import intrinsics_from_fov, pose_from_angles, splat, transform_points
 
 
 def render_cloud(points: np.ndarray, colors: np.ndarray, azimuths, elevations, size: int = 192,

@@ -15,7 +15,7 @@ import numpy as np
 import open3d as o3d
 import torch
 
-from nvs.geometry import DEFAULT_FOV_DEG, intrinsics_from_fov, invert_pose, pose_from_angles, transform_points, unproject
+from pc4novis.nvs.geometry import DEFAULT_FOV_DEG, intrinsics_from_fov, invert_pose, pose_from_angles, transform_points, unproject
 
 from .fusion import ViewPoints, align_depth, cloud_depth, fuse, input_colours, reliable_mask, tsdf_fuse
 from .orbit import Orbit, generate_orbit

@@ -25,7 +25,8 @@ import os
 
 import torch
 
-from nvs.geometry import mirror_transform, pose_from_angles, project, reflection_matrix, transform_points, unproject
+from pc4novis import shipped
+from pc4novis.nvs.geometry import mirror_transform, pose_from_angles, project, reflection_matrix, transform_points, unproject
 
 
 @torch.no_grad()
@@ -91,15 +92,15 @@ def estimate_input_azimuth(depth: torch.Tensor, mask: torch.Tensor, K: torch.Ten
 
 
 _PRIOR = {}
+DEFAULT_PRIOR = shipped("weights", "azimuth64.safetensors")
 
 
 def prior_azimuth(rgb: torch.Tensor, path: str | None = None, mask: torch.Tensor | None = None) -> float | None:
     """The image-based azimuth prior (``nvs.azimuth``) from the shipped ``weights/azimuth64.safetensors``
     (or ``path``); None when no such weights exist or the resolution differs."""
-    from nvs.azimuth import load_azimuth_net, predict_azimuth
+    from pc4novis.nvs.azimuth import load_azimuth_net, predict_azimuth
 
-    path = path or os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "weights",
-                                "azimuth64.safetensors")
+    path = path or DEFAULT_PRIOR
     if path not in _PRIOR:
         _PRIOR[path] = load_azimuth_net(path) if os.path.isfile(path) else None
     if _PRIOR[path] is None or _PRIOR[path][1].get("image_size") != rgb.shape[-1]:
@@ -124,7 +125,7 @@ def resolve_azimuth(model, rgb: torch.Tensor, mask: torch.Tensor, elevation: flo
     The image prior when its weights exist (no depth pass needed); else the plane
     search over the input's predicted cloud; 0 when symmetry is off (the plane is unused).
     """
-    from nvs.geometry import intrinsics_from_fov
+    from pc4novis.nvs.geometry import intrinsics_from_fov
 
     if not symmetry:
         return {"azimuth": 0.0, "source": "none"}
@@ -135,4 +136,8 @@ def resolve_azimuth(model, rgb: torch.Tensor, mask: torch.Tensor, elevation: flo
     S = rgb.shape[-1]
     dev = next(model.parameters()).device
     d = model.depth(img[None].to(dev))["depth"][0].cpu() * mask
-    return {**estimate_input_azimuth(d, mask, intrinsics_from_fov(fov, S, S), elevation, rgb=img), "source": "cloud"}
+    out = {**estimate_input_azimuth(d, mask, intrinsics_from_fov(fov, S, S), elevation, rgb=img), "source": "cloud"}
+    if not os.path.isfile(DEFAULT_PRIOR):
+        out["note"] = (f"the symmetry-plane prior's weights are missing ({DEFAULT_PRIOR}): the plane was searched "
+                       "in the predicted cloud instead (slower, less reliable); reinstall pc4novis")
+    return out

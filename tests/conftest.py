@@ -14,8 +14,8 @@ torch.set_num_threads(2)
 
 def render_pair(mesh, azimuths, elevations, size=256, samples=1):
     """Render views of a canonical mesh; returns torch tensors and the raw dict."""
-    from nvs.data.render import Renderer
-    from nvs.geometry import intrinsics_from_fov, pose_from_angles
+    from pc4novis.nvs.data.render import Renderer
+    from pc4novis.nvs.geometry import intrinsics_from_fov, pose_from_angles
 
     K = intrinsics_from_fov(40.0, size, size, dtype=torch.float64)
     T = pose_from_angles(torch.tensor(azimuths, dtype=torch.float64), torch.tensor(elevations, dtype=torch.float64))
@@ -34,14 +34,14 @@ def render_pair(mesh, azimuths, elevations, size=256, samples=1):
 
 @pytest.fixture(scope="session")
 def chair_mesh():
-    from nvs.data.mesh import canonicalize, load_mesh
+    from pc4novis.nvs.data.mesh import canonicalize, load_mesh
 
     return canonicalize(load_mesh(CHAIR))
 
 
 @pytest.fixture(scope="session")
 def car_mesh():
-    from nvs.data.mesh import canonicalize, load_mesh
+    from pc4novis.nvs.data.mesh import canonicalize, load_mesh
 
     return canonicalize(load_mesh(CAR))
 
@@ -53,7 +53,7 @@ TINY_MODEL = {"image_size": 32, "depth_channels": [8, 8, 16, 16], "completion_ch
 @pytest.fixture(scope="session")
 def tiny_renders(tmp_path_factory):
     """32 px renders of the two bundled meshes, 6 azimuths x 2 elevations."""
-    from nvs.data.batch import RenderSettings, render_mesh_dir
+    from pc4novis.nvs.data.batch import RenderSettings, render_mesh_dir
 
     out = tmp_path_factory.mktemp("tiny_renders")
     render_mesh_dir(EXAMPLES, str(out), RenderSettings(size=32, azimuths=tuple(range(0, 360, 60)), elevations=(0.0, 20.0)),
@@ -62,7 +62,7 @@ def tiny_renders(tmp_path_factory):
 
 
 def tiny_config(root, out_dir, steps=4, **train):
-    from nvs.config import config_from_dict
+    from pc4novis.nvs.config import config_from_dict
 
     return config_from_dict({"data": {"root": root}, "model": dict(TINY_MODEL),
                              "train": {"out_dir": str(out_dir), "steps": steps, "batch_size": 2, "log_every": 1,
@@ -74,9 +74,9 @@ def tiny_weights(tmp_path_factory):
     """A randomly initialised tiny model saved as shipped weights (the pipeline must run with any weights).
 
     Its depth head gives a flat depth map through the object's centre, so a random model still yields reliable points."""
-    from nvs.config import model_config_from_dict
-    from nvs.models import NVSModel
-    from nvs.weights import save_weights
+    from pc4novis.nvs.config import model_config_from_dict
+    from pc4novis.nvs.models import NVSModel
+    from pc4novis.nvs.weights import save_weights
 
     torch.manual_seed(0)
     cfg = model_config_from_dict({**TINY_MODEL, "image_size": 32})
@@ -98,3 +98,27 @@ def input_png(tmp_path_factory, chair_mesh):
     p = tmp_path_factory.mktemp("img") / "chair.png"
     Image.fromarray(np.round(rgba * 255).astype(np.uint8)).save(p)
     return str(p)
+
+
+def flip_winding(mesh, share=0.3, seed=0):
+    """(reference, flipped): the mesh with ``share`` of its faces' winding reversed, as exported game and CAD
+    meshes often are, both with trimesh's area-weighted vertex normals of their own faces (what a file without
+    normals gets), so the flipped one's normals are averaged over faces of mixed winding."""
+    from dataclasses import replace
+
+    import trimesh
+
+    sel = np.random.default_rng(seed).random(len(mesh.faces)) < share
+    faces = mesh.faces.copy()
+    faces[sel] = faces[sel][:, [0, 2, 1]]
+
+    def swap(a):
+        return None if a is None else np.where(sel[:, None, None], a[:, [0, 2, 1]], a)
+
+    def normals(f):
+        return trimesh.Trimesh(mesh.vertices, f, process=False).vertex_normals[f].astype(np.float32)
+
+    ref = replace(mesh, corner_normal=normals(mesh.faces))
+    flipped = replace(mesh, faces=faces, corner_uv=swap(mesh.corner_uv), corner_color=swap(mesh.corner_color),
+                      corner_normal=normals(faces))
+    return ref, flipped

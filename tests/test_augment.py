@@ -3,8 +3,8 @@
 import torch
 
 from conftest import render_pair
-from nvs.data.augment import augment_batch, hue_rotate, mirror_pair
-from nvs.geometry import coarse_view, mirror_transform, reflection_matrix, relative_transform
+from pc4novis.nvs.data.augment import augment_batch, hue_rotate, mirror_pair
+from pc4novis.nvs.geometry import coarse_view, mirror_transform, reflection_matrix, relative_transform
 
 
 def _batch(r, s, t):

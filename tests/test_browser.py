@@ -47,7 +47,7 @@ def browser():
 
 def _cli_reconstruct(out):
     t = time.perf_counter()
-    r = subprocess.run([sys.executable, "-m", "apps.cli", "reconstruct", EXAMPLE, "-o", str(out), *RECON_ARGS],
+    r = subprocess.run([sys.executable, "-m", "pc4novis.apps.cli", "reconstruct", EXAMPLE, "-o", str(out), *RECON_ARGS],
                        cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr
     return time.perf_counter() - t
@@ -73,7 +73,7 @@ def app_url(tmp_path_factory):
     port = _free_port()
     work = tmp_path_factory.mktemp("app")
     log = open(work / "server.log", "w")
-    proc = subprocess.Popen([sys.executable, "-m", "apps.cli", "app", "--port", str(port), "--workdir", str(work / "runs"),
+    proc = subprocess.Popen([sys.executable, "-m", "pc4novis.apps.cli", "app", "--port", str(port), "--workdir", str(work / "runs"),
                              "--threads", "2", "--max-upload-mb", "5"], cwd=ROOT, stdout=log, stderr=subprocess.STDOUT)
     url = f"http://127.0.0.1:{port}/"
     try:

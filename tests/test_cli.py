@@ -10,7 +10,7 @@ from conftest import EXAMPLES, ROOT
 
 
 def run(*args, **kw):
-    return subprocess.run([sys.executable, "-m", "apps.cli", *args], capture_output=True, text=True, cwd=ROOT,
+    return subprocess.run([sys.executable, "-m", "pc4novis.apps.cli", *args], capture_output=True, text=True, cwd=ROOT,
                           timeout=300, **kw)
 
 

@@ -4,11 +4,11 @@ import pytest
 import torch
 
 from conftest import EXAMPLES
-from nvs.data.batch import RenderSettings, render_mesh_dir
-from nvs.data.dataset import PairDataset, split_objects, view_pairs
-from nvs.data.render import view_grid
-from nvs.errors import UserError
-from nvs.geometry import backward_warp
+from pc4novis.nvs.data.batch import RenderSettings, render_mesh_dir
+from pc4novis.nvs.data.dataset import PairDataset, split_objects, view_pairs
+from pc4novis.nvs.data.render import view_grid
+from pc4novis.nvs.errors import UserError
+from pc4novis.nvs.geometry import backward_warp
 
 
 def test_split_is_seeded_disjoint_and_80_20():
@@ -77,7 +77,7 @@ def test_pair_dataset_errors(tmp_path):
 
 
 def test_stratified_split_holds_out_each_class_as_its_own_split():
-    from nvs.data.dataset import split_objects, stratified_split
+    from pc4novis.nvs.data.dataset import split_objects, stratified_split
 
     classes = {**{f"chair{i}": "chairs" for i in range(20)}, **{f"car{i}": "cars" for i in range(6)}, "lamp": "other"}
     s = stratified_split(classes, 0.2, seed=3)

@@ -7,7 +7,7 @@ import pytest
 import torch
 from PIL import Image
 
-from nvs.data.layout import RenderFolder
+from pc4novis.nvs.data.layout import RenderFolder
 
 
 def _write_turntable(folder: RenderFolder, out: str, bg=(0.55, 0.6, 0.7), tint=(1.1, 0.95, 0.8), gamma=0.8):
@@ -26,9 +26,9 @@ def _write_turntable(folder: RenderFolder, out: str, bg=(0.55, 0.6, 0.7), tint=(
 
 
 def test_finetune_depth_lowers_held_out_photometric_error(tiny_renders, tiny_weights, tmp_path):
-    from apps.cli import main
-    from nvs.finetune import FinetuneOptions, load_turntables, photometric_eval
-    from nvs.weights import load_model
+    from pc4novis.apps.cli import main
+    from pc4novis.nvs.finetune import FinetuneOptions, load_turntables, photometric_eval
+    from pc4novis.nvs.weights import load_model
 
     ids = sorted(d for d in os.listdir(tiny_renders) if os.path.isdir(os.path.join(tiny_renders, d)))
     train_dir, held_dir = str(tmp_path / "photos"), str(tmp_path / "held")
@@ -54,9 +54,9 @@ def test_finetune_depth_lowers_held_out_photometric_error(tiny_renders, tiny_wei
 
 
 def test_finetune_resumes_exactly_after_a_kill(tiny_renders, tiny_weights, tmp_path, monkeypatch):
-    import nvs.finetune as FT
-    from nvs.errors import UserError
-    from nvs.weights import load_model
+    import pc4novis.nvs.finetune as FT
+    from pc4novis.nvs.errors import UserError
+    from pc4novis.nvs.weights import load_model
 
     ids = sorted(d for d in os.listdir(tiny_renders) if os.path.isdir(os.path.join(tiny_renders, d)))
     photos = str(tmp_path / "photos")

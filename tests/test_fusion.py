@@ -5,8 +5,8 @@ import pytest
 import torch
 
 from conftest import render_pair
-from recon.fusion import backproject_views, fuse, reliable_mask
-from recon.metrics import chamfer_fscore, visible_surface_samples
+from pc4novis.recon.fusion import backproject_views, fuse, reliable_mask
+from pc4novis.recon.metrics import chamfer_fscore, visible_surface_samples
 
 
 def test_metrics_reference_values():
@@ -33,7 +33,7 @@ def test_fused_ground_truth_views_reproduce_the_car(car_mesh):
     az = [a for a in range(0, 360, 30) for _ in range(3)]
     v = render_pair(car_mesh, az, [0.0, 15.0, 30.0] * 12, size=96)
     # ground truth: the surface some camera of the paper's elevation band sees (not the car's interior)
-    from nvs.geometry import camera_center_from_angles
+    from pc4novis.nvs.geometry import camera_center_from_angles
 
     cams = camera_center_from_angles(torch.tensor([a for a in range(0, 360, 15) for _ in range(3)], dtype=torch.float64),
                                      torch.tensor([0.0, 15.0, 30.0] * 24, dtype=torch.float64)).numpy()

@@ -5,7 +5,7 @@ import math
 import pytest
 import torch
 
-from nvs.geometry import (
+from pc4novis.nvs.geometry import (
     backward_warp,
     camera_center,
     camera_center_from_angles,
@@ -95,7 +95,7 @@ def test_normals_of_a_plane():
     K = intrinsics_from_fov(40.0, 32)
     # plane through (0, 0, 3) with normal n: depth of each pixel ray
     n = torch.nn.functional.normalize(torch.tensor([0.3, -0.2, -1.0]), dim=0)
-    from nvs.geometry import pixel_grid
+    from pc4novis.nvs.geometry import pixel_grid
 
     rays = pixel_grid(32, 32) @ torch.linalg.inv(K).T
     depth = (3.0 * n[2]) / (rays @ n)

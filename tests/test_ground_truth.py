@@ -12,8 +12,8 @@ import pytest
 import torch
 
 from conftest import render_pair
-from nvs.data.mesh import MeshData
-from nvs.geometry import (
+from pc4novis.nvs.data.mesh import MeshData
+from pc4novis.nvs.geometry import (
     DEFAULT_DISTANCE,
     backward_warp,
     camera_center,
@@ -50,6 +50,19 @@ def test_forward_warp_reproduces_target_render(which, chair_mesh, car_mesh):
     assert frac >= 0.90
 
 
+def test_forward_warp_reproduces_renders_of_a_mesh_with_flipped_faces(chair_mesh):
+    """The same bar on the chair with 30 % of its faces' winding reversed (normals from mixed-winding faces)."""
+    from conftest import flip_winding
+
+    _, flipped = flip_winding(chair_mesh)
+    v = render_pair(flipped, [AZ, AZ + 40], [EL, EL])
+    _, agree, ok = forward_match(v)
+    assert agree.sum() > 3000
+    frac = ok[agree].float().mean().item()
+    print(f"flipped chair: forward-warp colour match {frac:.3f} on {int(agree.sum())} px")
+    assert frac >= 0.90
+
+
 @pytest.mark.parametrize("which", ["chair", "car"])
 def test_backward_warp_reproduces_source_render(which, chair_mesh, car_mesh):
     v = render_pair(chair_mesh if which == "chair" else car_mesh, [AZ, AZ + 40], [EL, EL])
@@ -83,7 +96,7 @@ def test_depth_is_z_depth_on_the_mesh(car_mesh):
 
     v = render_pair(car_mesh, [AZ], [EL], size=96)
     P = unproject(v["depth"], v["K"])[0][v["mask"][0, 0] > 0]
-    from nvs.geometry import invert_pose
+    from pc4novis.nvs.geometry import invert_pose
 
     Pw = transform_points(invert_pose(v["T"][:1]), P[None])[0]
     scene = o3d.t.geometry.RaycastingScene()
@@ -96,7 +109,7 @@ def test_depth_is_z_depth_on_the_mesh(car_mesh):
 @pytest.mark.parametrize("which", ["chair", "car"])
 def test_occlusion_removal(which, chair_mesh, car_mesh):
     """Counted over six source azimuths (a few hundred back-facing pixels each) at a -> a + 40."""
-    from nvs.geometry import invert_pose
+    from pc4novis.nvs.geometry import invert_pose
 
     back_n = removed_n = seen_n = kept_n = 0
     for a in range(0, 360, 60):

@@ -5,10 +5,10 @@ import pytest
 import torch
 
 from conftest import TINY_MODEL, render_pair, tiny_config
-from nvs import losses as L
-from nvs.config import model_config_from_dict
-from nvs.geometry import coarse_view, coarse_view_multi, relative_transform
-from nvs.models import CompletionNet, DepthNet, Discriminator, NVSModel
+from pc4novis.nvs import losses as L
+from pc4novis.nvs.config import model_config_from_dict
+from pc4novis.nvs.geometry import coarse_view, coarse_view_multi, relative_transform
+from pc4novis.nvs.models import CompletionNet, DepthNet, Discriminator, NVSModel
 
 
 def test_ssim_matches_skimage():
@@ -42,7 +42,7 @@ def test_network_shapes():
 
 
 def _batch(tiny_renders, n=2):
-    from nvs.data.dataset import PairDataset
+    from pc4novis.nvs.data.dataset import PairDataset
 
     ds = PairDataset(tiny_renders, mode="same-elevation")
     items = [ds[i] for i in range(n)]
@@ -50,7 +50,7 @@ def _batch(tiny_renders, n=2):
 
 
 def test_every_loss_is_finite_and_reaches_its_parameters(tiny_renders, tmp_path):
-    from nvs.train import Trainer
+    from pc4novis.nvs.train import Trainer
 
     t = Trainer(tiny_config(tiny_renders, tmp_path / "run"), log=lambda m: None)
     b = _batch(tiny_renders)
@@ -104,7 +104,7 @@ def _toy_plane():
     """A fronto-parallel textured plane through the origin (depth 3 from azimuth 0)."""
     from scipy.ndimage import gaussian_filter
 
-    from nvs.data.mesh import Material, MeshData
+    from pc4novis.nvs.data.mesh import Material, MeshData
 
     rng = np.random.default_rng(0)
     tex = gaussian_filter(rng.random((64, 64, 3)), (1.5, 1.5, 0)).astype(np.float32)
@@ -116,7 +116,7 @@ def _toy_plane():
 
 
 def test_depth_learns_from_the_photometric_loss_alone():
-    from nvs.geometry import backward_warp
+    from pc4novis.nvs.geometry import backward_warp
 
     torch.manual_seed(0)
     azs = [0.0, 8.0, -8.0, 16.0, -16.0]

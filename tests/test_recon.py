@@ -10,8 +10,8 @@ import pytest
 import torch
 
 from conftest import ROOT, render_pair
-from recon.fusion import align_depth, backproject_views, cloud_depth, fuse, input_colours
-from recon.reconstruct import ReconOptions, azimuth_order, reconstruct, views_to_points
+from pc4novis.recon.fusion import align_depth, backproject_views, cloud_depth, fuse, input_colours
+from pc4novis.recon.reconstruct import ReconOptions, azimuth_order, reconstruct, views_to_points
 
 
 @pytest.fixture(scope="module")
@@ -65,7 +65,7 @@ def test_cloud_depth_and_input_colours(chair_views):
 
 
 def test_poisson_mesh_of_the_fused_chair_has_no_balloon(chair_mesh):
-    from recon.mesh import mesh_cloud, mesh_report
+    from pc4novis.recon.mesh import mesh_cloud, mesh_report
 
     az = [a for a in range(0, 360, 30) for _ in range(2)]
     v = render_pair(chair_mesh, az, [10.0, 30.0] * 12, size=64)
@@ -83,7 +83,7 @@ def test_poisson_mesh_of_the_fused_chair_has_no_balloon(chair_mesh):
 def test_register_recovers_a_known_rotation(car_mesh):
     import open3d as o3d
 
-    from recon.multiview import register
+    from pc4novis.recon.multiview import register
 
     az = [float(a) for a in range(0, 360, 30)]
     v = render_pair(car_mesh, az, [15.0] * len(az), size=64)
@@ -103,7 +103,7 @@ def test_register_recovers_a_known_rotation(car_mesh):
 
 
 def test_reconstruct_runs_with_any_weights(tiny_weights, chair_views):
-    from nvs.weights import load_model
+    from pc4novis.nvs.weights import load_model
 
     model, _ = load_model(tiny_weights)
     v, _ = chair_views
@@ -119,7 +119,7 @@ def test_reconstruct_runs_with_any_weights(tiny_weights, chair_views):
 
 
 def _cli(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "apps.cli", *args], cwd=cwd or ROOT, capture_output=True, text=True,
+    return subprocess.run([sys.executable, "-m", "pc4novis.apps.cli", *args], cwd=cwd or ROOT, capture_output=True, text=True,
                           timeout=300)
 
 
@@ -157,7 +157,7 @@ def test_cli_reconstruct_shards_over_ranks(tiny_weights, input_png, tmp_path):
     for i in range(3):
         shutil.copy(input_png, d / f"img{i}.png")
     env = {**os.environ, "RANK": "1", "WORLD_SIZE": "2"}
-    r = subprocess.run([sys.executable, "-m", "apps.cli", "reconstruct", str(d), "-o", str(tmp_path / "o"), "--weights",
+    r = subprocess.run([sys.executable, "-m", "pc4novis.apps.cli", "reconstruct", str(d), "-o", str(tmp_path / "o"), "--weights",
                         tiny_weights, "--views", "4", "--quiet"], cwd=ROOT, capture_output=True, text=True, env=env,
                        timeout=300)
     assert r.returncode == 0, r.stderr
@@ -204,9 +204,9 @@ def test_cli_bad_input_one_line_no_partial_files(case, tiny_weights, input_png, 
 
 
 def test_read_poses_formats(tmp_path):
-    from nvs.errors import UserError
-    from nvs.geometry import pose_from_angles
-    from recon.multiview import read_poses
+    from pc4novis.nvs.errors import UserError
+    from pc4novis.nvs.geometry import pose_from_angles
+    from pc4novis.recon.multiview import read_poses
 
     p = tmp_path / "p.json"
     T = pose_from_angles(torch.tensor([30.0]), torch.tensor([20.0]))[0]
@@ -220,8 +220,8 @@ def test_read_poses_formats(tmp_path):
 
 
 def test_evaluate_recon_rows(tiny_renders, tiny_weights):
-    from nvs.weights import load_model
-    from recon.evaluate import evaluate_recon, format_recon_table
+    from pc4novis.nvs.weights import load_model
+    from pc4novis.recon.evaluate import evaluate_recon, format_recon_table
 
     model, _ = load_model(tiny_weights)
     res = evaluate_recon(model, tiny_renders, inputs=(1, 2), objects="all", azimuths=(60.0,), elevation=0.0,
@@ -234,10 +234,10 @@ def test_evaluate_recon_rows(tiny_renders, tiny_weights):
 
 
 def test_fuse_with_poses_and_refused_registration(tiny_weights, input_png, tmp_path):
-    from nvs.errors import UserError
-    from nvs.weights import load_model
-    from nvs.data.images import load_image
-    from recon.multiview import fuse_images
+    from pc4novis.nvs.errors import UserError
+    from pc4novis.nvs.weights import load_model
+    from pc4novis.nvs.data.images import load_image
+    from pc4novis.recon.multiview import fuse_images
 
     (tmp_path / "p.json").write_text(json.dumps([{"azimuth": 40, "elevation": 10}, {"azimuth": 100, "elevation": 10}]))
     r = _cli("fuse", input_png, input_png, "-o", str(tmp_path / "f"), "--poses", str(tmp_path / "p.json"),
@@ -252,7 +252,7 @@ def test_fuse_with_poses_and_refused_registration(tiny_weights, input_png, tmp_p
 
 
 def test_symmetry_plane_from_ground_truth_depth(chair_mesh):
-    from recon.symmetry import estimate_input_azimuth, plane_error
+    from pc4novis.recon.symmetry import estimate_input_azimuth, plane_error
 
     az = [30.0, 50.0, 140.0, 220.0, 320.0]
     v = render_pair(chair_mesh, az, [10.0] * len(az), size=64)
@@ -275,7 +275,7 @@ def test_reconstruct_creates_missing_parent_folders(tiny_weights, input_png, tmp
 def test_azimuth_prior_reference_values_and_round_trip(tiny_renders, tmp_path):
     import math
 
-    from nvs.azimuth import AzimuthNet, load_azimuth_net, logits_to_azimuth, predict_azimuth, train_azimuth
+    from pc4novis.nvs.azimuth import AzimuthNet, load_azimuth_net, logits_to_azimuth, predict_azimuth, train_azimuth
 
     # one-hot bins decode to their centres; 170 and 10 degrees average to 0 (planes wrap at 180)
     big = torch.full((3, 9), -1e4)
@@ -296,8 +296,8 @@ def test_azimuth_prior_reference_values_and_round_trip(tiny_renders, tmp_path):
 
 
 def test_azimuth_prior_photo_augmentation_and_cutouts(tiny_renders, tmp_path):
-    from nvs.azimuth import photo_augment, train_azimuth
-    from nvs.matte import render_cutouts
+    from pc4novis.nvs.azimuth import photo_augment, train_azimuth
+    from pc4novis.nvs.matte import render_cutouts
 
     from conftest import EXAMPLES
 

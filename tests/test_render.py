@@ -9,12 +9,13 @@ import time
 
 import numpy as np
 import pytest
+import torch
 
 from conftest import EXAMPLES, render_pair
-from nvs.data.batch import RenderSettings, find_meshes, render_mesh_dir
-from nvs.data.layout import RenderFolder, list_render_folders
-from nvs.data.mesh import canonicalize, detect_symmetry_yaw, load_mesh, yaw_matrix
-from nvs.errors import UserError
+from pc4novis.nvs.data.batch import RenderSettings, find_meshes, render_mesh_dir
+from pc4novis.nvs.data.layout import RenderFolder, list_render_folders
+from pc4novis.nvs.data.mesh import canonicalize, detect_symmetry_yaw, load_mesh, yaw_matrix
+from pc4novis.nvs.errors import UserError
 
 SMALL = RenderSettings(size=32, azimuths=(0.0, 120.0, 240.0), elevations=(0.0, 20.0))
 
@@ -120,7 +121,7 @@ def test_killed_render_leaves_no_half_written_object(tmp_path):
     for i in range(12):
         trimesh.creation.icosphere(3).export(src / f"s{i:02d}.ply")
     out = tmp_path / "out"
-    cmd = [sys.executable, "-m", "apps.cli", "render", str(src), str(out), "--size", "96", "--quiet"]
+    cmd = [sys.executable, "-m", "pc4novis.apps.cli", "render", str(src), str(out), "--size", "96", "--quiet"]
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.time() + 120
     while time.time() < deadline and not (out.exists() and len(list_render_folders(str(out))) >= 2):
@@ -178,3 +179,18 @@ def test_outputs_get_normal_permissions(tmp_path):
     assert (os.stat(folder).st_mode & 0o777) == (0o777 & ~um)
     assert (os.stat(folder / "cameras.json").st_mode & 0o777) == (0o666 & ~um)
     assert (os.stat(tmp_path / "renders.json").st_mode & 0o777) == (0o666 & ~um)
+
+
+@pytest.mark.parametrize("which", ["chair", "car"])
+def test_flipped_face_winding_is_lit_like_its_neighbours(which, chair_mesh, car_mesh):
+    """Two-sided shading that ignores face winding: 30 % of the faces reversed render like the consistent mesh
+    (before: 6-7 % of the object's pixels off by more than 0.05, black facets)."""
+    from conftest import flip_winding, render_pair
+
+    ref, flipped = flip_winding(chair_mesh if which == "chair" else car_mesh)
+    a, b = render_pair(ref, [30, 150], [10, 10], size=128), render_pair(flipped, [30, 150], [10, 10], size=128)
+    assert torch.equal(a["mask"], b["mask"]) and (a["depth"] - b["depth"]).abs().max() <= 2e-4  # 1e-4 steps
+    hit = a["mask"][:, 0] > 0
+    d = (a["rgb"] - b["rgb"]).abs().amax(1)[hit]
+    print(f"{which}: mean colour difference {d.mean():.4f}, share > 0.05 {(d > 0.05).float().mean():.4f}")
+    assert d.mean() <= 0.007 and (d > 0.05).float().mean() <= 0.03

@@ -8,8 +8,8 @@ import zipfile
 import pytest
 import trimesh
 
-from nvs.data.sweethome3d import catalog_entries, classify, import_catalogs, licence_id, parse_properties
-from nvs.errors import UserError
+from pc4novis.nvs.data.sweethome3d import catalog_entries, classify, import_catalogs, licence_id, parse_properties
+from pc4novis.nvs.errors import UserError
 
 PROPS = r"""# Sweet Home 3D catalogue
 id#1=Test#chair
@@ -109,8 +109,8 @@ def test_import_from_a_deb(tmp_path, category, expect):
 
 
 def test_imported_folder_renders_with_its_rotation(tmp_path):
-    from nvs.data.batch import RenderSettings, render_mesh_dir
-    from nvs.data.layout import RenderFolder
+    from pc4novis.nvs.data.batch import RenderSettings, render_mesh_dir
+    from pc4novis.nvs.data.layout import RenderFolder
 
     deb = tmp_path / "p.deb"
     make_deb(deb)

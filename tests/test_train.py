@@ -13,7 +13,7 @@ import torch
 import yaml
 
 from conftest import ROOT, TINY_MODEL, tiny_config
-from nvs.train import CHECKPOINT, Trainer, params_digest
+from pc4novis.nvs.train import CHECKPOINT, Trainer, params_digest
 
 
 def _yaml(path, root, out, steps, **train):
@@ -25,7 +25,7 @@ def _yaml(path, root, out, steps, **train):
 
 
 def cli(*args, **kw):
-    return subprocess.run([sys.executable, "-m", "apps.cli", *args], capture_output=True, text=True, cwd=ROOT,
+    return subprocess.run([sys.executable, "-m", "pc4novis.apps.cli", *args], capture_output=True, text=True, cwd=ROOT,
                           timeout=600, **kw)
 
 
@@ -49,7 +49,7 @@ def test_kill_then_resume(tiny_renders, tmp_path):
     r = cli("train", "--config", ref, "--quiet")
     assert r.returncode == 0, r.stderr
     cfg = _yaml(tmp_path / "k.yaml", tiny_renders, tmp_path / "k", 12)
-    proc = subprocess.Popen([sys.executable, "-m", "apps.cli", "train", "--config", cfg, "--quiet"], cwd=ROOT,
+    proc = subprocess.Popen([sys.executable, "-m", "pc4novis.apps.cli", "train", "--config", cfg, "--quiet"], cwd=ROOT,
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     log = tmp_path / "k" / "log.csv"
     deadline = time.time() + 300
@@ -82,7 +82,7 @@ def _checkpoint_step(path) -> int:
 def test_ddp_two_cpu_processes_agree(tiny_renders, tmp_path):
     cfg = _yaml(tmp_path / "ddp.yaml", tiny_renders, tmp_path / "ddp", 3, device="cpu")
     r = subprocess.run([sys.executable, "-m", "torch.distributed.run", "--standalone", "--nproc_per_node", "2",
-                        "-m", "apps.cli", "train", "--config", cfg, "--quiet"], capture_output=True, text=True,
+                        "-m", "pc4novis.apps.cli", "train", "--config", cfg, "--quiet"], capture_output=True, text=True,
                        cwd=ROOT, timeout=600)
     assert r.returncode == 0, r.stderr[-3000:]
     h0 = (tmp_path / "ddp" / "rank0.sha256").read_text()
@@ -182,7 +182,7 @@ def test_vgg_weights_from_a_local_file(tiny_renders, tmp_path):
     """The VGG half of eq. 8 loads a local safetensors file; a wrong file is one error line."""
     from safetensors.torch import save_file
 
-    from nvs.train import VGGFeatures
+    from pc4novis.nvs.train import VGGFeatures
 
     cin, state, i = 3, {}, 0
     for c in VGGFeatures.CFG:
@@ -197,7 +197,7 @@ def test_vgg_weights_from_a_local_file(tiny_renders, tmp_path):
     cfg.loss.vgg_weights = str(tmp_path / "vgg.safetensors")
     t = Trainer(cfg, log=lambda m: None)
     assert t.vgg is not None
-    _, _, stats = t.losses(next(iter(torch.utils.data.DataLoader(t.data, batch_size=2, collate_fn=__import__("nvs.train").train._collate))))
+    _, _, stats = t.losses(next(iter(torch.utils.data.DataLoader(t.data, batch_size=2, collate_fn=__import__("pc4novis.nvs.train").nvs.train._collate))))
     assert stats["perc"] > 0
     save_file({"x": torch.zeros(2)}, str(tmp_path / "bad.safetensors"))
     y = _yaml(tmp_path / "c.yaml", tiny_renders, tmp_path / "o", 1)

@@ -9,7 +9,7 @@ from viewer_data import embedded
 
 
 def test_viewer_page_embeds_the_cloud_and_mesh_exactly(tmp_path):
-    from recon.viewer import write_viewer
+    from pc4novis.recon.viewer import write_viewer
 
     rng = np.random.default_rng(0)
     pts = rng.normal(size=(500, 3))
@@ -30,7 +30,7 @@ def test_viewer_page_embeds_the_cloud_and_mesh_exactly(tmp_path):
 
 
 def test_viewer_subsamples_huge_clouds_but_says_so(tmp_path, monkeypatch):
-    import recon.viewer as v
+    import pc4novis.recon.viewer as v
 
     monkeypatch.setattr(v, "MAX_VIEWER_POINTS", 100)
     pts = np.arange(3000, dtype=float).reshape(1000, 3)
@@ -44,6 +44,6 @@ def test_viewer_subsamples_huge_clouds_but_says_so(tmp_path, monkeypatch):
 def test_viewer_bundle_is_the_vendored_three_build():
     from importlib import resources
 
-    assets = resources.files("recon.viewer") / "assets"
+    assets = resources.files("pc4novis.recon.viewer") / "assets"
     head = (assets / "viewer.bundle.js").read_text()[:200]
     assert "three.js" in head and "MIT" in (assets / "THREE_LICENSE").read_text()

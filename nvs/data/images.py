@@ -28,6 +28,8 @@ import numpy as np
 import torch
 from PIL import Image, ImageOps, ImageSequence, UnidentifiedImageError
 
+from pc4novis import shipped
+
 from ..errors import UserError
 
 IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".webp", ".tif", ".tiff", ".bmp", ".gif")
@@ -114,8 +116,7 @@ def read_rgba(path: str, notes: list | None = None) -> np.ndarray:
 
 
 MATTE_METHODS = ("auto", "net", "colour")
-DEFAULT_MATTE = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
-                             "weights", "matte.safetensors")
+DEFAULT_MATTE = shipped("weights", "matte.safetensors")
 _MATTE_NETS: dict = {}
 
 
@@ -354,6 +355,9 @@ def load_image(path: str, size: int, mask_path: str | None = None, fill: float |
     rgba = read_rgba(path, notes)
     H, W = rgba.shape[:2]
     mask, source = foreground(rgba, mask_path, matte)
+    if source == "auto-colour" and matte == "auto":
+        notes.append(f"the matting net's weights are missing ({matte_weights_path()}): the mask comes from the "
+                     "image border's colours only (less reliable); reinstall pc4novis or set $PC4NOVIS_MATTE")
     if mask.sum() < 16:
         raise UserError(f"no foreground object found in {path} (the image is empty or all background)")
     if source.startswith("auto") and borders_touched(mask) >= 2:

@@ -25,6 +25,7 @@ _LIGHTS = (
     (np.array([0.0, 0.5, -0.866]), 0.25),
 )
 _AMBIENT = 0.4
+_MIN_CORNER_COS = 0.5  # a corner normal more than ~73 degrees off its face normal is not trusted
 
 PAPER_AZIMUTHS = tuple(range(0, 360, 20))
 PAPER_ELEVATIONS = (0, 10, 20)
@@ -163,10 +164,16 @@ class Renderer:
             else:
                 albedo[sel] = mat.color
         if m.corner_normal is not None:
-            # Smooth shading: interpolated corner normals, on the viewer's side of the face.
-            sn = (m.corner_normal[face] * w[:, :, None]).sum(1)
+            # Smooth shading, two-sided and blind to face winding: each corner normal is put on the side
+            # of the viewer-facing face normal first (a flipped face's corners would otherwise point away
+            # and cancel in the interpolation), corners far from the face normal (normals averaged over
+            # faces of mixed winding) fall back to it, and the result faces the viewer.
+            cn = m.corner_normal[face]
+            d = np.einsum("mkc,mc->mk", cn, normal)
+            cn = np.where((d < 0)[..., None], -cn, cn)
+            cn = np.where((np.abs(d) < _MIN_CORNER_COS)[..., None], normal[:, None], cn)
+            sn = (cn * w[:, :, None]).sum(1)
             sn /= np.maximum(np.linalg.norm(sn, axis=1, keepdims=True), 1e-12)
-            sn[(sn * normal).sum(1) < 0] *= -1.0
             normal = sn
         light = np.full(len(face), _AMBIENT)
         for direction, strength in _LIGHTS:

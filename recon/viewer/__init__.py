@@ -16,7 +16,7 @@ from importlib import resources
 
 import numpy as np
 
-from nvs.export import atomic_path
+from pc4novis.nvs.export import atomic_path
 
 MAX_VIEWER_POINTS = 400_000  # more points are subsampled (seeded) for the page; the PLY keeps them all
 MAX_VIEWER_FACES = 1_000_000
