@@ -39,6 +39,12 @@ class LossConfig:
     perceptual: bool = True  # "PL"
     ssim: bool = True  # "SL": the [1 - SSIM] term of eq. 7
     vgg_weights: str = ""  # local VGG16 weights for the VGG half of eq. 8 (none can be downloaded)
+    # Depth labels: "none" = the paper's self-supervised depth only (eq. 11, weight w_depth); "true-depth" adds
+    # a loss on the renders' true depth (L1 on inverse depth + multi-scale gradient matching on log depth).
+    # Both can be combined: w_depth > 0 keeps the photometric term.
+    depth_supervision: str = "none"
+    w_true_depth: float = 10.0
+    w_depth_grad: float = 0.5  # the gradient term's weight inside the true-depth loss
 
 
 @dataclass
@@ -119,8 +125,15 @@ def _fill(obj, values: dict, prefix: str):
     return obj
 
 
+DEPTH_SUPERVISION = ("none", "true-depth")
+
+
 def config_from_dict(d: dict) -> Config:
-    return _fill(Config(), d or {}, "")
+    cfg = _fill(Config(), d or {}, "")
+    if cfg.loss.depth_supervision not in DEPTH_SUPERVISION:
+        raise UserError(f"config key loss.depth_supervision: expected one of {', '.join(DEPTH_SUPERVISION)}, "
+                        f"got {cfg.loss.depth_supervision!r}")
+    return cfg
 
 
 def load_config(path: str) -> Config:

@@ -17,6 +17,8 @@ before splatting; the completion network is conditioned on the first source.
 
 from __future__ import annotations
 
+import os
+
 import numpy as np
 import torch
 from PIL import Image
@@ -177,3 +179,47 @@ def format_table(rows: list[dict]) -> str:
         lines.append(f"{r['protocol']:16s} {r['inputs']:3d} {r['pairs']:6d} | {r['input_l1']:8.4f} {r['input_ssim']:6.4f} | "
                      f"{r['coarse_l1']:9.4f} {r['coarse_ssim']:6.4f} | {r['l1']:8.4f} {r['ssim']:6.4f}")
     return "\n".join(lines)
+
+
+def depth_metrics(pred: torch.Tensor, true: torch.Tensor, mask: torch.Tensor) -> dict:
+    """Metric depth errors over object pixels, no rescaling (the training camera fixes the scale).
+
+    Args:
+        pred, true: (..., H, W) z-depth; mask: where the object is (true depth > 0 is required too).
+    Returns:
+        {"within5", "within10": share of pixels with |pred / true - 1| below 5 % / 10 %,
+         "abs_rel": mean |pred - true| / true, "pixels"}.
+    """
+    m = (mask > 0.5) & (true > 0)
+    p, t = pred[m].double(), true[m].double()
+    rel = (p - t).abs() / t
+    return {"within5": float((rel < 0.05).double().mean()), "within10": float((rel < 0.10).double().mean()),
+            "abs_rel": float(rel.mean()), "pixels": int(m.sum())}
+
+
+@torch.no_grad()
+def evaluate_depth(model, data_dir: str, objects: list[str] | None = None, elevations=(0.0, 10.0, 20.0),
+                   batch_size: int = 54) -> dict:
+    """``depth_metrics`` of the depth network on every view (at ``elevations``) of the held-out objects.
+
+    Returns {"all": metrics over every pixel, "objects": {id: metrics}, "views": n}.
+    """
+    from .data.dataset import load_split, load_view
+    from .data.layout import RenderFolder
+
+    objects = objects or load_split(data_dir)["test"]
+    dev = next(model.parameters()).device
+    preds, trues, masks, per = [], [], [], {}
+    for oid in objects:
+        f = RenderFolder(os.path.join(data_dir, oid))
+        idx = [i for i, e in enumerate(f.elevations) if any(abs(e - x) < 1e-6 for x in elevations)]
+        views = [load_view(f, i, 1.0) for i in idx]
+        rgb = torch.stack([v[0] for v in views])
+        mask = torch.stack([v[1] for v in views])
+        true = torch.stack([v[2] for v in views])
+        pred = torch.cat([model.depth(rgb[i:i + batch_size].to(dev))["depth"].cpu()
+                          for i in range(0, len(rgb), batch_size)])
+        per[oid] = depth_metrics(pred, true, mask)
+        preds.append(pred), trues.append(true), masks.append(mask)
+    return {"all": depth_metrics(torch.cat(preds), torch.cat(trues), torch.cat(masks)), "objects": per,
+            "views": int(sum(len(p) for p in preds))}

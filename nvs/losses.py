@@ -121,6 +121,42 @@ def depth_loss(src: torch.Tensor, warped: torch.Tensor, tgt_as_src: torch.Tensor
                                    "smoothness": float(sm.detach())}
 
 
+def true_depth_loss(pred: torch.Tensor, true: torch.Tensor, mask: torch.Tensor, w_grad: float = 0.5,
+                    scales: int = 4, ref: float = 3.0) -> tuple[torch.Tensor, dict]:
+    """Supervised depth loss on a render's true depth (metric: the training camera fixes the scale).
+
+    L1 on inverse depth (in units of ``ref``, the camera distance, so it is ~1) over the object, plus
+    ``w_grad`` x the multi-scale gradient-matching term on the log-depth error (MiDaS): edges and slopes
+    that the L1 term alone blurs.
+
+    Args:
+        pred, true: (B, 1, H, W) z-depth; mask: (B, 1, H, W) where ``true`` is valid (object pixels).
+    Returns:
+        (loss, stats): stats has "true_l1_inv", "true_grad" and "within5" (share of pixels within 5 %).
+    """
+    m = mask * (true > 0).to(mask.dtype)
+    n = m.sum().clamp_min(1)
+    safe = torch.where(m > 0, true, torch.ones_like(true))
+    l1_inv = ((ref / pred.clamp_min(1e-3) - ref / safe).abs() * m).sum() / n
+    r = (torch.log(pred.clamp_min(1e-3)) - torch.log(safe)) * m
+    grad, mm = torch.zeros((), device=pred.device), m
+    for s in range(scales):
+        if s:
+            r = torch.nn.functional.avg_pool2d(r, 2) * 4
+            mm = torch.nn.functional.avg_pool2d(mm, 2) * 4
+            r = r / mm.clamp_min(1)
+            mm = (mm > 3.5).to(m.dtype)  # a coarse pixel counts when all four of its pixels do
+            r = r * mm
+        gx = (r[..., :, 1:] - r[..., :, :-1]).abs() * mm[..., :, 1:] * mm[..., :, :-1]
+        gy = (r[..., 1:, :] - r[..., :-1, :]).abs() * mm[..., 1:, :] * mm[..., :-1, :]
+        grad = grad + (gx.sum() + gy.sum()) / mm.sum().clamp_min(1)
+    loss = l1_inv + w_grad * grad / scales
+    with torch.no_grad():
+        within = (((pred / safe - 1).abs() < 0.05).to(m.dtype) * m).sum() / n
+    return loss, {"true_l1_inv": float(l1_inv.detach()), "true_grad": float(grad.detach() / scales),
+                  "within5": float(within)}
+
+
 def lsgan_d(real_logits: list[torch.Tensor], fake_logits: list[torch.Tensor]) -> torch.Tensor:
     """LSGAN discriminator loss (eq. 6): (D(real) - 1)^2 + D(fake)^2."""
     return sum(((r - 1) ** 2).mean() + (f**2).mean() for r, f in zip(real_logits, fake_logits))

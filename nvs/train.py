@@ -214,6 +214,10 @@ class Trainer:
             if self.vgg is not None:
                 g_perc = g_perc + L.feature_loss(self.vgg(tgt), self.vgg(fake))
         g_loss = cfg.loss.w_adv * g_adv + cfg.loss.w_gen * g_rec + cfg.loss.w_perc * g_perc + cfg.loss.w_depth * ld
+        if cfg.loss.depth_supervision == "true-depth":
+            lt, tstats = L.true_depth_loss(out["depth"], b["src_depth"], ms, cfg.loss.w_depth_grad)
+            g_loss = g_loss + cfg.loss.w_true_depth * lt
+            dstats = {**dstats, **tstats}
         with torch.no_grad():
             stats = {"g": g_loss.item(), "d": d_loss.item(), "adv": g_adv.item(), "rec": g_rec.item(),
                      "perc": g_perc.item(), "depth": ld.item(), **dstats,

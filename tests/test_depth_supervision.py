@@ -1,0 +1,87 @@
+"""Supervised depth (issue 17): the true-depth loss, its config switch, and the depth metrics."""
+
+import pytest
+import torch
+
+from conftest import tiny_config
+
+
+def test_true_depth_loss_reference_values():
+    from pc4novis.nvs.losses import true_depth_loss
+
+    true = torch.full((1, 1, 16, 16), 3.0)
+    mask = torch.zeros_like(true)
+    mask[..., 4:12, 4:12] = 1
+    loss, st = true_depth_loss(true.clone(), true, mask)
+    assert loss.item() == pytest.approx(0.0, abs=1e-7) and st["within5"] == 1.0
+    # a constant 2 % error: inverse-depth L1 = |3/3.06 - 1| = 0.0196; a constant log error has no gradient
+    loss, st = true_depth_loss(true * 1.02, true, mask)
+    assert st["true_l1_inv"] == pytest.approx(1 - 1 / 1.02, rel=1e-4)
+    assert st["true_grad"] == pytest.approx(0.0, abs=1e-6) and st["within5"] == 1.0
+    # a step inside the object: the gradient term sees it, background pixels never count
+    pred = true.clone()
+    pred[..., :, 8:] *= 1.1
+    pred[..., 0, 0] = 100.0  # background: ignored
+    loss, st = true_depth_loss(pred, true, mask)
+    assert st["true_grad"] > 0 and st["within5"] == pytest.approx(0.5)
+    assert st["true_l1_inv"] == pytest.approx(0.5 * (1 - 1 / 1.1), rel=1e-4)
+
+
+def test_depth_metrics_reference_values():
+    from pc4novis.nvs.evaluate import depth_metrics
+
+    true = torch.tensor([[2.0, 2.0, 4.0, 4.0, 0.0]])
+    pred = torch.tensor([[2.02, 2.3, 4.3, 4.0, 9.0]])  # 1 %, 15 %, 7.5 %, 0 %; the last pixel has no depth
+    m = depth_metrics(pred, true, torch.ones_like(true))
+    assert m["pixels"] == 4 and m["within5"] == 0.5 and m["within10"] == 0.75
+    assert m["abs_rel"] == pytest.approx((0.01 + 0.15 + 0.075 + 0) / 4)
+
+
+def test_config_switch_is_checked():
+    from pc4novis.nvs.config import config_from_dict
+    from pc4novis.nvs.errors import UserError
+
+    assert config_from_dict({}).loss.depth_supervision == "none"  # the paper's self-supervised default
+    assert config_from_dict({"loss": {"depth_supervision": "true-depth"}}).loss.depth_supervision == "true-depth"
+    with pytest.raises(UserError, match="depth_supervision"):
+        config_from_dict({"loss": {"depth_supervision": "lidar"}})
+
+
+@pytest.mark.parametrize("mode", ["none", "true-depth"])
+def test_training_steps_with_either_depth_mode(mode, tiny_renders, tmp_path):
+    from pc4novis.nvs.train import Trainer
+
+    cfg = tiny_config(tiny_renders, tmp_path / mode, steps=3)
+    cfg.loss.depth_supervision = mode
+    t = Trainer(cfg, log=lambda m: None)
+    stats = [t.train_step(b) for b, _ in zip(torch.utils.data.DataLoader(t.data, batch_size=2, shuffle=False,
+                                                                          collate_fn=__import__("pc4novis.nvs.train").nvs.train._collate), range(3))]
+    assert all(torch.isfinite(torch.tensor(s["g"])) for s in stats)
+    assert ("within5" in stats[0]) == (mode == "true-depth")
+
+
+def test_true_depth_supervision_teaches_the_depth_network(tiny_renders):
+    """A few Adam steps on the true-depth loss alone bring a random depth network's output towards the renders."""
+    from pc4novis.nvs.config import model_config_from_dict
+    from pc4novis.nvs.data.dataset import PairDataset
+    from pc4novis.nvs.losses import true_depth_loss
+    from pc4novis.nvs.models import NVSModel
+
+    from conftest import TINY_MODEL
+
+    torch.manual_seed(0)
+    model = NVSModel(model_config_from_dict(dict(TINY_MODEL)))
+    ds = PairDataset(tiny_renders)
+    items = [ds[i] for i in range(0, len(ds), max(1, len(ds) // 16))][:16]
+    rgb = torch.stack([it["src_rgb"] for it in items])
+    mask = torch.stack([it["src_mask"] for it in items])
+    true = torch.stack([it["src_depth"] for it in items])
+    opt = torch.optim.Adam(model.depth.parameters(), lr=3e-3)
+    first = None
+    for _ in range(60):
+        loss, st = true_depth_loss(model.depth(rgb)["depth"], true, mask)
+        first = first if first is not None else (loss.item(), st["within5"])
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+    assert loss.item() < 0.5 * first[0] and st["within5"] > first[1]
