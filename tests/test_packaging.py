@@ -60,7 +60,7 @@ def test_wheel_has_one_top_level_package_and_the_weights(wheel):
     assert {t for t in tops if not t.endswith(".dist-info")} == {"pc4novis"}
     for w in ("pc4novis64", "matte", "azimuth64"):
         assert f"pc4novis/weights/{w}.safetensors" in names and f"pc4novis/weights/{w}.json" in names
-    assert "pc4novis/recon/viewer/assets/viewer.bundle.js" in names
+    assert "pc4novis/vendor/viewer/viewer.bundle.js" in names
     assert "pc4novis/examples/images/armchair.png" in names
     assert not any(n.startswith("pc4novis/tests/") or n.startswith("pc4novis/.venv") for n in names)
 

@@ -42,8 +42,7 @@ def test_viewer_subsamples_huge_clouds_but_says_so(tmp_path, monkeypatch):
 
 
 def test_viewer_bundle_is_the_vendored_three_build():
-    from importlib import resources
+    from pc4novis import shipped
 
-    assets = resources.files("pc4novis.recon.viewer") / "assets"
-    head = (assets / "viewer.bundle.js").read_text()[:200]
-    assert "three.js" in head and "MIT" in (assets / "THREE_LICENSE").read_text()
+    head = open(shipped("vendor", "viewer", "viewer.bundle.js")).read()[:200]
+    assert "three.js" in head and "MIT" in open(shipped("vendor", "viewer", "THREE_LICENSE")).read()

@@ -1,7 +1,7 @@
 """``viewer.html``: a self-contained page that shows a coloured cloud (and a mesh) in 3D.
 
-The page inlines three.js (vendored from npm in ``assets/viewer.bundle.js``,
-built by ``scripts/build_viewer.sh``) and the geometry as base64 arrays, so it
+The page inlines three.js (vendored from npm in ``vendor/viewer/viewer.bundle.js``,
+built by ``scripts/build_viewer.sh`` from ``src/viewer.js``) and the geometry as base64 arrays, so it
 works from a double click (``file://``), offline, with no server: browsers do
 not let a ``file://`` page fetch its neighbours, so nothing is fetched.
 Orbit (left drag), zoom (wheel), pan (right drag), point size, cloud/mesh toggle.
@@ -12,10 +12,10 @@ from __future__ import annotations
 import base64
 import html
 import json
-from importlib import resources
 
 import numpy as np
 
+from pc4novis import shipped
 from pc4novis.nvs.export import atomic_path
 
 MAX_VIEWER_POINTS = 400_000  # more points are subsampled (seeded) for the page; the PLY keeps them all
@@ -88,7 +88,8 @@ def viewer_page(points: np.ndarray, colors: np.ndarray | None = None, mesh=None,
             m["colors"] = _b64(np.asarray(vc)[:, :3], np.uint8)
         data["mesh"] = m
     payload = json.dumps(data, separators=(",", ":")).replace("</", "<\\/")
-    bundle = resources.files(__package__).joinpath("assets/viewer.bundle.js").read_text(encoding="utf-8")
+    with open(shipped("vendor", "viewer", "viewer.bundle.js"), encoding="utf-8") as f:
+        bundle = f.read()
     return _PAGE.format(title=html.escape(title), data=payload, bundle=bundle)
 
 
