@@ -166,7 +166,7 @@ def _recon_options(a):
     return ReconOptions(views=getattr(a, "views", 18), elevations=tuple(getattr(a, "orbit_elevations", None) or ()),
                         azimuth=a.azimuth_in, elevation=a.elevation, fov=a.fov, symmetry=not a.no_symmetry,
                         align=not getattr(a, "no_align", False), fusion=getattr(a, "fusion", "points"),
-                        voxel=getattr(a, "voxel", 0.02))
+                        voxel=getattr(a, "voxel", 0.02), view_depth=getattr(a, "view_depth", "auto"))
 
 
 def _shard(items: list) -> tuple[list, int, int]:
@@ -525,6 +525,10 @@ def build_parser() -> argparse.ArgumentParser:
                     help="points: merge + voxel + outlier removal (default); tsdf: Open3D ScalableTSDFVolume")
     rc.add_argument("--voxel", type=A.voxel, default=0.02, help="fusion voxel size in object units (default 0.02)")
     rc.add_argument("--no-align", action="store_true", help="do not align each view's depth to the cloud so far")
+    rc.add_argument("--view-depth", default="auto", choices=("auto", "completion", "depth-net"),
+                    help="depth of the generated views: completion = the RGB-D completion net's own (same pass as "
+                         "the image), depth-net = the depth network run on the generated image (paper 4.3); "
+                         "auto (default) = completion when the weights have it")
     rc.add_argument("--mask", default=None, help="foreground mask image (white = object) for a single input")
     rc.add_argument("--fill", type=A.fill, default=0.73,
                     help="the object's longer side fills this share of the model's image (default 0.73, as the renders)")

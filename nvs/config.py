@@ -25,6 +25,7 @@ class ModelConfig:
     ic: bool = True  # bottleneck inter-connection: depth features + theta embedding (Table 1b "IC")
     symmetry: bool = True  # mirror the cloud across x = 0 (Table 1b "Sym")
     cull: bool = True  # occlusion removal by normals
+    rgbd: bool = False  # RGB-D completion: coarse depth in, target depth + silhouette out (not in the paper)
 
 
 @dataclass
@@ -45,6 +46,9 @@ class LossConfig:
     depth_supervision: str = "none"
     w_true_depth: float = 10.0
     w_depth_grad: float = 0.5  # the gradient term's weight inside the true-depth loss
+    # RGB-D completion (model.rgbd): the target view's true depth and silhouette supervise its depth and alpha
+    w_target_depth: float = 100.0
+    w_alpha: float = 10.0
 
 
 @dataclass

@@ -184,9 +184,11 @@ class Trainer:
         from .weights import load_model
 
         model, card = load_model(path)
-        if to_dict(model.cfg) != to_dict(self.cfg.model):
+        if {**to_dict(model.cfg), "rgbd": False} != {**to_dict(self.cfg.model), "rgbd": False}:
             raise UserError(f"init weights {path} have another model config than this run's model section")
-        self.G.load_state_dict(model.state_dict())
+        if model.cfg.rgbd and not self.cfg.model.rgbd:
+            raise UserError(f"init weights {path} are RGB-D (model.rgbd); this run's model is not")
+        self.G.load_state_dict(grown_state(model.state_dict(), self.G.state_dict()))
         if self.main:
             self.log(f"generator initialised from {path} ({card.get('training', {}).get('steps', '?')} steps)")
 
@@ -218,6 +220,12 @@ class Trainer:
             lt, tstats = L.true_depth_loss(out["depth"], b["src_depth"], ms, cfg.loss.w_depth_grad)
             g_loss = g_loss + cfg.loss.w_true_depth * lt
             dstats = {**dstats, **tstats}
+        if cfg.model.rgbd:  # the target view's own depth and silhouette, from the same pass as its image
+            ltd, tdst = L.true_depth_loss(out["target_depth"], b["tgt_depth"], mt, cfg.loss.w_depth_grad)
+            la = torch.nn.functional.binary_cross_entropy(out["target_alpha"].clamp(1e-5, 1 - 1e-5), mt)
+            g_loss = g_loss + cfg.loss.w_target_depth * ltd + cfg.loss.w_alpha * la
+            dstats = {**dstats, "target_within5": tdst["within5"], "target_l1_inv": tdst["true_l1_inv"],
+                      "alpha_bce": float(la.detach())}
         with torch.no_grad():
             stats = {"g": g_loss.item(), "d": d_loss.item(), "adv": g_adv.item(), "rec": g_rec.item(),
                      "perc": g_perc.item(), "depth": ld.item(), **dstats,
@@ -321,6 +329,24 @@ class Trainer:
             "metrics": {},
         }
         save_weights(self.G, os.path.join(self.out, "model"), card)
+
+
+def grown_state(old: dict, new: dict) -> dict:
+    """``old`` weights in ``new``'s shapes: where a layer grew (RGB-D completion's extra input and output
+    channels), the old weights fill their slice and the new part starts at zero, so the grown network computes
+    what the old one did on the old channels."""
+    out = {}
+    for k, v in new.items():
+        w = old.get(k)
+        if w is None or w.shape == v.shape:
+            out[k] = v if w is None else w
+            continue
+        if w.dim() != v.dim() or any(a > b for a, b in zip(w.shape, v.shape)):
+            raise UserError(f"cannot grow {k} from {tuple(w.shape)} to {tuple(v.shape)}")
+        g = torch.zeros_like(v)
+        g[tuple(slice(0, n) for n in w.shape)] = w
+        out[k] = g
+    return out
 
 
 def params_digest(*modules) -> str:

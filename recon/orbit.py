@@ -7,6 +7,8 @@ from dataclasses import dataclass
 import torch
 import torch.nn.functional as F
 
+from pc4novis.nvs.models.completion import split_rgbd
+
 from pc4novis.nvs.geometry import (DEFAULT_FOV_DEG, coarse_view, intrinsics_from_fov, mirror_transform, pose_from_angles,
                           reflection_matrix, relative_transform)
 
@@ -18,7 +20,9 @@ class Orbit:
     images: (N, 3, H, W) 0..1 on white; masks: (N, 1, H, W) {0, 1};
     coarse, coarse_masks: the coarse views the completion network saw
     (the input's own in view 0); poses: (N, 4, 4) world-to-camera;
-    azimuths, elevations: (N,) degrees; K: (3, 3); generated: (N,) bool.
+    azimuths, elevations: (N,) degrees; K: (3, 3); generated: (N,) bool;
+    depths: with an RGB-D completion net, each view's depth from the same pass as its image (view 0: the
+    depth network's), and masks are its silhouettes; else None.
     """
 
     images: torch.Tensor
@@ -30,6 +34,7 @@ class Orbit:
     elevations: torch.Tensor
     K: torch.Tensor
     generated: torch.Tensor
+    depths: torch.Tensor | None = None  # (N, 1, H, W) per-view depth from an RGB-D completion net (0 off the object)
 
 
 def orbit_angles(views: int, elevations: tuple[float, ...], src_azimuth: float, src_elevation: float):
@@ -84,6 +89,7 @@ def generate_orbit(model, rgb: torch.Tensor, mask: torch.Tensor, *, views: int =
     depth = d["depth"] * m
     use_sym = symmetry and model.cfg.symmetry
     outs, coarse, cmask = [src.cpu()], [src.cpu()], [m.cpu()]
+    tdepth, talpha = [depth.cpu()], [m.cpu()]  # RGB-D completion: each view's depth and silhouette
     for i in range(1, len(az), batch_size):
         T = poses[i:i + batch_size]
         n = T.shape[0]
@@ -94,16 +100,22 @@ def generate_orbit(model, rgb: torch.Tensor, mask: torch.Tensor, *, views: int =
                          cull=model.cfg.cull, mirror=mirror)
         ic = model.cfg.ic
         feats = d["features"].expand(n, *d["features"].shape[1:]) if ic else None
-        out = model.completion(cv.image, cv.mask, feats, theta if ic else None)
-        outs.append(out.clamp(0, 1).cpu())
+        rgb_t, depth_t, alpha_t = split_rgbd(model.completion(cv.image, cv.mask, feats, theta if ic else None,
+                                                              cv.depth if model.cfg.rgbd else None))
+        outs.append(rgb_t.clamp(0, 1).cpu())
+        if depth_t is not None:
+            tdepth.append(depth_t.cpu())
+            talpha.append(alpha_t.cpu())
         coarse.append((cv.image * cv.mask + (1 - cv.mask)).cpu())
         cmask.append(cv.mask.cpu())
     images = torch.cat(outs)
     coarse_masks = torch.cat(cmask)
-    masks = generated_mask(images, coarse_masks)
+    rgbd = len(tdepth) == len(outs)
+    masks = (torch.cat(talpha) > 0.5).float() if rgbd else generated_mask(images, coarse_masks)
     masks[0] = m[0].cpu()
     generated = torch.ones(len(az), dtype=torch.bool)
     generated[0] = False
     images = images * masks + (1 - masks)
     return Orbit(images=images, masks=masks, coarse=torch.cat(coarse), coarse_masks=coarse_masks, poses=poses.cpu(),
-                 azimuths=az, elevations=el, K=K.cpu(), generated=generated)
+                 azimuths=az, elevations=el, K=K.cpu(), generated=generated,
+                 depths=torch.cat(tdepth) * masks if rgbd else None)

@@ -17,8 +17,13 @@ import torch
 
 from pc4novis.nvs.geometry import DEFAULT_FOV_DEG, intrinsics_from_fov, invert_pose, pose_from_angles, transform_points, unproject
 
+from pc4novis.nvs.errors import UserError
+
 from .fusion import ViewPoints, align_depth, cloud_depth, fuse, input_colours, reliable_mask, tsdf_fuse
 from .orbit import Orbit, generate_orbit
+
+
+VIEW_DEPTH = ("auto", "completion", "depth-net")
 
 
 @dataclass
@@ -37,6 +42,8 @@ class ReconOptions:
     voxel: float = 0.02  # object units (the object spans ~2)
     max_jump: float = 0.06  # depth discontinuity threshold for reliable pixels
     input_only: bool = False  # no orbit: the input view's cloud alone (baseline)
+    view_depth: str = "auto"  # depth of the generated views: completion (RGB-D nets: the same pass as the image),
+    # depth-net (the depth network on the generated image, the paper's 4.3), auto = completion when the net has it
 
 
 @dataclass
@@ -127,8 +134,16 @@ def reconstruct(model, rgb: torch.Tensor, mask: torch.Tensor, opts: ReconOptions
     t["orbit"] = time.perf_counter() - t0
     t1 = time.perf_counter()
     dev = next(model.parameters()).device
-    depth = torch.cat([model.depth(orbit.images[i:i + 36].to(dev))["depth"].cpu()
-                       for i in range(0, len(orbit.images), 36)]) * orbit.masks
+    if opts.view_depth not in VIEW_DEPTH:
+        raise ValueError(f"unknown view_depth {opts.view_depth!r} ({' | '.join(VIEW_DEPTH)})")
+    if opts.view_depth == "completion" and orbit.depths is None:
+        raise UserError("view depth 'completion' needs an RGB-D completion network (model.rgbd); these weights "
+                        "have none: use depth-net or auto")
+    if orbit.depths is not None and opts.view_depth != "depth-net":
+        depth = orbit.depths * orbit.masks
+    else:
+        depth = torch.cat([model.depth(orbit.images[i:i + 36].to(dev))["depth"].cpu()
+                           for i in range(0, len(orbit.images), 36)]) * orbit.masks
     t["depth"] = time.perf_counter() - t1
     t2 = time.perf_counter()
     order = azimuth_order(orbit.azimuths, orbit.elevations)

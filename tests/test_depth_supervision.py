@@ -85,3 +85,73 @@ def test_true_depth_supervision_teaches_the_depth_network(tiny_renders):
         loss.backward()
         opt.step()
     assert loss.item() < 0.5 * first[0] and st["within5"] > first[1]
+
+
+def _tiny(rgbd: bool, seed: int = 0):
+    from pc4novis.nvs.config import model_config_from_dict
+    from pc4novis.nvs.models import NVSModel
+
+    from conftest import TINY_MODEL
+
+    torch.manual_seed(seed)
+    return NVSModel(model_config_from_dict({**TINY_MODEL, "rgbd": rgbd}))
+
+
+def _batch(n=2, S=32):
+    from pc4novis.nvs.geometry import intrinsics_from_fov, pose_from_angles, relative_transform
+
+    mask = torch.zeros(n, 1, S, S)
+    mask[..., 8:24, 10:22] = 1
+    rgb = torch.rand(n, 3, S, S) * mask + (1 - mask)
+    src = pose_from_angles(torch.zeros(n), torch.full((n,), 10.0))
+    tgt = pose_from_angles(torch.full((n,), 60.0), torch.full((n,), 10.0))
+    return rgb, mask, intrinsics_from_fov(40.0, S, S), relative_transform(src, tgt), src
+
+
+def test_rgbd_completion_outputs_depth_and_silhouette():
+    m = _tiny(True).eval()
+    with torch.no_grad():
+        out = m(*_batch())
+    assert out["output"].shape == (2, 3, 32, 32)
+    assert out["target_depth"].shape == (2, 1, 32, 32) and out["target_alpha"].shape == (2, 1, 32, 32)
+    assert (out["target_depth"] >= m.cfg.min_depth).all() and (out["target_depth"] <= m.cfg.max_depth).all()
+    assert ((out["target_alpha"] >= 0) & (out["target_alpha"] <= 1)).all()
+
+
+def test_rgbd_net_grown_from_an_rgb_net_computes_the_same_image():
+    from pc4novis.nvs.train import grown_state
+
+    old, new = _tiny(False).eval(), _tiny(True, seed=1).eval()
+    new.load_state_dict(grown_state(old.state_dict(), new.state_dict()))
+    b = _batch()
+    with torch.no_grad():
+        a, c = old(*b), new(*b)
+    assert torch.allclose(a["output"], c["output"], atol=1e-6)
+    assert torch.allclose(c["target_depth"], torch.full_like(c["target_depth"], 3.0))  # new head starts at zero
+
+
+def test_rgbd_training_steps(tiny_renders, tmp_path):
+    from pc4novis.nvs.train import Trainer, _collate
+
+    cfg = tiny_config(tiny_renders, tmp_path, steps=2)
+    cfg.model.rgbd = True
+    t = Trainer(cfg, log=lambda m: None)
+    loader = torch.utils.data.DataLoader(t.data, batch_size=2, collate_fn=_collate)
+    stats = [t.train_step(b) for b, _ in zip(loader, range(2))]
+    assert all(k in stats[0] for k in ("target_within5", "alpha_bce")) and all(s["g"] == s["g"] for s in stats)
+
+
+def test_reconstruct_takes_view_depth_from_an_rgbd_completion(input_png):
+    from pc4novis.nvs.data.images import load_image
+    from pc4novis.nvs.errors import UserError
+    from pc4novis.recon.reconstruct import ReconOptions, reconstruct
+
+    inp = load_image(input_png, 32)
+    rgbd = _tiny(True).eval()
+    r = reconstruct(rgbd, inp.rgb, inp.mask, ReconOptions(views=4, azimuth=40.0))
+    assert r.orbit.depths is not None and r.orbit.depths.shape == r.orbit.masks.shape
+    assert ((r.depths[1:] > 0) <= (r.orbit.masks[1:] > 0)).all()  # depth only inside each view's silhouette
+    r2 = reconstruct(rgbd, inp.rgb, inp.mask, ReconOptions(views=4, azimuth=40.0, view_depth="depth-net"))
+    assert not torch.equal(r.depths, r2.depths)  # the two paths give other depth
+    with pytest.raises(UserError, match="RGB-D"):
+        reconstruct(_tiny(False).eval(), inp.rgb, inp.mask, ReconOptions(views=4, azimuth=40.0, view_depth="completion"))

@@ -26,22 +26,28 @@ class ThetaEmbedding(nn.Module):
 
 
 class CompletionNet(nn.Module):
-    """Hourglass with skips: (coarse RGB, validity mask) -> final RGB in [0, 1].
+    """Hourglass with skips: (coarse RGB, validity mask[, coarse depth]) -> final RGB in [0, 1][, depth, alpha].
 
     Args:
         channels: widths per scale (4 downsamplings), e.g. (32, 64, 128, 256).
         depth_features: channels of the depth bottleneck (0 disables IC).
         theta_dim: size of the theta embedding (0 disables it).
+        rgbd: RGB-D completion: the coarse view's warped depth is a 5th input, and the net also outputs the
+            target view's depth (in [min_depth, max_depth]) and its silhouette (alpha in [0, 1]).
     Forward:
         coarse (B, 3, H, W), mask (B, 1, H, W), features (B, Cd, H/16, W/16) or None,
-        theta (B, 4, 4) or None -> (B, 3, H, W)
+        theta (B, 4, 4) or None[, coarse_depth (B, 1, H, W), 0 where empty]
+        -> (B, 3, H, W); with rgbd (B, 5, H, W): RGB, depth, alpha (``split_rgbd``)
     """
 
-    def __init__(self, channels=(32, 64, 128, 256), depth_features: int = 0, theta_dim: int = 0):
+    def __init__(self, channels=(32, 64, 128, 256), depth_features: int = 0, theta_dim: int = 0,
+                 rgbd: bool = False, min_depth: float = 1.5, max_depth: float = 4.5):
         super().__init__()
         c = tuple(channels)
         self.channels = c
-        self.stem = ConvBlock(4, c[0])
+        self.rgbd = rgbd
+        self.min_depth, self.max_depth = min_depth, max_depth
+        self.stem = ConvBlock(5 if rgbd else 4, c[0])
         self.down = nn.ModuleList()
         cin = c[0]
         for cout in c:
@@ -56,11 +62,17 @@ class CompletionNet(nn.Module):
         for cs in reversed(skips):
             self.up.append(UpBlock(cin, cs, cs))
             cin = cs
-        self.head = nn.Conv2d(c[0], 3, 3, 1, 1)
+        self.head = nn.Conv2d(c[0], 5 if rgbd else 3, 3, 1, 1)
 
     def forward(self, coarse: torch.Tensor, mask: torch.Tensor, features: torch.Tensor | None = None,
-                theta: torch.Tensor | None = None) -> torch.Tensor:
-        x = self.stem(torch.cat([coarse * 2 - 1, mask], 1))
+                theta: torch.Tensor | None = None, coarse_depth: torch.Tensor | None = None) -> torch.Tensor:
+        inputs = [coarse * 2 - 1, mask]
+        if self.rgbd:
+            if coarse_depth is None:
+                raise ValueError("this completion network is RGB-D; pass the coarse view's depth")
+            span = self.max_depth - self.min_depth
+            inputs.append(((coarse_depth - self.min_depth) / span * 2 - 1) * mask)  # ~[-1, 1] where warped, else 0
+        x = self.stem(torch.cat(inputs, 1))
         skips = [x]
         for d in self.down:
             x = d(x)
@@ -78,7 +90,15 @@ class CompletionNet(nn.Module):
         x = self.fuse(torch.cat(parts, 1))
         for u, s in zip(self.up, reversed(skips[:-1])):
             x = u(x, s)
-        return torch.sigmoid(self.head(x))
+        y = torch.sigmoid(self.head(x))
+        if self.rgbd:  # depth on the same [min, max] scale as the depth network's
+            y = torch.cat([y[:, :3], self.min_depth + (self.max_depth - self.min_depth) * y[:, 3:4], y[:, 4:5]], 1)
+        return y
+
+
+def split_rgbd(y: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor | None, torch.Tensor | None]:
+    """(RGB, depth, alpha) of a completion output; depth and alpha are None for an RGB-only net."""
+    return (y[:, :3], y[:, 3:4], y[:, 4:5]) if y.shape[1] == 5 else (y, None, None)
 
 
 class Discriminator(nn.Module):
