@@ -11,7 +11,6 @@ same views.
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import sys
 
