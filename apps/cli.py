@@ -507,6 +507,10 @@ def build_parser() -> argparse.ArgumentParser:
                        help="background removal for images without alpha or --mask: net = the learnt matting "
                             "network (weights/matte.safetensors), colour = border colours (scikit-image); "
                             "auto (default) = net when its weights exist")
+        q.add_argument("--view-depth", default="auto", choices=("auto", "completion", "depth-net"),
+                       help="depth of the generated views: completion = the RGB-D completion net's own (same pass "
+                            "as the image), depth-net = the depth network run on the generated image (paper 4.3); "
+                            "auto (default) = completion when the weights have it")
         A.add_common(q)
 
     rc = sub.add_parser("reconstruct", help="one image -> 360-degree views -> fused point cloud (+ mesh)",
@@ -525,10 +529,6 @@ def build_parser() -> argparse.ArgumentParser:
                     help="points: merge + voxel + outlier removal (default); tsdf: Open3D ScalableTSDFVolume")
     rc.add_argument("--voxel", type=A.voxel, default=0.02, help="fusion voxel size in object units (default 0.02)")
     rc.add_argument("--no-align", action="store_true", help="do not align each view's depth to the cloud so far")
-    rc.add_argument("--view-depth", default="auto", choices=("auto", "completion", "depth-net"),
-                    help="depth of the generated views: completion = the RGB-D completion net's own (same pass as "
-                         "the image), depth-net = the depth network run on the generated image (paper 4.3); "
-                         "auto (default) = completion when the weights have it")
     rc.add_argument("--mask", default=None, help="foreground mask image (white = object) for a single input")
     rc.add_argument("--fill", type=A.fill, default=0.73,
                     help="the object's longer side fills this share of the model's image (default 0.73, as the renders)")

@@ -18,7 +18,7 @@ loss:
   w_depth_grad: 0.5
 train:
   out_dir: runs/all64-truedepth
-  init_weights: weights/pc4novis64.safetensors
+  init_weights: weights/pc4novis64-paper.safetensors
   steps: 6000
   batch_size: 8
   lr: 0.0002

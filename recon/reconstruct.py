@@ -136,7 +136,7 @@ def reconstruct(model, rgb: torch.Tensor, mask: torch.Tensor, opts: ReconOptions
     dev = next(model.parameters()).device
     if opts.view_depth not in VIEW_DEPTH:
         raise ValueError(f"unknown view_depth {opts.view_depth!r} ({' | '.join(VIEW_DEPTH)})")
-    if opts.view_depth == "completion" and orbit.depths is None:
+    if opts.view_depth == "completion" and orbit.depths is None and not opts.input_only:
         raise UserError("view depth 'completion' needs an RGB-D completion network (model.rgbd); these weights "
                         "have none: use depth-net or auto")
     if orbit.depths is not None and opts.view_depth != "depth-net":
