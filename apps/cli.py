@@ -7,7 +7,6 @@ Exit codes: 0 success, 1 bad input (one ``error: ...`` line), 2 bad usage
 from __future__ import annotations
 
 import argparse
-import math
 import os
 import sys
 
@@ -22,13 +21,6 @@ EPILOG_RENDER = """example:
 EPILOG_DATA = """example:
   pc4novis data sweethome3d data/sh3d-chairs --category chairs
   pc4novis render data/sh3d-chairs out/chairs --size 64"""
-
-
-_positive_int = A.positive_int
-_checked_float = A.checked_float
-_probability = A.probability
-_non_negative_float = A.non_negative
-_widths = A.widths
 
 
 def _counts(text: str) -> list[int]:
@@ -159,10 +151,7 @@ def _load(a):
 def _recon_options(a):
     from pc4novis.recon.reconstruct import ReconOptions
 
-    if not -89 <= a.elevation <= 89:
-        raise UserError(f"--elevation must be in -89..89, got {a.elevation}")
-    if not 5 <= a.fov <= 120:
-        raise UserError(f"--fov must be in 5..120 degrees, got {a.fov}")
+    # --elevation and --fov are range-checked when parsed (apps/args.py)
     return ReconOptions(views=getattr(a, "views", 18), elevations=tuple(getattr(a, "orbit_elevations", None) or ()),
                         azimuth=a.azimuth_in, elevation=a.elevation, fov=a.fov, symmetry=not a.no_symmetry,
                         align=not getattr(a, "no_align", False), fusion=getattr(a, "fusion", "points"),
@@ -420,8 +409,8 @@ def build_parser() -> argparse.ArgumentParser:
                        epilog=EPILOG_RENDER, formatter_class=argparse.RawDescriptionHelpFormatter)
     r.add_argument("mesh_dir", help="folder of OBJ/GLB/PLY meshes (recursively), or a 'pc4novis data' folder")
     r.add_argument("out_dir", help="output folder; one sub-folder per object")
-    r.add_argument("--size", type=_positive_int, default=256, help="image size in pixels (default 256)")
-    r.add_argument("--azimuths", type=_positive_int, default=18,
+    r.add_argument("--size", type=A.positive_int, default=256, help="image size in pixels (default 256)")
+    r.add_argument("--azimuths", type=A.positive_int, default=18,
                    help="number of azimuths evenly over 360 degrees (default 18: 0, 20, ..., 340)")
     r.add_argument("--azimuth-list", type=A.angles, default=None, help="explicit azimuths in degrees, e.g. 0,40")
     r.add_argument("--elevations", type=A.elevations, default=(0.0, 10.0, 20.0), help="degrees (default 0,10,20)")
@@ -430,10 +419,10 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--up", default="y", choices=("y", "z", "-y"), help="up axis of meshes without a manifest")
     r.add_argument("--front", default="+z", choices=("+z", "-z", "+x", "-x"),
                    help="front axis of meshes without a manifest (refined by the detected mirror plane)")
-    r.add_argument("--samples", type=_positive_int, default=1,
+    r.add_argument("--samples", type=A.positive_int, default=1,
                    help="rays per pixel side for colour and alpha (2 = 2x2 anti-aliasing, ~4x slower; default 1)")
-    r.add_argument("--workers", type=_positive_int, default=1, help="parallel processes (default 1)")
-    r.add_argument("--limit", type=_positive_int, default=None, help="render only the first N meshes")
+    r.add_argument("--workers", type=A.positive_int, default=1, help="parallel processes (default 1)")
+    r.add_argument("--limit", type=A.positive_int, default=None, help="render only the first N meshes")
     r.add_argument("--overwrite", action="store_true", help="re-render objects already rendered")
     A.add_common(r, device_flag=False, threads=False)
     r.set_defaults(func=cmd_render)
@@ -458,9 +447,9 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--config", default=None, help="YAML with sections data / model / loss / train (see configs/)")
     t.add_argument("--data", default=None, help="render folder root (data.root)")
     t.add_argument("--out", default=None, help="run folder (train.out_dir): checkpoint, log.csv, model.safetensors")
-    t.add_argument("--steps", type=_positive_int, default=None)
-    t.add_argument("--batch-size", type=_positive_int, default=None)
-    t.add_argument("--image-size", type=_positive_int, default=None)
+    t.add_argument("--steps", type=A.positive_int, default=None)
+    t.add_argument("--batch-size", type=A.positive_int, default=None)
+    t.add_argument("--image-size", type=A.positive_int, default=None)
     t.add_argument("--seed", type=int, default=None)
     t.add_argument("--vgg-weights", default=None, help="local VGG16 weights (safetensors or state dict) for eq. 8")
     for flag, what in (("--no-ls", "DCGAN loss instead of LSGAN"), ("--no-pl", "no perceptual loss"),
@@ -480,8 +469,8 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--inputs", type=_counts, default=[1],
                    help="input views merged before projecting, e.g. 1,2,4,8 (paper Table 3)")
     e.add_argument("--objects", default="test", help="test (the split's held-out objects), all, or ID,ID,...")
-    e.add_argument("--max-pairs", type=_positive_int, default=None, help="seeded subset of pairs per object")
-    e.add_argument("--batch-size", type=_positive_int, default=32)
+    e.add_argument("--max-pairs", type=A.positive_int, default=None, help="seeded subset of pairs per object")
+    e.add_argument("--batch-size", type=A.positive_int, default=32)
     e.add_argument("--seed", type=int, default=0)
     e.add_argument("--json", default=None, help="write the metrics here")
     e.add_argument("--samples", default=None, help="PNG of input | coarse | final | target for a few pairs")
@@ -596,8 +585,8 @@ def build_parser() -> argparse.ArgumentParser:
     ft.add_argument("--azimuth-step", type=A.angle, required=True, help="degrees between consecutive images")
     ft.add_argument("--elevation", type=A.elevation, default=10.0)
     ft.add_argument("--fov", type=A.fov, default=40.0)
-    ft.add_argument("--steps", type=_positive_int, default=300)
-    ft.add_argument("--batch-size", type=_positive_int, default=8)
+    ft.add_argument("--steps", type=A.positive_int, default=300)
+    ft.add_argument("--batch-size", type=A.positive_int, default=8)
     ft.add_argument("--lr", type=A.positive, default=1e-4)
     ft.add_argument("--weights", default=None, help="start from these weights (default: the shipped model)")
     ft.add_argument("-o", "--output", required=True, help="new weights (.safetensors, with its .json card)")
@@ -609,7 +598,7 @@ def build_parser() -> argparse.ArgumentParser:
                         formatter_class=argparse.RawDescriptionHelpFormatter)
     ta.add_argument("data_dir", help="render folder root (its training split is used)")
     ta.add_argument("-o", "--output", required=True)
-    ta.add_argument("--steps", type=_positive_int, default=4000)
+    ta.add_argument("--steps", type=A.positive_int, default=4000)
     ta.add_argument("--framed", action="store_true",
                     help="train (and predict) on renders re-framed like photos (fill 0.73)")
     ta.add_argument("--cutouts", default=None,
@@ -639,33 +628,33 @@ def build_parser() -> argparse.ArgumentParser:
     tm.add_argument("--border-colours", action=argparse.BooleanOptionalAction, default=None,
                     help="a fourth input: distance to the colours on the image border (default: as --init, else "
                          "off); on a 3-input --init it grows the channel")
-    tm.add_argument("--channels", type=_widths, default=None, metavar="C,C,...",
+    tm.add_argument("--channels", type=A.widths, default=None, metavar="C,C,...",
                     help="U-Net channels per level, finest first, for a net trained from scratch (default "
                          "16,32,48,64,96; with --init the init's channels are used)")
-    tm.add_argument("--adapters", type=_widths, default=None, metavar="W[,W...]",
+    tm.add_argument("--adapters", type=A.widths, default=None, metavar="W[,W...]",
                     help="widths of residual blocks on the coarsest levels, bottleneck first (e.g. 192,96; "
                          "default: as --init, else none); more than --init has grows them")
-    tm.add_argument("--clutter", type=_probability, default=0.0,
+    tm.add_argument("--clutter", type=A.probability, default=0.0,
                     help="probability of other, non-foreground objects in a training background (default 0)")
-    tm.add_argument("--wire", type=_probability, default=0.0,
+    tm.add_argument("--wire", type=A.probability, default=0.0,
                     help="probability that a training object is a synthetic wire frame (default 0)")
-    tm.add_argument("--holes", type=_probability, default=0.0,
+    tm.add_argument("--holes", type=A.probability, default=0.0,
                     help="probability that a training cut-out has holes or a grille punched in it (default 0)")
-    tm.add_argument("--stretch", type=_probability, default=0.0,
+    tm.add_argument("--stretch", type=A.probability, default=0.0,
                     help="probability that a training cut-out's aspect ratio is changed, up to 1.5x (default 0)")
-    tm.add_argument("--enclosed-weight", type=_non_negative_float, default=0.0, metavar="W",
+    tm.add_argument("--enclosed-weight", type=A.non_negative, default=0.0, metavar="W",
                     help="weigh the background inside the object's convex hull (between legs, inside frames) "
                          "1+W times in the loss (default 0)")
-    tm.add_argument("--size", type=_positive_int, default=160, help="cut-out render size (default 160)")
-    tm.add_argument("--views", type=_positive_int, default=6, help="random views per object (default 6)")
-    tm.add_argument("--limit", type=_positive_int, default=None, help="only the first N meshes")
+    tm.add_argument("--size", type=A.positive_int, default=160, help="cut-out render size (default 160)")
+    tm.add_argument("--views", type=A.positive_int, default=6, help="random views per object (default 6)")
+    tm.add_argument("--limit", type=A.positive_int, default=None, help="only the first N meshes")
     tm.add_argument("--render-seed", type=int, default=0, help="seed of the cut-outs' random views")
     tm.add_argument("--render-only", action="store_true", help="only render the cut-outs")
     tm.add_argument("--seed", type=int, default=0,
                     help="training seed (the batches depend on it and the step: give another one when fine-tuning)")
-    tm.add_argument("--steps", type=_positive_int, default=4000)
-    tm.add_argument("--batch-size", type=_positive_int, default=10)
-    tm.add_argument("--train-size", type=_positive_int, default=128, help="training image side (default 128)")
+    tm.add_argument("--steps", type=A.positive_int, default=4000)
+    tm.add_argument("--batch-size", type=A.positive_int, default=10)
+    tm.add_argument("--train-size", type=A.positive_int, default=128, help="training image side (default 128)")
     A.add_common(tm, device_flag=False)  # the batches are made and trained on the CPU
     tm.set_defaults(func=cmd_train_matte)
 
@@ -673,11 +662,11 @@ def build_parser() -> argparse.ArgumentParser:
                         epilog="example:\n  pc4novis app --port 7860     (then open http://127.0.0.1:7860)",
                         formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--host", default="127.0.0.1", help="address to serve on (default 127.0.0.1: this machine only)")
-    ap.add_argument("--port", type=_positive_int, default=7860)
+    ap.add_argument("--port", type=A.positive_int, default=7860)
     ap.add_argument("--weights", default=None, help="default model (the page also lists the shipped ones)")
-    ap.add_argument("--max-upload-mb", type=_checked_float("a size in MB", lambda v: 0 < v < math.inf, "a size > 0"),
+    ap.add_argument("--max-upload-mb", type=A.positive,
                     default=25.0, help="uploads over this are refused (default 25)")
-    ap.add_argument("--queue-size", type=_positive_int, default=16, help="requests that may wait (default 16)")
+    ap.add_argument("--queue-size", type=A.positive_int, default=16, help="requests that may wait (default 16)")
     ap.add_argument("--workdir", default=None, help="where run folders are kept (default: a temp folder)")
     A.add_common(ap)
     ap.set_defaults(func=cmd_app)

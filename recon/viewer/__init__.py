@@ -10,6 +10,7 @@ Orbit (left drag), zoom (wheel), pan (right drag), point size, cloud/mesh toggle
 from __future__ import annotations
 
 import base64
+import functools
 import html
 import json
 
@@ -45,6 +46,13 @@ _PAGE = """<!doctype html>
 <script>{bundle}</script>
 </body></html>
 """
+
+
+@functools.lru_cache(maxsize=1)
+def _bundle() -> str:
+    """three.js + the viewer (560 kB), read once per process: the web app writes a page per request."""
+    with open(shipped("vendor", "viewer", "viewer.bundle.js"), encoding="utf-8") as f:
+        return f.read()
 
 
 def _b64(a: np.ndarray, dtype) -> str:
@@ -88,9 +96,7 @@ def viewer_page(points: np.ndarray, colors: np.ndarray | None = None, mesh=None,
             m["colors"] = _b64(np.asarray(vc)[:, :3], np.uint8)
         data["mesh"] = m
     payload = json.dumps(data, separators=(",", ":")).replace("</", "<\\/")
-    with open(shipped("vendor", "viewer", "viewer.bundle.js"), encoding="utf-8") as f:
-        bundle = f.read()
-    return _PAGE.format(title=html.escape(title), data=payload, bundle=bundle)
+    return _PAGE.format(title=html.escape(title), data=payload, bundle=_bundle())
 
 
 def write_viewer(path: str, points: np.ndarray, colors: np.ndarray | None = None, mesh=None, **kw) -> None:
