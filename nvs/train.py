@@ -184,7 +184,9 @@ class Trainer:
         from .weights import load_model
 
         model, card = load_model(path)
-        if {**to_dict(model.cfg), "rgbd": False} != {**to_dict(self.cfg.model), "rgbd": False}:
+        # The nets are fully convolutional: a 64² model may start a 128² run (issue 17, item 4).
+        free = {"rgbd": False, "image_size": 0}
+        if {**to_dict(model.cfg), **free} != {**to_dict(self.cfg.model), **free}:
             raise UserError(f"init weights {path} have another model config than this run's model section")
         if model.cfg.rgbd and not self.cfg.model.rgbd:
             raise UserError(f"init weights {path} are RGB-D (model.rgbd); this run's model is not")
