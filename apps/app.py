@@ -54,7 +54,7 @@ def shipped_weights() -> dict[str, str]:
 
 
 def example_images() -> list[str]:
-    from pc4novis.nvs.data.images import IMAGE_SUFFIXES
+    from pc4novis.nvs.photo.read import IMAGE_SUFFIXES
 
     return [os.path.join(EXAMPLES_DIR, n) for n in sorted(os.listdir(EXAMPLES_DIR)) if n.lower().endswith(IMAGE_SUFFIXES)]
 
@@ -130,7 +130,7 @@ class Reconstructor:
     def run(self, image: str, weights: str, views: int, elevations: str, mesh: str, azimuth: str,
             on_stage=None, on_mask=None) -> dict:
         """Reconstruct ``image`` into a new run folder; returns {run_id, out, summary, overlay}."""
-        from pc4novis.nvs.data.images import load_image
+        from pc4novis.nvs.photo.load import load_image
         from pc4novis.recon.pipeline import write_input_reconstruction
         from pc4novis.recon.reconstruct import ReconOptions
 

@@ -286,7 +286,7 @@ def _fuse(a, poses, opts) -> int:
     import numpy as np
     import torch
 
-    from pc4novis.nvs.data.images import load_image
+    from pc4novis.nvs.photo.load import load_image
     from pc4novis.recon.export import save_cloud
     from pc4novis.recon.multiview import fuse_images
     from pc4novis.recon.outputs import staged_dir
@@ -347,7 +347,8 @@ def cmd_finetune_depth(a) -> int:
 
 def cmd_train_matte(a) -> int:
     from pc4novis.nvs.data.dataset import load_split
-    from pc4novis.nvs.matte import render_cutouts, train_matte
+    from pc4novis.nvs.data.cutouts import render_cutouts
+    from pc4novis.nvs.train_matte import train_matte
 
     if a.channels and a.init:
         raise UserError("--channels is for a net trained from scratch; with --init its channels are used")

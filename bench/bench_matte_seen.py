@@ -35,7 +35,7 @@ def main() -> None:
     a = p.parse_args()
     torch.set_num_threads(a.threads)
     from bench_photos import KINDS, background, mask_summary, paste
-    from pc4novis.nvs.data.images import matte_weights_path, remove_background
+    from pc4novis.nvs.photo.matte import matte_weights_path, remove_background
     from pc4novis.nvs.export import atomic_write_json
 
     if not os.path.isfile(a.cutouts):

@@ -14,7 +14,7 @@ of a 320 px canvas) and offset, seeded. Reports:
     for the default method (the matting net when weights/matte.safetensors
     exists) and for the colour method on the same images. The net trains on
     other objects (the test objects are excluded) and on backgrounds from its
-    own generator (nvs.matte.random_background: the same families plus
+    own generator (nvs.data.backgrounds.random_background: the same families plus
     stripes, shapes, grain, mixtures; never photographs), so ``photo`` is a
     family it has never seen;
   * F-score@2 % of ``reconstruct`` from the pasted image (automatic mask,
@@ -137,7 +137,8 @@ def main() -> None:
     from pc4novis.nvs.geometry import intrinsics_from_fov, pose_from_angles
     from pc4novis.nvs.weights import load_model
     from pc4novis.recon.evaluate import ground_truth_points
-    from pc4novis.nvs.data.images import load_image, remove_background
+    from pc4novis.nvs.photo.load import load_image
+    from pc4novis.nvs.photo.matte import remove_background
     from pc4novis.nvs.errors import UserError
     from pc4novis.recon.metrics import chamfer_fscore
     from pc4novis.recon.reconstruct import ReconOptions, reconstruct
@@ -220,7 +221,7 @@ def main() -> None:
                       f"F@2% clean {res['fscore2_clean']:.3f} pasted {res['fscore2_pasted']:.3f}  "
                       f"plane err {res['plane_error']:.0f}", flush=True)
     icol = np.array([r["mask_iou_colour"] for r in rows])
-    from pc4novis.nvs.data.images import _matte_net
+    from pc4novis.nvs.photo.matte import _matte_net
 
     summary = {"images": len(rows), "objects": a.objects, "kinds": list(kinds),
                "mask_method": "net" if _matte_net(None) is not None else "colour", **mask_summary(rows, kinds),
@@ -239,7 +240,7 @@ def main() -> None:
                         "plane_error_median": float(np.median(pe))})
     print(json.dumps(summary, indent=1))
     if a.json:
-        from pc4novis.nvs.data.images import matte_weights_path
+        from pc4novis.nvs.photo.matte import matte_weights_path
         from pc4novis.nvs.export import atomic_write_json
 
         atomic_write_json(a.json, {"summary": summary, "rows": rows, "weights": a.weights,

@@ -30,7 +30,7 @@ def worker(weights: str, image: str, views: int, runs: int, threads: int) -> dic
     sys.path.insert(0, ROOT)
     from pc4novis.nvs.weights import load_model
     from pc4novis.recon.export import save_cloud
-    from pc4novis.nvs.data.images import load_image
+    from pc4novis.nvs.photo.load import load_image
     from pc4novis.recon.reconstruct import ReconOptions, reconstruct
 
     torch.set_num_threads(threads)

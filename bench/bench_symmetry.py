@@ -44,7 +44,7 @@ def main() -> None:
     model, _ = load_model(a.weights)
     from pc4novis.nvs.azimuth import framed
 
-    from pc4novis.nvs.data.images import frame_object
+    from pc4novis.nvs.photo.frame import frame_object
     from pc4novis.recon.evaluate import find_mesh
     from pc4novis.nvs.data.mesh import load_mesh
     from pc4novis.nvs.data.render import Renderer
@@ -77,7 +77,7 @@ def main() -> None:
                 with torch.no_grad():
                     d = model.depth(rgb[None])["depth"][0] * mask
                 pr = prior_azimuth(rgb, a.prior, mask=mask)
-                # as reconstruct sees a photo: re-framed to fill 0.73 (nvs.data.images.frame_object)
+                # as reconstruct sees a photo: re-framed to fill 0.73 (nvs.photo.frame.frame_object)
                 prf = prior_azimuth(framed(rgb, mask), a.prior, mask=mask)
                 prp = prior_azimuth(prgb, a.prior, mask=pmask)
                 e = {"cloud": estimate_input_azimuth(d, mask, K, el, rgb=rgb)["azimuth"],

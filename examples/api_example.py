@@ -13,7 +13,7 @@ sys.path.insert(0, ROOT)
 
 from pc4novis.nvs.weights import load_model  # noqa: E402
 from pc4novis.recon.export import save_cloud, save_mesh  # noqa: E402
-from pc4novis.nvs.data.images import load_image  # noqa: E402
+from pc4novis.nvs.photo.load import load_image  # noqa: E402
 from pc4novis.recon.mesh import mesh_cloud  # noqa: E402
 from pc4novis.recon.preview import cloud_preview, contact_sheet  # noqa: E402
 from pc4novis.recon.reconstruct import ReconOptions, reconstruct  # noqa: E402

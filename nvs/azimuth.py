@@ -61,9 +61,9 @@ def logits_to_azimuth(logits: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]
 
 
 def framed(rgb: torch.Tensor, mask: torch.Tensor, fill: float = 0.73) -> torch.Tensor:
-    """The object re-framed as every photo is (``nvs.data.images.frame_object``), so the prior does not
+    """The object re-framed as every photo is (``nvs.photo.frame.frame_object``), so the prior does not
     depend on how large the object appears: (3, S, S), (1, S, S) -> (3, S, S)."""
-    from pc4novis.nvs.data.images import frame_object
+    from pc4novis.nvs.photo.frame import frame_object
 
     m = mask[0].numpy() > 0.5
     if m.sum() < 4:
@@ -111,7 +111,7 @@ def train_azimuth(root: str, out: str, steps: int = 1500, batch: int = 64, lr: f
                   augment: bool = True, cutouts: str | None = None) -> dict:
     """Train on the split's training objects of ``root`` (all views); write ``out`` (.safetensors + .json).
 
-    ``cutouts``: also the RGBA cut-outs of ``nvs.matte.render_cutouts`` (higher resolution, with their
+    ``cutouts``: also the RGBA cut-outs of ``nvs.data.cutouts.render_cutouts`` (higher resolution, with their
     azimuths), each framed exactly as a photo is (``frame_object``, fill 0.73); half of every batch
     comes from them. Their objects must be training objects too (render_cutouts' ``exclude``).
     """
@@ -140,7 +140,7 @@ def train_azimuth(root: str, out: str, steps: int = 1500, batch: int = 64, lr: f
     S = X.shape[-1]
     n_render = len(X)
     if cutouts:
-        from .data.images import frame_object
+        from pc4novis.nvs.photo.frame import frame_object
 
         try:
             with np.load(cutouts) as z:

@@ -19,7 +19,7 @@ from dataclasses import asdict, dataclass
 import torch
 
 from . import losses as L
-from .data.images import IMAGE_SUFFIXES
+from pc4novis.nvs.photo.read import IMAGE_SUFFIXES
 from .errors import UserError
 from .export import make_output_folder
 from .geometry import backward_warp, intrinsics_from_fov, pose_from_angles, relative_transform
@@ -76,8 +76,8 @@ def _mask_for(path: str) -> str | None:
 def load_turntables(root: str, size: int, opts: FinetuneOptions, fill: float = 0.73):
     """Images (N, 3, S, S), masks (N, 1, S, S), and (i, j, azimuth_i, azimuth_j) pairs of consecutive views.
 
-    Each sequence is framed as one (``nvs.data.images.load_sequence``) so the object keeps its scale."""
-    from pc4novis.nvs.data.images import load_sequence
+    Each sequence is framed as one (``nvs.photo.load.load_sequence``) so the object keeps its scale."""
+    from pc4novis.nvs.photo.load import load_sequence
 
     rgbs, masks, pairs = [], [], []
     for seq in _sequences(root):

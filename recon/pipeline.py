@@ -13,7 +13,8 @@ from pc4novis.nvs.errors import UserError
 from pc4novis.nvs.export import atomic_save_image
 
 from .export import save_cloud, save_mesh
-from pc4novis.nvs.data.images import IMAGE_SUFFIXES, InputImage, load_image
+from pc4novis.nvs.photo.read import IMAGE_SUFFIXES
+from pc4novis.nvs.photo.load import InputImage, load_image
 from .mesh import mesh_cloud, mesh_report
 from .outputs import staged_dir
 from .preview import cloud_preview, contact_sheet, to_pil

@@ -142,7 +142,7 @@ def test_rgbd_training_steps(tiny_renders, tmp_path):
 
 
 def test_reconstruct_takes_view_depth_from_an_rgbd_completion(input_png):
-    from pc4novis.nvs.data.images import load_image
+    from pc4novis.nvs.photo.load import load_image
     from pc4novis.nvs.errors import UserError
     from pc4novis.recon.reconstruct import ReconOptions, reconstruct
 

@@ -59,7 +59,7 @@ def test_every_malformed_input_ends_cleanly(corpus, tiny_weights, tmp_path, caps
 
 
 def test_exif_orientation_and_16_bit(corpus):
-    from pc4novis.nvs.data.images import read_rgba
+    from pc4novis.nvs.photo.read import read_rgba
 
     a = read_rgba(corpus["exif_rotated.jpg"])
     b = read_rgba(corpus["png_named.jpg"])
@@ -82,7 +82,7 @@ def _paste(rgba: np.ndarray, bg: np.ndarray, scale: float, oy: int, ox: int):
 
 
 def test_background_removal_on_a_coloured_checker(input_png):
-    from pc4novis.nvs.data.images import remove_background
+    from pc4novis.nvs.photo.matte import remove_background
 
     rgba = np.asarray(Image.open(input_png).convert("RGBA"), np.float32) / 255
     yy, xx = np.mgrid[:240, :240]
@@ -96,7 +96,7 @@ def test_background_removal_on_a_coloured_checker(input_png):
 
 
 def test_framing_centres_and_fills(input_png):
-    from pc4novis.nvs.data.images import load_image
+    from pc4novis.nvs.photo.load import load_image
 
     rgba = np.asarray(Image.open(input_png).convert("RGBA"), np.float32) / 255
     bg = np.full((200, 300, 3), (0.3, 0.4, 0.8), np.float32)
@@ -117,8 +117,9 @@ def test_framing_centres_and_fills(input_png):
 
 
 def test_a_mask_reaching_the_borders_is_flagged(tmp_path, monkeypatch):
-    from pc4novis.nvs.data import images
-    from pc4novis.nvs.data.images import borders_touched, load_image
+    from pc4novis.nvs.photo import matte as images
+    from pc4novis.nvs.photo.frame import borders_touched
+    from pc4novis.nvs.photo.load import load_image
 
     m = np.zeros((100, 100), bool)
     m[30:70, 30:70] = True

@@ -1,4 +1,4 @@
-"""The learnt matting net (nvs.matte): shapes, data synthesis, training that helps, exact resume, errors."""
+"""The learnt matting net (nvs.models.matte, nvs.photo.matte, nvs.train_matte): shapes, data synthesis, training that helps, exact resume, errors."""
 
 import os
 
@@ -11,7 +11,7 @@ from conftest import EXAMPLES
 
 @pytest.fixture(scope="module")
 def cutouts(tmp_path_factory):
-    from pc4novis.nvs.matte import render_cutouts
+    from pc4novis.nvs.data.cutouts import render_cutouts
 
     p = str(tmp_path_factory.mktemp("matte") / "cut.npz")
     info = render_cutouts(EXAMPLES, p, size=48, views=4, progress=False)
@@ -20,7 +20,8 @@ def cutouts(tmp_path_factory):
 
 
 def test_net_shapes_any_image_size():
-    from pc4novis.nvs.matte import MatteNet, predict_probability
+    from pc4novis.nvs.models.matte import MatteNet
+    from pc4novis.nvs.photo.matte import predict_probability
 
     net = MatteNet((4, 8, 8)).eval()
     assert net(torch.rand(2, 3, 16, 24)).shape == (2, 1, 16, 24)
@@ -31,7 +32,9 @@ def test_net_shapes_any_image_size():
 
 def test_context_net_shapes_and_grows_from_a_plain_net(cutouts, tmp_path):
     from pc4novis.nvs.errors import UserError
-    from pc4novis.nvs.matte import MatteNet, load_matte_net, predict_probability, train_matte
+    from pc4novis.nvs.models.matte import MatteNet
+    from pc4novis.nvs.photo.matte import load_matte_net, predict_probability
+    from pc4novis.nvs.train_matte import train_matte
     from pc4novis.nvs.weights import save_helper_net
 
     torch.manual_seed(0)
@@ -59,7 +62,8 @@ def test_context_net_shapes_and_grows_from_a_plain_net(cutouts, tmp_path):
 
 
 def test_backgrounds_and_examples_are_valid_and_seeded(cutouts):
-    from pc4novis.nvs.matte import random_background, synth_example
+    from pc4novis.nvs.data.backgrounds import random_background
+    from pc4novis.nvs.data.cutouts import synth_example
 
     cut = np.load(cutouts)["rgba"]
     for s in range(20):
@@ -73,7 +77,7 @@ def test_backgrounds_and_examples_are_valid_and_seeded(cutouts):
 
 
 def test_cutouts_exclude_objects(tmp_path):
-    from pc4novis.nvs.matte import render_cutouts
+    from pc4novis.nvs.data.cutouts import render_cutouts
 
     info = render_cutouts(EXAMPLES, str(tmp_path / "c.npz"), size=32, views=2, exclude={"Scopia__smart-car"},
                           progress=False)
@@ -82,7 +86,8 @@ def test_cutouts_exclude_objects(tmp_path):
 
 
 def _iou_on_synthetic(net, cut, n=16, size=48):
-    from pc4novis.nvs.matte import predict_probability, synth_example
+    from pc4novis.nvs.photo.matte import predict_probability
+    from pc4novis.nvs.data.cutouts import synth_example
 
     ious = []
     for s in range(n):
@@ -93,7 +98,9 @@ def _iou_on_synthetic(net, cut, n=16, size=48):
 
 
 def test_training_learns_the_foreground(cutouts, tmp_path):
-    from pc4novis.nvs.matte import MatteNet, load_matte_net, train_matte
+    from pc4novis.nvs.models.matte import MatteNet
+    from pc4novis.nvs.photo.matte import load_matte_net
+    from pc4novis.nvs.train_matte import train_matte
 
     cut = np.load(cutouts)["rgba"]
     torch.manual_seed(0)
@@ -107,12 +114,12 @@ def test_training_learns_the_foreground(cutouts, tmp_path):
 
 
 def test_training_resumes_exactly_after_a_kill(cutouts, tmp_path, monkeypatch):
-    import pc4novis.nvs.matte as M
+    import pc4novis.nvs.train_matte as M
     from safetensors.torch import load_file
 
     kw = dict(steps=12, batch=2, size=32, threads=1, progress=False, ckpt_every=4, channels=(4, 8, 8))
     M.train_matte(cutouts, str(tmp_path / "new" / "a.safetensors"), **kw)  # the folder is made first
-    real, calls = M._batch, {"n": 0}
+    real, calls = M.matte_batch, {"n": 0}
 
     def dying(*args, **kwargs):
         calls["n"] += 1
@@ -120,11 +127,11 @@ def test_training_resumes_exactly_after_a_kill(cutouts, tmp_path, monkeypatch):
             raise KeyboardInterrupt
         return real(*args, **kwargs)
 
-    monkeypatch.setattr(M, "_batch", dying)
+    monkeypatch.setattr(M, "matte_batch", dying)
     with pytest.raises(KeyboardInterrupt):
         M.train_matte(cutouts, str(tmp_path / "b.safetensors"), **kw)
     assert os.path.isfile(tmp_path / "b.ckpt.safetensors") and not os.path.exists(tmp_path / "b.safetensors")
-    monkeypatch.setattr(M, "_batch", real)
+    monkeypatch.setattr(M, "matte_batch", real)
     M.train_matte(cutouts, str(tmp_path / "b.safetensors"), **kw)
     a, b = load_file(tmp_path / "new" / "a.safetensors"), load_file(tmp_path / "b.safetensors")
     assert all(torch.allclose(a[k], b[k], atol=1e-6) for k in a)
@@ -141,9 +148,9 @@ def test_training_resumes_exactly_after_a_kill(cutouts, tmp_path, monkeypatch):
 
 
 def test_method_errors_and_colour_fallback(tmp_path, monkeypatch):
-    from pc4novis.nvs.data import images
+    from pc4novis.nvs.photo import matte as images
     from pc4novis.nvs.errors import UserError
-    from pc4novis.nvs.matte import load_matte_net
+    from pc4novis.nvs.photo.matte import load_matte_net
 
     img = np.ones((40, 40, 3), np.float32)
     img[10:30, 12:28] = (0.8, 0.1, 0.1)
@@ -166,7 +173,7 @@ def test_method_errors_and_colour_fallback(tmp_path, monkeypatch):
 def test_guided_filter_reference_and_edges():
     from scipy.ndimage import uniform_filter
 
-    from pc4novis.nvs.matte import guided_filter
+    from pc4novis.nvs.photo.matte import guided_filter
 
     rng = np.random.default_rng(0)
     guide = rng.uniform(0, 1, (40, 50, 3))
@@ -183,7 +190,8 @@ def test_guided_filter_reference_and_edges():
 
 
 def test_coarse_to_fine_probability_shapes():
-    from pc4novis.nvs.matte import MatteNet, predict_mask_probability
+    from pc4novis.nvs.models.matte import MatteNet
+    from pc4novis.nvs.photo.matte import predict_mask_probability
 
     torch.manual_seed(0)
     net = MatteNet((4, 8, 8)).eval()
@@ -199,7 +207,7 @@ def test_coarse_to_fine_probability_shapes():
 
 
 def test_clutter_adds_background_objects_not_foreground(cutouts):
-    from pc4novis.nvs.matte import synth_example
+    from pc4novis.nvs.data.cutouts import synth_example
 
     cut = np.load(cutouts)["rgba"]
     plain = [synth_example(cut, np.random.default_rng(s), 48) for s in range(6)]
@@ -216,7 +224,7 @@ def test_clutter_adds_background_objects_not_foreground(cutouts):
 def test_wire_objects_are_thin_frames_that_enclose_background(cutouts):
     from scipy.ndimage import binary_fill_holes
 
-    from pc4novis.nvs.matte import synth_example, wire_object
+    from pc4novis.nvs.data.cutouts import synth_example, wire_object
 
     enclosing = 0
     for s in range(8):
@@ -238,7 +246,7 @@ def test_wire_objects_are_thin_frames_that_enclose_background(cutouts):
 
 
 def test_punched_holes_only_take_alpha_away(cutouts):
-    from pc4novis.nvs.matte import punch_holes, synth_example
+    from pc4novis.nvs.data.cutouts import punch_holes, synth_example
 
     raw = np.load(cutouts)["rgba"]
     cut = raw.astype(np.float32) / 255.0
@@ -256,7 +264,7 @@ def test_punched_holes_only_take_alpha_away(cutouts):
 
 
 def test_stretch_changes_the_silhouette_aspect_only_when_asked(cutouts):
-    from pc4novis.nvs.matte import synth_example
+    from pc4novis.nvs.data.cutouts import synth_example
 
     raw = np.load(cutouts)["rgba"][:1]  # one object: any change of aspect is the stretch's
 
@@ -286,7 +294,9 @@ def test_output_folder_is_made_first_or_one_clear_error(tmp_path):
 def test_enclosed_background_is_what_frames_and_legs_enclose():
     import torch
 
-    from pc4novis.nvs.matte import enclosed_background, matte_loss
+    from pc4novis.nvs.data.cutouts import enclosed_background
+
+    from pc4novis.nvs.train_matte import matte_loss
 
     a = np.zeros((40, 40), np.float32)
     a[5:35, 5:8] = a[5:35, 32:35] = a[5:8, 5:35] = 1  # an upside-down U: a top rail on two legs
@@ -319,7 +329,7 @@ def _distance_reference(x, centres, segments=True):
 
 
 def test_distance_to_colours_matches_the_loop_reference():
-    from pc4novis.nvs.data.images import _distance_to_colours
+    from pc4novis.nvs.photo.colour import _distance_to_colours
 
     rng = np.random.default_rng(0)
     x = rng.uniform(-60, 100, (700, 3))
@@ -333,7 +343,7 @@ def test_distance_to_colours_matches_the_loop_reference():
 
 
 def test_border_channel_sees_what_the_border_does_not_have():
-    from pc4novis.nvs.matte import border_background, border_channel
+    from pc4novis.nvs.photo.colour import border_background, border_channel
 
     img = np.zeros((40, 40, 3), np.float32)
     img[:] = (0.2, 0.4, 0.8)
@@ -348,7 +358,9 @@ def test_border_channel_sees_what_the_border_does_not_have():
 
 def test_adapters_grow_from_a_net_without_them_and_train(cutouts, tmp_path):
     from pc4novis.nvs.errors import UserError
-    from pc4novis.nvs.matte import MatteNet, load_matte_net, predict_mask_probability, train_matte
+    from pc4novis.nvs.models.matte import MatteNet
+    from pc4novis.nvs.photo.matte import load_matte_net, predict_mask_probability
+    from pc4novis.nvs.train_matte import train_matte
     from pc4novis.nvs.weights import save_helper_net
 
     torch.manual_seed(0)
@@ -386,7 +398,9 @@ def test_adapters_grow_from_a_net_without_them_and_train(cutouts, tmp_path):
 
 def test_border_net_grows_from_an_rgb_net(cutouts, tmp_path):
     from pc4novis.nvs.errors import UserError
-    from pc4novis.nvs.matte import MatteNet, load_matte_net, predict_mask_probability, train_matte
+    from pc4novis.nvs.models.matte import MatteNet
+    from pc4novis.nvs.photo.matte import load_matte_net, predict_mask_probability
+    from pc4novis.nvs.train_matte import train_matte
     from pc4novis.nvs.weights import save_helper_net
 
     torch.manual_seed(0)
@@ -410,7 +424,7 @@ def test_border_net_grows_from_an_rgb_net(cutouts, tmp_path):
 
 
 def test_colour_evidence_is_weighted_by_its_agreement_with_the_net():
-    from pc4novis.nvs.matte import add_colour_evidence, colour_weight
+    from pc4novis.nvs.photo.colour import add_colour_evidence, colour_weight
 
     img = np.zeros((60, 60, 3), np.float32)
     img[:] = (0.2, 0.4, 0.8)

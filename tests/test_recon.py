@@ -236,7 +236,7 @@ def test_evaluate_recon_rows(tiny_renders, tiny_weights):
 def test_fuse_with_poses_and_refused_registration(tiny_weights, input_png, tmp_path):
     from pc4novis.nvs.errors import UserError
     from pc4novis.nvs.weights import load_model
-    from pc4novis.nvs.data.images import load_image
+    from pc4novis.nvs.photo.load import load_image
     from pc4novis.recon.multiview import fuse_images
 
     (tmp_path / "p.json").write_text(json.dumps([{"azimuth": 40, "elevation": 10}, {"azimuth": 100, "elevation": 10}]))
@@ -297,7 +297,7 @@ def test_azimuth_prior_reference_values_and_round_trip(tiny_renders, tmp_path):
 
 def test_azimuth_prior_photo_augmentation_and_cutouts(tiny_renders, tmp_path):
     from pc4novis.nvs.azimuth import photo_augment, train_azimuth
-    from pc4novis.nvs.matte import render_cutouts
+    from pc4novis.nvs.data.cutouts import render_cutouts
 
     from conftest import EXAMPLES
 

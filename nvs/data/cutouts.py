@@ -1,0 +1,263 @@
+"""The matting net's training examples: RGBA cut-outs of the training meshes, pasted on backgrounds.
+
+Cut-outs are rendered with Open3D's RaycastingScene (``render_cutouts``), pasted at random scale and
+offset on ``nvs.data.backgrounds.random_background``, with colour, blur, noise and JPEG augmentation,
+holes punched in the cut-outs and synthetic wire frames (``punch_holes``, ``wire_object``).
+"""
+
+from __future__ import annotations
+
+import io
+import sys
+
+import numpy as np
+import torch
+
+from pc4novis.nvs.data.backgrounds import _smooth_noise, random_background
+from pc4novis.nvs.errors import UserError
+from pc4novis.nvs.photo.colour import border_channel
+
+
+# ---------------------------------------------------------------------------------------------- data
+def render_cutouts(mesh_dir: str, out: str, size: int = 160, views: int = 6, exclude: set | None = None,
+                   seed: int = 0, limit: int | None = None, progress: bool = True) -> dict:
+    """RGBA cut-outs (N, size, size, 4) uint8 of every mesh of ``mesh_dir`` not in ``exclude``, from
+    random azimuths (0..360) and elevations (-5..40 degrees), 2x2 anti-aliased; saved to ``out`` (.npz:
+    rgba, ids, azimuths, elevations in degrees; the azimuth prior trains on them too)."""
+    from tqdm import tqdm
+
+    from pc4novis.nvs.data.batch import find_meshes
+    from pc4novis.nvs.data.mesh import canonicalize, load_mesh
+    from pc4novis.nvs.data.render import Renderer
+    from pc4novis.nvs.export import atomic_path
+    from pc4novis.nvs.geometry import intrinsics_from_fov, pose_from_angles
+
+    jobs = [j for j in find_meshes(mesh_dir) if j.object_id not in (exclude or set())]
+    if limit:
+        jobs = jobs[:limit]
+    if not jobs:
+        raise UserError(f"no meshes to render in {mesh_dir}")
+    rng = np.random.default_rng(seed)
+    K = intrinsics_from_fov(40.0, size, size, dtype=torch.float64).numpy()
+    rgba, ids, angles, skipped = [], [], [], []
+    for j in tqdm(jobs, desc="render cut-outs", disable=not progress, file=sys.stderr):
+        az, el = rng.uniform(0, 360, views), rng.uniform(-5, 40, views)
+        try:
+            mesh = canonicalize(load_mesh(j.path), rotation=j.rotation)
+            r = Renderer(mesh).render(pose_from_angles(torch.tensor(az), torch.tensor(el)).numpy(), K, size, size,
+                                      samples=2)
+        except Exception as exc:  # a broken mesh must not stop the set
+            skipped.append(f"{j.object_id}: {type(exc).__name__}: {str(exc)[:80]}")
+            continue
+        for k in range(views):
+            if r["alpha"][k].sum() < 16:
+                continue
+            a = r["alpha"][k][..., None]
+            rgba.append(np.round(np.concatenate([r["rgb"][k], a], -1) * 255).clip(0, 255).astype(np.uint8))
+            ids.append(j.object_id)
+            angles.append((az[k], el[k]))
+    if not rgba:
+        raise UserError(f"nothing visible in any render of {mesh_dir}")
+    with atomic_path(out) as tmp:
+        with open(tmp, "wb") as f:
+            np.savez_compressed(f, rgba=np.stack(rgba), ids=np.asarray(ids),
+                                azimuths=np.asarray([x[0] for x in angles]), elevations=np.asarray([x[1] for x in angles]))
+    return {"cutouts": len(rgba), "objects": len(set(ids)), "skipped": skipped}
+
+
+def _jitter_object(rgb: np.ndarray, rng) -> np.ndarray:
+    """Brightness, contrast, saturation, gamma: other lights than the renderer's."""
+    g = rgb.mean(-1, keepdims=True)
+    rgb = g + (rgb - g) * rng.uniform(0.5, 1.4)
+    rgb = (rgb - 0.5) * rng.uniform(0.7, 1.3) + 0.5 + rng.uniform(-0.15, 0.15)
+    rgb = rgb * rng.uniform(0.85, 1.15, 3)
+    return np.clip(rgb, 0, 1) ** rng.uniform(0.7, 1.4)
+
+
+def _clutter(img: np.ndarray, cutouts: np.ndarray, rng, max_side: float) -> np.ndarray:
+    """Other objects behind the subject (smaller, often out of focus, often cut by the border): a
+    photo's background has objects of its own, and they are not the foreground."""
+    from scipy.ndimage import gaussian_filter
+    from skimage.transform import resize
+
+    size = img.shape[0]
+    img = img.copy()
+    for _ in range(rng.integers(2, 7)):
+        c = cutouts[rng.integers(len(cutouts))].astype(np.float32) / 255.0
+        ys, xs = np.nonzero(c[..., 3] > 0.02)
+        c = c[ys.min():ys.max() + 1, xs.min():xs.max() + 1]
+        s = rng.uniform(0.25, 0.7) * max_side / max(c.shape[:2])
+        h, w = max(2, int(round(c.shape[0] * s))), max(2, int(round(c.shape[1] * s)))
+        c = resize(c, (h, w), order=1, anti_aliasing=s < 1)
+        if rng.random() < 0.75:
+            sig = rng.uniform(0.8, 3.0)
+            c = np.stack([gaussian_filter(c[..., k], sig) for k in range(4)], -1)
+        oy, ox = rng.integers(-h // 2, size - h // 2), rng.integers(-w // 2, size - w // 2)
+        y0, x0, y1, x1 = max(oy, 0), max(ox, 0), min(oy + h, size), min(ox + w, size)
+        if y1 <= y0 or x1 <= x0:
+            continue
+        patch = c[y0 - oy:y1 - oy, x0 - ox:x1 - ox]
+        a = patch[..., 3:]
+        img[y0:y1, x0:x1] = _jitter_object(patch[..., :3], rng) * a + img[y0:y1, x0:x1] * (1 - a)
+    return img
+
+
+def wire_object(rng, side: int) -> np.ndarray:
+    """A synthetic wire-frame object (h, w, 4) float32 RGBA, longer side ``side`` px: a closed polygon
+    and chords of 1 px up to 4 % of ``side`` thick, anti-aliased, one shaded colour. Why: the net filled
+    the background enclosed by thin frames (folding chairs, stools); the rendered furniture has too few
+    such frames for it to learn that what a frame encloses is background."""
+    h = w = int(side)
+    if rng.random() < 0.5:
+        h = max(8, int(side * rng.uniform(0.4, 1.0)))
+    else:
+        w = max(8, int(side * rng.uniform(0.4, 1.0)))
+    pts = rng.uniform(0, 1, (rng.integers(3, 7), 2)) * [h - 1, w - 1]
+    ctr = pts.mean(0)
+    pts = pts[np.argsort(np.arctan2(*(pts - ctr).T))]  # a simple polygon: vertices by angle
+    segs = [(pts[i], pts[(i + 1) % len(pts)]) for i in range(len(pts))]
+    for _ in range(rng.integers(1, 8)):  # chords and legs
+        a = pts[rng.integers(len(pts))] if rng.random() < 0.5 else rng.uniform(0, 1, 2) * [h - 1, w - 1]
+        segs.append((a, rng.uniform(0, 1, 2) * [h - 1, w - 1]))
+    yy, xx = np.mgrid[:h, :w].astype(np.float32)
+    q = np.stack([yy, xx], -1)
+    dist = np.full((h, w), np.inf, np.float32)
+    for a, b in segs:
+        ab = (b - a).astype(np.float32)
+        t = np.clip(((q - a) @ ab) / max(float(ab @ ab), 1e-6), 0, 1)
+        dist = np.minimum(dist, np.linalg.norm(q - a - t[..., None] * ab, axis=-1))
+    r = rng.uniform(0.5, max(0.75, 0.02 * side))
+    alpha = np.clip(r + 0.5 - dist, 0, 1)
+    col = rng.uniform(0.02, 0.8, 3) if rng.random() < 0.6 else np.full(3, rng.uniform(0.02, 0.9))
+    shade = 0.6 + 0.4 * _smooth_noise(rng, h, w, rng.uniform(3, 15))[..., :1]
+    return np.concatenate([np.clip(col * shade, 0, 1), alpha[..., None]], -1).astype(np.float32)
+
+
+def punch_holes(c: np.ndarray, rng) -> np.ndarray:
+    """A cut-out (h, w, 4) with parts of its alpha taken away: random elliptic holes, or a grille /
+    lattice of the object's own surface inside a rim of its outline. Why: the net filled what railings,
+    frames and chair legs enclose (it learnt the hull, not the pixels); here the background shows
+    through the object's hull with the object's own texture and shading around it."""
+    from scipy.ndimage import binary_erosion
+
+    h, w = c.shape[:2]
+    yy, xx = np.mgrid[:h, :w].astype(np.float32)
+    keep = np.ones((h, w), np.float32)
+    side = max(h, w)
+    if rng.random() < 0.5:
+        for _ in range(rng.integers(1, 7)):
+            cy, cx = rng.uniform(0.1, 0.9) * h, rng.uniform(0.1, 0.9) * w
+            ry, rx = rng.uniform(0.05, 0.25, 2) * side
+            r = np.sqrt(((yy - cy) / ry) ** 2 + ((xx - cx) / rx) ** 2)  # 1 on the ellipse
+            keep *= np.clip((r - 1) * min(ry, rx) + 0.5, 0, 1)  # a ~1 px soft edge
+    else:
+        period, duty = side / rng.uniform(3, 12), rng.uniform(0.12, 0.45)
+        bars = np.zeros((h, w), bool)
+        for _ in range(rng.integers(1, 3)):  # stripes, or a lattice of two
+            ang = rng.uniform(0, np.pi)
+            u = np.cos(ang) * xx + np.sin(ang) * yy + rng.uniform(0, period)
+            bars |= (u % period) < duty * period
+        solid = c[..., 3] > 0.5
+        rim = solid & ~binary_erosion(solid, iterations=max(1, int(rng.uniform(0.02, 0.06) * side)))
+        keep = (bars | rim).astype(np.float32)
+    out = c.copy()
+    out[..., 3] *= keep
+    return out
+
+
+def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0,
+                  wire: float = 0.0, holes: float = 0.0, stretch: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """One training pair: image (size, size, 3) float32 and true coverage (size, size) float32 0..1.
+    ``clutter``: probability of other (non-foreground) objects in the background; ``wire``: probability
+    that an object is a synthetic wire frame (``wire_object``) instead of a cut-out; ``holes``: that
+    a cut-out has holes punched in it (``punch_holes``); ``stretch``: that its aspect ratio is changed
+    (up to 1.5x; new silhouettes from the same objects)."""
+    from skimage.transform import resize
+
+    bg = random_background(rng, size, size)
+    n = rng.integers(1, 3) if rng.random() < 0.15 else 1  # sometimes a second object: keep both
+    alpha_all = np.zeros((size, size), np.float32)
+    img = bg
+    for i in range(n):
+        c = cutouts[rng.integers(len(cutouts))].astype(np.float32) / 255.0
+        if rng.random() < 0.5:
+            c = c[:, ::-1]
+        ys, xs = np.nonzero(c[..., 3] > 0.02)
+        c = c[ys.min():ys.max() + 1, xs.min():xs.max() + 1]
+        side = rng.uniform(0.3, 1.1) * size
+        if i == 0 and clutter and rng.random() < clutter:  # (no extra draws without clutter: same batches)
+            img = _clutter(img, cutouts, rng, side)
+        if wire and rng.random() < wire:  # (no extra draws without wire: same batches)
+            c = wire_object(rng, int(side))
+            h, w = c.shape[:2]
+        else:
+            sy = sx = side / max(c.shape[:2])
+            if stretch and rng.random() < stretch:  # (no extra draws without stretch)
+                r = float(np.exp(rng.uniform(-0.4, 0.4)))  # new silhouettes: wider / taller, same longer side
+                sy, sx = (sy, sy / r) if r > 1 else (sy * r, sx)
+            h, w = max(2, int(round(c.shape[0] * sy))), max(2, int(round(c.shape[1] * sx)))
+            c = resize(c, (h, w), order=1, anti_aliasing=min(sy, sx) < 1)
+            if holes and rng.random() < holes:  # (no extra draws without holes)
+                c = punch_holes(c, rng)
+        oy, ox = rng.integers(-h // 6, size - h + h // 6 + 1), rng.integers(-w // 6, size - w + w // 6 + 1)
+        y0, x0, y1, x1 = max(oy, 0), max(ox, 0), min(oy + h, size), min(ox + w, size)
+        if y1 <= y0 or x1 <= x0:
+            continue
+        patch = c[y0 - oy:y1 - oy, x0 - ox:x1 - ox]
+        a = patch[..., 3:]
+        rgb = _jitter_object(patch[..., :3], rng)
+        if rng.random() < 0.15:  # plain one-colour object with its shading: big plain parts are foreground too
+            lum = rgb.mean(-1, keepdims=True)
+            rgb = np.clip(rng.uniform(0.03, 1, 3) * (0.6 + 0.4 * lum / max(float(lum.max()), 1e-3)), 0, 1)
+        if rng.random() < 0.3:  # soft contact shadow below the object on the background
+            sh = np.zeros((size, size), np.float32)
+            sh[y0:y1, x0:x1] = a[..., 0]
+            from scipy.ndimage import gaussian_filter, shift
+
+            sh = gaussian_filter(shift(sh, (rng.uniform(0, 0.08) * h, rng.uniform(-.05, .05) * w), order=0),
+                                 rng.uniform(2, 8))
+            img = img * (1 - rng.uniform(0.2, 0.6) * np.clip(sh, 0, 1))[..., None]
+        img = img.copy()
+        img[y0:y1, x0:x1] = rgb * a + img[y0:y1, x0:x1] * (1 - a)
+        alpha_all[y0:y1, x0:x1] = np.maximum(alpha_all[y0:y1, x0:x1] * (1 - a[..., 0]), a[..., 0])
+    if rng.random() < 0.3:
+        from scipy.ndimage import gaussian_filter
+
+        img = np.stack([gaussian_filter(img[..., k], rng.uniform(0.3, 1.2)) for k in range(3)], -1)
+    if rng.random() < 0.4:
+        img = img + rng.normal(0, rng.uniform(0.005, 0.04), img.shape)
+    img = np.clip(img, 0, 1).astype(np.float32)
+    if rng.random() < 0.3:
+        from PIL import Image
+
+        buf = io.BytesIO()
+        Image.fromarray(np.round(img * 255).astype(np.uint8)).save(buf, "JPEG", quality=int(rng.integers(40, 95)))
+        img = np.asarray(Image.open(buf), np.float32) / 255.0
+    return img, alpha_all
+
+
+def enclosed_background(alpha: np.ndarray) -> np.ndarray:
+    """(H, W) bool: the background inside the convex hull of ``alpha`` > 0.5 (H, W) -- what frames,
+    legs and rails enclose, where the net's commonest error lies (it fills it)."""
+    from skimage.morphology import convex_hull_image
+
+    m = alpha > 0.5
+    if m.sum() < 3:
+        return np.zeros_like(m)
+    return convex_hull_image(m) & ~m
+
+
+def matte_batch(cutouts, rng, n: int, size: int, clutter: float = 0.0, border: bool = False, wire: float = 0.0,
+           holes: float = 0.0, enclosed: float = 0.0,
+           stretch: float = 0.0) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
+    """(x (n, 3 + border, size, size), alpha (n, 1, size, size), per-pixel BCE weight or None)."""
+    pairs = [synth_example(cutouts, rng, size, clutter=clutter, wire=wire, holes=holes, stretch=stretch)
+             for _ in range(n)]
+    imgs = [np.concatenate([p[0], border_channel(p[0])[..., None]], -1) if border else p[0] for p in pairs]
+    x = torch.from_numpy(np.stack(imgs)).permute(0, 3, 1, 2).contiguous()
+    y = torch.from_numpy(np.stack([p[1] for p in pairs]))[:, None]
+    w = None
+    if enclosed > 0:
+        w = np.stack([1 + enclosed * enclosed_background(p[1]) for p in pairs]).astype(np.float32)
+        w = torch.from_numpy(w)[:, None]
+    return x, y, w

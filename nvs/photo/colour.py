@@ -1,0 +1,186 @@
+"""Colour evidence: the colours on the image border are background (scikit-image k-means, distances).
+
+Used alone (``remove_background_colour``, ``--matte colour``) and as evidence beside the matting net.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def remove_background_colour(rgb: np.ndarray, threshold: float | None = None, clusters: int = 10) -> np.ndarray:
+    """Foreground mask (H, W) bool from colours alone (scikit-image; no weights needed).
+
+    The background's colours are learnt from the image border (k-means in CIE
+    Lab, ``clusters`` centres, so gradients and two-colour textures are
+    covered); a pixel is foreground when its distance to the nearest border
+    colour, or to a mix of two of them (anti-aliased texture edges), exceeds
+    half Otsu's threshold of that distance map (at least ``threshold``
+    Delta-E, default 10). Then a 2x2 opening and ``clean_mask``.
+    """
+    from scipy import ndimage
+
+    _, t, d = border_colours(rgb, threshold, clusters)
+    return clean_mask(ndimage.binary_opening(d > t, structure=np.ones((2, 2), bool)))
+
+
+def border_colours(rgb: np.ndarray, threshold: float | None = None, clusters: int = 10,
+                   segments: bool = True) -> tuple[np.ndarray, float, np.ndarray]:
+    """The background as the image border shows it: (centres (k, 3) CIE Lab, k-means of the border
+    pixels, ``min(H, W) // 50`` px wide, at least 2; threshold Delta-E, half Otsu's threshold of the
+    distance map, at least ``threshold``, default 10; distance map (H, W) float32, see
+    ``distance_to_border_colours``)."""
+    from skimage import color, filters
+
+    H, W = rgb.shape[:2]
+    lab = color.rgb2lab(np.clip(rgb, 0, 1))
+    b = max(2, min(H, W) // 50)
+    border = np.concatenate([lab[:b].reshape(-1, 3), lab[-b:].reshape(-1, 3), lab[:, :b].reshape(-1, 3),
+                             lab[:, -b:].reshape(-1, 3)])
+    centres = _kmeans(border, k=clusters)
+    d = _distance_to_colours(lab.reshape(-1, 3), centres, segments).reshape(H, W).astype(np.float32)
+    try:
+        t = float(filters.threshold_otsu(d))
+    except ValueError:
+        t = 0.0
+    return centres, max(0.5 * t, threshold if threshold is not None else 10.0), d
+
+
+def distance_to_border_colours(rgb: np.ndarray, centres: np.ndarray, segments: bool = True) -> np.ndarray:
+    """(H, W) float32 Lab distance of every pixel of ``rgb`` (H, W, 3) 0..1 to the background colours
+    ``centres`` of ``border_colours`` (nearest centre or, with ``segments``, mix of two)."""
+    from skimage import color
+
+    lab = color.rgb2lab(np.clip(rgb, 0, 1))
+    return _distance_to_colours(lab.reshape(-1, 3), centres, segments).reshape(rgb.shape[:2]).astype(np.float32)
+
+
+def _distance_to_colours(x: np.ndarray, centres: np.ndarray, segments: bool = True,
+                         chunk: int = 65536) -> np.ndarray:
+    """Lab distance (N,) from each colour to the nearest border colour or (``segments``) to a mix of two
+    of them (the segment between two centres: anti-aliased edges of a two-colour texture, gradients).
+    All segments at once as (chunk, segments) matrices."""
+    i, j = np.triu_indices(len(centres), 1) if segments else (np.zeros(0, int),) * 2  # the pairs of centres
+    a, ab = centres[i], centres[j] - centres[i]
+    L = (ab * ab).sum(1)
+    keep = L > 1e-9  # a repeated centre has no segment
+    a, ab, L = a[keep], ab[keep], L[keep]
+    a_ab, aa, cc = (a * ab).sum(1), (a * a).sum(1), (centres * centres).sum(1)
+    out = np.empty(len(x), np.float64)
+    for s in range(0, len(x), chunk):
+        xs = x[s:s + chunk].astype(np.float64)
+        xx = (xs * xs).sum(1)[:, None]
+        d2 = (xx - 2 * xs @ centres.T + cc).min(1)  # nearest centre
+        if len(a):
+            xa = xs @ ab.T - a_ab  # (x - a) . ab
+            t = np.clip(xa / L, 0, 1)
+            # |x - a - t ab|^2 = |x - a|^2 - 2 t (x - a).ab + t^2 |ab|^2
+            seg = xx - 2 * xs @ a.T + aa - 2 * t * xa + t * t * L
+            d2 = np.minimum(d2, seg.min(1))
+        out[s:s + chunk] = np.sqrt(np.maximum(d2, 0))
+    return out
+
+
+def _kmeans(x: np.ndarray, k: int = 6, iters: int = 10, seed: int = 0) -> np.ndarray:
+    """Tiny seeded k-means (k-means++ start) for border colours."""
+    rng = np.random.default_rng(seed)
+    if len(x) > 4000:
+        x = x[rng.choice(len(x), 4000, replace=False)]
+    c = [x[rng.integers(len(x))]]
+    for _ in range(1, k):
+        d = np.min([((x - ci) ** 2).sum(1) for ci in c], 0)
+        if d.sum() <= 0:
+            break
+        c.append(x[rng.choice(len(x), p=d / d.sum())])
+    c = np.array(c)
+    for _ in range(iters):
+        lab = ((x[:, None] - c[None]) ** 2).sum(-1).argmin(1)
+        c = np.array([x[lab == j].mean(0) if (lab == j).any() else c[j] for j in range(len(c))])
+    return c
+
+
+def clean_mask(fg: np.ndarray, hole_fraction: float = 0.002, keep_fraction: float = 0.05) -> np.ndarray:
+    """Components smaller than ``keep_fraction`` of the largest dropped, holes smaller than
+    ``hole_fraction`` of the image filled (the gaps of a chair's back stay open; 0: none)."""
+    from scipy import ndimage
+    from skimage import measure, morphology
+
+    H, W = fg.shape
+    lbl = measure.label(fg)
+    if lbl.max() == 0:
+        return np.zeros((H, W), bool)
+    sizes = np.bincount(lbl.ravel())
+    sizes[0] = 0
+    fg = np.isin(lbl, np.nonzero(sizes >= keep_fraction * sizes.max())[0])
+    if hole_fraction <= 0:
+        return fg
+    holes = ndimage.binary_fill_holes(fg) & ~fg
+    n = max(1, int(hole_fraction * H * W))
+    try:
+        big = morphology.remove_small_objects(holes, max_size=n)  # scikit-image >= 0.26
+    except TypeError:
+        big = morphology.remove_small_objects(holes, min_size=n + 1)
+    return fg | (holes & ~big)
+
+
+def border_background(rgb: np.ndarray) -> tuple[np.ndarray, float]:
+    """(centres (k, 3) Lab, threshold) of the background colours on ``rgb``'s border, for ``border_channel``."""
+
+    return border_colours(rgb, segments=False)[:2]
+
+
+def _evidence(d: np.ndarray, t: float) -> np.ndarray:
+    """Colour evidence -1..1 (float32) from a distance map to the background colours and its threshold:
+    -1 on a border colour, 0 at the threshold, 1 from twice the threshold on."""
+    return (np.clip(d / (2 * t), 0, 1) * 2 - 1).astype(np.float32)
+
+
+def border_channel(rgb: np.ndarray, background: tuple | None = None) -> np.ndarray:
+    """MatteNet's fourth input (H, W) float32 in -1..1: the Lab distance of each pixel to the nearest
+    background colour, over twice its threshold, clipped. ``background`` (centres, threshold) from
+    ``border_background``; default: that of ``rgb``'s own border. (Nearest colour only, not the colour
+    method's mixes of two: a few times cheaper, and it is computed for every training image.)"""
+
+    if background is None:
+        _, t, d = border_colours(rgb, segments=False)
+    else:
+        t, d = background[1], distance_to_border_colours(rgb, background[0], segments=False)
+    return _evidence(d, t)
+
+
+def colour_weight(rgb_small: np.ndarray, p_small: np.ndarray, weight: float = 12.0,
+                  conflict_scale: float = 0.05, foreground_scale: float = 0.4) -> tuple[float, tuple]:
+    """(weight of the colour evidence, background (centres, threshold)) for ``predict_mask_probability``.
+
+    The colour test (``nvs.photo.colour.border_colours``: far from every colour on
+    the border, and from mixes of two) is trusted as far as it agrees with the net
+    where the net is sure: ``conflict`` is the share of the net's confident
+    background (p < 0.1) that the colour test calls foreground; the weight falls
+    linearly from ``weight`` at no conflict to 0 at ``conflict_scale`` (solid,
+    gradient, checker backgrounds: ~0; noise, blobs, photographs: 0.04-0.2).
+    The other way round too: the share of the net's confident foreground
+    (p > 0.9) that the colour test calls background, over ``foreground_scale``
+    (a photo whose border has every colour: the colour test sees no object).
+    No confident background (< 1 % of the image): 0. Both at pass 1's size.
+    """
+
+    centres, t, d = border_colours(rgb_small)
+    bg = p_small < 0.1
+    if bg.mean() < 0.01:
+        return 0.0, (centres, t)
+    fg = p_small > 0.9
+    conflict = max(float((bg & (d > t)).sum() / bg.sum()) / conflict_scale,
+                   float((fg & (d <= t)).sum() / max(fg.sum(), 1)) / foreground_scale)
+    return weight * float(np.clip(1 - conflict, 0, 1)), (centres, t)
+
+
+def add_colour_evidence(p: np.ndarray, rgb: np.ndarray, background: tuple, weight: float) -> np.ndarray:
+    """sigmoid(logit(p) + weight * c): ``c`` in -1..1 is the colour test's evidence (distance to the
+    background colours over twice its threshold, clipped, as ``border_channel`` but with the mixes of two
+    colours). p (H, W), rgb (H, W, 3) -> (H, W) float32."""
+    from scipy.special import expit, logit
+
+
+    centres, t = background
+    c = _evidence(distance_to_border_colours(rgb, centres), t)
+    return expit(logit(np.clip(p, 1e-3, 1 - 1e-3)) + weight * c).astype(np.float32)

@@ -1,0 +1,224 @@
+"""Background removal of a photo: the learnt matting net (``nvs.models.matte``) or the border's colours.
+
+``predict_mask_probability`` runs the net at a fixed working size (longer side ``card["work_size"]``),
+adds the colour evidence, and upsamples the probability with a guided filter.
+"""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+
+from pc4novis import shipped
+from pc4novis.nvs.errors import UserError
+from pc4novis.nvs.models.matte import FORMAT, WORK_SIZE, MatteNet
+from pc4novis.nvs.photo.colour import (
+    add_colour_evidence,
+    border_background,
+    border_channel,
+    clean_mask,
+    colour_weight,
+    remove_background_colour,
+)
+from pc4novis.nvs.photo.read import read_rgba
+
+
+# ---------------------------------------------------------------------------------------------- inference
+def load_matte_net(path: str) -> tuple[MatteNet, dict]:
+    from pc4novis.nvs.weights import load_helper_net
+
+    return load_helper_net(path, FORMAT, lambda card: MatteNet(tuple(card["channels"]), bool(card.get("context", False)),
+                                                                bool(card.get("border", False)),
+                                                                tuple(card.get("adapters", ()))),
+                           "matte")
+
+
+def _resized(rgb: np.ndarray, work_size: int) -> torch.Tensor:
+    """rgb (H, W, 3) -> (1, 3, h, w) float32 with the longer side ``work_size`` (area when shrinking)."""
+    H, W = rgb.shape[:2]
+    s = work_size / max(H, W)
+    h, w = max(1, round(H * s)), max(1, round(W * s))
+    x = torch.from_numpy(np.ascontiguousarray(rgb, dtype=np.float32)).permute(2, 0, 1)[None]
+    return F.interpolate(x, size=(h, w), mode="area" if s < 1 else "bilinear",
+                         **({} if s < 1 else {"align_corners": False}))
+
+
+@torch.no_grad()
+def predict_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WORK_SIZE,
+                        background: tuple | None = None) -> np.ndarray:
+    """rgb (H, W, 3) 0..1 -> foreground probability (H, W) float32.
+
+    The image is resized so its longer side is ``work_size``, padded by
+    edge replication to a multiple the U-Net needs, and the probability is
+    resized back (bilinear) to the photo's size. A ``border`` net gets its
+    ``border_channel`` at that size, against ``background`` (centres,
+    threshold; default: this image's own border).
+    """
+    H, W = rgb.shape[:2]
+    x = _resized(rgb, work_size)
+    h, w = x.shape[-2:]
+    if net.border:
+        ch = border_channel(x[0].permute(1, 2, 0).numpy(), background)
+        x = torch.cat([x, torch.from_numpy(ch)[None, None]], 1)
+    m = net.multiple
+    ph, pw = (-h) % m, (-w) % m
+    x = F.pad(x, (pw // 2, pw - pw // 2, ph // 2, ph - ph // 2), mode="replicate")
+    p = net(x).sigmoid()[:, :, ph // 2:ph // 2 + h, pw // 2:pw // 2 + w]
+    p = F.interpolate(p, size=(H, W), mode="bilinear", align_corners=False)
+    return p[0, 0].numpy()
+
+
+def guided_filter(guide: np.ndarray, p: np.ndarray, r: int, eps: float = 1e-3) -> np.ndarray:
+    """He et al.'s guided filter with a colour guide: edge-aware smoothing of ``p`` (H, W) that follows
+    the edges of ``guide`` (H, W, 3) 0..1; box radius ``r`` px, regulariser ``eps``. (H, W) float32."""
+    from scipy.ndimage import uniform_filter
+
+    I, p = guide.astype(np.float64), p.astype(np.float64)
+
+    def box(x):
+        return uniform_filter(x, 2 * r + 1, mode="reflect")
+
+    mI = np.stack([box(I[..., k]) for k in range(3)], -1)
+    mp = box(p)
+    cov = np.stack([box(I[..., k] * p) for k in range(3)], -1) - mI * mp[..., None]
+    var = np.empty(I.shape[:2] + (3, 3))
+    for i in range(3):
+        for j in range(i, 3):
+            var[..., i, j] = var[..., j, i] = box(I[..., i] * I[..., j]) - mI[..., i] * mI[..., j]
+    var += eps * np.eye(3)
+    a = np.linalg.solve(var, cov[..., None])[..., 0]
+    b = mp - (a * mI).sum(-1)
+    q = (np.stack([box(a[..., k]) for k in range(3)], -1) * I).sum(-1) + box(b)
+    return q.astype(np.float32)
+
+
+def predict_mask_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WORK_SIZE, object_px: int = 200,
+                             margin: float = 0.15, refine: bool = True, colour: float = 12.0) -> np.ndarray:
+    """Foreground probability (H, W) of a photo at any resolution, coarse to fine.
+
+    Pass 1 at ``work_size`` finds the object; pass 2 runs on the object's box
+    (plus ``margin``) resized so the object spans about ``object_px`` pixels
+    (the scales the net trained on), whatever the photo's resolution or the
+    object's size in it; then a guided filter (the photo as guide, radius 2 %
+    of the object) snaps the probability to the photo's edges -- thin legs
+    and wires the half-resolution net blurs; then the colour test's evidence
+    is added to the logit, weighted by how well that test agrees with the net
+    on this photo (``colour_weight``, at most ``colour``; 0: off). Why: on clean
+    backgrounds the colour test finds what the net misses on unseen objects
+    (large plain parts, thin legs) and rejects what it wrongly takes (big
+    checker squares); validation share IoU >= 0.9 0.821 -> 0.875. Outside the box: 0.
+    """
+    from skimage.transform import resize
+
+    H, W = rgb.shape[:2]
+    small1 = _resized(rgb, work_size)[0].permute(1, 2, 0).numpy()  # what pass 1 sees
+    # a border net's background colours come from the whole photo's border, also for pass 2's crop
+    background = border_background(small1) if net.border else None
+    p1 = predict_probability(net, rgb, work_size, background)
+    m = p1 > 0.5
+    if not m.any():
+        return p1
+    k, colours = 0.0, None
+    if colour > 0:  # the pass-1 probability at pass 1's pixels (their centres in the photo)
+        iy = np.minimum(((np.arange(small1.shape[0]) + 0.5) * H / small1.shape[0]).astype(int), H - 1)
+        ix = np.minimum(((np.arange(small1.shape[1]) + 0.5) * W / small1.shape[1]).astype(int), W - 1)
+        k, colours = colour_weight(small1, p1[iy][:, ix], colour)
+    ys, xs = np.nonzero(m)
+    y0, y1, x0, x1 = ys.min(), ys.max() + 1, xs.min(), xs.max() + 1
+    side = max(y1 - y0, x1 - x0)
+    g = int(margin * side) + 4
+    y0, y1, x0, x1 = max(0, y0 - g), min(H, y1 + g), max(0, x0 - g), min(W, x1 + g)
+    crop = rgb[y0:y1, x0:x1]
+    ws2 = max(16, int(round(max(crop.shape[:2]) * object_px / side)))
+    p2 = predict_probability(net, crop, ws2, background)
+    if refine or k > 0:
+        # at most at twice the pass-2 resolution (a 24 MP photo stays cheap), then back to the photo
+        s = min(1.0, 2.0 * ws2 / max(crop.shape[:2]))
+        h, w = max(1, round(crop.shape[0] * s)), max(1, round(crop.shape[1] * s))
+        small = crop if s == 1.0 else resize(crop, (h, w), order=1, anti_aliasing=True).astype(np.float32)
+        q = p2 if s == 1.0 else resize(p2, (h, w), order=1, anti_aliasing=True)
+        if refine:
+            q = guided_filter(small, q, max(2, int(round(0.02 * side * s))))
+        if k > 0:
+            q = add_colour_evidence(q, small, colours, k)
+        p2 = q if s == 1.0 else resize(q, crop.shape[:2], order=1)
+    p = np.zeros((H, W), np.float32)
+    p[y0:y1, x0:x1] = np.clip(p2, 0, 1)
+    return p
+
+
+MATTE_METHODS = ("auto", "net", "colour")
+
+
+DEFAULT_MATTE = shipped("weights", "matte.safetensors")
+
+
+_MATTE_NETS: dict = {}
+
+
+def matte_weights_path(weights: str | None = None) -> str:
+    """The matting net's weights: ``weights``, else $PC4NOVIS_MATTE, else ``DEFAULT_MATTE``."""
+    return weights or os.environ.get("PC4NOVIS_MATTE") or DEFAULT_MATTE
+
+
+def _matte_net(path: str | None):
+    """The learnt matting net (``nvs.models.matte``), loaded once; None when the weights are not there."""
+    path = matte_weights_path(path)
+    if path not in _MATTE_NETS:
+
+        _MATTE_NETS[path] = load_matte_net(path) if os.path.isfile(path) else None
+    return _MATTE_NETS[path]
+
+
+def resolve_matte(method: str, weights: str | None = None) -> str:
+    """The method ``remove_background`` will use: "net" or "colour" (auto: net when its weights exist)."""
+    if method not in MATTE_METHODS:
+        raise UserError(f"background removal must be one of {', '.join(MATTE_METHODS)}; got {method!r}")
+    if method == "colour":
+        return "colour"
+    if _matte_net(weights) is None:
+        if method == "net":
+            raise UserError(f"matte weights not found: {matte_weights_path(weights)} "
+                            "(train them with pc4novis train-matte)")
+        return "colour"
+    return "net"
+
+
+def remove_background(rgb: np.ndarray, method: str = "auto", weights: str | None = None) -> np.ndarray:
+    """Foreground mask (H, W) bool of an object photographed on a background.
+
+    method "net": the learnt matting network (``nvs.models.matte``, shipped as
+    ``weights/matte.safetensors``; ``weights`` or $PC4NOVIS_MATTE for
+    another); "colour": ``remove_background_colour`` (scikit-image, no
+    weights); "auto": the net when its weights exist, else colour.
+    Both are cleaned up by ``clean_mask`` (the colour mask's small holes filled too).
+    """
+    used = resolve_matte(method, weights)
+    if float(np.ptp(rgb)) < 2.0 / 255:  # one flat colour: there is no object to find
+        return np.zeros(rgb.shape[:2], bool)
+    if used == "colour":
+        return remove_background_colour(rgb)
+
+    net = _matte_net(weights)
+    # no hole filling: the net leaves no pinholes, and the holes it leaves are real gaps (grilles, railings,
+    # the space between legs); filling the small ones cost 0.02 of the validation share >= 0.9
+    return clean_mask(predict_mask_probability(net[0], rgb, net[1].get("work_size", 160)) > 0.5, hole_fraction=0)
+
+
+def foreground(rgba: np.ndarray, mask_path: str | None = None, matte: str = "auto") -> tuple[np.ndarray, str]:
+    """(mask (H, W) bool, source): the file's alpha ("alpha"), the given mask file ("file"), or automatic
+    background removal by ``matte`` (``remove_background``; source "auto-net" or "auto-colour")."""
+    H, W = rgba.shape[:2]
+    if mask_path:
+        m = read_rgba(mask_path)
+        if m.shape[:2] != (H, W):
+            raise UserError(f"mask {mask_path} is {m.shape[1]}x{m.shape[0]}, the image is {W}x{H}")
+        return (m[..., :3].mean(-1) * m[..., 3]) > 0.5, "file"
+    a = rgba[..., 3]
+    if (a < 0.5).any():  # a cut-out (or, all transparent, nothing at all)
+        return a >= 0.5, "alpha"
+    used = resolve_matte(matte)
+    return remove_background(rgba[..., :3], used), f"auto-{used}"

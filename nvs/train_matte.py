@@ -1,0 +1,150 @@
+"""Training the matting net (``pc4novis train-matte``) on cut-outs pasted on procedural backgrounds.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import time
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+
+from pc4novis.nvs.data.cutouts import matte_batch
+from pc4novis.nvs.errors import UserError
+from pc4novis.nvs.models.matte import DEFAULT_CHANNELS, FORMAT, WORK_SIZE, MatteNet
+from pc4novis.nvs.photo.matte import load_matte_net
+
+
+def matte_loss(logits: torch.Tensor, alpha: torch.Tensor, weight: torch.Tensor | None = None) -> torch.Tensor:
+    """BCE on the coverage (per-pixel ``weight``, normalised to mean 1 per image) + soft IoU loss on the
+    mask (the benchmark's measure)."""
+    if weight is not None:
+        weight = weight / weight.mean((1, 2, 3), keepdim=True)
+    bce = F.binary_cross_entropy_with_logits(logits, alpha, weight)
+    p, t = logits.sigmoid(), (alpha > 0.5).float()
+    inter = (p * t).sum((1, 2, 3))
+    union = (p + t - p * t).sum((1, 2, 3))
+    return bce + (1 - (inter + 1) / (union + 1)).mean()
+
+
+# ---------------------------------------------------------------------------------------------- training
+def _card_path(path: str) -> str:
+    """``path`` relative to the working directory when it lies below it (a shipped card names no
+    machine's folders), else absolute."""
+    rel = os.path.relpath(os.path.abspath(path))
+    return os.path.abspath(path) if rel.startswith("..") else rel
+
+
+def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, size: int = 160, lr: float = 2e-3,
+                seed: int = 0, threads: int = 0, progress: bool = True, ckpt_every: int = 250,
+                channels=None, init: str | None = None, clutter: float = 0.0,
+                context: bool | None = None, border: bool | None = None, wire: float = 0.0,
+                holes: float = 0.0, enclosed: float = 0.0, stretch: float = 0.0, adapters=None) -> dict:
+    """Train on cut-outs (``render_cutouts``) pasted on random backgrounds; write ``out`` (.safetensors + .json).
+
+    ``cutouts_npz`` may be several files joined by commas; ``channels``: U-Net widths per level, finest
+    first (default ``DEFAULT_CHANNELS``); ``init``: start from these matte weights (their channels are used;
+    giving ``channels`` too is an error). ``context`` (default: as ``init``, else off): the extra context level of
+    ``MatteNet``; asked for on a plain ``init``, the net grows it (zero-initialised: same mask at step 0).
+    ``border`` (default: as ``init``, else off): the border-colour input channel; grown the same way.
+    ``adapters`` (default: as ``init``, else none): widths of ``MatteNet``'s residual adapters; more of them
+    than ``init`` has grows the new ones (zero output: the same mask at step 0).
+    ``enclosed``: the BCE weighs the background inside the object's convex hull ``1 + enclosed`` times
+    (``enclosed_background``).
+
+    Resumes from ``out``'s checkpoint (``.ckpt.safetensors``: weights, AdamW state, step) after a kill.
+    """
+    from tqdm import tqdm
+
+    from pc4novis.nvs.export import make_output_folder
+    from pc4novis.nvs.weights import (
+        load_resume_state,
+        save_helper_net,
+        save_resume_state,
+    )
+
+    if init and channels:
+        raise UserError("channels are for a net trained from scratch; with init its channels are used")
+    if threads:
+        torch.set_num_threads(threads)
+    make_output_folder(out)
+    parts = []
+    for path in cutouts_npz.split(","):
+        try:
+            with np.load(path) as z:
+                parts.append((z["rgba"], z["ids"]))
+        except (OSError, ValueError, KeyError) as exc:
+            raise UserError(f"cannot read cut-outs {path}: {type(exc).__name__}: {str(exc)[:100]}")
+    if len({p[0].shape[1:] for p in parts}) > 1:
+        raise UserError(f"cut-out files of different sizes: {cutouts_npz}")
+    cut, ids = np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])
+    base = out[:-len(".safetensors")] if out.endswith(".safetensors") else out
+    ck = base + ".ckpt.safetensors"
+    torch.manual_seed(seed)
+    if init:
+        plain, init_card = load_matte_net(init)
+        channels = tuple(init_card["channels"])
+        context = bool(init_card.get("context", False)) if context is None else bool(context)
+        had_border = bool(init_card.get("border", False))
+        border = had_border if border is None else bool(border)
+        if had_border and not border:
+            raise UserError(f"cannot grow {init} into a net with border=False")
+        had = tuple(init_card.get("adapters", ()))
+        adapters = had if adapters is None else tuple(int(w) for w in adapters)
+        if adapters[:len(had)] != had:
+            raise UserError(f"cannot grow {init} (adapters {list(had)}) into a net with adapters {list(adapters)}")
+        net = MatteNet(channels, context, border, adapters)
+        sd = plain.state_dict()
+        if border and not had_border:  # the new input channel starts at zero: the same logits at step 0
+            w = sd["down.0.0.weight"]
+            sd["down.0.0.weight"] = torch.cat([w, torch.zeros_like(w[:, :1])], 1)
+        missing, unexpected = net.load_state_dict(sd, strict=False)
+        if unexpected or any(not k.startswith(("ctx_", "adapt.")) for k in missing):
+            raise UserError(f"cannot grow {init} into a net with context={context}")
+        net.train()
+    else:
+        channels = tuple(channels or DEFAULT_CHANNELS)
+        context, border, adapters = bool(context), bool(border), tuple(adapters or ())
+        net = MatteNet(channels, context, border, adapters)
+    opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=1e-4)
+    sched = torch.optim.lr_scheduler.OneCycleLR(opt, lr, total_steps=steps, pct_start=0.1)
+    start, seconds = 0, 0.0
+    if os.path.isfile(ck):
+        start, meta = load_resume_state(ck, {"net": net}, {"opt": opt})
+        seconds = float(meta.get("seconds", 0.0))
+        import warnings
+
+        with warnings.catch_warnings():  # replaying the schedule, not skipping an optimiser step
+            warnings.simplefilter("ignore", UserWarning)
+            for _ in range(start):
+                sched.step()
+    bar = tqdm(range(start, steps), desc="train-matte", disable=not progress, file=sys.stderr, initial=start,
+               total=steps)
+    t0 = time.perf_counter()
+    for step in bar:
+        rng = np.random.default_rng([seed, step])  # the batch depends only on the step: resuming is exact
+        x, y, w = matte_batch(cut, rng, batch, size, clutter=clutter, border=border, wire=wire, holes=holes,
+                         enclosed=enclosed, stretch=stretch)
+        loss = matte_loss(net(x), y, w)
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        opt.step()
+        sched.step()
+        if step % 20 == 0:
+            bar.set_postfix(loss=f"{loss.item():.3f}")
+        if (step + 1) % ckpt_every == 0 and step + 1 < steps:
+            save_resume_state(ck, {"net": net}, {"opt": opt}, step + 1,
+                              {"seconds": seconds + time.perf_counter() - t0})
+    net.eval()
+    card = {"format": FORMAT, "channels": list(channels), "context": context, "border": border,
+            "adapters": list(adapters), "work_size": WORK_SIZE, "train_size": size,
+            "cutouts": [_card_path(p) for p in cutouts_npz.split(",")], "init": init and _card_path(init), "images": int(len(cut)), "objects": int(len(set(ids.tolist()))),
+            "steps": steps, "batch": batch, "lr": lr, "seed": seed, "clutter": clutter, "wire": wire, "holes": holes,
+            "enclosed": enclosed, "stretch": stretch, "seconds": round(seconds + time.perf_counter() - t0, 1),
+            "backgrounds": "procedural only (nvs.data.backgrounds.random_background); no photographs"}
+    save_helper_net(net, out, card)
+    if os.path.exists(ck):
+        os.remove(ck)
+    return card
