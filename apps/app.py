@@ -19,8 +19,10 @@ import threading
 import time
 import uuid
 from dataclasses import dataclass
+from typing import ClassVar
 
 from pc4novis import shipped
+from pc4novis.nvs import options as O
 from pc4novis.nvs.errors import UserError
 
 EXAMPLES_DIR = shipped("examples", "images")
@@ -31,16 +33,19 @@ RUN_ID = re.compile(r"^[0-9a-f]{32}$")
 
 @dataclass
 class AppOptions:
-    """Options of ``pc4novis app``."""
+    """``pc4novis app``: the web app (upload a photo, turn the cloud and mesh in 3D, download them)."""
 
-    host: str = "127.0.0.1"  # local only by default; 0.0.0.0 serves the network
-    port: int = 7860
-    weights: str | None = None  # default model (else $PC4NOVIS_WEIGHTS, else the shipped default)
-    max_upload_mb: float = 25.0
-    queue_size: int = 16  # requests waiting beyond the running one
-    workdir: str | None = None  # where each run's output folder is kept (default: a temp folder)
-    device: str = "auto"
-    threads: int | None = None
+    EXAMPLES: ClassVar[str] = 'pc4novis app --port 7860     (then open http://127.0.0.1:7860)'
+
+    host: str = O.option("127.0.0.1", "address to serve on (127.0.0.1: this machine only; 0.0.0.0: the network)")
+    port: int = O.option(7860, "", parse=O.positive_int)
+    weights: str | None = O.option(None, "default model (else $PC4NOVIS_WEIGHTS, else the shipped default; the page "
+                                         "also lists the shipped ones)")
+    max_upload_mb: float = O.option(25.0, "uploads over this are refused", parse=O.positive)
+    queue_size: int = O.option(16, "requests that may wait beyond the running one", parse=O.positive_int)
+    workdir: str | None = O.option(None, "where run folders are kept (default: a temp folder)")
+    device: str = O.option("auto", cli=False)  # the shell's common --device / --threads
+    threads: int | None = O.option(None, cli=False)
 
 
 def shipped_weights() -> dict[str, str]:
@@ -128,7 +133,7 @@ class Reconstructor:
         return path
 
     def run(self, image: str, weights: str, views: int, elevations: str, mesh: str, azimuth: str,
-            on_stage=None, on_mask=None) -> dict:
+            matte: str = "auto", fusion: str = "points", on_stage=None, on_mask=None) -> dict:
         """Reconstruct ``image`` into a new run folder; returns {run_id, out, summary, overlay}."""
         from pc4novis.nvs.photo.load import load_image
         from pc4novis.recon.pipeline import write_input_reconstruction
@@ -138,7 +143,8 @@ class Reconstructor:
         self.check_upload(image)
         if not 1 <= int(views) <= 360:
             raise UserError(f"views must be in 1..360, got {views}")
-        opts = ReconOptions(views=int(views), elevations=parse_elevations(elevations), azimuth=parse_azimuth(azimuth))
+        opts = ReconOptions(views=int(views), elevations=parse_elevations(elevations), azimuth=parse_azimuth(azimuth),
+                            fusion=fusion)
         with self._lock:
             t0 = time.perf_counter()
             if self.opts.threads:
@@ -148,7 +154,7 @@ class Reconstructor:
             stage("loading the model", 0.0)
             model = self.model(weights)
             stage("reading the image and its mask", 0.05)
-            inp = load_image(image, model.cfg.image_size)
+            inp = load_image(image, model.cfg.image_size, matte=matte)
             overlay = mask_overlay(inp.rgb, inp.mask)
             if on_mask:
                 on_mask(overlay)
@@ -183,7 +189,9 @@ def build_app(opts: AppOptions):
     os.environ.setdefault("GRADIO_ANALYTICS_ENABLED", "False")
     import gradio as gr
 
-    from pc4novis.recon.mesh import METHODS
+    from pc4novis.nvs.photo.matte import MATTE_METHODS
+    from pc4novis.recon.fusion import FUSION_METHODS
+    from pc4novis.recon.mesh import MESH_METHODS
 
     rec = Reconstructor(opts)
     models = shipped_weights()
@@ -194,11 +202,11 @@ def build_app(opts: AppOptions):
 
     requests = itertools.count(1)
 
-    def reconstruct(upload, weights, views, elevations, mesh, azimuth, progress=gr.Progress()):
+    def reconstruct(upload, weights, views, elevations, mesh, azimuth, matte, fusion, progress=gr.Progress()):
         n = next(requests)  # in the status line, so a result is told from the previous one
         name = os.path.basename(upload) if upload else ""
         try:
-            r = rec.run(upload, weights, views, elevations, mesh, azimuth,
+            r = rec.run(upload, weights, views, elevations, mesh, azimuth, matte, fusion,
                         on_stage=lambda stage, f: progress(f, desc=stage))
         except UserError as exc:  # name the user's file, not Gradio's temp copy
             return _outputs(None, f"**error:** {str(exc).replace(upload or '', name)} (request {n})")
@@ -222,8 +230,10 @@ def build_app(opts: AppOptions):
                     weights = gr.Dropdown(choices=choices, value=default, label="weights", elem_id="weights")
                     views = gr.Slider(4, 72, value=18, step=1, label="views per orbit elevation")
                     elevations = gr.Textbox(value="", label="orbit elevations (degrees, e.g. 0,20; empty: the input's)")
-                    mesh = gr.Dropdown(choices=["none", *METHODS], value="poisson", label="mesh")
+                    mesh = gr.Dropdown(choices=["none", *MESH_METHODS], value="poisson", label="mesh")
                     azimuth = gr.Textbox(value="auto", label="input azimuth (degrees, or auto)")
+                    matte = gr.Dropdown(choices=list(MATTE_METHODS), value="auto", label="background removal")
+                    fusion = gr.Dropdown(choices=list(FUSION_METHODS), value="points", label="fusion")
                 go = gr.Button("Reconstruct", variant="primary", elem_id="run")
                 status = gr.Markdown(elem_id="status")
                 overlay = gr.Image(label="mask over the framed photo (red: background)", type="pil",
@@ -234,7 +244,7 @@ def build_app(opts: AppOptions):
                     sheet = gr.Image(label="generated views", interactive=False, elem_id="views")
                     turntable = gr.Image(label="turntable", interactive=False, elem_id="turntable")
                 files = gr.File(label="downloads", file_count="multiple", interactive=False, elem_id="downloads")
-        go.click(reconstruct, [upload, weights, views, elevations, mesh, azimuth],
+        go.click(reconstruct, [upload, weights, views, elevations, mesh, azimuth, matte, fusion],
                  [overlay, sheet, turntable, viewer, files, status], concurrency_limit=1)
     demo.queue(max_size=opts.queue_size, default_concurrency_limit=1)
     return demo, rec
@@ -264,6 +274,12 @@ def make_server(opts: AppOptions):
 
 def serve(opts: AppOptions) -> None:
     """Run the app until interrupted."""
+    import importlib.util
+
+    if importlib.util.find_spec("gradio") is None:
+        raise UserError("the web app needs the app extra: pip install -e \".[app]\" (Gradio)")
+    if opts.weights and not os.path.isfile(opts.weights):
+        raise UserError(f"weights not found: {opts.weights}")
     import uvicorn
 
     app, rec = make_server(opts)

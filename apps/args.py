@@ -1,95 +1,72 @@
-"""Argument types and checks of the ``pc4novis`` command line: bad values fail at parse time (exit 2),
-unusable output paths right after it (exit 1), both before any model or data is loaded."""
+"""Argparse arguments generated from the API's option dataclasses (``nvs.options.option`` fields), and the
+flags every network-running subcommand shares (--quiet, --device, --threads, --weights).
+
+Bad values fail at parse time (exit 2; the checks are ``nvs.options``'), unusable output paths right after
+it (exit 1, ``apps.cli.prepare``), both before any model or data is loaded.
+"""
 
 from __future__ import annotations
 
 import argparse
-import math
-import re
+from dataclasses import MISSING, fields
+
+from pc4novis.nvs import options as O
 
 
-def checked_float(what: str, ok, rule: str):
-    """An argparse type: a float for which ``ok(v)`` holds; else 'expected WHAT' / 'expected RULE'."""
-    def parse(text: str) -> float:
-        try:
-            v = float(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}")
-        if not ok(v):
-            raise argparse.ArgumentTypeError(f"expected {rule}, got {text!r}")
-        return v
-    return parse
+def _default(f):
+    if f.default is not MISSING:
+        return f.default
+    if f.default_factory is not MISSING:
+        return f.default_factory()
+    return MISSING
 
 
-def checked_float_list(what: str, ok, rule: str):
-    """Comma-separated floats, each passing ``checked_float``'s test."""
-    one = checked_float(what, ok, rule)
-
-    def parse(text: str) -> tuple[float, ...]:
-        items = tuple(one(x.strip()) for x in text.split(",") if x.strip())
-        if not items:
-            raise argparse.ArgumentTypeError(f"expected comma-separated numbers, got {text!r}")
-        return items
-    return parse
+def _help(text: str, default) -> str:
+    shown = default not in (None, MISSING, False, True, "", ()) and "(default" not in text
+    value = ",".join(str(v) for v in default) if isinstance(default, tuple) else default
+    return f"{text} (default {value})" if shown else text
 
 
-def positive_int(text: str) -> int:
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}")
-    if v <= 0:
-        raise argparse.ArgumentTypeError(f"expected a positive integer, got {v}")
-    return v
+def add_options(p: argparse.ArgumentParser, cls, only: tuple = (), skip: tuple = ()) -> None:
+    """One argument per ``option`` field of the dataclass ``cls`` (``only`` / ``skip``: by field name)."""
+    for f in fields(cls):
+        m = f.metadata
+        if not m or not m["cli"] or f.name in skip or (only and f.name not in only):
+            continue
+        default = _default(f)
+        text = _help(m["help"], default)
+        if m["positional"]:
+            p.add_argument(f.name, nargs=m["nargs"], help=text, metavar=m["metavar"])
+            continue
+        names = [m["flag"] or "--" + f.name.replace("_", "-")] + ([m["short"]] if m["short"] else [])
+        if m["action"] == "append":
+            p.add_argument(*names, dest=f.name, action="append", default=None, metavar=m["metavar"], help=text)
+        elif m["action"] == "optional-bool":
+            p.add_argument(*names, dest=f.name, action=argparse.BooleanOptionalAction, default=default, help=text)
+        elif isinstance(default, bool) and m["parse"] is None:
+            p.add_argument(*names, dest=f.name, action="store_false" if default else "store_true", help=text)
+        else:
+            choices = m["choices"]() if callable(m["choices"]) else m["choices"]
+            p.add_argument(*names, dest=f.name, type=m["parse"], choices=list(choices) if choices else None,
+                           default=None if default is MISSING else default, required=default is MISSING,
+                           metavar=m["metavar"], nargs=m["nargs"], help=text)
 
 
-def int_in(lo: int, hi: int):
-    def parse(text: str) -> int:
-        v = positive_int(text) if lo > 0 else int(text)
-        if not lo <= v <= hi:
-            raise argparse.ArgumentTypeError(f"expected an integer in {lo}..{hi}, got {v}")
-        return v
-    return parse
-
-
-def widths(text: str) -> tuple[int, ...]:
-    """'192,96' -> (192, 96): positive multiples of 4 (the matting net's GroupNorms have 4 groups)."""
-    try:
-        ws = tuple(int(t) for t in text.split(","))
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected widths like 192,96, got {text!r}")
-    if not ws or any(w <= 0 or w % 4 for w in ws):
-        raise argparse.ArgumentTypeError(f"expected positive multiples of 4, got {text!r}")
-    return ws
-
-
-def device(text: str) -> str:
-    """auto | cpu | cuda | cuda:N (whether CUDA is there is checked when the model is loaded)."""
-    if not re.fullmatch(r"auto|cpu|cuda(:\d+)?", text):
-        raise argparse.ArgumentTypeError(f"expected auto, cpu, cuda or cuda:N, got {text!r}")
-    return text
-
-
-finite = checked_float("a number", math.isfinite, "a finite number")
-angle = checked_float("an angle in degrees", math.isfinite, "a finite angle")
-elevation = checked_float("an elevation in degrees", lambda v: -89 <= v <= 89, "an elevation in -89..89 degrees")
-elevations = checked_float_list("an elevation in degrees", lambda v: -89 <= v <= 89, "elevations in -89..89 degrees")
-angles = checked_float_list("an angle in degrees", math.isfinite, "finite angles")
-fov = checked_float("a field of view in degrees", lambda v: 5 <= v <= 120, "a field of view in 5..120 degrees")
-probability = checked_float("a probability", lambda v: 0 <= v <= 1, "a probability in 0..1")
-non_negative = checked_float("a number", lambda v: 0 <= v < math.inf, "a finite number >= 0")
-positive = checked_float("a number", lambda v: 0 < v < math.inf, "a finite number > 0")
-voxel = checked_float("a voxel size", lambda v: 0 < v <= 1, "a voxel size in (0, 1] object units (the object spans 2)")
-fill = checked_float("a share of the image", lambda v: 0.2 <= v <= 1, "a share in 0.2..1")
+def options_from(cls, a: argparse.Namespace, **given):
+    """An instance of ``cls`` from the parsed arguments its fields made (the API fields: their defaults)."""
+    kw = {f.name: getattr(a, f.name) for f in fields(cls) if hasattr(a, f.name)}  # add_common's flags too
+    return cls(**{**kw, **given})
 
 
 def add_common(p: argparse.ArgumentParser, *, device_flag: bool = True, threads: bool = True,
-               device_default: str | None = "auto") -> None:
-    """The flags every subcommand that can use them shares: --quiet, --device, --threads."""
+               device_default: str | None = "auto", weights: str | None = None) -> None:
+    """The flags every subcommand that can use them shares: --quiet, --device, --threads, --weights."""
     p.add_argument("--quiet", action="store_true", help="no progress bars or notes (errors still show)")
     if device_flag:
-        p.add_argument("--device", type=device, default=device_default,
+        p.add_argument("--device", type=O.device, default=device_default,
                        help="auto (CUDA when there is one, else the CPU) | cpu | cuda | cuda:N (default "
                             f"{device_default or 'from the config'})")
     if threads:
-        p.add_argument("--threads", type=positive_int, default=None, help="torch CPU threads (default: torch's)")
+        p.add_argument("--threads", type=O.positive_int, default=None, help="torch CPU threads (default: torch's)")
+    if weights:
+        p.add_argument("--weights", default=None, help=weights)

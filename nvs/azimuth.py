@@ -15,16 +15,19 @@ on the training split only; shipped as safetensors with a JSON card.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from typing import ClassVar
+
 import math
 import os
 import sys
-import time
 
 import numpy as np
 import torch
 import torch.nn as nn
 import torch.nn.functional as F
 
+from . import options as O
 from .errors import UserError
 
 FORMAT = "pc4novis-azimuth/1"
@@ -106,7 +109,23 @@ def _label(az: np.ndarray, bins: int) -> np.ndarray:
     return np.round((az % 180.0) / (180.0 / bins)).astype(np.int64) % bins
 
 
-def train_azimuth(root: str, out: str, steps: int = 1500, batch: int = 64, lr: float = 2e-3, seed: int = 0,
+@dataclass
+class AzimuthTrainOptions:
+    """``pc4novis train-azimuth``: the symmetry-plane prior (azimuth mod 180 from the image)."""
+
+    EXAMPLES: ClassVar[str] = 'pc4novis train-azimuth data/r64-all -o weights/azimuth64.safetensors'
+
+    data_dir: str = O.option(help="render folder root (its training split is used)", positional=True)
+    output: str = O.option(help="weights (.safetensors, with its .json card)", short="-o")
+    steps: int = O.option(4000, "", parse=O.positive_int)
+    frame: bool = O.option(False, "train (and predict) on renders re-framed like photos (fill 0.73)", flag="--framed")
+    cutouts: str | None = O.option(None, "also train on these RGBA cut-outs framed like photos (.npz of train-matte "
+                                         "/ render_cutouts)")
+    augment: bool = O.option(True, "no zoom / shift / blur augmentation (the photo-like variation)",
+                             flag="--no-augment")
+
+
+def train_azimuth(root: str, out: str, steps: int = 4000, batch: int = 64, lr: float = 2e-3, seed: int = 0,
                   bins: int = 9, threads: int = 0, progress: bool = True, frame: bool = False,
                   augment: bool = True, cutouts: str | None = None) -> dict:
     """Train on the split's training objects of ``root`` (all views); write ``out`` (.safetensors + .json).
@@ -115,16 +134,67 @@ def train_azimuth(root: str, out: str, steps: int = 1500, batch: int = 64, lr: f
     azimuths), each framed exactly as a photo is (``frame_object``, fill 0.73); half of every batch
     comes from them. Their objects must be training objects too (render_cutouts' ``exclude``).
     """
-    from tqdm import tqdm
-
-    from .data.dataset import load_split, load_view
-    from .data.layout import RenderFolder
     from .export import make_output_folder
+    from .loop import Loop
     from .weights import save_helper_net
 
     if threads:
         torch.set_num_threads(threads)
     make_output_folder(out)
+    X, A, n_render, n_objects = _training_views(root, frame, cutouts, progress)
+    torch.manual_seed(seed)
+    net = AzimuthNet(bins)
+    opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=1e-4)
+    sched = torch.optim.lr_scheduler.OneCycleLR(opt, lr, total_steps=steps)
+
+    def replay(start: int) -> None:
+        for _ in range(start):
+            sched.step()
+
+    def step_fn(step: int) -> dict:
+        g = torch.Generator().manual_seed(seed * 1_000_003 + step)  # the batch depends only on the step
+        idx = torch.randint(n_render, (batch,), generator=g)
+        if len(X) > n_render:  # half the batch from the photo-framed cut-outs
+            idx[batch // 2:] = n_render + torch.randint(len(X) - n_render, (batch - batch // 2,), generator=g)
+        x, a = X[idx], A[idx.numpy()]
+        flip = torch.rand(batch, generator=g) < 0.5
+        x = torch.where(flip.view(-1, 1, 1, 1), x.flip(-1), x)
+        a = np.where(flip.numpy(), -a, a)
+        # colour jitter: the plane does not depend on the object's colours
+        x = (x * (0.8 + 0.4 * torch.rand(batch, 3, 1, 1, generator=g))).clamp(0, 1)
+        if augment:
+            x = photo_augment(x, g)
+        loss = F.cross_entropy(net(x), torch.from_numpy(_label(a, bins)), label_smoothing=0.05)
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        opt.step()
+        sched.step()
+        return {"loss": loss.item()}
+
+    base = out[:-len(".safetensors")] if out.endswith(".safetensors") else out
+    loop = Loop(steps, base + ".ckpt.safetensors", {"net": net}, {"opt": opt}, checkpoint_every=250, log_every=50,
+                postfix=("loss",), desc="train-azimuth", progress=progress, on_resume=replay)
+    loop.resume()
+    res = loop.run(step_fn)
+    net.eval()
+    card = {"format": FORMAT, "bins": bins, "image_size": X.shape[-1], "data": os.path.abspath(root),
+            "train_objects": n_objects, "views": n_render, "cutouts": os.path.abspath(cutouts) if cutouts else None,
+            "cutout_views": len(X) - n_render, "steps": steps, "batch": batch,
+            "seconds": round(res["total_seconds"], 1), "framed": frame,
+            "augment": "zoom 0.8-1.3, shift 6 %, blur sigma 0-0.7" if augment else None}
+    save_helper_net(net, out, card)
+    loop.finish()
+    return card
+
+
+def _training_views(root: str, frame: bool, cutouts: str | None, progress: bool):
+    """(images (N, 3, S, S), azimuths (N,), how many are renders, training objects): every view of the split's
+    training objects, then the cut-outs framed as photos are."""
+    from tqdm import tqdm
+
+    from .data.dataset import load_split, load_view
+    from .data.layout import RenderFolder
+
     split = load_split(root)
     imgs, labels = [], []
     for oid in tqdm(split["train"], desc="load renders", disable=not progress, file=sys.stderr):
@@ -135,9 +205,7 @@ def train_azimuth(root: str, out: str, steps: int = 1500, batch: int = 64, lr: f
             labels.append(float(f.azimuths[i]))
     if not imgs:
         raise UserError(f"no training views in {root}")
-    X = torch.stack(imgs)
-    A = np.asarray(labels)
-    S = X.shape[-1]
+    X, A = torch.stack(imgs), np.asarray(labels)
     n_render = len(X)
     if cutouts:
         from pc4novis.nvs.photo.frame import frame_object
@@ -151,45 +219,10 @@ def train_azimuth(root: str, out: str, steps: int = 1500, batch: int = 64, lr: f
         for c in tqdm(cut, desc="frame cut-outs", disable=not progress, file=sys.stderr):
             a = c[..., 3:].astype(np.float32) / 255
             rgb = c[..., :3].astype(np.float32) / 255 * a + (1 - a)
-            framed_cut.append(frame_object(rgb, a[..., 0] > 0.5, S)[0])
+            framed_cut.append(frame_object(rgb, a[..., 0] > 0.5, X.shape[-1])[0])
         X = torch.cat([X, torch.stack(framed_cut)])
         A = np.concatenate([A, caz.astype(np.float64)])
-    torch.manual_seed(seed)
-    net = AzimuthNet(bins)
-    opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=1e-4)
-    sched = torch.optim.lr_scheduler.OneCycleLR(opt, lr, total_steps=steps)
-    g = torch.Generator().manual_seed(seed)
-    t0 = time.perf_counter()
-    bar = tqdm(range(steps), desc="train-azimuth", disable=not progress, file=sys.stderr)
-    for step in bar:
-        idx = torch.randint(n_render, (batch,), generator=g)
-        if len(X) > n_render:  # half the batch from the photo-framed cut-outs
-            idx[batch // 2:] = n_render + torch.randint(len(X) - n_render, (batch - batch // 2,), generator=g)
-        x = X[idx]
-        a = A[idx.numpy()]
-        flip = torch.rand(batch, generator=g) < 0.5
-        x = torch.where(flip.view(-1, 1, 1, 1), x.flip(-1), x)
-        a = np.where(flip.numpy(), -a, a)
-        # colour jitter: the plane does not depend on the object's colours
-        x = (x * (0.8 + 0.4 * torch.rand(batch, 3, 1, 1, generator=g))).clamp(0, 1)
-        if augment:
-            x = photo_augment(x, g)
-        y = torch.from_numpy(_label(a, bins))
-        loss = F.cross_entropy(net(x), y, label_smoothing=0.05)
-        opt.zero_grad(set_to_none=True)
-        loss.backward()
-        opt.step()
-        sched.step()
-        if step % 50 == 0:
-            bar.set_postfix(loss=f"{loss.item():.3f}")
-    net.eval()
-    card = {"format": FORMAT, "bins": bins, "image_size": S, "data": os.path.abspath(root),
-            "train_objects": len(split["train"]), "views": n_render, "cutouts": os.path.abspath(cutouts) if cutouts else None,
-            "cutout_views": len(X) - n_render, "steps": steps, "batch": batch,
-            "seconds": round(time.perf_counter() - t0, 1), "framed": frame,
-            "augment": "zoom 0.8-1.3, shift 6 %, blur sigma 0-0.7" if augment else None}
-    save_helper_net(net, out, card)
-    return card
+    return X, A, n_render, len(split["train"])
 
 
 def load_azimuth_net(path: str) -> tuple[AzimuthNet, dict]:

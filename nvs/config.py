@@ -9,7 +9,9 @@ from __future__ import annotations
 import dataclasses
 import typing
 from dataclasses import dataclass, field
+from typing import ClassVar
 
+from . import options as O
 from .errors import UserError
 
 
@@ -78,6 +80,7 @@ class TrainConfig:
     device: str = "auto"
     threads: int = 0  # torch CPU threads (0 = default)
     init_weights: str = ""  # start the generator from these safetensors weights (fine-tuning); ignored on resume
+    max_minutes: float = 0.0  # stop (with a checkpoint) after this much wall clock; 0 = no limit. Run again to go on
 
 
 @dataclass
@@ -159,3 +162,51 @@ def to_dict(cfg) -> dict:
 
 def model_config_from_dict(d: dict) -> ModelConfig:
     return _fill(ModelConfig(), d, "model.")
+
+
+# (flag's field, config section, key) of the ablation switches of paper Table 1b: each turns a part off
+ABLATIONS = (("no_ls", "loss", "lsgan"), ("no_pl", "loss", "perceptual"), ("no_sym", "model", "symmetry"),
+             ("no_ic", "model", "ic"), ("no_sl", "loss", "ssim"))
+
+
+@dataclass
+class TrainOverrides:
+    """``pc4novis train``: a YAML config (or the defaults) with these changes; None keeps the config's value."""
+
+    EXAMPLES: ClassVar[str] = ('pc4novis train --config configs/chairs64.yaml\n'
+                           'torchrun --nproc_per_node 2 -m pc4novis.apps.cli train --config configs/chairs64.yaml')
+
+    config: str | None = O.option(None, "YAML with sections data / model / loss / train (see configs/)")
+    data: str | None = O.option(None, "render folder root (data.root)")
+    out: str | None = O.option(None, "run folder (train.out_dir): checkpoint, log.csv, model.safetensors")
+    steps: int | None = O.option(None, "", parse=O.positive_int)
+    batch_size: int | None = O.option(None, "", parse=O.positive_int)
+    image_size: int | None = O.option(None, "", parse=O.positive_int)
+    seed: int | None = O.option(None, "", parse=int)
+    vgg_weights: str | None = O.option(None, "local VGG16 weights (safetensors or state dict) for eq. 8")
+    no_ls: bool = O.option(False, "ablation: DCGAN loss instead of LSGAN")
+    no_pl: bool = O.option(False, "ablation: no perceptual loss")
+    no_sym: bool = O.option(False, "ablation: no symmetry")
+    no_ic: bool = O.option(False, "ablation: no bottleneck inter-connection")
+    no_sl: bool = O.option(False, "ablation: no SSIM term in the generator loss")
+    device: str | None = O.option(None, cli=False)  # --device / --threads: the shell's common flags
+    threads: int | None = O.option(None, cli=False)
+
+    def configure(self) -> Config:
+        """The run's config: the file's (or the defaults), then every override that is set."""
+        import os
+
+        cfg = load_config(self.config) if self.config else Config()
+        for value, section, key in ((self.data, "data", "root"), (self.out, "train", "out_dir"),
+                                    (self.steps, "train", "steps"), (self.batch_size, "train", "batch_size"),
+                                    (self.device, "train", "device"), (self.seed, "train", "seed"),
+                                    (self.threads, "train", "threads"), (self.image_size, "model", "image_size"),
+                                    (self.vgg_weights, "loss", "vgg_weights")):
+            if value is not None and value != "":
+                setattr(getattr(cfg, section), key, value)
+        for name, section, key in ABLATIONS:
+            if getattr(self, name):
+                setattr(getattr(cfg, section), key, False)
+        if self.vgg_weights and not os.path.isfile(self.vgg_weights):
+            raise UserError(f"VGG weights not found: {self.vgg_weights}")
+        return cfg

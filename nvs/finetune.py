@@ -12,35 +12,50 @@ with a card that records the fine-tuning.
 from __future__ import annotations
 
 import os
-import sys
-import time
 from dataclasses import asdict, dataclass
+from typing import ClassVar
 
 import torch
 
+from . import options as O
 from . import losses as L
 from pc4novis.nvs.photo.read import IMAGE_SUFFIXES
 from .errors import UserError
 from .export import make_output_folder
 from .geometry import backward_warp, intrinsics_from_fov, pose_from_angles, relative_transform
-from .weights import load_model, load_resume_state, save_resume_state, save_weights
+from .loop import Loop
+from .weights import load_model, save_weights
 
 
 
 @dataclass
 class FinetuneOptions:
-    azimuth_step: float = 20.0
-    elevation: float = 10.0
-    fov: float = 40.0
-    steps: int = 300
-    batch_size: int = 8
-    lr: float = 1e-4
-    w_smooth: float = 1e-3
-    alpha: float = 0.85
-    seed: int = 0
-    checkpoint_every: int = 50
-    threads: int = 0
-    wrap: bool | None = None  # is the last image next to the first? default: when the steps cover 360
+    """``pc4novis finetune-depth``: the depth network fine-tuned on unlabelled turntable photos (paper 4.4)."""
+
+    azimuth_step: float = O.option(help="degrees between consecutive images (negative: clockwise)", parse=O.angle)
+    elevation: float = O.option(10.0, "camera elevation of the photos, degrees", parse=O.elevation)
+    fov: float = O.option(40.0, "vertical field of view of the photos, degrees", parse=O.fov)
+    steps: int = O.option(300, "", parse=O.positive_int)
+    batch_size: int = O.option(8, "", parse=O.positive_int)
+    lr: float = O.option(1e-4, "", parse=O.positive)
+    w_smooth: float = O.option(1e-3, cli=False)
+    alpha: float = O.option(0.85, cli=False)
+    seed: int = O.option(0, cli=False)
+    checkpoint_every: int = O.option(50, cli=False)
+    threads: int | None = O.option(None, cli=False)  # the shell's common --threads
+    wrap: bool | None = O.option(None, cli=False)  # is the last image next to the first? default: when the steps cover 360
+
+
+@dataclass
+class FinetuneJob:
+    """The files of ``pc4novis finetune-depth``: photos in, new weights out."""
+
+    EXAMPLES: ClassVar[str] = ('pc4novis finetune-depth photos/mug --azimuth-step 20 --elevation 15 -o weights/mug.safetensors\n'
+                           '(consecutive images DEG apart; one object per sub-folder or the folder itself; optional masks in masks/NAME.png)')
+
+    images_dir: str = O.option(help="consecutive photos DEG apart; one object per sub-folder or the folder itself; "
+                                    "optional masks in masks/NAME.png", positional=True)
+    output: str = O.option(help="new weights (.safetensors, with its .json card)", short="-o")
 
 
 def _sequences(root: str) -> list[list[str]]:
@@ -123,8 +138,11 @@ def photometric_eval(model, rgbs, masks, pairs, opts: FinetuneOptions) -> float:
 
 def finetune_depth(weights: str, images_dir: str, out: str, opts: FinetuneOptions, progress: bool = True,
                    log=print) -> dict:
-    """Fine-tune ``weights``' depth network on the turntables under ``images_dir``; write ``out`` (.safetensors)."""
-    from tqdm import tqdm
+    """Fine-tune ``weights``' depth network on the turntables under ``images_dir``; write ``out`` (.safetensors;
+    the suffix is added when missing). Returns the photometric error before / after and the pair count."""
+    out = out if out.endswith(".safetensors") else out + ".safetensors"
+    if not 0 < abs(opts.azimuth_step) <= 180:
+        raise UserError(f"--azimuth-step must be in (0, 180] degrees (negative: clockwise), got {opts.azimuth_step}")
 
     if opts.threads:
         torch.set_num_threads(opts.threads)
@@ -138,16 +156,15 @@ def finetune_depth(weights: str, images_dir: str, out: str, opts: FinetuneOption
     params = list(model.depth.parameters())
     opt = torch.optim.Adam(params, lr=opts.lr)
     base = out[:-len(".safetensors")] if out.endswith(".safetensors") else out
-    ckpt = base + ".finetune.safetensors"
-    step = 0
-    if os.path.isfile(ckpt):
-        step, _ = load_resume_state(ckpt, {"depth": model.depth}, {"opt": opt})
-        log(f"resumed fine-tuning from {ckpt} at step {step}")
+    loop = Loop(opts.steps, base + ".finetune.safetensors", {"depth": model.depth}, {"opt": opt},
+                checkpoint_every=opts.checkpoint_every, save_final=True, log_every=1, postfix=("photometric",),
+                desc="finetune-depth", progress=progress)
+    if loop.resume():
+        log(f"resumed fine-tuning from {loop.checkpoint} at step {loop.step}")
     before = photometric_eval(model.eval(), rgbs, masks, pairs, opts)
     model.depth.train()
-    bar = tqdm(total=opts.steps, initial=step, desc="finetune-depth", disable=not progress, file=sys.stderr)
-    t0 = time.perf_counter()
-    while step < opts.steps:
+
+    def step_fn(step: int) -> dict:
         g = torch.Generator().manual_seed(opts.seed * 1_000_003 + step)
         idx = [pairs[i] for i in torch.randint(len(pairs), (opts.batch_size,), generator=g).tolist()]
         src, src_mask, tgt, d, warped, valid = _warp_pairs(model, rgbs, masks, idx, opts)
@@ -155,20 +172,16 @@ def finetune_depth(weights: str, images_dir: str, out: str, opts: FinetuneOption
         opt.zero_grad(set_to_none=True)
         loss.backward()
         opt.step()
-        step += 1
-        bar.update(1)
-        bar.set_postfix(photometric=f"{stats['photometric']:.4f}")
-        if step % opts.checkpoint_every == 0 or step == opts.steps:
-            save_resume_state(ckpt, {"depth": model.depth}, {"opt": opt}, step)
-    bar.close()
+        return {"photometric": float(stats["photometric"])}
+
+    res = loop.run(step_fn)
     model.eval()
     after = photometric_eval(model, rgbs, masks, pairs, opts)
     info = {"from": os.path.abspath(weights), "images": os.path.abspath(images_dir), "pairs": len(pairs),
             "options": asdict(opts), "photometric_before": before, "photometric_after": after,
-            "seconds": round(time.perf_counter() - t0, 1), "only": "depth network (completion untouched)"}
+            "seconds": round(res["seconds"], 1), "only": "depth network (completion untouched)"}
     new_card = {k: v for k, v in card.items() if k not in ("format", "model", "sha256", "parameters")}
     new_card["finetune"] = list(new_card.get("finetune") or []) + [info]
     save_weights(model, base, new_card)
-    if os.path.isfile(ckpt):
-        os.remove(ckpt)
-    return info
+    loop.finish()
+    return {**info, "output": out}

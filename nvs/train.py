@@ -14,11 +14,8 @@ under DDP each rank takes its share of the same global batch.
 
 from __future__ import annotations
 
-import csv
 import json
 import os
-import sys
-import time
 
 import torch
 import torch.distributed as dist
@@ -33,7 +30,7 @@ from .export import atomic_write_json
 from .geometry import backward_warp
 from .models import NVSModel
 from .models.nvs_model import build_discriminator
-from .weights import load_resume_state, save_resume_state, save_weights
+from .weights import save_weights
 
 CHECKPOINT = "checkpoint.safetensors"
 LEGACY_CHECKPOINT = "checkpoint.pt"  # before safetensors checkpoints: refused, never unpickled
@@ -172,11 +169,10 @@ class Trainer:
         return {"G": self.G, "D": self.D}, {"opt_g": self.opt_g, "opt_d": self.opt_d}
 
     def save_checkpoint(self) -> None:
-        if self.main:
-            save_resume_state(self.ckpt_path, *self._resume_parts(), self.step, {"config": to_dict(self.cfg)})
+        self._loop(progress=False).save(0.0)
 
     def _load_checkpoint(self) -> None:
-        self.step, _ = load_resume_state(self.ckpt_path, *self._resume_parts())
+        self.step = self._loop(progress=False).resume()
         if self.main:
             self.log(f"resumed from {self.ckpt_path} at step {self.step}")
 
@@ -263,60 +259,34 @@ class Trainer:
         if self.main and self.cfg.loss.perceptual and self.vgg is None:
             self.log("perceptual loss: discriminator features only (no --vgg-weights given; the VGG term of eq. 8 is off)")
         sampler = StepBatches(len(self.data), cfg.batch_size, cfg.steps, self.step, cfg.seed, self.rank, self.world)
-        loader = DataLoader(self.data, batch_sampler=sampler, collate_fn=_collate, num_workers=self.cfg.data.num_workers)
-        log_path = os.path.join(self.out, "log.csv")
-        tb = None
-        if self.main:
-            try:
-                from torch.utils.tensorboard import SummaryWriter
+        batches = iter(DataLoader(self.data, batch_sampler=sampler, collate_fn=_collate,
+                                  num_workers=self.cfg.data.num_workers))
+        loop = self._loop(progress)
 
-                tb = SummaryWriter(os.path.join(self.out, "tb"))
-            except Exception:
-                tb = None
-        from tqdm import tqdm
+        def step_fn(step: int) -> dict:
+            self.step = step
+            return self.train_step(next(batches))
 
-        bar = tqdm(total=cfg.steps, initial=self.step, desc="train", disable=not (progress and self.main), file=sys.stderr)
-        t0 = time.perf_counter()
         start_step = self.step
-        stats = {}
-        writer = None
-        fh = None
-        try:
-            if self.main:
-                new = not os.path.isfile(log_path)
-                fh = open(log_path, "a", newline="")
-            for b in loader:
-                stats = self.train_step(b)
-                bar.update(1)
-                if self.main and (self.step % cfg.log_every == 0 or self.step == cfg.steps):
-                    row = {"step": self.step, "time": round(time.perf_counter() - t0, 3), **{k: round(v, 6) for k, v in stats.items()}}
-                    if writer is None:
-                        writer = csv.DictWriter(fh, fieldnames=list(row))
-                        if new:
-                            writer.writeheader()
-                    writer.writerow(row)
-                    fh.flush()
-                    bar.set_postfix(l1=f"{stats['l1']:.3f}", depth=f"{stats['photometric']:.3f}")
-                    if tb is not None:
-                        for k, v in stats.items():
-                            tb.add_scalar(k, v, self.step)
-                if self.step % cfg.checkpoint_every == 0 or self.step == cfg.steps:
-                    self.save_checkpoint()
-        finally:
-            bar.close()
-            if fh:
-                fh.close()
-            if tb is not None:
-                tb.close()
-        wall = time.perf_counter() - t0
+        res = loop.run(step_fn)
         if self.main:
-            self.export(wall, start_step)
+            self.export(res["seconds"], start_step)
         if self.world > 1:
             # A record per rank, so anyone can check that DDP kept the replicas identical.
             with open(os.path.join(self.out, f"rank{self.rank}.sha256"), "w") as f:
                 f.write(params_digest(self.G, self.D) + "\n")
             dist.barrier()
-        return {"steps": self.step, "seconds": wall, "last": stats}
+        return {"steps": self.step, "seconds": res["seconds"], "last": res["last"], "finished": res["finished"]}
+
+    def _loop(self, progress: bool = True):
+        from .loop import Loop
+
+        cfg = self.cfg.train
+        return Loop(cfg.steps, self.ckpt_path, *self._resume_parts(), checkpoint_every=cfg.checkpoint_every,
+                    save_final=True, log_every=cfg.log_every, csv=os.path.join(self.out, "log.csv"),
+                    tensorboard=os.path.join(self.out, "tb"), postfix=("l1", "photometric"), desc="train",
+                    progress=progress, max_seconds=cfg.max_minutes * 60 or None, main=self.main,
+                    meta={"config": to_dict(self.cfg)}, step=self.step)
 
     def export(self, wall: float, start_step: int) -> None:
         info_path = os.path.join(self.out, "train_info.json")

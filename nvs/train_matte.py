@@ -4,14 +4,15 @@
 from __future__ import annotations
 
 import os
-import sys
-import time
+from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 import torch
 import torch.nn.functional as F
 
 from pc4novis.nvs.data.cutouts import matte_batch
+from pc4novis.nvs import options as O
 from pc4novis.nvs.errors import UserError
 from pc4novis.nvs.models.matte import DEFAULT_CHANNELS, FORMAT, WORK_SIZE, MatteNet
 from pc4novis.nvs.photo.matte import load_matte_net
@@ -37,7 +38,7 @@ def _card_path(path: str) -> str:
     return os.path.abspath(path) if rel.startswith("..") else rel
 
 
-def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, size: int = 160, lr: float = 2e-3,
+def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, size: int = 128, lr: float = 2e-3,
                 seed: int = 0, threads: int = 0, progress: bool = True, ckpt_every: int = 250,
                 channels=None, init: str | None = None, clutter: float = 0.0,
                 context: bool | None = None, border: bool | None = None, wire: float = 0.0,
@@ -56,20 +57,60 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
 
     Resumes from ``out``'s checkpoint (``.ckpt.safetensors``: weights, AdamW state, step) after a kill.
     """
-    from tqdm import tqdm
-
     from pc4novis.nvs.export import make_output_folder
-    from pc4novis.nvs.weights import (
-        load_resume_state,
-        save_helper_net,
-        save_resume_state,
-    )
+    from pc4novis.nvs.loop import Loop
+    from pc4novis.nvs.weights import save_helper_net
 
     if init and channels:
         raise UserError("channels are for a net trained from scratch; with init its channels are used")
     if threads:
         torch.set_num_threads(threads)
     make_output_folder(out)
+    cut, ids = _load_cutouts(cutouts_npz)
+    base = out[:-len(".safetensors")] if out.endswith(".safetensors") else out
+    torch.manual_seed(seed)
+    net, channels, context, border, adapters = _matte_net_to_train(init, channels, context, border, adapters)
+    opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=1e-4)
+    sched = torch.optim.lr_scheduler.OneCycleLR(opt, lr, total_steps=steps, pct_start=0.1)
+
+    def replay(start: int) -> None:
+        import warnings
+
+        with warnings.catch_warnings():  # replaying the schedule, not skipping an optimiser step
+            warnings.simplefilter("ignore", UserWarning)
+            for _ in range(start):
+                sched.step()
+
+    def step_fn(step: int) -> dict:
+        rng = np.random.default_rng([seed, step])  # the batch depends only on the step: resuming is exact
+        x, y, w = matte_batch(cut, rng, batch, size, clutter=clutter, border=border, wire=wire, holes=holes,
+                              enclosed=enclosed, stretch=stretch)
+        loss = matte_loss(net(x), y, w)
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        opt.step()
+        sched.step()
+        return {"loss": loss.item()}
+
+    loop = Loop(steps, base + ".ckpt.safetensors", {"net": net}, {"opt": opt}, checkpoint_every=ckpt_every,
+                log_every=20, postfix=("loss",), desc="train-matte", progress=progress, on_resume=replay)
+    loop.resume()
+    res = loop.run(step_fn)
+    net.eval()
+    card = {"format": FORMAT, "channels": list(channels), "context": context, "border": border,
+            "adapters": list(adapters), "work_size": WORK_SIZE, "train_size": size,
+            "cutouts": [_card_path(p) for p in cutouts_npz.split(",")], "init": init and _card_path(init),
+            "images": int(len(cut)), "objects": int(len(set(ids.tolist()))),
+            "steps": steps, "batch": batch, "lr": lr, "seed": seed, "clutter": clutter, "wire": wire, "holes": holes,
+            "enclosed": enclosed, "stretch": stretch, "seconds": round(res["total_seconds"], 1),
+            "backgrounds": "procedural only (nvs.data.backgrounds.random_background); no photographs"}
+    save_helper_net(net, out, card)
+    loop.finish()
+    return card
+
+
+def _load_cutouts(cutouts_npz: str) -> tuple[np.ndarray, np.ndarray]:
+    """(rgba (N, S, S, 4) uint8, object ids (N,)) of one or several cut-out files joined by commas."""
     parts = []
     for path in cutouts_npz.split(","):
         try:
@@ -79,72 +120,113 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 3000, batch: int = 12, 
             raise UserError(f"cannot read cut-outs {path}: {type(exc).__name__}: {str(exc)[:100]}")
     if len({p[0].shape[1:] for p in parts}) > 1:
         raise UserError(f"cut-out files of different sizes: {cutouts_npz}")
-    cut, ids = np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])
-    base = out[:-len(".safetensors")] if out.endswith(".safetensors") else out
-    ck = base + ".ckpt.safetensors"
-    torch.manual_seed(seed)
-    if init:
-        plain, init_card = load_matte_net(init)
-        channels = tuple(init_card["channels"])
-        context = bool(init_card.get("context", False)) if context is None else bool(context)
-        had_border = bool(init_card.get("border", False))
-        border = had_border if border is None else bool(border)
-        if had_border and not border:
-            raise UserError(f"cannot grow {init} into a net with border=False")
-        had = tuple(init_card.get("adapters", ()))
-        adapters = had if adapters is None else tuple(int(w) for w in adapters)
-        if adapters[:len(had)] != had:
-            raise UserError(f"cannot grow {init} (adapters {list(had)}) into a net with adapters {list(adapters)}")
-        net = MatteNet(channels, context, border, adapters)
-        sd = plain.state_dict()
-        if border and not had_border:  # the new input channel starts at zero: the same logits at step 0
-            w = sd["down.0.0.weight"]
-            sd["down.0.0.weight"] = torch.cat([w, torch.zeros_like(w[:, :1])], 1)
-        missing, unexpected = net.load_state_dict(sd, strict=False)
-        if unexpected or any(not k.startswith(("ctx_", "adapt.")) for k in missing):
-            raise UserError(f"cannot grow {init} into a net with context={context}")
-        net.train()
-    else:
+    return np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])
+
+
+def _matte_net_to_train(init, channels, context, border, adapters) -> tuple:
+    """(net, channels, context, border, adapters): a new net, or ``init``'s grown by what is asked for
+    (new parts start at zero: the same mask at step 0)."""
+    if not init:
         channels = tuple(channels or DEFAULT_CHANNELS)
         context, border, adapters = bool(context), bool(border), tuple(adapters or ())
-        net = MatteNet(channels, context, border, adapters)
-    opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=1e-4)
-    sched = torch.optim.lr_scheduler.OneCycleLR(opt, lr, total_steps=steps, pct_start=0.1)
-    start, seconds = 0, 0.0
-    if os.path.isfile(ck):
-        start, meta = load_resume_state(ck, {"net": net}, {"opt": opt})
-        seconds = float(meta.get("seconds", 0.0))
-        import warnings
+        return MatteNet(channels, context, border, adapters), channels, context, border, adapters
+    plain, init_card = load_matte_net(init)
+    channels = tuple(init_card["channels"])
+    context = bool(init_card.get("context", False)) if context is None else bool(context)
+    had_border = bool(init_card.get("border", False))
+    border = had_border if border is None else bool(border)
+    if had_border and not border:
+        raise UserError(f"cannot grow {init} into a net with border=False")
+    had = tuple(init_card.get("adapters", ()))
+    adapters = had if adapters is None else tuple(int(w) for w in adapters)
+    if adapters[:len(had)] != had:
+        raise UserError(f"cannot grow {init} (adapters {list(had)}) into a net with adapters {list(adapters)}")
+    net = MatteNet(channels, context, border, adapters)
+    sd = plain.state_dict()
+    if border and not had_border:  # the new input channel starts at zero: the same logits at step 0
+        w = sd["down.0.0.weight"]
+        sd["down.0.0.weight"] = torch.cat([w, torch.zeros_like(w[:, :1])], 1)
+    missing, unexpected = net.load_state_dict(sd, strict=False)
+    if unexpected or any(not k.startswith(("ctx_", "adapt.")) for k in missing):
+        raise UserError(f"cannot grow {init} into a net with context={context}")
+    net.train()
+    return net, channels, context, border, adapters
 
-        with warnings.catch_warnings():  # replaying the schedule, not skipping an optimiser step
-            warnings.simplefilter("ignore", UserWarning)
-            for _ in range(start):
-                sched.step()
-    bar = tqdm(range(start, steps), desc="train-matte", disable=not progress, file=sys.stderr, initial=start,
-               total=steps)
-    t0 = time.perf_counter()
-    for step in bar:
-        rng = np.random.default_rng([seed, step])  # the batch depends only on the step: resuming is exact
-        x, y, w = matte_batch(cut, rng, batch, size, clutter=clutter, border=border, wire=wire, holes=holes,
-                         enclosed=enclosed, stretch=stretch)
-        loss = matte_loss(net(x), y, w)
-        opt.zero_grad(set_to_none=True)
-        loss.backward()
-        opt.step()
-        sched.step()
-        if step % 20 == 0:
-            bar.set_postfix(loss=f"{loss.item():.3f}")
-        if (step + 1) % ckpt_every == 0 and step + 1 < steps:
-            save_resume_state(ck, {"net": net}, {"opt": opt}, step + 1,
-                              {"seconds": seconds + time.perf_counter() - t0})
-    net.eval()
-    card = {"format": FORMAT, "channels": list(channels), "context": context, "border": border,
-            "adapters": list(adapters), "work_size": WORK_SIZE, "train_size": size,
-            "cutouts": [_card_path(p) for p in cutouts_npz.split(",")], "init": init and _card_path(init), "images": int(len(cut)), "objects": int(len(set(ids.tolist()))),
-            "steps": steps, "batch": batch, "lr": lr, "seed": seed, "clutter": clutter, "wire": wire, "holes": holes,
-            "enclosed": enclosed, "stretch": stretch, "seconds": round(seconds + time.perf_counter() - t0, 1),
-            "backgrounds": "procedural only (nvs.data.backgrounds.random_background); no photographs"}
-    save_helper_net(net, out, card)
-    if os.path.exists(ck):
-        os.remove(ck)
-    return card
+
+@dataclass
+class MatteTrainOptions:
+    """``pc4novis train-matte``: the background-removal net trained on renders pasted on random backgrounds.
+    Cut-outs are rendered once and cached next to the output as NAME.cutouts.npz; training resumes after a kill."""
+
+    EXAMPLES: ClassVar[str] = ('pc4novis train-matte data/sh3d-all --exclude-test data/r64-all -o weights/matte.safetensors\n'
+                           '(cut-outs are rendered once and cached next to the output as NAME.cutouts.npz; training resumes after a kill)')
+
+    mesh_dir: str = O.option(help="folder of meshes (a pc4novis data folder, ShapeNet, any OBJ/GLB/PLY files)",
+                             positional=True)
+    output: str = O.option(help="weights (.safetensors, with its .json card)", short="-o")
+    exclude_test: list | None = O.option(None, "leave out the test split's objects of this render root (repeatable)",
+                                         nargs=None, metavar="RENDER_ROOT", action="append")
+    cutouts: str | None = O.option(None, "cut-out cache (.npz, or several joined by commas; default next to the "
+                                         "output)")
+    init: str | None = O.option(None, "start from these matte weights (fine-tuning)")
+    lr: float = O.option(2e-3, "", parse=O.positive)
+    context: bool | None = O.option(None, "the extra context level (deeper + image-wide feature; default: as "
+                                          "--init, else off); --context on a plain --init grows it",
+                                    action="optional-bool")
+    border_colours: bool | None = O.option(None, "a fourth input: distance to the colours on the image border "
+                                                 "(default: as --init, else off); on a 3-input --init it grows the "
+                                                 "channel", action="optional-bool")
+    channels: tuple | None = O.option(None, "U-Net channels per level, finest first, for a net trained from scratch "
+                                            "(default 16,32,48,64,96; with --init the init's channels are used)",
+                                      parse=O.widths, metavar="C,C,...")
+    adapters: tuple | None = O.option(None, "widths of residual blocks on the coarsest levels, bottleneck first "
+                                            "(e.g. 192,96; default: as --init, else none); more than --init has "
+                                            "grows them", parse=O.widths, metavar="W[,W...]")
+    clutter: float = O.option(0.0, "probability of other, non-foreground objects in a training background",
+                              parse=O.probability)
+    wire: float = O.option(0.0, "probability that a training object is a synthetic wire frame", parse=O.probability)
+    holes: float = O.option(0.0, "probability that a training cut-out has holes or a grille punched in it",
+                            parse=O.probability)
+    stretch: float = O.option(0.0, "probability that a training cut-out's aspect ratio is changed, up to 1.5x",
+                              parse=O.probability)
+    enclosed_weight: float = O.option(0.0, "weigh the background inside the object's convex hull (between legs, "
+                                           "inside frames) 1+W times in the loss", parse=O.non_negative, metavar="W")
+    size: int = O.option(160, "cut-out render size", parse=O.positive_int)
+    views: int = O.option(6, "random views per object", parse=O.positive_int)
+    limit: int | None = O.option(None, "only the first N meshes", parse=O.positive_int)
+    render_seed: int = O.option(0, "seed of the cut-outs' random views", parse=int)
+    render_only: bool = O.option(False, "only render the cut-outs")
+    seed: int = O.option(0, "training seed (the batches depend on it and the step: give another one when "
+                            "fine-tuning)", parse=int)
+    steps: int = O.option(4000, "", parse=O.positive_int)
+    batch_size: int = O.option(10, "", parse=O.positive_int)
+    train_size: int = O.option(128, "training image side", parse=O.positive_int)
+    threads: int | None = O.option(None, cli=False)  # the shell's common --threads
+
+
+def train_matte_job(o: MatteTrainOptions, progress: bool = True, log=None) -> dict | None:
+    """Render the cut-outs unless cached, then ``train_matte`` (None with ``render_only``); returns its card."""
+    from pc4novis.nvs.data.cutouts import render_cutouts
+    from pc4novis.nvs.data.dataset import load_split
+
+    if o.channels and o.init:
+        raise UserError("--channels is for a net trained from scratch; with --init its channels are used")
+    out = o.output if o.output.endswith(".safetensors") else o.output + ".safetensors"
+    cut = o.cutouts or out[:-len(".safetensors")] + ".cutouts.npz"
+    if not all(os.path.isfile(c) for c in cut.split(",")):
+        if "," in cut:
+            raise UserError(f"cut-out files not found: {cut}")
+        exclude = set().union(*(set(load_split(root)["test"]) for root in o.exclude_test or []))
+        info = render_cutouts(o.mesh_dir, cut, size=o.size, views=o.views, exclude=exclude, limit=o.limit,
+                              seed=o.render_seed, progress=progress)
+        for w in info["skipped"] if log else []:
+            log(f"warning: skipped {w}")
+        if log:
+            log(f"rendered {info['cutouts']} cut-outs of {info['objects']} objects ({len(exclude)} excluded) -> {cut}")
+    if o.render_only:
+        return None
+    card = train_matte(cut, out, steps=o.steps, batch=o.batch_size, size=o.train_size, threads=o.threads or 0,
+                       progress=progress, lr=o.lr, init=o.init, clutter=o.clutter, context=o.context,
+                       border=o.border_colours, seed=o.seed, wire=o.wire, holes=o.holes, enclosed=o.enclosed_weight,
+                       stretch=o.stretch, adapters=o.adapters, channels=o.channels)
+    return {**card, "output": out}

@@ -82,6 +82,13 @@ def read_card(path: str) -> dict:
     return card
 
 
+def default_weights(path: str | None = None) -> str:
+    """``path``, else $PC4NOVIS_WEIGHTS, else the shipped default model (weights/pc4novis64.safetensors)."""
+    from pc4novis import shipped
+
+    return path or os.environ.get("PC4NOVIS_WEIGHTS") or shipped("weights", "pc4novis64.safetensors")
+
+
 def load_model(path: str, device: str | torch.device = "cpu"):
     """Rebuild the NVSModel described by the card and load its weights (eval mode)."""
     from .models import NVSModel

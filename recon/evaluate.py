@@ -15,6 +15,8 @@ method does itself (the depth alignment between views).
 from __future__ import annotations
 
 import os
+from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 import torch
@@ -22,9 +24,10 @@ from scipy.spatial import cKDTree
 
 from pc4novis.nvs.data.dataset import load_split, load_view
 from pc4novis.nvs.data.layout import RenderFolder, list_render_folders
+from pc4novis.nvs import options as O
 from pc4novis.nvs.errors import UserError
 
-from .fusion import fuse
+from .fusion import FusionInput, run_fusion
 from .metrics import chamfer_fscore, visible_surface_samples
 from .reconstruct import ReconOptions, azimuth_order, reconstruct, views_to_points
 
@@ -74,6 +77,20 @@ def _generated_share(points: np.ndarray, raw_points: np.ndarray, raw_view: np.nd
     return float((raw_view[k] != 0).mean())
 
 
+@dataclass
+class ReconEvalJob:
+    """``pc4novis evaluate-recon``: Chamfer / F-score of reconstructions of held-out rendered objects."""
+
+    EXAMPLES: ClassVar[str] = ('pc4novis evaluate-recon data/r64-chairs --meshes data/sh3d-chairs --inputs 1,2,4,8 --json recon_eval.json')
+
+    data_dir: str = O.option(help="render folder root (its test split is evaluated)", positional=True)
+    meshes: str | None = O.option(None, "folder of the source meshes (default: the paths in cameras.json)")
+    inputs: tuple = O.option((1, 2, 4, 8), "real input views per row", parse=O.counts)
+    objects: str = O.option("test", "test, all, or ID,ID,...")
+    input_azimuths: tuple = O.option((40.0, 160.0, 280.0), "azimuths of the input views per object", parse=O.angles)
+    json: str | None = O.option(None, "write the results here")
+
+
 def evaluate_recon(model, data_dir: str, mesh_dir: str | None = None, inputs=(1, 2, 4, 8), objects: str = "test",
                    azimuths=(40.0, 160.0, 280.0), elevation: float = 10.0, opts: ReconOptions | None = None,
                    progress: bool = True) -> dict:
@@ -119,8 +136,10 @@ def evaluate_recon(model, data_dir: str, mesh_dir: str | None = None, inputs=(1,
                 poses = torch.from_numpy(f.poses[idx]).float()
                 az_t = torch.from_numpy(f.azimuths[idx]).float()
                 order = azimuth_order(az_t, torch.from_numpy(f.elevations[idx]).float())
-                vp, _, _ = views_to_points(rgbs, d, masks, K, poses, order, align=opts.align, max_jump=opts.max_jump)
-                res[f"{k} views"] = chamfer_fscore(np.asarray(fuse(vp, voxel=opts.voxel).points), gt)
+                vp, aligned, _ = views_to_points(rgbs, d, masks, K, poses, order, align=opts.align,
+                                                 max_jump=opts.max_jump)
+                cloud = run_fusion(opts.fusion, FusionInput(vp, rgbs, aligned, masks, K, poses), opts.voxel)
+                res[f"{k} views"] = chamfer_fscore(np.asarray(cloud.points), gt)
             for name, m in res.items():
                 rows.setdefault(name, []).append(m)
             per_object.append({"object": oid, "view": i, **{n: {"fscore@1%": round(m["fscore@1%"], 4),
@@ -147,3 +166,15 @@ def format_recon_table(res: dict) -> str:
         lines.append(f"{name:12s} " + " ".join(f"{r[c]:12.4f}" for c in cols) +
                      f" {('%.3f' % g) if g is not None else '-':>13s} {r['n']:4d} {r.get('empty', 0):5d}")
     return "\n".join(lines)
+
+
+def evaluate_recon_job(model, job: ReconEvalJob, opts: ReconOptions, weights: str = "", progress: bool = True) -> dict:
+    """``evaluate_recon`` of ``job`` (input views at ``opts.elevation``); also written to ``job.json`` when set."""
+    from pc4novis.nvs.export import atomic_write_json
+
+    res = evaluate_recon(model, job.data_dir, job.meshes, job.inputs, job.objects, job.input_azimuths, opts.elevation,
+                         opts, progress=progress)
+    res["weights"] = weights
+    if job.json:
+        atomic_write_json(job.json, res)
+    return res

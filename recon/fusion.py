@@ -6,6 +6,7 @@ Conventions: docs/camera.md (object frame, world-to-camera poses, z-depth).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 import open3d as o3d
@@ -210,3 +211,48 @@ def tsdf_fuse(rgb: torch.Tensor, depth: torch.Tensor, mask: torch.Tensor, K: tor
             convert_rgb_to_intensity=False)
         vol.integrate(rgbd, intr, poses[i].double().numpy())
     return vol.extract_point_cloud()
+
+
+# ---------------------------------------------------------------------------------------------- registry
+@dataclass
+class FusionInput:
+    """What a fusion method gets: every view's back-projected points (``points``, view 0 = the input; views
+    without pixels here, e.g. another object's, are absent) and the views themselves -- images (V, 3, H, W),
+    aligned depths and masks (V, 1, H, W), K (3, 3), poses (V, 4, 4) world-to-camera (docs/camera.md)."""
+
+    points: ViewPoints
+    images: torch.Tensor
+    depths: torch.Tensor
+    masks: torch.Tensor
+    K: torch.Tensor
+    poses: torch.Tensor
+
+
+def fuse_points(f: FusionInput, voxel: float) -> o3d.geometry.PointCloud:
+    """Merge the views' points, voxel down-sample, remove outliers, normals towards the cameras (``fuse``)."""
+    return fuse(f.points, voxel=voxel)
+
+
+def fuse_tsdf(f: FusionInput, voxel: float) -> o3d.geometry.PointCloud:
+    """Open3D's ScalableTSDFVolume over the views' depths (``tsdf_fuse``), normals pointing outwards."""
+    cloud = tsdf_fuse(f.images, f.depths, f.masks, f.K, f.poses, voxel=voxel)
+    cloud.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=3 * voxel, max_nn=30))
+    cloud.orient_normals_towards_camera_location(np.zeros(3))
+    cloud.normals = o3d.utility.Vector3dVector(-np.asarray(cloud.normals))  # outwards: away from the centre
+    return cloud
+
+
+# name -> method; the CLI's --fusion choices, the API and the web app read this dict (docs/architecture.md)
+FUSION_METHODS: dict[str, Callable[[FusionInput, float], o3d.geometry.PointCloud]] = {
+    "points": fuse_points,
+    "tsdf": fuse_tsdf,
+}
+
+
+def run_fusion(method: str, f: FusionInput, voxel: float) -> o3d.geometry.PointCloud:
+    """The registered fusion ``method`` on ``f``."""
+    if method not in FUSION_METHODS:
+        from pc4novis.nvs.errors import UserError
+
+        raise UserError(f"unknown fusion {method!r}; choose one of {', '.join(FUSION_METHODS)}")
+    return FUSION_METHODS[method](f, voxel)

@@ -3,11 +3,16 @@ Poisson, Open3D ball pivoting. Vertex colours are carried over."""
 
 from __future__ import annotations
 
+import os
+from dataclasses import dataclass
+from typing import ClassVar
+
 import numpy as np
 import open3d as o3d
 import trimesh
 from scipy.spatial import cKDTree
 
+from pc4novis.nvs import options as O
 from pc4novis.nvs.errors import UserError
 
 from .checks import check_cloud, native_message, native_output
@@ -15,7 +20,6 @@ from .checks import check_cloud, native_message, native_output
 # PoissonRecon prints "Found bad data" warnings for duplicate points; they are harmless here.
 o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
 
-METHODS = ("poisson", "screened-poisson", "ball-pivoting")
 MIN_POINTS = 10
 
 
@@ -107,11 +111,16 @@ def ball_pivoting(cloud: o3d.geometry.PointCloud, radii_factors=(1.0, 2.0, 4.0))
     return _to_trimesh(np.asarray(mesh.vertices), np.asarray(mesh.triangles), cloud)
 
 
+# name -> method (cloud -> trimesh); the CLI's --mesh / --method choices, the API and the web app read this dict
+MESH_METHODS = {"poisson": poisson, "screened-poisson": screened_poisson, "ball-pivoting": ball_pivoting}
+
+
 def mesh_cloud(cloud: o3d.geometry.PointCloud, method: str = "poisson", **kw) -> trimesh.Trimesh:
-    if method not in METHODS:
-        raise UserError(f"unknown meshing method {method!r}; choose one of {', '.join(METHODS)}")
+    """The registered meshing ``method`` on ``cloud``; one clean error line when it fails or makes nothing."""
+    if method not in MESH_METHODS:
+        raise UserError(f"unknown meshing method {method!r}; choose one of {', '.join(MESH_METHODS)}")
     try:
-        m = {"poisson": poisson, "screened-poisson": screened_poisson, "ball-pivoting": ball_pivoting}[method](cloud, **kw)
+        m = MESH_METHODS[method](cloud, **kw)
     except RuntimeError as exc:  # Open3D / PyMeshLab: one clean line, no colour codes
         raise UserError(f"{method} meshing failed: {native_message(exc)}")
     if len(m.faces) == 0:
@@ -129,3 +138,31 @@ def mesh_report(m: trimesh.Trimesh, cloud: o3d.geometry.PointCloud, n: int = 200
             "components": int(len(m.split(only_watertight=False))), "watertight": bool(m.is_watertight),
             "surface_to_cloud_mean": float(d.mean()), "surface_to_cloud_mean_rel": float(d.mean() / diag),
             "diagonal": diag}
+
+
+@dataclass
+class MeshingJob:
+    """``pc4novis mesh``: a point cloud (PLY) meshed and written as PLY / OBJ / GLB, with viewer.html beside it."""
+
+    EXAMPLES: ClassVar[str] = 'pc4novis mesh out/chair/cloud.ply -o out/chair/mesh.glb --method poisson'
+
+    cloud: str = O.option(help="point cloud (PLY, with normals for the Poisson methods)", positional=True)
+    output: str = O.option(help="mesh file: .ply, .obj or .glb", short="-o")
+    method: str = O.option("poisson", "", choices=lambda: MESH_METHODS)
+
+
+def write_mesh(job: MeshingJob) -> dict:
+    """Mesh ``job.cloud`` by ``job.method``, write the mesh and viewer.html beside it; ``mesh_report``'s figures."""
+    from .export import load_cloud, save_mesh
+    from .viewer import write_viewer
+
+    cloud = load_cloud(job.cloud)
+    m = mesh_cloud(cloud, job.method)
+    save_mesh(m, job.output)
+    r = mesh_report(m, cloud)
+    page = os.path.join(os.path.dirname(os.path.abspath(job.output)), "viewer.html")
+    write_viewer(page, np.asarray(cloud.points), np.asarray(cloud.colors) if cloud.has_colors() else None, m,
+                 title=f"pc4novis: {os.path.basename(job.output)}", show="mesh",
+                 info=f"{os.path.basename(job.cloud)}: {len(cloud.points)} points; "
+                      f"{os.path.basename(job.output)}: {r['faces']} faces")
+    return r

@@ -22,7 +22,7 @@ from pc4novis.nvs.errors import UserError
 from pc4novis.nvs.geometry import intrinsics_from_fov, invert_pose, pose_from_angles
 
 from .checks import check_cloud
-from .fusion import ViewPoints, fuse
+from .fusion import FusionInput, ViewPoints, run_fusion
 from .reconstruct import ReconOptions, azimuth_order, reconstruct, views_to_points
 
 
@@ -184,14 +184,15 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
         poses = torch.stack(est)
         extra = ref.points
     order = azimuth_order(*_angles(poses))
-    vp, _, _ = views_to_points(rgbs, depth, masks, K, poses, order, align=opts.align, max_jump=opts.max_jump)
+    vp, aligned, _ = views_to_points(rgbs, depth, masks, K, poses, order, align=opts.align, max_jump=opts.max_jump)
     if extra is not None:
         gen = extra.view != 0  # the reference's generated views fill what no photo saw
         vp = ViewPoints(np.concatenate([vp.points, extra.points[gen]]), np.concatenate([vp.colors, extra.colors[gen]]),
                         np.concatenate([vp.view, extra.view[gen] + V]), np.concatenate([vp.centres, extra.centres]))
     info["poses"] = poses.tolist()
     check_cloud(vp.points, "the merged cloud of the views")
-    return fuse(vp, voxel=opts.voxel), info
+    # the views of FusionInput are the photos: a volumetric method fuses their depths only
+    return run_fusion(opts.fusion, FusionInput(vp, rgbs, aligned, masks, K, poses), opts.voxel), info
 
 
 def _angles(poses: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:

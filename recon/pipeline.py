@@ -4,22 +4,91 @@ from __future__ import annotations
 
 import json
 import os
+import sys
 import time
+from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 import torch
 
+from pc4novis.nvs import options as O
 from pc4novis.nvs.errors import UserError
 from pc4novis.nvs.export import atomic_save_image
+from pc4novis.nvs.photo.load import InputImage, load_image
+from pc4novis.nvs.photo.matte import MATTE_METHODS
+from pc4novis.nvs.photo.read import IMAGE_SUFFIXES
 
 from .export import save_cloud, save_mesh
-from pc4novis.nvs.photo.read import IMAGE_SUFFIXES
-from pc4novis.nvs.photo.load import InputImage, load_image
-from .mesh import mesh_cloud, mesh_report
+from .mesh import MESH_METHODS, mesh_cloud, mesh_report
 from .outputs import staged_dir
 from .preview import cloud_preview, contact_sheet, to_pil
 from .reconstruct import ReconOptions, reconstruct
 from .viewer import write_viewer
+
+
+@dataclass
+class ImageOptions:
+    """How an image file becomes the model's input (``nvs.photo.load_image``)."""
+
+    mask: str | None = O.option(None, "foreground mask image (white = object) for a single input")
+    matte: str = O.option("auto", "background removal for images without alpha or --mask: net = the learnt matting "
+                                  "network (weights/matte.safetensors), colour = border colours (scikit-image); "
+                                  "auto = net when its weights exist", choices=lambda: MATTE_METHODS)
+    fill: float = O.option(0.73, "the object's longer side fills this share of the model's image (0.73, as the "
+                                 "renders)", parse=O.fill)
+    keep_framing: bool = O.option(False, "keep the photo's framing (inputs already taken with the training camera)")
+
+
+@dataclass
+class WriteOptions:
+    """What a reconstruction writes besides cloud.ply, the pictures, viewer.html and recon.json."""
+
+    mesh: str | None = O.option(None, "also mesh the cloud with this method (recon.mesh.MESH_METHODS)",
+                                choices=lambda: MESH_METHODS)
+    format: str = O.option("ply", "mesh file format", choices=("ply", "obj", "glb"))
+    gif: bool = O.option(False, "also write turntable.gif of the fused cloud")
+
+
+@dataclass
+class ReconstructJob:
+    """``pc4novis reconstruct``: image files or folders in, one output folder (a sub-folder per image when several)."""
+
+    EXAMPLES: ClassVar[str] = ('pc4novis reconstruct examples/images/chair.png -o out/chair --mesh poisson\n'
+                           'pc4novis reconstruct photos/ -o out/batch     (one folder per image)\n'
+                           'torchrun --nproc_per_node 4 -m pc4novis.apps.cli reconstruct photos/ -o out/batch')
+
+    images: list = O.option(help="image file(s) or folder(s)", positional=True, nargs="+")
+    output: str = O.option(help="output folder (one sub-folder per image when several)", short="-o")
+
+
+@dataclass
+class SynthesizeJob:
+    """``pc4novis synthesize``: one novel view of the object in an image."""
+
+    EXAMPLES: ClassVar[str] = 'pc4novis synthesize chair.png --azimuth 90 -o chair_90.png --coarse coarse_90.png'
+
+    image: str = O.option(help="input image", positional=True)
+    target_azimuth: float = O.option(help="turn the camera by this many degrees about the vertical axis",
+                                     parse=O.angle, flag="--azimuth")
+    output: str = O.option(help="the view (PNG)", short="-o")
+    target_elevation: float | None = O.option(None, "target elevation (default: the input's)", parse=O.elevation)
+    coarse: str | None = O.option(None, "also write the coarse (warped) view here")
+
+
+@dataclass
+class FuseJob:
+    """``pc4novis fuse``: several real photos of one object fused into one cloud."""
+
+    EXAMPLES: ClassVar[str] = ('pc4novis fuse a.png b.png c.png -o out/multi --poses poses.json\n'
+                           'pc4novis fuse a.png b.png -o out/multi      (poses by FPFH + RANSAC + coloured ICP)\n'
+                           'poses.json: {"views": [{"image": "a.png", "azimuth": 0, "elevation": 10}, ...]}')
+
+    images: list = O.option(help="two or more photos of one object", positional=True, nargs="+")
+    output: str = O.option(help="output folder", short="-o")
+    poses: str | None = O.option(None, "JSON with azimuth/elevation or world_to_camera per image (default: "
+                                       "registered by FPFH + RANSAC + coloured ICP)")
+    min_fitness: float = O.option(0.3, "refuse registrations below this fitness", parse=O.probability)
 
 
 def list_images(paths: list[str]) -> list[str]:
@@ -156,3 +225,104 @@ def write_novel_view(model, image: str, out: str, azimuth: float, elevation: flo
         cm = o["coarse_mask"][0]
         atomic_save_image(to_pil(o["coarse"][0] * cm + (1 - cm)), coarse)
     return {"output": out, "coarse": coarse, "notes": inp.notes}
+
+
+def reconstruct_files(load_model, job: ReconstructJob, opts: ReconOptions, image: ImageOptions, write: WriteOptions,
+                      weights: str, progress: bool = True, log=None, shard=(0, 1)) -> list[dict]:
+    """``write_reconstruction`` for every image of ``job`` (this rank's share ``shard`` = (rank, world) under
+    torchrun): one folder per image when several. ``load_model()`` gives the model, called once the inputs and the
+    output lock are checked. A failed image of several is logged and reported, not raised.
+    Returns one row per image: {image, out, points, seconds, faces, status, summary}."""
+    import contextlib
+
+    from .outputs import output_lock
+
+    images = list_images(job.images)
+    with contextlib.ExitStack() as stack:
+        if shard[1] == 1:  # torchrun's ranks share OUT; each locks its sub-folders
+            stack.enter_context(output_lock(job.output))  # a second run into OUT refuses now, not after the work
+        return _reconstruct_each(load_model(), images, job, opts, image, write, weights, progress, log, shard)
+
+
+def _reconstruct_each(model, images, job, opts, image, write, weights, progress, log, shard) -> list[dict]:
+    from tqdm import tqdm
+
+    several = len(images) > 1
+    names = dict(zip(images, output_names(images)))
+    rank, world = shard
+    if several:
+        try:
+            os.makedirs(job.output, exist_ok=True)
+        except OSError as exc:
+            raise UserError(f"cannot create {job.output}: {exc.strerror}")
+    rows = []
+    desc = f"reconstruct (rank {rank}/{world})" if world > 1 else "reconstruct"
+    for img in tqdm(images[rank::world], desc=desc, disable=not (progress and several), file=sys.stderr):
+        out = os.path.join(job.output, names[img]) if several else job.output
+        try:
+            s = write_reconstruction(model, img, out, opts, mesh=write.mesh, fmt=write.format, weights=weights,
+                                     mask=image.mask, fill=None if image.keep_framing else image.fill, gif=write.gif,
+                                     matte=image.matte)
+            for note in s.get("notes", []) if log else []:
+                log(f"note: {note}")
+            e = s.get("symmetry_estimate")
+            if log and e and e["source"] != "none":
+                log(f"note: {os.path.basename(img)}: symmetry plane estimated at input azimuth {e['azimuth']:.0f} "
+                    f"(from the {'image prior' if e['source'] == 'prior' else 'predicted cloud'}); "
+                    "--input-azimuth sets it")
+            rows.append({"image": img, "out": out, "points": s["points"], "seconds": s["seconds"],
+                         "faces": s.get("mesh", {}).get("faces", "-"), "status": "ok", "summary": s})
+        except UserError as exc:
+            if not several:
+                raise
+            if log:
+                log(f"error: {exc}")
+            rows.append({"image": img, "out": out, "points": 0, "seconds": 0.0, "faces": "-", "status": "failed"})
+    return rows
+
+
+def write_fusion(load_model, job: FuseJob, opts: ReconOptions, image: ImageOptions, log=None) -> dict:
+    """Read ``job``'s photos, fuse them (``recon.multiview.fuse_images``; their poses from ``job.poses`` or
+    registered) and write OUT/{cloud.ply, preview.png, viewer.html, fuse.json}. ``load_model()`` gives the model,
+    called once the inputs and the output lock are checked. Returns fuse.json's content and the point count."""
+    from .multiview import read_poses
+    from .outputs import output_lock
+
+    if len(job.images) < 2:
+        raise UserError("fuse needs at least two images (use reconstruct for one)")
+    poses = read_poses(job.poses, job.images) if job.poses else None
+    with output_lock(job.output):  # a second run into OUT refuses now, not after the work
+        return _fuse_files(load_model(), job, poses, opts, image, log)
+
+
+def _fuse_files(model, job: FuseJob, poses, opts: ReconOptions, image: ImageOptions, log) -> dict:
+    from .multiview import fuse_images
+
+    inps = [load_image(p, model.cfg.image_size, matte=image.matte) for p in job.images]
+    for note in (n for i in inps for n in i.notes):
+        if log:
+            log(f"note: {note}")
+    cloud, info = fuse_images(model, torch.stack([i.rgb for i in inps]), torch.stack([i.mask for i in inps]),
+                              poses, opts, job.min_fitness, [os.path.basename(p) for p in job.images])
+    if len(cloud.points) < 10:
+        raise UserError(f"the fused cloud has only {len(cloud.points)} points")
+    pts, cols = np.asarray(cloud.points), np.asarray(cloud.colors)
+    info = {"images": [os.path.abspath(p) for p in job.images], **info}
+    with staged_dir(job.output, "fuse.json") as st:
+        save_cloud(cloud, os.path.join(st, "cloud.ply"))
+        cloud_preview(pts, cols).save(os.path.join(st, "preview.png"))
+        write_viewer(os.path.join(st, "viewer.html"), pts, cols, title="pc4novis: fused views",
+                     info=f"{len(job.images)} views fused: {len(pts)} points")
+        with open(os.path.join(st, "fuse.json"), "w") as f:
+            json.dump(info, f, indent=1)
+    return {**info, "points": int(len(pts))}
+
+
+def format_rows(rows: list[dict], output: str, rank: int = 0, world: int = 1) -> str:
+    """``reconstruct_files``' rows as a table, and a last line with how many were reconstructed."""
+    lines = [f"{'image':40s} {'points':>7s} {'faces':>7s} {'s':>6s}  status"]
+    lines += [f"{os.path.basename(r['image'])[:40]:40s} {r['points']:7d} {str(r['faces']):>7s} {r['seconds']:6.2f}  "
+              f"{r['status']} -> {os.path.basename(r['out'])}/" for r in rows]
+    ok = sum(r["status"] == "ok" for r in rows)
+    return "\n".join(lines + [f"{ok} of {len(rows)} reconstructed -> {output}"
+                              + (f" (rank {rank} of {world})" if world > 1 else "")])

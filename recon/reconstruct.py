@@ -17,9 +17,10 @@ import torch
 
 from pc4novis.nvs.geometry import DEFAULT_FOV_DEG, intrinsics_from_fov, invert_pose, pose_from_angles, transform_points, unproject
 
+from pc4novis.nvs import options as O
 from pc4novis.nvs.errors import UserError
 
-from .fusion import ViewPoints, align_depth, cloud_depth, fuse, input_colours, reliable_mask, tsdf_fuse
+from .fusion import FUSION_METHODS, FusionInput, ViewPoints, align_depth, cloud_depth, input_colours, reliable_mask, run_fusion
 from .orbit import Orbit, generate_orbit
 
 
@@ -28,22 +29,30 @@ VIEW_DEPTH = ("auto", "completion", "depth-net")
 
 @dataclass
 class ReconOptions:
-    """Options of ``reconstruct`` (the CLI flags of ``pc4novis reconstruct``)."""
+    """Options of ``reconstruct`` (and the flags of ``pc4novis reconstruct`` / ``fuse`` / ``synthesize`` /
+    ``evaluate-recon`` made from them)."""
 
-    views: int = 18  # azimuths per orbit elevation
-    elevations: tuple = ()  # orbit elevations in degrees; () = the input's
-    azimuth: float | None = 0.0  # input camera azimuth in the object frame (its symmetry plane is x = 0);
-    # None: estimate it from the input's predicted cloud (recon.symmetry), or 0 without symmetry
-    elevation: float = 10.0  # input camera elevation (degrees)
-    fov: float = DEFAULT_FOV_DEG
-    symmetry: bool = True
-    align: bool = True  # scale/shift each view's depth to the cloud built so far
-    fusion: str = "points"  # points | tsdf
-    voxel: float = 0.02  # object units (the object spans ~2)
-    max_jump: float = 0.06  # depth discontinuity threshold for reliable pixels
-    input_only: bool = False  # no orbit: the input view's cloud alone (baseline)
-    view_depth: str = "auto"  # depth of the generated views: completion (RGB-D nets: the same pass as the image),
-    # depth-net (the depth network on the generated image, the paper's 4.3), auto = completion when the net has it
+    views: int = O.option(18, "azimuths in the orbit per orbit elevation (18: every 20 degrees)", parse=O.int_in(1, 360))
+    elevations: tuple = O.option((), "orbit elevations, e.g. 0,20 (default: the input's)", parse=O.elevations,
+                                 flag="--orbit-elevations")
+    azimuth: float | None = O.option(None, "input camera azimuth in the object frame, degrees (the symmetry plane "
+                                           "is x = 0 of that frame); default: estimated from the image "
+                                           "(symmetry-plane search)", parse=O.angle, flag="--input-azimuth")
+    elevation: float = O.option(10.0, "input camera elevation, degrees (evaluate-recon: the input views')",
+                                parse=O.elevation)
+    fov: float = O.option(DEFAULT_FOV_DEG, "input camera vertical field of view", parse=O.fov)
+    symmetry: bool = O.option(True, "do not mirror the cloud across the symmetry plane", flag="--no-symmetry")
+    align: bool = O.option(True, "do not align each view's depth to the cloud so far", flag="--no-align")
+    fusion: str = O.option("points", "points: merge + voxel + outlier removal; tsdf: Open3D ScalableTSDFVolume; "
+                                     "or any method registered in recon.fusion.FUSION_METHODS",
+                           choices=lambda: FUSION_METHODS)
+    voxel: float = O.option(0.02, "fusion voxel size in object units (the object spans ~2)", parse=O.voxel)
+    max_jump: float = O.option(0.06, cli=False)  # depth discontinuity threshold for reliable pixels
+    input_only: bool = O.option(False, cli=False)  # no orbit: the input view's cloud alone (baseline)
+    view_depth: str = O.option("auto", "depth of the generated views: completion = the RGB-D completion net's own "
+                                       "(same pass as the image), depth-net = the depth network run on the "
+                                       "generated image (paper 4.3); auto = completion when the weights have it",
+                               choices=VIEW_DEPTH)
 
 
 @dataclass
@@ -157,15 +166,8 @@ def reconstruct(model, rgb: torch.Tensor, mask: torch.Tensor, opts: ReconOptions
         vp.colors[gen] = cols
     t["backproject"] = time.perf_counter() - t2
     t3 = time.perf_counter()
-    if opts.fusion == "tsdf":
-        cloud = tsdf_fuse(orbit.images, aligned, orbit.masks, orbit.K, orbit.poses, voxel=opts.voxel)
-        cloud.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=3 * opts.voxel, max_nn=30))
-        cloud.orient_normals_towards_camera_location(np.zeros(3))
-        cloud.normals = o3d.utility.Vector3dVector(-np.asarray(cloud.normals))  # outwards: away from the centre
-    elif opts.fusion == "points":
-        cloud = fuse(vp, voxel=opts.voxel)
-    else:
-        raise ValueError(f"unknown fusion {opts.fusion!r} (points | tsdf)")
+    cloud = run_fusion(opts.fusion, FusionInput(vp, orbit.images, aligned, orbit.masks, orbit.K, orbit.poses),
+                       opts.voxel)
     t["fusion"] = time.perf_counter() - t3
     t["total"] = time.perf_counter() - t0
     return Reconstruction(cloud=cloud, orbit=orbit, depths=aligned, points=vp, alignment=log, timings=t,

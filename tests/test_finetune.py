@@ -65,19 +65,21 @@ def test_finetune_resumes_exactly_after_a_kill(tiny_renders, tiny_weights, tmp_p
     ref = str(tmp_path / "ref.safetensors")
     FT.finetune_depth(tiny_weights, photos, ref, opts, progress=False, log=lambda *_: None)
 
-    real_save = FT.save_resume_state
+    import pc4novis.nvs.loop as loop  # the training loop's checkpoints (nvs.loop.Loop)
+
+    real_save = loop.save_resume_state
     calls = []
 
     def killed_after_first_checkpoint(*args):
         real_save(*args)
-        calls.append(args[-1])
+        calls.append(args[3])  # the step
         raise KeyboardInterrupt
 
     out = str(tmp_path / "k.safetensors")
-    monkeypatch.setattr(FT, "save_resume_state", killed_after_first_checkpoint)
+    monkeypatch.setattr(loop, "save_resume_state", killed_after_first_checkpoint)
     with pytest.raises(KeyboardInterrupt):
         FT.finetune_depth(tiny_weights, photos, out, opts, progress=False, log=lambda *_: None)
-    monkeypatch.setattr(FT, "save_resume_state", real_save)
+    monkeypatch.setattr(loop, "save_resume_state", real_save)
     ckpt = str(tmp_path / "k.finetune.safetensors")
     assert calls == [2] and os.path.isfile(ckpt) and not os.path.exists(out)
     logs = []

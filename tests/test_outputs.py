@@ -166,19 +166,20 @@ def test_bad_numbers_are_usage_errors_within_a_second(args, input_png, tmp_path)
     t = time.perf_counter()
     r = cli("reconstruct", input_png, "-o", str(tmp_path / "o"), *args)
     assert r.returncode == 2 and "usage:" in r.stderr and args[0] in r.stderr and "Traceback" not in r.stderr
-    assert time.perf_counter() - t < 1.0 + _startup()
+    assert time.perf_counter() - t < 1.0 + _startup("reconstruct")
 
 
-_STARTUP = []
+_STARTUP: dict = {}
 
 
-def _startup() -> float:
-    """This machine's cost of starting the CLI (`--help`), so 'within a second' means of our own work."""
-    if not _STARTUP:
+def _startup(command: str) -> float:
+    """This machine's cost of starting the CLI with ``command`` (its `--help`: Python, torch, Open3D and the
+    command's modules imported), so 'within a second' means of our own work."""
+    if command not in _STARTUP:
         t = time.perf_counter()
-        cli("--help")
-        _STARTUP.append(time.perf_counter() - t)
-    return _STARTUP[0]
+        cli(command, "--help")
+        _STARTUP[command] = time.perf_counter() - t
+    return _STARTUP[command]
 
 
 @pytest.mark.parametrize("cmd", [("reconstruct", "IMG", "-o", "/proc/pc4novis/out"),
@@ -194,7 +195,7 @@ def test_unwritable_output_fails_before_any_work(cmd, input_png, tmp_path):
     assert r.returncode == 1
     one_error_line(r, "not a folder" if "FILE" in cmd else "cannot write to")
     assert "tmp-" not in r.stderr  # names the user's path, not a stage folder
-    assert time.perf_counter() - t < 1.0 + _startup()
+    assert time.perf_counter() - t < 1.0 + _startup(cmd[0])
 
 
 def test_cuda_asked_for_and_absent_is_one_clear_error(input_png, tmp_path):

@@ -10,9 +10,11 @@ import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
+from typing import ClassVar
 
 from tqdm import tqdm
 
+from .. import options as O
 from ..errors import UserError
 from ..geometry.camera import DEFAULT_DISTANCE, DEFAULT_FOV_DEG
 from .layout import clean_stale, is_render_folder, write_index, write_render_folder
@@ -153,3 +155,47 @@ def render_mesh_dir(mesh_dir: str, out_dir: str, settings: RenderSettings, worke
     write_index(out_dir)
     return {"objects": n_obj, "kept": kept, "skipped": warnings, "views": n_views,
             "seconds": time.perf_counter() - t0}
+
+
+@dataclass
+class RenderOptions:
+    """``pc4novis render``: every mesh of a folder into render folders (RGBA, depth, cameras.json)."""
+
+    EXAMPLES: ClassVar[str] = ('pc4novis render examples/meshes out/renders --size 128 --workers 2\n'
+                           '(one folder per mesh with rgba_NNN.png, depth_NNN.png, cameras.json; see docs/data.md)')
+
+    mesh_dir: str = O.option(help="folder of OBJ/GLB/PLY meshes (recursively), or a 'pc4novis data' folder",
+                             positional=True)
+    out_dir: str = O.option(help="output folder; one sub-folder per object", positional=True)
+    size: int = O.option(256, "image size in pixels (8..4096)", parse=O.positive_int)
+    azimuths: int = O.option(18, "number of azimuths evenly over 360 degrees (18: 0, 20, ..., 340)",
+                             parse=O.positive_int)
+    azimuth_list: tuple | None = O.option(None, "explicit azimuths in degrees, e.g. 0,40", parse=O.angles)
+    elevations: tuple = O.option((0.0, 10.0, 20.0), "degrees", parse=O.elevations)
+    fov: float = O.option(DEFAULT_FOV_DEG, "vertical field of view in degrees", parse=O.fov)
+    distance: float = O.option(DEFAULT_DISTANCE, "camera distance in object units", parse=O.positive)
+    up: str = O.option("y", "up axis of meshes without a manifest", choices=("y", "z", "-y"))
+    front: str = O.option("+z", "front axis of meshes without a manifest (refined by the detected mirror plane)",
+                          choices=("+z", "-z", "+x", "-x"))
+    samples: int = O.option(1, "rays per pixel side for colour and alpha (2 = 2x2 anti-aliasing, ~4x slower)",
+                            parse=O.positive_int)
+    workers: int = O.option(1, "parallel processes", parse=O.positive_int)
+    limit: int | None = O.option(None, "render only the first N meshes", parse=O.positive_int)
+    overwrite: bool = O.option(False, "re-render objects already rendered")
+
+    def settings(self) -> RenderSettings:
+        if not 8 <= self.size <= 4096:
+            raise UserError(f"--size must be in 8..4096, got {self.size}")
+        az = self.azimuth_list or tuple(i * 360.0 / self.azimuths for i in range(self.azimuths))
+        return RenderSettings(size=self.size, azimuths=tuple(float(a) for a in az), elevations=self.elevations,
+                              fov_deg=self.fov, distance=self.distance, up=self.up, front=self.front,
+                              samples=self.samples)
+
+
+def render_meshes(o: RenderOptions, progress: bool = True) -> dict:
+    """``render_mesh_dir`` with ``RenderOptions``; an error when nothing could be rendered."""
+    res = render_mesh_dir(o.mesh_dir, o.out_dir, o.settings(), workers=o.workers, overwrite=o.overwrite,
+                          limit=o.limit, progress=progress)
+    if res["objects"] == 0 and res["kept"] == 0:
+        raise UserError(f"no mesh in {o.mesh_dir} could be rendered ({len(res['skipped'])} skipped)")
+    return res

@@ -26,6 +26,10 @@ import tarfile
 import tempfile
 import zipfile
 
+from dataclasses import dataclass
+from typing import ClassVar
+
+from .. import options as O
 from ..errors import UserError
 
 DEB_PACKAGE = "sweethome3d-furniture"
@@ -163,6 +167,19 @@ def locate_catalogs(deb: str | None = None, workdir: str | None = None) -> tuple
     return files, os.path.basename(deb)
 
 
+@dataclass
+class ImportOptions:
+    """``pc4novis data sweethome3d``: Debian's sweethome3d-furniture catalogues (CC0 / CC-BY) as meshes."""
+
+    EXAMPLES: ClassVar[str] = ('pc4novis data sweethome3d data/sh3d-chairs --category chairs\n'
+                           'pc4novis render data/sh3d-chairs out/chairs --size 64')
+
+    out_dir: str = O.option(help="output folder (one sub-folder per model, manifest.json)", positional=True)
+    category: str = O.option("all", "which models", choices=CLASSES)
+    deb: str | None = O.option(None, "a downloaded sweethome3d-furniture .deb (default: installed package, else "
+                                     "'apt-get download')")
+
+
 def import_catalogs(out_dir: str, category: str = "all", deb: str | None = None, progress: bool = True) -> dict:
     """Write the selected models and manifest.json into out_dir (see module doc).
 
@@ -247,3 +264,11 @@ def import_catalogs(out_dir: str, category: str = "all", deb: str | None = None,
         return manifest
     finally:
         shutil.rmtree(work, ignore_errors=True)
+
+
+def class_counts(manifest: dict) -> str:
+    """'2 cars, 64 chairs, ...': the manifest's models per class."""
+    counts: dict[str, int] = {}
+    for o in manifest["objects"]:
+        counts[o["class"]] = counts.get(o["class"], 0) + 1
+    return ", ".join(f"{v} {k}" for k, v in sorted(counts.items()))

@@ -150,9 +150,6 @@ def predict_mask_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WO
     return p
 
 
-MATTE_METHODS = ("auto", "net", "colour")
-
-
 DEFAULT_MATTE = shipped("weights", "matte.safetensors")
 
 
@@ -168,44 +165,53 @@ def _matte_net(path: str | None):
     """The learnt matting net (``nvs.models.matte``), loaded once; None when the weights are not there."""
     path = matte_weights_path(path)
     if path not in _MATTE_NETS:
-
         _MATTE_NETS[path] = load_matte_net(path) if os.path.isfile(path) else None
     return _MATTE_NETS[path]
 
 
+def matte_net_mask(rgb: np.ndarray, weights: str | None = None) -> np.ndarray:
+    """The learnt matting net's mask (H, W) bool (``nvs.models.matte``; shipped as ``weights/matte.safetensors``,
+    ``weights`` or $PC4NOVIS_MATTE for another)."""
+    net = _matte_net(weights)
+    if net is None:
+        raise UserError(f"matte weights not found: {matte_weights_path(weights)} (train them with pc4novis train-matte)")
+    # no hole filling: the net leaves no pinholes, and the holes it leaves are real gaps (grilles, railings,
+    # the space between legs); filling the small ones cost 0.02 of the validation share >= 0.9
+    return clean_mask(predict_mask_probability(net[0], rgb, net[1].get("work_size", 160)) > 0.5, hole_fraction=0)
+
+
+def colour_mask(rgb: np.ndarray, weights: str | None = None) -> np.ndarray:
+    """``remove_background_colour``: the border's colours are background (scikit-image, no weights)."""
+    return remove_background_colour(rgb)
+
+
+# name -> method (rgb (H, W, 3), weights) -> mask (H, W) bool; "auto" picks one of them (resolve_matte).
+# The CLI's --matte choices, the API and the web app read this dict.
+MATTE_METHODS = {"auto": None, "net": matte_net_mask, "colour": colour_mask}
+
+
 def resolve_matte(method: str, weights: str | None = None) -> str:
-    """The method ``remove_background`` will use: "net" or "colour" (auto: net when its weights exist)."""
+    """The method ``remove_background`` will use (auto: net when its weights exist, else colour)."""
     if method not in MATTE_METHODS:
         raise UserError(f"background removal must be one of {', '.join(MATTE_METHODS)}; got {method!r}")
-    if method == "colour":
-        return "colour"
-    if _matte_net(weights) is None:
-        if method == "net":
+    if method != "auto":
+        if method == "net" and _matte_net(weights) is None:
             raise UserError(f"matte weights not found: {matte_weights_path(weights)} "
                             "(train them with pc4novis train-matte)")
-        return "colour"
-    return "net"
+        return method
+    return "net" if _matte_net(weights) is not None else "colour"
 
 
 def remove_background(rgb: np.ndarray, method: str = "auto", weights: str | None = None) -> np.ndarray:
-    """Foreground mask (H, W) bool of an object photographed on a background.
+    """Foreground mask (H, W) bool of an object photographed on a background, by a ``MATTE_METHODS`` method.
 
-    method "net": the learnt matting network (``nvs.models.matte``, shipped as
-    ``weights/matte.safetensors``; ``weights`` or $PC4NOVIS_MATTE for
-    another); "colour": ``remove_background_colour`` (scikit-image, no
-    weights); "auto": the net when its weights exist, else colour.
+    "net": ``matte_net_mask``; "colour": ``colour_mask``; "auto": the net when its weights exist, else colour.
     Both are cleaned up by ``clean_mask`` (the colour mask's small holes filled too).
     """
     used = resolve_matte(method, weights)
     if float(np.ptp(rgb)) < 2.0 / 255:  # one flat colour: there is no object to find
         return np.zeros(rgb.shape[:2], bool)
-    if used == "colour":
-        return remove_background_colour(rgb)
-
-    net = _matte_net(weights)
-    # no hole filling: the net leaves no pinholes, and the holes it leaves are real gaps (grilles, railings,
-    # the space between legs); filling the small ones cost 0.02 of the validation share >= 0.9
-    return clean_mask(predict_mask_probability(net[0], rgb, net[1].get("work_size", 160)) > 0.5, hole_fraction=0)
+    return MATTE_METHODS[used](rgb, weights)
 
 
 def foreground(rgba: np.ndarray, mask_path: str | None = None, matte: str = "auto") -> tuple[np.ndarray, str]:

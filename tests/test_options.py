@@ -1,0 +1,111 @@
+"""One source for options: every API default equals its CLI default, and a registered method is offered everywhere."""
+
+import inspect
+import json
+import os
+from dataclasses import MISSING, fields
+
+import numpy as np
+import pytest
+
+from pc4novis.apps import args as A
+from pc4novis.apps.cli import COMMANDS, _cls, build_parser, main
+
+# the least each subcommand needs to parse
+MINIMAL = {"render": ["m", "o"], "warp": ["f"], "train": [], "evaluate": ["d", "--weights", "w"],
+           "reconstruct": ["i", "-o", "o"], "synthesize": ["i", "--azimuth", "90", "-o", "o.png"],
+           "mesh": ["c", "-o", "m.ply"], "fuse": ["a", "b", "-o", "o"], "evaluate-recon": ["d"],
+           "finetune-depth": ["d", "--azimuth-step", "20", "-o", "w"], "train-azimuth": ["d", "-o", "w"],
+           "train-matte": ["d", "-o", "w"], "app": [], "data sweethome3d": ["o"]}
+
+
+def _required(f) -> bool:
+    return f.default is MISSING and f.default_factory is MISSING
+
+
+@pytest.mark.parametrize("name", list(COMMANDS))
+def test_every_api_default_is_the_cli_default(name):
+    argv = name.split() + MINIMAL[name]
+    a = build_parser(argv).parse_args(argv)
+    checked = 0
+    for spec in COMMANDS[name].options:
+        if callable(spec):
+            continue
+        cls = _cls(spec[0])
+        for f in fields(cls):
+            if _required(f) or not hasattr(a, f.name):
+                continue
+            api = f.default if f.default is not MISSING else f.default_factory()
+            assert getattr(a, f.name) == api, f"{name} {cls.__name__}.{f.name}: CLI {getattr(a, f.name)!r}, API {api!r}"
+            checked += 1
+        A.options_from(cls, a, **{f.name: "x" for f in fields(cls) if _required(f) and not hasattr(a, f.name)})
+    assert checked > 0 or name == "train"  # train's flags default to None: the config's value
+    assert checked > 0 or all(getattr(a, k) is None for k in ("steps", "config", "out"))
+
+
+def _same(fn, cls, mapping: dict, **given):
+    """The keyword defaults of ``fn`` equal the option dataclass's (``mapping``: parameter -> field)."""
+    params = inspect.signature(fn).parameters
+    o = cls(**given)
+    bad = {p: (params[p].default, getattr(o, f)) for p, f in mapping.items() if params[p].default != getattr(o, f)}
+    assert not bad, f"{fn.__name__}: (function, options) defaults differ: {bad}"
+
+
+def test_the_functions_behind_the_options_have_their_defaults():
+    from pc4novis.nvs.azimuth import AzimuthTrainOptions, train_azimuth
+    from pc4novis.nvs.data.batch import RenderOptions, RenderSettings, render_mesh_dir
+    from pc4novis.nvs.data.sweethome3d import ImportOptions, import_catalogs
+    from pc4novis.nvs.photo.load import load_image
+    from pc4novis.nvs.train_matte import MatteTrainOptions, train_matte
+    from pc4novis.recon.evaluate import ReconEvalJob, evaluate_recon
+    from pc4novis.recon.pipeline import ImageOptions, WriteOptions, write_reconstruction
+    from pc4novis.recon.reconstruct import ReconOptions
+
+    _same(train_azimuth, AzimuthTrainOptions, {"steps": "steps", "frame": "frame", "augment": "augment",
+                                               "cutouts": "cutouts"}, data_dir="d", output="o")
+    _same(train_matte, MatteTrainOptions, {"steps": "steps", "batch": "batch_size", "size": "train_size", "lr": "lr",
+                                           "seed": "seed", "channels": "channels", "init": "init", "clutter": "clutter",
+                                           "context": "context", "border": "border_colours", "wire": "wire",
+                                           "holes": "holes", "enclosed": "enclosed_weight", "stretch": "stretch",
+                                           "adapters": "adapters"}, mesh_dir="m", output="o")
+    _same(import_catalogs, ImportOptions, {"category": "category", "deb": "deb"}, out_dir="o")
+    _same(render_mesh_dir, RenderOptions, {"workers": "workers", "overwrite": "overwrite", "limit": "limit"},
+          mesh_dir="m", out_dir="o")
+    assert RenderOptions("m", "o").settings() == RenderSettings()
+    _same(evaluate_recon, ReconEvalJob, {"inputs": "inputs", "objects": "objects", "azimuths": "input_azimuths"},
+          data_dir="d")
+    _same(evaluate_recon, ReconOptions, {"elevation": "elevation"})
+    _same(write_reconstruction, WriteOptions, {"mesh": "mesh", "fmt": "format", "gif": "gif"})
+    _same(write_reconstruction, ImageOptions, {"fill": "fill", "matte": "matte", "mask": "mask"})
+    _same(load_image, ImageOptions, {"fill": "fill", "matte": "matte", "mask_path": "mask"})
+
+
+def test_a_registered_fusion_method_runs_through_reconstruct_and_fuse(tiny_weights, input_png, tmp_path, monkeypatch):
+    """docs/architecture.md's example: one function plus one registry line, and both commands offer it."""
+    import open3d as o3d
+
+    from pc4novis.recon import fusion
+
+    seen = []
+
+    def first_points(f: fusion.FusionInput, voxel: float) -> o3d.geometry.PointCloud:
+        seen.append(len(f.images))
+        cloud = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(f.points.points[:50]))
+        cloud.colors = o3d.utility.Vector3dVector(f.points.colors[:50])
+        return cloud
+
+    monkeypatch.setitem(fusion.FUSION_METHODS, "first-points", first_points)
+    assert main(["reconstruct", input_png, "-o", str(tmp_path / "r"), "--fusion", "first-points", "--views", "4",
+                 "--weights", tiny_weights, "--quiet"]) == 0
+    info = json.load(open(tmp_path / "r" / "recon.json"))
+    assert info["options"]["fusion"] == "first-points" and info["points"] == 50 and seen == [4]
+    (tmp_path / "p.json").write_text(json.dumps([{"azimuth": 40, "elevation": 10}, {"azimuth": 100, "elevation": 10}]))
+    assert main(["fuse", input_png, input_png, "-o", str(tmp_path / "f"), "--poses", str(tmp_path / "p.json"),
+                 "--fusion", "first-points", "--weights", tiny_weights, "--quiet"]) == 0
+    assert seen == [4, 2]
+    cloud = o3d.io.read_point_cloud(str(tmp_path / "f" / "cloud.ply"))
+    assert len(cloud.points) == 50 and np.isfinite(np.asarray(cloud.points)).all()
+    monkeypatch.delitem(fusion.FUSION_METHODS, "first-points")
+    with pytest.raises(SystemExit):  # not registered: argparse refuses it (exit 2)
+        main(["reconstruct", input_png, "-o", str(tmp_path / "x"), "--fusion", "first-points"])
+    assert not os.path.exists(tmp_path / "x")
