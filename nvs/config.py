@@ -174,7 +174,7 @@ class TrainOverrides:
     """``pc4novis train``: a YAML config (or the defaults) with these changes; None keeps the config's value."""
 
     EXAMPLES: ClassVar[str] = ('pc4novis train --config configs/chairs64.yaml\n'
-                           'torchrun --nproc_per_node 2 -m pc4novis.apps.cli train --config configs/chairs64.yaml')
+                               'torchrun --nproc_per_node 2 -m pc4novis.apps.cli train --config configs/chairs64.yaml')
 
     config: str | None = O.option(None, "YAML with sections data / model / loss / train (see configs/)")
     data: str | None = O.option(None, "render folder root (data.root)")

@@ -75,6 +75,41 @@ def _extra_sources(ds: PairDataset, batch: dict, idx: list[int], inputs: int) ->
     return out
 
 
+def _add_inputs(ds, b, idx, inputs, model, gt_depth, device, imgs, deps, masks, thetas, poses) -> None:
+    """Append the ``inputs - 1`` extra input views of each pair (paper Table 3) to the per-input lists."""
+    for views in zip(*_extra_sources(ds, b, idx, inputs)):
+        ex = [ds._view(ds.folders[ds.index[i][0]], v) for i, v in zip(idx, views)]
+        e_rgb = torch.stack([e[0] for e in ex]).to(device)
+        e_mask = torch.stack([e[1] for e in ex]).to(device)
+        e_depth = torch.stack([e[2] for e in ex]).to(device)
+        e_pose = torch.stack([torch.from_numpy(ds.folders[ds.index[i][0]].poses[v]).float()
+                              for i, v in zip(idx, views)]).to(device)
+        imgs.append(e_rgb)
+        masks.append(e_mask)
+        deps.append(e_depth if gt_depth else model.depth(e_rgb)["depth"] * e_mask)
+        poses.append(e_pose)
+        thetas.append(relative_transform(e_pose, b["tgt_pose"]))
+
+
+def _add_variant_stats(sums: dict, cv, model, mirrors, views: tuple, K, tgt, tgt_mask) -> None:
+    """Fig. 4 rows 3-5: the coarse view from the batch's depth, naive / culled / culled + symmetry, into ``sums``."""
+    imgs, deps, thetas, masks = (torch.stack(v, 1) for v in views)
+    for name, cull, mir in (("naive", False, None), ("culled", True, None), ("culled+symmetry", True, mirrors)):
+        if cull == model.cfg.cull and mir is mirrors:
+            v = cv  # the model's own coarse view, built already
+        else:
+            v = coarse_view_multi(imgs, deps, K, thetas, masks, cull=cull, mirrors=mir)
+        img = v.image * v.mask + (1 - v.mask)
+        err = (v.image - tgt).abs().mean(1, keepdim=True) * v.mask
+        stats = {"l1": L.l1(img, tgt), "ssim": L.ssim(img, tgt),
+                 # accuracy where points landed, and the share of the target's object they cover
+                 "hit_l1": err.sum((1, 2, 3)) / v.mask.sum((1, 2, 3)).clamp_min(1),
+                 "coverage": (v.mask * tgt_mask).sum((1, 2, 3)) / tgt_mask.sum((1, 2, 3)).clamp_min(1)}
+        for k2, val in stats.items():
+            key = f"variant_{name}_{k2}"
+            sums[key] = sums.get(key, 0.0) + float(val.sum())
+
+
 @torch.no_grad()
 def evaluate(root: str, weights: str, protocol: str = "same-elevation", inputs: int = 1, objects=None,
              max_pairs_per_object: int | None = None, batch_size: int = 32, seed: int = 0, device: str = "cpu",
@@ -107,18 +142,7 @@ def evaluate(root: str, weights: str, protocol: str = "same-elevation", inputs: 
         d0 = b["src_depth"] if gt_depth else d["depth"] * ms
         imgs, deps, masks, thetas, poses = [src], [d0], [ms], [b["theta"]], [b["src_pose"]]
         if inputs > 1:
-            for j, views in enumerate(zip(*_extra_sources(ds, b, idx, inputs))):
-                ex = [ds._view(ds.folders[ds.index[i][0]], v) for i, v in zip(idx, views)]
-                e_rgb = torch.stack([e[0] for e in ex]).to(device)
-                e_mask = torch.stack([e[1] for e in ex]).to(device)
-                e_depth = torch.stack([e[2] for e in ex]).to(device)
-                e_pose = torch.stack([torch.from_numpy(ds.folders[ds.index[i][0]].poses[v]).float()
-                                      for i, v in zip(idx, views)]).to(device)
-                imgs.append(e_rgb)
-                masks.append(e_mask)
-                deps.append(e_depth if gt_depth else model.depth(e_rgb)["depth"] * e_mask)
-                poses.append(e_pose)
-                thetas.append(relative_transform(e_pose, b["tgt_pose"]))
+            _add_inputs(ds, b, idx, inputs, model, gt_depth, device, imgs, deps, masks, thetas, poses)
         mirrors = None
         if model.cfg.symmetry:
             M = reflection_matrix(device=device)
@@ -132,22 +156,7 @@ def evaluate(root: str, weights: str, protocol: str = "same-elevation", inputs: 
         for key, img in (("", out), ("coarse_", coarse), ("input_", src)):
             sums[key + "l1"] += float(L.l1(img, tgt).sum())
             sums[key + "ssim"] += float(L.ssim(img, tgt).sum())
-        # Fig. 4 rows 3-5: the coarse view from the predicted depth, naive / culled / culled + symmetry
-        for name, cull, mir in (("naive", False, None), ("culled", True, None), ("culled+symmetry", True, mirrors)):
-            if cull == model.cfg.cull and mir is mirrors:
-                v = cv  # the model's own coarse view, built above
-            else:
-                v = coarse_view_multi(torch.stack(imgs, 1), torch.stack(deps, 1), b["K"][0], torch.stack(thetas, 1),
-                                      torch.stack(masks, 1), cull=cull, mirrors=mir)
-            img = v.image * v.mask + (1 - v.mask)
-            err = (v.image - tgt).abs().mean(1, keepdim=True) * v.mask
-            stats = {"l1": L.l1(img, tgt), "ssim": L.ssim(img, tgt),
-                     # accuracy where points landed, and the share of the target's object they cover
-                     "hit_l1": err.sum((1, 2, 3)) / v.mask.sum((1, 2, 3)).clamp_min(1),
-                     "coverage": (v.mask * b["tgt_mask"]).sum((1, 2, 3)) / b["tgt_mask"].sum((1, 2, 3)).clamp_min(1)}
-            for k2, val in stats.items():
-                key = f"variant_{name}_{k2}"
-                sums[key] = sums.get(key, 0.0) + float(val.sum())
+        _add_variant_stats(sums, cv, model, mirrors, (imgs, deps, thetas, masks), b["K"][0], tgt, b["tgt_mask"])
         n += len(idx)
         if sample_png and len(samples) < 6:
             for j in range(0, len(idx), max(1, len(idx) // 2)):

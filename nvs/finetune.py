@@ -51,7 +51,7 @@ class FinetuneJob:
     """The files of ``pc4novis finetune-depth``: photos in, new weights out."""
 
     EXAMPLES: ClassVar[str] = ('pc4novis finetune-depth photos/mug --azimuth-step 20 --elevation 15 -o weights/mug.safetensors\n'
-                           '(consecutive images DEG apart; one object per sub-folder or the folder itself; optional masks in masks/NAME.png)')
+                               '(consecutive images DEG apart; one object per sub-folder or the folder itself; optional masks in masks/NAME.png)')
 
     images_dir: str = O.option(help="consecutive photos DEG apart; one object per sub-folder or the folder itself; "
                                     "optional masks in masks/NAME.png", positional=True)

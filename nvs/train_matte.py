@@ -159,7 +159,7 @@ class MatteTrainOptions:
     Cut-outs are rendered once and cached next to the output as NAME.cutouts.npz; training resumes after a kill."""
 
     EXAMPLES: ClassVar[str] = ('pc4novis train-matte data/sh3d-all --exclude-test data/r64-all -o weights/matte.safetensors\n'
-                           '(cut-outs are rendered once and cached next to the output as NAME.cutouts.npz; training resumes after a kill)')
+                               '(cut-outs are rendered once and cached next to the output as NAME.cutouts.npz; training resumes after a kill)')
 
     mesh_dir: str = O.option(help="folder of meshes (a pc4novis data folder, ShapeNet, any OBJ/GLB/PLY files)",
                              positional=True)

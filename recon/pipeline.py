@@ -54,12 +54,13 @@ class WriteOptions:
 class ReconstructJob:
     """``pc4novis reconstruct``: image files or folders in, one output folder (a sub-folder per image when several)."""
 
-    EXAMPLES: ClassVar[str] = ('pc4novis reconstruct examples/images/chair.png -o out/chair --mesh poisson\n'
-                           'pc4novis reconstruct photos/ -o out/batch     (one folder per image)\n'
-                           'torchrun --nproc_per_node 4 -m pc4novis.apps.cli reconstruct photos/ -o out/batch')
+    EXAMPLES: ClassVar[str] = ("pc4novis reconstruct examples/images/chair.png -o out/chair --mesh poisson\n"
+                               "pc4novis reconstruct photos/ -o out/batch     (one folder per image)\n"
+                               "torchrun --nproc_per_node 4 -m pc4novis.apps.cli reconstruct photos/ -o out/batch")
 
-    images: list = O.option(help="image file(s) or folder(s)", positional=True, nargs="+")
-    output: str = O.option(help="output folder (one sub-folder per image when several)", short="-o")
+    images: list = O.option(help="image file(s) or folder(s); several: one sub-folder of OUTPUT each", positional=True,
+                            nargs="+")
+    output: str = O.option(help="output folder", short="-o")
 
 
 @dataclass
@@ -77,15 +78,14 @@ class SynthesizeJob:
 
 
 @dataclass
-class FuseJob:
+class FuseJob(ReconstructJob):
     """``pc4novis fuse``: several real photos of one object fused into one cloud."""
 
-    EXAMPLES: ClassVar[str] = ('pc4novis fuse a.png b.png c.png -o out/multi --poses poses.json\n'
-                           'pc4novis fuse a.png b.png -o out/multi      (poses by FPFH + RANSAC + coloured ICP)\n'
-                           'poses.json: {"views": [{"image": "a.png", "azimuth": 0, "elevation": 10}, ...]}')
+    EXAMPLES: ClassVar[str] = ("pc4novis fuse a.png b.png c.png -o out/multi --poses poses.json\n"
+                               "pc4novis fuse a.png b.png -o out/multi      (poses by FPFH + RANSAC + coloured ICP)\n"
+                               'poses.json: {"views": [{"image": "a.png", "azimuth": 0, "elevation": 10}, ...]}')
 
     images: list = O.option(help="two or more photos of one object", positional=True, nargs="+")
-    output: str = O.option(help="output folder", short="-o")
     poses: str | None = O.option(None, "JSON with azimuth/elevation or world_to_camera per image (default: "
                                        "registered by FPFH + RANSAC + coloured ICP)")
     min_fitness: float = O.option(0.3, "refuse registrations below this fitness", parse=O.probability)

@@ -162,7 +162,7 @@ class RenderOptions:
     """``pc4novis render``: every mesh of a folder into render folders (RGBA, depth, cameras.json)."""
 
     EXAMPLES: ClassVar[str] = ('pc4novis render examples/meshes out/renders --size 128 --workers 2\n'
-                           '(one folder per mesh with rgba_NNN.png, depth_NNN.png, cameras.json; see docs/data.md)')
+                               '(one folder per mesh with rgba_NNN.png, depth_NNN.png, cameras.json; see docs/data.md)')
 
     mesh_dir: str = O.option(help="folder of OBJ/GLB/PLY meshes (recursively), or a 'pc4novis data' folder",
                              positional=True)

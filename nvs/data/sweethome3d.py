@@ -172,12 +172,51 @@ class ImportOptions:
     """``pc4novis data sweethome3d``: Debian's sweethome3d-furniture catalogues (CC0 / CC-BY) as meshes."""
 
     EXAMPLES: ClassVar[str] = ('pc4novis data sweethome3d data/sh3d-chairs --category chairs\n'
-                           'pc4novis render data/sh3d-chairs out/chairs --size 64')
+                               'pc4novis render data/sh3d-chairs out/chairs --size 64')
 
     out_dir: str = O.option(help="output folder (one sub-folder per model, manifest.json)", positional=True)
     category: str = O.option("all", "which models", choices=CLASSES)
     deb: str | None = O.option(None, "a downloaded sweethome3d-furniture .deb (default: installed package, else "
                                      "'apt-get download')")
+
+
+def _write_model(zf: zipfile.ZipFile, e: dict, cat_name: str, by_folder: dict, cat_licence: str,
+                 out_dir: str) -> dict:
+    """One catalogue entry's files into OUT_DIR/ID/ (written to ID.tmp, then renamed) with its LICENSE.txt;
+    its manifest entry."""
+    model = e["model"].lstrip("/")
+    folder = os.path.dirname(model)
+    oid = f"{cat_name}__{os.path.basename(folder)}"
+    dest = os.path.join(out_dir, oid)
+    tmp = dest + ".tmp"
+    shutil.rmtree(tmp, ignore_errors=True)
+    os.makedirs(tmp)
+    own_licences = []
+    for n in by_folder.get("/".join(folder.split("/")[:2]), []):
+        if n.startswith(folder + "/"):
+            rel = n[len(folder) + 1:]
+            target = os.path.join(tmp, rel)
+            os.makedirs(os.path.dirname(target), exist_ok=True)
+            with open(target, "wb") as f:
+                f.write(zf.read(n))
+            if re.search(r"licen[cs]e", rel, re.I):
+                own_licences.append(rel)
+    lic = licence_id(cat_licence)
+    with open(os.path.join(tmp, "LICENSE.txt"), "w") as f:
+        f.write(f"{e.get('name', oid)} by {e.get('creator', 'unknown')}, from the Sweet Home 3D "
+                f"catalogue {cat_name} (Debian package {DEB_PACKAGE}). Licence: {lic}.\n")
+        if own_licences:
+            f.write(f"The model's own licence file(s): {', '.join(own_licences)}\n")
+        f.write("\n" + cat_licence)
+    shutil.rmtree(dest, ignore_errors=True)
+    os.replace(tmp, dest)
+    rot = e.get("modelRotation")
+    return {"id": oid, "name": e.get("name", ""), "category": e.get("category", ""), "class": classify(e),
+            "catalog": cat_name, "catalog_id": e.get("id", ""), "creator": e.get("creator", ""), "licence": lic,
+            "licence_file": f"{oid}/LICENSE.txt",
+            "size_cm": [float(e[k]) for k in ("width", "depth", "height") if k in e],
+            "model_rotation": [float(x) for x in rot.split()] if rot else None,
+            "mesh": f"{oid}/{os.path.basename(model)}"}
 
 
 def import_catalogs(out_dir: str, category: str = "all", deb: str | None = None, progress: bool = True) -> dict:
@@ -213,47 +252,7 @@ def import_catalogs(out_dir: str, category: str = "all", deb: str | None = None,
                 cat_licence = zf.read("LICENSE.TXT").decode("utf-8", "replace") if "LICENSE.TXT" in names else ""
                 entries = [e for e in catalog_entries(props) if category == "all" or classify(e) == category]
                 for e in tqdm(entries, desc=cat_name, disable=not progress, leave=False):
-                    model = e["model"].lstrip("/")
-                    folder = os.path.dirname(model)
-                    oid = f"{cat_name}__{os.path.basename(folder)}"
-                    dest = os.path.join(out_dir, oid)
-                    tmp = dest + ".tmp"
-                    shutil.rmtree(tmp, ignore_errors=True)
-                    os.makedirs(tmp)
-                    own_licences = []
-                    for n in by_folder.get("/".join(folder.split("/")[:2]), []):
-                        if n.startswith(folder + "/"):
-                            rel = n[len(folder) + 1:]
-                            target = os.path.join(tmp, rel)
-                            os.makedirs(os.path.dirname(target), exist_ok=True)
-                            with open(target, "wb") as f:
-                                f.write(zf.read(n))
-                            if re.search(r"licen[cs]e", rel, re.I):
-                                own_licences.append(rel)
-                    lic = licence_id(cat_licence)
-                    with open(os.path.join(tmp, "LICENSE.txt"), "w") as f:
-                        f.write(f"{e.get('name', oid)} by {e.get('creator', 'unknown')}, from the Sweet Home 3D "
-                                f"catalogue {cat_name} (Debian package {DEB_PACKAGE}). Licence: {lic}.\n")
-                        if own_licences:
-                            f.write(f"The model's own licence file(s): {', '.join(own_licences)}\n")
-                        f.write("\n" + cat_licence)
-                    shutil.rmtree(dest, ignore_errors=True)
-                    os.replace(tmp, dest)
-                    rot = e.get("modelRotation")
-                    objects.append({
-                        "id": oid,
-                        "name": e.get("name", ""),
-                        "category": e.get("category", ""),
-                        "class": classify(e),
-                        "catalog": cat_name,
-                        "catalog_id": e.get("id", ""),
-                        "creator": e.get("creator", ""),
-                        "licence": lic,
-                        "licence_file": f"{oid}/LICENSE.txt",
-                        "size_cm": [float(e[k]) for k in ("width", "depth", "height") if k in e],
-                        "model_rotation": [float(x) for x in rot.split()] if rot else None,
-                        "mesh": f"{oid}/{os.path.basename(model)}",
-                    })
+                    objects.append(_write_model(zf, e, cat_name, by_folder, cat_licence, out_dir))
         manifest = {"source": f"Debian {DEB_PACKAGE} ({source})", "category": category, "objects": objects,
                     "notes": "model_rotation is Sweet Home 3D's row-major 3x3 matrix taking the OBJ into "
                              "y-up, front-toward-+z; null means the OBJ already is."}
