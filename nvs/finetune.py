@@ -22,7 +22,7 @@ from . import losses as L
 from pc4novis.nvs.photo.read import IMAGE_SUFFIXES
 from .errors import UserError
 from .export import make_output_folder
-from .geometry import backward_warp, intrinsics_from_fov, pose_from_angles, relative_transform
+from .geometry import Camera, backward_warp
 from .loop import Loop
 from .weights import load_model, save_weights
 
@@ -116,10 +116,10 @@ def _warp_pairs(model, rgbs, masks, idx, opts: FinetuneOptions):
     s = torch.tensor([p[0] for p in idx])
     t = torch.tensor([p[1] for p in idx])
     el = torch.full((len(idx),), opts.elevation)
-    theta = relative_transform(pose_from_angles(torch.tensor([p[2] for p in idx]), el),
-                               pose_from_angles(torch.tensor([p[3] for p in idx]), el))
+    src = Camera.from_fov(opts.fov, S, torch.tensor([p[2] for p in idx]), el)
+    theta = src.relative_to(Camera.from_fov(opts.fov, S, torch.tensor([p[3] for p in idx]), el))
     d = model.depth(rgbs[s])["depth"]
-    warped, valid = backward_warp(rgbs[t], d, intrinsics_from_fov(opts.fov, S, S), theta, masks[t])
+    warped, valid = backward_warp(rgbs[t], d, src.K[0], theta, masks[t])
     return rgbs[s], masks[s], rgbs[t], d, warped, valid
 
 

@@ -19,7 +19,7 @@ import open3d as o3d
 import torch
 
 from pc4novis.nvs.errors import UserError
-from pc4novis.nvs.geometry import intrinsics_from_fov, invert_pose, pose_from_angles
+from pc4novis.nvs.geometry import Camera, invert_pose, pose_from_angles
 
 from .checks import check_cloud
 from .fusion import FusionInput, ViewPoints, run_fusion
@@ -159,7 +159,7 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
     opts = opts or ReconOptions()
     V, _, S, _ = rgbs.shape
     names = names or [f"view {i}" for i in range(V)]
-    K = intrinsics_from_fov(opts.fov, S, S)
+    K = Camera.from_fov(opts.fov, S).K[0]
     depth = model.depth(rgbs)["depth"] * masks
     info = {"views": []}
     extra = None

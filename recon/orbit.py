@@ -9,7 +9,7 @@ import torch.nn.functional as F
 
 from pc4novis.nvs.models.completion import split_rgbd
 
-from pc4novis.nvs.geometry import (DEFAULT_FOV_DEG, coarse_view, intrinsics_from_fov, mirror_transform, pose_from_angles,
+from pc4novis.nvs.geometry import (DEFAULT_FOV_DEG, Camera, coarse_view, mirror_transform,
                           reflection_matrix, relative_transform)
 
 
@@ -81,9 +81,9 @@ def generate_orbit(model, rgb: torch.Tensor, mask: torch.Tensor, *, views: int =
         raise ValueError(f"rgb must be (3, H, W) and mask (1, H, W), got {tuple(rgb.shape)}, {tuple(mask.shape)}")
     dev = next(model.parameters()).device
     S = rgb.shape[-1]
-    K = intrinsics_from_fov(fov_deg, S, S).to(dev)
     az, el = orbit_angles(views, tuple(elevations) if elevations else (src_elevation,), src_azimuth, src_elevation)
-    poses = pose_from_angles(az, el).to(dev)
+    cams = Camera.from_fov(fov_deg, S, az, el, device=dev)  # view 0 is the input's camera
+    K, poses = cams.K[0], cams.pose
     src, m = rgb[None].to(dev), mask[None].to(dev)
     d = model.depth(src)
     depth = d["depth"] * m

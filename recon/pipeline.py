@@ -195,7 +195,7 @@ def write_novel_view(model, image: str, out: str, azimuth: float, elevation: flo
                      *, coarse: str | None = None, mask: str | None = None, matte: str = "auto") -> dict:
     """One novel view: the camera turned by ``azimuth`` degrees about the vertical axis from the input's,
     at ``elevation`` (default the input's). Writes OUT (and the coarse view if asked)."""
-    from pc4novis.nvs.geometry import intrinsics_from_fov, pose_from_angles, relative_transform
+    from pc4novis.nvs.geometry import Camera
 
     el = opts.elevation if elevation is None else elevation
     if not -89 <= el <= 89:
@@ -209,10 +209,9 @@ def write_novel_view(model, image: str, out: str, azimuth: float, elevation: flo
         opts = replace(opts, azimuth=resolve_azimuth(model, inp.rgb, inp.mask, opts.elevation, opts.fov,
                                                      opts.symmetry)["azimuth"])
     S = model.cfg.image_size
-    K = intrinsics_from_fov(opts.fov, S, S)
-    Ts = pose_from_angles(torch.tensor([opts.azimuth]), torch.tensor([opts.elevation]))
-    Tt = pose_from_angles(torch.tensor([opts.azimuth + azimuth]), torch.tensor([el]))
-    theta = relative_transform(Ts, Tt)
+    src = Camera.from_fov(opts.fov, S, [opts.azimuth], [opts.elevation])
+    theta = src.relative_to(Camera.from_fov(opts.fov, S, [opts.azimuth + azimuth], [el]))
+    K, Ts = src.K[0], src.pose
     sym = model.cfg.symmetry
     model.cfg.symmetry = sym and opts.symmetry
     try:

@@ -7,7 +7,7 @@ import torch
 import torch.nn.functional as F
 from PIL import Image, ImageDraw
 
-from pc4novis.nvs.geometry import intrinsics_from_fov, pose_from_angles, splat, transform_points
+from pc4novis.nvs.geometry import Camera, splat, transform_points
 
 
 def render_cloud(points: np.ndarray, colors: np.ndarray, azimuths, elevations, size: int = 192,
@@ -20,8 +20,8 @@ def render_cloud(points: np.ndarray, colors: np.ndarray, azimuths, elevations, s
     """
     az = torch.as_tensor(azimuths, dtype=torch.float32).reshape(-1)
     el = torch.as_tensor(elevations, dtype=torch.float32).reshape(-1).expand_as(az)
-    T = pose_from_angles(az, el, distance)
-    K = intrinsics_from_fov(fov_deg, size, size)
+    cam = Camera.from_fov(fov_deg, size, az, el, distance)
+    T, K = cam.pose, cam.K[0]
     V = len(az)
     if len(points) == 0:
         return torch.ones(V, 3, size, size)

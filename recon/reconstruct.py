@@ -11,11 +11,10 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
-import numpy as np
 import open3d as o3d
 import torch
 
-from pc4novis.nvs.geometry import DEFAULT_FOV_DEG, intrinsics_from_fov, invert_pose, pose_from_angles, transform_points, unproject
+from pc4novis.nvs.geometry import DEFAULT_FOV_DEG, Camera, invert_pose, transform_points, unproject
 
 from pc4novis.nvs import options as O
 from pc4novis.nvs.errors import UserError
@@ -131,8 +130,8 @@ def reconstruct(model, rgb: torch.Tensor, mask: torch.Tensor, opts: ReconOptions
         t["symmetry"] = time.perf_counter() - t0
     if opts.input_only:
         S = rgb.shape[-1]
-        K = intrinsics_from_fov(opts.fov, S, S)
-        pose = pose_from_angles(torch.tensor([opts.azimuth]), torch.tensor([opts.elevation]))
+        cam = Camera.from_fov(opts.fov, S, [opts.azimuth], [opts.elevation])
+        K, pose = cam.K[0], cam.pose
         img = (rgb * mask + (1 - mask))[None]
         orbit = Orbit(img, mask[None], img, mask[None], pose, torch.tensor([opts.azimuth]),
                       torch.tensor([opts.elevation]), K, torch.zeros(1, dtype=torch.bool))

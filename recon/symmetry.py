@@ -125,7 +125,7 @@ def resolve_azimuth(model, rgb: torch.Tensor, mask: torch.Tensor, elevation: flo
     The image prior when its weights exist (no depth pass needed); else the plane
     search over the input's predicted cloud; 0 when symmetry is off (the plane is unused).
     """
-    from pc4novis.nvs.geometry import intrinsics_from_fov
+    from pc4novis.nvs.geometry import Camera
 
     if not symmetry:
         return {"azimuth": 0.0, "source": "none"}
@@ -136,7 +136,7 @@ def resolve_azimuth(model, rgb: torch.Tensor, mask: torch.Tensor, elevation: flo
     S = rgb.shape[-1]
     dev = next(model.parameters()).device
     d = model.depth(img[None].to(dev))["depth"][0].cpu() * mask
-    out = {**estimate_input_azimuth(d, mask, intrinsics_from_fov(fov, S, S), elevation, rgb=img), "source": "cloud"}
+    out = {**estimate_input_azimuth(d, mask, Camera.from_fov(fov, S).K[0], elevation, rgb=img), "source": "cloud"}
     if not os.path.isfile(DEFAULT_PRIOR):
         out["note"] = (f"the symmetry-plane prior's weights are missing ({DEFAULT_PRIOR}): the plane was searched "
                        "in the predicted cloud instead (slower, less reliable); reinstall pc4novis")

@@ -27,3 +27,16 @@ def test_the_cli_module_stays_thin():
     with open(os.path.join(ROOT, "apps", "cli.py")) as f:
         n = sum(1 for _ in f)
     assert n < 300, f"apps/cli.py has {n} lines"
+
+
+def test_the_architecture_picture_names_real_modules():
+    import importlib
+    import sys
+
+    sys.path.insert(0, os.path.join(ROOT, "scripts"))
+    try:
+        from draw_architecture import STAGES
+    finally:
+        sys.path.pop(0)
+    for _, module, _ in STAGES:
+        importlib.import_module(f"pc4novis.{module}")

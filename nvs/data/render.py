@@ -16,7 +16,7 @@ import numpy as np
 import open3d as o3d
 import torch
 
-from ..geometry.camera import DEFAULT_DISTANCE, DEFAULT_FOV_DEG, intrinsics_from_fov, pose_from_angles
+from ..geometry.camera import DEFAULT_DISTANCE, DEFAULT_FOV_DEG, Camera
 from .mesh import MeshData
 
 # Lights in the object frame (x = 0 plane): key from the top-front, fill from the top-back.
@@ -271,8 +271,8 @@ def render_views(mesh: MeshData, size: int = 256, azimuths=PAPER_AZIMUTHS, eleva
                  chunk: int = 18, samples: int = 1) -> Views:
     """Render the view grid of a canonical mesh (elevation-major order)."""
     az, el = view_grid(azimuths, elevations)
-    K = intrinsics_from_fov(fov_deg, size, size, dtype=torch.float64).numpy()
-    poses = pose_from_angles(torch.tensor(az), torch.tensor(el), distance).double().numpy()
+    cam = Camera.from_fov(fov_deg, size, torch.tensor(az), torch.tensor(el), distance, dtype=torch.float64)
+    K, poses = cam.K[0].numpy(), cam.pose.numpy()
     r = Renderer(mesh, threads)
     parts = [r.render(poses[i:i + chunk], K, size, size, samples) for i in range(0, len(poses), chunk)]
     out = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}

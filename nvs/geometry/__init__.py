@@ -3,6 +3,7 @@
 from .camera import (
     DEFAULT_DISTANCE,
     DEFAULT_FOV_DEG,
+    Camera,
     camera_center,
     camera_center_from_angles,
     intrinsics_from_fov,

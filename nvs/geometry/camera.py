@@ -17,6 +17,7 @@ The convention is written once in ``docs/camera.md``; in short:
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Sequence
 
 import torch
@@ -173,3 +174,78 @@ def reflection_matrix(normal: Sequence[float] | torch.Tensor = (1.0, 0.0, 0.0), 
     M = torch.eye(4, dtype=dtype, device=device)
     M[:3, :3] -= 2.0 * torch.outer(n, n)
     return M
+
+
+# 35 mm film's diagonal: a "35 mm equivalent" focal length (EXIF FocalLengthIn35mmFilm) is relative to it
+FULL_FRAME_DIAGONAL_MM = math.hypot(36.0, 24.0)
+
+
+@dataclass
+class Camera:
+    """Pinhole cameras, batched (the convention of docs/camera.md).
+
+    K: (B, 3, 3) intrinsics in pixels; pose: (B, 4, 4) world(object)-to-camera; size: (H, W) of the image.
+    The model's input and every orbit view is ``Camera.from_fov(40, S, azimuth, elevation)`` at distance 3;
+    a photo's own camera comes from its EXIF focal length (``from_exif_focal``) and follows the photo through
+    ``crop`` and ``scale`` into the model's frame.
+    """
+
+    K: torch.Tensor
+    pose: torch.Tensor
+    size: tuple[int, int]
+
+    def __post_init__(self):
+        if self.K.ndim != 3 or self.K.shape[-2:] != (3, 3) or self.pose.shape != (self.K.shape[0], 4, 4):
+            raise ValueError(f"K must be (B, 3, 3) and pose (B, 4, 4), got {tuple(self.K.shape)}, {tuple(self.pose.shape)}")
+
+    @classmethod
+    def from_fov(cls, fov_deg: float = DEFAULT_FOV_DEG, size: int | tuple[int, int] = 64, azimuth=0.0,
+                 elevation=0.0, distance=DEFAULT_DISTANCE, *, dtype=torch.float32, device=None) -> "Camera":
+        """Cameras on the viewing sphere looking at the origin (``pose_from_angles``), vertical fov in degrees;
+        azimuth / elevation: scalars or (B,)."""
+        H, W = (size, size) if isinstance(size, int) else size
+        pose = pose_from_angles(azimuth, elevation, distance).to(dtype=dtype, device=device)
+        K = intrinsics_from_fov(fov_deg, H, W, dtype=dtype, device=device).expand(len(pose), 3, 3).clone()
+        return cls(K, pose, (H, W))
+
+    @classmethod
+    def from_exif_focal(cls, focal_35mm: float, size: tuple[int, int], azimuth=0.0, elevation=0.0,
+                        distance=DEFAULT_DISTANCE) -> "Camera":
+        """A photo's camera from EXIF FocalLengthIn35mmFilm (mm): the image diagonal spans what 36 x 24 mm film
+        would at that focal length. ``size``: (H, W) of the photo."""
+        if not focal_35mm > 0:
+            raise ValueError(f"focal length must be positive, got {focal_35mm}")
+        H, W = size
+        f = focal_35mm * math.hypot(W, H) / FULL_FRAME_DIAGONAL_MM
+        pose = pose_from_angles(azimuth, elevation, distance)
+        K = torch.tensor([[f, 0.0, (W - 1) / 2.0], [0.0, f, (H - 1) / 2.0], [0.0, 0.0, 1.0]]).expand(len(pose), 3, 3)
+        return cls(K.clone(), pose, (H, W))
+
+    @property
+    def fov_deg(self) -> torch.Tensor:
+        """(B,) vertical field of view in degrees."""
+        return torch.rad2deg(2 * torch.atan(0.5 * self.size[0] / self.K[:, 1, 1]))
+
+    def scale(self, s: float) -> "Camera":
+        """The same cameras after resizing the image by ``s`` (``scale_intrinsics``: pixel centres kept)."""
+        H, W = self.size
+        return Camera(scale_intrinsics(self.K, s), self.pose, (round(H * s), round(W * s)))
+
+    def crop(self, x0: float, y0: float, width: int, height: int) -> "Camera":
+        """The same cameras seeing only the window whose top-left pixel is (x0, y0) (negative: padding)."""
+        K = self.K.clone()
+        K[:, 0, 2] -= x0
+        K[:, 1, 2] -= y0
+        return Camera(K, self.pose, (height, width))
+
+    def relative_to(self, target: "Camera") -> torch.Tensor:
+        """theta (B, 4, 4) from these cameras to ``target``'s (paper eq. 2)."""
+        return relative_transform(self.pose, target.pose)
+
+    def __len__(self) -> int:
+        return self.K.shape[0]
+
+    def __getitem__(self, i) -> "Camera":
+        """A sub-batch (an int keeps the batch dimension)."""
+        i = slice(i, i + 1) if isinstance(i, int) else i
+        return Camera(self.K[i], self.pose[i], self.size)
