@@ -35,7 +35,7 @@ class ImageOptions:
     matte: str = O.option("auto", "background removal for images without alpha or --mask: net = the learnt matting "
                                   "network (weights/matte.safetensors), colour = border colours (scikit-image); "
                                   "auto = net when its weights exist", choices=lambda: MATTE_METHODS)
-    fill: float = O.option(0.73, "the object's longer side fills this share of the model's image (0.73, as the "
+    fill: float = O.option(0.73, "the object's longer side fills this share of the model's image (as the training "
                                  "renders)", parse=O.fill)
     keep_framing: bool = O.option(False, "keep the photo's framing (inputs already taken with the training camera)")
 
