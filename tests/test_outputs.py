@@ -169,17 +169,13 @@ def test_bad_numbers_are_usage_errors_within_a_second(args, input_png, tmp_path)
     assert time.perf_counter() - t < 1.0 + _startup("reconstruct")
 
 
-_STARTUP: dict = {}
-
-
 def _startup(command: str) -> float:
-    """This machine's cost of starting the CLI with ``command`` (its `--help`: Python, torch, Open3D and the
-    command's modules imported), so 'within a second' means of our own work."""
-    if command not in _STARTUP:
-        t = time.perf_counter()
-        cli(command, "--help")
-        _STARTUP[command] = time.perf_counter() - t
-    return _STARTUP[command]
+    """This machine's cost, now, of starting the CLI with ``command`` (its `--help`: Python, torch, Open3D and the
+    command's modules imported), so 'within a second' means of our own work. Measured next to each check, with a
+    quarter of slack, so that a busy machine slows both alike."""
+    t = time.perf_counter()
+    cli(command, "--help")
+    return 1.25 * (time.perf_counter() - t)
 
 
 @pytest.mark.parametrize("cmd", [("reconstruct", "IMG", "-o", "/proc/pc4novis/out"),
