@@ -112,3 +112,14 @@ non_negative = checked_float("a number", lambda v: 0 <= v < math.inf, "a finite 
 positive = checked_float("a number", lambda v: 0 < v < math.inf, "a finite number > 0")
 voxel = checked_float("a voxel size", lambda v: 0 < v <= 1, "a voxel size in (0, 1] object units (the object spans 2)")
 fill = checked_float("a share of the image", lambda v: 0.2 <= v <= 1, "a share in 0.2..1")
+
+
+def box(text: str) -> tuple[int, int, int, int]:
+    """'x0,y0,x1,y1' -> (x0, y0, x1, y1): a box in the photo's pixels, x0 < x1 and y0 < y1."""
+    try:
+        b = tuple(int(round(float(t))) for t in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a box x0,y0,x1,y1 in pixels, got {text!r}")
+    if len(b) != 4 or b[0] >= b[2] or b[1] >= b[3] or min(b) < 0:
+        raise argparse.ArgumentTypeError(f"expected a box x0,y0,x1,y1 with 0 <= x0 < x1 and 0 <= y0 < y1, got {text!r}")
+    return b

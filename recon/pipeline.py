@@ -38,6 +38,8 @@ class ImageOptions:
     fill: float = O.option(0.73, "the object's longer side fills this share of the model's image (as the training "
                                  "renders)", parse=O.fill)
     keep_framing: bool = O.option(False, "keep the photo's framing (inputs already taken with the training camera)")
+    box: tuple | None = O.option(None, "x0,y0,x1,y1: the object lies in this box of the photo (pixels); when the "
+                                       "automatic mask is wrong", parse=O.box, metavar="X0,Y0,X1,Y1")
 
 
 @dataclass
@@ -127,7 +129,7 @@ def output_names(images: list[str]) -> list[str]:
 
 def write_reconstruction(model, image: str, out_dir: str, opts: ReconOptions, *, mesh: str | None = None,
                          fmt: str = "ply", weights: str = "", mask: str | None = None, fill: float | None = 0.73,
-                         gif: bool = False, matte: str = "auto", on_stage=None) -> dict:
+                         gif: bool = False, matte: str = "auto", box: tuple | None = None, on_stage=None) -> dict:
     """Run ``reconstruct`` on one image file and write OUT_DIR/{cloud.ply, views.png, coarse.png, mask.png,
     preview.png, viewer.html, recon.json[, mesh.FMT][, turntable.gif]}. Returns the summary (timings, points, mesh report).
 
@@ -135,7 +137,7 @@ def write_reconstruction(model, image: str, out_dir: str, opts: ReconOptions, *,
     t0 = time.perf_counter()
     if on_stage:
         on_stage("reading the image and its mask", 0.0)
-    inp = load_image(image, model.cfg.image_size, mask, fill=fill, matte=matte)
+    inp = load_image(image, model.cfg.image_size, mask, fill=fill, matte=matte, box=box)
     return write_input_reconstruction(model, inp, out_dir, opts, mesh=mesh, fmt=fmt, weights=weights, gif=gif,
                                       on_stage=on_stage, t0=t0)
 
@@ -165,7 +167,9 @@ def write_input_reconstruction(model, inp: InputImage, out_dir: str, opts: Recon
         save_cloud(r.cloud, os.path.join(st, "cloud.ply"))
         labels = [f"{'input' if i == 0 else ''} {a:.0f}/{e:.0f}".strip() for i, (a, e) in
                   enumerate(zip(r.orbit.azimuths.tolist(), r.orbit.elevations.tolist()))]
-        contact_sheet(r.orbit.images, labels).save(os.path.join(st, "views.png"))
+        # the mask beside the input, so a wrong mask is seen at once
+        shown = torch.cat([r.orbit.images[:1], inp.mask.expand(3, -1, -1)[None], r.orbit.images[1:]])
+        contact_sheet(shown, labels[:1] + ["mask"] + labels[1:]).save(os.path.join(st, "views.png"))
         contact_sheet(r.orbit.coarse, labels).save(os.path.join(st, "coarse.png"))
         to_pil(inp.mask.expand(3, -1, -1)).save(os.path.join(st, "mask.png"))
         cloud_preview(pts, cols).save(os.path.join(st, "preview.png"))
@@ -261,7 +265,7 @@ def _reconstruct_each(model, images, job, opts, image, write, weights, progress,
         try:
             s = write_reconstruction(model, img, out, opts, mesh=write.mesh, fmt=write.format, weights=weights,
                                      mask=image.mask, fill=None if image.keep_framing else image.fill, gif=write.gif,
-                                     matte=image.matte)
+                                     matte=image.matte, box=image.box)
             for note in s.get("notes", []) if log else []:
                 log(f"note: {note}")
             e = s.get("symmetry_estimate")

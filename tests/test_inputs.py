@@ -136,3 +136,39 @@ def test_a_mask_reaching_the_borders_is_flagged(tmp_path, monkeypatch):
     monkeypatch.setattr(images, "remove_background", lambda rgb, method="auto", weights=None: band)
     inp = load_image(p, 32, matte="colour")
     assert inp.mask_source == "auto-colour" and any("image borders" in n for n in inp.notes)
+
+
+def test_box_prompt_restricts_the_mask_and_a_doubtful_mask_names_it(tmp_path):
+    from pc4novis.nvs.errors import UserError
+    from pc4novis.nvs.photo.load import load_image
+    from pc4novis.nvs.photo.matte import foreground
+
+    img = np.full((100, 140, 3), 0.92, np.float32)
+    img[20:60, 15:55] = (0.8, 0.15, 0.1)  # the object
+    img[30:70, 90:125] = (0.1, 0.2, 0.8)  # something else on the table
+    p = str(tmp_path / "two.png")
+    Image.fromarray(np.round(img * 255).astype(np.uint8)).save(p)
+    rgba = np.concatenate([img, np.ones_like(img[..., :1])], -1)
+    both, src = foreground(rgba, matte="colour")
+    assert src == "auto-colour" and both[40, 30] and both[50, 100]
+    inp = load_image(p, 32, matte="colour")
+    assert any("--box" in n and "pieces" in n for n in inp.notes), inp.notes
+    only, src = foreground(rgba, matte="colour", box=(10, 15, 60, 65))
+    truth = np.zeros((100, 140), bool)
+    truth[20:60, 15:55] = True
+    assert src == "auto-colour+box" and (only & truth).sum() / (only | truth).sum() > 0.95 and not only[:, 60:].any()
+    boxed = load_image(p, 32, matte="colour", box=(10, 15, 60, 65))
+    assert not any("--box" in n for n in boxed.notes) and boxed.mask_source == "auto-colour+box"
+    with pytest.raises(UserError, match="outside"):
+        foreground(rgba, matte="colour", box=(200, 10, 300, 50))
+
+
+@pytest.mark.parametrize("text", ["5,5,2,2", "1,2,3", "a,b,c,d", "-1,0,4,4"])
+def test_bad_boxes_are_usage_errors(text):
+    import argparse
+
+    from pc4novis.nvs.options import box
+
+    with pytest.raises(argparse.ArgumentTypeError):
+        box(text)
+    assert box("1,2,30.4,40") == (1, 2, 30, 40)

@@ -14,8 +14,8 @@ import numpy as np
 import torch
 
 from pc4novis.nvs.errors import UserError
-from pc4novis.nvs.photo.frame import FILL, borders_touched, frame_object
-from pc4novis.nvs.photo.matte import foreground, matte_weights_path
+from pc4novis.nvs.photo.frame import FILL, frame_object
+from pc4novis.nvs.photo.matte import doubtful_mask, foreground, matte_weights_path
 from pc4novis.nvs.photo.read import read_rgba
 
 
@@ -35,25 +35,26 @@ class InputImage:
 
 
 def load_image(path: str, size: int, mask_path: str | None = None, fill: float | None = FILL,
-               matte: str = "auto") -> InputImage:
+               matte: str = "auto", box: tuple[int, int, int, int] | None = None) -> InputImage:
     """Read ``path``, find the object, frame it like the training renders, resize to ``size``.
 
     ``fill=None`` keeps the photo's own framing (padded to a square) -- for
-    inputs that already are renders with the training camera.
+    inputs that already are renders with the training camera. ``box`` (x0, y0, x1, y1) in the photo's pixels:
+    the object is inside it (``foreground``); the prompt for when the automatic mask fails.
     """
     notes: list = []
     rgba = read_rgba(path, notes)
     H, W = rgba.shape[:2]
-    mask, source = foreground(rgba, mask_path, matte)
+    mask, source = foreground(rgba, mask_path, matte, box)
     if source == "auto-colour" and matte == "auto":
         notes.append(f"the matting net's weights are missing ({matte_weights_path()}): the mask comes from the "
                      "image border's colours only (less reliable); reinstall pc4novis or set $PC4NOVIS_MATTE")
     if mask.sum() < 16:
         raise UserError(f"no foreground object found in {path} (the image is empty or all background)")
-    if source.startswith("auto") and borders_touched(mask) >= 2:
-        # on busy photographic backgrounds the automatic mask tends to take in background objects
-        notes.append(f"{os.path.basename(path)}: the automatic mask reaches {borders_touched(mask)} image borders "
-                     "and may include background; check mask.png, or give --mask / an RGBA cut-out")
+    doubt = doubtful_mask(mask) if source.startswith("auto") and box is None else None
+    if doubt:  # on busy photographic backgrounds the automatic mask tends to take in background objects
+        notes.append(f"{os.path.basename(path)}: the automatic mask {doubt}; check mask.png, or give --box "
+                     "x0,y0,x1,y1 (photo pixels) around the object, or --mask / an RGBA cut-out")
     if mask.mean() > 0.97:
         raise UserError(f"{path}: the whole image looks like foreground; give --mask or an image with background")
     rgb = rgba[..., :3] * rgba[..., 3:] + (1 - rgba[..., 3:]) if source == "alpha" else rgba[..., :3]

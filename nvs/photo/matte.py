@@ -214,17 +214,64 @@ def remove_background(rgb: np.ndarray, method: str = "auto", weights: str | None
     return MATTE_METHODS[used](rgb, weights)
 
 
-def foreground(rgba: np.ndarray, mask_path: str | None = None, matte: str = "auto") -> tuple[np.ndarray, str]:
+def foreground(rgba: np.ndarray, mask_path: str | None = None, matte: str = "auto",
+               box: tuple[int, int, int, int] | None = None) -> tuple[np.ndarray, str]:
     """(mask (H, W) bool, source): the file's alpha ("alpha"), the given mask file ("file"), or automatic
-    background removal by ``matte`` (``remove_background``; source "auto-net" or "auto-colour")."""
+    background removal by ``matte`` (``remove_background``; source "auto-net" or "auto-colour").
+
+    ``box`` (x0, y0, x1, y1), photo pixels: the object is inside it. Automatic removal then runs on the box
+    (with a margin of a tenth of its size, so the method sees background around the object) and nothing
+    outside the box is foreground; a given mask or alpha is cut to the box too."""
     H, W = rgba.shape[:2]
+    if box is not None:
+        x0, y0, x1, y1 = box
+        if x0 >= W or y0 >= H:
+            raise UserError(f"the box {x0},{y0},{x1},{y1} lies outside the {W}x{H} image")
     if mask_path:
         m = read_rgba(mask_path)
         if m.shape[:2] != (H, W):
             raise UserError(f"mask {mask_path} is {m.shape[1]}x{m.shape[0]}, the image is {W}x{H}")
-        return (m[..., :3].mean(-1) * m[..., 3]) > 0.5, "file"
+        return _in_box((m[..., :3].mean(-1) * m[..., 3]) > 0.5, box), "file"
     a = rgba[..., 3]
     if (a < 0.5).any():  # a cut-out (or, all transparent, nothing at all)
-        return a >= 0.5, "alpha"
+        return _in_box(a >= 0.5, box), "alpha"
     used = resolve_matte(matte)
-    return remove_background(rgba[..., :3], used), f"auto-{used}"
+    if box is None:
+        return remove_background(rgba[..., :3], used), f"auto-{used}"
+    x0, y0, x1, y1 = box
+    mx, my = max(2, (x1 - x0) // 10), max(2, (y1 - y0) // 10)
+    cx0, cy0, cx1, cy1 = max(0, x0 - mx), max(0, y0 - my), min(W, x1 + mx), min(H, y1 + my)
+    out = np.zeros((H, W), bool)
+    out[cy0:cy1, cx0:cx1] = remove_background(rgba[cy0:cy1, cx0:cx1, :3], used)
+    return _in_box(out, box), f"auto-{used}+box"
+
+
+def _in_box(mask: np.ndarray, box: tuple[int, int, int, int] | None) -> np.ndarray:
+    if box is None:
+        return mask
+    x0, y0, x1, y1 = box
+    out = np.zeros_like(mask)
+    out[y0:y1, x0:x1] = mask[y0:y1, x0:x1]
+    return out
+
+
+def doubtful_mask(mask: np.ndarray) -> str | None:
+    """Why an automatic mask looks wrong (a reason to give --box), or None: it reaches two or more image borders,
+    covers almost nothing (< 0.5 %) or almost everything (> 90 %), or falls apart (its largest piece < 80 %)."""
+    from scipy import ndimage
+
+    from .frame import borders_touched
+
+    share = float(mask.mean())
+    if share < 0.005:
+        return f"covers only {100 * share:.1f} % of the image"
+    if share > 0.9:
+        return f"covers {100 * share:.0f} % of the image"
+    if borders_touched(mask) >= 2:
+        return f"reaches {borders_touched(mask)} image borders and may include background"
+    lab, n = ndimage.label(mask)
+    if n > 1:
+        largest = np.bincount(lab.ravel())[1:].max()
+        if largest < 0.8 * mask.sum():
+            return f"is in {n} pieces (the largest holds {100 * largest / mask.sum():.0f} %)"
+    return None
