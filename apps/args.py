@@ -46,10 +46,14 @@ def add_options(p: argparse.ArgumentParser, cls, only: tuple = (), skip: tuple =
         elif isinstance(default, bool) and m["parse"] is None:
             p.add_argument(*names, dest=f.name, action="store_false" if default else "store_true", help=text)
         else:
-            choices = m["choices"]() if callable(m["choices"]) else m["choices"]
-            p.add_argument(*names, dest=f.name, type=m["parse"], choices=list(choices) if choices else None,
+            choices, metavar = m["choices"], m["metavar"]
+            if isinstance(choices, O.registry):  # listed in the help only, so parsing imports nothing heavy
+                metavar, text = metavar or "METHOD", f"{text}; one of %(choices)s"
+            elif choices is not None:
+                choices = list(choices)
+            p.add_argument(*names, dest=f.name, type=m["parse"], choices=choices,
                            default=None if default is MISSING else default, required=default is MISSING,
-                           metavar=m["metavar"], nargs=m["nargs"], help=text)
+                           metavar=metavar, nargs=m["nargs"], help=text)
 
 
 def options_from(cls, a: argparse.Namespace, **given):

@@ -15,9 +15,9 @@ from pc4novis.apps import args as A
 from pc4novis.nvs.errors import UserError
 
 WEIGHTS = "model .safetensors (default: weights/pc4novis64.safetensors or $PC4NOVIS_WEIGHTS)"
-RECON = "pc4novis.recon.reconstruct:ReconOptions"
-IMAGE = "pc4novis.recon.pipeline:ImageOptions"
-WRITE, DATA = "pc4novis.recon.pipeline:WriteOptions", "pc4novis.nvs.data"
+RECON = "pc4novis.recon.jobs:ReconOptions"
+IMAGE = "pc4novis.recon.jobs:ImageOptions"
+WRITE, JOBS = "pc4novis.recon.jobs:WriteOptions", "pc4novis.nvs.jobs"
 NET = {"weights": WEIGHTS}  # add_common's flags of a command that runs the view-synthesis model
 
 
@@ -56,7 +56,7 @@ def load(a):
 # ---------------------------------------------------------------------------------------------- commands
 def run_render(a) -> int | None:
     from pc4novis.nvs.data.batch import render_meshes
-    res = render_meshes(opts(a, "pc4novis.nvs.data.batch:RenderOptions"), progress=not a.quiet)
+    res = render_meshes(opts(a, f"{JOBS}:RenderOptions"), progress=not a.quiet)
     rate = res["views"] / res["seconds"] if res["seconds"] > 0 else 0.0
     print(f"rendered {res['objects']} objects ({res['views']} views, {rate:.1f} views/s), "
           f"kept {res['kept']} already rendered, skipped {len(res['skipped'])} -> {a.out_dir}")
@@ -70,7 +70,7 @@ def run_import(a) -> int | None:
 
 def run_warp(a) -> int | None:
     from pc4novis.nvs.visualize import write_coarse_strip
-    for name, st in write_coarse_strip(opts(a, "pc4novis.nvs.visualize:WarpOptions")).items():
+    for name, st in write_coarse_strip(opts(a, "pc4novis.nvs.jobs:WarpOptions")).items():
         print(f"{name:16s} coverage {st['coverage']:.3f}  L1 vs target {st['l1']:.4f}")
     print(f"wrote {a.output} (source | naive | occlusion removal | + symmetry | target)")
 
@@ -84,7 +84,7 @@ def run_train(a) -> int | None:
 
 def run_evaluate(a) -> int | None:
     from pc4novis.nvs.evaluate import evaluate_rows, format_table, format_variants
-    rows = evaluate_rows(opts(a, "pc4novis.nvs.evaluate:EvalOptions"), progress=not a.quiet)
+    rows = evaluate_rows(opts(a, "pc4novis.nvs.jobs:EvalOptions"), progress=not a.quiet)
     print(format_table(rows))
     print(format_variants(rows, "ground-truth" if a.gt_depth else "predicted"))
 
@@ -94,7 +94,7 @@ def run_reconstruct(a) -> int | None:
     from pc4novis.recon.pipeline import format_rows, list_images, reconstruct_files
 
     rank, world, _ = distributed_env()
-    rows = reconstruct_files(lambda: load(a), opts(a, "pc4novis.recon.pipeline:ReconstructJob"), opts(a, RECON),
+    rows = reconstruct_files(lambda: load(a), opts(a, "pc4novis.recon.jobs:ReconstructJob"), opts(a, RECON),
                              opts(a, IMAGE), opts(a, WRITE), weights_path(a), not a.quiet, log(a), (rank, world))
     if len(list_images(a.images)) > 1:
         print(format_rows(rows, a.output, rank, world))
@@ -121,14 +121,14 @@ def run_synthesize(a) -> int | None:
 
 def run_mesh(a) -> int | None:
     from pc4novis.recon.mesh import write_mesh
-    r = write_mesh(opts(a, "pc4novis.recon.mesh:MeshingJob"))
+    r = write_mesh(opts(a, "pc4novis.recon.jobs:MeshingJob"))
     print(f"wrote {a.output}: {r['vertices']} vertices, {r['faces']} faces, {r['components']} component(s), "
           f"mean distance to the cloud {100 * r['surface_to_cloud_mean_rel']:.2f} % of the diagonal; viewer.html")
 
 
 def run_fuse(a) -> int | None:
     from pc4novis.recon.pipeline import write_fusion
-    info = write_fusion(lambda: load(a), opts(a, "pc4novis.recon.pipeline:FuseJob"), opts(a, RECON), opts(a, IMAGE),
+    info = write_fusion(lambda: load(a), opts(a, "pc4novis.recon.jobs:FuseJob"), opts(a, RECON), opts(a, IMAGE),
                         log=log(a))
     for v in info["views"]:
         print(f"{v['image']:32s} fitness {v['fitness']:.3f}" + (" (reference)" if v.get("reference") else ""))
@@ -137,13 +137,13 @@ def run_fuse(a) -> int | None:
 
 def run_evaluate_recon(a) -> int | None:
     from pc4novis.recon.evaluate import evaluate_recon_job, format_recon_table
-    print(format_recon_table(evaluate_recon_job(load(a), opts(a, "pc4novis.recon.evaluate:ReconEvalJob"),
+    print(format_recon_table(evaluate_recon_job(load(a), opts(a, "pc4novis.recon.jobs:ReconEvalJob"),
                                                 opts(a, RECON), weights_path(a), progress=not a.quiet)))
 
 
 def run_finetune(a) -> int | None:
     from pc4novis.nvs.finetune import finetune_depth
-    o = opts(a, "pc4novis.nvs.finetune:FinetuneOptions")
+    o = opts(a, "pc4novis.nvs.jobs:FinetuneOptions")
     info = finetune_depth(weights_path(a), a.images_dir, a.output, o, progress=not a.quiet, log=log(a))
     print(f"photometric error on the photos: {info['photometric_before']:.4f} -> {info['photometric_after']:.4f} "
           f"({info['pairs']} pairs); wrote {info['output']}")
@@ -151,7 +151,7 @@ def run_finetune(a) -> int | None:
 
 def run_train_matte(a) -> int | None:
     from pc4novis.nvs.train_matte import train_matte_job
-    card = train_matte_job(opts(a, "pc4novis.nvs.train_matte:MatteTrainOptions"), progress=not a.quiet, log=log(a))
+    card = train_matte_job(opts(a, "pc4novis.nvs.jobs:MatteTrainOptions"), progress=not a.quiet, log=log(a))
     if card:
         print(f"wrote {card['output']} ({card['steps']} steps on {card['images']} cut-outs of {card['objects']} "
               f"objects, {card['seconds']:.0f} s)")
@@ -178,45 +178,45 @@ OUT_FILE, OUT_DIR = (("output", "file"),), (("output", "folder"),)
 # name: (help, option dataclasses (spec, only fields), add_common's flags, run, output paths); the epilog is the
 # first dataclass's EXAMPLES
 COMMANDS = {
-    "render": Command("render meshes into view folders (RGBA, depth, cameras)", ((f"{DATA}.batch:RenderOptions",),),
+    "render": Command("render meshes into view folders (RGBA, depth, cameras)", ((f"{JOBS}:RenderOptions",),),
                       NO_NET, run_render, (("out_dir", "folder"),)),
     "warp": Command("coarse views from ground-truth depth (naive, culled, + symmetry) as a picture",
-                    (("pc4novis.nvs.visualize:WarpOptions",),), CPU, run_warp, OUT_FILE),
+                    (("pc4novis.nvs.jobs:WarpOptions",),), CPU, run_warp, OUT_FILE),
     "train": Command("train depth + completion end to end (resumes from OUT/checkpoint.safetensors)",
                      (("pc4novis.nvs.config:TrainOverrides",),), {"device_default": None}, run_train,
                      (("out", "folder"),)),
     "evaluate": Command("L1 / SSIM on held-out objects, with input and coarse-view baselines",
-                        (("pc4novis.nvs.evaluate:EvalOptions",),), {}, run_evaluate,
+                        (("pc4novis.nvs.jobs:EvalOptions",),), {}, run_evaluate,
                         (("json", "file"), ("samples", "file"))),
     "reconstruct": Command("one image -> 360-degree views -> fused point cloud (+ mesh)",
-                           (("pc4novis.recon.pipeline:ReconstructJob",), (RECON,), (IMAGE,), (WRITE,), _open_flag),
+                           (("pc4novis.recon.jobs:ReconstructJob",), (RECON,), (IMAGE,), (WRITE,), _open_flag),
                            NET, run_reconstruct, OUT_DIR),
     "synthesize": Command("one novel view of the object in an image",
-                          (("pc4novis.recon.pipeline:SynthesizeJob",),
+                          (("pc4novis.recon.jobs:SynthesizeJob",),
                            (RECON, ("azimuth", "elevation", "fov", "symmetry", "view_depth")),
                            (IMAGE, ("mask", "matte"))), NET, run_synthesize, (("output", "file"), ("coarse", "file"))),
-    "mesh": Command("mesh a point cloud (PLY) and write PLY / OBJ / GLB", (("pc4novis.recon.mesh:MeshingJob",),),
+    "mesh": Command("mesh a point cloud (PLY) and write PLY / OBJ / GLB", (("pc4novis.recon.jobs:MeshingJob",),),
                     NO_NET, run_mesh, OUT_FILE),
     "fuse": Command("several real photos of one object -> one cloud",
-                    (("pc4novis.recon.pipeline:FuseJob",),
+                    (("pc4novis.recon.jobs:FuseJob",),
                      (RECON, ("azimuth", "elevation", "fov", "symmetry", "view_depth", "voxel", "fusion")),
                      (IMAGE, ("matte",))), NET, run_fuse, OUT_DIR),
     "evaluate-recon": Command("Chamfer / F-score of reconstructions of held-out rendered objects",
-                              (("pc4novis.recon.evaluate:ReconEvalJob",),  # the input azimuths are the renders'
+                              (("pc4novis.recon.jobs:ReconEvalJob",),  # the input azimuths are the renders'
                                (RECON, ("elevation", "fov", "symmetry", "view_depth")), (IMAGE, ("matte",))),
                               NET, run_evaluate_recon, (("json", "file"),)),
     "finetune-depth": Command("fine-tune only the depth network on unlabelled turntable photos",
-                              (("pc4novis.nvs.finetune:FinetuneJob",), ("pc4novis.nvs.finetune:FinetuneOptions",)),
+                              (("pc4novis.nvs.jobs:FinetuneJob",), ("pc4novis.nvs.jobs:FinetuneOptions",)),
                               {**CPU, "weights": "start from these weights (default: the shipped model)"},
                               run_finetune, OUT_FILE),
     "train-azimuth": Command("train the symmetry-plane prior (azimuth mod 180 from the image)",
-                             (("pc4novis.nvs.azimuth:AzimuthTrainOptions",),), CPU, run_train_azimuth, OUT_FILE),
+                             (("pc4novis.nvs.jobs:AzimuthTrainOptions",),), CPU, run_train_azimuth, OUT_FILE),
     "train-matte": Command("train the background-removal network on renders pasted on random backgrounds",
-                           (("pc4novis.nvs.train_matte:MatteTrainOptions",),), CPU, run_train_matte, OUT_FILE),
+                           (("pc4novis.nvs.jobs:MatteTrainOptions",),), CPU, run_train_matte, OUT_FILE),
     "app": Command("the web app: upload a photo, turn the cloud and mesh in 3D, download them",
                    (("pc4novis.apps.app:AppOptions",),), {}, run_app, (("workdir", "folder"),)),
     "data sweethome3d": Command("Debian's sweethome3d-furniture catalogues (CC0 / CC-BY)",
-                                ((f"{DATA}.sweethome3d:ImportOptions",),), NO_NET, run_import,
+                                (("pc4novis.nvs.data.sweethome3d:ImportOptions",),), NO_NET, run_import,
                                 (("out_dir", "folder"),)),
 }
 

@@ -15,8 +15,6 @@ on the training split only; shipped as safetensors with a JSON card.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import ClassVar
 
 import math
 import os
@@ -27,7 +25,6 @@ import torch
 import torch.nn as nn
 import torch.nn.functional as F
 
-from . import options as O
 from .errors import UserError
 
 FORMAT = "pc4novis-azimuth/1"
@@ -107,22 +104,6 @@ def photo_augment(x: torch.Tensor, g: torch.Generator, zoom=(0.8, 1.3), shift: f
 
 def _label(az: np.ndarray, bins: int) -> np.ndarray:
     return np.round((az % 180.0) / (180.0 / bins)).astype(np.int64) % bins
-
-
-@dataclass
-class AzimuthTrainOptions:
-    """``pc4novis train-azimuth``: the symmetry-plane prior (azimuth mod 180 from the image)."""
-
-    EXAMPLES: ClassVar[str] = 'pc4novis train-azimuth data/r64-all -o weights/azimuth64.safetensors'
-
-    data_dir: str = O.option(help="render folder root (its training split is used)", positional=True)
-    output: str = O.option(help="weights (.safetensors, with its .json card)", short="-o")
-    steps: int = O.option(4000, "", parse=O.positive_int)
-    frame: bool = O.option(False, "train (and predict) on renders re-framed like photos (fill 0.73)", flag="--framed")
-    cutouts: str | None = O.option(None, "also train on these RGBA cut-outs framed like photos (.npz of train-matte "
-                                         "/ render_cutouts)")
-    augment: bool = O.option(True, "no zoom / shift / blur augmentation (the photo-like variation)",
-                             flag="--no-augment")
 
 
 def train_azimuth(root: str, out: str, steps: int = 4000, batch: int = 64, lr: float = 2e-3, seed: int = 0,

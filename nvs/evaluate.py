@@ -17,8 +17,6 @@ before splatting; the completion network is conditioned on the first source.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import ClassVar
 
 import os
 
@@ -26,15 +24,13 @@ import numpy as np
 import torch
 from PIL import Image
 
-from . import options as O
+from .jobs import PROTOCOLS, EvalOptions
 from . import losses as L
 from .data.dataset import PairDataset, load_split
 from .errors import UserError
 from .models.completion import split_rgbd
 from .geometry import coarse_view_multi, mirror_transform, reflection_matrix, relative_transform
 from .weights import load_model
-
-PROTOCOLS = ("same-elevation", "cross-elevation")
 
 
 def _pairs_dataset(root, objects, protocol, max_pairs, seed) -> PairDataset:
@@ -238,29 +234,6 @@ def evaluate_depth(model, data_dir: str, objects: list[str] | None = None, eleva
         preds.append(pred), trues.append(true), masks.append(mask)
     return {"all": depth_metrics(torch.cat(preds), torch.cat(trues), torch.cat(masks)), "objects": per,
             "views": int(sum(len(p) for p in preds))}
-
-
-@dataclass
-class EvalOptions:
-    """``pc4novis evaluate``: L1 / SSIM of novel views of held-out objects, with the input-image and coarse-view
-    baselines on the same pairs (paper Table 2 / 3)."""
-
-    EXAMPLES: ClassVar[str] = ('pc4novis evaluate data/r64-chairs --weights weights/chairs64-cpu.safetensors --protocol same-elevation --inputs 1,2,4,8 --json eval.json')
-
-    data_dir: str = O.option(help="render folder root (its test split is evaluated)", positional=True)
-    weights: str = O.option(help="model .safetensors (with its .json card)")
-    protocol: str = O.option("same-elevation", "", choices=PROTOCOLS)
-    inputs: tuple = O.option((1,), "input views merged before projecting, e.g. 1,2,4,8 (paper Table 3)",
-                             parse=O.counts)
-    objects: str = O.option("test", "test (the split's held-out objects), all, or ID,ID,...")
-    max_pairs: int | None = O.option(None, "seeded subset of pairs per object", parse=O.positive_int)
-    batch_size: int = O.option(32, "", parse=O.positive_int)
-    seed: int = O.option(0, "", parse=int)
-    json: str | None = O.option(None, "write the metrics here")
-    samples: str | None = O.option(None, "PNG of input | coarse | final | target for a few pairs")
-    gt_depth: bool = O.option(False, "coarse views from the rendered depth (diagnostic)")
-    record: bool = O.option(False, "also write the metrics into the weights' model card")
-    device: str = O.option("auto", cli=False)  # the shell's common --device
 
 
 def evaluate_rows(o: EvalOptions, progress: bool = True) -> list[dict]:

@@ -12,12 +12,11 @@ with a card that records the fine-tuning.
 from __future__ import annotations
 
 import os
-from dataclasses import asdict, dataclass
-from typing import ClassVar
+from dataclasses import asdict
 
 import torch
 
-from . import options as O
+from .jobs import FinetuneOptions
 from . import losses as L
 from pc4novis.nvs.photo.read import IMAGE_SUFFIXES
 from .errors import UserError
@@ -25,37 +24,6 @@ from .export import make_output_folder
 from .geometry import Camera, backward_warp
 from .loop import Loop
 from .weights import load_model, save_weights
-
-
-
-@dataclass
-class FinetuneOptions:
-    """``pc4novis finetune-depth``: the depth network fine-tuned on unlabelled turntable photos (paper 4.4)."""
-
-    azimuth_step: float = O.option(help="degrees between consecutive images (negative: clockwise)", parse=O.angle)
-    elevation: float = O.option(10.0, "camera elevation of the photos, degrees", parse=O.elevation)
-    fov: float = O.option(40.0, "vertical field of view of the photos, degrees", parse=O.fov)
-    steps: int = O.option(300, "", parse=O.positive_int)
-    batch_size: int = O.option(8, "", parse=O.positive_int)
-    lr: float = O.option(1e-4, "", parse=O.positive)
-    w_smooth: float = O.option(1e-3, cli=False)
-    alpha: float = O.option(0.85, cli=False)
-    seed: int = O.option(0, cli=False)
-    checkpoint_every: int = O.option(50, cli=False)
-    threads: int | None = O.option(None, cli=False)  # the shell's common --threads
-    wrap: bool | None = O.option(None, cli=False)  # is the last image next to the first? default: when the steps cover 360
-
-
-@dataclass
-class FinetuneJob:
-    """The files of ``pc4novis finetune-depth``: photos in, new weights out."""
-
-    EXAMPLES: ClassVar[str] = ('pc4novis finetune-depth photos/mug --azimuth-step 20 --elevation 15 -o weights/mug.safetensors\n'
-                               '(consecutive images DEG apart; one object per sub-folder or the folder itself; optional masks in masks/NAME.png)')
-
-    images_dir: str = O.option(help="consecutive photos DEG apart; one object per sub-folder or the folder itself; "
-                                    "optional masks in masks/NAME.png", positional=True)
-    output: str = O.option(help="new weights (.safetensors, with its .json card)", short="-o")
 
 
 def _sequences(root: str) -> list[list[str]]:

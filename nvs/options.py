@@ -123,3 +123,26 @@ def box(text: str) -> tuple[int, int, int, int]:
     if len(b) != 4 or b[0] >= b[2] or b[1] >= b[3] or min(b) < 0:
         raise argparse.ArgumentTypeError(f"expected a box x0,y0,x1,y1 with 0 <= x0 < x1 and 0 <= y0 < y1, got {text!r}")
     return b
+
+
+class registry:
+    """Choices read from a registry dict ("module:NAME") only when they are needed (a flag's value checked,
+    --help), so parsing imports no heavy library; methods registered at run time are offered too."""
+
+    def __init__(self, spec: str):
+        self.spec = spec
+
+    def _dict(self) -> dict:
+        import importlib
+
+        module, name = self.spec.split(":")
+        return getattr(importlib.import_module(module), name)
+
+    def __contains__(self, value) -> bool:
+        return value in self._dict()
+
+    def __iter__(self):
+        return iter(list(self._dict()))
+
+    def __len__(self) -> int:
+        return len(self._dict())

@@ -4,15 +4,13 @@
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass
-from typing import ClassVar
 
 import numpy as np
 import torch
 import torch.nn.functional as F
 
 from pc4novis.nvs.data.cutouts import matte_batch
-from pc4novis.nvs import options as O
+from pc4novis.nvs.jobs import MatteTrainOptions
 from pc4novis.nvs.errors import UserError
 from pc4novis.nvs.models.matte import DEFAULT_CHANNELS, FORMAT, WORK_SIZE, MatteNet
 from pc4novis.nvs.photo.matte import load_matte_net
@@ -151,57 +149,6 @@ def _matte_net_to_train(init, channels, context, border, adapters) -> tuple:
         raise UserError(f"cannot grow {init} into a net with context={context}")
     net.train()
     return net, channels, context, border, adapters
-
-
-@dataclass
-class MatteTrainOptions:
-    """``pc4novis train-matte``: the background-removal net trained on renders pasted on random backgrounds.
-    Cut-outs are rendered once and cached next to the output as NAME.cutouts.npz; training resumes after a kill."""
-
-    EXAMPLES: ClassVar[str] = ('pc4novis train-matte data/sh3d-all --exclude-test data/r64-all -o weights/matte.safetensors\n'
-                               '(cut-outs are rendered once and cached next to the output as NAME.cutouts.npz; training resumes after a kill)')
-
-    mesh_dir: str = O.option(help="folder of meshes (a pc4novis data folder, ShapeNet, any OBJ/GLB/PLY files)",
-                             positional=True)
-    output: str = O.option(help="weights (.safetensors, with its .json card)", short="-o")
-    exclude_test: list | None = O.option(None, "leave out the test split's objects of this render root (repeatable)",
-                                         nargs=None, metavar="RENDER_ROOT", action="append")
-    cutouts: str | None = O.option(None, "cut-out cache (.npz, or several joined by commas; default next to the "
-                                         "output)")
-    init: str | None = O.option(None, "start from these matte weights (fine-tuning)")
-    lr: float = O.option(2e-3, "", parse=O.positive)
-    context: bool | None = O.option(None, "the extra context level (deeper + image-wide feature; default: as "
-                                          "--init, else off); --context on a plain --init grows it",
-                                    action="optional-bool")
-    border_colours: bool | None = O.option(None, "a fourth input: distance to the colours on the image border "
-                                                 "(default: as --init, else off); on a 3-input --init it grows the "
-                                                 "channel", action="optional-bool")
-    channels: tuple | None = O.option(None, "U-Net channels per level, finest first, for a net trained from scratch "
-                                            "(default 16,32,48,64,96; with --init the init's channels are used)",
-                                      parse=O.widths, metavar="C,C,...")
-    adapters: tuple | None = O.option(None, "widths of residual blocks on the coarsest levels, bottleneck first "
-                                            "(e.g. 192,96; default: as --init, else none); more than --init has "
-                                            "grows them", parse=O.widths, metavar="W[,W...]")
-    clutter: float = O.option(0.0, "probability of other, non-foreground objects in a training background",
-                              parse=O.probability)
-    wire: float = O.option(0.0, "probability that a training object is a synthetic wire frame", parse=O.probability)
-    holes: float = O.option(0.0, "probability that a training cut-out has holes or a grille punched in it",
-                            parse=O.probability)
-    stretch: float = O.option(0.0, "probability that a training cut-out's aspect ratio is changed, up to 1.5x",
-                              parse=O.probability)
-    enclosed_weight: float = O.option(0.0, "weigh the background inside the object's convex hull (between legs, "
-                                           "inside frames) 1+W times in the loss", parse=O.non_negative, metavar="W")
-    size: int = O.option(160, "cut-out render size", parse=O.positive_int)
-    views: int = O.option(6, "random views per object", parse=O.positive_int)
-    limit: int | None = O.option(None, "only the first N meshes", parse=O.positive_int)
-    render_seed: int = O.option(0, "seed of the cut-outs' random views", parse=int)
-    render_only: bool = O.option(False, "only render the cut-outs")
-    seed: int = O.option(0, "training seed (the batches depend on it and the step: give another one when "
-                            "fine-tuning)", parse=int)
-    steps: int = O.option(4000, "", parse=O.positive_int)
-    batch_size: int = O.option(10, "", parse=O.positive_int)
-    train_size: int = O.option(128, "training image side", parse=O.positive_int)
-    threads: int | None = O.option(None, cli=False)  # the shell's common --threads
 
 
 def train_matte_job(o: MatteTrainOptions, progress: bool = True, log=None) -> dict | None:

@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import ClassVar
 
 import numpy as np
 import torch
 from PIL import Image
 
-from . import options as O
+from .jobs import WarpOptions
 from .data.dataset import load_view
 from .data.layout import RenderFolder
 from .geometry import coarse_view, mirror_transform, reflection_matrix, relative_transform
@@ -52,20 +50,6 @@ def coarse_strip(folder: str, source: int, target: int) -> tuple[Image.Image, di
     tiles.append(tgt[0])
     sheet = torch.cat(tiles, 2).clamp(0, 1).permute(1, 2, 0).numpy()
     return Image.fromarray(np.round(sheet * 255).astype(np.uint8)), stats
-
-
-@dataclass
-class WarpOptions:
-    """``pc4novis warp``: the coarse views of one rendered view seen from another, from ground-truth depth."""
-
-    EXAMPLES: ClassVar[str] = 'pc4novis warp out/demo/Scopia__smart-car --source-azimuth 0 --target-azimuth 60 -o coarse.png'
-
-    render_folder: str = O.option(help="one object's render folder (with cameras.json)", positional=True)
-    source_azimuth: float = O.option(0.0, "", parse=O.angle)
-    target_azimuth: float = O.option(60.0, "", parse=O.angle)
-    elevation: float = O.option(0.0, "source elevation (and the target's by default)", parse=O.elevation)
-    target_elevation: float | None = O.option(None, "", parse=O.elevation)
-    output: str = O.option("coarse.png", "", short="-o")
 
 
 def write_coarse_strip(o: WarpOptions) -> dict:

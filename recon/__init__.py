@@ -1,6 +1,6 @@
-"""Reconstruction: orbit generation, per-view depth, fusion, multi-view registration, meshing, export."""
+"""Reconstruction: orbit generation, per-view depth, fusion, multi-view registration, meshing, export.
 
-import open3d as _o3d
-
-# Open3D's C++ warnings (PoissonRecon's "bad data", ICP's mutual-filter fallback) are noise for users.
-_o3d.utility.set_verbosity_level(_o3d.utility.VerbosityLevel.Error)
+Light to import (no Open3D here): the command options in ``recon.jobs`` are read when the command line is
+parsed. The modules that use Open3D turn its C++ warnings (PoissonRecon's "bad data", ICP's mutual-filter
+fallback) off when they import it.
+"""

@@ -15,8 +15,6 @@ method does itself (the depth alignment between views).
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass
-from typing import ClassVar
 
 import numpy as np
 import torch
@@ -24,10 +22,10 @@ from scipy.spatial import cKDTree
 
 from pc4novis.nvs.data.dataset import load_split, load_view
 from pc4novis.nvs.data.layout import RenderFolder, list_render_folders
-from pc4novis.nvs import options as O
 from pc4novis.nvs.errors import UserError
 
 from .fusion import FusionInput, run_fusion
+from .jobs import ReconEvalJob
 from .metrics import chamfer_fscore, visible_surface_samples
 from .reconstruct import ReconOptions, azimuth_order, reconstruct, views_to_points
 
@@ -75,20 +73,6 @@ def _generated_share(points: np.ndarray, raw_points: np.ndarray, raw_view: np.nd
         return 0.0
     _, k = cKDTree(raw_points).query(points[j[near]])
     return float((raw_view[k] != 0).mean())
-
-
-@dataclass
-class ReconEvalJob:
-    """``pc4novis evaluate-recon``: Chamfer / F-score of reconstructions of held-out rendered objects."""
-
-    EXAMPLES: ClassVar[str] = ('pc4novis evaluate-recon data/r64-chairs --meshes data/sh3d-chairs --inputs 1,2,4,8 --json recon_eval.json')
-
-    data_dir: str = O.option(help="render folder root (its test split is evaluated)", positional=True)
-    meshes: str | None = O.option(None, "folder of the source meshes (default: the paths in cameras.json)")
-    inputs: tuple = O.option((1, 2, 4, 8), "real input views per row", parse=O.counts)
-    objects: str = O.option("test", "test, all, or ID,ID,...")
-    input_azimuths: tuple = O.option((40.0, 160.0, 280.0), "azimuths of the input views per object", parse=O.angles)
-    json: str | None = O.option(None, "write the results here")
 
 
 def evaluate_recon(model, data_dir: str, mesh_dir: str | None = None, inputs=(1, 2, 4, 8), objects: str = "test",

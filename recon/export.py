@@ -15,6 +15,8 @@ import trimesh
 from pc4novis.nvs.errors import UserError
 from pc4novis.nvs.export import atomic_path
 
+o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)  # Open3D's C++ warnings are noise here
+
 MESH_FORMATS = ("ply", "obj", "glb")
 
 

@@ -15,6 +15,8 @@ import torch.nn.functional as F
 
 from pc4novis.nvs.geometry import invert_pose, transform_points, unproject
 
+o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)  # Open3D's C++ warnings are noise here
+
 
 @dataclass
 class ViewPoints:

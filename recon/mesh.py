@@ -4,18 +4,16 @@ Poisson, Open3D ball pivoting. Vertex colours are carried over."""
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass
-from typing import ClassVar
 
 import numpy as np
 import open3d as o3d
 import trimesh
 from scipy.spatial import cKDTree
 
-from pc4novis.nvs import options as O
 from pc4novis.nvs.errors import UserError
 
 from .checks import check_cloud, native_message, native_output
+from .jobs import MeshingJob
 
 # PoissonRecon prints "Found bad data" warnings for duplicate points; they are harmless here.
 o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
@@ -138,17 +136,6 @@ def mesh_report(m: trimesh.Trimesh, cloud: o3d.geometry.PointCloud, n: int = 200
             "components": int(len(m.split(only_watertight=False))), "watertight": bool(m.is_watertight),
             "surface_to_cloud_mean": float(d.mean()), "surface_to_cloud_mean_rel": float(d.mean() / diag),
             "diagonal": diag}
-
-
-@dataclass
-class MeshingJob:
-    """``pc4novis mesh``: a point cloud (PLY) meshed and written as PLY / OBJ / GLB, with viewer.html beside it."""
-
-    EXAMPLES: ClassVar[str] = 'pc4novis mesh out/chair/cloud.ply -o out/chair/mesh.glb --method poisson'
-
-    cloud: str = O.option(help="point cloud (PLY, with normals for the Poisson methods)", positional=True)
-    output: str = O.option(help="mesh file: .ply, .obj or .glb", short="-o")
-    method: str = O.option("poisson", "", choices=lambda: MESH_METHODS)
 
 
 def write_mesh(job: MeshingJob) -> dict:

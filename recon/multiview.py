@@ -25,6 +25,8 @@ from .checks import check_cloud
 from .fusion import FusionInput, ViewPoints, run_fusion
 from .reconstruct import ReconOptions, azimuth_order, reconstruct, views_to_points
 
+o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)  # Open3D's C++ warnings are noise here
+
 
 def read_poses(path: str, images: list[str]) -> torch.Tensor:
     """Poses (V, 4, 4) world-to-camera, in the order of ``images``, from a JSON file.

@@ -6,91 +6,22 @@ import json
 import os
 import sys
 import time
-from dataclasses import dataclass
-from typing import ClassVar
 
 import numpy as np
 import torch
 
-from pc4novis.nvs import options as O
 from pc4novis.nvs.errors import UserError
 from pc4novis.nvs.export import atomic_save_image
 from pc4novis.nvs.photo.load import InputImage, load_image
-from pc4novis.nvs.photo.matte import MATTE_METHODS
 from pc4novis.nvs.photo.read import IMAGE_SUFFIXES
 
 from .export import save_cloud, save_mesh
-from .mesh import MESH_METHODS, mesh_cloud, mesh_report
+from .jobs import FuseJob, ImageOptions, ReconstructJob, WriteOptions
+from .mesh import mesh_cloud, mesh_report
 from .outputs import staged_dir
 from .preview import cloud_preview, contact_sheet, to_pil
 from .reconstruct import ReconOptions, reconstruct
 from .viewer import write_viewer
-
-
-@dataclass
-class ImageOptions:
-    """How an image file becomes the model's input (``nvs.photo.load_image``)."""
-
-    mask: str | None = O.option(None, "foreground mask image (white = object) for a single input")
-    matte: str = O.option("auto", "background removal for images without alpha or --mask: net = the learnt matting "
-                                  "network (weights/matte.safetensors), colour = border colours (scikit-image); "
-                                  "auto = net when its weights exist", choices=lambda: MATTE_METHODS)
-    fill: float = O.option(0.73, "the object's longer side fills this share of the model's image (as the training "
-                                 "renders)", parse=O.fill)
-    keep_framing: bool = O.option(False, "keep the photo's framing (inputs already taken with the training camera)")
-    box: tuple | None = O.option(None, "x0,y0,x1,y1: the object lies in this box of the photo (pixels); when the "
-                                       "automatic mask is wrong", parse=O.box, metavar="X0,Y0,X1,Y1")
-
-
-@dataclass
-class WriteOptions:
-    """What a reconstruction writes besides cloud.ply, the pictures, viewer.html and recon.json."""
-
-    mesh: str | None = O.option(None, "also mesh the cloud with this method (recon.mesh.MESH_METHODS)",
-                                choices=lambda: MESH_METHODS)
-    format: str = O.option("ply", "mesh file format", choices=("ply", "obj", "glb"))
-    gif: bool = O.option(False, "also write turntable.gif of the fused cloud")
-
-
-@dataclass
-class ReconstructJob:
-    """``pc4novis reconstruct``: image files or folders in, one output folder (a sub-folder per image when several)."""
-
-    EXAMPLES: ClassVar[str] = ("pc4novis reconstruct examples/images/chair.png -o out/chair --mesh poisson\n"
-                               "pc4novis reconstruct photos/ -o out/batch     (one folder per image)\n"
-                               "torchrun --nproc_per_node 4 -m pc4novis.apps.cli reconstruct photos/ -o out/batch")
-
-    images: list = O.option(help="image file(s) or folder(s); several: one sub-folder of OUTPUT each", positional=True,
-                            nargs="+")
-    output: str = O.option(help="output folder", short="-o")
-
-
-@dataclass
-class SynthesizeJob:
-    """``pc4novis synthesize``: one novel view of the object in an image."""
-
-    EXAMPLES: ClassVar[str] = 'pc4novis synthesize chair.png --azimuth 90 -o chair_90.png --coarse coarse_90.png'
-
-    image: str = O.option(help="input image", positional=True)
-    target_azimuth: float = O.option(help="turn the camera by this many degrees about the vertical axis",
-                                     parse=O.angle, flag="--azimuth")
-    output: str = O.option(help="the view (PNG)", short="-o")
-    target_elevation: float | None = O.option(None, "target elevation (default: the input's)", parse=O.elevation)
-    coarse: str | None = O.option(None, "also write the coarse (warped) view here")
-
-
-@dataclass
-class FuseJob(ReconstructJob):
-    """``pc4novis fuse``: several real photos of one object fused into one cloud."""
-
-    EXAMPLES: ClassVar[str] = ("pc4novis fuse a.png b.png c.png -o out/multi --poses poses.json\n"
-                               "pc4novis fuse a.png b.png -o out/multi      (poses by FPFH + RANSAC + coloured ICP)\n"
-                               'poses.json: {"views": [{"image": "a.png", "azimuth": 0, "elevation": 10}, ...]}')
-
-    images: list = O.option(help="two or more photos of one object", positional=True, nargs="+")
-    poses: str | None = O.option(None, "JSON with azimuth/elevation or world_to_camera per image (default: "
-                                       "registered by FPFH + RANSAC + coloured ICP)")
-    min_fitness: float = O.option(0.3, "refuse registrations below this fitness", parse=O.probability)
 
 
 def list_images(paths: list[str]) -> list[str]:

@@ -14,44 +14,15 @@ from dataclasses import dataclass, field
 import open3d as o3d
 import torch
 
-from pc4novis.nvs.geometry import DEFAULT_FOV_DEG, Camera, invert_pose, transform_points, unproject
+from pc4novis.nvs.geometry import Camera, invert_pose, transform_points, unproject
 
-from pc4novis.nvs import options as O
 from pc4novis.nvs.errors import UserError
 
-from .fusion import FUSION_METHODS, FusionInput, ViewPoints, align_depth, cloud_depth, input_colours, reliable_mask, run_fusion
+from .fusion import FusionInput, ViewPoints, align_depth, cloud_depth, input_colours, reliable_mask, run_fusion
+from .jobs import VIEW_DEPTH, ReconOptions  # noqa: F401  (ReconOptions: the API's name here too)
 from .orbit import Orbit, generate_orbit
 
-
-VIEW_DEPTH = ("auto", "completion", "depth-net")
-
-
-@dataclass
-class ReconOptions:
-    """Options of ``reconstruct`` (and the flags of ``pc4novis reconstruct`` / ``fuse`` / ``synthesize`` /
-    ``evaluate-recon`` made from them)."""
-
-    views: int = O.option(18, "azimuths in the orbit per orbit elevation (18: every 20 degrees)", parse=O.int_in(1, 360))
-    elevations: tuple = O.option((), "orbit elevations, e.g. 0,20 (default: the input's)", parse=O.elevations,
-                                 flag="--orbit-elevations")
-    azimuth: float | None = O.option(None, "input camera azimuth in the object frame, degrees (the symmetry plane "
-                                           "is x = 0 of that frame); default: estimated from the image "
-                                           "(symmetry-plane search)", parse=O.angle, flag="--input-azimuth")
-    elevation: float = O.option(10.0, "input camera elevation, degrees (evaluate-recon: the input views')",
-                                parse=O.elevation)
-    fov: float = O.option(DEFAULT_FOV_DEG, "input camera vertical field of view", parse=O.fov)
-    symmetry: bool = O.option(True, "do not mirror the cloud across the symmetry plane", flag="--no-symmetry")
-    align: bool = O.option(True, "do not align each view's depth to the cloud so far", flag="--no-align")
-    fusion: str = O.option("points", "points: merge + voxel + outlier removal; tsdf: Open3D ScalableTSDFVolume; "
-                                     "or any method registered in recon.fusion.FUSION_METHODS",
-                           choices=lambda: FUSION_METHODS)
-    voxel: float = O.option(0.02, "fusion voxel size in object units (the object spans ~2)", parse=O.voxel)
-    max_jump: float = O.option(0.06, cli=False)  # depth discontinuity threshold for reliable pixels
-    input_only: bool = O.option(False, cli=False)  # no orbit: the input view's cloud alone (baseline)
-    view_depth: str = O.option("auto", "depth of the generated views: completion = the RGB-D completion net's own "
-                                       "(same pass as the image), depth-net = the depth network run on the "
-                                       "generated image (paper 4.3); auto = completion when the weights have it",
-                               choices=VIEW_DEPTH)
+o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)  # Open3D's C++ warnings are noise here
 
 
 @dataclass

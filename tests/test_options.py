@@ -52,14 +52,15 @@ def _same(fn, cls, mapping: dict, **given):
 
 
 def test_the_functions_behind_the_options_have_their_defaults():
-    from pc4novis.nvs.azimuth import AzimuthTrainOptions, train_azimuth
-    from pc4novis.nvs.data.batch import RenderOptions, RenderSettings, render_mesh_dir
+    from pc4novis.nvs.azimuth import train_azimuth
+    from pc4novis.nvs.data.batch import RenderSettings, render_mesh_dir
     from pc4novis.nvs.data.sweethome3d import ImportOptions, import_catalogs
+    from pc4novis.nvs.jobs import AzimuthTrainOptions, MatteTrainOptions, RenderOptions
     from pc4novis.nvs.photo.load import load_image
-    from pc4novis.nvs.train_matte import MatteTrainOptions, train_matte
-    from pc4novis.recon.evaluate import ReconEvalJob, evaluate_recon
-    from pc4novis.recon.pipeline import ImageOptions, WriteOptions, write_reconstruction
-    from pc4novis.recon.reconstruct import ReconOptions
+    from pc4novis.nvs.train_matte import train_matte
+    from pc4novis.recon.evaluate import evaluate_recon
+    from pc4novis.recon.jobs import ImageOptions, ReconEvalJob, ReconOptions, WriteOptions
+    from pc4novis.recon.pipeline import write_reconstruction
 
     _same(train_azimuth, AzimuthTrainOptions, {"steps": "steps", "frame": "frame", "augment": "augment",
                                                "cutouts": "cutouts"}, data_dir="d", output="o")
@@ -109,3 +110,14 @@ def test_a_registered_fusion_method_runs_through_reconstruct_and_fuse(tiny_weigh
     with pytest.raises(SystemExit):  # not registered: argparse refuses it (exit 2)
         main(["reconstruct", input_png, "-o", str(tmp_path / "x"), "--fusion", "first-points"])
     assert not os.path.exists(tmp_path / "x")
+
+
+def test_parsing_imports_no_heavy_library():
+    """A bad flag fails before torch or Open3D is imported (the option dataclasses are light; registries lazy)."""
+    import subprocess
+    import sys
+
+    code = ("import sys\nfrom pc4novis.apps.cli import main\ntry:\n    main(['reconstruct', 'x', '-o', 'y', "
+            "'--voxel', '0'])\nexcept SystemExit as e:\n    print(e.code, 'torch' in sys.modules, 'open3d' in sys.modules)")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert r.stdout.split() == ["2", "False", "False"], (r.stdout, r.stderr[-300:])

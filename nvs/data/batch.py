@@ -10,16 +10,14 @@ import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
-from typing import ClassVar
 
 from tqdm import tqdm
 
-from .. import options as O
+from ..jobs import RenderOptions, RenderSettings
 from ..errors import UserError
-from ..geometry.camera import DEFAULT_DISTANCE, DEFAULT_FOV_DEG
 from .layout import clean_stale, is_render_folder, write_index, write_render_folder
 from .mesh import MESH_SUFFIXES, canonicalize, load_mesh
-from .render import PAPER_AZIMUTHS, PAPER_ELEVATIONS, render_views
+from .render import render_views
 
 
 @dataclass
@@ -68,19 +66,6 @@ def find_meshes(mesh_dir: str) -> list[MeshJob]:
                 oid = os.path.splitext(m)[0] if rel == "." else os.path.join(rel, os.path.splitext(m)[0])
             jobs.append(MeshJob(_slug(oid.replace(os.sep, "__")), os.path.join(root, m)))
     return jobs
-
-
-@dataclass
-class RenderSettings:
-    size: int = 256
-    azimuths: tuple = PAPER_AZIMUTHS
-    elevations: tuple = PAPER_ELEVATIONS
-    fov_deg: float = DEFAULT_FOV_DEG
-    distance: float = DEFAULT_DISTANCE
-    up: str = "y"
-    front: str = "+z"
-    threads: int = 0
-    samples: int = 1  # 2: 2x2 anti-aliased colour and alpha, about 4x the ray casting
 
 
 def render_one(job: MeshJob, out_dir: str, s: RenderSettings) -> tuple[str, int, str | None]:
@@ -155,41 +140,6 @@ def render_mesh_dir(mesh_dir: str, out_dir: str, settings: RenderSettings, worke
     write_index(out_dir)
     return {"objects": n_obj, "kept": kept, "skipped": warnings, "views": n_views,
             "seconds": time.perf_counter() - t0}
-
-
-@dataclass
-class RenderOptions:
-    """``pc4novis render``: every mesh of a folder into render folders (RGBA, depth, cameras.json)."""
-
-    EXAMPLES: ClassVar[str] = ('pc4novis render examples/meshes out/renders --size 128 --workers 2\n'
-                               '(one folder per mesh with rgba_NNN.png, depth_NNN.png, cameras.json; see docs/data.md)')
-
-    mesh_dir: str = O.option(help="folder of OBJ/GLB/PLY meshes (recursively), or a 'pc4novis data' folder",
-                             positional=True)
-    out_dir: str = O.option(help="output folder; one sub-folder per object", positional=True)
-    size: int = O.option(256, "image size in pixels (8..4096)", parse=O.positive_int)
-    azimuths: int = O.option(18, "number of azimuths evenly over 360 degrees (18: 0, 20, ..., 340)",
-                             parse=O.positive_int)
-    azimuth_list: tuple | None = O.option(None, "explicit azimuths in degrees, e.g. 0,40", parse=O.angles)
-    elevations: tuple = O.option((0.0, 10.0, 20.0), "degrees", parse=O.elevations)
-    fov: float = O.option(DEFAULT_FOV_DEG, "vertical field of view in degrees", parse=O.fov)
-    distance: float = O.option(DEFAULT_DISTANCE, "camera distance in object units", parse=O.positive)
-    up: str = O.option("y", "up axis of meshes without a manifest", choices=("y", "z", "-y"))
-    front: str = O.option("+z", "front axis of meshes without a manifest (refined by the detected mirror plane)",
-                          choices=("+z", "-z", "+x", "-x"))
-    samples: int = O.option(1, "rays per pixel side for colour and alpha (2 = 2x2 anti-aliasing, ~4x slower)",
-                            parse=O.positive_int)
-    workers: int = O.option(1, "parallel processes", parse=O.positive_int)
-    limit: int | None = O.option(None, "render only the first N meshes", parse=O.positive_int)
-    overwrite: bool = O.option(False, "re-render objects already rendered")
-
-    def settings(self) -> RenderSettings:
-        if not 8 <= self.size <= 4096:
-            raise UserError(f"--size must be in 8..4096, got {self.size}")
-        az = self.azimuth_list or tuple(i * 360.0 / self.azimuths for i in range(self.azimuths))
-        return RenderSettings(size=self.size, azimuths=tuple(float(a) for a in az), elevations=self.elevations,
-                              fov_deg=self.fov, distance=self.distance, up=self.up, front=self.front,
-                              samples=self.samples)
 
 
 def render_meshes(o: RenderOptions, progress: bool = True) -> dict:

@@ -16,6 +16,7 @@ import numpy as np
 import open3d as o3d
 import torch
 
+from ..conventions import PAPER_AZIMUTHS, PAPER_ELEVATIONS
 from ..geometry.camera import DEFAULT_DISTANCE, DEFAULT_FOV_DEG, Camera
 from .mesh import MeshData
 
@@ -27,8 +28,6 @@ _LIGHTS = (
 _AMBIENT = 0.4
 _MIN_CORNER_COS = 0.5  # a corner normal more than ~73 degrees off its face normal is not trusted
 
-PAPER_AZIMUTHS = tuple(range(0, 360, 20))
-PAPER_ELEVATIONS = (0, 10, 20)
 
 
 @dataclass

@@ -22,8 +22,7 @@ from typing import Sequence
 
 import torch
 
-DEFAULT_FOV_DEG = 40.0
-DEFAULT_DISTANCE = 3.0
+from ..conventions import DEFAULT_DISTANCE, DEFAULT_FOV_DEG
 
 
 def _as_tensor(x, dtype=None, device=None) -> torch.Tensor:

@@ -1,0 +1,136 @@
+"""What each reconstruction command is asked to do: its option dataclasses, light to import.
+
+Every field is an ``nvs.options.option``: the flags, defaults and help of ``pc4novis reconstruct``,
+``synthesize``, ``fuse``, ``mesh`` and ``evaluate-recon`` are made from these (``apps/args.py``), and the
+Python API takes the same objects. No torch or Open3D here, so a bad flag fails at once.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import ClassVar
+
+from pc4novis.nvs import options as O
+from pc4novis.nvs.conventions import DEFAULT_FOV_DEG
+
+
+VIEW_DEPTH = ("auto", "completion", "depth-net")
+
+
+@dataclass
+class ReconOptions:
+    """Options of ``reconstruct`` (and the flags of ``pc4novis reconstruct`` / ``fuse`` / ``synthesize`` /
+    ``evaluate-recon`` made from them)."""
+
+    views: int = O.option(18, "azimuths in the orbit per orbit elevation (18: every 20 degrees)", parse=O.int_in(1, 360))
+    elevations: tuple = O.option((), "orbit elevations, e.g. 0,20 (default: the input's)", parse=O.elevations,
+                                 flag="--orbit-elevations")
+    azimuth: float | None = O.option(None, "input camera azimuth in the object frame, degrees (the symmetry plane "
+                                           "is x = 0 of that frame); default: estimated from the image "
+                                           "(symmetry-plane search)", parse=O.angle, flag="--input-azimuth")
+    elevation: float = O.option(10.0, "input camera elevation, degrees (evaluate-recon: the input views')",
+                                parse=O.elevation)
+    fov: float = O.option(DEFAULT_FOV_DEG, "input camera vertical field of view", parse=O.fov)
+    symmetry: bool = O.option(True, "do not mirror the cloud across the symmetry plane", flag="--no-symmetry")
+    align: bool = O.option(True, "do not align each view's depth to the cloud so far", flag="--no-align")
+    fusion: str = O.option("points", "points: merge + voxel + outlier removal; tsdf: Open3D ScalableTSDFVolume; "
+                                     "or any method registered in recon.fusion.FUSION_METHODS",
+                           choices=O.registry("pc4novis.recon.fusion:FUSION_METHODS"))
+    voxel: float = O.option(0.02, "fusion voxel size in object units (the object spans ~2)", parse=O.voxel)
+    max_jump: float = O.option(0.06, cli=False)  # depth discontinuity threshold for reliable pixels
+    input_only: bool = O.option(False, cli=False)  # no orbit: the input view's cloud alone (baseline)
+    view_depth: str = O.option("auto", "depth of the generated views: completion = the RGB-D completion net's own "
+                                       "(same pass as the image), depth-net = the depth network run on the "
+                                       "generated image (paper 4.3); auto = completion when the weights have it",
+                               choices=VIEW_DEPTH)
+
+
+@dataclass
+class ImageOptions:
+    """How an image file becomes the model's input (``nvs.photo.load_image``)."""
+
+    mask: str | None = O.option(None, "foreground mask image (white = object) for a single input")
+    matte: str = O.option("auto", "background removal for images without alpha or --mask: net = the learnt matting "
+                                  "network (weights/matte.safetensors), colour = border colours (scikit-image); "
+                                  "auto = net when its weights exist", choices=O.registry("pc4novis.nvs.photo.matte:MATTE_METHODS"))
+    fill: float = O.option(0.73, "the object's longer side fills this share of the model's image (as the training "
+                                 "renders)", parse=O.fill)
+    keep_framing: bool = O.option(False, "keep the photo's framing (inputs already taken with the training camera)")
+    box: tuple | None = O.option(None, "x0,y0,x1,y1: the object lies in this box of the photo (pixels); when the "
+                                       "automatic mask is wrong", parse=O.box, metavar="X0,Y0,X1,Y1")
+
+
+@dataclass
+class WriteOptions:
+    """What a reconstruction writes besides cloud.ply, the pictures, viewer.html and recon.json."""
+
+    mesh: str | None = O.option(None, "also mesh the cloud with this method (recon.mesh.MESH_METHODS)",
+                                choices=O.registry("pc4novis.recon.mesh:MESH_METHODS"))
+    format: str = O.option("ply", "mesh file format", choices=("ply", "obj", "glb"))
+    gif: bool = O.option(False, "also write turntable.gif of the fused cloud")
+
+
+@dataclass
+class ReconstructJob:
+    """``pc4novis reconstruct``: image files or folders in, one output folder (a sub-folder per image when several)."""
+
+    EXAMPLES: ClassVar[str] = ("pc4novis reconstruct examples/images/chair.png -o out/chair --mesh poisson\n"
+                               "pc4novis reconstruct photos/ -o out/batch     (one folder per image)\n"
+                               "torchrun --nproc_per_node 4 -m pc4novis.apps.cli reconstruct photos/ -o out/batch")
+
+    images: list = O.option(help="image file(s) or folder(s); several: one sub-folder of OUTPUT each", positional=True,
+                            nargs="+")
+    output: str = O.option(help="output folder", short="-o")
+
+
+@dataclass
+class SynthesizeJob:
+    """``pc4novis synthesize``: one novel view of the object in an image."""
+
+    EXAMPLES: ClassVar[str] = 'pc4novis synthesize chair.png --azimuth 90 -o chair_90.png --coarse coarse_90.png'
+
+    image: str = O.option(help="input image", positional=True)
+    target_azimuth: float = O.option(help="turn the camera by this many degrees about the vertical axis",
+                                     parse=O.angle, flag="--azimuth")
+    output: str = O.option(help="the view (PNG)", short="-o")
+    target_elevation: float | None = O.option(None, "target elevation (default: the input's)", parse=O.elevation)
+    coarse: str | None = O.option(None, "also write the coarse (warped) view here")
+
+
+@dataclass
+class FuseJob(ReconstructJob):
+    """``pc4novis fuse``: several real photos of one object fused into one cloud."""
+
+    EXAMPLES: ClassVar[str] = ("pc4novis fuse a.png b.png c.png -o out/multi --poses poses.json\n"
+                               "pc4novis fuse a.png b.png -o out/multi      (poses by FPFH + RANSAC + coloured ICP)\n"
+                               'poses.json: {"views": [{"image": "a.png", "azimuth": 0, "elevation": 10}, ...]}')
+
+    images: list = O.option(help="two or more photos of one object", positional=True, nargs="+")
+    poses: str | None = O.option(None, "JSON with azimuth/elevation or world_to_camera per image (default: "
+                                       "registered by FPFH + RANSAC + coloured ICP)")
+    min_fitness: float = O.option(0.3, "refuse registrations below this fitness", parse=O.probability)
+
+
+@dataclass
+class ReconEvalJob:
+    """``pc4novis evaluate-recon``: Chamfer / F-score of reconstructions of held-out rendered objects."""
+
+    EXAMPLES: ClassVar[str] = ('pc4novis evaluate-recon data/r64-chairs --meshes data/sh3d-chairs --inputs 1,2,4,8 --json recon_eval.json')
+
+    data_dir: str = O.option(help="render folder root (its test split is evaluated)", positional=True)
+    meshes: str | None = O.option(None, "folder of the source meshes (default: the paths in cameras.json)")
+    inputs: tuple = O.option((1, 2, 4, 8), "real input views per row", parse=O.counts)
+    objects: str = O.option("test", "test, all, or ID,ID,...")
+    input_azimuths: tuple = O.option((40.0, 160.0, 280.0), "azimuths of the input views per object", parse=O.angles)
+    json: str | None = O.option(None, "write the results here")
+
+
+@dataclass
+class MeshingJob:
+    """``pc4novis mesh``: a point cloud (PLY) meshed and written as PLY / OBJ / GLB, with viewer.html beside it."""
+
+    EXAMPLES: ClassVar[str] = 'pc4novis mesh out/chair/cloud.ply -o out/chair/mesh.glb --method poisson'
+
+    cloud: str = O.option(help="point cloud (PLY, with normals for the Poisson methods)", positional=True)
+    output: str = O.option(help="mesh file: .ply, .obj or .glb", short="-o")
+    method: str = O.option("poisson", "", choices=O.registry("pc4novis.recon.mesh:MESH_METHODS"))
