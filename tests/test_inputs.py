@@ -172,3 +172,21 @@ def test_bad_boxes_are_usage_errors(text):
     with pytest.raises(argparse.ArgumentTypeError):
         box(text)
     assert box("1,2,30.4,40") == (1, 2, 30, 40)
+
+
+def test_clean_mask_on_the_object_box_equals_the_whole_image():
+    """The fast path (a small object in a big photo: cleaned on its box) against the plain whole-image one."""
+    from pc4novis.nvs.photo.colour import _clean, clean_mask
+
+    rng = np.random.default_rng(1)
+    for _ in range(60):
+        H, W = rng.integers(60, 200, 2)
+        fg = np.zeros((H, W), bool)
+        cy, cx = rng.integers(0, H), rng.integers(0, W)
+        for _ in range(rng.integers(1, 6)):
+            y, x = cy + rng.integers(-15, 15), cx + rng.integers(-15, 15)
+            h, w = rng.integers(1, 20, 2)
+            fg[max(0, y):y + h, max(0, x):x + w] = True
+        fg &= ~(rng.random((H, W)) < 0.08)  # pinholes to fill, specks to drop
+        for hf in (0.002, 0.0, 0.01):
+            assert np.array_equal(clean_mask(fg, hf), _clean(fg, max(1, int(hf * H * W)) if hf > 0 else 0, 0.05))

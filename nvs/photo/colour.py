@@ -102,6 +102,20 @@ def _kmeans(x: np.ndarray, k: int = 6, iters: int = 10, seed: int = 0) -> np.nda
 def clean_mask(fg: np.ndarray, hole_fraction: float = 0.002, keep_fraction: float = 0.05) -> np.ndarray:
     """Components smaller than ``keep_fraction`` of the largest dropped, holes smaller than
     ``hole_fraction`` of the image filled (the gaps of a chair's back stay open; 0: none)."""
+    H, W = fg.shape
+    ys, xs = np.nonzero(fg.any(1))[0], np.nonzero(fg.any(0))[0]
+    if len(ys) and (ys[-1] - ys[0] + 3) * (xs[-1] - xs[0] + 3) < 0.5 * H * W:
+        # a small object in a big photo: the same answer from its box (+1 px, so the outside stays connected)
+        y0, y1, x0, x1 = max(0, ys[0] - 1), min(H, ys[-1] + 2), max(0, xs[0] - 1), min(W, xs[-1] + 2)
+        out = np.zeros((H, W), bool)
+        n_holes = max(1, int(hole_fraction * H * W))
+        out[y0:y1, x0:x1] = _clean(fg[y0:y1, x0:x1], n_holes if hole_fraction > 0 else 0, keep_fraction)
+        return out
+    return _clean(fg, max(1, int(hole_fraction * H * W)) if hole_fraction > 0 else 0, keep_fraction)
+
+
+def _clean(fg: np.ndarray, n_holes: int, keep_fraction: float) -> np.ndarray:
+    """``clean_mask`` with the hole size limit in pixels (0: no holes filled)."""
     from scipy import ndimage
     from skimage import measure, morphology
 
@@ -112,10 +126,10 @@ def clean_mask(fg: np.ndarray, hole_fraction: float = 0.002, keep_fraction: floa
     sizes = np.bincount(lbl.ravel())
     sizes[0] = 0
     fg = np.isin(lbl, np.nonzero(sizes >= keep_fraction * sizes.max())[0])
-    if hole_fraction <= 0:
+    if n_holes <= 0:
         return fg
     holes = ndimage.binary_fill_holes(fg) & ~fg
-    n = max(1, int(hole_fraction * H * W))
+    n = n_holes
     try:
         big = morphology.remove_small_objects(holes, max_size=n)  # scikit-image >= 0.26
     except TypeError:
