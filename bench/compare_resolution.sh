@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Issue 17, item 4: 64² vs 128² at equal training wall-clock, both from the shipped 64² default.
+# Issue 17, item 4: 64² vs 128² at equal training wall-clock, both from the 64² default of 2026-12-15
+# (runs/all64-rgbd/model.safetensors, configs/all64-rgbd.yaml).
 # The steps of the two configs are in the ratio of bench/bench_train.py's seconds per step (64² 237 ms,
 # 128² 809 ms on this 2-core machine: 4000 vs 1175 steps). Then the held-out reconstruction F-score and depth
 # of both. Needs data/r64-all and data/r128-all (see the configs' headers) and data/sh3d-all.
