@@ -1,0 +1,113 @@
+"""``fuse`` without poses on held-out renders (issue 17's bar: registers >= 4 of 5 objects' 4-view sets).
+
+    python bench/bench_fuse.py data/r64-all [--objects ID,ID,...] [--azimuths 0,90,180,270] [--weights W] [--json OUT]
+
+For each object (default: the 2 test cars and the first 3 test chairs, sorted), its views at the given
+azimuths and elevation 10 go through ``recon.multiview.fuse_images`` with no poses, as ``pc4novis fuse`` runs
+them. A set counts as registered when every view is accepted (fitness >= 0.3, the CLI's default) and each
+estimated camera is within 20 degrees of the true one relative to the first view (the first view's own azimuth
+is estimated by the symmetry prior, so poses are compared up to that rotation about the vertical axis).
+Also the same sets fused with their true poses: F@2 % against the mesh, beside the single-image 360° cloud of
+the first view.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def _angle_between(Ra, Rb) -> float:
+    import numpy as np
+
+    c = (np.trace(Ra.T @ Rb) - 1) / 2
+    return math.degrees(math.acos(max(-1.0, min(1.0, c))))
+
+
+def bench_object(model, folder, azimuths, elevation, mesh_dir=None) -> dict:
+    import numpy as np
+    import torch
+
+    from pc4novis.nvs.data.dataset import load_view
+    from pc4novis.nvs.errors import UserError
+    from pc4novis.recon.evaluate import _view_index, ground_truth_points
+    from pc4novis.recon.jobs import ReconOptions
+    from pc4novis.recon.metrics import chamfer_fscore
+    from pc4novis.recon.multiview import fuse_images
+    from pc4novis.recon.reconstruct import reconstruct
+
+    idx = [_view_index(folder, a, elevation) for a in azimuths]
+    views = [load_view(folder, i) for i in idx]
+    rgbs, masks = torch.stack([v[0] for v in views]), torch.stack([v[1] for v in views])
+    true = torch.from_numpy(folder.poses[idx]).float()
+    opts = ReconOptions(elevation=float(folder.elevations[idx[0]]))
+    out = {"object": folder.object_id, "views": [float(folder.azimuths[i]) for i in idx]}
+    try:
+        _, info = fuse_images(model, rgbs, masks, None, opts, 0.3)
+        est = np.asarray(info["poses"])
+        # relative rotations to the first view, estimated vs true
+        T = true.numpy()
+        errs = [_angle_between(est[k][:3, :3] @ est[0][:3, :3].T, T[k][:3, :3] @ T[0][:3, :3].T)
+                for k in range(1, len(idx))]
+        out.update(accepted=True, fitness=[v["fitness"] for v in info["views"]], pose_error_deg=[round(e, 1) for e in errs],
+                   registered=all(e < 20 for e in errs))
+    except UserError as exc:
+        out.update(accepted=False, registered=False, error=str(exc))
+    gt = ground_truth_points(folder, mesh_dir)
+    known, _ = fuse_images(model, rgbs, masks, true, ReconOptions(**{**opts.__dict__, "azimuth": float(folder.azimuths[idx[0]])}))
+    single = reconstruct(model, rgbs[0], masks[0], ReconOptions(**{**opts.__dict__, "azimuth": float(folder.azimuths[idx[0]])}))
+    out["fscore@2%_known_poses"] = round(chamfer_fscore(np.asarray(known.points), gt)["fscore@2%"], 4)
+    out["fscore@2%_single_360"] = round(chamfer_fscore(np.asarray(single.cloud.points), gt)["fscore@2%"], 4)
+    return out
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("root")
+    ap.add_argument("--objects", default=None)
+    ap.add_argument("--azimuths", default="0,90,180,270")
+    ap.add_argument("--elevation", type=float, default=10.0)
+    ap.add_argument("--weights", default=None)
+    ap.add_argument("--meshes", default=None)
+    ap.add_argument("--json", default=None)
+    a = ap.parse_args()
+    import torch
+
+    from pc4novis.nvs.data.dataset import load_split
+    from pc4novis.nvs.data.layout import RenderFolder
+    from pc4novis.nvs.weights import default_weights, load_model
+
+    torch.set_num_threads(2)
+    model = load_model(default_weights(a.weights))[0]
+    if a.objects:
+        ids = a.objects.split(",")
+    else:
+        test = sorted(load_split(a.root)["test"])
+        cls = {o: RenderFolder(os.path.join(a.root, o)).cameras.get("catalog", {}).get("class") for o in test}
+        ids = ([o for o in test if cls[o] == "cars"][:2] + [o for o in test if cls[o] == "chairs"])[:5]
+    azimuths = [float(x) for x in a.azimuths.split(",")]
+    rows = []
+    for oid in ids:
+        r = bench_object(model, RenderFolder(os.path.join(a.root, oid)), azimuths, a.elevation, a.meshes)
+        rows.append(r)
+        print(f"{oid:40s} registered {str(r['registered']):5s} pose errors {r.get('pose_error_deg', '-')} "
+              f"F@2% known poses {r['fscore@2%_known_poses']:.3f} | single image 360 {r['fscore@2%_single_360']:.3f}",
+              flush=True)
+    n = sum(r["registered"] for r in rows)
+    better = sum(r["fscore@2%_known_poses"] > r["fscore@2%_single_360"] for r in rows)
+    print(f"registered {n} of {len(rows)}; with known poses F@2 % beats the single image on {better} of {len(rows)} "
+          f"(means {sum(r['fscore@2%_known_poses'] for r in rows) / len(rows):.3f} vs "
+          f"{sum(r['fscore@2%_single_360'] for r in rows) / len(rows):.3f})")
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump({"root": a.root, "azimuths": azimuths, "rows": rows, "registered": n}, f, indent=1)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
