@@ -225,6 +225,9 @@ def write_fusion(load_model, job: FuseJob, opts: ReconOptions, image: ImageOptio
     if len(job.images) < 2:
         raise UserError("fuse needs at least two images (use reconstruct for one)")
     poses = read_poses(job.poses, job.images) if job.poses else None
+    if poses is None and log:  # registration can pass its fitness check with a wrong camera (bench/bench_fuse.py)
+        log("note: the photos' cameras are estimated by registering their clouds; check preview.png, and give "
+            "--poses when you know them (on held-out 4-view renders the estimate is often off by 90-180 degrees)")
     with output_lock(job.output):  # a second run into OUT refuses now, not after the work
         return _fuse_files(load_model(), job, poses, opts, image, log)
 

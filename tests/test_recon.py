@@ -249,6 +249,8 @@ def test_fuse_with_poses_and_refused_registration(tiny_weights, input_png, tmp_p
     rgbs, masks = torch.stack([inp.rgb, inp.rgb]), torch.stack([inp.mask, inp.mask])
     with pytest.raises(UserError, match="could not register"):
         fuse_images(model, rgbs, masks, None, ReconOptions(views=4), min_fitness=1.01)
+    r = _cli("fuse", input_png, input_png, "-o", str(tmp_path / "g"), "--weights", tiny_weights)
+    assert "give --poses when you know them" in r.stderr  # estimated cameras are said to be estimated
 
 
 def test_symmetry_plane_from_ground_truth_depth(chair_mesh):
