@@ -94,9 +94,11 @@ def run_reconstruct(a) -> int | None:
     from pc4novis.recon.pipeline import format_rows, list_images, reconstruct_files
 
     rank, world, _ = distributed_env()
-    rows = reconstruct_files(lambda: load(a), opts(a, "pc4novis.recon.jobs:ReconstructJob"), opts(a, RECON),
-                             opts(a, IMAGE), opts(a, WRITE), weights_path(a), not a.quiet, log(a), (rank, world))
-    if len(list_images(a.images)) > 1:
+    images = list_images(a.images)  # folders expanded once
+    job = opts(a, "pc4novis.recon.jobs:ReconstructJob", images=images)
+    rows = reconstruct_files(lambda: load(a), job, opts(a, RECON), opts(a, IMAGE), opts(a, WRITE), weights_path(a),
+                             not a.quiet, log(a), (rank, world))
+    if len(images) > 1:
         print(format_rows(rows, a.output, rank, world))
         return 0 if all(r["status"] == "ok" for r in rows) else 1
     if a.open:

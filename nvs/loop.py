@@ -87,10 +87,10 @@ class Loop:
                 if self.step % self.log_every == 0 or last:
                     log.write(self.step, time.perf_counter() - t0, stats)
                     bar.set_postfix({k: f"{stats[k]:.3f}" for k in self.postfix if k in stats})
-                over = self.max_seconds is not None and time.perf_counter() - t0 > self.max_seconds
-                if (self.step % self.checkpoint_every == 0 and not last) or (last and self.save_final) or over:
+                over = not last and self.max_seconds is not None and time.perf_counter() - t0 > self.max_seconds
+                if (self.save_final if last else self.step % self.checkpoint_every == 0 or over):
                     self.save(time.perf_counter() - t0)
-                if over and not last:
+                if over:
                     break
         finally:
             bar.close()

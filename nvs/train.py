@@ -148,9 +148,12 @@ class Trainer:
         self.out = cfg.train.out_dir
         os.makedirs(self.out, exist_ok=True)
         self.ckpt_path = os.path.join(self.out, CHECKPOINT)
+        self.loop = self._make_loop()
         legacy = os.path.join(self.out, LEGACY_CHECKPOINT)
         if os.path.isfile(self.ckpt_path):
-            self._load_checkpoint()
+            self.step = self.loop.resume()
+            if self.main:
+                self.log(f"resumed from {self.ckpt_path} at step {self.step}")
         elif os.path.isfile(legacy):
             raise UserError(f"{legacy} is an older, pickled checkpoint that this version does not read; "
                             "delete it to start over, or finish that run with the version that wrote it")
@@ -167,14 +170,6 @@ class Trainer:
     # -- checkpoints -------------------------------------------------------
     def _resume_parts(self) -> tuple[dict, dict]:
         return {"G": self.G, "D": self.D}, {"opt_g": self.opt_g, "opt_d": self.opt_d}
-
-    def save_checkpoint(self) -> None:
-        self._loop(progress=False).save(0.0)
-
-    def _load_checkpoint(self) -> None:
-        self.step = self._loop(progress=False).resume()
-        if self.main:
-            self.log(f"resumed from {self.ckpt_path} at step {self.step}")
 
     def _init_from(self, path: str) -> None:
         from .weights import load_model
@@ -261,14 +256,14 @@ class Trainer:
         sampler = StepBatches(len(self.data), cfg.batch_size, cfg.steps, self.step, cfg.seed, self.rank, self.world)
         batches = iter(DataLoader(self.data, batch_sampler=sampler, collate_fn=_collate,
                                   num_workers=self.cfg.data.num_workers))
-        loop = self._loop(progress)
+        self.loop.progress = progress
 
         def step_fn(step: int) -> dict:
             self.step = step
             return self.train_step(next(batches))
 
         start_step = self.step
-        res = loop.run(step_fn)
+        res = self.loop.run(step_fn)
         if self.main:
             self.export(res["seconds"], start_step)
         if self.world > 1:
@@ -278,15 +273,15 @@ class Trainer:
             dist.barrier()
         return {"steps": self.step, "seconds": res["seconds"], "last": res["last"], "finished": res["finished"]}
 
-    def _loop(self, progress: bool = True):
+    def _make_loop(self):
+        """The run's ``nvs.loop.Loop``: its checkpoint, log files and limits from the train config."""
         from .loop import Loop
 
         cfg = self.cfg.train
         return Loop(cfg.steps, self.ckpt_path, *self._resume_parts(), checkpoint_every=cfg.checkpoint_every,
                     save_final=True, log_every=cfg.log_every, csv=os.path.join(self.out, "log.csv"),
                     tensorboard=os.path.join(self.out, "tb"), postfix=("l1", "photometric"), desc="train",
-                    progress=progress, max_seconds=cfg.max_minutes * 60 or None, main=self.main,
-                    meta={"config": to_dict(self.cfg)}, step=self.step)
+                    max_seconds=cfg.max_minutes * 60 or None, main=self.main, meta={"config": to_dict(self.cfg)})
 
     def export(self, wall: float, start_step: int) -> None:
         info_path = os.path.join(self.out, "train_info.json")

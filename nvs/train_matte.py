@@ -156,6 +156,7 @@ def train_matte_job(o: MatteTrainOptions, progress: bool = True, log=None) -> di
     from pc4novis.nvs.data.cutouts import render_cutouts
     from pc4novis.nvs.data.dataset import load_split
 
+    log = log or (lambda message: None)
     if o.channels and o.init:
         raise UserError("--channels is for a net trained from scratch; with --init its channels are used")
     out = o.output if o.output.endswith(".safetensors") else o.output + ".safetensors"
@@ -166,10 +167,9 @@ def train_matte_job(o: MatteTrainOptions, progress: bool = True, log=None) -> di
         exclude = set().union(*(set(load_split(root)["test"]) for root in o.exclude_test or []))
         info = render_cutouts(o.mesh_dir, cut, size=o.size, views=o.views, exclude=exclude, limit=o.limit,
                               seed=o.render_seed, progress=progress)
-        for w in info["skipped"] if log else []:
+        for w in info["skipped"]:
             log(f"warning: skipped {w}")
-        if log:
-            log(f"rendered {info['cutouts']} cut-outs of {info['objects']} objects ({len(exclude)} excluded) -> {cut}")
+        log(f"rendered {info['cutouts']} cut-outs of {info['objects']} objects ({len(exclude)} excluded) -> {cut}")
     if o.render_only:
         return None
     card = train_matte(cut, out, steps=o.steps, batch=o.batch_size, size=o.train_size, threads=o.threads or 0,

@@ -13,6 +13,7 @@ import open3d as o3d
 import torch
 import torch.nn.functional as F
 
+from pc4novis.nvs.errors import UserError
 from pc4novis.nvs.geometry import invert_pose, transform_points, unproject
 
 o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)  # Open3D's C++ warnings are noise here
@@ -254,7 +255,5 @@ FUSION_METHODS: dict[str, Callable[[FusionInput, float], o3d.geometry.PointCloud
 def run_fusion(method: str, f: FusionInput, voxel: float) -> o3d.geometry.PointCloud:
     """The registered fusion ``method`` on ``f``."""
     if method not in FUSION_METHODS:
-        from pc4novis.nvs.errors import UserError
-
         raise UserError(f"unknown fusion {method!r}; choose one of {', '.join(FUSION_METHODS)}")
     return FUSION_METHODS[method](f, voxel)

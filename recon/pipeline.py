@@ -172,6 +172,7 @@ def reconstruct_files(load_model, job: ReconstructJob, opts: ReconOptions, image
     from .outputs import output_lock
 
     images = list_images(job.images)
+    log = log or (lambda message: None)
     with contextlib.ExitStack() as stack:
         if shard[1] == 1:  # torchrun's ranks share OUT; each locks its sub-folders
             stack.enter_context(output_lock(job.output))  # a second run into OUT refuses now, not after the work
@@ -197,10 +198,10 @@ def _reconstruct_each(model, images, job, opts, image, write, weights, progress,
             s = write_reconstruction(model, img, out, opts, mesh=write.mesh, fmt=write.format, weights=weights,
                                      mask=image.mask, fill=None if image.keep_framing else image.fill, gif=write.gif,
                                      matte=image.matte, box=image.box)
-            for note in s.get("notes", []) if log else []:
+            for note in s.get("notes", []):
                 log(f"note: {note}")
             e = s.get("symmetry_estimate")
-            if log and e and e["source"] != "none":
+            if e and e["source"] != "none":
                 log(f"note: {os.path.basename(img)}: symmetry plane estimated at input azimuth {e['azimuth']:.0f} "
                     f"(from the {'image prior' if e['source'] == 'prior' else 'predicted cloud'}); "
                     "--input-azimuth sets it")
@@ -209,8 +210,7 @@ def _reconstruct_each(model, images, job, opts, image, write, weights, progress,
         except UserError as exc:
             if not several:
                 raise
-            if log:
-                log(f"error: {exc}")
+            log(f"error: {exc}")
             rows.append({"image": img, "out": out, "points": 0, "seconds": 0.0, "faces": "-", "status": "failed"})
     return rows
 
@@ -225,7 +225,8 @@ def write_fusion(load_model, job: FuseJob, opts: ReconOptions, image: ImageOptio
     if len(job.images) < 2:
         raise UserError("fuse needs at least two images (use reconstruct for one)")
     poses = read_poses(job.poses, job.images) if job.poses else None
-    if poses is None and log:  # registration can pass its fitness check with a wrong camera (bench/bench_fuse.py)
+    log = log or (lambda message: None)
+    if poses is None:  # registration can pass its fitness check with a wrong camera (bench/bench_fuse.py)
         log("note: the photos' cameras are estimated by registering their clouds; check preview.png, and give "
             "--poses when you know them (on held-out 4-view renders the estimate is often off by 90-180 degrees)")
     with output_lock(job.output):  # a second run into OUT refuses now, not after the work
@@ -237,8 +238,7 @@ def _fuse_files(model, job: FuseJob, poses, opts: ReconOptions, image: ImageOpti
 
     inps = [load_image(p, model.cfg.image_size, matte=image.matte) for p in job.images]
     for note in (n for i in inps for n in i.notes):
-        if log:
-            log(f"note: {note}")
+        log(f"note: {note}")
     cloud, info = fuse_images(model, torch.stack([i.rgb for i in inps]), torch.stack([i.mask for i in inps]),
                               poses, opts, job.min_fitness, [os.path.basename(p) for p in job.images])
     if len(cloud.points) < 10:

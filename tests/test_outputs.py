@@ -166,16 +166,27 @@ def test_bad_numbers_are_usage_errors_within_a_second(args, input_png, tmp_path)
     t = time.perf_counter()
     r = cli("reconstruct", input_png, "-o", str(tmp_path / "o"), *args)
     assert r.returncode == 2 and "usage:" in r.stderr and args[0] in r.stderr and "Traceback" not in r.stderr
-    assert time.perf_counter() - t < 1.0 + _startup("reconstruct")
+    elapsed = time.perf_counter() - t
+    assert elapsed < 1.0 + _startup("reconstruct", elapsed)
 
 
-def _startup(command: str) -> float:
-    """This machine's cost, now, of starting the CLI with ``command`` (its `--help`: Python, torch, Open3D and the
-    command's modules imported), so 'within a second' means of our own work. Measured next to each check, with a
-    quarter of slack, so that a busy machine slows both alike."""
-    t = time.perf_counter()
-    cli(command, "--help")
-    return 1.25 * (time.perf_counter() - t)
+_STARTUP: dict = {}
+
+
+def _startup(command: str, elapsed: float) -> float:
+    """This machine's cost of starting the CLI with ``command`` (its `--help`: Python, the command's modules
+    imported), so 'within a second' means of our own work. Measured once per command, and again next to a
+    check that looks over the limit (a busy machine slows both alike), with a quarter of slack."""
+    def measure() -> float:
+        t = time.perf_counter()
+        cli(command, "--help")
+        return 1.25 * (time.perf_counter() - t)
+
+    if command not in _STARTUP:
+        _STARTUP[command] = measure()
+    if elapsed >= 1.0 + _STARTUP[command]:
+        _STARTUP[command] = measure()
+    return _STARTUP[command]
 
 
 @pytest.mark.parametrize("cmd", [("reconstruct", "IMG", "-o", "/proc/pc4novis/out"),
@@ -191,7 +202,8 @@ def test_unwritable_output_fails_before_any_work(cmd, input_png, tmp_path):
     assert r.returncode == 1
     one_error_line(r, "not a folder" if "FILE" in cmd else "cannot write to")
     assert "tmp-" not in r.stderr  # names the user's path, not a stage folder
-    assert time.perf_counter() - t < 1.0 + _startup(cmd[0])
+    elapsed = time.perf_counter() - t
+    assert elapsed < 1.0 + _startup(cmd[0], elapsed)
 
 
 def test_cuda_asked_for_and_absent_is_one_clear_error(input_png, tmp_path):

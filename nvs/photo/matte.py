@@ -169,12 +169,17 @@ def _matte_net(path: str | None):
     return _MATTE_NETS[path]
 
 
-def matte_net_mask(rgb: np.ndarray, weights: str | None = None) -> np.ndarray:
-    """The learnt matting net's mask (H, W) bool (``nvs.models.matte``; shipped as ``weights/matte.safetensors``,
-    ``weights`` or $PC4NOVIS_MATTE for another)."""
+def _required_matte_net(weights: str | None):
     net = _matte_net(weights)
     if net is None:
         raise UserError(f"matte weights not found: {matte_weights_path(weights)} (train them with pc4novis train-matte)")
+    return net
+
+
+def matte_net_mask(rgb: np.ndarray, weights: str | None = None) -> np.ndarray:
+    """The learnt matting net's mask (H, W) bool (``nvs.models.matte``; shipped as ``weights/matte.safetensors``,
+    ``weights`` or $PC4NOVIS_MATTE for another)."""
+    net = _required_matte_net(weights)
     # no hole filling: the net leaves no pinholes, and the holes it leaves are real gaps (grilles, railings,
     # the space between legs); filling the small ones cost 0.02 of the validation share >= 0.9
     return clean_mask(predict_mask_probability(net[0], rgb, net[1].get("work_size", 160)) > 0.5, hole_fraction=0)
@@ -195,9 +200,8 @@ def resolve_matte(method: str, weights: str | None = None) -> str:
     if method not in MATTE_METHODS:
         raise UserError(f"background removal must be one of {', '.join(MATTE_METHODS)}; got {method!r}")
     if method != "auto":
-        if method == "net" and _matte_net(weights) is None:
-            raise UserError(f"matte weights not found: {matte_weights_path(weights)} "
-                            "(train them with pc4novis train-matte)")
+        if method == "net":
+            _required_matte_net(weights)
         return method
     return "net" if _matte_net(weights) is not None else "colour"
 
@@ -269,7 +273,8 @@ def doubtful_mask(mask: np.ndarray) -> str | None:
         return f"covers {100 * share:.0f} % of the image"
     if borders_touched(mask) >= 2:
         return f"reaches {borders_touched(mask)} image borders and may include background"
-    lab, n = ndimage.label(mask)
+    ys, xs = np.nonzero(mask.any(1))[0], np.nonzero(mask.any(0))[0]
+    lab, n = ndimage.label(mask[ys[0]:ys[-1] + 1, xs[0]:xs[-1] + 1])  # on its box: a 12 MP photo stays cheap
     if n > 1:
         largest = np.bincount(lab.ravel())[1:].max()
         if largest < 0.8 * mask.sum():
