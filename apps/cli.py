@@ -115,7 +115,7 @@ def run_synthesize(a) -> int | None:
     from pc4novis.recon.pipeline import write_novel_view
     im = opts(a, IMAGE)
     r = write_novel_view(load(a), a.image, a.output, a.target_azimuth, a.target_elevation, opts(a, RECON),
-                         coarse=a.coarse, mask=im.mask, matte=im.matte)
+                         coarse=a.coarse, mask=im.mask, matte=im.matte, refine=im.refine)
     for note in r["notes"]:
         log(a)(f"note: {note}")
     print(f"wrote {a.output}" + (f" and {a.coarse}" if a.coarse else ""))

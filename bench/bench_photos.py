@@ -123,6 +123,7 @@ def main() -> None:
     p.add_argument("--objects", default="test", choices=("test", "val"),
                    help="test: the held-out chairs and cars (the reported figures); val: the other test objects of "
                         "data/r64-all (also unseen by the matting net; for choosing settings without the test set)")
+    p.add_argument("--refine", default="none", help="mask refinement (nvs.photo.refine.REFINE_METHODS)")
     p.add_argument("--mask-only", action="store_true", help="only the masks (no reconstruction, no symmetry plane)")
     p.add_argument("--kinds", default=",".join(KINDS),
                    help=f"background kinds, cycled over the images (default {','.join(KINDS)}; also: photo)")
@@ -181,10 +182,10 @@ def main() -> None:
                 kind = kinds[len(rows) % len(kinds)]
                 img, true_mask = paste(rgba, background(kind, rng), rng)
                 tm = time.perf_counter()
-                m = remove_background(img)  # what load_image does: the net when its weights exist
+                m = remove_background(img, refine=a.refine)  # what load_image does: the net when its weights exist
                 t_mask = time.perf_counter() - tm
                 iou = float((m & true_mask).sum() / max((m | true_mask).sum(), 1))
-                mc = remove_background(img, "colour")
+                mc = remove_background(img, "colour", refine=a.refine)
                 iou_colour = float((mc & true_mask).sum() / max((mc | true_mask).sum(), 1))
                 res = {"object": oid, "class": cls, "azimuth": az, "background": kind, "mask_iou": iou,
                        "mask_iou_colour": iou_colour, "mask_seconds": t_mask}

@@ -60,7 +60,8 @@ def output_names(images: list[str]) -> list[str]:
 
 def write_reconstruction(model, image: str, out_dir: str, opts: ReconOptions, *, mesh: str | None = None,
                          fmt: str = "ply", weights: str = "", mask: str | None = None, fill: float | None = 0.73,
-                         gif: bool = False, matte: str = "auto", box: tuple | None = None, on_stage=None) -> dict:
+                         gif: bool = False, matte: str = "auto", box: tuple | None = None, refine: str = "none",
+                         on_stage=None) -> dict:
     """Run ``reconstruct`` on one image file and write OUT_DIR/{cloud.ply, views.png, coarse.png, mask.png,
     preview.png, viewer.html, recon.json[, mesh.FMT][, turntable.gif]}. Returns the summary (timings, points, mesh report).
 
@@ -68,7 +69,7 @@ def write_reconstruction(model, image: str, out_dir: str, opts: ReconOptions, *,
     t0 = time.perf_counter()
     if on_stage:
         on_stage("reading the image and its mask", 0.0)
-    inp = load_image(image, model.cfg.image_size, mask, fill=fill, matte=matte, box=box)
+    inp = load_image(image, model.cfg.image_size, mask, fill=fill, matte=matte, box=box, refine=refine)
     return write_input_reconstruction(model, inp, out_dir, opts, mesh=mesh, fmt=fmt, weights=weights, gif=gif,
                                       on_stage=on_stage, t0=t0)
 
@@ -127,7 +128,8 @@ def write_input_reconstruction(model, inp: InputImage, out_dir: str, opts: Recon
 
 
 def write_novel_view(model, image: str, out: str, azimuth: float, elevation: float | None, opts: ReconOptions,
-                     *, coarse: str | None = None, mask: str | None = None, matte: str = "auto") -> dict:
+                     *, coarse: str | None = None, mask: str | None = None, matte: str = "auto",
+                     refine: str = "none") -> dict:
     """One novel view: the camera turned by ``azimuth`` degrees about the vertical axis from the input's,
     at ``elevation`` (default the input's). Writes OUT (and the coarse view if asked)."""
     from pc4novis.nvs.geometry import Camera
@@ -135,7 +137,7 @@ def write_novel_view(model, image: str, out: str, azimuth: float, elevation: flo
     el = opts.elevation if elevation is None else elevation
     if not -89 <= el <= 89:
         raise UserError(f"--elevation must be in -89..89, got {el}")
-    inp = load_image(image, model.cfg.image_size, mask, matte=matte)
+    inp = load_image(image, model.cfg.image_size, mask, matte=matte, refine=refine)
     if opts.azimuth is None:
         from dataclasses import replace
 
@@ -197,7 +199,7 @@ def _reconstruct_each(model, images, job, opts, image, write, weights, progress,
         try:
             s = write_reconstruction(model, img, out, opts, mesh=write.mesh, fmt=write.format, weights=weights,
                                      mask=image.mask, fill=None if image.keep_framing else image.fill, gif=write.gif,
-                                     matte=image.matte, box=image.box)
+                                     matte=image.matte, box=image.box, refine=image.refine)
             for note in s.get("notes", []):
                 log(f"note: {note}")
             e = s.get("symmetry_estimate")
@@ -236,7 +238,7 @@ def write_fusion(load_model, job: FuseJob, opts: ReconOptions, image: ImageOptio
 def _fuse_files(model, job: FuseJob, poses, opts: ReconOptions, image: ImageOptions, log) -> dict:
     from .multiview import fuse_images
 
-    inps = [load_image(p, model.cfg.image_size, matte=image.matte) for p in job.images]
+    inps = [load_image(p, model.cfg.image_size, matte=image.matte, refine=image.refine) for p in job.images]
     for note in (n for i in inps for n in i.notes):
         log(f"note: {note}")
     cloud, info = fuse_images(model, torch.stack([i.rgb for i in inps]), torch.stack([i.mask for i in inps]),

@@ -133,7 +133,7 @@ def test_a_mask_reaching_the_borders_is_flagged(tmp_path, monkeypatch):
     assert not any("image borders" in n for n in load_image(p, 32, matte="colour").notes)
     band = np.zeros((120, 160), bool)
     band[40:80, :] = True  # an automatic mask across the whole image: the note says so
-    monkeypatch.setattr(images, "remove_background", lambda rgb, method="auto", weights=None: band)
+    monkeypatch.setattr(images, "remove_background", lambda rgb, method="auto", weights=None, refine="none": band)
     inp = load_image(p, 32, matte="colour")
     assert inp.mask_source == "auto-colour" and any("image borders" in n for n in inp.notes)
 

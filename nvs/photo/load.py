@@ -16,6 +16,7 @@ import torch
 from pc4novis.nvs.errors import UserError
 from pc4novis.nvs.photo.frame import FILL, frame_object
 from pc4novis.nvs.photo.matte import doubtful_mask, foreground, matte_weights_path
+from pc4novis.nvs.photo.refine import DEFAULT_REFINE
 from pc4novis.nvs.photo.read import read_rgba
 
 
@@ -35,7 +36,8 @@ class InputImage:
 
 
 def load_image(path: str, size: int, mask_path: str | None = None, fill: float | None = FILL,
-               matte: str = "auto", box: tuple[int, int, int, int] | None = None) -> InputImage:
+               matte: str = "auto", box: tuple[int, int, int, int] | None = None,
+               refine: str = DEFAULT_REFINE) -> InputImage:
     """Read ``path``, find the object, frame it like the training renders, resize to ``size``.
 
     ``fill=None`` keeps the photo's own framing (padded to a square) -- for
@@ -45,7 +47,7 @@ def load_image(path: str, size: int, mask_path: str | None = None, fill: float |
     notes: list = []
     rgba = read_rgba(path, notes)
     H, W = rgba.shape[:2]
-    mask, source = foreground(rgba, mask_path, matte, box)
+    mask, source = foreground(rgba, mask_path, matte, box, refine)
     if source == "auto-colour" and matte == "auto":
         notes.append(f"the matting net's weights are missing ({matte_weights_path()}): the mask comes from the "
                      "image border's colours only (less reliable); reinstall pc4novis or set $PC4NOVIS_MATTE")
@@ -72,14 +74,14 @@ def load_image(path: str, size: int, mask_path: str | None = None, fill: float |
 
 
 def load_sequence(paths: list[str], size: int, masks: list[str | None] | None = None,
-                  fill: float = FILL, matte: str = "auto") -> list[InputImage]:
+                  fill: float = FILL, matte: str = "auto", refine: str = DEFAULT_REFINE) -> list[InputImage]:
     """Images of one object taken with one camera (a turntable): one frame for all, from the union of
     their object boxes, so the object keeps its scale from image to image."""
     masks = masks or [None] * len(paths)
     data = []
     for p, mp in zip(paths, masks):
         rgba = read_rgba(p)
-        m, src = foreground(rgba, mp, matte)
+        m, src = foreground(rgba, mp, matte, refine=refine)
         if m.sum() < 16:
             raise UserError(f"no foreground object found in {p}")
         data.append((rgba, m, src))

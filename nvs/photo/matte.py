@@ -24,6 +24,7 @@ from pc4novis.nvs.photo.colour import (
     remove_background_colour,
 )
 from pc4novis.nvs.photo.read import read_rgba
+from pc4novis.nvs.photo.refine import DEFAULT_REFINE, refine_mask
 
 
 # ---------------------------------------------------------------------------------------------- inference
@@ -206,22 +207,24 @@ def resolve_matte(method: str, weights: str | None = None) -> str:
     return "net" if _matte_net(weights) is not None else "colour"
 
 
-def remove_background(rgb: np.ndarray, method: str = "auto", weights: str | None = None) -> np.ndarray:
+def remove_background(rgb: np.ndarray, method: str = "auto", weights: str | None = None,
+                      refine: str = DEFAULT_REFINE) -> np.ndarray:
     """Foreground mask (H, W) bool of an object photographed on a background, by a ``MATTE_METHODS`` method.
 
     "net": ``matte_net_mask``; "colour": ``colour_mask``; "auto": the net when its weights exist, else colour.
-    Both are cleaned up by ``clean_mask`` (the colour mask's small holes filled too).
+    Both are cleaned up by ``clean_mask`` (the colour mask's small holes filled too); then ``refine``
+    (``nvs.photo.refine.REFINE_METHODS``: none, or grabcut on the photo's colours).
     """
     used = resolve_matte(method, weights)
     if float(np.ptp(rgb)) < 2.0 / 255:  # one flat colour: there is no object to find
         return np.zeros(rgb.shape[:2], bool)
-    return MATTE_METHODS[used](rgb, weights)
+    return refine_mask(rgb, MATTE_METHODS[used](rgb, weights), refine)
 
 
 def foreground(rgba: np.ndarray, mask_path: str | None = None, matte: str = "auto",
-               box: tuple[int, int, int, int] | None = None) -> tuple[np.ndarray, str]:
+               box: tuple[int, int, int, int] | None = None, refine: str = DEFAULT_REFINE) -> tuple[np.ndarray, str]:
     """(mask (H, W) bool, source): the file's alpha ("alpha"), the given mask file ("file"), or automatic
-    background removal by ``matte`` (``remove_background``; source "auto-net" or "auto-colour").
+    background removal by ``matte`` and ``refine`` (``remove_background``; source "auto-net" or "auto-colour").
 
     ``box`` (x0, y0, x1, y1), photo pixels: the object is inside it. Automatic removal then runs on the box
     (with a margin of a tenth of its size, so the method sees background around the object) and nothing
@@ -241,12 +244,12 @@ def foreground(rgba: np.ndarray, mask_path: str | None = None, matte: str = "aut
         return _in_box(a >= 0.5, box), "alpha"
     used = resolve_matte(matte)
     if box is None:
-        return remove_background(rgba[..., :3], used), f"auto-{used}"
+        return remove_background(rgba[..., :3], used, refine=refine), f"auto-{used}"
     x0, y0, x1, y1 = box
     mx, my = max(2, (x1 - x0) // 10), max(2, (y1 - y0) // 10)
     cx0, cy0, cx1, cy1 = max(0, x0 - mx), max(0, y0 - my), min(W, x1 + mx), min(H, y1 + my)
     out = np.zeros((H, W), bool)
-    out[cy0:cy1, cx0:cx1] = remove_background(rgba[cy0:cy1, cx0:cx1, :3], used)
+    out[cy0:cy1, cx0:cx1] = remove_background(rgba[cy0:cy1, cx0:cx1, :3], used, refine=refine)
     return _in_box(out, box), f"auto-{used}+box"
 
 

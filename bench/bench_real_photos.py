@@ -1,0 +1,136 @@
+"""Background removal on real photographs: the project's own test set ``bench/real_photos`` (issue 18).
+
+    python bench/bench_real_photos.py [--methods net,colour] [--refine none,grabcut] [--json docs/results/real_photos.json]
+                                      [--box-worst 5] [--sheet docs/images/real_photo_failures.png]
+
+For every photo of ``bench/real_photos/images`` (52 photos of single objects from four sources, see its
+LICENSES) the automatic mask of each method (``nvs.photo.matte.MATTE_METHODS``) and refinement
+(``nvs.photo.refine.REFINE_METHODS``) is compared with the hand-checked mask in ``masks/``: IoU per photo,
+the mean, the share of photos with IoU >= 0.9 (the issue's bars: >= 85 %, mean >= 0.92). ``--box-worst K``
+reruns the K worst photos of the default method (net, no refinement) with a ``--box`` a user would draw: the true mask's bounding
+box grown by 4 % of its size. ``--sheet`` draws the photos under 0.9 of the default method (photo, true mask,
+automatic mask) so every failure is seen.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import time
+
+import numpy as np
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, ROOT)
+
+SET = os.path.join(ROOT, "bench", "real_photos")
+
+
+def load_set(folder: str = SET) -> list[tuple[str, np.ndarray, np.ndarray]]:
+    """[(name, rgb (H, W, 3) float32 0..1, true mask (H, W) bool)] of the test set."""
+    from PIL import Image
+
+    out = []
+    for f in sorted(os.listdir(os.path.join(folder, "images"))):
+        name = f[:-4]
+        rgb = np.asarray(Image.open(os.path.join(folder, "images", f)).convert("RGB"), np.float32) / 255.0
+        mask = np.asarray(Image.open(os.path.join(folder, "masks", f))) > 127
+        out.append((name, rgb, mask))
+    return out
+
+
+def iou(a: np.ndarray, b: np.ndarray) -> float:
+    union = np.logical_or(a, b).sum()
+    return float(np.logical_and(a, b).sum() / union) if union else 1.0
+
+
+def user_box(mask: np.ndarray, grow: float = 0.04) -> tuple[int, int, int, int]:
+    """The box a user would draw round the object: the true mask's bounding box grown by ``grow`` of its size."""
+    ys, xs = np.nonzero(mask)
+    H, W = mask.shape
+    g = int(round(grow * max(ys.max() - ys.min(), xs.max() - xs.min())))
+    return (max(0, xs.min() - g), max(0, ys.min() - g), min(W, xs.max() + 1 + g), min(H, ys.max() + 1 + g))
+
+
+def summary(ious: list[float]) -> dict:
+    a = np.asarray(ious)
+    return {"mean_iou": round(float(a.mean()), 4), "median_iou": round(float(np.median(a)), 4),
+            "share_iou_0.9": round(float((a >= 0.9).mean()), 4), "n": int(a.size)}
+
+
+def failure_sheet(rows, masks, path: str, tile: int = 120) -> None:
+    """Photo | true mask | automatic mask, one row per photo under IoU 0.9."""
+    from PIL import Image, ImageDraw
+
+    bad = [r for r in rows if r["iou"] < 0.9]
+    sheet = Image.new("RGB", (3 * tile, max(1, len(bad)) * (tile + 14)), "white")
+    draw = ImageDraw.Draw(sheet)
+    for i, r in enumerate(bad):
+        rgb, true, auto = masks[r["photo"]]
+        for k, im in enumerate((rgb, true, auto)):
+            im = Image.fromarray((im * 255).astype(np.uint8) if im.dtype != bool else (im * 255).astype(np.uint8))
+            im.thumbnail((tile - 4, tile - 4))
+            sheet.paste(im, (k * tile, i * (tile + 14)))
+        draw.text((2, i * (tile + 14) + tile), f"{r['photo']}  IoU {r['iou']:.3f}", fill="black")
+    tmp = path + ".tmp.png"
+    sheet.save(tmp)
+    os.replace(tmp, path)
+
+
+def main() -> None:
+    from pc4novis.nvs.photo.matte import MATTE_METHODS, foreground, remove_background
+    from pc4novis.nvs.photo.refine import DEFAULT_REFINE, REFINE_METHODS
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--methods", default="net,colour")
+    ap.add_argument("--refine", default=",".join(REFINE_METHODS))
+    ap.add_argument("--box-worst", type=int, default=5)
+    ap.add_argument("--json", default=None)
+    ap.add_argument("--sheet", default=None)
+    a = ap.parse_args()
+    photos = load_set()
+    methods = [m for m in a.methods.split(",") if m in MATTE_METHODS and m != "auto"]
+    refines = a.refine.split(",")
+    results: dict = {"photos": len(photos), "methods": {}}
+    default = f"{methods[0]}+{DEFAULT_REFINE if DEFAULT_REFINE in refines else refines[0]}"  # what users get
+    per_photo: dict = {}
+    shown: dict = {}
+    for m in methods:
+        for r in refines:
+            key = f"{m}+{r}"
+            rows, times = [], []
+            for name, rgb, true in photos:
+                t0 = time.perf_counter()
+                auto = remove_background(rgb, m, refine=r)
+                times.append(time.perf_counter() - t0)
+                rows.append({"photo": name, "iou": round(iou(auto, true), 4)})
+                if key == default:
+                    shown[name] = (rgb, true, auto)
+            results["methods"][key] = {**summary([x["iou"] for x in rows]),
+                                       "median_seconds": round(float(np.median(times)), 4)}
+            per_photo[key] = rows
+            print(f"{key:16s} " + "  ".join(f"{k} {v}" for k, v in results["methods"][key].items()))
+    worst = sorted(per_photo[default], key=lambda x: x["iou"])[:a.box_worst]
+    box_rows = []
+    for w in worst:
+        name, rgb, true = next(p for p in photos if p[0] == w["photo"])
+        rgba = np.concatenate([rgb, np.ones_like(rgb[..., :1])], -1)
+        mask, _ = foreground(rgba, matte=methods[0], box=user_box(true), refine=default.split("+")[1])
+        box_rows.append({"photo": name, "iou_auto": w["iou"], "iou_box": round(iou(mask, true), 4)})
+        print(f"--box on {name}: {w['iou']:.3f} -> {box_rows[-1]['iou_box']:.3f}")
+    results["default"] = default
+    results["box_on_worst"] = box_rows
+    results["per_photo"] = per_photo
+    if a.sheet:
+        failure_sheet(per_photo[default], shown, a.sheet)
+    if a.json:
+        tmp = a.json + ".tmp"
+        with open(tmp, "w") as f:
+            json.dump(results, f, indent=1)
+        os.replace(tmp, a.json)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,100 @@
+"""GrabCut mask refinement (nvs.photo.refine) and the real-photo test set it is measured on."""
+
+import os
+
+import numpy as np
+import pytest
+
+from pc4novis.nvs.photo.refine import REFINE_METHODS, grabcut_refine, refine_mask
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def _scene(seed=0):
+    """A noisy orange disc on a noisy grey-blue textured background, and its true mask."""
+    rng = np.random.default_rng(seed)
+    H, W = 160, 200
+    yy, xx = np.mgrid[:H, :W]
+    true = (yy - 80) ** 2 + (xx - 95) ** 2 < 45 ** 2
+    rgb = np.empty((H, W, 3), np.float32)
+    rgb[:] = (0.35, 0.4, 0.5)
+    rgb += 0.05 * np.sin(xx / 3.0)[..., None]
+    rgb[true] = (0.9, 0.5, 0.1)
+    rgb += rng.normal(0, 0.03, rgb.shape).astype(np.float32)
+    return np.clip(rgb, 0, 1), true
+
+
+def _iou(a, b):
+    return (a & b).sum() / (a | b).sum()
+
+
+def test_grabcut_snaps_a_blurred_mask_to_the_photo():
+    rgb, true = _scene()
+    yy, xx = np.mgrid[:160, :200]
+    # a net's edge: wavy, 3 px out here, 3 px in there, and a blob of background taken for object
+    r, th = np.hypot(yy - 80, xx - 95), np.arctan2(yy - 80, xx - 95)
+    rough = (r < 45 + 3.5 * np.sin(7 * th)) | ((yy - 80) ** 2 + (xx - 143) ** 2 < 6 ** 2)
+    before, after = _iou(rough, true), _iou(grabcut_refine(rgb, rough), true)
+    assert before < 0.9 and after > 0.97, (before, after)
+
+
+def test_grabcut_is_deterministic_and_keeps_degenerate_masks():
+    rgb, true = _scene(1)
+    rough = np.roll(true, 6, axis=1)
+    assert np.array_equal(grabcut_refine(rgb, rough), grabcut_refine(rgb, rough))
+    empty = np.zeros_like(true)
+    assert not grabcut_refine(rgb, empty).any()
+    assert grabcut_refine(rgb, ~empty).all()
+
+
+def test_grabcut_on_a_large_photo_works_at_a_bounded_size():
+    rgb, true = _scene(2)
+    big = np.repeat(np.repeat(rgb, 8, 0), 8, 1)  # 1280 x 1600
+    m = np.repeat(np.repeat(np.roll(true, 5, axis=0), 8, 0), 8, 1)
+    out = grabcut_refine(big, m, max_side=200)
+    ref = np.repeat(np.repeat(true, 8, 0), 8, 1)
+    assert out.shape == big.shape[:2] and _iou(out, ref) > 0.93
+
+
+def test_unknown_refinement_is_a_user_error():
+    from pc4novis.nvs.errors import UserError
+
+    rgb, true = _scene()
+    with pytest.raises(UserError, match="grabcut"):
+        refine_mask(rgb, true, "magic")
+    with pytest.raises(ValueError):
+        grabcut_refine(rgb, true[:10])
+    assert set(REFINE_METHODS) >= {"none", "grabcut"}
+
+
+def test_real_photo_set_is_complete_and_licensed():
+    """Every photo has a mask of its size and a LICENSES row naming an allowed licence; at least 40 photos."""
+    from PIL import Image
+
+    folder = os.path.join(ROOT, "bench", "real_photos")
+    names = sorted(f for f in os.listdir(os.path.join(folder, "images")) if f.endswith(".png"))
+    rows = {r.split("\t")[0]: r.split("\t") for r in open(os.path.join(folder, "LICENSES")).read().splitlines()
+            if r and not r.startswith("#")}
+    assert len(names) >= 40 and sorted(rows) == names
+    for n in names:
+        assert rows[n][2] in ("CC0-1.0", "Public Domain", "CC-BY-4.0"), rows[n]
+        im, m = Image.open(os.path.join(folder, "images", n)), Image.open(os.path.join(folder, "masks", n))
+        mask = np.asarray(m) > 127
+        assert im.size == m.size and 0.01 < mask.mean() < 0.95, n
+    assert os.path.isfile(os.path.join(folder, "contact_sheet.png"))
+
+
+def test_refine_option_reaches_load_image_and_the_cli_checks_it(tmp_path, capsys):
+    from PIL import Image
+
+    from pc4novis.apps.cli import main
+    from pc4novis.nvs.photo.load import load_image
+
+    rgb, true = _scene()
+    p = str(tmp_path / "disc.png")
+    Image.fromarray((rgb * 255).astype(np.uint8)).save(p)
+    plain, refined = load_image(p, 32, matte="colour"), load_image(p, 32, matte="colour", refine="grabcut")
+    assert plain.mask.sum() > 0 and refined.mask.sum() > 0
+    with pytest.raises(SystemExit) as e:
+        main(["reconstruct", p, "-o", str(tmp_path / "out"), "--refine", "magic"])
+    assert e.value.code == 2 and "grabcut" in capsys.readouterr().err
