@@ -8,7 +8,7 @@ LICENSES) the automatic mask of each method (``nvs.photo.matte.MATTE_METHODS``) 
 (``nvs.photo.refine.REFINE_METHODS``) is compared with the hand-checked mask in ``masks/``: IoU per photo,
 the mean, the share of photos with IoU >= 0.9 (the issue's bars: >= 85 %, mean >= 0.92). ``--box-worst K``
 reruns the K worst photos of the default method (net, no refinement) with a ``--box`` a user would draw: the true mask's bounding
-box grown by 4 % of its size. ``--sheet`` draws the photos under 0.9 of the default method (photo, true mask,
+box grown by 4 % of its size (``--box-all``: every photo so). ``--sheet`` draws the photos under 0.9 of the default method (photo, true mask,
 automatic mask) so every failure is seen.
 """
 
@@ -87,6 +87,7 @@ def main() -> None:
     ap.add_argument("--methods", default="net,colour")
     ap.add_argument("--refine", default=",".join(REFINE_METHODS))
     ap.add_argument("--box-worst", type=int, default=5)
+    ap.add_argument("--box-all", action="store_true", help="also every photo with a user's box")
     ap.add_argument("--json", default=None)
     ap.add_argument("--sheet", default=None)
     a = ap.parse_args()
@@ -120,6 +121,13 @@ def main() -> None:
         mask, _ = foreground(rgba, matte=methods[0], box=user_box(true), refine=default.split("+")[1])
         box_rows.append({"photo": name, "iou_auto": w["iou"], "iou_box": round(iou(mask, true), 4)})
         print(f"--box on {name}: {w['iou']:.3f} -> {box_rows[-1]['iou_box']:.3f}")
+    if a.box_all:
+        ious = []
+        for name, rgb, true in photos:
+            rgba = np.concatenate([rgb, np.ones_like(rgb[..., :1])], -1)
+            ious.append(iou(foreground(rgba, matte=methods[0], box=user_box(true))[0], true))
+        results["box_all"] = summary(ious)
+        print("--box on every photo: " + "  ".join(f"{k} {v}" for k, v in results["box_all"].items()))
     results["default"] = default
     results["box_on_worst"] = box_rows
     results["per_photo"] = per_photo

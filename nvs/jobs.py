@@ -186,6 +186,11 @@ class MatteTrainOptions:
                             parse=O.probability)
     stretch: float = O.option(0.0, "probability that a training cut-out's aspect ratio is changed, up to 1.5x",
                               parse=O.probability)
+    photo: float = O.option(0.0, "probability that a training example looks like a photo: a photographic, textured, "
+                                 "studio or object-coloured background, lit object, cast shadow, camera noise",
+                            parse=O.probability)
+    backgrounds: str | None = O.option(None, "folder of background photos/ and textures/ for --photo "
+                                             "(scripts/fetch_backgrounds.py); without it studio and plain ones only")
     enclosed_weight: float = O.option(0.0, "weigh the background inside the object's convex hull (between legs, "
                                            "inside frames) 1+W times in the loss", parse=O.non_negative, metavar="W")
     size: int = O.option(160, "cut-out render size", parse=O.positive_int)

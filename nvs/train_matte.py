@@ -40,7 +40,8 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
                 seed: int = 0, threads: int = 0, progress: bool = True, ckpt_every: int = 250,
                 channels=None, init: str | None = None, clutter: float = 0.0,
                 context: bool | None = None, border: bool | None = None, wire: float = 0.0,
-                holes: float = 0.0, enclosed: float = 0.0, stretch: float = 0.0, adapters=None) -> dict:
+                holes: float = 0.0, enclosed: float = 0.0, stretch: float = 0.0, adapters=None, photo: float = 0.0,
+                backgrounds: str | None = None) -> dict:
     """Train on cut-outs (``render_cutouts``) pasted on random backgrounds; write ``out`` (.safetensors + .json).
 
     ``cutouts_npz`` may be several files joined by commas; ``channels``: U-Net widths per level, finest
@@ -51,7 +52,8 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
     ``adapters`` (default: as ``init``, else none): widths of ``MatteNet``'s residual adapters; more of them
     than ``init`` has grows the new ones (zero output: the same mask at step 0).
     ``enclosed``: the BCE weighs the background inside the object's convex hull ``1 + enclosed`` times
-    (``enclosed_background``).
+    (``enclosed_background``). ``photo``: the share of photo-like examples (``synth_example``), with the
+    photographs and textures of ``backgrounds`` (``BackgroundBank``; without it studio and plain backgrounds).
 
     Resumes from ``out``'s checkpoint (``.ckpt.safetensors``: weights, AdamW state, step) after a kill.
     """
@@ -65,6 +67,11 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
         torch.set_num_threads(threads)
     make_output_folder(out)
     cut, ids = _load_cutouts(cutouts_npz)
+    bank = None
+    if backgrounds:
+        from pc4novis.nvs.data.backgrounds import BackgroundBank
+
+        bank = BackgroundBank(backgrounds)
     base = out[:-len(".safetensors")] if out.endswith(".safetensors") else out
     torch.manual_seed(seed)
     net, channels, context, border, adapters = _matte_net_to_train(init, channels, context, border, adapters)
@@ -82,7 +89,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
     def step_fn(step: int) -> dict:
         rng = np.random.default_rng([seed, step])  # the batch depends only on the step: resuming is exact
         x, y, w = matte_batch(cut, rng, batch, size, clutter=clutter, border=border, wire=wire, holes=holes,
-                              enclosed=enclosed, stretch=stretch)
+                              enclosed=enclosed, stretch=stretch, photo=photo, bank=bank)
         loss = matte_loss(net(x), y, w)
         opt.zero_grad(set_to_none=True)
         loss.backward()
@@ -101,7 +108,11 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
             "images": int(len(cut)), "objects": int(len(set(ids.tolist()))),
             "steps": steps, "batch": batch, "lr": lr, "seed": seed, "clutter": clutter, "wire": wire, "holes": holes,
             "enclosed": enclosed, "stretch": stretch, "seconds": round(res["total_seconds"], 1),
-            "backgrounds": "procedural only (nvs.data.backgrounds.random_background); no photographs"}
+            "photo": photo,
+            "backgrounds": (f"procedural; photo-like share {photo} with {_card_path(backgrounds)} "
+                            f"({len(bank.photos)} photos, {len(bank.textures)} textures)") if bank else
+                           ("procedural" + (f"; photo-like share {photo} (studio and plain only)" if photo else "")
+                            + "; no photographs")}
     save_helper_net(net, out, card)
     loop.finish()
     return card
@@ -175,5 +186,6 @@ def train_matte_job(o: MatteTrainOptions, progress: bool = True, log=None) -> di
     card = train_matte(cut, out, steps=o.steps, batch=o.batch_size, size=o.train_size, threads=o.threads or 0,
                        progress=progress, lr=o.lr, init=o.init, clutter=o.clutter, context=o.context,
                        border=o.border_colours, seed=o.seed, wire=o.wire, holes=o.holes, enclosed=o.enclosed_weight,
-                       stretch=o.stretch, adapters=o.adapters, channels=o.channels)
+                       stretch=o.stretch, adapters=o.adapters, channels=o.channels, photo=o.photo,
+                       backgrounds=o.backgrounds)
     return {**card, "output": out}

@@ -442,3 +442,42 @@ def test_colour_evidence_is_weighted_by_its_agreement_with_the_net():
     same = np.zeros_like(img)
     same[:] = (0.2, 0.4, 0.8)  # the object has the border's colour: the colour test sees nothing, the net does
     assert colour_weight(same, p)[0] == 0.0
+
+
+def test_photo_like_examples_are_valid_seeded_and_keep_old_batches(cutouts, tmp_path):
+    from PIL import Image
+
+    from pc4novis.nvs.data.backgrounds import BackgroundBank, photo_like_background, studio_background
+    from pc4novis.nvs.data.cutouts import camera_effects, cast_shadow, synth_example
+    from pc4novis.nvs.errors import UserError
+
+    cut = np.load(cutouts)["rgba"]
+    plain = [synth_example(cut, np.random.default_rng(s), 48) for s in range(4)]
+    off = [synth_example(cut, np.random.default_rng(s), 48, photo=0.0) for s in range(4)]
+    assert all(np.array_equal(a[0], b[0]) for a, b in zip(plain, off))  # off: the same batches as before
+    with pytest.raises(UserError, match="fetch_backgrounds"):
+        BackgroundBank(str(tmp_path))
+    os.makedirs(tmp_path / "photos")
+    os.makedirs(tmp_path / "textures")
+    rng = np.random.default_rng(0)
+    Image.fromarray((rng.uniform(0, 1, (90, 120, 3)) * 255).astype(np.uint8)).save(tmp_path / "photos" / "a.jpg")
+    Image.fromarray((rng.uniform(0, 1, (20, 30, 3)) * 255).astype(np.uint8)).save(tmp_path / "textures" / "t.png")
+    bank = BackgroundBank(str(tmp_path))
+    for s in range(12):
+        bg = photo_like_background(np.random.default_rng(s), 40, 56, bank, np.array([0.9, 0.9, 0.9]))
+        assert bg.shape == (40, 56, 3) and bg.dtype == np.float32 and 0 <= bg.min() and bg.max() <= 1
+    dark = studio_background(np.random.default_rng(1), 64, 64)
+    assert 0 <= dark.min() and dark.max() <= 1
+    a = synth_example(cut, np.random.default_rng(5), 48, photo=1.0, bank=bank)
+    b = synth_example(cut, np.random.default_rng(5), 48, photo=1.0, bank=bank)
+    assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
+    for s in range(8):
+        img, al = synth_example(cut, np.random.default_rng(s), 48, photo=1.0, bank=bank)
+        assert img.shape == (48, 48, 3) and 0 <= img.min() and img.max() <= 1 and 0 <= al.min() and al.max() <= 1
+    # a cast shadow only darkens, and only off the object's own rows above its foot
+    img = np.full((40, 40, 3), 0.8, np.float32)
+    alpha = np.zeros((40, 40), np.float32)
+    alpha[10:30, 15:25] = 1
+    shaded = cast_shadow(img, alpha, np.random.default_rng(2))
+    assert shaded.max() <= 0.8 + 1e-6 and shaded.min() < 0.75
+    assert camera_effects(img, np.random.default_rng(3)).shape == img.shape

@@ -98,3 +98,18 @@ def test_refine_option_reaches_load_image_and_the_cli_checks_it(tmp_path, capsys
     with pytest.raises(SystemExit) as e:
         main(["reconstruct", p, "-o", str(tmp_path / "out"), "--refine", "magic"])
     assert e.value.code == 2 and "grabcut" in capsys.readouterr().err
+
+
+def test_box_prompt_grabcut_recovers_what_the_mask_missed():
+    from pc4novis.nvs.photo.refine import grabcut_from_box
+
+    rgb, true = _scene(3)
+    half = true.copy()
+    half[:, 95:] = False  # the net kept only the object's left half
+    box = (40, 25, 150, 135)  # a user's box round the disc (x0, y0, x1, y1)
+    out = grabcut_from_box(rgb, half, box)
+    assert _iou(half, true) < 0.6 and _iou(out, true) > 0.95
+    assert not out[:, :40].any() and not out[:, 150:].any() and not out[:25].any() and not out[135:].any()
+    big = np.repeat(np.repeat(rgb, 4, 0), 4, 1)  # worked at a bounded size, returned at the photo's
+    out4 = grabcut_from_box(big, np.repeat(np.repeat(half, 4, 0), 4, 1), tuple(4 * v for v in box), max_side=300)
+    assert out4.shape == big.shape[:2] and _iou(out4, np.repeat(np.repeat(true, 4, 0), 4, 1)) > 0.93

@@ -79,3 +79,92 @@ def random_background(rng, H: int, W: int) -> np.ndarray:
         t = 1 - rng.uniform(0, 0.5) * ((yy - rng.uniform(0, 1)) ** 2 + (xx - rng.uniform(0, 1)) ** 2)
         img = img * t[..., None]
     return np.clip(img, 0, 1).astype(np.float32)
+
+
+# ------------------------------------------------------------------------------ photo-like backgrounds
+class BackgroundBank:
+    """Photographs and tileable textures for training backgrounds (``scripts/fetch_backgrounds.py`` writes the
+    folder: photos/*.jpg, textures/*.png), held in memory at most ``max_side`` pixels long."""
+
+    def __init__(self, folder: str, max_side: int = 512):
+        import glob
+        import os
+
+        from PIL import Image
+
+        def load(pattern):
+            out = []
+            for p in sorted(glob.glob(os.path.join(folder, pattern))):
+                im = Image.open(p).convert("RGB")
+                im.thumbnail((max_side, max_side))
+                out.append(np.asarray(im, np.float32) / 255.0)
+            return out
+
+        self.photos, self.textures = load("photos/*"), load("textures/*")
+        if not self.photos and not self.textures:
+            from pc4novis.nvs.errors import UserError
+
+            raise UserError(f"no background photos or textures in {folder} (scripts/fetch_backgrounds.py makes them)")
+
+
+def _crop(rng, img: np.ndarray, H: int, W: int, zoom: tuple = (1.0, 2.5)) -> np.ndarray:
+    """A random crop of ``img`` resized to (H, W), zoomed in by a random factor, maybe mirrored."""
+    from skimage.transform import resize
+
+    h, w = img.shape[:2]
+    s = rng.uniform(*zoom)
+    ch, cw = max(8, int(min(h, w * H / W) / s)), max(8, int(min(w, h * W / H) / s))
+    y, x = rng.integers(0, h - ch + 1), rng.integers(0, w - cw + 1)
+    out = resize(img[y:y + ch, x:x + cw], (H, W), order=1, anti_aliasing=True)
+    return out[:, ::-1] if rng.random() < 0.5 else out
+
+
+def _tiled(rng, tex: np.ndarray, H: int, W: int) -> np.ndarray:
+    """A texture tiled over (H, W) at a random scale (a table top, a cloth)."""
+    from skimage.transform import rescale
+
+    t = rescale(tex, rng.uniform(0.5, 2.0), channel_axis=-1, anti_aliasing=True)
+    if rng.random() < 0.5:
+        t = t.transpose(1, 0, 2)
+    reps = (H // t.shape[0] + 2, W // t.shape[1] + 2, 1)
+    big = np.tile(t, reps)
+    y, x = rng.integers(0, t.shape[0]), rng.integers(0, t.shape[1])
+    return big[y:y + H, x:x + W]
+
+
+def studio_background(rng, H: int, W: int) -> np.ndarray:
+    """What objects are photographed on: a dark cloth, a white or grey sweep -- soft light falling off, a faint
+    weave or paper grain, the floor lighter or darker than the back."""
+    yy, xx = np.mgrid[:H, :W].astype(np.float32) / max(H, W)
+    kind = rng.choice(["dark", "white", "grey"], p=[0.45, 0.35, 0.2])
+    level = {"dark": rng.uniform(0.0, 0.15), "white": rng.uniform(0.8, 1.0), "grey": rng.uniform(0.3, 0.7)}[kind]
+    tint = np.clip(level * rng.uniform(0.85, 1.15, 3), 0, 1)
+    horizon = rng.uniform(0.3, 0.9)  # the sweep's bend: a soft step in brightness
+    step = rng.uniform(-0.12, 0.12) / (1 + np.exp(-(yy - horizon) / rng.uniform(0.02, 0.15)))
+    cy, cx = rng.uniform(0.2, 0.8, 2)
+    falloff = 1 - rng.uniform(0, 0.5) * ((yy - cy) ** 2 + (xx - cx) ** 2)
+    img = tint * falloff[..., None] + step[..., None] * (0.3 if kind == "dark" else 1.0)
+    img = img + rng.uniform(0.005, 0.03) * (_smooth_noise(rng, H, W, rng.uniform(0.6, 2.0)) - 0.5)
+    return np.clip(img, 0, 1).astype(np.float32)
+
+
+def photo_like_background(rng, H: int, W: int, bank: BackgroundBank | None,
+                          near: np.ndarray | None = None) -> np.ndarray:
+    """A background a photo could have: a crop of a photograph, a tiled texture, a studio sweep or cloth, or
+    one close to the object's colour ``near`` (3,) (white on white, red on wood)."""
+    kinds, p = ["studio", "close"], [0.35, 0.15]
+    if bank is not None and bank.photos:
+        kinds.append("photo"), p.append(0.3)
+    if bank is not None and bank.textures:
+        kinds.append("texture"), p.append(0.2)
+    kind = rng.choice(kinds, p=np.asarray(p) / sum(p))
+    if kind == "photo":
+        return _crop(rng, bank.photos[rng.integers(len(bank.photos))], H, W).astype(np.float32)
+    if kind == "texture":
+        img = _tiled(rng, bank.textures[rng.integers(len(bank.textures))], H, W)
+        return np.clip(img * rng.uniform(0.6, 1.2) + rng.uniform(-0.1, 0.1), 0, 1).astype(np.float32)
+    if kind == "studio" or near is None:
+        return studio_background(rng, H, W)
+    base = np.clip(near + rng.normal(0, 0.06, 3), 0, 1)
+    img = base + rng.uniform(0.02, 0.12) * (_smooth_noise(rng, H, W, rng.uniform(1, 20)) - 0.5)
+    return np.clip(img, 0, 1).astype(np.float32)

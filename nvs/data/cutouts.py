@@ -13,7 +13,7 @@ import sys
 import numpy as np
 import torch
 
-from pc4novis.nvs.data.backgrounds import _smooth_noise, random_background
+from pc4novis.nvs.data.backgrounds import _smooth_noise, photo_like_background, random_background
 from pc4novis.nvs.errors import UserError
 from pc4novis.nvs.photo.colour import border_channel
 
@@ -165,21 +165,107 @@ def punch_holes(c: np.ndarray, rng) -> np.ndarray:
     return out
 
 
+def light_object(rgb: np.ndarray, a: np.ndarray, rng) -> np.ndarray:
+    """Photo lighting on an object patch (h, w, 3): a key light from one side (a smooth brightness ramp across
+    the object) and sometimes a soft highlight -- renders are lit evenly, photos are not."""
+    h, w = rgb.shape[:2]
+    yy, xx = np.mgrid[:h, :w].astype(np.float32) / max(h, w, 1)
+    ang = rng.uniform(0, 2 * np.pi)
+    ramp = np.cos(ang) * (xx - xx.mean()) + np.sin(ang) * (yy - yy.mean())
+    out = rgb * (1 + rng.uniform(0.2, 0.9) * ramp)[..., None] * rng.uniform(0.6, 1.3)
+    if rng.random() < 0.3:
+        cy, cx, r = rng.uniform(0.2, 0.8), rng.uniform(0.2, 0.8), rng.uniform(0.03, 0.15)
+        out = out + rng.uniform(0.2, 0.6) * np.exp(-((yy - cy) ** 2 + (xx - cx) ** 2) / (2 * r * r))[..., None]
+    return np.clip(out, 0, 1)
+
+
+def cast_shadow(img: np.ndarray, alpha: np.ndarray, rng) -> np.ndarray:
+    """The object's shadow on the ground plane behind or beside it: its silhouette flattened, sheared away
+    from a light, blurred with distance, darkening the background (img (H, W, 3), alpha (H, W))."""
+    from scipy.ndimage import affine_transform, gaussian_filter
+
+    ys = np.nonzero(alpha.max(1) > 0.5)[0]
+    if len(ys) == 0:
+        return img
+    base = float(ys.max())  # where the object stands
+    squash, shear = rng.uniform(0.15, 0.6), rng.uniform(-1.2, 1.2)
+    # output (y, x) samples the silhouette at y' = base + (y - base) / squash, x' = x + shear * (y' - base)
+    m = np.array([[1 / squash, 0.0], [shear / squash, 1.0]])
+    off = np.array([base - base / squash, -shear * base / squash])
+    if rng.random() < 0.5:  # the shadow falls back (up in the image) rather than forward
+        m[0, 0], off[0] = -m[0, 0], base + base / squash
+        m[1, 0] = -m[1, 0]
+        off[1] = shear * base / squash
+    sh = affine_transform(alpha, m, off, order=1, mode="constant")
+    sh = gaussian_filter(sh, rng.uniform(1, 6))
+    return img * (1 - rng.uniform(0.25, 0.7) * np.clip(sh, 0, 1))[..., None]
+
+
+def camera_effects(img: np.ndarray, rng) -> np.ndarray:
+    """What a camera does to the whole frame, object and background together: exposure, white balance,
+    a colour cast, tone curve, vignetting, sensor noise that grows in the dark, a little defocus."""
+    from scipy.ndimage import gaussian_filter
+
+    H, W = img.shape[:2]
+    img = img * rng.uniform(0.6, 1.4) * rng.uniform(0.85, 1.15, 3)
+    img = np.clip(img, 0, 1) ** rng.uniform(0.75, 1.35)
+    if rng.random() < 0.5:
+        yy, xx = np.mgrid[:H, :W].astype(np.float32) / max(H, W)
+        img = img * (1 - rng.uniform(0.1, 0.6) * ((yy - 0.5) ** 2 + (xx - 0.5) ** 2) * 2)[..., None]
+    if rng.random() < 0.6:
+        lum = img.mean(-1, keepdims=True)
+        sigma = rng.uniform(0.005, 0.03) + rng.uniform(0, 0.04) * (1 - lum)
+        img = img + sigma * rng.normal(0, 1, img.shape) + 0.5 * sigma * rng.normal(0, 1, (H, W, 1))
+    if rng.random() < 0.3:
+        img = np.stack([gaussian_filter(img[..., k], rng.uniform(0.4, 1.5)) for k in range(3)], -1)
+    return np.clip(img, 0, 1).astype(np.float32)
+
+
+def _paste(img: np.ndarray, rgb: np.ndarray, a: np.ndarray, box: tuple, hw: tuple, rng,
+           looks_photo: bool) -> np.ndarray:
+    """The object patch (rgb, alpha a) over ``img`` at box (y0, y1, x0, x1), after its shadows on the ground."""
+    (y0, y1, x0, x1), (h, w), size = box, hw, img.shape[0]
+    if rng.random() < 0.3:  # soft contact shadow below the object on the background
+        sh = np.zeros((size, size), np.float32)
+        sh[y0:y1, x0:x1] = a[..., 0]
+        from scipy.ndimage import gaussian_filter, shift
+
+        sh = gaussian_filter(shift(sh, (rng.uniform(0, 0.08) * h, rng.uniform(-.05, .05) * w), order=0),
+                             rng.uniform(2, 8))
+        img = img * (1 - rng.uniform(0.2, 0.6) * np.clip(sh, 0, 1))[..., None]
+    img = img.copy()
+    if looks_photo and rng.random() < 0.5:
+        full = np.zeros((size, size), np.float32)
+        full[y0:y1, x0:x1] = a[..., 0]
+        img = cast_shadow(img, full, rng)
+    img[y0:y1, x0:x1] = rgb * a + img[y0:y1, x0:x1] * (1 - a)
+    return img
+
+
 def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0,
-                  wire: float = 0.0, holes: float = 0.0, stretch: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+                  wire: float = 0.0, holes: float = 0.0, stretch: float = 0.0, photo: float = 0.0,
+                  bank=None) -> tuple[np.ndarray, np.ndarray]:
     """One training pair: image (size, size, 3) float32 and true coverage (size, size) float32 0..1.
     ``clutter``: probability of other (non-foreground) objects in the background; ``wire``: probability
     that an object is a synthetic wire frame (``wire_object``) instead of a cut-out; ``holes``: that
     a cut-out has holes punched in it (``punch_holes``); ``stretch``: that its aspect ratio is changed
-    (up to 1.5x; new silhouettes from the same objects)."""
+    (up to 1.5x; new silhouettes from the same objects); ``photo``: that the example looks like a photo
+    (``photo_like_background`` from ``bank``, ``light_object``, ``cast_shadow``, ``camera_effects``)."""
     from skimage.transform import resize
 
-    bg = random_background(rng, size, size)
+    looks_photo = bool(photo) and rng.random() < photo  # (no extra draws without photo: same batches)
+    if looks_photo:
+        first = rng.integers(len(cutouts))
+        c0 = cutouts[first].astype(np.float32) / 255.0
+        near = (c0[..., :3] * c0[..., 3:]).sum((0, 1)) / max(float(c0[..., 3].sum()), 1.0)
+        bg = photo_like_background(rng, size, size, bank, near)
+    else:
+        bg = random_background(rng, size, size)
     n = rng.integers(1, 3) if rng.random() < 0.15 else 1  # sometimes a second object: keep both
     alpha_all = np.zeros((size, size), np.float32)
     img = bg
     for i in range(n):
-        c = cutouts[rng.integers(len(cutouts))].astype(np.float32) / 255.0
+        c = (c0 if looks_photo and i == 0 else cutouts[rng.integers(len(cutouts))].astype(np.float32) / 255.0)
         if rng.random() < 0.5:
             c = c[:, ::-1]
         ys, xs = np.nonzero(c[..., 3] > 0.02)
@@ -206,25 +292,20 @@ def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0,
         patch = c[y0 - oy:y1 - oy, x0 - ox:x1 - ox]
         a = patch[..., 3:]
         rgb = _jitter_object(patch[..., :3], rng)
+        if looks_photo:
+            rgb = light_object(rgb, a, rng)
         if rng.random() < 0.15:  # plain one-colour object with its shading: big plain parts are foreground too
             lum = rgb.mean(-1, keepdims=True)
             rgb = np.clip(rng.uniform(0.03, 1, 3) * (0.6 + 0.4 * lum / max(float(lum.max()), 1e-3)), 0, 1)
-        if rng.random() < 0.3:  # soft contact shadow below the object on the background
-            sh = np.zeros((size, size), np.float32)
-            sh[y0:y1, x0:x1] = a[..., 0]
-            from scipy.ndimage import gaussian_filter, shift
-
-            sh = gaussian_filter(shift(sh, (rng.uniform(0, 0.08) * h, rng.uniform(-.05, .05) * w), order=0),
-                                 rng.uniform(2, 8))
-            img = img * (1 - rng.uniform(0.2, 0.6) * np.clip(sh, 0, 1))[..., None]
-        img = img.copy()
-        img[y0:y1, x0:x1] = rgb * a + img[y0:y1, x0:x1] * (1 - a)
+        img = _paste(img, rgb, a, (y0, y1, x0, x1), (h, w), rng, looks_photo)
         alpha_all[y0:y1, x0:x1] = np.maximum(alpha_all[y0:y1, x0:x1] * (1 - a[..., 0]), a[..., 0])
-    if rng.random() < 0.3:
+    if looks_photo:
+        img = camera_effects(img, rng)
+    elif rng.random() < 0.3:
         from scipy.ndimage import gaussian_filter
 
         img = np.stack([gaussian_filter(img[..., k], rng.uniform(0.3, 1.2)) for k in range(3)], -1)
-    if rng.random() < 0.4:
+    if not looks_photo and rng.random() < 0.4:
         img = img + rng.normal(0, rng.uniform(0.005, 0.04), img.shape)
     img = np.clip(img, 0, 1).astype(np.float32)
     if rng.random() < 0.3:
@@ -249,10 +330,11 @@ def enclosed_background(alpha: np.ndarray) -> np.ndarray:
 
 def matte_batch(cutouts, rng, n: int, size: int, clutter: float = 0.0, border: bool = False, wire: float = 0.0,
            holes: float = 0.0, enclosed: float = 0.0,
-           stretch: float = 0.0) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
+           stretch: float = 0.0, photo: float = 0.0,
+           bank=None) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
     """(x (n, 3 + border, size, size), alpha (n, 1, size, size), per-pixel BCE weight or None)."""
-    pairs = [synth_example(cutouts, rng, size, clutter=clutter, wire=wire, holes=holes, stretch=stretch)
-             for _ in range(n)]
+    pairs = [synth_example(cutouts, rng, size, clutter=clutter, wire=wire, holes=holes, stretch=stretch,
+                           photo=photo, bank=bank) for _ in range(n)]
     imgs = [np.concatenate([p[0], border_channel(p[0])[..., None]], -1) if border else p[0] for p in pairs]
     x = torch.from_numpy(np.stack(imgs)).permute(0, 3, 1, 2).contiguous()
     y = torch.from_numpy(np.stack([p[1] for p in pairs]))[:, None]

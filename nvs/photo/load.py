@@ -53,7 +53,7 @@ def load_image(path: str, size: int, mask_path: str | None = None, fill: float |
                      "image border's colours only (less reliable); reinstall pc4novis or set $PC4NOVIS_MATTE")
     if mask.sum() < 16:
         raise UserError(f"no foreground object found in {path} (the image is empty or all background)")
-    doubt = doubtful_mask(mask) if source.startswith("auto") and box is None else None
+    doubt = doubtful_mask(mask, rgba[..., :3]) if source.startswith("auto") and box is None else None
     if doubt:  # on busy photographic backgrounds the automatic mask tends to take in background objects
         notes.append(f"{os.path.basename(path)}: the automatic mask {doubt}; check mask.png, or give --box "
                      "x0,y0,x1,y1 (photo pixels) around the object, or --mask / an RGBA cut-out")

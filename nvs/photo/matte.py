@@ -24,7 +24,7 @@ from pc4novis.nvs.photo.colour import (
     remove_background_colour,
 )
 from pc4novis.nvs.photo.read import read_rgba
-from pc4novis.nvs.photo.refine import DEFAULT_REFINE, refine_mask
+from pc4novis.nvs.photo.refine import DEFAULT_REFINE, grabcut_from_box, refine_mask
 
 
 # ---------------------------------------------------------------------------------------------- inference
@@ -207,15 +207,30 @@ def resolve_matte(method: str, weights: str | None = None) -> str:
     return "net" if _matte_net(weights) is not None else "colour"
 
 
+# photos larger than this are masked at this size and the mask resized back: the methods work at a few hundred
+# pixels anyway (the net's passes, the guided filter, GrabCut), and the model's input is 64-128 px
+MASK_MAX_SIDE = 1024
+
+
 def remove_background(rgb: np.ndarray, method: str = "auto", weights: str | None = None,
                       refine: str = DEFAULT_REFINE) -> np.ndarray:
     """Foreground mask (H, W) bool of an object photographed on a background, by a ``MATTE_METHODS`` method.
 
     "net": ``matte_net_mask``; "colour": ``colour_mask``; "auto": the net when its weights exist, else colour.
     Both are cleaned up by ``clean_mask`` (the colour mask's small holes filled too); then ``refine``
-    (``nvs.photo.refine.REFINE_METHODS``: none, or grabcut on the photo's colours).
+    (``nvs.photo.refine.REFINE_METHODS``: none, or grabcut on the photo's colours). A photo larger than
+    ``MASK_MAX_SIDE`` is masked at that size (area-averaged) and the mask resized back (bilinear, > 0.5).
     """
     used = resolve_matte(method, weights)
+    H, W = rgb.shape[:2]
+    if max(H, W) > MASK_MAX_SIDE:
+        import cv2
+
+        s = MASK_MAX_SIDE / max(H, W)
+        small = cv2.resize(np.ascontiguousarray(rgb, np.float32), (max(1, round(W * s)), max(1, round(H * s))),
+                           interpolation=cv2.INTER_AREA)
+        m = remove_background(small, used, weights, refine)
+        return cv2.resize(m.astype(np.float32), (W, H), interpolation=cv2.INTER_LINEAR) > 0.5
     if float(np.ptp(rgb)) < 2.0 / 255:  # one flat colour: there is no object to find
         return np.zeros(rgb.shape[:2], bool)
     return refine_mask(rgb, MATTE_METHODS[used](rgb, weights), refine)
@@ -227,8 +242,9 @@ def foreground(rgba: np.ndarray, mask_path: str | None = None, matte: str = "aut
     background removal by ``matte`` and ``refine`` (``remove_background``; source "auto-net" or "auto-colour").
 
     ``box`` (x0, y0, x1, y1), photo pixels: the object is inside it. Automatic removal then runs on the box
-    (with a margin of a tenth of its size, so the method sees background around the object) and nothing
-    outside the box is foreground; a given mask or alpha is cut to the box too."""
+    (with a margin of a tenth of its size, so the method sees background around the object), GrabCut starts
+    from the box with that mask's core as sure object (``grabcut_from_box``), and nothing outside the box is
+    foreground; a given mask or alpha is cut to the box too."""
     H, W = rgba.shape[:2]
     if box is not None:
         x0, y0, x1, y1 = box
@@ -250,7 +266,8 @@ def foreground(rgba: np.ndarray, mask_path: str | None = None, matte: str = "aut
     cx0, cy0, cx1, cy1 = max(0, x0 - mx), max(0, y0 - my), min(W, x1 + mx), min(H, y1 + my)
     out = np.zeros((H, W), bool)
     out[cy0:cy1, cx0:cx1] = remove_background(rgba[cy0:cy1, cx0:cx1, :3], used, refine=refine)
-    return _in_box(out, box), f"auto-{used}+box"
+    # the box also seeds GrabCut: inside it probably object, outside surely not, the net's core surely object
+    return grabcut_from_box(rgba[..., :3], _in_box(out, box), box), f"auto-{used}+box"
 
 
 def _in_box(mask: np.ndarray, box: tuple[int, int, int, int] | None) -> np.ndarray:
@@ -262,9 +279,11 @@ def _in_box(mask: np.ndarray, box: tuple[int, int, int, int] | None) -> np.ndarr
     return out
 
 
-def doubtful_mask(mask: np.ndarray) -> str | None:
+def doubtful_mask(mask: np.ndarray, rgb: np.ndarray | None = None) -> str | None:
     """Why an automatic mask looks wrong (a reason to give --box), or None: it reaches two or more image borders,
-    covers almost nothing (< 0.5 %) or almost everything (> 90 %), or falls apart (its largest piece < 80 %)."""
+    covers almost nothing (< 0.5 %) or almost everything (> 90 %), falls apart (its largest piece < 80 %), or
+    (with the photo ``rgb``) what it holds has nearly the colours of the image border (Lab distance of the
+    medians < ``CLOSE_COLOUR``: white on white, black on black -- where every method guesses)."""
     from scipy import ndimage
 
     from .frame import borders_touched
@@ -282,4 +301,30 @@ def doubtful_mask(mask: np.ndarray) -> str | None:
         largest = np.bincount(lab.ravel())[1:].max()
         if largest < 0.8 * mask.sum():
             return f"is in {n} pieces (the largest holds {100 * largest / mask.sum():.0f} %)"
+    if rgb is not None and close_to_background(rgb, mask):
+        return "holds nearly the background's colours (a light object on light, a dark one on dark)"
     return None
+
+
+CLOSE_COLOUR = 12.0  # Lab units: about what tells a white plate from a white sheet in soft light
+
+
+def close_to_background(rgb: np.ndarray, mask: np.ndarray) -> bool:
+    """Whether the colours just inside the mask's edge and just outside it (rings 3 % of the object's size wide)
+    have medians closer than ``CLOSE_COLOUR`` in Lab: the edge does not part two colours, so it is a guess.
+    rgb (H, W, 3) 0..1, mask (H, W) bool."""
+    from scipy import ndimage
+    from skimage import color
+
+    ys, xs = np.nonzero(mask.any(1))[0], np.nonzero(mask.any(0))[0]
+    if len(ys) == 0:
+        return False
+    r = max(2, int(0.03 * max(ys[-1] - ys[0], xs[-1] - xs[0])))
+    y0, y1, x0, x1 = max(0, ys[0] - r - 1), ys[-1] + r + 2, max(0, xs[0] - r - 1), xs[-1] + r + 2
+    m, im = mask[y0:y1, x0:x1], rgb[y0:y1, x0:x1]
+    ring_in = m & ~ndimage.binary_erosion(m, iterations=r)
+    ring_out = ndimage.binary_dilation(m, iterations=r) & ~m
+    if ring_in.sum() < 8 or ring_out.sum() < 8:
+        return False
+    lab = color.rgb2lab(np.stack([np.median(im[ring_in], 0), np.median(im[ring_out], 0)])[None].astype(np.float32))[0]
+    return float(np.linalg.norm(lab[0] - lab[1])) < CLOSE_COLOUR

@@ -66,6 +66,50 @@ def grabcut_refine(rgb: np.ndarray, mask: np.ndarray, band: float = 0.04, max_si
     return full
 
 
+def grabcut_from_box(rgb: np.ndarray, mask: np.ndarray, box: tuple[int, int, int, int], iters: int = 5,
+                     max_side: int = 400) -> np.ndarray:
+    """The box prompt: GrabCut as its authors meant it, from the user's box (x0, y0, x1, y1) -- outside it
+    background, inside it probably object -- with the automatic ``mask``'s core (eroded by 3 % of the photo) as
+    sure object. rgb (H, W, 3) float 0..1, mask (H, W) bool -> mask (H, W) bool, nothing outside the box.
+
+    On the real-photo set with a box a user would draw, this lifts the share of IoU >= 0.9 from 0.46 (the net
+    inside the box) to 0.74 (``bench/bench_real_photos.py``; that set's masks are GrabCut's too, see its README).
+    """
+    import cv2
+    from skimage.transform import resize
+
+    H, W = mask.shape
+    x0, y0, x1, y1 = max(0, box[0]), max(0, box[1]), min(W, box[2]), min(H, box[3])
+    if x1 - x0 < 4 or y1 - y0 < 4:
+        return mask
+    s = min(1.0, max_side / max(H, W))
+    img, m = rgb, mask
+    if s < 1:
+        shape = (max(1, round(H * s)), max(1, round(W * s)))
+        img = resize(rgb, shape, order=1, anti_aliasing=True)
+        m = resize(mask.astype(np.float32), shape, order=1) > 0.5
+    h, w = m.shape
+    bx0, by0, bx1, by1 = int(x0 * s), int(y0 * s), max(int(x0 * s) + 1, int(np.ceil(x1 * s))), \
+        max(int(y0 * s) + 1, int(np.ceil(y1 * s)))
+    labels = np.full((h, w), cv2.GC_BGD, np.uint8)
+    labels[by0:by1, bx0:bx1] = cv2.GC_PR_FGD
+    r = max(1, int(0.03 * max(h, w)))
+    core = cv2.erode(m.astype(np.uint8), np.ones((2 * r + 1, 2 * r + 1), np.uint8)).astype(bool)
+    labels[core & (labels == cv2.GC_PR_FGD)] = cv2.GC_FGD
+    if not (labels == cv2.GC_BGD).any():  # the box is the whole photo: its frame stands for the background
+        labels[[0, -1], :] = cv2.GC_BGD
+        labels[:, [0, -1]] = cv2.GC_BGD
+    bgd, fgd = np.zeros((1, 65), np.float64), np.zeros((1, 65), np.float64)
+    cv2.setRNGSeed(0)
+    cv2.grabCut(np.ascontiguousarray((np.clip(img, 0, 1) * 255).astype(np.uint8)[..., ::-1]), labels, None, bgd,
+                fgd, iters, cv2.GC_INIT_WITH_MASK)
+    out = ((labels == cv2.GC_FGD) | (labels == cv2.GC_PR_FGD)).astype(np.float32)
+    out = resize(out, (H, W), order=1) > 0.5 if s < 1 else out > 0.5
+    full = np.zeros_like(mask)
+    full[y0:y1, x0:x1] = out[y0:y1, x0:x1]
+    return full
+
+
 def no_refine(rgb: np.ndarray, mask: np.ndarray) -> np.ndarray:
     return mask
 

@@ -1,0 +1,62 @@
+"""The issue's synthetic hard cases of background removal: each gives a mask with IoU >= 0.8 with the truth,
+or a note naming --box (white on white, black on black, a cast shadow on a table, an object touching one
+border, an object under 5 % of the image)."""
+
+import numpy as np
+import pytest
+from PIL import Image
+from scipy.ndimage import gaussian_filter
+
+
+def scene(kind: str, seed: int = 0, H: int = 240, W: int = 320):
+    """A lit round object with a stem, and its true mask, on the background the case names."""
+    rng = np.random.default_rng(seed)
+    yy, xx = np.mgrid[:H, :W].astype(np.float32)
+    cy, cx, ry, rx = 130, 160, 60, 45
+    if kind == "small":
+        ry, rx = 14, 11
+    if kind == "border":
+        cx = 30
+    obj = ((yy - cy) / ry) ** 2 + ((xx - cx) / rx) ** 2 < 1
+    obj |= (np.abs(xx - cx) < rx * 0.25) & (yy > cy) & (yy < cy + ry * 1.4)
+    shade = 0.75 + 0.25 * np.clip(1 - ((yy - cy + ry * 0.4) ** 2 + (xx - cx + rx * 0.4) ** 2) / (ry * ry * 2), 0, 1)
+    if kind == "white":
+        bg, col = np.full((H, W, 3), 0.94, np.float32) * (1 - 0.08 * (yy / H))[..., None], np.array([.97, .96, .93])
+    elif kind == "black":
+        bg, col = np.full((H, W, 3), 0.06, np.float32), np.array([0.12, 0.11, 0.10])
+    else:  # a wooden table
+        bg = np.empty((H, W, 3), np.float32)
+        bg[:] = (0.55, 0.38, 0.22)
+        bg += 0.08 * np.sin(xx / 4 + np.sin(yy / 17) * 3)[..., None]
+        col = np.array([0.2, 0.5, 0.8])
+    img = bg.copy()
+    if kind == "shadow":
+        img *= (1 - 0.55 * gaussian_filter(np.roll(np.roll(obj, 18, 0), 25, 1).astype(np.float32), 4))[..., None]
+    img[obj] = (col * shade[..., None])[obj]
+    return np.clip(img + rng.normal(0, 0.01, img.shape), 0, 1).astype(np.float32), obj
+
+
+@pytest.mark.parametrize("kind", ["white", "black", "shadow", "border", "small"])
+def test_hard_case_is_right_or_names_the_box(kind, tmp_path):
+    from pc4novis.nvs.photo.load import load_image
+
+    img, true = scene(kind)
+    assert true.mean() < (0.05 if kind == "small" else 1)
+    p = str(tmp_path / f"{kind}.png")
+    Image.fromarray(np.round(img * 255).astype(np.uint8)).save(p)
+    inp = load_image(p, 64)
+    from pc4novis.nvs.photo.matte import remove_background
+
+    mask = remove_background(img)
+    iou = (mask & true).sum() / max((mask | true).sum(), 1)
+    named = any("--box" in n for n in inp.notes)
+    assert iou >= 0.8 or named, (kind, iou, inp.notes)
+
+
+def test_close_colours_are_flagged_and_distinct_ones_are_not():
+    from pc4novis.nvs.photo.matte import close_to_background
+
+    img, true = scene("white")
+    assert close_to_background(img, true)
+    img, true = scene("shadow")
+    assert not close_to_background(img, true)
