@@ -102,6 +102,18 @@ def mask_overlay(rgb, mask, size: int = 256):
     return Image.fromarray(np.round(out * 255).astype(np.uint8)).resize((size, size), Image.NEAREST)
 
 
+def parse_box(text: str | None) -> tuple[int, int, int, int] | None:
+    """The page's box field: empty -> None, else ``nvs.options.box`` with a one-line error."""
+    import argparse
+
+    if not text or not text.strip():
+        return None
+    try:
+        return O.box(text.strip())
+    except argparse.ArgumentTypeError as exc:
+        raise UserError(str(exc))
+
+
 class Reconstructor:
     """Models loaded once per weights file; one reconstruction at a time; each run in its own folder."""
 
@@ -133,14 +145,17 @@ class Reconstructor:
         return path
 
     def run(self, image: str, weights: str, views: int, elevations: str, mesh: str, azimuth: str,
-            matte: str = "auto", fusion: str = "points", on_stage=None, on_mask=None) -> dict:
-        """Reconstruct ``image`` into a new run folder; returns {run_id, out, summary, overlay}."""
+            matte: str = "auto", fusion: str = "points", on_stage=None, on_mask=None, refine: str = "none",
+            box: str = "") -> dict:
+        """Reconstruct ``image`` into a new run folder; returns {run_id, out, summary, overlay}.
+        ``box``: "x0,y0,x1,y1" in the photo's pixels (the box prompt, as ``--box``), or empty."""
         from pc4novis.nvs.photo.load import load_image
         from pc4novis.recon.pipeline import write_input_reconstruction
         from pc4novis.recon.reconstruct import ReconOptions
 
         stage = on_stage or (lambda name, fraction: None)
         self.check_upload(image)
+        box_t = parse_box(box)
         if not 1 <= int(views) <= 360:
             raise UserError(f"views must be in 1..360, got {views}")
         opts = ReconOptions(views=int(views), elevations=parse_elevations(elevations), azimuth=parse_azimuth(azimuth),
@@ -154,7 +169,7 @@ class Reconstructor:
             stage("loading the model", 0.0)
             model = self.model(weights)
             stage("reading the image and its mask", 0.05)
-            inp = load_image(image, model.cfg.image_size, matte=matte)
+            inp = load_image(image, model.cfg.image_size, matte=matte, box=box_t, refine=refine)
             overlay = mask_overlay(inp.rgb, inp.mask)
             if on_mask:
                 on_mask(overlay)
@@ -190,6 +205,7 @@ def build_app(opts: AppOptions):
     import gradio as gr
 
     from pc4novis.nvs.photo.matte import MATTE_METHODS
+    from pc4novis.nvs.photo.refine import REFINE_METHODS
     from pc4novis.recon.fusion import FUSION_METHODS
     from pc4novis.recon.mesh import MESH_METHODS
 
@@ -202,12 +218,13 @@ def build_app(opts: AppOptions):
 
     requests = itertools.count(1)
 
-    def reconstruct(upload, weights, views, elevations, mesh, azimuth, matte, fusion, progress=gr.Progress()):
+    def reconstruct(upload, weights, views, elevations, mesh, azimuth, matte, fusion, refine, box,
+                    progress=gr.Progress()):
         n = next(requests)  # in the status line, so a result is told from the previous one
         name = os.path.basename(upload) if upload else ""
         try:
             r = rec.run(upload, weights, views, elevations, mesh, azimuth, matte, fusion,
-                        on_stage=lambda stage, f: progress(f, desc=stage))
+                        on_stage=lambda stage, f: progress(f, desc=stage), refine=refine, box=box)
         except UserError as exc:  # name the user's file, not Gradio's temp copy
             return _outputs(None, f"**error:** {str(exc).replace(upload or '', name)} (request {n})")
         except Exception as exc:  # never a traceback in the page
@@ -234,6 +251,9 @@ def build_app(opts: AppOptions):
                     azimuth = gr.Textbox(value="auto", label="input azimuth (degrees, or auto)")
                     matte = gr.Dropdown(choices=list(MATTE_METHODS), value="auto", label="background removal")
                     fusion = gr.Dropdown(choices=list(FUSION_METHODS), value="points", label="fusion")
+                    refine = gr.Dropdown(choices=list(REFINE_METHODS), value="none", label="mask refinement")
+                    box = gr.Textbox(value="", label="object box x0,y0,x1,y1 (photo pixels; when the mask is wrong)",
+                                     elem_id="box")
                 go = gr.Button("Reconstruct", variant="primary", elem_id="run")
                 status = gr.Markdown(elem_id="status")
                 overlay = gr.Image(label="mask over the framed photo (red: background)", type="pil",
@@ -244,7 +264,7 @@ def build_app(opts: AppOptions):
                     sheet = gr.Image(label="generated views", interactive=False, elem_id="views")
                     turntable = gr.Image(label="turntable", interactive=False, elem_id="turntable")
                 files = gr.File(label="downloads", file_count="multiple", interactive=False, elem_id="downloads")
-        go.click(reconstruct, [upload, weights, views, elevations, mesh, azimuth, matte, fusion],
+        go.click(reconstruct, [upload, weights, views, elevations, mesh, azimuth, matte, fusion, refine, box],
                  [overlay, sheet, turntable, viewer, files, status], concurrency_limit=1)
     demo.queue(max_size=opts.queue_size, default_concurrency_limit=1)
     return demo, rec

@@ -113,3 +113,17 @@ def test_box_prompt_grabcut_recovers_what_the_mask_missed():
     big = np.repeat(np.repeat(rgb, 4, 0), 4, 1)  # worked at a bounded size, returned at the photo's
     out4 = grabcut_from_box(big, np.repeat(np.repeat(half, 4, 0), 4, 1), tuple(4 * v for v in box), max_side=300)
     assert out4.shape == big.shape[:2] and _iou(out4, np.repeat(np.repeat(true, 4, 0), 4, 1)) > 0.93
+
+
+def test_app_box_field_reaches_the_mask(tmp_path):
+    from pc4novis.apps.app import AppOptions, Reconstructor, parse_box
+    from pc4novis.nvs.errors import UserError
+    from pc4novis.nvs.weights import default_weights
+
+    assert parse_box("") is None and parse_box(" 1,2,30,40 ") == (1, 2, 30, 40)
+    with pytest.raises(UserError, match="x0,y0,x1,y1"):
+        parse_box("3,3,1,1")
+    photo = os.path.join(ROOT, "bench", "real_photos", "images", "gcompris-hammer2.png")
+    r = Reconstructor(AppOptions(workdir=str(tmp_path))).run(photo, default_weights(), 4, "", "none", "auto",
+                                                              box="60,30,290,200", refine="grabcut")
+    assert r["summary"]["mask_source"] == "auto-net+box"
