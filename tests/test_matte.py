@@ -481,3 +481,13 @@ def test_photo_like_examples_are_valid_seeded_and_keep_old_batches(cutouts, tmp_
     shaded = cast_shadow(img, alpha, np.random.default_rng(2))
     assert shaded.max() <= 0.8 + 1e-6 and shaded.min() < 0.75
     assert camera_effects(img, np.random.default_rng(3)).shape == img.shape
+
+
+def test_recolour_paints_vivid_colours_and_keeps_the_range():
+    from pc4novis.nvs.data.cutouts import recolour_object
+
+    grey = np.full((32, 32, 3), 0.5, np.float32)
+    outs = [recolour_object(grey, np.random.default_rng(s)) for s in range(8)]
+    assert all(o.shape == grey.shape and 0 <= o.min() and o.max() <= 1 for o in outs)
+    sat = [float((o.max(-1) - o.min(-1)).max()) for o in outs]
+    assert min(sat) > 0.1  # grey became coloured somewhere, every time

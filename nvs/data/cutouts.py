@@ -179,6 +179,24 @@ def light_object(rgb: np.ndarray, a: np.ndarray, rng) -> np.ndarray:
     return np.clip(out, 0, 1)
 
 
+def recolour_object(rgb: np.ndarray, rng) -> np.ndarray:
+    """Paint part of an object patch (h, w, 3) another, often vivid colour: a hue turned and the saturation
+    raised on a random smooth region or on all of it -- red plastic handles, an orange grip, a blue casing.
+    The rendered furniture is mostly wood, fabric and grey; without this the net learnt that saturated colours
+    are background and dropped pliers' red handles on white."""
+    from skimage.color import hsv2rgb, rgb2hsv
+
+    h, w = rgb.shape[:2]
+    hsv = rgb2hsv(np.clip(rgb, 0, 1))
+    region = np.ones((h, w), bool) if rng.random() < 0.4 else \
+        _smooth_noise(rng, h, w, rng.uniform(3, 12) * max(h, w) / 64)[..., 0] > rng.uniform(0.3, 0.7)
+    hsv[..., 0] = np.where(region, (hsv[..., 0] + rng.uniform(0, 1)) % 1.0, hsv[..., 0])
+    sat = np.maximum(hsv[..., 1], rng.uniform(0.3, 0.8)) * rng.uniform(1.0, 1.6)
+    hsv[..., 1] = np.where(region, np.clip(sat, 0, 1), hsv[..., 1])
+    hsv[..., 2] = np.where(region, np.clip(hsv[..., 2] * rng.uniform(0.9, 1.4), 0, 1), hsv[..., 2])
+    return hsv2rgb(hsv).astype(np.float32)
+
+
 def cast_shadow(img: np.ndarray, alpha: np.ndarray, rng) -> np.ndarray:
     """The object's shadow on the ground plane behind or beside it: its silhouette flattened, sheared away
     from a light, blurred with distance, darkening the background (img (H, W, 3), alpha (H, W))."""
@@ -293,6 +311,8 @@ def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0,
         a = patch[..., 3:]
         rgb = _jitter_object(patch[..., :3], rng)
         if looks_photo:
+            if rng.random() < 0.5:
+                rgb = recolour_object(rgb, rng)
             rgb = light_object(rgb, a, rng)
         if rng.random() < 0.15:  # plain one-colour object with its shading: big plain parts are foreground too
             lum = rgb.mean(-1, keepdims=True)
