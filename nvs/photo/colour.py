@@ -66,11 +66,9 @@ def _distance_to_colours(x: np.ndarray, centres: np.ndarray, segments: bool = Tr
     keep = L > 1e-9  # a repeated centre has no segment
     a, ab, L = a[keep], ab[keep], L[keep]
     a_ab, aa, cc = (a * ab).sum(1), (a * a).sum(1), (centres * centres).sum(1)
-    # float32: half the time of float64 on a 12 MP photo's crop; Lab distances need no more than 1e-3
-    centres, a, ab, L, a_ab, aa, cc = (np.asarray(v, np.float32) for v in (centres, a, ab, L, a_ab, aa, cc))
-    out = np.empty(len(x), np.float32)
+    out = np.empty(len(x), np.float64)  # float64: |x|^2 - 2 x.c + |c|^2 cancels; float32 would err ~0.03 Lab
     for s in range(0, len(x), chunk):
-        xs = x[s:s + chunk].astype(np.float32)
+        xs = x[s:s + chunk].astype(np.float64)
         xx = (xs * xs).sum(1)[:, None]
         d2 = (xx - 2 * xs @ centres.T + cc).min(1)  # nearest centre
         if len(a):
