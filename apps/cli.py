@@ -202,7 +202,7 @@ COMMANDS = {
     "fuse": Command("several real photos of one object -> one cloud",
                     (("pc4novis.recon.jobs:FuseJob",),
                      (RECON, ("azimuth", "elevation", "fov", "symmetry", "view_depth", "voxel", "fusion")),
-                     (IMAGE, ("matte",))), NET, run_fuse, OUT_DIR),
+                     (IMAGE, ("matte", "refine"))), NET, run_fuse, OUT_DIR),
     "evaluate-recon": Command("Chamfer / F-score of reconstructions of held-out rendered objects",
                               (("pc4novis.recon.jobs:ReconEvalJob",),  # the input azimuths are the renders'
                                (RECON, ("elevation", "fov", "symmetry", "view_depth")), (IMAGE, ("matte",))),
