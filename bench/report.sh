@@ -29,4 +29,10 @@ done; done
 # real photos (issue: real photos): masks + reconstruction on pasted held-out renders; symmetry plane
 .venv/bin/python bench/bench_photos.py --json $R/photos.json
 .venv/bin/python bench/bench_photos.py --kinds photo --seed 1 --json $R/photos_photobg.json
+# background removal (issue 18): masks only on pasted renders (test, validation, photographs) and the real photos
+.venv/bin/python bench/bench_photos.py --mask-only --json $R/photos_mask.json
+.venv/bin/python bench/bench_photos.py --objects val --mask-only --json $R/photos_val.json
+.venv/bin/python bench/bench_photos.py --mask-only --kinds photo --seed 1 --json $R/photos_photobg_mask.json
+.venv/bin/python bench/bench_real_photos.py --box-all --json $R/real_photos.json --sheet docs/images/real_photo_failures.png
+.venv/bin/python bench/bench_mask_time.py --runs 7
 .venv/bin/python bench/bench_symmetry.py --json $R/symmetry.json
