@@ -205,7 +205,7 @@ def build_app(opts: AppOptions):
     import gradio as gr
 
     from pc4novis.nvs.photo.matte import MATTE_METHODS
-    from pc4novis.nvs.photo.refine import REFINE_METHODS
+    from pc4novis.nvs.photo.refine import DEFAULT_REFINE, REFINE_METHODS
     from pc4novis.recon.fusion import FUSION_METHODS
     from pc4novis.recon.mesh import MESH_METHODS
 
@@ -251,7 +251,7 @@ def build_app(opts: AppOptions):
                     azimuth = gr.Textbox(value="auto", label="input azimuth (degrees, or auto)")
                     matte = gr.Dropdown(choices=list(MATTE_METHODS), value="auto", label="background removal")
                     fusion = gr.Dropdown(choices=list(FUSION_METHODS), value="points", label="fusion")
-                    refine = gr.Dropdown(choices=list(REFINE_METHODS), value="none", label="mask refinement")
+                    refine = gr.Dropdown(choices=list(REFINE_METHODS), value=DEFAULT_REFINE, label="mask refinement")
                     box = gr.Textbox(value="", label="object box x0,y0,x1,y1 (photo pixels; when the mask is wrong)",
                                      elem_id="box")
                 go = gr.Button("Reconstruct", variant="primary", elem_id="run")

@@ -70,7 +70,7 @@ def failure_sheet(rows, masks, path: str, tile: int = 120) -> None:
     for i, r in enumerate(bad):
         rgb, true, auto = masks[r["photo"]]
         for k, im in enumerate((rgb, true, auto)):
-            im = Image.fromarray((im * 255).astype(np.uint8) if im.dtype != bool else (im * 255).astype(np.uint8))
+            im = Image.fromarray((im * 255).astype(np.uint8))
             im.thumbnail((tile - 4, tile - 4))
             sheet.paste(im, (k * tile, i * (tile + 14)))
         draw.text((2, i * (tile + 14) + tile), f"{r['photo']}  IoU {r['iou']:.3f}", fill="black")

@@ -108,14 +108,18 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
             "images": int(len(cut)), "objects": int(len(set(ids.tolist()))),
             "steps": steps, "batch": batch, "lr": lr, "seed": seed, "clutter": clutter, "wire": wire, "holes": holes,
             "enclosed": enclosed, "stretch": stretch, "seconds": round(res["total_seconds"], 1),
-            "photo": photo,
-            "backgrounds": (f"procedural; photo-like share {photo} with {_card_path(backgrounds)} "
-                            f"({len(bank.photos)} photos, {len(bank.textures)} textures)") if bank else
-                           ("procedural" + (f"; photo-like share {photo} (studio and plain only)" if photo else "")
-                            + "; no photographs")}
+            "photo": photo, "backgrounds": _backgrounds_note(photo, backgrounds, bank)}
     save_helper_net(net, out, card)
     loop.finish()
     return card
+
+
+def _backgrounds_note(photo: float, folder: str | None, bank) -> str:
+    """The card's words for the training backgrounds."""
+    if bank is not None:
+        return (f"procedural; photo-like share {photo} with {_card_path(folder)} "
+                f"({len(bank.photos)} photos, {len(bank.textures)} textures)")
+    return "procedural" + (f"; photo-like share {photo} (studio and plain only)" if photo else "") + "; no photographs"
 
 
 def _load_cutouts(cutouts_npz: str) -> tuple[np.ndarray, np.ndarray]:

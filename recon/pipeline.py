@@ -14,6 +14,7 @@ from pc4novis.nvs.errors import UserError
 from pc4novis.nvs.export import atomic_save_image
 from pc4novis.nvs.photo.load import InputImage, load_image
 from pc4novis.nvs.photo.read import IMAGE_SUFFIXES
+from pc4novis.nvs.photo.refine import DEFAULT_REFINE
 
 from .export import save_cloud, save_mesh
 from .jobs import FuseJob, ImageOptions, ReconstructJob, WriteOptions
@@ -60,7 +61,7 @@ def output_names(images: list[str]) -> list[str]:
 
 def write_reconstruction(model, image: str, out_dir: str, opts: ReconOptions, *, mesh: str | None = None,
                          fmt: str = "ply", weights: str = "", mask: str | None = None, fill: float | None = 0.73,
-                         gif: bool = False, matte: str = "auto", box: tuple | None = None, refine: str = "none",
+                         gif: bool = False, matte: str = "auto", box: tuple | None = None, refine: str = DEFAULT_REFINE,
                          on_stage=None) -> dict:
     """Run ``reconstruct`` on one image file and write OUT_DIR/{cloud.ply, views.png, coarse.png, mask.png,
     preview.png, viewer.html, recon.json[, mesh.FMT][, turntable.gif]}. Returns the summary (timings, points, mesh report).
@@ -129,7 +130,7 @@ def write_input_reconstruction(model, inp: InputImage, out_dir: str, opts: Recon
 
 def write_novel_view(model, image: str, out: str, azimuth: float, elevation: float | None, opts: ReconOptions,
                      *, coarse: str | None = None, mask: str | None = None, matte: str = "auto",
-                     refine: str = "none") -> dict:
+                     refine: str = DEFAULT_REFINE) -> dict:
     """One novel view: the camera turned by ``azimuth`` degrees about the vertical axis from the input's,
     at ``elevation`` (default the input's). Writes OUT (and the coarse view if asked)."""
     from pc4novis.nvs.geometry import Camera

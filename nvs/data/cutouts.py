@@ -242,20 +242,18 @@ def camera_effects(img: np.ndarray, rng) -> np.ndarray:
 def _paste(img: np.ndarray, rgb: np.ndarray, a: np.ndarray, box: tuple, hw: tuple, rng,
            looks_photo: bool) -> np.ndarray:
     """The object patch (rgb, alpha a) over ``img`` at box (y0, y1, x0, x1), after its shadows on the ground."""
-    (y0, y1, x0, x1), (h, w), size = box, hw, img.shape[0]
-    if rng.random() < 0.3:  # soft contact shadow below the object on the background
-        sh = np.zeros((size, size), np.float32)
-        sh[y0:y1, x0:x1] = a[..., 0]
-        from scipy.ndimage import gaussian_filter, shift
+    from scipy.ndimage import gaussian_filter, shift
 
-        sh = gaussian_filter(shift(sh, (rng.uniform(0, 0.08) * h, rng.uniform(-.05, .05) * w), order=0),
+    (y0, y1, x0, x1), (h, w), size = box, hw, img.shape[0]
+    silhouette = np.zeros((size, size), np.float32)  # the object's alpha on the whole canvas, for its shadows
+    silhouette[y0:y1, x0:x1] = a[..., 0]
+    if rng.random() < 0.3:  # soft contact shadow below the object on the background
+        sh = gaussian_filter(shift(silhouette, (rng.uniform(0, 0.08) * h, rng.uniform(-.05, .05) * w), order=0),
                              rng.uniform(2, 8))
         img = img * (1 - rng.uniform(0.2, 0.6) * np.clip(sh, 0, 1))[..., None]
-    img = img.copy()
     if looks_photo and rng.random() < 0.5:
-        full = np.zeros((size, size), np.float32)
-        full[y0:y1, x0:x1] = a[..., 0]
-        img = cast_shadow(img, full, rng)
+        img = cast_shadow(img, silhouette, rng)
+    img = img.copy()
     img[y0:y1, x0:x1] = rgb * a + img[y0:y1, x0:x1] * (1 - a)
     return img
 
@@ -272,9 +270,8 @@ def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0,
     from skimage.transform import resize
 
     looks_photo = bool(photo) and rng.random() < photo  # (no extra draws without photo: same batches)
-    if looks_photo:
-        first = rng.integers(len(cutouts))
-        c0 = cutouts[first].astype(np.float32) / 255.0
+    if looks_photo:  # the first object is drawn now: a background close to its colour needs it
+        c0 = cutouts[rng.integers(len(cutouts))].astype(np.float32) / 255.0
         near = (c0[..., :3] * c0[..., 3:]).sum((0, 1)) / max(float(c0[..., 3].sum()), 1.0)
         bg = photo_like_background(rng, size, size, bank, near)
     else:
@@ -321,12 +318,13 @@ def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0,
         alpha_all[y0:y1, x0:x1] = np.maximum(alpha_all[y0:y1, x0:x1] * (1 - a[..., 0]), a[..., 0])
     if looks_photo:
         img = camera_effects(img, rng)
-    elif rng.random() < 0.3:
-        from scipy.ndimage import gaussian_filter
+    else:  # the renders' own blur and noise
+        if rng.random() < 0.3:
+            from scipy.ndimage import gaussian_filter
 
-        img = np.stack([gaussian_filter(img[..., k], rng.uniform(0.3, 1.2)) for k in range(3)], -1)
-    if not looks_photo and rng.random() < 0.4:
-        img = img + rng.normal(0, rng.uniform(0.005, 0.04), img.shape)
+            img = np.stack([gaussian_filter(img[..., k], rng.uniform(0.3, 1.2)) for k in range(3)], -1)
+        if rng.random() < 0.4:
+            img = img + rng.normal(0, rng.uniform(0.005, 0.04), img.shape)
     img = np.clip(img, 0, 1).astype(np.float32)
     if rng.random() < 0.3:
         from PIL import Image

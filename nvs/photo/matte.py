@@ -282,8 +282,8 @@ def _in_box(mask: np.ndarray, box: tuple[int, int, int, int] | None) -> np.ndarr
 def doubtful_mask(mask: np.ndarray, rgb: np.ndarray | None = None) -> str | None:
     """Why an automatic mask looks wrong (a reason to give --box), or None: it reaches two or more image borders,
     covers almost nothing (< 0.5 %) or almost everything (> 90 %), falls apart (its largest piece < 80 %), or
-    (with the photo ``rgb``) what it holds has nearly the colours of the image border (Lab distance of the
-    medians < ``CLOSE_COLOUR``: white on white, black on black -- where every method guesses)."""
+    (with the photo ``rgb``) its edge parts no two colours (``close_to_background``: white on white, black on
+    black -- where every method guesses)."""
     from scipy import ndimage
 
     from .frame import borders_touched
@@ -319,9 +319,12 @@ def close_to_background(rgb: np.ndarray, mask: np.ndarray) -> bool:
     ys, xs = np.nonzero(mask.any(1))[0], np.nonzero(mask.any(0))[0]
     if len(ys) == 0:
         return False
-    r = max(2, int(0.03 * max(ys[-1] - ys[0], xs[-1] - xs[0])))
-    y0, y1, x0, x1 = max(0, ys[0] - r - 1), ys[-1] + r + 2, max(0, xs[0] - r - 1), xs[-1] + r + 2
-    m, im = mask[y0:y1, x0:x1], rgb[y0:y1, x0:x1]
+    side = max(ys[-1] - ys[0], xs[-1] - xs[0])
+    step = -(-side // 400)  # every step-th pixel: the rings' medians need no more, and a 12 MP photo stays cheap
+    r = max(2, int(0.03 * side / step))
+    g = (r + 1) * step
+    y0, y1, x0, x1 = max(0, ys[0] - g), ys[-1] + g + 1, max(0, xs[0] - g), xs[-1] + g + 1
+    m, im = mask[y0:y1:step, x0:x1:step], rgb[y0:y1:step, x0:x1:step]
     ring_in = m & ~ndimage.binary_erosion(m, iterations=r)
     ring_out = ndimage.binary_dilation(m, iterations=r) & ~m
     if ring_in.sum() < 8 or ring_out.sum() < 8:

@@ -12,6 +12,32 @@ from __future__ import annotations
 import numpy as np
 
 
+def _shrunk(rgb: np.ndarray, mask: np.ndarray, max_side: int) -> tuple[np.ndarray, np.ndarray, float]:
+    """(rgb, mask, scale): both resized so the longer side is at most ``max_side`` (scale 1: unchanged)."""
+    from skimage.transform import resize
+
+    s = min(1.0, max_side / max(mask.shape))
+    if s == 1.0:
+        return rgb, mask, s
+    shape = (max(1, round(mask.shape[0] * s)), max(1, round(mask.shape[1] * s)))
+    return (resize(rgb, shape, order=1, anti_aliasing=True),
+            resize(mask.astype(np.float32), shape, order=1, anti_aliasing=True) > 0.5, s)
+
+
+def _grabcut(rgb: np.ndarray, labels: np.ndarray, iters: int, shape: tuple[int, int]) -> np.ndarray:
+    """cv2.grabCut of ``rgb`` (h, w, 3) 0..1 from ``labels`` (GC_* per pixel) -> the object (``shape``) bool,
+    resized back (bilinear, > 0.5) when ``rgb`` was shrunk."""
+    import cv2
+    from skimage.transform import resize
+
+    img = np.ascontiguousarray((np.clip(rgb, 0, 1) * 255).astype(np.uint8)[..., ::-1])
+    bgd, fgd = np.zeros((1, 65), np.float64), np.zeros((1, 65), np.float64)
+    cv2.setRNGSeed(0)  # the k-means start of the colour models: the same photo gives the same mask
+    cv2.grabCut(img, labels, None, bgd, fgd, iters, cv2.GC_INIT_WITH_MASK)
+    out = ((labels == cv2.GC_FGD) | (labels == cv2.GC_PR_FGD)).astype(np.float32)
+    return (resize(out, shape, order=1) if out.shape != tuple(shape) else out) > 0.5
+
+
 def _labels(mask: np.ndarray, r: int) -> np.ndarray:
     import cv2
 
@@ -34,7 +60,6 @@ def grabcut_refine(rgb: np.ndarray, mask: np.ndarray, band: float = 0.04, max_si
     working size). An empty mask, or one with no sure core, is returned as it is.
     """
     import cv2
-    from skimage.transform import resize
 
     if rgb.ndim != 3 or rgb.shape[:2] != mask.shape:
         raise ValueError(f"rgb {rgb.shape} and mask {mask.shape} disagree")
@@ -45,24 +70,12 @@ def grabcut_refine(rgb: np.ndarray, mask: np.ndarray, band: float = 0.04, max_si
     side = max(ys[-1] - ys[0], xs[-1] - xs[0]) + 1
     g = int(np.ceil(2 * band * side)) + 2
     y0, y1, x0, x1 = max(0, ys[0] - g), min(H, ys[-1] + 1 + g), max(0, xs[0] - g), min(W, xs[-1] + 1 + g)
-    crop, m = rgb[y0:y1, x0:x1], mask[y0:y1, x0:x1]
-    s = min(1.0, max_side / max(crop.shape[:2]))
-    if s < 1:
-        shape = (max(1, round(crop.shape[0] * s)), max(1, round(crop.shape[1] * s)))
-        crop = resize(crop, shape, order=1, anti_aliasing=True)
-        m = resize(m.astype(np.float32), shape, order=1, anti_aliasing=True) > 0.5
+    crop, m, s = _shrunk(rgb[y0:y1, x0:x1], mask[y0:y1, x0:x1], max_side)
     labels = _labels(m, max(2, int(round(band * side * s))))
     if not (labels == cv2.GC_FGD).any() or not np.isin(labels, (cv2.GC_BGD, cv2.GC_PR_BGD)).any():
         return mask
-    img = np.ascontiguousarray((np.clip(crop, 0, 1) * 255).astype(np.uint8)[..., ::-1])
-    bgd, fgd = np.zeros((1, 65), np.float64), np.zeros((1, 65), np.float64)
-    cv2.setRNGSeed(0)  # the k-means start of the colour models: the same photo gives the same mask
-    cv2.grabCut(img, labels, None, bgd, fgd, iters, cv2.GC_INIT_WITH_MASK)
-    out = ((labels == cv2.GC_FGD) | (labels == cv2.GC_PR_FGD)).astype(np.float32)
-    if s < 1:
-        out = resize(out, (y1 - y0, x1 - x0), order=1)
     full = np.zeros_like(mask)
-    full[y0:y1, x0:x1] = out > 0.5
+    full[y0:y1, x0:x1] = _grabcut(crop, labels, iters, (y1 - y0, x1 - x0))
     return full
 
 
@@ -76,35 +89,23 @@ def grabcut_from_box(rgb: np.ndarray, mask: np.ndarray, box: tuple[int, int, int
     inside the box) to 0.74 (``bench/bench_real_photos.py``; that set's masks are GrabCut's too, see its README).
     """
     import cv2
-    from skimage.transform import resize
 
     H, W = mask.shape
     x0, y0, x1, y1 = max(0, box[0]), max(0, box[1]), min(W, box[2]), min(H, box[3])
     if x1 - x0 < 4 or y1 - y0 < 4:
         return mask
-    s = min(1.0, max_side / max(H, W))
-    img, m = rgb, mask
-    if s < 1:
-        shape = (max(1, round(H * s)), max(1, round(W * s)))
-        img = resize(rgb, shape, order=1, anti_aliasing=True)
-        m = resize(mask.astype(np.float32), shape, order=1) > 0.5
+    img, m, s = _shrunk(rgb, mask, max_side)
     h, w = m.shape
-    bx0, by0, bx1, by1 = int(x0 * s), int(y0 * s), max(int(x0 * s) + 1, int(np.ceil(x1 * s))), \
-        max(int(y0 * s) + 1, int(np.ceil(y1 * s)))
     labels = np.full((h, w), cv2.GC_BGD, np.uint8)
-    labels[by0:by1, bx0:bx1] = cv2.GC_PR_FGD
+    labels[int(y0 * s):max(int(y0 * s) + 1, int(np.ceil(y1 * s))),
+           int(x0 * s):max(int(x0 * s) + 1, int(np.ceil(x1 * s)))] = cv2.GC_PR_FGD
     r = max(1, int(0.03 * max(h, w)))
     core = cv2.erode(m.astype(np.uint8), np.ones((2 * r + 1, 2 * r + 1), np.uint8)).astype(bool)
     labels[core & (labels == cv2.GC_PR_FGD)] = cv2.GC_FGD
     if not (labels == cv2.GC_BGD).any():  # the box is the whole photo: its frame stands for the background
         labels[[0, -1], :] = cv2.GC_BGD
         labels[:, [0, -1]] = cv2.GC_BGD
-    bgd, fgd = np.zeros((1, 65), np.float64), np.zeros((1, 65), np.float64)
-    cv2.setRNGSeed(0)
-    cv2.grabCut(np.ascontiguousarray((np.clip(img, 0, 1) * 255).astype(np.uint8)[..., ::-1]), labels, None, bgd,
-                fgd, iters, cv2.GC_INIT_WITH_MASK)
-    out = ((labels == cv2.GC_FGD) | (labels == cv2.GC_PR_FGD)).astype(np.float32)
-    out = resize(out, (H, W), order=1) > 0.5 if s < 1 else out > 0.5
+    out = _grabcut(img, labels, iters, (H, W))
     full = np.zeros_like(mask)
     full[y0:y1, x0:x1] = out[y0:y1, x0:x1]
     return full
