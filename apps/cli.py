@@ -151,6 +151,16 @@ def run_finetune(a) -> int | None:
           f"({info['pairs']} pairs); wrote {info['output']}")
 
 
+def run_train_depth(a) -> int | None:
+    from pc4novis.nvs.train_depth import train_depth
+    o = opts(a, "pc4novis.nvs.jobs:DepthTrainOptions")
+    info = train_depth(weights_path(a), a.data_dir, a.output, o, progress=not a.quiet, log=log(a))
+    if info["finished"]:
+        before, after = info["held_out_within5_before"], info["held_out_within5_after"]
+        fig = f"; held-out depth within 5 %: {before} -> {after}" if after is not None else ""
+        print(f"trained the depth network {info['steps']} steps on {info['views']} views{fig}; wrote {info['output']}")
+
+
 def run_train_matte(a) -> int | None:
     from pc4novis.nvs.train_matte import train_matte_job
     card = train_matte_job(opts(a, "pc4novis.nvs.jobs:MatteTrainOptions"), progress=not a.quiet, log=log(a))
@@ -211,6 +221,10 @@ COMMANDS = {
                               (("pc4novis.nvs.jobs:FinetuneJob",), ("pc4novis.nvs.jobs:FinetuneOptions",)),
                               {**CPU, "weights": "start from these weights (default: the shipped model)"},
                               run_finetune, OUT_FILE),
+    "train-depth": Command("train only the depth network on the renders' true depth (supervised, fast)",
+                           (("pc4novis.nvs.jobs:DepthTrainJob",), ("pc4novis.nvs.jobs:DepthTrainOptions",)),
+                           {"weights": "start from these weights (default: the shipped model)"},
+                           run_train_depth, OUT_FILE),
     "train-azimuth": Command("train the symmetry-plane prior (azimuth mod 180 from the image)",
                              (("pc4novis.nvs.jobs:AzimuthTrainOptions",),), CPU, run_train_azimuth, OUT_FILE),
     "train-matte": Command("train the background-removal network on renders pasted on random backgrounds",

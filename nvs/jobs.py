@@ -135,6 +135,37 @@ class FinetuneJob:
 
 
 @dataclass
+class DepthTrainOptions:
+    """``pc4novis train-depth``: only the depth network, on the renders' true depth (``nvs.train_depth``)."""
+
+    steps: int = O.option(6000, "", parse=O.positive_int)
+    batch_size: int = O.option(32, "views per step", parse=O.positive_int)
+    lr: float = O.option(1e-4, "start learning rate (cosine decay to a tenth)", parse=O.positive)
+    w_grad: float = O.option(0.5, "weight of the gradient-matching term in the true-depth loss", parse=O.non_negative)
+    mirror: float = O.option(0.5, "probability of a left-right flip of a view", parse=O.probability)
+    hue: float = O.option(30.0, "largest hue rotation, degrees", parse=O.non_negative)
+    max_minutes: float = O.option(0.0, "stop with a checkpoint after this much wall clock (0: no limit); run "
+                                       "again to go on", parse=O.non_negative)
+    seed: int = O.option(0, cli=False)
+    checkpoint_every: int = O.option(250, cli=False)
+    log_every: int = O.option(50, cli=False)
+    threads: int | None = O.option(None, cli=False)  # the shell's common --threads
+    device: str = O.option("auto", cli=False)  # the shell's common --device
+
+
+@dataclass
+class DepthTrainJob:
+    """The files of ``pc4novis train-depth``: start weights + renders in, new weights out."""
+
+    EXAMPLES: ClassVar[str] = ('pc4novis train-depth data/r64-all -o runs/depth/pc4novis64.safetensors --steps 6000\n'
+                               '(the depth network of --weights trained on the true depth of the training split; '
+                               'the completion network is copied; resumes after a kill)')
+
+    data_dir: str = O.option(help="render folder root (its training split is used)", positional=True)
+    output: str = O.option(help="new weights (.safetensors, with its .json card)", short="-o")
+
+
+@dataclass
 class AzimuthTrainOptions:
     """``pc4novis train-azimuth``: the symmetry-plane prior (azimuth mod 180 from the image)."""
 

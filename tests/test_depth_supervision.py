@@ -155,3 +155,75 @@ def test_reconstruct_takes_view_depth_from_an_rgbd_completion(input_png):
     assert not torch.equal(r.depths, r2.depths)  # the two paths give other depth
     with pytest.raises(UserError, match="RGB-D"):
         reconstruct(_tiny(False).eval(), inp.rgb, inp.mask, ReconOptions(views=4, azimuth=40.0, view_depth="completion"))
+
+
+def _depth_opts(**kw):
+    from pc4novis.nvs.jobs import DepthTrainOptions
+
+    return DepthTrainOptions(**{"steps": 4, "batch_size": 4, "lr": 3e-3, "checkpoint_every": 1, "log_every": 1,
+                                "threads": 1, "device": "cpu", **kw})
+
+
+def test_train_depth_touches_only_the_depth_network_and_resumes_exactly(tiny_renders, tiny_weights, tmp_path):
+    """train-depth: completion weights copied bit for bit, a stopped run resumed gives the one-run weights, the
+    held-out objects stay out, the card records the stage and drops the old figures, the checkpoint goes."""
+    from safetensors.torch import load_file
+
+    from pc4novis.nvs.data.dataset import load_split
+    from pc4novis.nvs.train_depth import train_depth
+    from pc4novis.nvs.weights import read_card
+
+    a = train_depth(tiny_weights, tiny_renders, str(tmp_path / "a"), _depth_opts(), progress=False, log=lambda m: None)
+    assert a["finished"] and a["output"].endswith("a.safetensors")
+    assert not (tmp_path / "a.ckpt.safetensors").exists()
+    split = load_split(tiny_renders)
+    assert a["train_objects"] == len(split["train"]) and a["views"] == 12 * len(split["train"])
+    w0, wa = load_file(tiny_weights), load_file(str(tmp_path / "a.safetensors"))
+    assert set(w0) == set(wa)
+    assert all(torch.equal(w0[k], wa[k]) for k in w0 if not k.startswith("depth."))
+    assert any(not torch.equal(w0[k], wa[k]) for k in w0 if k.startswith("depth."))
+    card = read_card(str(tmp_path / "a.safetensors"))
+    entry = card["training"]["lineage"][-1]
+    assert entry["stage"] == "train-depth" and entry["options"]["steps"] == 4 and card["metrics"] == {}
+    assert entry["held_out_within5_before"] is not None and entry["held_out_within5_after"] is not None
+    msgs = []
+    # a run stopped by its wall-clock limit leaves its checkpoint and no weights; the rerun goes on
+    c1 = train_depth(tiny_weights, tiny_renders, str(tmp_path / "c"), _depth_opts(max_minutes=1e-6), progress=False,
+                     log=msgs.append)
+    assert not c1["finished"] and (tmp_path / "c.ckpt.safetensors").exists() and not (tmp_path / "c.safetensors").exists()
+    c2 = train_depth(tiny_weights, tiny_renders, str(tmp_path / "c"), _depth_opts(), progress=False, log=msgs.append)
+    assert c2["finished"] and any("resumed" in m for m in msgs)
+    wc = load_file(str(tmp_path / "c.safetensors"))
+    assert all(torch.equal(wa[k], wc[k]) for k in wa)
+
+
+def test_train_depth_lowers_the_true_depth_error(tiny_renders, tiny_weights, tmp_path):
+    """30 steps: the training views' depth loss falls well below the start's (the start is a flat plane)."""
+    import csv
+
+    from pc4novis.nvs.train_depth import train_depth
+
+    train_depth(tiny_weights, tiny_renders, str(tmp_path / "d"), _depth_opts(steps=30, checkpoint_every=100),
+                progress=False, log=lambda m: None)
+    rows = list(csv.DictReader(open(tmp_path / "d.log.csv")))
+    first = sum(float(r["true_l1_inv"]) for r in rows[:3]) / 3
+    last = sum(float(r["true_l1_inv"]) for r in rows[-3:]) / 3
+    assert last < 0.6 * first, (first, last)
+
+
+def test_train_depth_cli_errors(tiny_renders, tiny_weights, tmp_path):
+    import subprocess
+    import sys
+
+    def cli(*args):
+        return subprocess.run([sys.executable, "-m", "pc4novis.apps.cli", "train-depth", *args, "--quiet"],
+                              capture_output=True, text=True, timeout=300)
+
+    r = cli(str(tmp_path / "nowhere"), "-o", str(tmp_path / "x.safetensors"), "--weights", tiny_weights)
+    assert r.returncode == 1 and r.stderr.startswith("error:") and "Traceback" not in r.stderr
+    r = cli(tiny_renders, "-o", str(tmp_path / "y"), "--steps", "0", "--weights", tiny_weights)
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+    r = cli(tiny_renders, "-o", str(tmp_path / "z"), "--steps", "2", "--batch-size", "2", "--weights", tiny_weights,
+            "--threads", "1")
+    assert r.returncode == 0, r.stderr
+    assert "wrote" in r.stdout and (tmp_path / "z.safetensors").exists() and (tmp_path / "z.json").exists()

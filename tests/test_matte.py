@@ -337,9 +337,13 @@ def test_distance_to_colours_matches_the_loop_reference():
     centres[4] = centres[3]  # a repeated centre: a zero-length segment is skipped
     for seg in (True, False):
         d = _distance_to_colours(x, centres, seg, chunk=256)  # several chunks
-        np.testing.assert_allclose(d, _distance_reference(x, centres, seg), rtol=1e-6, atol=1e-6)
+        # float32 (centred): ~1e-4 Lab at the thresholds' distances, a few hundredths right at 0
+        ref = _distance_reference(x, centres, seg)
+        np.testing.assert_allclose(d, ref, rtol=1e-4, atol=0.05)
+        far = ref > 5
+        np.testing.assert_allclose(d[far], ref[far], rtol=1e-4, atol=1e-3)
     mid = (centres[0] + centres[1]) / 2  # a mix of two border colours is background only with segments
-    assert _distance_to_colours(mid[None], centres)[0] < 1e-6 < _distance_to_colours(mid[None], centres, False)[0]
+    assert _distance_to_colours(mid[None], centres)[0] < 0.05 < 1 < _distance_to_colours(mid[None], centres, False)[0]
 
 
 def test_border_channel_sees_what_the_border_does_not_have():

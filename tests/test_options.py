@@ -16,7 +16,7 @@ MINIMAL = {"render": ["m", "o"], "warp": ["f"], "train": [], "evaluate": ["d", "
            "reconstruct": ["i", "-o", "o"], "synthesize": ["i", "--azimuth", "90", "-o", "o.png"],
            "mesh": ["c", "-o", "m.ply"], "fuse": ["a", "b", "-o", "o"], "evaluate-recon": ["d"],
            "finetune-depth": ["d", "--azimuth-step", "20", "-o", "w"], "train-azimuth": ["d", "-o", "w"],
-           "train-matte": ["d", "-o", "w"], "app": [], "data sweethome3d": ["o"]}
+           "train-matte": ["d", "-o", "w"], "train-depth": ["d", "-o", "w"], "app": [], "data sweethome3d": ["o"]}
 
 
 def _required(f) -> bool:

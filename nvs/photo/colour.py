@@ -60,17 +60,21 @@ def _distance_to_colours(x: np.ndarray, centres: np.ndarray, segments: bool = Tr
     """Lab distance (N,) from each colour to the nearest border colour or (``segments``) to a mix of two
     of them (the segment between two centres: anti-aliased edges of a two-colour texture, gradients).
     All segments at once as (chunk, segments) matrices."""
-    i, j = np.triu_indices(len(centres), 1) if segments else (np.zeros(0, int),) * 2  # the pairs of centres
-    a, ab = centres[i], centres[j] - centres[i]
+    # float32 on colours centred on the centres' mean: the expansions |x|^2 - 2 x.c + |c|^2 below then cancel
+    # to within ~1e-4 Lab at the thresholds (~10 Lab; ~0.04 right at 0), 3-4x faster than float64
+    m = centres.mean(0)
+    c = (centres - m).astype(np.float32)
+    i, j = np.triu_indices(len(c), 1) if segments else (np.zeros(0, int),) * 2  # the pairs of centres
+    a, ab = c[i], c[j] - c[i]
     L = (ab * ab).sum(1)
     keep = L > 1e-9  # a repeated centre has no segment
     a, ab, L = a[keep], ab[keep], L[keep]
-    a_ab, aa, cc = (a * ab).sum(1), (a * a).sum(1), (centres * centres).sum(1)
-    out = np.empty(len(x), np.float64)  # float64: |x|^2 - 2 x.c + |c|^2 cancels; float32 would err ~0.03 Lab
+    a_ab, aa, cc = (a * ab).sum(1), (a * a).sum(1), (c * c).sum(1)
+    out = np.empty(len(x), np.float32)
     for s in range(0, len(x), chunk):
-        xs = x[s:s + chunk].astype(np.float64)
+        xs = (x[s:s + chunk] - m).astype(np.float32)
         xx = (xs * xs).sum(1)[:, None]
-        d2 = (xx - 2 * xs @ centres.T + cc).min(1)  # nearest centre
+        d2 = (xx - 2 * xs @ c.T + cc).min(1)  # nearest centre
         if len(a):
             xa = xs @ ab.T - a_ab  # (x - a) . ab
             t = np.clip(xa / L, 0, 1)

@@ -31,10 +31,13 @@ from pc4novis.nvs.photo.refine import DEFAULT_REFINE, grabcut_from_box, refine_m
 def load_matte_net(path: str) -> tuple[MatteNet, dict]:
     from pc4novis.nvs.weights import load_helper_net
 
-    return load_helper_net(path, FORMAT, lambda card: MatteNet(tuple(card["channels"]), bool(card.get("context", False)),
-                                                                bool(card.get("border", False)),
-                                                                tuple(card.get("adapters", ()))),
-                           "matte")
+    net, card = load_helper_net(path, FORMAT, lambda card: MatteNet(tuple(card["channels"]),
+                                                                     bool(card.get("context", False)),
+                                                                     bool(card.get("border", False)),
+                                                                     tuple(card.get("adapters", ()))),
+                                "matte")
+    # channels-last convolutions: 1.6x faster on the CPU, the same figures (bench/bench_mask_time.py)
+    return net.to(memory_format=torch.channels_last), card
 
 
 def _resized(rgb: np.ndarray, work_size: int) -> torch.Tensor:
@@ -42,7 +45,8 @@ def _resized(rgb: np.ndarray, work_size: int) -> torch.Tensor:
     H, W = rgb.shape[:2]
     s = work_size / max(H, W)
     h, w = max(1, round(H * s)), max(1, round(W * s))
-    x = torch.from_numpy(np.ascontiguousarray(rgb, dtype=np.float32)).permute(2, 0, 1)[None]
+    # channels-first and contiguous: torch's area pooling is ~10x slower on the permuted (channels-last) view
+    x = torch.from_numpy(np.ascontiguousarray(rgb, dtype=np.float32)).permute(2, 0, 1).contiguous()[None]
     return F.interpolate(x, size=(h, w), mode="area" if s < 1 else "bilinear",
                          **({} if s < 1 else {"align_corners": False}))
 
@@ -67,9 +71,23 @@ def predict_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WORK_SI
     m = net.multiple
     ph, pw = (-h) % m, (-w) % m
     x = F.pad(x, (pw // 2, pw - pw // 2, ph // 2, ph - ph // 2), mode="replicate")
-    p = net(x).sigmoid()[:, :, ph // 2:ph // 2 + h, pw // 2:pw // 2 + w]
+    p = net(x.contiguous(memory_format=torch.channels_last)).sigmoid()[:, :, ph // 2:ph // 2 + h, pw // 2:pw // 2 + w]
     p = F.interpolate(p, size=(H, W), mode="bilinear", align_corners=False)
     return p[0, 0].numpy()
+
+
+def _solve3(A: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """x with A x = b for symmetric (..., 3, 3) A and (..., 3) b, by the adjugate (Cramer): the guided filter's
+    per-pixel systems, several times faster than LAPACK's batched solve."""
+    a, b_, c = A[..., 0, 0], A[..., 0, 1], A[..., 0, 2]
+    e, f, i = A[..., 1, 1], A[..., 1, 2], A[..., 2, 2]
+    c00, c01, c02 = e * i - f * f, c * f - b_ * i, b_ * f - c * e
+    c11, c12, c22 = a * i - c * c, b_ * c - a * f, a * e - b_ * b_
+    det = a * c00 + b_ * c01 + c * c02
+    x0 = c00 * b[..., 0] + c01 * b[..., 1] + c02 * b[..., 2]
+    x1 = c01 * b[..., 0] + c11 * b[..., 1] + c12 * b[..., 2]
+    x2 = c02 * b[..., 0] + c12 * b[..., 1] + c22 * b[..., 2]
+    return np.stack([x0, x1, x2], -1) / det[..., None]
 
 
 def guided_filter(guide: np.ndarray, p: np.ndarray, r: int, eps: float = 1e-3) -> np.ndarray:
@@ -77,7 +95,7 @@ def guided_filter(guide: np.ndarray, p: np.ndarray, r: int, eps: float = 1e-3) -
     the edges of ``guide`` (H, W, 3) 0..1; box radius ``r`` px, regulariser ``eps``. (H, W) float32."""
     from scipy.ndimage import uniform_filter
 
-    I, p = guide.astype(np.float64), p.astype(np.float64)
+    I, p = guide.astype(np.float32), p.astype(np.float32)  # float32: eps (1e-3) dwarfs its rounding; 1.3x faster
 
     def box(x):
         return uniform_filter(x, 2 * r + 1, mode="reflect")
@@ -85,12 +103,12 @@ def guided_filter(guide: np.ndarray, p: np.ndarray, r: int, eps: float = 1e-3) -
     mI = np.stack([box(I[..., k]) for k in range(3)], -1)
     mp = box(p)
     cov = np.stack([box(I[..., k] * p) for k in range(3)], -1) - mI * mp[..., None]
-    var = np.empty(I.shape[:2] + (3, 3))
+    var = np.empty(I.shape[:2] + (3, 3), np.float32)
     for i in range(3):
         for j in range(i, 3):
             var[..., i, j] = var[..., j, i] = box(I[..., i] * I[..., j]) - mI[..., i] * mI[..., j]
-    var += eps * np.eye(3)
-    a = np.linalg.solve(var, cov[..., None])[..., 0]
+    var += eps * np.eye(3, dtype=np.float32)
+    a = _solve3(var.astype(np.float64), cov.astype(np.float64)).astype(np.float32)  # float64: eps-sized dets
     b = mp - (a * mI).sum(-1)
     q = (np.stack([box(a[..., k]) for k in range(3)], -1) * I).sum(-1) + box(b)
     return q.astype(np.float32)
@@ -221,7 +239,16 @@ def remove_background(rgb: np.ndarray, method: str = "auto", weights: str | None
     (``nvs.photo.refine.REFINE_METHODS``: none, or grabcut on the photo's colours). A photo larger than
     ``MASK_MAX_SIDE`` is masked at that size (area-averaged) and the mask resized back (bilinear, > 0.5).
     """
+    from threadpoolctl import threadpool_limits
+
     used = resolve_matte(method, weights)
+    # numpy's OpenBLAS threads spin-wait after each call and take the cores from torch's passes that follow
+    # (12 MP photo, 2 threads: 0.36 -> 0.23 s); the colour test's products are (N, 3) x (3, k): one thread is plenty
+    with threadpool_limits(1, user_api="blas"):
+        return _remove_background(rgb, used, weights, refine)
+
+
+def _remove_background(rgb: np.ndarray, used: str, weights: str | None, refine: str) -> np.ndarray:
     H, W = rgb.shape[:2]
     if max(H, W) > MASK_MAX_SIDE:
         import cv2
@@ -229,8 +256,8 @@ def remove_background(rgb: np.ndarray, method: str = "auto", weights: str | None
         s = MASK_MAX_SIDE / max(H, W)
         small = cv2.resize(np.ascontiguousarray(rgb, np.float32), (max(1, round(W * s)), max(1, round(H * s))),
                            interpolation=cv2.INTER_AREA)
-        m = remove_background(small, used, weights, refine)
-        return cv2.resize(m.astype(np.float32), (W, H), interpolation=cv2.INTER_LINEAR) > 0.5
+        m = _remove_background(small, used, weights, refine)
+        return cv2.resize(m.astype(np.uint8) * 255, (W, H), interpolation=cv2.INTER_LINEAR) > 127
     if float(np.ptp(rgb)) < 2.0 / 255:  # one flat colour: there is no object to find
         return np.zeros(rgb.shape[:2], bool)
     return refine_mask(rgb, MATTE_METHODS[used](rgb, weights), refine)

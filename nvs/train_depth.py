@@ -1,0 +1,148 @@
+"""Train only the depth network on the renders' true depth (issue 17: supervised depth, fast).
+
+Why a separate stage: one end-to-end step (depth + completion + discriminator, batch 8) costs about as much CPU
+time as a depth-only step on 32 views, and every view of every training object has its true depth. So the depth
+network sees four times the views per second here; the completion network is not touched (its inputs, the
+coarse views, only get better). The loss is ``losses.true_depth_loss`` (L1 on inverse depth + multi-scale
+gradient matching on log depth, over the object) on single views; left-right flips and hue rotations are exact
+augmentations of a view and its depth. The learning rate decays on a cosine to a tenth.
+
+The held-out objects stay out: the training objects are the render root's split "train" part minus the start
+weights' own ``data.test_objects``. A killed run resumes from OUT.ckpt.safetensors; the result is full model
+weights (the completion network copied) with a card that records this stage in ``training.lineage``.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import time
+from dataclasses import asdict
+
+import torch
+
+from . import losses as L
+from .errors import UserError
+from .jobs import DepthTrainOptions
+
+
+def load_views(root: str, objects: list[str], progress: bool = True) -> tuple[torch.Tensor, torch.Tensor]:
+    """Every view of ``objects``: rgb (N, 3, H, W) uint8 on white, depth (N, 1, H, W) float32 (0 = background)."""
+    from tqdm import tqdm
+
+    from .data.dataset import load_view
+    from .data.layout import RenderFolder
+
+    rgbs, depths = [], []
+    for oid in tqdm(objects, desc="load views", disable=not progress):
+        f = RenderFolder(os.path.join(root, oid))
+        for i in range(len(f.azimuths)):
+            rgb, _, depth = load_view(f, i, 1.0)
+            rgbs.append((rgb * 255 + 0.5).clamp(0, 255).to(torch.uint8))
+            depths.append(depth)
+    if not rgbs:
+        raise UserError(f"no views of the training objects in {root}")
+    return torch.stack(rgbs), torch.stack(depths)
+
+
+def depth_batch(rgb_u8: torch.Tensor, depth: torch.Tensor, batch: int, step: int, seed: int, mirror: float,
+                hue: float) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    """The batch of ``step`` (it depends on the step alone, so a resumed run is the uninterrupted one):
+    (rgb (B, 3, H, W) 0..1, depth (B, 1, H, W), mask (B, 1, H, W))."""
+    from .data.augment import hue_rotate
+
+    g = torch.Generator().manual_seed(seed * 1_000_003 + step)
+    idx = torch.randint(len(rgb_u8), (batch,), generator=g)
+    x, d = rgb_u8[idx].float() / 255, depth[idx]
+    flip = (torch.rand(batch, generator=g) < mirror).view(-1, 1, 1, 1)
+    x, d = torch.where(flip, x.flip(-1), x), torch.where(flip, d.flip(-1), d)
+    angle = (torch.rand(batch, generator=g) * 2 - 1) * hue
+    if hue > 0:
+        x = hue_rotate(x, angle)
+    return x, d, (d > 0).to(x.dtype)
+
+
+def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, progress: bool = True, log=print) -> dict:
+    """Train ``weights``' depth network on the true depth of ``root``'s training renders; write ``out``.
+
+    Returns the card's new ``lineage`` entry (with held-out within-5 % before and after when the root has a
+    test split) and the output path."""
+    from .data.dataset import load_split
+    from .device import resolve_device
+    from .evaluate import evaluate_depth
+    from .export import make_output_folder
+    from .loop import Loop
+    from .weights import load_model, save_weights
+
+    out = out if out.endswith(".safetensors") else out + ".safetensors"
+    base = out[:-len(".safetensors")]
+    if opts.threads:
+        torch.set_num_threads(opts.threads)
+    make_output_folder(out)
+    device = resolve_device(opts.device)
+    model, card = load_model(weights, device)
+    if not os.path.isdir(root):
+        raise UserError(f"render folder not found: {root}")
+    split = load_split(root)
+    held_out = set(card.get("data", {}).get("test_objects") or []) | set(split["test"])
+    objects = [o for o in split["train"] if o not in held_out]
+    rgb, depth = load_views(root, objects, progress)
+    S = model.cfg.image_size
+    if rgb.shape[-1] != S or rgb.shape[-2] != S:
+        raise UserError(f"renders in {root} are {rgb.shape[-1]}x{rgb.shape[-2]}, the model expects {S}; "
+                        f"render with --size {S}")
+    net = model.depth
+    opt = torch.optim.Adam(net.parameters(), lr=opts.lr)
+
+    def lr_at(step: int) -> float:  # cosine from lr to lr / 10; a function of the step, so resuming needs no replay
+        return opts.lr * (0.1 + 0.45 * (1 + math.cos(math.pi * min(step, opts.steps) / opts.steps)))
+
+    test = [o for o in split["test"] if os.path.isdir(os.path.join(root, o))]
+
+    def held_out_within5() -> float | None:
+        if not test:
+            return None
+        model.eval()
+        r = evaluate_depth(model, root, test)["all"]["within5"]
+        net.train()
+        return round(r, 4)
+
+    loop = Loop(opts.steps, base + ".ckpt.safetensors", {"depth": net}, {"opt": opt},
+                checkpoint_every=opts.checkpoint_every, save_final=True, log_every=opts.log_every,
+                csv=base + ".log.csv", postfix=("within5", "loss"), desc="train-depth", progress=progress,
+                max_seconds=opts.max_minutes * 60 or None)
+    if loop.resume():
+        log(f"resumed from {loop.checkpoint} at step {loop.step}")
+    before = held_out_within5() if loop.step == 0 else None
+    net.train()
+
+    def step_fn(step: int) -> dict:
+        for group in opt.param_groups:
+            group["lr"] = lr_at(step)
+        x, d, m = depth_batch(rgb, depth, opts.batch_size, step, opts.seed, opts.mirror, opts.hue)
+        loss, stats = L.true_depth_loss(net(x.to(device))["depth"], d.to(device), m.to(device), opts.w_grad)
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        opt.step()
+        return {"loss": float(loss.detach()), **stats}
+
+    t0 = time.perf_counter()
+    res = loop.run(step_fn)
+    if not res["finished"]:
+        log(f"stopped at step {loop.step} of {opts.steps} (--max-minutes); run the same command again to go on")
+        return {"finished": False, "steps": loop.step, "output": None}
+    model.eval()
+    after = held_out_within5()
+    info = {"stage": "train-depth", "from": os.path.abspath(weights), "data": os.path.abspath(root),
+            "train_objects": len(objects), "views": len(rgb), "options": asdict(opts),
+            "seconds": round(res["total_seconds"], 1), "held_out_within5_before": before,
+            "held_out_within5_after": after, "only": "depth network (completion untouched)"}
+    # the old figures describe the old depth network: they go (re-evaluate the new weights)
+    new_card = {k: v for k, v in card.items() if k not in ("format", "model", "sha256", "parameters", "metrics")}
+    training = dict(new_card.get("training") or {})
+    training["lineage"] = list(training.get("lineage") or []) + [info]
+    new_card["training"], new_card["metrics"] = training, {}
+    save_weights(model, base, new_card)
+    loop.finish()
+    log(f"train-depth: {len(objects)} objects, {len(rgb)} views, {time.perf_counter() - t0:.0f} s this session")
+    return {**info, "finished": True, "steps": loop.step, "output": out}
