@@ -283,6 +283,13 @@ class Trainer:
                     tensorboard=os.path.join(self.out, "tb"), postfix=("l1", "photometric"), desc="train",
                     max_seconds=cfg.max_minutes * 60 or None, main=self.main, meta={"config": to_dict(self.cfg)})
 
+    def _lineage(self) -> list:
+        """The init weights' stages, then this run (read at export, so a resumed run keeps them too)."""
+        init = self.cfg.train.init_weights
+        before = _init_lineage(init if os.path.isfile(init) else init.split(" ")[0]) if init else []
+        return before + [{"stage": "train", "out_dir": self.cfg.train.out_dir, "steps": self.step,
+                          "init_weights": init or None}]
+
     def export(self, wall: float, start_step: int) -> None:
         info_path = os.path.join(self.out, "train_info.json")
         prev = json.load(open(info_path)) if os.path.isfile(info_path) else {"wall_seconds": 0.0}
@@ -292,10 +299,21 @@ class Trainer:
             "data": {"root": os.path.abspath(self.cfg.data.root), "train_objects": sorted(f.object_id for f in self.data.folders),
                      "test_objects": self.split["test"], "split_seed": self.split.get("seed"), "pair_mode": self.cfg.data.pair_mode},
             "training": {"steps": self.step, "wall_seconds": round(total_wall, 1), "world_size": self.world,
-                         "device": str(self.device), "config": to_dict(self.cfg)},
+                         "device": str(self.device), "config": to_dict(self.cfg), "lineage": self._lineage()},
             "metrics": {},
         }
         save_weights(self.G, os.path.join(self.out, "model"), card)
+
+
+def _init_lineage(path: str) -> list:
+    """The stages that made the init weights (their card's ``training.lineage``), [] when unknown."""
+    from .weights import read_card
+
+    try:
+        training = read_card(path).get("training") or {}
+    except (UserError, OSError, ValueError):
+        return []
+    return list(training.get("lineage") or [])
 
 
 def grown_state(old: dict, new: dict) -> dict:

@@ -227,3 +227,20 @@ def test_train_depth_cli_errors(tiny_renders, tiny_weights, tmp_path):
             "--threads", "1")
     assert r.returncode == 0, r.stderr
     assert "wrote" in r.stdout and (tmp_path / "z.safetensors").exists() and (tmp_path / "z.json").exists()
+
+
+def test_training_from_train_depth_weights_keeps_the_lineage(tiny_renders, tiny_weights, tmp_path):
+    """train-depth then end-to-end training from its weights: the final card lists both stages in order."""
+    from pc4novis.nvs.train import Trainer
+    from pc4novis.nvs.train_depth import train_depth
+    from pc4novis.nvs.weights import read_card
+
+    d = train_depth(tiny_weights, tiny_renders, str(tmp_path / "depth"), _depth_opts(steps=2), progress=False,
+                    log=lambda m: None)
+    cfg = tiny_config(tiny_renders, tmp_path / "joint", steps=2)
+    cfg.model.image_size = 32
+    cfg.train.init_weights = d["output"]
+    Trainer(cfg, log=lambda m: None).fit(progress=False)
+    stages = read_card(str(tmp_path / "joint" / "model.safetensors"))["training"]["lineage"]
+    assert [s["stage"] for s in stages] == ["train-depth", "train"]
+    assert stages[1]["steps"] == 2 and stages[1]["init_weights"] == d["output"]
