@@ -495,3 +495,15 @@ def test_recolour_paints_vivid_colours_and_keeps_the_range():
     assert all(o.shape == grey.shape and 0 <= o.min() and o.max() <= 1 for o in outs)
     sat = [float((o.max(-1) - o.min(-1)).max()) for o in outs]
     assert min(sat) > 0.1  # grey became coloured somewhere, every time
+
+
+def test_closed_form_3x3_solve_matches_lapack():
+    """The guided filter's per-pixel 3x3 systems: the adjugate solve against numpy's LAPACK solve."""
+    from pc4novis.nvs.photo.matte import _solve3
+
+    rng = np.random.default_rng(0)
+    M = rng.random((500, 3, 3))
+    A = M @ M.transpose(0, 2, 1) + 1e-3 * np.eye(3)  # covariances + eps, as in the filter; some nearly singular
+    b = rng.random((500, 3))
+    np.testing.assert_allclose(_solve3(A, b), np.linalg.solve(A, b[..., None])[..., 0], rtol=1e-6, atol=1e-8)
+    assert _solve3(np.eye(3)[None] * 2, np.array([[2.0, 4.0, 6.0]])).tolist() == [[1.0, 2.0, 3.0]]
