@@ -59,9 +59,13 @@ def bench_object(model, folder, azimuths, elevation, mesh_dir=None) -> dict:
     except UserError as exc:
         out.update(accepted=False, registered=False, error=str(exc))
     gt = ground_truth_points(folder, mesh_dir)
-    known, _ = fuse_images(model, rgbs, masks, true, ReconOptions(**{**opts.__dict__, "azimuth": float(folder.azimuths[idx[0]])}))
-    single = reconstruct(model, rgbs[0], masks[0], ReconOptions(**{**opts.__dict__, "azimuth": float(folder.azimuths[idx[0]])}))
-    out["fscore@2%_known_poses"] = round(chamfer_fscore(np.asarray(known.points), gt)["fscore@2%"], 4)
+    given = ReconOptions(**{**opts.__dict__, "azimuth": float(folder.azimuths[idx[0]])})
+    try:
+        known, _ = fuse_images(model, rgbs, masks, true, given)
+        out["fscore@2%_known_poses"] = round(chamfer_fscore(np.asarray(known.points), gt)["fscore@2%"], 4)
+    except UserError as exc:  # what `pc4novis fuse --poses` would refuse (a degenerate merged cloud): F = 0
+        out["fscore@2%_known_poses"], out["known_poses_error"] = 0.0, str(exc)
+    single = reconstruct(model, rgbs[0], masks[0], given)
     out["fscore@2%_single_360"] = round(chamfer_fscore(np.asarray(single.cloud.points), gt)["fscore@2%"], 4)
     return out
 

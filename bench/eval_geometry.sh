@@ -4,7 +4,7 @@
 # depth (bench/bench_depth.py: within 5 % / 10 %, AbsRel), 360° reconstruction from one image with the
 # generated views' depth from the completion net and from the depth net (evaluate-recon: F@1 % / F@2 %),
 # novel views at the input's elevation (evaluate: final, coarse and input-image L1 / SSIM on the same pairs).
-# Writes docs/results/geometry_TAG_*.json. Needs data/r64-all and data/sh3d-all (README: Benchmark report).
+# Writes docs/results/geometry_TAG_*.json (BROAD=1, RECORD=1: see below). Needs data/r64-all and data/sh3d-all (README: Benchmark report).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 W=${1:?weights}; TAG=${2:?tag}
@@ -21,3 +21,25 @@ for c in chairs cars; do
   pc4novis evaluate data/r64-all --weights "$W" --objects $ids --max-pairs $pairs --json ${OUT}_views_${c}.json --quiet \
     | head -4
 done
+# BROAD=1: also the 360° reconstruction of every test object of the split (164, all classes; input azimuths 40
+# and 220), the less noisy figure for choosing between models
+if [ "${BROAD:-0}" = 1 ]; then
+  pc4novis evaluate-recon data/r64-all --meshes data/sh3d-all --objects test --inputs 1 --input-azimuths 40,220 \
+    --weights "$W" --json docs/results/recon_test164_${TAG}.json --quiet | grep "360"
+fi
+# RECORD=1: the figures also go into the model card's metrics (nvs.weights.record_metrics)
+if [ "${RECORD:-0}" = 1 ]; then
+  python - "$W" "$OUT" <<'PY'
+import json, sys
+from pc4novis.nvs.weights import record_metrics
+w, out = sys.argv[1:]
+for c in ("chairs", "cars"):
+    for vd in ("completion", "depth-net"):
+        r = json.load(open(f"{out}_recon_{c}_{vd}.json"))["rows"]["360 fused"]
+        record_metrics(w, f"recon_360_{c}" + ("" if vd == "completion" else "_depth-net"), r)
+    record_metrics(w, f"novel_views_same_elevation_{c}", json.load(open(f"{out}_views_{c}.json")))
+d = json.load(open(f"{out}_depth.json"))
+for label, r in next(iter(d.values())).items():
+    record_metrics(w, f"depth_{label.split(':')[-1]}", r["all"])
+PY
+fi

@@ -29,4 +29,4 @@ train:
   log_every: 25
   threads: 2
   seed: 5
-  max_minutes: 55
+  max_minutes: 40
