@@ -19,6 +19,7 @@ RECON = "pc4novis.recon.jobs:ReconOptions"
 IMAGE = "pc4novis.recon.jobs:ImageOptions"
 WRITE, JOBS = "pc4novis.recon.jobs:WriteOptions", "pc4novis.nvs.jobs"
 NET = {"weights": WEIGHTS}  # add_common's flags of a command that runs the view-synthesis model
+START = "start from these weights (default: the shipped model)"  # a trainer's --weights
 
 
 class Command(NamedTuple):
@@ -152,28 +153,23 @@ def run_finetune(a) -> int | None:
 
 
 def run_train_depth(a) -> int | None:
-    from pc4novis.nvs.train_depth import train_depth
-    o = opts(a, "pc4novis.nvs.jobs:DepthTrainOptions")
-    info = train_depth(weights_path(a), a.data_dir, a.output, o, progress=not a.quiet, log=log(a))
-    if info["finished"]:
-        before, after = info["held_out_within5_before"], info["held_out_within5_after"]
-        fig = f"; held-out depth within 5 %: {before} -> {after}" if after is not None else ""
-        print(f"trained the depth network {info['steps']} steps on {info['views']} views{fig}; wrote {info['output']}")
+    from pc4novis.nvs import train_depth as T
+    o = opts(a, f"{JOBS}:DepthTrainOptions")
+    print(T.summary(T.train_depth(weights_path(a), a.data_dir, a.output, o, not a.quiet, log(a))))
 
 
 def run_train_matte(a) -> int | None:
     from pc4novis.nvs.train_matte import train_matte_job
-    card = train_matte_job(opts(a, "pc4novis.nvs.jobs:MatteTrainOptions"), progress=not a.quiet, log=log(a))
-    if card:
-        print(f"wrote {card['output']} ({card['steps']} steps on {card['images']} cut-outs of {card['objects']} "
-              f"objects, {card['seconds']:.0f} s)")
+    c = train_matte_job(opts(a, "pc4novis.nvs.jobs:MatteTrainOptions"), progress=not a.quiet, log=log(a))
+    if c:
+        print(f"wrote {c['output']} ({c['steps']} steps, {c['images']} cut-outs, {c['objects']} objects, {c['seconds']:.0f} s)")
 
 
 def run_train_azimuth(a) -> int | None:
     from pc4novis.nvs.azimuth import train_azimuth
-    card = train_azimuth(a.data_dir, a.output, steps=a.steps, threads=a.threads or 0, progress=not a.quiet,
-                         frame=a.frame, augment=a.augment, cutouts=a.cutouts)
-    print(f"trained on {card['views']} views of {card['train_objects']} objects in {card['seconds']:.0f} s -> {a.output}")
+    c = train_azimuth(a.data_dir, a.output, a.steps, threads=a.threads or 0, progress=not a.quiet, frame=a.frame,
+                      augment=a.augment, cutouts=a.cutouts)
+    print(f"trained on {c['views']} views of {c['train_objects']} objects in {c['seconds']:.0f} s -> {a.output}")
 
 
 def run_app(a) -> None:
@@ -219,12 +215,9 @@ COMMANDS = {
                               NET, run_evaluate_recon, (("json", "file"),)),
     "finetune-depth": Command("fine-tune only the depth network on unlabelled turntable photos",
                               (("pc4novis.nvs.jobs:FinetuneJob",), ("pc4novis.nvs.jobs:FinetuneOptions",)),
-                              {**CPU, "weights": "start from these weights (default: the shipped model)"},
-                              run_finetune, OUT_FILE),
-    "train-depth": Command("train only the depth network on the renders' true depth (supervised, fast)",
-                           (("pc4novis.nvs.jobs:DepthTrainJob",), ("pc4novis.nvs.jobs:DepthTrainOptions",)),
-                           {"weights": "start from these weights (default: the shipped model)"},
-                           run_train_depth, OUT_FILE),
+                              {**CPU, "weights": START}, run_finetune, OUT_FILE),
+    "train-depth": Command("train only the depth network on the renders' true depth", ((f"{JOBS}:DepthTrainJob",),
+                           (f"{JOBS}:DepthTrainOptions",)), {"weights": START}, run_train_depth, OUT_FILE),
     "train-azimuth": Command("train the symmetry-plane prior (azimuth mod 180 from the image)",
                              (("pc4novis.nvs.jobs:AzimuthTrainOptions",),), CPU, run_train_azimuth, OUT_FILE),
     "train-matte": Command("train the background-removal network on renders pasted on random backgrounds",

@@ -28,6 +28,9 @@ class ModelConfig:
     symmetry: bool = True  # mirror the cloud across x = 0 (Table 1b "Sym")
     cull: bool = True  # occlusion removal by normals
     rgbd: bool = False  # RGB-D completion: coarse depth in, target depth + silhouette out (not in the paper)
+    # at inference (eval mode) the depth is averaged with that of the left-right mirrored image, flipped back
+    # (exact: the mirror image is the view of the mirrored object); not in the paper; training is unchanged
+    depth_flip_average: bool = True
 
 
 @dataclass

@@ -67,7 +67,6 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
 
     Returns the card's new ``lineage`` entry (with held-out within-5 % before and after when the root has a
     test split) and the output path."""
-    from .data.dataset import load_split
     from .device import resolve_device
     from .evaluate import evaluate_depth
     from .export import make_output_folder
@@ -81,23 +80,12 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
     make_output_folder(out)
     device = resolve_device(opts.device)
     model, card = load_model(weights, device)
-    if not os.path.isdir(root):
-        raise UserError(f"render folder not found: {root}")
-    split = load_split(root)
-    held_out = set(card.get("data", {}).get("test_objects") or []) | set(split["test"])
-    objects = [o for o in split["train"] if o not in held_out]
-    rgb, depth = load_views(root, objects, progress)
-    S = model.cfg.image_size
-    if rgb.shape[-1] != S or rgb.shape[-2] != S:
-        raise UserError(f"renders in {root} are {rgb.shape[-1]}x{rgb.shape[-2]}, the model expects {S}; "
-                        f"render with --size {S}")
+    objects, test, rgb, depth = _training_views(root, card, model.cfg.image_size, progress)
     net = model.depth
     opt = torch.optim.Adam(net.parameters(), lr=opts.lr)
 
     def lr_at(step: int) -> float:  # cosine from lr to lr / 10; a function of the step, so resuming needs no replay
         return opts.lr * (0.1 + 0.45 * (1 + math.cos(math.pi * min(step, opts.steps) / opts.steps)))
-
-    test = [o for o in split["test"] if os.path.isdir(os.path.join(root, o))]
 
     def held_out_within5() -> float | None:
         if not test:
@@ -129,20 +117,50 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
     t0 = time.perf_counter()
     res = loop.run(step_fn)
     if not res["finished"]:
-        log(f"stopped at step {loop.step} of {opts.steps} (--max-minutes); run the same command again to go on")
-        return {"finished": False, "steps": loop.step, "output": None}
+        return {"finished": False, "steps": loop.step, "of": opts.steps, "output": None}
     model.eval()
     after = held_out_within5()
     info = {"stage": "train-depth", "from": os.path.abspath(weights), "data": os.path.abspath(root),
             "train_objects": len(objects), "views": len(rgb), "options": asdict(opts),
             "seconds": round(res["total_seconds"], 1), "held_out_within5_before": before,
             "held_out_within5_after": after, "only": "depth network (completion untouched)"}
-    # the old figures describe the old depth network: they go (re-evaluate the new weights)
-    new_card = {k: v for k, v in card.items() if k not in ("format", "model", "sha256", "parameters", "metrics")}
-    training = dict(new_card.get("training") or {})
-    training["lineage"] = list(training.get("lineage") or []) + [info]
-    new_card["training"], new_card["metrics"] = training, {}
-    save_weights(model, base, new_card)
+    save_weights(model, base, _card_after(card, info))
     loop.finish()
     log(f"train-depth: {len(objects)} objects, {len(rgb)} views, {time.perf_counter() - t0:.0f} s this session")
     return {**info, "finished": True, "steps": loop.step, "output": out}
+
+
+def _training_views(root: str, card: dict, size: int, progress: bool):
+    """(training objects, held-out objects present, rgb, depth): the split's train part minus the start
+    weights' own test objects, every view loaded; the renders must be ``size`` px."""
+    from .data.dataset import load_split
+
+    if not os.path.isdir(root):
+        raise UserError(f"render folder not found: {root}")
+    split = load_split(root)
+    held_out = set(card.get("data", {}).get("test_objects") or []) | set(split["test"])
+    objects = [o for o in split["train"] if o not in held_out]
+    rgb, depth = load_views(root, objects, progress)
+    if rgb.shape[-1] != size or rgb.shape[-2] != size:
+        raise UserError(f"renders in {root} are {rgb.shape[-1]}x{rgb.shape[-2]}, the model expects {size}; "
+                        f"render with --size {size}")
+    return objects, [o for o in split["test"] if os.path.isdir(os.path.join(root, o))], rgb, depth
+
+
+def _card_after(card: dict, info: dict) -> dict:
+    """The start weights' card with this stage appended to ``training.lineage``; its old figures go (they
+    describe the old depth network: re-evaluate the new weights)."""
+    new = {k: v for k, v in card.items() if k not in ("format", "model", "sha256", "parameters", "metrics")}
+    training = dict(new.get("training") or {})
+    training["lineage"] = list(training.get("lineage") or []) + [info]
+    new["training"], new["metrics"] = training, {}
+    return new
+
+
+def summary(info: dict) -> str:
+    """One line for the shell about a ``train_depth`` run."""
+    if not info["finished"]:
+        return f"stopped at step {info['steps']} of {info['of']} (--max-minutes); run the same command again to go on"
+    before, after = info["held_out_within5_before"], info["held_out_within5_after"]
+    fig = f"; held-out depth within 5 %: {before} -> {after}" if after is not None else ""
+    return f"trained the depth network {info['steps']} steps on {info['views']} views{fig}; wrote {info['output']}"

@@ -145,3 +145,24 @@ def test_depth_learns_from_the_photometric_loss_alone():
     e1 = err()
     print(f"toy plane: mean depth error {e0:.3f} -> {e1:.3f}")
     assert e1 <= 0.5 * e0
+
+
+def test_depth_flip_average_is_mirror_equivariant_and_off_in_training():
+    """Eval mode: depth(flip(x)) == flip(depth(x)) (the average of a pass and its mirror's is symmetric in them);
+    training mode (and flip_average=False): one plain pass, the same weights."""
+    from pc4novis.nvs.models.depth import DepthNet
+
+    torch.manual_seed(0)
+    net = DepthNet((8, 8, 16, 16), flip_average=True).eval()
+    x = torch.rand(2, 3, 32, 32)
+    with torch.no_grad():
+        d, d_mirror = net(x)["depth"], net(x.flip(-1))["depth"]
+        plain, plain_mirror = net._run(x)["depth"], net._run(x.flip(-1))["depth"]
+        torch.testing.assert_close(d_mirror, d.flip(-1), rtol=1e-5, atol=1e-6)
+        torch.testing.assert_close(d, (plain + plain_mirror.flip(-1)) / 2, rtol=1e-5, atol=1e-6)
+        assert not torch.allclose(d, plain)  # a random net is not symmetric: the average is not a no-op
+        assert torch.equal(net(x)["features"], net._run(x)["features"])
+        net.train()
+        assert torch.equal(net(x)["depth"], plain)
+        net.eval().flip_average = False
+        assert torch.equal(net(x)["depth"], plain)
