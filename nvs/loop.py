@@ -55,6 +55,7 @@ class Loop:
         if os.path.isfile(self.checkpoint):
             self.step, meta = load_resume_state(self.checkpoint, self.modules, self.optimizers)
             self.seconds = float(meta.get("seconds", 0.0))
+            self.meta = {**meta, **self.meta}  # what the run saved (e.g. a figure from its start) is kept
             if self.on_resume:
                 self.on_resume(self.step)
         return self.step

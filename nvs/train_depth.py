@@ -101,7 +101,9 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
                 max_seconds=opts.max_minutes * 60 or None)
     if loop.resume():
         log(f"resumed from {loop.checkpoint} at step {loop.step}")
-    before = held_out_within5() if loop.step == 0 else None
+    # the start's figure, kept in the checkpoint so a resumed run still reports it
+    before = loop.meta.get("held_out_within5_before") if loop.step else held_out_within5()
+    loop.meta["held_out_within5_before"] = before
     net.train()
 
     def step_fn(step: int) -> dict:

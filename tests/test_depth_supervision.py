@@ -193,6 +193,7 @@ def test_train_depth_touches_only_the_depth_network_and_resumes_exactly(tiny_ren
     assert not c1["finished"] and (tmp_path / "c.ckpt.safetensors").exists() and not (tmp_path / "c.safetensors").exists()
     c2 = train_depth(tiny_weights, tiny_renders, str(tmp_path / "c"), _depth_opts(), progress=False, log=msgs.append)
     assert c2["finished"] and any("resumed" in m for m in msgs)
+    assert c2["held_out_within5_before"] == entry["held_out_within5_before"]  # kept through the resume
     wc = load_file(str(tmp_path / "c.safetensors"))
     assert all(torch.equal(wa[k], wc[k]) for k in wa)
 
