@@ -145,7 +145,7 @@ class Reconstructor:
         return path
 
     def run(self, image: str, weights: str, views: int, elevations: str, mesh: str, azimuth: str,
-            matte: str = "auto", fusion: str = "points", on_stage=None, on_mask=None, refine: str = "none",
+            matte: str = "auto", fusion: str = "tsdf", on_stage=None, on_mask=None, refine: str = "none",
             box: str = "") -> dict:
         """Reconstruct ``image`` into a new run folder; returns {run_id, out, summary, overlay}.
         ``box``: "x0,y0,x1,y1" in the photo's pixels (the box prompt, as ``--box``), or empty."""
@@ -250,7 +250,7 @@ def build_app(opts: AppOptions):
                     mesh = gr.Dropdown(choices=["none", *MESH_METHODS], value="poisson", label="mesh")
                     azimuth = gr.Textbox(value="auto", label="input azimuth (degrees, or auto)")
                     matte = gr.Dropdown(choices=list(MATTE_METHODS), value="auto", label="background removal")
-                    fusion = gr.Dropdown(choices=list(FUSION_METHODS), value="points", label="fusion")
+                    fusion = gr.Dropdown(choices=list(FUSION_METHODS), value="tsdf", label="fusion")
                     refine = gr.Dropdown(choices=list(REFINE_METHODS), value=DEFAULT_REFINE, label="mask refinement")
                     box = gr.Textbox(value="", label="object box x0,y0,x1,y1 (photo pixels; when the mask is wrong)",
                                      elem_id="box")

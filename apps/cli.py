@@ -211,7 +211,7 @@ COMMANDS = {
                      (IMAGE, ("matte", "refine"))), NET, run_fuse, OUT_DIR),
     "evaluate-recon": Command("Chamfer / F-score of reconstructions of held-out rendered objects",
                               (("pc4novis.recon.jobs:ReconEvalJob",),  # the input azimuths are the renders'
-                               (RECON, ("elevation", "fov", "symmetry", "view_depth")), (IMAGE, ("matte",))),
+                               (RECON, ("elevation", "fov", "symmetry", "view_depth", "voxel", "fusion")), (IMAGE, ("matte",))),
                               NET, run_evaluate_recon, (("json", "file"),)),
     "finetune-depth": Command("fine-tune only the depth network on unlabelled turntable photos",
                               (("pc4novis.nvs.jobs:FinetuneJob",), ("pc4novis.nvs.jobs:FinetuneOptions",)),

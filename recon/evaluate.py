@@ -67,6 +67,8 @@ def _view_index(f: RenderFolder, az: float, el: float) -> int:
 def _generated_share(points: np.ndarray, raw_points: np.ndarray, raw_view: np.ndarray, gt: np.ndarray,
                      tau: float) -> float:
     """Share of GT points within tau of the cloud whose nearest cloud point came from a generated view."""
+    if len(points) == 0 or len(raw_points) == 0:  # a volume's cloud can exist where no pixel was reliable
+        return 0.0
     d, j = cKDTree(points).query(gt)
     near = d <= tau
     if not near.any():

@@ -195,23 +195,46 @@ def input_colours(points: np.ndarray, colors: np.ndarray, rgb: torch.Tensor, dep
 
 
 def tsdf_fuse(rgb: torch.Tensor, depth: torch.Tensor, mask: torch.Tensor, K: torch.Tensor, poses: torch.Tensor,
-              voxel: float = 0.02, trunc: float | None = None) -> o3d.geometry.PointCloud:
-    """TSDF fusion of V RGB-D views (Open3D ``ScalableTSDFVolume``); returns the extracted surface points.
+              voxel: float = 0.01, trunc: float | None = None, bounds: np.ndarray | None = None,
+              max_resolution: int = 512) -> o3d.geometry.PointCloud:
+    """TSDF fusion of V RGB-D views (Open3D ``UniformTSDFVolume``); returns the extracted surface points.
+
+    Each view's masked depth is integrated into a cube of ``voxel``-sized cells over ``bounds`` (default: the
+    back-projected pixels' box), so noisy depths of the same surface are averaged, not stacked. Open3D's
+    ``ScalableTSDFVolume`` integrates nothing with this version (0.20; a one-plane test gives no voxel), so the
+    uniform volume is used; it is sized to the object, not to the scene.
 
     Args:
-        rgb (V, 3, H, W); depth, mask (V, 1, H, W); K (3, 3); poses (V, 4, 4) world-to-camera.
+        rgb (V, 3, H, W); depth, mask (V, 1, H, W); K (3, 3); poses (V, 4, 4) world-to-camera;
+        trunc: truncation distance (default 4 voxels); bounds: (2, 3) min / max corner in the object frame.
+    Returns:
+        the zero-crossing points with colours (empty when no view has a valid pixel).
     """
-    vol = o3d.pipelines.integration.ScalableTSDFVolume(
-        voxel_length=voxel, sdf_trunc=trunc or 4 * voxel, color_type=o3d.pipelines.integration.TSDFVolumeColorType.RGB8)
     V, _, H, W = rgb.shape
+    d = (depth * (mask > 0.5)).float()
+    if bounds is None:
+        ok = d[:, 0] > 0
+        if not ok.any():
+            return o3d.geometry.PointCloud()
+        P = transform_points(invert_pose(poses.float()), unproject(d, K.float()))[ok]
+        bounds = np.stack([P.min(0).values.numpy(), P.max(0).values.numpy()])
+    lo, hi = np.asarray(bounds, np.float64)
+    trunc = trunc or 4 * voxel
+    margin = trunc + 2 * voxel  # the truncation band round the outermost surface stays inside the volume
+    res = int(np.ceil((float((hi - lo).max()) + 2 * margin) / voxel))
+    if res > max_resolution:
+        raise UserError(f"a TSDF of voxel {voxel:g} over this object needs {res}^3 cells (at most "
+                        f"{max_resolution}^3); use a larger --voxel")
+    vol = o3d.pipelines.integration.UniformTSDFVolume(
+        length=res * voxel, resolution=res, sdf_trunc=trunc,
+        color_type=o3d.pipelines.integration.TSDFVolumeColorType.RGB8, origin=lo - margin)
     Kn = K.double().numpy()
     intr = o3d.camera.PinholeCameraIntrinsic(W, H, Kn[0, 0], Kn[1, 1], Kn[0, 2], Kn[1, 2])
     for i in range(V):
         col = np.ascontiguousarray((rgb[i].permute(1, 2, 0).clamp(0, 1).numpy() * 255).astype(np.uint8))
-        dep = np.ascontiguousarray((depth[i, 0] * (mask[i, 0] > 0.5)).float().numpy())
         rgbd = o3d.geometry.RGBDImage.create_from_color_and_depth(
-            o3d.geometry.Image(col), o3d.geometry.Image(dep), depth_scale=1.0, depth_trunc=10.0,
-            convert_rgb_to_intensity=False)
+            o3d.geometry.Image(col), o3d.geometry.Image(np.ascontiguousarray(d[i, 0].numpy())), depth_scale=1.0,
+            depth_trunc=1e6, convert_rgb_to_intensity=False)
         vol.integrate(rgbd, intr, poses[i].double().numpy())
     return vol.extract_point_cloud()
 
@@ -237,8 +260,11 @@ def fuse_points(f: FusionInput, voxel: float) -> o3d.geometry.PointCloud:
 
 
 def fuse_tsdf(f: FusionInput, voxel: float) -> o3d.geometry.PointCloud:
-    """Open3D's ScalableTSDFVolume over the views' depths (``tsdf_fuse``), normals pointing outwards."""
-    cloud = tsdf_fuse(f.images, f.depths, f.masks, f.K, f.poses, voxel=voxel)
+    """Open3D's TSDF volume over the views' depths (``tsdf_fuse``) within the points' box, normals outwards."""
+    bounds = np.stack([f.points.points.min(0), f.points.points.max(0)]) if len(f.points.points) else None
+    cloud = tsdf_fuse(f.images, f.depths, f.masks, f.K, f.poses, voxel=voxel, bounds=bounds)
+    if len(cloud.points) == 0:
+        return cloud
     cloud.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=3 * voxel, max_nn=30))
     cloud.orient_normals_towards_camera_location(np.zeros(3))
     cloud.normals = o3d.utility.Vector3dVector(-np.asarray(cloud.normals))  # outwards: away from the centre

@@ -33,10 +33,10 @@ class ReconOptions:
     fov: float = O.option(DEFAULT_FOV_DEG, "input camera vertical field of view", parse=O.fov)
     symmetry: bool = O.option(True, "do not mirror the cloud across the symmetry plane", flag="--no-symmetry")
     align: bool = O.option(True, "do not align each view's depth to the cloud so far", flag="--no-align")
-    fusion: str = O.option("points", "points: merge + voxel + outlier removal; tsdf: Open3D ScalableTSDFVolume; "
-                                     "or any method registered in recon.fusion.FUSION_METHODS",
+    fusion: str = O.option("tsdf", "tsdf: Open3D's TSDF volume averages the views' depths; points: merge + voxel + "
+                                   "outlier removal; or any method registered in recon.fusion.FUSION_METHODS",
                            choices=O.registry("pc4novis.recon.fusion:FUSION_METHODS"))
-    voxel: float = O.option(0.02, "fusion voxel size in object units (the object spans ~2)", parse=O.voxel)
+    voxel: float = O.option(0.01, "fusion voxel size in object units (the object spans ~2)", parse=O.voxel)
     max_jump: float = O.option(0.06, cli=False)  # depth discontinuity threshold for reliable pixels
     input_only: bool = O.option(False, cli=False)  # no orbit: the input view's cloud alone (baseline)
     view_depth: str = O.option("auto", "depth of the generated views: completion = the RGB-D completion net's own "

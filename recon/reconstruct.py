@@ -11,6 +11,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
+import numpy as np
 import open3d as o3d
 import torch
 
@@ -138,6 +139,10 @@ def reconstruct(model, rgb: torch.Tensor, mask: torch.Tensor, opts: ReconOptions
     t3 = time.perf_counter()
     cloud = run_fusion(opts.fusion, FusionInput(vp, orbit.images, aligned, orbit.masks, orbit.K, orbit.poses),
                        opts.voxel)
+    if opts.fusion != "points" and len(cloud.points) and gen.any():  # a volume's points: colour them too
+        cols, _ = input_colours(np.asarray(cloud.points), np.asarray(cloud.colors), orbit.images[0], aligned[0],
+                                orbit.masks[0], orbit.K, orbit.poses[0])
+        cloud.colors = o3d.utility.Vector3dVector(cols)
     t["fusion"] = time.perf_counter() - t3
     t["total"] = time.perf_counter() - t0
     return Reconstruction(cloud=cloud, orbit=orbit, depths=aligned, points=vp, alignment=log, timings=t,

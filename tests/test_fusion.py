@@ -54,3 +54,57 @@ def test_fused_ground_truth_views_reproduce_the_car(car_mesh):
     assert np.allclose(np.linalg.norm(n, axis=1), 1, atol=1e-6)
     outward = ((pts - pts.mean(0)) * n).sum(1) > 0
     assert outward.mean() > 0.8
+
+
+def _car_views(car_mesh):
+    from pc4novis.nvs.geometry import camera_center_from_angles
+
+    az = [a for a in range(0, 360, 30) for _ in range(2)]
+    v = render_pair(car_mesh, az, [0.0, 30.0] * 12, size=64)
+    cams = camera_center_from_angles(torch.tensor([a for a in range(0, 360, 15) for _ in range(2)], dtype=torch.float64),
+                                     torch.tensor([0.0, 30.0] * 24, dtype=torch.float64)).numpy()
+    return v, visible_surface_samples(car_mesh.vertices, car_mesh.faces, cams, 60000, seed=1)
+
+
+def test_tsdf_of_ground_truth_views_reproduces_the_car(car_mesh):
+    from pc4novis.recon.fusion import FusionInput, run_fusion, tsdf_fuse
+
+    v, gt = _car_views(car_mesh)
+    pc = tsdf_fuse(v["rgb"], v["depth"], v["mask"], v["K"], v["T"], voxel=0.01)
+    m = chamfer_fscore(np.asarray(pc.points), gt)
+    print(f"tsdf of 24 true views: {len(pc.points)} points, P@1% {m['precision@1%']:.3f} R@1% {m['recall@1%']:.3f}")
+    assert m["precision@1%"] > 0.95 and m["fscore@1%"] > 0.9
+    # colours are the renders': the car is not grey everywhere
+    assert np.asarray(pc.colors).shape == (len(pc.points), 3) and np.asarray(pc.colors).std(0).max() > 0.05
+    # the registered method: outward unit normals; no valid pixel -> an empty cloud, not an error
+    f = FusionInput(backproject_views(v["rgb"], v["depth"], v["mask"], v["K"], v["T"]), v["rgb"], v["depth"],
+                    v["mask"], v["K"], v["T"])
+    pc = run_fusion("tsdf", f, 0.02)
+    pts, n = np.asarray(pc.points), np.asarray(pc.normals)
+    assert np.allclose(np.linalg.norm(n, axis=1), 1, atol=1e-6) and (((pts - pts.mean(0)) * n).sum(1) > 0).mean() > 0.8
+    empty = FusionInput(backproject_views(v["rgb"], v["depth"], v["mask"] * 0, v["K"], v["T"]), v["rgb"], v["depth"],
+                        v["mask"] * 0, v["K"], v["T"])
+    assert len(run_fusion("tsdf", empty, 0.02).points) == 0
+
+
+def test_tsdf_averages_noisy_depths_where_stacked_points_do_not(car_mesh):
+    """Each view's depth off by its own random scale (as generated views are): the volume averages them."""
+    from pc4novis.recon.fusion import tsdf_fuse
+
+    v, gt = _car_views(car_mesh)
+    g = torch.Generator().manual_seed(0)
+    noisy = v["depth"] * (1 + 0.015 * torch.randn(len(v["depth"]), 1, 1, 1, generator=g))
+    points = fuse(backproject_views(v["rgb"], noisy, v["mask"], v["K"], v["T"]), voxel=0.01)
+    volume = tsdf_fuse(v["rgb"], noisy, v["mask"], v["K"], v["T"], voxel=0.01)
+    mp, mv = chamfer_fscore(np.asarray(points.points), gt), chamfer_fscore(np.asarray(volume.points), gt)
+    print(f"F@1% with 1.5 % depth noise per view: points {mp['fscore@1%']:.3f}, tsdf {mv['fscore@1%']:.3f}")
+    assert mv["fscore@1%"] > mp["fscore@1%"] + 0.05
+
+
+def test_tsdf_refuses_a_volume_too_fine_for_memory(car_mesh):
+    from pc4novis.nvs.errors import UserError
+    from pc4novis.recon.fusion import tsdf_fuse
+
+    v, _ = _car_views(car_mesh)
+    with pytest.raises(UserError, match="larger --voxel"):
+        tsdf_fuse(v["rgb"][:1], v["depth"][:1], v["mask"][:1], v["K"], v["T"][:1], voxel=0.001)
