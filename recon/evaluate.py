@@ -24,10 +24,10 @@ from pc4novis.nvs.data.dataset import load_split, load_view
 from pc4novis.nvs.data.layout import RenderFolder, list_render_folders
 from pc4novis.nvs.errors import UserError
 
-from .fusion import FusionInput, run_fusion
 from .jobs import ReconEvalJob
 from .metrics import chamfer_fscore, visible_surface_samples
-from .reconstruct import ReconOptions, azimuth_order, reconstruct, views_to_points
+from .multiview import fuse_images
+from .reconstruct import ReconOptions, reconstruct
 
 
 def find_mesh(folder: RenderFolder, mesh_dir: str | None) -> str:
@@ -97,7 +97,6 @@ def evaluate_recon(model, data_dir: str, mesh_dir: str | None = None, inputs=(1,
             raise UserError(f"renders in {data_dir} are {f.cameras['image_size'][0]} px, the model expects {S}")
         gt = ground_truth_points(f, mesh_dir)
         diag = float(np.linalg.norm(gt.max(0) - gt.min(0)))
-        K = torch.from_numpy(f.K).float()
         for az in azimuths:
             i = _view_index(f, az, elevation)
             rgb, mask, _ = load_view(f, i)
@@ -115,17 +114,15 @@ def evaluate_recon(model, data_dir: str, mesh_dir: str | None = None, inputs=(1,
                     continue
                 idx = [i] + [_view_index(f, f.azimuths[i] + j * 360.0 / k, f.elevations[i]) for j in range(1, k)]
                 views = [load_view(f, j) for j in idx]
-                rgbs = torch.stack([v[0] for v in views])
-                masks = torch.stack([v[1] for v in views])
-                with torch.no_grad():
-                    d = model.depth(rgbs)["depth"] * masks
                 poses = torch.from_numpy(f.poses[idx]).float()
-                az_t = torch.from_numpy(f.azimuths[idx]).float()
-                order = azimuth_order(az_t, torch.from_numpy(f.elevations[idx]).float())
-                vp, aligned, _ = views_to_points(rgbs, d, masks, K, poses, order, align=opts.align,
-                                                 max_jump=opts.max_jump)
-                cloud = run_fusion(opts.fusion, FusionInput(vp, rgbs, aligned, masks, K, poses), opts.voxel)
-                res[f"{k} views"] = chamfer_fscore(np.asarray(cloud.points), gt)
+                # as `pc4novis fuse --poses` does: the photos, and view i's generated views where none is near
+                try:
+                    cloud, _ = fuse_images(model, torch.stack([v[0] for v in views]),
+                                           torch.stack([v[1] for v in views]), poses, o, reference=full)
+                    pts = np.asarray(cloud.points)
+                except UserError:  # a merged cloud that `fuse` refuses (degenerate) counts as an empty one
+                    pts = np.zeros((0, 3))
+                res[f"{k} views"] = chamfer_fscore(pts, gt)
             for name, m in res.items():
                 rows.setdefault(name, []).append(m)
             per_object.append({"object": oid, "view": i, **{n: {"fscore@1%": round(m["fscore@1%"], 4),

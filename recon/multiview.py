@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 import open3d as o3d
 import torch
+import torch.nn.functional as F
 
 from pc4novis.nvs.errors import UserError
 from pc4novis.nvs.geometry import Camera, invert_pose, pose_from_angles
@@ -156,17 +157,21 @@ def register(source: o3d.geometry.PointCloud, target: o3d.geometry.PointCloud, v
 @torch.no_grad()
 def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Tensor | None = None,
                 opts: ReconOptions | None = None, min_fitness: float = 0.3, names: list[str] | None = None,
-                ) -> tuple[o3d.geometry.PointCloud, dict]:
-    """Fuse V real views (V, 3, S, S) / (V, 1, S, S). Returns (cloud, info with per-view poses and fitness)."""
+                reference=None) -> tuple[o3d.geometry.PointCloud, dict]:
+    """Fuse V real views (V, 3, S, S) / (V, 1, S, S). Returns (cloud, info with per-view poses and fitness).
+
+    The first photo's 360-degree reconstruction (``reference``: reuse one made with the same ``opts``)
+    registers the others when ``poses`` is None, and its generated views fill what no photo sees
+    (``with_generated_views``).
+    """
     opts = opts or ReconOptions()
     V, _, S, _ = rgbs.shape
     names = names or [f"view {i}" for i in range(V)]
     K = Camera.from_fov(opts.fov, S).K[0]
     depth = model.depth(rgbs)["depth"] * masks
     info = {"views": []}
-    extra = None
     if poses is None:
-        ref = reconstruct(model, rgbs[0], masks[0], opts)  # estimates the first photo's azimuth if not given
+        ref = reference or reconstruct(model, rgbs[0], masks[0], opts)  # estimates the azimuth if not given
         assumed = pose_from_angles(torch.tensor([ref.azimuth]), torch.tensor([opts.elevation]))[0]
         est = [assumed]
         info["views"].append({"image": names[0], "fitness": 1.0, "reference": True})
@@ -184,17 +189,47 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
             # points x_obj' = M x_obj, so the camera that sees x' where it saw x is T M^-1
             est.append(assumed @ torch.from_numpy(np.linalg.inv(r.transform)).float())
         poses = torch.stack(est)
-        extra = ref.points
+    else:
+        from dataclasses import replace
+
+        ref = reference or reconstruct(model, rgbs[0], masks[0],
+                                       replace(opts, elevation=float(_angles(poses[:1])[1][0])))
     order = azimuth_order(*_angles(poses))
     vp, aligned, _ = views_to_points(rgbs, depth, masks, K, poses, order, align=opts.align, max_jump=opts.max_jump)
-    if extra is not None:
-        gen = extra.view != 0  # the reference's generated views fill what no photo saw
-        vp = ViewPoints(np.concatenate([vp.points, extra.points[gen]]), np.concatenate([vp.colors, extra.colors[gen]]),
-                        np.concatenate([vp.view, extra.view[gen] + V]), np.concatenate([vp.centres, extra.centres]))
     info["poses"] = poses.tolist()
-    check_cloud(vp.points, "the merged cloud of the views")
-    # the views of FusionInput are the photos: a volumetric method fuses their depths only
-    return run_fusion(opts.fusion, FusionInput(vp, rgbs, aligned, masks, K, poses), opts.voxel), info
+    f = FusionInput(vp, rgbs, aligned, masks, K, poses)
+    f, info["generated_views"] = with_generated_views(f, ref, poses[0])
+    check_cloud(f.points.points, "the merged cloud of the views")
+    return run_fusion(opts.fusion, f, opts.voxel), info
+
+
+def with_generated_views(f: FusionInput, ref, photo_pose: torch.Tensor, min_angle: float = 30.0
+                         ) -> tuple[FusionInput, int]:
+    """Add the first photo's generated orbit views that no photo sees from nearby (> ``min_angle`` degrees
+    between camera directions), so they fill what the photos miss and the photos' own depth wins elsewhere.
+
+    ``ref`` is the first photo's ``reconstruct`` (its own frame: the photo at ``ref.orbit.poses[0]``);
+    its views are moved into the photos' frame, where the first photo is at ``photo_pose`` (4, 4).
+    Returns the enlarged input and how many views were added.
+    """
+    o = ref.orbit
+    to_ref = invert_pose(o.poses[0][None])[0] @ photo_pose  # photos' frame -> ref's frame (points)
+    poses = o.poses @ to_ref
+    dirs = F.normalize(invert_pose(poses)[:, :3, 3], dim=1)
+    photo_dirs = F.normalize(invert_pose(f.poses)[:, :3, 3], dim=1)
+    near = torch.rad2deg(torch.acos((dirs @ photo_dirs.T).clamp(-1, 1))).min(1).values <= min_angle
+    add = o.generated & ~near
+    keep = np.isin(ref.points.view, torch.nonzero(add)[:, 0].numpy())
+    back = invert_pose(to_ref[None])[0].double().numpy()  # ref's frame -> photos' frame
+    pts = ref.points.points[keep] @ back[:3, :3].T + back[:3, 3]
+    V = len(f.poses)
+    remap = torch.full((len(o.poses),), -1, dtype=torch.long)
+    remap[add] = torch.arange(V, V + int(add.sum()))
+    vp = ViewPoints(np.concatenate([f.points.points, pts]), np.concatenate([f.points.colors, ref.points.colors[keep]]),
+                    np.concatenate([f.points.view, remap[torch.from_numpy(ref.points.view[keep])].numpy()]),
+                    np.concatenate([f.points.centres, invert_pose(poses[add])[:, :3, 3].double().numpy()]))
+    return FusionInput(vp, torch.cat([f.images, o.images[add]]), torch.cat([f.depths, ref.depths[add]]),
+                       torch.cat([f.masks, o.masks[add]]), f.K, torch.cat([f.poses, poses[add]])), int(add.sum())
 
 
 def _angles(poses: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:

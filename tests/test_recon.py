@@ -316,3 +316,33 @@ def test_azimuth_prior_photo_augmentation_and_cutouts(tiny_renders, tmp_path):
     card = train_azimuth(tiny_renders, str(tmp_path / "az.safetensors"), steps=2, batch=4, progress=False,
                          cutouts=cut)
     assert card["views"] == 12 and card["cutout_views"] == 6 and card["augment"]
+
+
+def test_generated_views_move_into_the_photos_frame(chair_mesh):
+    """The first photo's orbit views join the photos in the photos' own frame; views near a photo stay out."""
+    from types import SimpleNamespace
+
+    from pc4novis.nvs.geometry import invert_pose
+    from pc4novis.recon.fusion import FusionInput
+    from pc4novis.recon.multiview import with_generated_views
+
+    az = [0.0, 60.0, 120.0, 180.0, 240.0, 300.0]
+    v = render_pair(chair_mesh, az, [10.0] * 6, size=48)
+    T = v["T"].float()
+    ref_vp = backproject_views(v["rgb"], v["depth"], v["mask"], v["K"], T)
+    orbit = SimpleNamespace(poses=T, generated=torch.tensor([False] + [True] * 5), images=v["rgb"], masks=v["mask"])
+    ref = SimpleNamespace(orbit=orbit, points=ref_vp, depths=v["depth"])
+    a = np.deg2rad(25.0)  # the photos' frame: the object turned 25 degrees about y and moved
+    M = torch.eye(4)
+    M[:3, :3] = torch.tensor([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [-np.sin(a), 0, np.cos(a)]], dtype=torch.float32)
+    M[:3, 3] = torch.tensor([0.1, 0.0, -0.2])
+    for photos, added in (([0, 3], [1, 2, 4, 5]), ([0, 1], [2, 3, 4, 5])):  # 60 deg is a photo's: not added twice
+        Tp = T[photos] @ invert_pose(M[None])[0]
+        vp = backproject_views(v["rgb"][photos], v["depth"][photos], v["mask"][photos], v["K"], Tp)
+        f = FusionInput(vp, v["rgb"][photos], v["depth"][photos], v["mask"][photos], v["K"], Tp)
+        g, n = with_generated_views(f, ref, Tp[0])
+        assert n == len(added) and torch.allclose(g.poses[2:], T[added] @ invert_pose(M[None])[0], atol=1e-5)
+        for k, view in enumerate(added):  # each added view's points: the ref's, moved by M, with the new view id
+            want = ref_vp.points[ref_vp.view == view] @ M[:3, :3].double().numpy().T + M[:3, 3].double().numpy()
+            assert np.abs(g.points.points[g.points.view == 2 + k] - want).max() < 1e-4
+        assert len(g.points.centres) == len(g.poses) == 2 + n and g.depths.shape[0] == 2 + n
