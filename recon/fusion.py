@@ -196,7 +196,7 @@ def input_colours(points: np.ndarray, colors: np.ndarray, rgb: torch.Tensor, dep
 
 def tsdf_fuse(rgb: torch.Tensor, depth: torch.Tensor, mask: torch.Tensor, K: torch.Tensor, poses: torch.Tensor,
               voxel: float = 0.01, trunc: float | None = None, bounds: np.ndarray | None = None,
-              max_resolution: int = 512) -> o3d.geometry.PointCloud:
+              max_resolution: int = 512, weights: list[int] | None = None) -> o3d.geometry.PointCloud:
     """TSDF fusion of V RGB-D views (Open3D ``UniformTSDFVolume``); returns the extracted surface points.
 
     Each view's masked depth is integrated into a cube of ``voxel``-sized cells over ``bounds`` (default: the
@@ -206,7 +206,9 @@ def tsdf_fuse(rgb: torch.Tensor, depth: torch.Tensor, mask: torch.Tensor, K: tor
 
     Args:
         rgb (V, 3, H, W); depth, mask (V, 1, H, W); K (3, 3); poses (V, 4, 4) world-to-camera;
-        trunc: truncation distance (default 4 voxels); bounds: (2, 3) min / max corner in the object frame.
+        trunc: truncation distance (default 4 voxels); bounds: (2, 3) min / max corner in the object frame;
+        weights: V integer weights (default 1 each): a view of weight w is integrated w times (Open3D's volume
+        takes no weight).
     Returns:
         the zero-crossing points with colours (empty when no view has a valid pixel).
     """
@@ -235,7 +237,8 @@ def tsdf_fuse(rgb: torch.Tensor, depth: torch.Tensor, mask: torch.Tensor, K: tor
         rgbd = o3d.geometry.RGBDImage.create_from_color_and_depth(
             o3d.geometry.Image(col), o3d.geometry.Image(np.ascontiguousarray(d[i, 0].numpy())), depth_scale=1.0,
             depth_trunc=1e6, convert_rgb_to_intensity=False)
-        vol.integrate(rgbd, intr, poses[i].double().numpy())
+        for _ in range(weights[i] if weights is not None else 1):
+            vol.integrate(rgbd, intr, poses[i].double().numpy())
     return vol.extract_point_cloud()
 
 
@@ -244,7 +247,8 @@ def tsdf_fuse(rgb: torch.Tensor, depth: torch.Tensor, mask: torch.Tensor, K: tor
 class FusionInput:
     """What a fusion method gets: every view's back-projected points (``points``, view 0 = the input; views
     without pixels here, e.g. another object's, are absent) and the views themselves -- images (V, 3, H, W),
-    aligned depths and masks (V, 1, H, W), K (3, 3), poses (V, 4, 4) world-to-camera (docs/camera.md)."""
+    aligned depths and masks (V, 1, H, W), K (3, 3), poses (V, 4, 4) world-to-camera (docs/camera.md).
+    The first ``real`` views are photos, the rest generated."""
 
     points: ViewPoints
     images: torch.Tensor
@@ -252,6 +256,18 @@ class FusionInput:
     masks: torch.Tensor
     K: torch.Tensor
     poses: torch.Tensor
+    real: int = 1
+
+    def view_weights(self) -> list[int]:
+        """Integer weights in a volume: the photos together weigh a third of the generated views (each photo at
+        least 1), a generated view 1.
+
+        Measured on the held-out chairs / cars (README, TSDF fusion): an 18-view orbit with its input at 6
+        beats the input at 1 or 3, a 9-view orbit with its input at 3 beats 1; 4 photos at weight 2 with ~5
+        generated views lost to weight 1."""
+        V = len(self.poses)
+        w = max(1, round((V - self.real) / (3 * max(self.real, 1))))
+        return [w] * min(self.real, V) + [1] * max(V - self.real, 0)
 
 
 def fuse_points(f: FusionInput, voxel: float) -> o3d.geometry.PointCloud:
@@ -262,7 +278,7 @@ def fuse_points(f: FusionInput, voxel: float) -> o3d.geometry.PointCloud:
 def fuse_tsdf(f: FusionInput, voxel: float) -> o3d.geometry.PointCloud:
     """Open3D's TSDF volume over the views' depths (``tsdf_fuse``) within the points' box, normals outwards."""
     bounds = np.stack([f.points.points.min(0), f.points.points.max(0)]) if len(f.points.points) else None
-    cloud = tsdf_fuse(f.images, f.depths, f.masks, f.K, f.poses, voxel=voxel, bounds=bounds)
+    cloud = tsdf_fuse(f.images, f.depths, f.masks, f.K, f.poses, voxel=voxel, bounds=bounds, weights=f.view_weights())
     if len(cloud.points) == 0:
         return cloud
     cloud.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=3 * voxel, max_nn=30))

@@ -47,10 +47,24 @@ def _to_trimesh(v: np.ndarray, f: np.ndarray, cloud: o3d.geometry.PointCloud) ->
 
 
 def _largest_component(m: trimesh.Trimesh) -> trimesh.Trimesh:
+    """The component (faces joined through shared edges, as trimesh's ``split``) with the most faces.
+
+    scipy's connected components over trimesh's face adjacency: ``split`` itself took 9 s on a
+    270 000-face Poisson mesh of a TSDF cloud.
+    """
     if len(m.faces) == 0:
         return m
-    parts = m.split(only_watertight=False)
-    return max(parts, key=lambda p: len(p.faces)) if len(parts) > 1 else m
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    adj = m.face_adjacency
+    n, label = connected_components(coo_matrix((np.ones(len(adj)), (adj[:, 0], adj[:, 1])),
+                                               shape=(len(m.faces),) * 2), directed=False)
+    if n == 1:
+        return m
+    m.update_faces(label == np.bincount(label).argmax())
+    m.remove_unreferenced_vertices()
+    return m
 
 
 def _trim_to_cloud(m: trimesh.Trimesh, cloud: o3d.geometry.PointCloud, max_dist: float) -> trimesh.Trimesh:

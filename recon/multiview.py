@@ -197,7 +197,7 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
     order = azimuth_order(*_angles(poses))
     vp, aligned, _ = views_to_points(rgbs, depth, masks, K, poses, order, align=opts.align, max_jump=opts.max_jump)
     info["poses"] = poses.tolist()
-    f = FusionInput(vp, rgbs, aligned, masks, K, poses)
+    f = FusionInput(vp, rgbs, aligned, masks, K, poses, real=V)
     f, info["generated_views"] = with_generated_views(f, ref, poses[0])
     check_cloud(f.points.points, "the merged cloud of the views")
     return run_fusion(opts.fusion, f, opts.voxel), info
@@ -229,7 +229,7 @@ def with_generated_views(f: FusionInput, ref, photo_pose: torch.Tensor, min_angl
                     np.concatenate([f.points.view, remap[torch.from_numpy(ref.points.view[keep])].numpy()]),
                     np.concatenate([f.points.centres, invert_pose(poses[add])[:, :3, 3].double().numpy()]))
     return FusionInput(vp, torch.cat([f.images, o.images[add]]), torch.cat([f.depths, ref.depths[add]]),
-                       torch.cat([f.masks, o.masks[add]]), f.K, torch.cat([f.poses, poses[add]])), int(add.sum())
+                       torch.cat([f.masks, o.masks[add]]), f.K, torch.cat([f.poses, poses[add]]), f.real), int(add.sum())
 
 
 def _angles(poses: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:

@@ -108,3 +108,22 @@ def test_tsdf_refuses_a_volume_too_fine_for_memory(car_mesh):
     v, _ = _car_views(car_mesh)
     with pytest.raises(UserError, match="larger --voxel"):
         tsdf_fuse(v["rgb"][:1], v["depth"][:1], v["mask"][:1], v["K"], v["T"][:1], voxel=0.001)
+
+
+def test_tsdf_weights_pull_the_surface_towards_the_heavier_view():
+    """Two views from one camera see a wall at depth 3.0 and 3.06: weights 3 : 1 put it at ~3.015."""
+    from pc4novis.nvs.geometry import intrinsics_from_fov
+    from pc4novis.recon.fusion import FusionInput, ViewPoints, tsdf_fuse
+
+    K = intrinsics_from_fov(40.0, 32, 32)
+    d = torch.stack([torch.full((1, 32, 32), 3.0), torch.full((1, 32, 32), 3.06)])
+    rgb, mask, T = torch.ones(2, 3, 32, 32), torch.ones(2, 1, 32, 32), torch.eye(4).expand(2, 4, 4)
+    for w, want in (([1, 1], 3.03), ([3, 1], 3.015), ([1, 3], 3.045)):
+        pc = tsdf_fuse(rgb, d, mask, K, T, voxel=0.01, trunc=0.08, weights=w)  # both inside each truncation
+        z = np.median(np.asarray(pc.points)[:, 2])
+        assert abs(z - want) < 0.004, (w, z)
+    f = FusionInput(ViewPoints(np.zeros((0, 3)), np.zeros((0, 3)), np.zeros(0, int), np.zeros((0, 3))), rgb, d,
+                    mask, K, torch.eye(4).expand(19, 4, 4))
+    assert f.view_weights() == [6] + [1] * 18  # an 18-view orbit's input counts as 6 generated views
+    f.real = 2  # several photos share the weight: 17 / (3 x 2) -> 3 each
+    assert f.view_weights() == [3] * 2 + [1] * 17
