@@ -103,7 +103,9 @@ def test_a_registered_fusion_method_runs_through_reconstruct_and_fuse(tiny_weigh
     (tmp_path / "p.json").write_text(json.dumps([{"azimuth": 40, "elevation": 10}, {"azimuth": 100, "elevation": 10}]))
     assert main(["fuse", input_png, input_png, "-o", str(tmp_path / "f"), "--poses", str(tmp_path / "p.json"),
                  "--fusion", "first-points", "--weights", tiny_weights, "--quiet"]) == 0
-    assert seen == [4, 2]
+    # the first photo's 18-view reconstruction, then the 2 photos + its 12 generated views farther than 30 degrees
+    # from both photos (azimuths 40 and 100; recon.multiview.with_generated_views)
+    assert seen == [4, 18, 14]
     cloud = o3d.io.read_point_cloud(str(tmp_path / "f" / "cloud.ply"))
     assert len(cloud.points) == 50 and np.isfinite(np.asarray(cloud.points)).all()
     monkeypatch.delitem(fusion.FUSION_METHODS, "first-points")
