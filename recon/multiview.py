@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import json
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import open3d as o3d
@@ -190,8 +190,6 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
             est.append(assumed @ torch.from_numpy(np.linalg.inv(r.transform)).float())
         poses = torch.stack(est)
     else:
-        from dataclasses import replace
-
         ref = reference or reconstruct(model, rgbs[0], masks[0],
                                        replace(opts, elevation=float(_angles(poses[:1])[1][0])))
     order = azimuth_order(*_angles(poses))
