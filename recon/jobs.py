@@ -105,12 +105,12 @@ class FuseJob(ReconstructJob):
     """``pc4novis fuse``: several real photos of one object fused into one cloud."""
 
     EXAMPLES: ClassVar[str] = ("pc4novis fuse a.png b.png c.png -o out/multi --poses poses.json\n"
-                               "pc4novis fuse a.png b.png -o out/multi      (poses by FPFH + RANSAC + coloured ICP)\n"
+                               "pc4novis fuse a.png b.png -o out/multi      (poses from the symmetry prior + free space)\n"
                                'poses.json: {"views": [{"image": "a.png", "azimuth": 0, "elevation": 10}, ...]}')
 
     images: list = O.option(help="two or more photos of one object", positional=True, nargs="+")
     poses: str | None = O.option(None, "JSON with azimuth/elevation or world_to_camera per image (default: "
-                                       "registered by FPFH + RANSAC + coloured ICP)")
+                                       "estimated: symmetry prior + free space, else FPFH + RANSAC + ICP)")
     min_fitness: float = O.option(0.3, "refuse registrations below this fitness", parse=O.probability)
 
 

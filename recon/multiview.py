@@ -3,9 +3,13 @@
 With poses (azimuth / elevation per image, or full world-to-camera matrices)
 the views are back-projected, depth-aligned and fused directly. Without
 them, the first image's 360-degree reconstruction is the reference and every
-other image's own cloud is registered to it: FPFH features + RANSAC
-(global), then coloured ICP (Open3D). A registration whose fitness is below
-``min_fitness`` is refused rather than fused wrongly.
+other image's own cloud is placed on it: the turn about the vertical axis from
+the symmetry prior's azimuths (``prior_turns``: front or back chosen for all
+photos together by free space, ``front_back``), only the translation fitted
+(``registration_at``); without the prior's weights a search (``register``:
+FPFH + RANSAC and turns every 15 degrees, ICP, coloured ICP; Open3D). A
+registration whose fitness is below ``min_fitness`` is refused rather than
+fused wrongly.
 """
 
 from __future__ import annotations
@@ -21,6 +25,7 @@ import torch.nn.functional as F
 
 from pc4novis.nvs.errors import UserError
 from pc4novis.nvs.geometry import Camera, invert_pose, pose_from_angles
+from pc4novis.nvs.geometry.depth import project, transform_points, unproject
 
 from .checks import check_cloud
 from .fusion import FusionInput, ViewPoints, run_fusion
@@ -154,6 +159,35 @@ def register(source: o3d.geometry.PointCloud, target: o3d.geometry.PointCloud, v
     return Registration(np.asarray(icp.transformation), float(ev.fitness), float(ev.inlier_rmse))
 
 
+def registration_at(source: o3d.geometry.PointCloud, target: o3d.geometry.PointCloud, turn: float,
+                    voxel: float = 0.05, iters: int = 20) -> Registration:
+    """``register``'s answer for a known turn about the vertical axis (degrees): the rotation is kept and only
+    the translation fitted (point-to-plane, nearest target points within 2 voxels, ``iters`` rounds: the
+    photos' depth puts their clouds a little off). Free ICP from the right turn drifted 30-70 degrees on 2 of 5
+    held-out 4-view sets (the reference's generated back fits worse than its front). Fitness as ``register``'s."""
+    from scipy.spatial import cKDTree
+
+    fine = voxel / 2
+    s, t = source.voxel_down_sample(fine), target.voxel_down_sample(fine)
+    t.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=2.5 * fine, max_nn=30))
+    T = _yaw(turn)
+    P, tp, tn = np.asarray(s.points) @ T[:3, :3].T, np.asarray(t.points), np.asarray(t.normals)
+    tree = cKDTree(tp)
+    for _ in range(iters):
+        dist, idx = tree.query(P + T[:3, 3], distance_upper_bound=2 * voxel)
+        ok = np.isfinite(dist)
+        if ok.sum() < 3:
+            break
+        n = tn[idx[ok]]
+        r = ((tp[idx[ok]] - P[ok] - T[:3, 3]) * n).sum(1)  # point-to-plane residuals
+        step = np.linalg.solve(n.T @ n + 1e-6 * np.eye(3), n.T @ r)
+        T[:3, 3] += step
+        if np.linalg.norm(step) < 1e-4:
+            break
+    ev = o3d.pipelines.registration.evaluate_registration(s, t, 2 * fine, T)
+    return Registration(T, float(ev.fitness), float(ev.inlier_rmse))
+
+
 @torch.no_grad()
 def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Tensor | None = None,
                 opts: ReconOptions | None = None, min_fitness: float = 0.3, names: list[str] | None = None,
@@ -174,14 +208,20 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
         ref = reference or reconstruct(model, rgbs[0], masks[0], opts)  # estimates the azimuth if not given
         assumed = pose_from_angles(torch.tensor([ref.azimuth]), torch.tensor([opts.elevation]))[0]
         est = [assumed]
+        turns = prior_turns(rgbs, masks, depth, K, opts.elevation)
         info["views"].append({"image": names[0], "fitness": 1.0, "reference": True})
         for i in range(1, V):
-            single = views_to_points(rgbs[i:i + 1], depth[i:i + 1], masks[i:i + 1], K, assumed[None], align=False,
-                                     max_jump=opts.max_jump)[0]
-            check_cloud(single.points, f"the cloud of {names[i]}")  # degenerate clouds crash the registration
-            pc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(single.points))
-            pc.colors = o3d.utility.Vector3dVector(single.colors)
-            r = register(pc, ref.cloud, voxel=max(4 * opts.voxel, 0.05))
+            if turns is None:  # the search wants clean points; a known turn only fits a translation: every pixel
+                single = views_to_points(rgbs[i:i + 1], depth[i:i + 1], masks[i:i + 1], K, assumed[None],
+                                         align=False, max_jump=opts.max_jump)[0]
+                points, colours = single.points, single.colors
+            else:
+                points, colours = _object_points(rgbs[i], depth[i], masks[i], K, assumed)
+            check_cloud(points, f"the cloud of {names[i]}")  # degenerate clouds crash the registration
+            pc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(points))
+            pc.colors = o3d.utility.Vector3dVector(colours)
+            voxel = max(4 * opts.voxel, 0.05)
+            r = register(pc, ref.cloud, voxel) if turns is None else registration_at(pc, ref.cloud, turns[i], voxel)
             info["views"].append({"image": names[i], "fitness": round(r.fitness, 4), "rmse": round(r.rmse, 4)})
             if r.fitness < min_fitness:
                 raise UserError(f"could not register {names[i]} to {names[0]} (fitness {r.fitness:.2f} < "
@@ -199,6 +239,85 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
     f, info["generated_views"] = with_generated_views(f, ref, poses[0])
     check_cloud(f.points.points, "the merged cloud of the views")
     return run_fusion(opts.fusion, f, opts.voxel), info
+
+
+def _object_points(rgb: torch.Tensor, depth: torch.Tensor, mask: torch.Tensor, K: torch.Tensor, pose: torch.Tensor
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """Every object pixel of one photo back-projected through ``pose`` (4, 4): (points (N, 3), colours (N, 3))
+    float64. rgb (3, H, W), depth and mask (1, H, W)."""
+    fg = mask[0] > 0.5
+    pts = transform_points(invert_pose(pose[None]), unproject(depth[None], K))[0][fg]
+    return pts.double().numpy(), rgb.permute(1, 2, 0)[fg].double().numpy()
+
+
+def prior_turns(rgbs: torch.Tensor, masks: torch.Tensor, depth: torch.Tensor, K: torch.Tensor, elevation: float,
+                ) -> list[float] | None:
+    """Per photo, the turn about the vertical axis (degrees) that brings its cloud onto the first photo's, from
+    the symmetry-plane prior (``recon.symmetry.prior_azimuth``: each photo's azimuth modulo 180, within 10
+    degrees on ~95 % of held-out renders); None without the prior's weights (or at a resolution it was not
+    trained for): ``register``'s search then.
+
+    The prior gives the photos' relative azimuths up to 180 degrees each (it cannot tell front from back); the
+    choice is made for all photos together (``front_back``) by free space: no photo's surface may lie in front
+    of what another photo sees, or where it sees background. A partial cloud's nearest-point fit cannot make
+    it: a back view fits the well-reconstructed front of the reference better than its generated back.
+    """
+    from .symmetry import prior_azimuth
+
+    az = []
+    for rgb, m in zip(rgbs, masks):
+        a = prior_azimuth(rgb * m + (1 - m), mask=m)
+        if a is None:
+            return None
+        az.append(a)
+    d = [(a - az[0]) % 180.0 for a in az]
+    flips = front_back(depth, masks, K, d, elevation)
+    return [d[i] + 180.0 * flips[i] for i in range(len(d))]
+
+
+def free_space_violation(depth_i: torch.Tensor, mask_i: torch.Tensor, pose_i: torch.Tensor, depth_j: torch.Tensor,
+                         mask_j: torch.Tensor, pose_j: torch.Tensor, K: torch.Tensor, tol: float = 0.05) -> float:
+    """Share of photo i's object pixels that photo j contradicts: seen by camera j (inside its image, in front
+    of it) on its background, or more than ``tol`` (scene units) in front of j's own surface.
+    depth (1, H, W), mask (1, H, W), pose (4, 4) world-to-camera, K (3, 3); 1.0 when none of i is seen by j."""
+    H, W = depth_j.shape[-2:]
+    P = unproject(depth_i[None], K)[0][mask_i[0] > 0.5]
+    Q = transform_points((pose_j @ invert_pose(pose_i[None])[0])[None], P[None])
+    uv, z = project(Q, K)
+    u, v, z = uv[0, :, 0].round().long(), uv[0, :, 1].round().long(), z[0]
+    seen = (u >= 0) & (u < W) & (v >= 0) & (v < H) & (z > 0)
+    u, v, z = u[seen], v[seen], z[seen]
+    if not len(z):
+        return 1.0
+    bad = (mask_j[0, v, u] < 0.5) | (z < depth_j[0, v, u] - tol)
+    return float(bad.float().mean())
+
+
+def front_back(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, rel: list[float], elevation: float,
+               max_exhaustive: int = 10) -> list[int]:
+    """For photos at relative azimuths ``rel`` (degrees, the first 0) each known up to 180 degrees, the flips
+    (0 or 1 each, the first 0: +180 degrees or not) whose cameras make the least free-space violation summed
+    over every ordered pair of photos (``free_space_violation``). All 2^(V-1) choices are tried up to
+    ``max_exhaustive`` photos (a pair's violation depends only on its two flips: 4 values per pair, computed
+    once); beyond that each photo is flipped against the first alone. depth, masks (V, 1, H, W)."""
+    import itertools
+
+    V = len(rel)
+    poses = pose_from_angles(torch.tensor([r + 180.0 * f for f in (0, 1) for r in rel]),
+                             torch.full((2 * V,), float(elevation))).to(depth.dtype)
+    Kd = K.to(depth.dtype)
+    cost = np.zeros((V, V, 2, 2))
+    for i, j, fi, fj in itertools.product(range(V), range(V), (0, 1), (0, 1)):
+        if i != j:
+            cost[i, j, fi, fj] = free_space_violation(depth[i], masks[i], poses[fi * V + i], depth[j], masks[j],
+                                                      poses[fj * V + j], Kd)
+    if V > max_exhaustive:
+        return [0] + [int(cost[0, i, 0, 1] + cost[i, 0, 1, 0] < cost[0, i, 0, 0] + cost[i, 0, 0, 0])
+                      for i in range(1, V)]
+    idx = np.arange(V)
+    choices = [np.array((0,) + bits) for bits in itertools.product((0, 1), repeat=V - 1)]
+    totals = [cost[idx[:, None], idx[None, :], f[:, None], f[None, :]].sum() for f in choices]
+    return choices[int(np.argmin(totals))].tolist()
 
 
 def with_generated_views(f: FusionInput, ref, photo_pose: torch.Tensor, min_angle: float = 30.0

@@ -102,6 +102,59 @@ def test_register_recovers_a_known_rotation(car_mesh):
     assert r.fitness > 0.5 and angle < 5 and np.linalg.norm(E[:3, 3]) < 0.05
 
 
+def test_front_back_tells_back_views_by_free_space(chair_mesh):
+    """Cameras known up to 180 degrees (what the symmetry prior gives): true depth of a chair from 30, 210, 120
+    and 300 degrees, relative azimuths given modulo 180 (0, 0, 90, 90) -> flips (0, 1, 0, 1); the right pair of
+    cameras leaves almost no free-space violation, the flipped one a lot."""
+    from pc4novis.nvs.geometry import pose_from_angles
+    from pc4novis.recon.multiview import free_space_violation, front_back
+
+    v = render_pair(chair_mesh, [30.0, 210.0, 120.0, 300.0], [10.0] * 4, size=64)
+    assert front_back(v["depth"], v["mask"], v["K"], [0.0, 0.0, 90.0, 90.0], 10.0) == [0, 1, 0, 1]
+    right, flipped = pose_from_angles(torch.tensor([30.0, 210.0]), torch.tensor([10.0, 10.0])), \
+        pose_from_angles(torch.tensor([30.0, 30.0]), torch.tensor([10.0, 10.0]))
+    ok = free_space_violation(v["depth"][1], v["mask"][1], right[1], v["depth"][0], v["mask"][0], right[0], v["K"])
+    bad = free_space_violation(v["depth"][1], v["mask"][1], flipped[1], v["depth"][0], v["mask"][0], flipped[0],
+                               v["K"])
+    print(f"violation: right cameras {ok:.3f}, flipped {bad:.3f}")
+    assert ok < 0.05 and bad > 0.2
+
+
+def test_registration_at_a_known_turn_fits_the_translation(car_mesh):
+    import open3d as o3d
+
+    from pc4novis.recon.multiview import _yaw, registration_at
+
+    az = [float(a) for a in range(0, 360, 30)]
+    v = render_pair(car_mesh, az, [15.0] * len(az), size=64)
+    full = fuse(backproject_views(v["rgb"], v["depth"], v["mask"], v["K"], v["T"]), voxel=0.02)
+    one = backproject_views(v["rgb"][1:2], v["depth"][1:2], v["mask"][1:2], v["K"], v["T"][1:2])
+    M = _yaw(-40.0)
+    M[:3, 3] = [0.08, 0.02, -0.06]
+    src = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(one.points @ M[:3, :3].T + M[:3, 3]))
+    r = registration_at(src, full, 40.0)
+    E = r.transform @ M  # should be identity
+    print(f"fitness {r.fitness:.3f}, residual translation {np.linalg.norm(E[:3, 3]):.4f}")
+    assert r.fitness > 0.8 and np.allclose(E[:3, :3], np.eye(3), atol=1e-6) and np.linalg.norm(E[:3, 3]) < 0.02
+
+
+def test_fuse_without_poses_places_photos_by_the_prior(chair_mesh):
+    """The shipped 64-px weights and symmetry prior: two photos of a chair from the front and the back (the
+    prior alone cannot tell them apart) come out with their relative camera within 20 degrees of the truth."""
+    from pc4novis.nvs.weights import default_weights, load_model
+    from pc4novis.recon.multiview import fuse_images
+
+    model = load_model(default_weights(None))[0]
+    v = render_pair(chair_mesh, [40.0, 220.0], [10.0, 10.0], size=64)
+    rgbs = v["rgb"] * v["mask"] + (1 - v["mask"])
+    _, info = fuse_images(model, rgbs, v["mask"], None, ReconOptions(elevation=10.0, views=6))
+    est, true = np.asarray(info["poses"]), v["T"].numpy()
+    R = (est[1][:3, :3] @ est[0][:3, :3].T).T @ (true[1][:3, :3] @ true[0][:3, :3].T)
+    err = np.rad2deg(np.arccos(np.clip((np.trace(R) - 1) / 2, -1, 1)))
+    print(f"relative camera error {err:.1f} deg, fitness {info['views'][1]['fitness']}")
+    assert err < 20
+
+
 def test_reconstruct_runs_with_any_weights(tiny_weights, chair_views):
     from pc4novis.nvs.weights import load_model
 
