@@ -195,13 +195,20 @@ def _required_matte_net(weights: str | None):
     return net
 
 
+# the net's foreground threshold: on photos its misses are mostly object parts it is unsure of (p 0.3-0.5), not
+# background it takes; chosen on validation data only (0.2-0.5 tried): the pasted renders of the 149 validation
+# objects (share IoU >= 0.9 .866 -> .870 at 0.3) and those objects lit like photos on a dark cloth (.44 -> .52)
+NET_THRESHOLD = 0.3
+
+
 def matte_net_mask(rgb: np.ndarray, weights: str | None = None) -> np.ndarray:
     """The learnt matting net's mask (H, W) bool (``nvs.models.matte``; shipped as ``weights/matte.safetensors``,
     ``weights`` or $PC4NOVIS_MATTE for another)."""
     net = _required_matte_net(weights)
     # no hole filling: the net leaves no pinholes, and the holes it leaves are real gaps (grilles, railings,
     # the space between legs); filling the small ones cost 0.02 of the validation share >= 0.9
-    return clean_mask(predict_mask_probability(net[0], rgb, net[1].get("work_size", 160)) > 0.5, hole_fraction=0)
+    return clean_mask(predict_mask_probability(net[0], rgb, net[1].get("work_size", 160)) > NET_THRESHOLD,
+                      hole_fraction=0)
 
 
 def colour_mask(rgb: np.ndarray, weights: str | None = None) -> np.ndarray:
