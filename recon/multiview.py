@@ -276,11 +276,14 @@ def prior_turns(rgbs: torch.Tensor, masks: torch.Tensor, depth: torch.Tensor, K:
 
 
 def free_space_violation(depth_i: torch.Tensor, mask_i: torch.Tensor, pose_i: torch.Tensor, depth_j: torch.Tensor,
-                         mask_j: torch.Tensor, pose_j: torch.Tensor, K: torch.Tensor, tol: float = 0.05) -> float:
+                         mask_j: torch.Tensor, pose_j: torch.Tensor, K: torch.Tensor, tol: float = 0.05,
+                         slack: int = 1) -> float:
     """Share of photo i's object pixels that photo j contradicts: seen by camera j (inside its image, in front
-    of it) on its background, or more than ``tol`` (scene units) in front of j's own surface.
+    of it) on its background (farther than ``slack`` pixels from its mask: silhouettes are a pixel unsure at
+    64 px), or more than ``tol`` (scene units) in front of j's own surface.
     depth (1, H, W), mask (1, H, W), pose (4, 4) world-to-camera, K (3, 3); 1.0 when none of i is seen by j."""
     H, W = depth_j.shape[-2:]
+    near = F.max_pool2d(mask_j[None], 2 * slack + 1, 1, slack)[0] if slack > 0 else mask_j
     P = unproject(depth_i[None], K)[0][mask_i[0] > 0.5]
     Q = transform_points((pose_j @ invert_pose(pose_i[None])[0])[None], P[None])
     uv, z = project(Q, K)
@@ -289,7 +292,7 @@ def free_space_violation(depth_i: torch.Tensor, mask_i: torch.Tensor, pose_i: to
     u, v, z = u[seen], v[seen], z[seen]
     if not len(z):
         return 1.0
-    bad = (mask_j[0, v, u] < 0.5) | (z < depth_j[0, v, u] - tol)
+    bad = (near[0, v, u] < 0.5) | ((mask_j[0, v, u] >= 0.5) & (z < depth_j[0, v, u] - tol))
     return float(bad.float().mean())
 
 
