@@ -111,6 +111,8 @@ def test_front_back_tells_back_views_by_free_space(chair_mesh):
 
     v = render_pair(chair_mesh, [30.0, 210.0, 120.0, 300.0], [10.0] * 4, size=64)
     assert front_back(v["depth"], v["mask"], v["K"], [0.0, 0.0, 90.0, 90.0], 10.0) == [0, 1, 0, 1]
+    # many photos: each flipped against the first alone
+    assert front_back(v["depth"], v["mask"], v["K"], [0.0, 0.0, 90.0, 90.0], 10.0, max_exhaustive=2) == [0, 1, 0, 1]
     right, flipped = pose_from_angles(torch.tensor([30.0, 210.0]), torch.tensor([10.0, 10.0])), \
         pose_from_angles(torch.tensor([30.0, 30.0]), torch.tensor([10.0, 10.0]))
     ok = free_space_violation(v["depth"][1], v["mask"][1], right[1], v["depth"][0], v["mask"][0], right[0], v["K"])
