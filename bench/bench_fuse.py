@@ -6,9 +6,9 @@ For each object (default: the 2 test cars and the first 3 test chairs, sorted), 
 azimuths and elevation 10 go through ``recon.multiview.fuse_images`` with no poses, as ``pc4novis fuse`` runs
 them. A set counts as registered when every view is accepted (fitness >= 0.3, the CLI's default) and each
 estimated camera is within 20 degrees of the true one relative to the first view (the first view's own azimuth
-is estimated by the symmetry prior, so poses are compared up to that rotation about the vertical axis).
-Also the same sets fused with their true poses: F@2 % against the mesh, beside the single-image 360° cloud of
-the first view.
+is given, as ``fuse --input-azimuth``, so the fused cloud lies in the mesh's frame; the others' are estimated).
+F@2 % against the mesh of that cloud (a refused set counts 0), of the same sets fused with their true poses, and
+of the single-image 360° cloud of the first view.
 """
 
 from __future__ import annotations
@@ -47,8 +47,12 @@ def bench_object(model, folder, azimuths, elevation, mesh_dir=None) -> dict:
     true = torch.from_numpy(folder.poses[idx]).float()
     opts = ReconOptions(elevation=float(folder.elevations[idx[0]]))
     out = {"object": folder.object_id, "views": [float(folder.azimuths[i]) for i in idx]}
+    gt = ground_truth_points(folder, mesh_dir)
+    # the first view's azimuth given (as `fuse --input-azimuth`): the cloud is in the mesh's frame, F comparable
+    given = ReconOptions(**{**opts.__dict__, "azimuth": float(folder.azimuths[idx[0]])})
     try:
-        _, info = fuse_images(model, rgbs, masks, None, opts, 0.3)
+        cloud, info = fuse_images(model, rgbs, masks, None, given, 0.3)
+        out["fscore@2%_estimated_poses"] = round(chamfer_fscore(np.asarray(cloud.points), gt)["fscore@2%"], 4)
         est = np.asarray(info["poses"])
         # relative rotations to the first view, estimated vs true
         T = true.numpy()
@@ -58,8 +62,6 @@ def bench_object(model, folder, azimuths, elevation, mesh_dir=None) -> dict:
                    registered=all(e < 20 for e in errs))
     except UserError as exc:
         out.update(accepted=False, registered=False, error=str(exc))
-    gt = ground_truth_points(folder, mesh_dir)
-    given = ReconOptions(**{**opts.__dict__, "azimuth": float(folder.azimuths[idx[0]])})
     try:
         known, _ = fuse_images(model, rgbs, masks, true, given)
         out["fscore@2%_known_poses"] = round(chamfer_fscore(np.asarray(known.points), gt)["fscore@2%"], 4)
@@ -100,13 +102,16 @@ def main() -> int:
         r = bench_object(model, RenderFolder(os.path.join(a.root, oid)), azimuths, a.elevation, a.meshes)
         rows.append(r)
         print(f"{oid:40s} registered {str(r['registered']):5s} pose errors {r.get('pose_error_deg', '-')} "
-              f"F@2% known poses {r['fscore@2%_known_poses']:.3f} | single image 360 {r['fscore@2%_single_360']:.3f}",
-              flush=True)
+              f"F@2% known poses {r['fscore@2%_known_poses']:.3f} | estimated {r.get('fscore@2%_estimated_poses', 0):.3f}"
+              f" | single image 360 {r['fscore@2%_single_360']:.3f}", flush=True)
     n = sum(r["registered"] for r in rows)
     better = sum(r["fscore@2%_known_poses"] > r["fscore@2%_single_360"] for r in rows)
+    est = [r.get("fscore@2%_estimated_poses", 0.0) for r in rows]  # a refused set: F = 0, as the CLI makes none
+    better_est = sum(e > r["fscore@2%_single_360"] for e, r in zip(est, rows))
     print(f"registered {n} of {len(rows)}; with known poses F@2 % beats the single image on {better} of {len(rows)} "
           f"(means {sum(r['fscore@2%_known_poses'] for r in rows) / len(rows):.3f} vs "
-          f"{sum(r['fscore@2%_single_360'] for r in rows) / len(rows):.3f})")
+          f"{sum(r['fscore@2%_single_360'] for r in rows) / len(rows):.3f}); with estimated poses on {better_est} "
+          f"(mean {sum(est) / len(rows):.3f}, refused sets 0)")
     if a.json:
         with open(a.json, "w") as f:
             json.dump({"root": a.root, "azimuths": azimuths, "rows": rows, "registered": n}, f, indent=1)

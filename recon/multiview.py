@@ -5,7 +5,7 @@ the views are back-projected, depth-aligned and fused directly. Without
 them, the first image's 360-degree reconstruction is the reference and every
 other image's own cloud is placed on it: the turn about the vertical axis from
 the symmetry prior's azimuths (``prior_turns``: front or back chosen for all
-photos together by free space, ``front_back``), only the translation fitted
+photos together by free space, ``front_back``), checked by its overlap
 (``registration_at``); without the prior's weights a search (``register``:
 FPFH + RANSAC and turns every 15 degrees, ICP, coloured ICP; Open3D). A
 registration whose fitness is below ``min_fitness`` is refused rather than
@@ -161,10 +161,14 @@ def register(source: o3d.geometry.PointCloud, target: o3d.geometry.PointCloud, v
 
 def registration_at(source: o3d.geometry.PointCloud, target: o3d.geometry.PointCloud, turn: float,
                     voxel: float = 0.05, iters: int = 20) -> Registration:
-    """``register``'s answer for a known turn about the vertical axis (degrees): the rotation is kept and only
-    the translation fitted (point-to-plane, nearest target points within 2 voxels, ``iters`` rounds: the
-    photos' depth puts their clouds a little off). Free ICP from the right turn drifted 30-70 degrees on 2 of 5
-    held-out 4-view sets (the reference's generated back fits worse than its front). Fitness as ``register``'s."""
+    """``register``'s answer for a known turn about the vertical axis (degrees): the turn is the whole transform
+    -- framing puts every photo's camera at the same distance looking at the object's centre (docs/camera.md),
+    so cameras differ by a turn -- and the fitness (as ``register``'s) is measured after the best translation
+    (point-to-plane, nearest target points within 2 voxels, ``iters`` rounds), so a photo whose predicted depth
+    sits a little off is not refused for it. On the 15 test chairs and cars, moving the cameras by that
+    translation cost F@2 % (the seat Leon .678 -> .459 at the same turns); not fitting it at all for the
+    fitness refused 3 more of 15 sets. Free ICP from the right turn drifted 30-70 degrees on 2 of 5 sets (the
+    reference's generated back fits worse than its front)."""
     from scipy.spatial import cKDTree
 
     fine = voxel / 2
@@ -172,19 +176,21 @@ def registration_at(source: o3d.geometry.PointCloud, target: o3d.geometry.PointC
     t.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=2.5 * fine, max_nn=30))
     T = _yaw(turn)
     P, tp, tn = np.asarray(s.points) @ T[:3, :3].T, np.asarray(t.points), np.asarray(t.normals)
-    tree = cKDTree(tp)
+    tree, shift = cKDTree(tp), np.zeros(3)
     for _ in range(iters):
-        dist, idx = tree.query(P + T[:3, 3], distance_upper_bound=2 * voxel)
+        dist, idx = tree.query(P + shift, distance_upper_bound=2 * voxel)
         ok = np.isfinite(dist)
         if ok.sum() < 3:
             break
         n = tn[idx[ok]]
-        r = ((tp[idx[ok]] - P[ok] - T[:3, 3]) * n).sum(1)  # point-to-plane residuals
+        r = ((tp[idx[ok]] - P[ok] - shift) * n).sum(1)  # point-to-plane residuals
         step = np.linalg.solve(n.T @ n + 1e-6 * np.eye(3), n.T @ r)
-        T[:3, 3] += step
+        shift += step
         if np.linalg.norm(step) < 1e-4:
             break
-    ev = o3d.pipelines.registration.evaluate_registration(s, t, 2 * fine, T)
+    slid = T.copy()
+    slid[:3, 3] = shift
+    ev = o3d.pipelines.registration.evaluate_registration(s, t, 2 * fine, slid)
     return Registration(T, float(ev.fitness), float(ev.inlier_rmse))
 
 

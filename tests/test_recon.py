@@ -122,7 +122,9 @@ def test_front_back_tells_back_views_by_free_space(chair_mesh):
     assert ok < 0.05 and bad > 0.2
 
 
-def test_registration_at_a_known_turn_fits_the_translation(car_mesh):
+def test_registration_at_a_known_turn_keeps_the_turn_and_tolerates_an_offset(car_mesh):
+    """The transform is the turn alone (cameras on the framing sphere differ by a turn); the fitness is measured
+    after the best translation, so a view whose depth sits 0.1 off still fits, and a wrong turn does not."""
     import open3d as o3d
 
     from pc4novis.recon.multiview import _yaw, registration_at
@@ -135,9 +137,9 @@ def test_registration_at_a_known_turn_fits_the_translation(car_mesh):
     M[:3, 3] = [0.08, 0.02, -0.06]
     src = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(one.points @ M[:3, :3].T + M[:3, 3]))
     r = registration_at(src, full, 40.0)
-    E = r.transform @ M  # should be identity
-    print(f"fitness {r.fitness:.3f}, residual translation {np.linalg.norm(E[:3, 3]):.4f}")
-    assert r.fitness > 0.8 and np.allclose(E[:3, :3], np.eye(3), atol=1e-6) and np.linalg.norm(E[:3, 3]) < 0.02
+    wrong = registration_at(src, full, 130.0)
+    print(f"fitness right turn {r.fitness:.3f}, wrong turn {wrong.fitness:.3f}")
+    assert np.allclose(r.transform, _yaw(40.0)) and r.fitness > 0.8 and wrong.fitness < 0.6
 
 
 def test_fuse_without_poses_places_photos_by_the_prior(chair_mesh):
