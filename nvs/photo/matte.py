@@ -197,7 +197,8 @@ def _required_matte_net(weights: str | None):
 
 # the net's foreground threshold: on photos its misses are mostly object parts it is unsure of (p 0.3-0.5), not
 # background it takes; chosen on validation data only (0.2-0.5 tried): the pasted renders of the 149 validation
-# objects (share IoU >= 0.9 .866 -> .870 at 0.3) and those objects lit like photos on a dark cloth (.44 -> .52)
+# objects (share IoU >= 0.9 .866 -> .870 at 0.3) and those objects lit like photos on a dark cloth (.44 -> .52,
+# bench/bench_dark_cloth.py)
 NET_THRESHOLD = 0.3
 
 

@@ -1,0 +1,122 @@
+"""Masks of unseen objects lit like photos on a dark cloth, a turntable-like validation set (issue 18).
+
+    python bench/bench_dark_cloth.py [--mode texture|white|red] [--refine none|grabcut] [--threshold T] [--json OUT]
+
+50 of the validation objects (every third of data/r64-all's test split that is neither a chair nor a car; the
+matting net never saw them, and the real-photo test set is not used) rendered once at 256 px from a seeded
+azimuth and elevation 15, cut out, scaled to 0.5-0.85 of a 128-px frame (near the centre), lit like a photo
+(``nvs.data.cutouts.light_object``) on a near-black cloth with a faint weave, then the camera's effects on the
+whole frame (``camera_effects``: exposure, white balance, vignetting, noise, blur). ``--mode white`` / ``red``
+paint every object plain white / red first (its shading kept). Reports mean / median IoU with the true alpha
+and the share >= 0.9 for the default mask (``remove_background``, the net when its weights exist); this set
+chose the net's foreground threshold (``nvs.photo.matte.NET_THRESHOLD``; ``--threshold`` tries another) beside
+the pasted validation renders.
+The renders are cached in out/bench_dark_cloth_renders.npz.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+
+import numpy as np
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, ROOT)
+CACHE = os.path.join(ROOT, "out", "bench_dark_cloth_renders.npz")
+
+
+def renders(n: int = 50) -> dict:
+    """{object id: RGBA (256, 256, 4) float16} of the validation objects, rendered once and cached."""
+    if os.path.isfile(CACHE):
+        return dict(np.load(CACHE))
+    import torch
+
+    from pc4novis.nvs.data.dataset import load_split
+    from pc4novis.nvs.data.mesh import canonicalize, load_mesh
+    from pc4novis.nvs.data.render import Renderer
+    from pc4novis.nvs.geometry import intrinsics_from_fov, pose_from_angles
+
+    seen = set().union(*(load_split(os.path.join(ROOT, f"data/r64-{c}"))["test"] for c in ("chairs", "cars")))
+    oids = [o for o in load_split(os.path.join(ROOT, "data/r64-all"))["test"] if o not in seen]
+    sh = os.path.join(ROOT, "data/sh3d-all")
+    manifest = {o["id"]: o for o in json.load(open(os.path.join(sh, "manifest.json")))["objects"]}
+    K = intrinsics_from_fov(40.0, 256, 256, dtype=torch.float64).numpy()
+    rng, out = np.random.default_rng(0), {}
+    for oid in oids[::3][:n]:
+        e = manifest[oid]
+        rot = np.asarray(e["model_rotation"]) if e.get("model_rotation") else None
+        mesh = canonicalize(load_mesh(os.path.join(sh, e["mesh"])), rotation=rot)
+        T = pose_from_angles(torch.tensor([float(rng.uniform(0, 360))], dtype=torch.float64),
+                             torch.tensor([15.0], dtype=torch.float64)).numpy()
+        r = Renderer(mesh).render(T, K, 256, 256, samples=1)
+        out[oid] = np.concatenate([r["rgb"][0], r["alpha"][0][..., None]], -1).astype(np.float16)
+    os.makedirs(os.path.dirname(CACHE), exist_ok=True)
+    tmp = CACHE + ".tmp.npz"
+    np.savez_compressed(tmp, **out)
+    os.replace(tmp, CACHE)
+    return out
+
+
+def dark_cloth_image(rgba: np.ndarray, rng, mode: str = "texture", S: int = 128) -> tuple[np.ndarray, np.ndarray]:
+    """(image (S, S, 3) float32, true mask (S, S) bool): the cut-out on a dark cloth, lit and shot like a photo."""
+    from skimage.transform import resize
+
+    from pc4novis.nvs.data.backgrounds import _smooth_noise
+    from pc4novis.nvs.data.cutouts import camera_effects, light_object
+
+    ys, xs = np.nonzero(rgba[..., 3] > 0.02)
+    c = rgba[ys.min():ys.max() + 1, xs.min():xs.max() + 1]
+    s = int(rng.uniform(0.5, 0.85) * S) / max(c.shape[:2])
+    h, w = max(2, int(c.shape[0] * s)), max(2, int(c.shape[1] * s))
+    c = resize(c, (h, w), order=1, anti_aliasing=True)
+    rgb, a = c[..., :3], c[..., 3:]
+    if mode == "white":
+        rgb = np.clip(0.85 + 0.15 * rgb.mean(-1, keepdims=True), 0, 1) * np.ones(3)
+    elif mode == "red":
+        rgb = np.clip((0.4 + 0.6 * rgb.mean(-1, keepdims=True)) * np.array([0.8, 0.1, 0.08]), 0, 1)
+    rgb = light_object(rgb, a, rng)
+    bg = rng.uniform(0.0, 0.12) * (0.8 + 0.4 * _smooth_noise(rng, S, S, rng.uniform(4, 20))) * rng.uniform(0.8, 1.2, 3)
+    img = np.broadcast_to(bg, (S, S, 3)).astype(np.float32).copy()
+    oy = int(np.clip((S - h) // 2 + rng.integers(-6, 7), 0, S - h))
+    ox = int(np.clip((S - w) // 2 + rng.integers(-6, 7), 0, S - w))
+    img[oy:oy + h, ox:ox + w] = rgb * a + img[oy:oy + h, ox:ox + w] * (1 - a)
+    true = np.zeros((S, S), bool)
+    true[oy:oy + h, ox:ox + w] = a[..., 0] > 0.5
+    return camera_effects(img, rng), true
+
+
+def main() -> None:
+    import torch
+
+    from pc4novis.nvs.photo import matte
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--mode", default="texture", choices=("texture", "white", "red"))
+    ap.add_argument("--refine", default="none")
+    ap.add_argument("--threshold", type=float, default=None, help="the net's foreground threshold (default: shipped)")
+    ap.add_argument("--json", default=None)
+    a = ap.parse_args()
+    if a.threshold is not None:
+        matte.NET_THRESHOLD = a.threshold
+    torch.set_num_threads(2)
+    rng, ious = np.random.default_rng(1), []
+    for oid, rgba in renders().items():
+        img, true = dark_cloth_image(rgba.astype(np.float32), rng, a.mode)
+        m = matte.remove_background(img, refine=a.refine)
+        ious.append(float((m & true).sum() / max((m | true).sum(), 1)))
+    v = np.asarray(ious)
+    res = {"mode": a.mode, "refine": a.refine, "threshold": matte.NET_THRESHOLD, "n": int(v.size), "mean_iou": round(float(v.mean()), 4),
+           "median_iou": round(float(np.median(v)), 4), "share_iou_0.9": round(float((v >= 0.9).mean()), 4)}
+    print("  ".join(f"{k} {x}" for k, x in res.items()))
+    if a.json:
+        tmp = a.json + ".tmp"
+        with open(tmp, "w") as f:
+            json.dump(res, f, indent=1)
+        os.replace(tmp, a.json)
+
+
+if __name__ == "__main__":
+    main()
