@@ -35,6 +35,7 @@ def renders(n: int = 50) -> dict:
     import torch
 
     from pc4novis.nvs.data.dataset import load_split
+    from pc4novis.nvs.export import atomic_path
     from pc4novis.nvs.data.mesh import canonicalize, load_mesh
     from pc4novis.nvs.data.render import Renderer
     from pc4novis.nvs.geometry import intrinsics_from_fov, pose_from_angles
@@ -54,9 +55,8 @@ def renders(n: int = 50) -> dict:
         r = Renderer(mesh).render(T, K, 256, 256, samples=1)
         out[oid] = np.concatenate([r["rgb"][0], r["alpha"][0][..., None]], -1).astype(np.float16)
     os.makedirs(os.path.dirname(CACHE), exist_ok=True)
-    tmp = CACHE + ".tmp.npz"
-    np.savez_compressed(tmp, **out)
-    os.replace(tmp, CACHE)
+    with atomic_path(CACHE) as tmp:
+        np.savez_compressed(tmp, **out)
     return out
 
 
@@ -91,6 +91,8 @@ def dark_cloth_image(rgba: np.ndarray, rng, mode: str = "texture", S: int = 128)
 def main() -> None:
     import torch
 
+    from bench.bench_real_photos import iou, summary
+    from pc4novis.nvs.export import atomic_write_json
     from pc4novis.nvs.photo import matte
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -105,17 +107,11 @@ def main() -> None:
     rng, ious = np.random.default_rng(1), []
     for oid, rgba in renders().items():
         img, true = dark_cloth_image(rgba.astype(np.float32), rng, a.mode)
-        m = matte.remove_background(img, refine=a.refine)
-        ious.append(float((m & true).sum() / max((m | true).sum(), 1)))
-    v = np.asarray(ious)
-    res = {"mode": a.mode, "refine": a.refine, "threshold": matte.NET_THRESHOLD, "n": int(v.size), "mean_iou": round(float(v.mean()), 4),
-           "median_iou": round(float(np.median(v)), 4), "share_iou_0.9": round(float((v >= 0.9).mean()), 4)}
+        ious.append(iou(matte.remove_background(img, refine=a.refine), true))
+    res = {"mode": a.mode, "refine": a.refine, "threshold": matte.NET_THRESHOLD, **summary(ious)}
     print("  ".join(f"{k} {x}" for k, x in res.items()))
     if a.json:
-        tmp = a.json + ".tmp"
-        with open(tmp, "w") as f:
-            json.dump(res, f, indent=1)
-        os.replace(tmp, a.json)
+        atomic_write_json(a.json, res)
 
 
 if __name__ == "__main__":

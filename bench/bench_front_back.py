@@ -27,7 +27,7 @@ def main() -> int:
     from pc4novis.nvs.data.layout import RenderFolder
     from pc4novis.nvs.geometry import Camera
     from pc4novis.nvs.weights import default_weights, load_model
-    from pc4novis.recon import multiview
+    from pc4novis.recon.multiview import front_back
     from pc4novis.recon.evaluate import _view_index
     from pc4novis.recon.symmetry import prior_azimuth
 
@@ -35,7 +35,7 @@ def main() -> int:
     ap.add_argument("root")
     ap.add_argument("--azimuths", default="0,90,180,270")
     ap.add_argument("--objects", default="test", choices=("test", "val"))
-    ap.add_argument("--slack", type=int, default=1, help="free_space_violation's slack in pixels")
+    ap.add_argument("--slack", type=int, default=1, help="front_back's slack in pixels")
     a = ap.parse_args()
     torch.set_num_threads(2)
     model = load_model(default_weights(None))[0]
@@ -43,8 +43,6 @@ def main() -> int:
     cls = {o: RenderFolder(os.path.join(a.root, o)).cameras.get("catalog", {}).get("class") for o in test}
     ids = [o for o in test if (cls[o] in ("cars", "chairs")) == (a.objects == "test")]
     ids = ids if a.objects == "test" else ids[::4][:36]
-    base = multiview.free_space_violation
-    multiview.free_space_violation = lambda *x, **k: base(*x, **{**k, "slack": a.slack})
     azimuths = [float(x) for x in a.azimuths.split(",")]
     right = pairs = 0
     for oid in ids:
@@ -59,8 +57,8 @@ def main() -> int:
         d = [(p - prior[0]) % 180.0 for p in prior]
         true = [float(f.azimuths[i] - f.azimuths[idx[0]]) for i in idx]
         truth = [0] + [int(abs((true[i] - d[i] + 180) % 360 - 180) > 90) for i in range(1, len(d))]
-        right += multiview.front_back(depth, masks, K, d, 10.0) == truth
-        pairs += sum(multiview.front_back(depth[[0, i]], masks[[0, i]], K, [0.0, d[i]], 10.0)[1] == truth[i]
+        right += front_back(depth, masks, K, d, 10.0, slack=a.slack) == truth
+        pairs += sum(front_back(depth[[0, i]], masks[[0, i]], K, [0.0, d[i]], 10.0, slack=a.slack)[1] == truth[i]
                      for i in range(1, len(d)))
     print(f"{a.objects} objects, azimuths {a.azimuths}, slack {a.slack}: right flips on {right} of {len(ids)} sets, "
           f"{pairs} of {len(ids) * (len(azimuths) - 1)} pairs")

@@ -14,7 +14,6 @@ of the single-image 360° cloud of the first view.
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import os
 import sys
@@ -86,6 +85,7 @@ def main() -> int:
 
     from pc4novis.nvs.data.dataset import load_split
     from pc4novis.nvs.data.layout import RenderFolder
+    from pc4novis.nvs.export import atomic_write_json
     from pc4novis.nvs.weights import default_weights, load_model
 
     torch.set_num_threads(2)
@@ -102,8 +102,9 @@ def main() -> int:
         r = bench_object(model, RenderFolder(os.path.join(a.root, oid)), azimuths, a.elevation, a.meshes)
         rows.append(r)
         print(f"{oid:40s} registered {str(r['registered']):5s} pose errors {r.get('pose_error_deg', '-')} "
-              f"F@2% known poses {r['fscore@2%_known_poses']:.3f} | estimated {r.get('fscore@2%_estimated_poses', 0):.3f}"
-              f" | single image 360 {r['fscore@2%_single_360']:.3f}", flush=True)
+              f"F@2% known poses {r['fscore@2%_known_poses']:.3f} | estimated "
+              f"{r.get('fscore@2%_estimated_poses', 0):.3f} | single image 360 {r['fscore@2%_single_360']:.3f}",
+              flush=True)
     n = sum(r["registered"] for r in rows)
     better = sum(r["fscore@2%_known_poses"] > r["fscore@2%_single_360"] for r in rows)
     est = [r.get("fscore@2%_estimated_poses", 0.0) for r in rows]  # a refused set: F = 0, as the CLI makes none
@@ -113,8 +114,7 @@ def main() -> int:
           f"{sum(r['fscore@2%_single_360'] for r in rows) / len(rows):.3f}); with estimated poses on {better_est} "
           f"(mean {sum(est) / len(rows):.3f}, refused sets 0)")
     if a.json:
-        with open(a.json, "w") as f:
-            json.dump({"root": a.root, "azimuths": azimuths, "rows": rows, "registered": n}, f, indent=1)
+        atomic_write_json(a.json, {"root": a.root, "azimuths": azimuths, "rows": rows, "registered": n})
     return 0
 
 

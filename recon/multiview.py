@@ -28,7 +28,7 @@ from pc4novis.nvs.geometry import Camera, invert_pose, pose_from_angles
 from pc4novis.nvs.geometry.depth import project, transform_points, unproject
 
 from .checks import check_cloud
-from .fusion import FusionInput, ViewPoints, run_fusion
+from .fusion import FusionInput, ViewPoints, backproject_views, run_fusion
 from .reconstruct import ReconOptions, azimuth_order, reconstruct, views_to_points
 
 o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)  # Open3D's C++ warnings are noise here
@@ -217,15 +217,12 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
         turns = prior_turns(rgbs, masks, depth, K, opts.elevation)
         info["views"].append({"image": names[0], "fitness": 1.0, "reference": True})
         for i in range(1, V):
-            if turns is None:  # the search wants clean points; a known turn only fits a translation: every pixel
-                single = views_to_points(rgbs[i:i + 1], depth[i:i + 1], masks[i:i + 1], K, assumed[None],
-                                         align=False, max_jump=opts.max_jump)[0]
-                points, colours = single.points, single.colors
-            else:
-                points, colours = _object_points(rgbs[i], depth[i], masks[i], K, assumed)
-            check_cloud(points, f"the cloud of {names[i]}")  # degenerate clouds crash the registration
-            pc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(points))
-            pc.colors = o3d.utility.Vector3dVector(colours)
+            # the search wants clean points; a known turn only measures the overlap: every object pixel
+            jump, erode = (opts.max_jump, 1) if turns is None else (float("inf"), 0)
+            single = backproject_views(rgbs[i:i + 1], depth[i:i + 1], masks[i:i + 1], K, assumed[None], jump, erode)
+            check_cloud(single.points, f"the cloud of {names[i]}")  # degenerate clouds crash the registration
+            pc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(single.points))
+            pc.colors = o3d.utility.Vector3dVector(single.colors)
             voxel = max(4 * opts.voxel, 0.05)
             r = register(pc, ref.cloud, voxel) if turns is None else registration_at(pc, ref.cloud, turns[i], voxel)
             info["views"].append({"image": names[i], "fitness": round(r.fitness, 4), "rmse": round(r.rmse, 4)})
@@ -245,15 +242,6 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
     f, info["generated_views"] = with_generated_views(f, ref, poses[0])
     check_cloud(f.points.points, "the merged cloud of the views")
     return run_fusion(opts.fusion, f, opts.voxel), info
-
-
-def _object_points(rgb: torch.Tensor, depth: torch.Tensor, mask: torch.Tensor, K: torch.Tensor, pose: torch.Tensor
-                   ) -> tuple[np.ndarray, np.ndarray]:
-    """Every object pixel of one photo back-projected through ``pose`` (4, 4): (points (N, 3), colours (N, 3))
-    float64. rgb (3, H, W), depth and mask (1, H, W)."""
-    fg = mask[0] > 0.5
-    pts = transform_points(invert_pose(pose[None]), unproject(depth[None], K))[0][fg]
-    return pts.double().numpy(), rgb.permute(1, 2, 0)[fg].double().numpy()
 
 
 def prior_turns(rgbs: torch.Tensor, masks: torch.Tensor, depth: torch.Tensor, K: torch.Tensor, elevation: float,
@@ -303,10 +291,10 @@ def free_space_violation(depth_i: torch.Tensor, mask_i: torch.Tensor, pose_i: to
 
 
 def front_back(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, rel: list[float], elevation: float,
-               max_exhaustive: int = 10) -> list[int]:
+               max_exhaustive: int = 10, slack: int = 1) -> list[int]:
     """For photos at relative azimuths ``rel`` (degrees, the first 0) each known up to 180 degrees, the flips
     (0 or 1 each, the first 0: +180 degrees or not) whose cameras make the least free-space violation summed
-    over every ordered pair of photos (``free_space_violation``). All 2^(V-1) choices are tried up to
+    over every ordered pair of photos (``free_space_violation`` with ``slack``). All 2^(V-1) choices are tried up to
     ``max_exhaustive`` photos (a pair's violation depends only on its two flips: 4 values per pair, computed
     once); beyond that each photo is flipped against the first alone. depth, masks (V, 1, H, W)."""
     import itertools
@@ -319,7 +307,7 @@ def front_back(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, rel: l
     for i, j, fi, fj in itertools.product(range(V), range(V), (0, 1), (0, 1)):
         if i != j:
             cost[i, j, fi, fj] = free_space_violation(depth[i], masks[i], poses[fi * V + i], depth[j], masks[j],
-                                                      poses[fj * V + j], Kd)
+                                                      poses[fj * V + j], Kd, slack=slack)
     if V > max_exhaustive:
         return [0] + [int(cost[0, i, 0, 1] + cost[i, 0, 1, 0] < cost[0, i, 0, 0] + cost[i, 0, 0, 0])
                       for i in range(1, V)]
