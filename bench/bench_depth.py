@@ -21,7 +21,7 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("roots", nargs="+", help="render roots (their test split is used)")
     ap.add_argument("--weights", action="append", default=None)
-    ap.add_argument("--classes", default=None, help="only test objects of these classes, e.g. chairs,cars (one row each)")
+    ap.add_argument("--classes", default=None, help="only test objects of these classes, e.g. chairs,cars (one row each; sofas+other: one row)")
     ap.add_argument("--json", default=None)
     ap.add_argument("--threads", type=int, default=2)
     a = ap.parse_args()
@@ -42,7 +42,7 @@ def main() -> int:
             groups = {"test": test}
             if a.classes:
                 cls = object_classes(root, test)
-                groups = {c: [o for o in test if cls[o] == c] for c in a.classes.split(",")}
+                groups = {c: [o for o in test if cls[o] in c.split("+")] for c in a.classes.split(",")}
             for name, objs in groups.items():
                 r = evaluate_depth(model, root, objs)
                 label = f"{os.path.basename(root.rstrip('/'))}:{name}"

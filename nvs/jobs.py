@@ -26,6 +26,8 @@ class RenderSettings:
     front: str = "+z"
     threads: int = 0
     samples: int = 1  # 2: 2x2 anti-aliased colour and alpha, about 4x the ray casting
+    stretch: float = 0.0  # shape augmentation: each axis scaled by exp(U(-stretch, stretch)) (nvs.data.mesh.stretched)
+    copies: int = 0  # with stretch: this many stretched copies of each mesh (ID~s1 ...) instead of the mesh itself
 
 
 @dataclass
@@ -53,15 +55,22 @@ class RenderOptions:
     workers: int = O.option(1, "parallel processes", parse=O.positive_int)
     limit: int | None = O.option(None, "render only the first N meshes", parse=O.positive_int)
     overwrite: bool = O.option(False, "re-render objects already rendered")
+    stretch: float = O.option(0.0, "shape augmentation for training data: each axis of the canonical mesh scaled "
+                                   "by exp(U(-S, S)), seeded by the object and copy (needs --copies)",
+                              parse=O.stretch)
+    copies: int = O.option(0, "render this many stretched copies of each mesh, named ID~s1 ... ID~sN, instead of "
+                              "the mesh itself (needs --stretch)", parse=O.int_in(0, 100))
 
     def settings(self) -> RenderSettings:
         """The ``RenderSettings`` of these options."""
         if not 8 <= self.size <= 4096:
             raise UserError(f"--size must be in 8..4096, got {self.size}")
         az = self.azimuth_list or tuple(i * 360.0 / self.azimuths for i in range(self.azimuths))
+        if (self.stretch > 0) != (self.copies > 0):
+            raise UserError("--stretch and --copies go together (e.g. --stretch 0.3 --copies 2)")
         return RenderSettings(size=self.size, azimuths=tuple(float(a) for a in az), elevations=self.elevations,
                               fov_deg=self.fov, distance=self.distance, up=self.up, front=self.front,
-                              samples=self.samples)
+                              samples=self.samples, stretch=self.stretch, copies=self.copies)
 
 
 @dataclass
@@ -146,6 +155,9 @@ class DepthTrainOptions:
     hue: float = O.option(30.0, "largest hue rotation, degrees", parse=O.non_negative)
     max_minutes: float = O.option(0.0, "stop with a checkpoint after this much wall clock (0: no limit); run "
                                        "again to go on", parse=O.non_negative)
+    extra_data: tuple = O.option((), "more render roots, comma-separated, e.g. stretched copies (pc4novis render "
+                                     "--stretch); only objects whose mesh is in the training objects are used",
+                                 parse=O.paths)
     seed: int = O.option(0, cli=False)
     checkpoint_every: int = O.option(250, cli=False)
     log_every: int = O.option(50, cli=False)

@@ -39,6 +39,14 @@ def counts(text: str) -> tuple[int, ...]:
     return tuple(positive_int(t.strip()) for t in text.split(",") if t.strip())
 
 
+def paths(text: str) -> tuple[str, ...]:
+    """'a,b' -> ('a', 'b'): comma-separated paths (existence is checked where they are used)."""
+    items = tuple(t.strip() for t in text.split(",") if t.strip())
+    if not items:
+        raise argparse.ArgumentTypeError(f"expected comma-separated paths, got {text!r}")
+    return items
+
+
 def checked_float(what: str, ok, rule: str):
     """An argparse type: a float for which ``ok(v)`` holds; else 'expected WHAT' / 'expected RULE'."""
     def parse(text: str) -> float:
@@ -107,6 +115,7 @@ elevation = checked_float("an elevation in degrees", lambda v: -89 <= v <= 89, "
 elevations = checked_float_list("an elevation in degrees", lambda v: -89 <= v <= 89, "elevations in -89..89 degrees")
 angles = checked_float_list("an angle in degrees", math.isfinite, "finite angles")
 fov = checked_float("a field of view in degrees", lambda v: 5 <= v <= 120, "a field of view in 5..120 degrees")
+stretch = checked_float("a log stretch", lambda v: 0 <= v <= 1, "a log stretch in 0..1 (0.3: each axis x0.74..x1.35)")
 probability = checked_float("a probability", lambda v: 0 <= v <= 1, "a probability in 0..1")
 non_negative = checked_float("a number", lambda v: 0 <= v < math.inf, "a finite number >= 0")
 positive = checked_float("a number", lambda v: 0 < v < math.inf, "a finite number > 0")

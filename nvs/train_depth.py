@@ -80,7 +80,7 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
     make_output_folder(out)
     device = resolve_device(opts.device)
     model, card = load_model(weights, device)
-    objects, test, rgb, depth = _training_views(root, card, model.cfg.image_size, progress)
+    objects, test, rgb, depth = _training_views(root, card, model.cfg.image_size, progress, opts.extra_data)
     net = model.depth
     opt = torch.optim.Adam(net.parameters(), lr=opts.lr)
 
@@ -132,10 +132,13 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
     return {**info, "finished": True, "steps": loop.step, "output": out}
 
 
-def _training_views(root: str, card: dict, size: int, progress: bool):
+def _training_views(root: str, card: dict, size: int, progress: bool, extra: tuple = ()):
     """(training objects, held-out objects present, rgb, depth): the split's train part minus the start
-    weights' own test objects, every view loaded; the renders must be ``size`` px."""
+    weights' own test objects, every view loaded, then the ``extra`` roots' objects rendered from those same
+    meshes (``base_object_id``: a stretched copy of a held-out object stays out); the renders must be ``size`` px."""
+    from .data.batch import base_object_id
     from .data.dataset import load_split
+    from .data.layout import list_render_folders
 
     if not os.path.isdir(root):
         raise UserError(f"render folder not found: {root}")
@@ -143,6 +146,18 @@ def _training_views(root: str, card: dict, size: int, progress: bool):
     held_out = set(card.get("data", {}).get("test_objects") or []) | set(split["test"])
     objects = [o for o in split["train"] if o not in held_out]
     rgb, depth = load_views(root, objects, progress)
+    train = set(objects)
+    for r in extra:
+        if not os.path.isdir(r):
+            raise UserError(f"render folder not found: {r}")
+        more = [o for o in list_render_folders(r) if base_object_id(o) in train]
+        if not more:
+            raise UserError(f"no objects in {r} are copies of this run's training objects")
+        x, d = load_views(r, more, progress)
+        if x.shape[-2:] != rgb.shape[-2:]:
+            raise UserError(f"renders in {r} are {x.shape[-1]}x{x.shape[-2]}, those in {root} "
+                            f"{rgb.shape[-1]}x{rgb.shape[-2]}")
+        rgb, depth, objects = torch.cat([rgb, x]), torch.cat([depth, d]), objects + more
     if rgb.shape[-1] != size or rgb.shape[-2] != size:
         raise UserError(f"renders in {root} are {rgb.shape[-1]}x{rgb.shape[-2]}, the model expects {size}; "
                         f"render with --size {size}")

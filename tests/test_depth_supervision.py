@@ -3,7 +3,9 @@
 import pytest
 import torch
 
-from conftest import tiny_config
+import os
+
+from conftest import EXAMPLES, tiny_config
 
 
 def test_true_depth_loss_reference_values():
@@ -245,3 +247,32 @@ def test_training_from_train_depth_weights_keeps_the_lineage(tiny_renders, tiny_
     stages = read_card(str(tmp_path / "joint" / "model.safetensors"))["training"]["lineage"]
     assert [s["stage"] for s in stages] == ["train-depth", "train"]
     assert stages[1]["steps"] == 2 and stages[1]["init_weights"] == d["output"]
+
+
+def test_train_depth_extra_data_takes_copies_of_training_objects_only(tiny_renders, tiny_weights, tmp_path):
+    """--extra-data: stretched copies of the training objects join the views; a copy of a held-out object stays
+    out; a root with no copy of a training object is an error."""
+    from pc4novis.nvs.data.batch import RenderSettings, render_mesh_dir
+    from pc4novis.nvs.data.dataset import load_split
+    from pc4novis.nvs.errors import UserError
+    from pc4novis.nvs.train_depth import train_depth
+    from pc4novis.nvs.weights import read_card
+
+    extra = tmp_path / "stretched"
+    render_mesh_dir(EXAMPLES, str(extra), RenderSettings(size=32, azimuths=(0.0, 180.0), elevations=(0.0,),
+                                                         stretch=0.3, copies=2), progress=False)
+    split = load_split(tiny_renders)
+    test = set(split["test"]) | set(read_card(tiny_weights).get("data", {}).get("test_objects") or [])
+    train = [o for o in split["train"] if o not in test]
+    r = train_depth(tiny_weights, tiny_renders, str(tmp_path / "e"), _depth_opts(steps=1, extra_data=(str(extra),)),
+                    progress=False, log=lambda m: None)
+    assert train and test  # the exclusion below is exercised
+    assert r["train_objects"] == 3 * len(train) and r["views"] == 12 * len(train) + 2 * 2 * len(train)
+    only_test = tmp_path / "only_test"
+    only_test.mkdir()
+    for o in os.listdir(extra):
+        if o.split("~s")[0] in test:
+            os.symlink(extra / o, only_test / o)
+    with pytest.raises(UserError, match="no objects"):
+        train_depth(tiny_weights, tiny_renders, str(tmp_path / "f"), _depth_opts(steps=1, extra_data=(str(only_test),)),
+                    progress=False, log=lambda m: None)

@@ -194,3 +194,73 @@ def test_flipped_face_winding_is_lit_like_its_neighbours(which, chair_mesh, car_
     d = (a["rgb"] - b["rgb"]).abs().amax(1)[hit]
     print(f"{which}: mean colour difference {d.mean():.4f}, share > 0.05 {(d > 0.05).float().mean():.4f}")
     assert d.mean() <= 0.007 and (d > 0.05).float().mean() <= 0.03
+
+
+def test_stretched_mesh_keeps_the_frame_the_mirror_plane_and_the_file_mapping(tmp_path):
+    """A stretched copy: half-diagonal 1 and centred again, the x = 0 mirror kept (x scaled alone), unit shading
+    normals that stay perpendicular to a stretched plane, and the recorded normalisation maps the file onto it."""
+    from pc4novis.nvs.data.mesh import stretched
+
+    from conftest import CAR
+
+    raw = load_mesh(CAR)
+    m = canonicalize(raw)
+    s = stretched(m, (1.3, 0.8, 1.1))
+    lo, hi = s.vertices.min(0), s.vertices.max(0)
+    assert np.allclose((lo + hi) / 2, 0, atol=1e-9) and np.isclose(np.linalg.norm(hi - lo) / 2, 1.0)
+    ext0, ext1 = m.vertices.max(0) - m.vertices.min(0), hi - lo
+    assert np.allclose(ext1 / ext1[1], (ext0 / ext0[1]) * np.array([1.3, 0.8, 1.1]) / 0.8)  # proportions change
+    assert detect_symmetry_yaw(s)["error"] < 1.5 * detect_symmetry_yaw(m)["error"] + 1e-3
+    R, c, k = np.asarray(s.info["rotation"]), np.asarray(s.info["center"]), s.info["scale"]
+    assert np.allclose(k * (raw.vertices @ R.T - c), s.vertices, atol=1e-9)  # the render folder's formula
+    if s.corner_normal is not None:
+        n = s.corner_normal.reshape(-1, 3)
+        assert np.allclose(np.linalg.norm(n, axis=1), 1.0)
+    # a tilted plane's normal after the stretch is perpendicular to the stretched plane
+    from pc4novis.nvs.data.mesh import MeshData, Material
+
+    tri = np.array([[0, 0, 0], [1, 0, 1], [0, 1, 1]], float)
+    nrm = np.cross(tri[1] - tri[0], tri[2] - tri[0])
+    plane = MeshData(tri, np.array([[0, 1, 2]]), np.zeros(1, int), [Material(np.ones(3))],
+                     corner_normal=np.tile(nrm / np.linalg.norm(nrm), (1, 3, 1)))
+    p = stretched(plane, (2.0, 1.0, 0.5))
+    e1, e2 = p.vertices[1] - p.vertices[0], p.vertices[2] - p.vertices[0]
+    assert abs(p.corner_normal[0, 0] @ e1) < 1e-9 and abs(p.corner_normal[0, 0] @ e2) < 1e-9
+    with pytest.raises(UserError, match="positive"):
+        stretched(m, (1.0, 0.0, 1.0))
+
+
+def test_render_stretched_copies_are_named_seeded_and_recorded(tmp_path):
+    """--stretch/--copies: ID~s1.. folders instead of ID, the same factors on a rerun, recorded in cameras.json;
+    ground_truth_points of a copy lie on its own rendered depth."""
+    from pc4novis.nvs.data.batch import base_object_id
+    from pc4novis.nvs.geometry import transform_points, unproject
+    from pc4novis.recon.evaluate import ground_truth_points
+
+    s = RenderSettings(size=32, azimuths=(0.0, 90.0), elevations=(10.0,), stretch=0.3, copies=2)
+    render_mesh_dir(EXAMPLES, str(tmp_path / "a"), s, progress=False)
+    render_mesh_dir(EXAMPLES, str(tmp_path / "b"), s, progress=False)
+    ids = list_render_folders(str(tmp_path / "a"))
+    assert ids and all("~s" in i for i in ids) and {i.split("~s")[1] for i in ids} == {"1", "2"}
+    assert {base_object_id(i) for i in ids} == {j.object_id for j in find_meshes(EXAMPLES)}
+    f = {i: RenderFolder(str(tmp_path / "a" / i)) for i in ids}
+    g = {i: RenderFolder(str(tmp_path / "b" / i)) for i in ids}
+    assert all(f[i].cameras["stretch"] == g[i].cameras["stretch"] for i in ids)
+    assert len({tuple(f[i].cameras["stretch"]) for i in ids}) == len(ids)
+    assert all(np.all(np.abs(np.log(f[i].cameras["stretch"])) <= 0.3) for i in ids)
+    from scipy.spatial import cKDTree
+
+    render_mesh_dir(EXAMPLES, str(tmp_path / "plain"), RenderSettings(size=32, azimuths=(0.0,), elevations=(10.0,)),
+                    progress=False)
+    one = f[ids[0]]
+    d = torch.from_numpy(one.depth(0))[None, None]
+    pts = transform_points(torch.linalg.inv(torch.from_numpy(one.poses[0]).float()),
+                           unproject(d, torch.from_numpy(one.K).float()))[0][d[0, 0] > 0].numpy()
+    near = np.median(cKDTree(ground_truth_points(one, None, n=20000)).query(pts)[0])
+    plain = RenderFolder(str(tmp_path / "plain" / base_object_id(ids[0])))
+    off = np.median(cKDTree(ground_truth_points(plain, None, n=20000)).query(pts)[0])
+    assert near < 0.012 and off > 2 * near, (near, off)
+    with pytest.raises(UserError, match="together"):
+        from pc4novis.nvs.jobs import RenderOptions
+
+        RenderOptions("m", "o", stretch=0.3).settings()

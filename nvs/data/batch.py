@@ -8,15 +8,17 @@ import os
 import re
 import sys
 import time
+import zlib
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 
+import numpy as np
 from tqdm import tqdm
 
 from ..jobs import RenderOptions, RenderSettings
 from ..errors import UserError
 from .layout import clean_stale, is_render_folder, write_index, write_render_folder
-from .mesh import MESH_SUFFIXES, canonicalize, load_mesh
+from .mesh import MESH_SUFFIXES, canonicalize, load_mesh, stretched
 from .render import render_views
 
 
@@ -26,7 +28,27 @@ class MeshJob:
     path: str
     rotation: list | None = None
     meta: dict | None = None
+    stretch: tuple | None = None  # per-axis scale of the canonical mesh (shape augmentation), or None
 
+
+STRETCH_SEP = "~s"  # ID~s1, ID~s2 ...: the stretched copies of object ID (``base_object_id`` strips it)
+
+
+def base_object_id(object_id: str) -> str:
+    """The mesh an object folder was rendered from: ``ID`` for ``ID`` and for its stretched copies ``ID~sK``."""
+    return object_id.split(STRETCH_SEP)[0]
+
+
+def stretch_jobs(jobs: list[MeshJob], stretch: float, copies: int) -> list[MeshJob]:
+    """``copies`` stretched copies of every job: each axis scaled by exp(U(-stretch, stretch)), drawn from a
+    generator seeded by the object id and the copy's number (the same factors on every machine and rerun)."""
+    out = []
+    for j in jobs:
+        for k in range(1, copies + 1):
+            rng = np.random.default_rng([zlib.crc32(j.object_id.encode()), k])
+            f = tuple(float(x) for x in np.exp(rng.uniform(-stretch, stretch, 3)))
+            out.append(MeshJob(f"{j.object_id}{STRETCH_SEP}{k}", j.path, j.rotation, j.meta, f))
+    return out
 
 def _slug(text: str) -> str:
     return re.sub(r"[^A-Za-z0-9._-]+", "_", text).strip("_") or "object"
@@ -72,6 +94,8 @@ def render_one(job: MeshJob, out_dir: str, s: RenderSettings) -> tuple[str, int,
     """Render one mesh; returns (object_id, views written, warning or None)."""
     try:
         mesh = canonicalize(load_mesh(job.path), rotation=job.rotation, up=s.up, front=s.front)
+        if job.stretch is not None:
+            mesh = stretched(mesh, job.stretch)
         views = render_views(mesh, s.size, s.azimuths, s.elevations, s.fov_deg, s.distance, s.threads,
                              samples=s.samples)
         if not views.alpha.any():
@@ -83,6 +107,7 @@ def render_one(job: MeshJob, out_dir: str, s: RenderSettings) -> tuple[str, int,
             "normalization": {k: mesh.info[k] for k in ("rotation", "center", "scale")},
             "normalization_formula": "p_object = scale * (rotation @ p_file - center)",
             "symmetry": mesh.info["symmetry"],
+            **({"stretch": list(job.stretch)} if job.stretch is not None else {}),
             **({"catalog": job.meta} if job.meta else {}),
         }
         write_render_folder(out_dir, job.object_id, views, meta)
@@ -112,6 +137,8 @@ def render_mesh_dir(mesh_dir: str, out_dir: str, settings: RenderSettings, worke
     jobs = find_meshes(mesh_dir)
     if limit:
         jobs = jobs[:limit]
+    if settings.copies:
+        jobs = stretch_jobs(jobs, settings.stretch, settings.copies)
     if not jobs:
         raise UserError(f"no meshes ({', '.join(MESH_SUFFIXES)}) found in {mesh_dir}")
     os.makedirs(out_dir, exist_ok=True)

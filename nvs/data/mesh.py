@@ -193,6 +193,34 @@ def normalisation(vertices: np.ndarray) -> tuple[np.ndarray, float]:
     return centre, 1.0 / half_diag
 
 
+def stretched(mesh: MeshData, factors) -> MeshData:
+    """A canonical mesh scaled by ``factors`` (3,) along x, y, z, then re-centred and re-scaled to half-diagonal 1.
+
+    Shape augmentation for training renders (``pc4novis render --stretch``): a chair made wider, taller or deeper
+    is another plausible chair, and an axis-aligned scale keeps the x = 0 mirror plane. Shading normals transform
+    by the inverse scale. ``info``'s rotation / center / scale are updated so that the render folder's formula
+    ``p_object = scale * (rotation @ p_file - center)`` still maps the file onto these vertices (``rotation`` is
+    then a general linear map), and ``info["stretch"]`` records the factors.
+    """
+    S = np.asarray(factors, float).reshape(3)
+    if not (S > 0).all():
+        raise UserError(f"stretch factors must be positive, got {S.tolist()}")
+    v = mesh.vertices * S
+    c2, s2 = normalisation(v)
+    cn = None
+    if mesh.corner_normal is not None:
+        cn = mesh.corner_normal / S
+        cn = cn / np.maximum(np.linalg.norm(cn, axis=-1, keepdims=True), 1e-12)
+    info = dict(mesh.info)
+    if {"rotation", "center", "scale"} <= info.keys():
+        s1 = float(info["scale"])
+        info.update(rotation=(S[:, None] * np.asarray(info["rotation"], float)).tolist(),
+                    center=(S * np.asarray(info["center"], float) + c2 / s1).tolist(), scale=s1 * s2)
+    info["stretch"] = S.tolist()
+    return MeshData((v - c2) * s2, mesh.faces, mesh.face_material, mesh.materials, mesh.corner_uv,
+                    mesh.corner_color, cn, info)
+
+
 def sample_surface(mesh: MeshData, n: int = 4000, seed: int = 0) -> np.ndarray:
     """Area-weighted random points on the surface: (n, 3)."""
     return sample_triangles(mesh.vertices, mesh.faces, n, seed)
