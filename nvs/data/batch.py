@@ -50,6 +50,7 @@ def stretch_jobs(jobs: list[MeshJob], stretch: float, copies: int) -> list[MeshJ
             out.append(MeshJob(f"{j.object_id}{STRETCH_SEP}{k}", j.path, j.rotation, j.meta, f))
     return out
 
+
 def _slug(text: str) -> str:
     return re.sub(r"[^A-Za-z0-9._-]+", "_", text).strip("_") or "object"
 
