@@ -264,3 +264,21 @@ def test_render_stretched_copies_are_named_seeded_and_recorded(tmp_path):
         from pc4novis.nvs.jobs import RenderOptions
 
         RenderOptions("m", "o", stretch=0.3).settings()
+
+
+def test_split_keeps_the_copies_of_one_mesh_together(tmp_path):
+    """A root of stretched copies splits by mesh: no mesh has copies on both sides; a root without copies splits
+    as before (the same ids as the split of the plain renders)."""
+    from pc4novis.nvs.data.dataset import load_split
+    from pc4novis.nvs.data.layout import base_object_id
+
+    ids = [f"obj{k:02d}" for k in range(10)]
+    for root, names in (("plain", ids), ("copies", [f"{i}~s{c}" for i in ids for c in (1, 2, 3)])):
+        for n in names:
+            d = tmp_path / root / n
+            d.mkdir(parents=True)
+            (d / "cameras.json").write_text("{}")  # all that makes a render folder for the split
+    plain, copies = load_split(str(tmp_path / "plain")), load_split(str(tmp_path / "copies"))
+    train, test = {base_object_id(i) for i in copies["train"]}, {base_object_id(i) for i in copies["test"]}
+    assert not train & test and train | test == set(ids) and len(copies["train"]) + len(copies["test"]) == 30
+    assert test == set(plain["test"]) and train == set(plain["train"])

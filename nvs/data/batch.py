@@ -17,7 +17,7 @@ from tqdm import tqdm
 
 from ..jobs import RenderOptions, RenderSettings
 from ..errors import UserError
-from .layout import clean_stale, is_render_folder, write_index, write_render_folder
+from .layout import STRETCH_SEP, base_object_id, clean_stale, is_render_folder, write_index, write_render_folder  # noqa: F401
 from .mesh import MESH_SUFFIXES, canonicalize, load_mesh, stretched
 from .render import render_views
 
@@ -29,14 +29,6 @@ class MeshJob:
     rotation: list | None = None
     meta: dict | None = None
     stretch: tuple | None = None  # per-axis scale of the canonical mesh (shape augmentation), or None
-
-
-STRETCH_SEP = "~s"  # ID~s1, ID~s2 ...: the stretched copies of object ID (``base_object_id`` strips it)
-
-
-def base_object_id(object_id: str) -> str:
-    """The mesh an object folder was rendered from: ``ID`` for ``ID`` and for its stretched copies ``ID~sK``."""
-    return object_id.split(STRETCH_SEP)[0]
 
 
 def stretch_jobs(jobs: list[MeshJob], stretch: float, copies: int) -> list[MeshJob]:

@@ -11,7 +11,7 @@ from torch.utils.data import Dataset
 
 from ..errors import UserError
 from ..geometry.camera import relative_transform
-from .layout import RenderFolder, list_render_folders
+from .layout import RenderFolder, base_object_id, list_render_folders
 
 PAIR_MODES = ("same-elevation", "cross-elevation", "all")
 
@@ -73,7 +73,18 @@ def load_split(root: str, test_fraction: float = 0.2, seed: int = 0) -> dict:
     ids = list_render_folders(root)
     if not ids:
         raise UserError(f"no render folders in {root}")
-    return stratified_split(object_classes(root, ids), test_fraction, seed)
+    classes = object_classes(root, ids)
+    if all(base_object_id(i) == i for i in ids):
+        return stratified_split(classes, test_fraction, seed)
+    # stretched copies (``pc4novis render --copies``) of one mesh go to the same side: split the meshes
+    first: dict[str, str] = {}
+    for i in ids:
+        first.setdefault(base_object_id(i), i)
+    split = stratified_split({b: classes[i] for b, i in first.items()}, test_fraction, seed)
+    for part in ("train", "test"):
+        meshes = set(split[part])
+        split[part] = [i for i in ids if base_object_id(i) in meshes]
+    return split
 
 
 def stratified_split(classes: dict[str, str], test_fraction: float = 0.2, seed: int = 0) -> dict:

@@ -141,6 +141,14 @@ def is_render_folder(path: str) -> bool:
     return os.path.isfile(os.path.join(path, "cameras.json"))
 
 
+STRETCH_SEP = "~s"  # ID~s1, ID~s2 ...: the stretched copies of object ID (``base_object_id`` strips it)
+
+
+def base_object_id(object_id: str) -> str:
+    """The mesh an object folder was rendered from: ``ID`` for ``ID`` and for its stretched copies ``ID~sK``."""
+    return object_id.split(STRETCH_SEP)[0]
+
+
 def list_render_folders(root: str) -> list[str]:
     """Object ids (sorted) of the complete render folders under root."""
     if not os.path.isdir(root):
