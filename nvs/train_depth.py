@@ -136,32 +136,29 @@ def _training_views(root: str, card: dict, size: int, progress: bool, extra: tup
     """(training objects, held-out objects present, rgb, depth): the split's train part minus the start
     weights' own test objects, every view loaded, then the ``extra`` roots' objects rendered from those same
     meshes (``base_object_id``: a stretched copy of a held-out object stays out); the renders must be ``size`` px."""
-    from .data.batch import base_object_id
     from .data.dataset import load_split
-    from .data.layout import list_render_folders
+    from .data.layout import base_object_id, list_render_folders
 
     if not os.path.isdir(root):
         raise UserError(f"render folder not found: {root}")
     split = load_split(root)
     held_out = set(card.get("data", {}).get("test_objects") or []) | set(split["test"])
     objects = [o for o in split["train"] if o not in held_out]
-    rgb, depth = load_views(root, objects, progress)
-    train = set(objects)
+    parts, train = [(root, objects)], set(objects)
     for r in extra:
-        if not os.path.isdir(r):
-            raise UserError(f"render folder not found: {r}")
         more = [o for o in list_render_folders(r) if base_object_id(o) in train]
         if not more:
             raise UserError(f"no objects in {r} are copies of this run's training objects")
-        x, d = load_views(r, more, progress)
-        if x.shape[-2:] != rgb.shape[-2:]:
-            raise UserError(f"renders in {r} are {x.shape[-1]}x{x.shape[-2]}, those in {root} "
-                            f"{rgb.shape[-1]}x{rgb.shape[-2]}")
-        rgb, depth, objects = torch.cat([rgb, x]), torch.cat([depth, d]), objects + more
-    if rgb.shape[-1] != size or rgb.shape[-2] != size:
-        raise UserError(f"renders in {root} are {rgb.shape[-1]}x{rgb.shape[-2]}, the model expects {size}; "
-                        f"render with --size {size}")
-    return objects, [o for o in split["test"] if os.path.isdir(os.path.join(root, o))], rgb, depth
+        parts.append((r, more))
+    rgbs, depths = [], []
+    for r, ids in parts:
+        rgb, depth = load_views(r, ids, progress)
+        if rgb.shape[-1] != size or rgb.shape[-2] != size:
+            raise UserError(f"renders in {r} are {rgb.shape[-1]}x{rgb.shape[-2]}, the model expects {size}; "
+                            f"render with --size {size}")
+        rgbs.append(rgb), depths.append(depth)
+    test = [o for o in split["test"] if os.path.isdir(os.path.join(root, o))]
+    return [o for _, ids in parts for o in ids], test, torch.cat(rgbs), torch.cat(depths)
 
 
 def _card_after(card: dict, info: dict) -> dict:

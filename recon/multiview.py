@@ -304,11 +304,12 @@ def front_back(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, rel: l
                              torch.full((2 * V,), float(elevation))).to(depth.dtype)
     Kd = K.to(depth.dtype)
     cost = np.zeros((V, V, 2, 2))
+    pairwise = V > max_exhaustive  # then only the pairs with the first photo are read
     for i, j, fi, fj in itertools.product(range(V), range(V), (0, 1), (0, 1)):
-        if i != j:
+        if i != j and (not pairwise or 0 in (i, j)):
             cost[i, j, fi, fj] = free_space_violation(depth[i], masks[i], poses[fi * V + i], depth[j], masks[j],
                                                       poses[fj * V + j], Kd, slack=slack)
-    if V > max_exhaustive:
+    if pairwise:
         return [0] + [int(cost[0, i, 0, 1] + cost[i, 0, 1, 0] < cost[0, i, 0, 0] + cost[i, 0, 0, 0])
                       for i in range(1, V)]
     idx = np.arange(V)

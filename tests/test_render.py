@@ -233,7 +233,7 @@ def test_stretched_mesh_keeps_the_frame_the_mirror_plane_and_the_file_mapping(tm
 def test_render_stretched_copies_are_named_seeded_and_recorded(tmp_path):
     """--stretch/--copies: ID~s1.. folders instead of ID, the same factors on a rerun, recorded in cameras.json;
     ground_truth_points of a copy lie on its own rendered depth."""
-    from pc4novis.nvs.data.batch import base_object_id
+    from pc4novis.nvs.data.layout import base_object_id
     from pc4novis.nvs.geometry import transform_points, unproject
     from pc4novis.recon.evaluate import ground_truth_points
 

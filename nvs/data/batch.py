@@ -17,7 +17,7 @@ from tqdm import tqdm
 
 from ..jobs import RenderOptions, RenderSettings
 from ..errors import UserError
-from .layout import STRETCH_SEP, base_object_id, clean_stale, is_render_folder, write_index, write_render_folder  # noqa: F401
+from .layout import STRETCH_SEP, clean_stale, is_render_folder, write_index, write_render_folder
 from .mesh import MESH_SUFFIXES, canonicalize, load_mesh, stretched
 from .render import render_views
 
