@@ -26,23 +26,33 @@ from .errors import UserError
 from .jobs import DepthTrainOptions
 
 
-def load_views(root: str, objects: list[str], progress: bool = True) -> tuple[torch.Tensor, torch.Tensor]:
-    """Every view of ``objects``: rgb (N, 3, H, W) uint8 on white, depth (N, 1, H, W) float32 (0 = background)."""
+def load_views(parts: list[tuple[str, list[str]]], size: int, progress: bool = True
+               ) -> tuple[torch.Tensor, torch.Tensor]:
+    """Every view of each (root, objects) part, in that order: rgb (N, 3, size, size) uint8 on white, depth
+    (N, 1, size, size) float32 (0 = background). Both are allocated once and filled (a list of per-view
+    tensors stacked at the end held every view twice: 250k views at 64² did not fit in 24 GiB)."""
     from tqdm import tqdm
 
     from .data.dataset import load_view
     from .data.layout import RenderFolder
 
-    rgbs, depths = [], []
-    for oid in tqdm(objects, desc="load views", disable=not progress):
-        f = RenderFolder(os.path.join(root, oid))
+    folders = [(r, RenderFolder(os.path.join(r, oid))) for r, ids in parts for oid in ids]
+    n = sum(len(f.azimuths) for _, f in folders)
+    if n == 0:
+        raise UserError(f"no views of the training objects in {parts[0][0]}")
+    rgb = torch.empty(n, 3, size, size, dtype=torch.uint8)
+    depth = torch.empty(n, 1, size, size)
+    k = 0
+    for r, f in tqdm(folders, desc="load views", disable=not progress):
         for i in range(len(f.azimuths)):
-            rgb, _, depth = load_view(f, i, 1.0)
-            rgbs.append((rgb * 255 + 0.5).clamp(0, 255).to(torch.uint8))
-            depths.append(depth)
-    if not rgbs:
-        raise UserError(f"no views of the training objects in {root}")
-    return torch.stack(rgbs), torch.stack(depths)
+            x, _, d = load_view(f, i, 1.0)
+            if x.shape[-2:] != (size, size):
+                raise UserError(f"renders in {r} are {x.shape[-1]}x{x.shape[-2]}, the model expects {size}; "
+                                f"render with --size {size}")
+            rgb[k] = (x * 255 + 0.5).clamp(0, 255).to(torch.uint8)
+            depth[k] = d
+            k += 1
+    return rgb, depth
 
 
 def depth_batch(rgb_u8: torch.Tensor, depth: torch.Tensor, batch: int, step: int, seed: int, mirror: float,
@@ -150,15 +160,9 @@ def _training_views(root: str, card: dict, size: int, progress: bool, extra: tup
         if not more:
             raise UserError(f"no objects in {r} are copies of this run's training objects")
         parts.append((r, more))
-    rgbs, depths = [], []
-    for r, ids in parts:
-        rgb, depth = load_views(r, ids, progress)
-        if rgb.shape[-1] != size or rgb.shape[-2] != size:
-            raise UserError(f"renders in {r} are {rgb.shape[-1]}x{rgb.shape[-2]}, the model expects {size}; "
-                            f"render with --size {size}")
-        rgbs.append(rgb), depths.append(depth)
+    rgb, depth = load_views(parts, size, progress)
     test = [o for o in split["test"] if os.path.isdir(os.path.join(root, o))]
-    return [o for _, ids in parts for o in ids], test, torch.cat(rgbs), torch.cat(depths)
+    return [o for _, ids in parts for o in ids], test, rgb, depth
 
 
 def _card_after(card: dict, info: dict) -> dict:

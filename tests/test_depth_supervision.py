@@ -276,3 +276,25 @@ def test_train_depth_extra_data_takes_copies_of_training_objects_only(tiny_rende
     with pytest.raises(UserError, match="no objects"):
         train_depth(tiny_weights, tiny_renders, str(tmp_path / "f"), _depth_opts(steps=1, extra_data=(str(only_test),)),
                     progress=False, log=lambda m: None)
+
+
+def test_load_views_fills_every_view_in_order_and_checks_the_size(tiny_renders, tmp_path):
+    """load_views allocates once: the same tensors as loading view by view (the reference), parts in order;
+    renders of another size are a one-line error naming --size."""
+    from pc4novis.nvs.data.batch import RenderSettings, render_mesh_dir
+    from pc4novis.nvs.data.dataset import load_split, load_view
+    from pc4novis.nvs.data.layout import RenderFolder, list_render_folders
+    from pc4novis.nvs.errors import UserError
+    from pc4novis.nvs.train_depth import load_views
+
+    ids = load_split(tiny_renders)["train"][:2]
+    rgb, depth = load_views([(tiny_renders, ids[1:]), (tiny_renders, ids[:1])], 32)
+    ref = [load_view(RenderFolder(os.path.join(tiny_renders, o)), i, 1.0)
+           for o in ids[1:] + ids[:1] for i in range(len(RenderFolder(os.path.join(tiny_renders, o)).azimuths))]
+    assert rgb.dtype == torch.uint8 and rgb.shape == (len(ref), 3, 32, 32) and depth.shape == (len(ref), 1, 32, 32)
+    assert torch.equal(rgb, torch.stack([(x * 255 + 0.5).clamp(0, 255).to(torch.uint8) for x, _, _ in ref]))
+    assert torch.equal(depth, torch.stack([d for _, _, d in ref]))
+    other = tmp_path / "r24"
+    render_mesh_dir(EXAMPLES, str(other), RenderSettings(size=24, azimuths=(0.0,), elevations=(0.0,)), progress=False)
+    with pytest.raises(UserError, match="render with --size 32"):
+        load_views([(tiny_renders, ids[:1]), (str(other), list_render_folders(str(other))[:1])], 32)
