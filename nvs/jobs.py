@@ -158,7 +158,8 @@ class DepthTrainOptions:
     extra_data: tuple = O.option((), "more render roots, comma-separated, e.g. stretched copies (pc4novis render "
                                      "--stretch); only objects whose mesh is in the training objects are used",
                                  parse=O.paths)
-    seed: int = O.option(0, cli=False)
+    seed: int = O.option(0, "random seed of the batches, flips and hue rotations (a run is reproducible)",
+                         parse=O.int_in(0, 2**31 - 1))
     checkpoint_every: int = O.option(250, cli=False)
     log_every: int = O.option(50, cli=False)
     threads: int | None = O.option(None, cli=False)  # the shell's common --threads
@@ -232,6 +233,8 @@ class MatteTrainOptions:
     photo: float = O.option(0.0, "probability that a training example looks like a photo: a photographic, textured, "
                                  "studio or object-coloured background, lit object, cast shadow, camera noise",
                             parse=O.probability)
+    decals: float = O.option(0.0, "probability that a training object gets labels, prints or a display inside "
+                                  "it (a photograph's crop or a flat colour; still object)", parse=O.probability)
     backgrounds: str | None = O.option(None, "folder of background photos/ and textures/ for --photo "
                                              "(scripts/fetch_backgrounds.py); without it studio and plain ones only")
     enclosed_weight: float = O.option(0.0, "weigh the background inside the object's convex hull (between legs, "

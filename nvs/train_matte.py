@@ -41,7 +41,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
                 channels=None, init: str | None = None, clutter: float = 0.0,
                 context: bool | None = None, border: bool | None = None, wire: float = 0.0,
                 holes: float = 0.0, enclosed: float = 0.0, stretch: float = 0.0, adapters=None, photo: float = 0.0,
-                backgrounds: str | None = None) -> dict:
+                backgrounds: str | None = None, decals: float = 0.0) -> dict:
     """Train on cut-outs (``render_cutouts``) pasted on random backgrounds; write ``out`` (.safetensors + .json).
 
     ``cutouts_npz`` may be several files joined by commas; ``channels``: U-Net widths per level, finest
@@ -54,6 +54,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
     ``enclosed``: the BCE weighs the background inside the object's convex hull ``1 + enclosed`` times
     (``enclosed_background``). ``photo``: the share of photo-like examples (``synth_example``), with the
     photographs and textures of ``backgrounds`` (``BackgroundBank``; without it studio and plain backgrounds).
+    ``decals``: the probability that an object gets labels or prints inside it (``add_decals``).
 
     Resumes from ``out``'s checkpoint (``.ckpt.safetensors``: weights, AdamW state, step) after a kill.
     """
@@ -89,7 +90,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
     def step_fn(step: int) -> dict:
         rng = np.random.default_rng([seed, step])  # the batch depends only on the step: resuming is exact
         x, y, w = matte_batch(cut, rng, batch, size, clutter=clutter, border=border, wire=wire, holes=holes,
-                              enclosed=enclosed, stretch=stretch, photo=photo, bank=bank)
+                              enclosed=enclosed, stretch=stretch, photo=photo, bank=bank, decals=decals)
         loss = matte_loss(net(x), y, w)
         opt.zero_grad(set_to_none=True)
         loss.backward()
@@ -108,7 +109,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
             "images": int(len(cut)), "objects": int(len(set(ids.tolist()))),
             "steps": steps, "batch": batch, "lr": lr, "seed": seed, "clutter": clutter, "wire": wire, "holes": holes,
             "enclosed": enclosed, "stretch": stretch, "seconds": round(res["total_seconds"], 1),
-            "photo": photo, "backgrounds": _backgrounds_note(photo, backgrounds, bank)}
+            "photo": photo, "decals": decals, "backgrounds": _backgrounds_note(photo, backgrounds, bank)}
     save_helper_net(net, out, card)
     loop.finish()
     return card
@@ -191,5 +192,5 @@ def train_matte_job(o: MatteTrainOptions, progress: bool = True, log=None) -> di
                        progress=progress, lr=o.lr, init=o.init, clutter=o.clutter, context=o.context,
                        border=o.border_colours, seed=o.seed, wire=o.wire, holes=o.holes, enclosed=o.enclosed_weight,
                        stretch=o.stretch, adapters=o.adapters, channels=o.channels, photo=o.photo,
-                       backgrounds=o.backgrounds)
+                       backgrounds=o.backgrounds, decals=o.decals)
     return {**card, "output": out}

@@ -263,6 +263,33 @@ def test_punched_holes_only_take_alpha_away(cutouts):
     assert all(np.array_equal(a[1], b[1]) for a, b in zip(plain, off))
 
 
+def test_decals_repaint_only_the_inside_of_the_object_and_keep_its_alpha(cutouts):
+    from scipy.ndimage import binary_erosion
+
+    from pc4novis.nvs.data.cutouts import add_decals, synth_example
+
+    yy, xx = np.mgrid[:40, :60]
+    a = ((((yy - 20) / 16.0) ** 2 + ((xx - 30) / 24.0) ** 2) <= 1).astype(np.float32)[..., None]  # an ellipse
+    rgb = np.full((40, 60, 3), 0.5, np.float32)
+    changed = 0
+    for s in range(8):
+        out = add_decals(rgb, a, np.random.default_rng(s))
+        assert out.shape == rgb.shape and np.array_equal(out, add_decals(rgb, a, np.random.default_rng(s)))
+        diff = np.abs(out - rgb).max(-1) > 1e-6
+        assert not (diff & ~binary_erosion(a[..., 0] > 0.9)).any()  # only inside, off the edge
+        changed += diff.sum() > 0.02 * a.sum()
+    assert changed >= 6  # most draws paint something visible
+    assert np.array_equal(add_decals(rgb, np.zeros_like(a), np.random.default_rng(0)), rgb)  # nothing inside
+    raw = np.load(cutouts)["rgba"]
+    plain = [synth_example(raw, np.random.default_rng(s), 48) for s in range(4)]
+    off = [synth_example(raw, np.random.default_rng(s), 48, decals=0.0) for s in range(4)]
+    assert all(np.array_equal(p[0], o[0]) for p, o in zip(plain, off))  # off: the same batches as before
+    on = [synth_example(raw, np.random.default_rng(s), 48, decals=1.0) for s in range(4)]
+    for img, cov in on:
+        assert img.shape == (48, 48, 3) and 0 <= img.min() and img.max() <= 1 and 0 <= cov.min() and cov.max() <= 1
+    assert sum(not np.array_equal(p[0], o[0]) for p, o in zip(plain, on)) >= 3  # decals were drawn
+
+
 def test_stretch_changes_the_silhouette_aspect_only_when_asked(cutouts):
     from pc4novis.nvs.data.cutouts import synth_example
 

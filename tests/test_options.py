@@ -68,7 +68,8 @@ def test_the_functions_behind_the_options_have_their_defaults():
                                            "seed": "seed", "channels": "channels", "init": "init", "clutter": "clutter",
                                            "context": "context", "border": "border_colours", "wire": "wire",
                                            "holes": "holes", "enclosed": "enclosed_weight", "stretch": "stretch",
-                                           "adapters": "adapters"}, mesh_dir="m", output="o")
+                                           "adapters": "adapters", "photo": "photo", "decals": "decals"},
+          mesh_dir="m", output="o")
     _same(import_catalogs, ImportOptions, {"category": "category", "deb": "deb"}, out_dir="o")
     _same(render_mesh_dir, RenderOptions, {"workers": "workers", "overwrite": "overwrite", "limit": "limit"},
           mesh_dir="m", out_dir="o")
@@ -123,3 +124,13 @@ def test_parsing_imports_no_heavy_library():
             "'--voxel', '0'])\nexcept SystemExit as e:\n    print(e.code, 'torch' in sys.modules, 'open3d' in sys.modules)")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert r.stdout.split() == ["2", "False", "False"], (r.stdout, r.stderr[-300:])
+
+
+def test_train_depth_takes_its_seed_from_the_command_line():
+    from pc4novis.nvs.jobs import DepthTrainOptions
+
+    argv = ["train-depth", "d", "-o", "w", "--seed", "7"]
+    assert A.options_from(DepthTrainOptions, build_parser(argv).parse_args(argv)).seed == 7
+    with pytest.raises(SystemExit):  # argparse's one-line error, exit 2
+        argv = ["train-depth", "d", "-o", "w", "--seed", "-1"]
+        build_parser(argv).parse_args(argv)

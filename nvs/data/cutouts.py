@@ -197,6 +197,37 @@ def recolour_object(rgb: np.ndarray, rng) -> np.ndarray:
     return hsv2rgb(hsv).astype(np.float32)
 
 
+def add_decals(rgb: np.ndarray, a: np.ndarray, rng, bank=None) -> np.ndarray:
+    """1-3 labels, prints or displays inside the object (ellipses or rectangles kept off its edge), filled with a
+    photograph's crop (``bank``), a procedural background or a flat colour; the alpha is unchanged. Why: on real
+    photos the net drops a multimeter's display, a cup's print or a tape's label, parts unlike the object's body
+    (the furniture renders have few). rgb (h, w, 3), a (h, w, 1) 0..1 -> rgb (h, w, 3)."""
+    from scipy.ndimage import binary_erosion
+
+    from .backgrounds import _crop, random_background
+
+    h, w = a.shape[:2]
+    inner = binary_erosion(a[..., 0] > 0.9, iterations=max(1, int(0.04 * max(h, w))))
+    ys, xs = np.nonzero(inner)
+    if len(ys) < 16:
+        return rgb
+    rgb, (yy, xx) = rgb.copy(), np.mgrid[:h, :w]
+    for _ in range(rng.integers(1, 4)):
+        i = rng.integers(len(ys))
+        ry, rx = rng.uniform(0.06, 0.3) * h, rng.uniform(0.06, 0.3) * w
+        dy, dx = (yy - ys[i]) / ry, (xx - xs[i]) / rx
+        region = inner & ((dy ** 2 + dx ** 2 <= 1) if rng.random() < 0.5 else (np.abs(dy) <= 1) & (np.abs(dx) <= 1))
+        kind = rng.random()
+        if kind < 0.4 and bank is not None and bank.photos:
+            fill = _crop(rng, bank.photos[rng.integers(len(bank.photos))], h, w)
+        elif kind < 0.7:
+            fill = random_background(rng, h, w)
+        else:
+            fill = np.broadcast_to(rng.uniform(0, 1, 3), (h, w, 3))
+        rgb[region] = fill[region]
+    return rgb
+
+
 def cast_shadow(img: np.ndarray, alpha: np.ndarray, rng) -> np.ndarray:
     """The object's shadow on the ground plane behind or beside it: its silhouette flattened, sheared away
     from a light, blurred with distance, darkening the background (img (H, W, 3), alpha (H, W))."""
@@ -260,13 +291,14 @@ def _paste(img: np.ndarray, rgb: np.ndarray, a: np.ndarray, box: tuple, hw: tupl
 
 def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0,
                   wire: float = 0.0, holes: float = 0.0, stretch: float = 0.0, photo: float = 0.0,
-                  bank=None) -> tuple[np.ndarray, np.ndarray]:
+                  bank=None, decals: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     """One training pair: image (size, size, 3) float32 and true coverage (size, size) float32 0..1.
     ``clutter``: probability of other (non-foreground) objects in the background; ``wire``: probability
     that an object is a synthetic wire frame (``wire_object``) instead of a cut-out; ``holes``: that
     a cut-out has holes punched in it (``punch_holes``); ``stretch``: that its aspect ratio is changed
     (up to 1.5x; new silhouettes from the same objects); ``photo``: that the example looks like a photo
-    (``photo_like_background`` from ``bank``, ``light_object``, ``cast_shadow``, ``camera_effects``)."""
+    (``photo_like_background`` from ``bank``, ``light_object``, ``cast_shadow``, ``camera_effects``);
+    ``decals``: that an object gets labels or prints inside it (``add_decals``)."""
     from skimage.transform import resize
 
     looks_photo = bool(photo) and rng.random() < photo  # (no extra draws without photo: same batches)
@@ -307,6 +339,8 @@ def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0,
         patch = c[y0 - oy:y1 - oy, x0 - ox:x1 - ox]
         a = patch[..., 3:]
         rgb = _jitter_object(patch[..., :3], rng)
+        if decals and rng.random() < decals:  # (no extra draws without decals: same batches)
+            rgb = add_decals(rgb, a, rng, bank)
         if looks_photo:
             if rng.random() < 0.5:
                 rgb = recolour_object(rgb, rng)
@@ -347,12 +381,11 @@ def enclosed_background(alpha: np.ndarray) -> np.ndarray:
 
 
 def matte_batch(cutouts, rng, n: int, size: int, clutter: float = 0.0, border: bool = False, wire: float = 0.0,
-           holes: float = 0.0, enclosed: float = 0.0,
-           stretch: float = 0.0, photo: float = 0.0,
-           bank=None) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
+                holes: float = 0.0, enclosed: float = 0.0, stretch: float = 0.0, photo: float = 0.0,
+                bank=None, decals: float = 0.0) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
     """(x (n, 3 + border, size, size), alpha (n, 1, size, size), per-pixel BCE weight or None)."""
     pairs = [synth_example(cutouts, rng, size, clutter=clutter, wire=wire, holes=holes, stretch=stretch,
-                           photo=photo, bank=bank) for _ in range(n)]
+                           photo=photo, bank=bank, decals=decals) for _ in range(n)]
     imgs = [np.concatenate([p[0], border_channel(p[0])[..., None]], -1) if border else p[0] for p in pairs]
     x = torch.from_numpy(np.stack(imgs)).permute(0, 3, 1, 2).contiguous()
     y = torch.from_numpy(np.stack([p[1] for p in pairs]))[:, None]
