@@ -115,8 +115,9 @@ def train_azimuth(root: str, out: str, steps: int = 4000, batch: int = 64, lr: f
     azimuths), each framed exactly as a photo is (``frame_object``, fill 0.73); half of every batch
     comes from them. Their objects must be training objects too (render_cutouts' ``exclude``).
     """
+    run = {k: v for k, v in locals().items() if k != "out"}  # the run's settings, checked on resume
     from .export import make_output_folder
-    from .loop import Loop
+    from .loop import Loop, run_settings
     from .weights import save_helper_net
 
     if threads:
@@ -154,7 +155,8 @@ def train_azimuth(root: str, out: str, steps: int = 4000, batch: int = 64, lr: f
 
     base = out[:-len(".safetensors")] if out.endswith(".safetensors") else out
     loop = Loop(steps, base + ".ckpt.safetensors", {"net": net}, {"opt": opt}, checkpoint_every=250, log_every=50,
-                postfix=("loss",), desc="train-azimuth", progress=progress, on_resume=replay)
+                postfix=("loss",), desc="train-azimuth", progress=progress, on_resume=replay,
+                settings=run_settings(run))
     loop.resume()
     res = loop.run(step_fn)
     net.eval()

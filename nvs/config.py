@@ -67,6 +67,9 @@ class DataConfig:
     num_workers: int = 0
     mirror: float = 0.0  # probability of mirroring a training pair (exact geometry, nvs.data.augment)
     hue: float = 0.0  # max hue rotation in degrees, both views alike
+    # more render roots (e.g. `pc4novis render --stretch S --copies N`): their folders made from the training
+    # objects' meshes join the pairs; copies of held-out meshes stay out (nvs.data.dataset.copies_in)
+    extra_roots: list = field(default_factory=list)
 
 
 @dataclass
@@ -84,6 +87,9 @@ class TrainConfig:
     threads: int = 0  # torch CPU threads (0 = default)
     init_weights: str = ""  # start the generator from these safetensors weights (fine-tuning); ignored on resume
     max_minutes: float = 0.0  # stop (with a checkpoint) after this much wall clock; 0 = no limit. Run again to go on
+    # train the completion network (and the discriminator) only: the depth network is kept as it is and runs as at
+    # inference (eval mode, flip average), so the coarse views are those `reconstruct` makes
+    freeze_depth: bool = False
 
 
 @dataclass

@@ -22,7 +22,7 @@ from pc4novis.nvs.photo.read import IMAGE_SUFFIXES
 from .errors import UserError
 from .export import make_output_folder
 from .geometry import Camera, backward_warp
-from .loop import Loop
+from .loop import Loop, run_settings
 from .weights import load_model, save_weights
 
 
@@ -126,7 +126,8 @@ def finetune_depth(weights: str, images_dir: str, out: str, opts: FinetuneOption
     base = out[:-len(".safetensors")] if out.endswith(".safetensors") else out
     loop = Loop(opts.steps, base + ".finetune.safetensors", {"depth": model.depth}, {"opt": opt},
                 checkpoint_every=opts.checkpoint_every, save_final=True, log_every=1, postfix=("photometric",),
-                desc="finetune-depth", progress=progress)
+                desc="finetune-depth", progress=progress,
+                settings=run_settings(opts, weights=os.path.abspath(weights), images=os.path.abspath(images_dir)))
     if loop.resume():
         log(f"resumed fine-tuning from {loop.checkpoint} at step {loop.step}")
     before = photometric_eval(model.eval(), rgbs, masks, pairs, opts)

@@ -11,12 +11,14 @@ its scalars.
 from __future__ import annotations
 
 import csv
+import json
 import os
 import sys
 import time
 from dataclasses import dataclass, field
 from typing import Callable
 
+from .errors import UserError
 from .weights import load_resume_state, save_resume_state
 
 
@@ -28,7 +30,10 @@ class Loop:
     ``save_final``: also save after the last step (a run that may be extended); ``csv`` / ``tensorboard``:
     log files (every ``log_every`` steps); ``postfix``: stats shown on the bar; ``max_seconds``: wall-clock
     limit of this session; ``main``: False on DDP ranks other than 0 (no files, no bar); ``meta``: extra
-    JSON saved with each checkpoint; ``on_resume(step)``: e.g. replay a learning-rate schedule.
+    JSON saved with each checkpoint; ``on_resume(step)``: e.g. replay a learning-rate schedule. ``settings``:
+    what defines the run (data, seed, learning rate, ...; not the limits that may change between sessions),
+    saved with each checkpoint: resuming with other settings is an error that names them, so one run never
+    mixes two recipes.
     """
 
     steps: int
@@ -47,6 +52,7 @@ class Loop:
     main: bool = True
     meta: dict = field(default_factory=dict)
     on_resume: Callable[[int], None] | None = None
+    settings: dict = field(default_factory=dict)
     step: int = 0
     seconds: float = 0.0  # wall clock of the sessions before this one
 
@@ -54,6 +60,7 @@ class Loop:
         """Load the checkpoint when there is one; the step to go on from (0 for a new run)."""
         if os.path.isfile(self.checkpoint):
             self.step, meta = load_resume_state(self.checkpoint, self.modules, self.optimizers)
+            _check_settings(self.checkpoint, meta.get("settings"), self.settings)
             self.seconds = float(meta.get("seconds", 0.0))
             self.meta = {**meta, **self.meta}  # what the run saved (e.g. a figure from its start) is kept
             if self.on_resume:
@@ -62,8 +69,8 @@ class Loop:
 
     def save(self, session_seconds: float) -> None:
         if self.main:
-            save_resume_state(self.checkpoint, self.modules, self.optimizers, self.step,
-                              {**self.meta, "seconds": self.seconds + session_seconds})
+            meta = {**self.meta, "settings": _plain(self.settings), "seconds": self.seconds + session_seconds}
+            save_resume_state(self.checkpoint, self.modules, self.optimizers, self.step, meta)
 
     def finish(self) -> None:
         """The run is over and its result written: its checkpoint goes."""
@@ -99,6 +106,43 @@ class Loop:
         wall = time.perf_counter() - t0
         return {"steps": self.step, "seconds": wall, "total_seconds": self.seconds + wall, "last": stats,
                 "finished": self.step >= self.steps}
+
+
+SESSION_KEYS = ("max_minutes", "log_every", "checkpoint_every", "ckpt_every", "threads", "device", "num_workers",
+                "out_dir", "progress")  # limits, logging and hardware: a resumed run may change them
+
+
+def run_settings(options, drop: tuple = (), **more) -> dict:
+    """A run's ``settings`` for ``Loop``: ``options`` (a dataclass, nested ones as dotted keys, or a dict) and
+    ``more``, without ``SESSION_KEYS`` and ``drop`` (matched on a dotted key's last part)."""
+    import dataclasses
+
+    def flat(d, prefix=""):
+        for k, v in d.items():
+            v = dataclasses.asdict(v) if dataclasses.is_dataclass(v) else v
+            yield from flat(v, f"{prefix}{k}.") if isinstance(v, dict) else [(prefix + k, v)]
+
+    d = dataclasses.asdict(options) if dataclasses.is_dataclass(options) else dict(options)
+    skip = set(SESSION_KEYS) | set(drop)
+    return {k: v for k, v in flat({**d, **more}) if k.rsplit(".", 1)[-1] not in skip}
+
+
+def _plain(settings: dict) -> dict:
+    """``settings`` as JSON gives them back (tuples become lists), so saved and current compare equal."""
+    return json.loads(json.dumps(settings, sort_keys=True, default=str))
+
+
+def _check_settings(checkpoint: str, saved: dict | None, current: dict) -> None:
+    """One UserError naming the settings in which this run differs from the checkpoint's (none saved: a
+    checkpoint from before settings were kept, taken as it is)."""
+    if saved is None:
+        return
+    now = _plain(current)
+    diff = sorted(k for k in set(saved) | set(now) if saved.get(k) != now.get(k))
+    if diff:
+        said = "; ".join(f"{k}: {saved.get(k)!r} then, {now.get(k)!r} now" for k in diff[:4])
+        raise UserError(f"{checkpoint} is from a run with other settings ({said}{'; ...' if len(diff) > 4 else ''}); "
+                        "run it with the same ones, or delete the checkpoint to start over")
 
 
 class _Log:

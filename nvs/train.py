@@ -24,7 +24,7 @@ from torch.utils.data import DataLoader, Sampler, default_collate
 from . import losses as L
 from .config import Config, to_dict
 from .data.augment import augment_batch
-from .data.dataset import PairDataset, load_split
+from .data.dataset import PairDataset, copies_in, load_split
 from .errors import UserError
 from .export import atomic_write_json
 from .geometry import backward_warp
@@ -131,7 +131,8 @@ class Trainer:
         split = load_split(root, cfg.data.test_fraction, cfg.data.split_seed)
         self.split = split
         train_objects = cfg.data.objects or split["train"]
-        self.data = PairDataset(root, train_objects, cfg.data.pair_mode, cfg.data.background, cache=True)
+        self.data = PairDataset(root, train_objects, cfg.data.pair_mode, cfg.data.background, cache=True,
+                                extra=copies_in(cfg.data.extra_roots, train_objects))
         if self.data.image_size != (cfg.model.image_size, cfg.model.image_size):
             raise UserError(f"renders in {root} are {self.data.image_size[0]}x{self.data.image_size[1]}, the model "
                             f"expects {cfg.model.image_size}; render with --size {cfg.model.image_size}")
@@ -141,8 +142,10 @@ class Trainer:
         self.G = NVSModel(cfg.model).to(self.device)
         self.D = build_discriminator(cfg.model).to(self.device)
         self.vgg = VGGFeatures(cfg.loss.vgg_weights).to(self.device) if cfg.loss.vgg_weights else None
+        if cfg.train.freeze_depth:
+            self.G.depth.requires_grad_(False).eval()
         betas = (cfg.train.beta1, 0.999)
-        self.opt_g = torch.optim.Adam(self.G.parameters(), lr=cfg.train.lr, betas=betas)
+        self.opt_g = torch.optim.Adam([p for p in self.G.parameters() if p.requires_grad], lr=cfg.train.lr, betas=betas)
         self.opt_d = torch.optim.Adam(self.D.parameters(), lr=cfg.train.lr_disc, betas=betas)
         self.step = 0
         self.out = cfg.train.out_dir
@@ -275,13 +278,14 @@ class Trainer:
 
     def _make_loop(self):
         """The run's ``nvs.loop.Loop``: its checkpoint, log files and limits from the train config."""
-        from .loop import Loop
+        from .loop import Loop, run_settings
 
         cfg = self.cfg.train
         return Loop(cfg.steps, self.ckpt_path, *self._resume_parts(), checkpoint_every=cfg.checkpoint_every,
                     save_final=True, log_every=cfg.log_every, csv=os.path.join(self.out, "log.csv"),
                     tensorboard=os.path.join(self.out, "tb"), postfix=("l1", "photometric"), desc="train",
-                    max_seconds=cfg.max_minutes * 60 or None, main=self.main, meta={"config": to_dict(self.cfg)})
+                    max_seconds=cfg.max_minutes * 60 or None, main=self.main, meta={"config": to_dict(self.cfg)},
+                    settings=run_settings(self.cfg, drop=("steps",)))  # the learning rate is constant: steps may grow
 
     def _lineage(self) -> list:
         """The init weights' stages, then this run (read at export, so a resumed run keeps them too)."""

@@ -80,7 +80,7 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
     from .device import resolve_device
     from .evaluate import evaluate_depth
     from .export import make_output_folder
-    from .loop import Loop
+    from .loop import Loop, run_settings
     from .weights import load_model, save_weights
 
     out = out if out.endswith(".safetensors") else out + ".safetensors"
@@ -108,7 +108,8 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
     loop = Loop(opts.steps, base + ".ckpt.safetensors", {"depth": net}, {"opt": opt},
                 checkpoint_every=opts.checkpoint_every, save_final=True, log_every=opts.log_every,
                 csv=base + ".log.csv", postfix=("within5", "loss"), desc="train-depth", progress=progress,
-                max_seconds=opts.max_minutes * 60 or None)
+                max_seconds=opts.max_minutes * 60 or None,
+                settings=run_settings(opts, weights=os.path.abspath(weights), root=os.path.abspath(root)))
     if loop.resume():
         log(f"resumed from {loop.checkpoint} at step {loop.step}")
     # the start's figure, kept in the checkpoint so a resumed run still reports it
@@ -146,20 +147,14 @@ def _training_views(root: str, card: dict, size: int, progress: bool, extra: tup
     """(training objects, held-out objects present, rgb, depth): the split's train part minus the start
     weights' own test objects, every view loaded, then the ``extra`` roots' objects rendered from those same
     meshes (``base_object_id``: a stretched copy of a held-out object stays out); the renders must be ``size`` px."""
-    from .data.dataset import load_split
-    from .data.layout import base_object_id, list_render_folders
+    from .data.dataset import copies_in, load_split
 
     if not os.path.isdir(root):
         raise UserError(f"render folder not found: {root}")
     split = load_split(root)
     held_out = set(card.get("data", {}).get("test_objects") or []) | set(split["test"])
     objects = [o for o in split["train"] if o not in held_out]
-    parts, train = [(root, objects)], set(objects)
-    for r in extra:
-        more = [o for o in list_render_folders(r) if base_object_id(o) in train]
-        if not more:
-            raise UserError(f"no objects in {r} are copies of this run's training objects")
-        parts.append((r, more))
+    parts = [(root, objects), *copies_in(extra, objects)]
     rgb, depth = load_views(parts, size, progress)
     test = [o for o in split["test"] if os.path.isdir(os.path.join(root, o))]
     return [o for _, ids in parts for o in ids], test, rgb, depth

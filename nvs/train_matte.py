@@ -58,8 +58,9 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
 
     Resumes from ``out``'s checkpoint (``.ckpt.safetensors``: weights, AdamW state, step) after a kill.
     """
+    run = {k: v for k, v in locals().items() if k != "out"}  # the run's settings, checked on resume
     from pc4novis.nvs.export import make_output_folder
-    from pc4novis.nvs.loop import Loop
+    from pc4novis.nvs.loop import Loop, run_settings
     from pc4novis.nvs.weights import save_helper_net
 
     if init and channels:
@@ -99,7 +100,8 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
         return {"loss": loss.item()}
 
     loop = Loop(steps, base + ".ckpt.safetensors", {"net": net}, {"opt": opt}, checkpoint_every=ckpt_every,
-                log_every=20, postfix=("loss",), desc="train-matte", progress=progress, on_resume=replay)
+                log_every=20, postfix=("loss",), desc="train-matte", progress=progress, on_resume=replay,
+                settings=run_settings(run))
     loop.resume()
     res = loop.run(step_fn)
     net.eval()

@@ -143,6 +143,59 @@ def test_rgbd_training_steps(tiny_renders, tmp_path):
     assert all(k in stats[0] for k in ("target_within5", "alpha_bce")) and all(s["g"] == s["g"] for s in stats)
 
 
+def test_freeze_depth_trains_the_completion_only_with_the_inference_depth(tiny_renders, tmp_path):
+    """train.freeze_depth: the depth weights stay bit for bit, the completion's move, the depth net runs in eval
+    mode (its flip average, as in reconstruct) and the optimiser holds no depth parameter."""
+    from pc4novis.nvs.train import Trainer
+
+    cfg = tiny_config(tiny_renders, tmp_path, steps=3, freeze_depth=True)
+    cfg.model.rgbd = True
+    t = Trainer(cfg, log=lambda m: None)
+    d0 = {k: v.clone() for k, v in t.G.depth.state_dict().items()}
+    c0 = {k: v.clone() for k, v in t.G.completion.state_dict().items()}
+    assert not t.G.depth.training and t.G.completion.training
+    held = {id(p) for g in t.opt_g.param_groups for p in g["params"]}
+    assert held and not held & {id(p) for p in t.G.depth.parameters()}
+    t.fit(progress=False)
+    assert all(torch.equal(d0[k], v) for k, v in t.G.depth.state_dict().items())
+    assert any(not torch.equal(c0[k], v) for k, v in t.G.completion.state_dict().items())
+    cfg2 = tiny_config(tiny_renders, tmp_path / "b", steps=3)
+    cfg2.model.rgbd = True
+    t2 = Trainer(cfg2, log=lambda m: None)
+    t2.fit(progress=False)
+    assert any(not torch.equal(d0[k], v) for k, v in t2.G.depth.state_dict().items())  # off: the depth net learns
+
+
+def test_extra_roots_add_copies_of_training_objects_only(tiny_renders, tmp_path):
+    """data.extra_roots: the copies of the training meshes join the pairs, those of held-out meshes stay out;
+    a root of another size or with no copy of a training object is a one-line error."""
+    from pc4novis.nvs.data.batch import RenderSettings, render_mesh_dir
+    from pc4novis.nvs.data.dataset import load_split
+    from pc4novis.nvs.errors import UserError
+    from pc4novis.nvs.train import Trainer
+
+    extra = tmp_path / "stretched"
+    render_mesh_dir(EXAMPLES, str(extra), RenderSettings(size=32, azimuths=(0.0, 180.0), elevations=(0.0,),
+                                                         stretch=0.3, copies=2), progress=False)
+    split = load_split(tiny_renders)
+    cfg = tiny_config(tiny_renders, tmp_path / "t", steps=1, batch_size=4)
+    cfg.data.extra_roots = [str(extra)]
+    t = Trainer(cfg, log=lambda m: None)
+    ids = [f.object_id for f in t.data.folders]
+    assert split["test"] and ids[:len(split["train"])] == split["train"]
+    assert sorted(ids[len(split["train"]):]) == sorted(f"{o}~s{k}" for o in split["train"] for k in (1, 2))
+    plain = Trainer(tiny_config(tiny_renders, tmp_path / "p", steps=1), log=lambda m: None)
+    assert len(t.data) == len(plain.data) + 2 * 2 * len(split["train"])  # 2 copies x 2 ordered pairs
+    assert t.fit(progress=False)["finished"]
+    big = tmp_path / "big"
+    render_mesh_dir(EXAMPLES, str(big), RenderSettings(size=40, azimuths=(0.0, 180.0), elevations=(0.0,),
+                                                       stretch=0.3, copies=1), progress=False)
+    for root, msg in ((big, "several sizes"), (tmp_path / "t", "no objects")):
+        cfg.data.extra_roots = [str(root)]
+        with pytest.raises(UserError, match=msg):
+            Trainer(cfg, log=lambda m: None)
+
+
 def test_reconstruct_takes_view_depth_from_an_rgbd_completion(input_png):
     from pc4novis.nvs.photo.load import load_image
     from pc4novis.nvs.errors import UserError

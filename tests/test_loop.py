@@ -7,7 +7,7 @@ import torch
 from pc4novis.nvs.loop import Loop
 
 
-def _run(tmp_path, steps, max_seconds=None, slow=0.0):
+def _run(tmp_path, steps, max_seconds=None, slow=0.0, settings=None):
     import time
 
     torch.manual_seed(0)
@@ -25,7 +25,8 @@ def _run(tmp_path, steps, max_seconds=None, slow=0.0):
         return {"loss": loss.item()}
 
     loop = Loop(steps, str(tmp_path / "ck.safetensors"), {"net": net}, {"opt": opt}, checkpoint_every=5, log_every=1,
-                csv=str(tmp_path / "log.csv"), progress=False, max_seconds=max_seconds)
+                csv=str(tmp_path / "log.csv"), progress=False, max_seconds=max_seconds,
+                settings=settings if settings is not None else {"lr": 1e-2, "widths": (3, 1)})
     loop.resume()
     return loop, loop.run(step_fn), net
 
@@ -45,3 +46,24 @@ def test_a_limited_run_resumes_to_the_uninterrupted_result(tmp_path):
     assert [int(r["step"]) for r in rows] == list(range(1, 21))  # one header, every step once
     loop.finish()
     assert not (tmp_path / "b" / "ck.safetensors").exists()
+
+
+def test_resuming_with_other_settings_is_refused_and_names_them(tmp_path):
+    """The checkpoint keeps the run's settings: the same ones (tuples read back as lists) resume, others are one
+    UserError naming each changed key and leave the checkpoint; run_settings drops the session keys."""
+    import pytest
+
+    from pc4novis.nvs.errors import UserError
+    from pc4novis.nvs.loop import run_settings
+
+    _run(tmp_path, 20, max_seconds=0.05, slow=0.02)
+    ck = tmp_path / "ck.safetensors"
+    assert ck.is_file()
+    with pytest.raises(UserError, match=r"other settings \(lr: 0.01 then, 0.02 now\)"):
+        _run(tmp_path, 20, settings={"lr": 2e-2, "widths": (3, 1)})
+    with pytest.raises(UserError, match="seed: None then, 1 now"):
+        _run(tmp_path, 20, settings={"lr": 1e-2, "widths": (3, 1), "seed": 1})
+    assert ck.is_file()
+    assert _run(tmp_path, 20)[1]["finished"]
+    assert run_settings({"lr": 1, "threads": 2, "steps": 9, "sub": {"max_minutes": 3, "seed": 4}}, drop=("steps",),
+                        root="r") == {"lr": 1, "sub.seed": 4, "root": "r"}

@@ -43,6 +43,17 @@ def test_resume_gives_the_same_weights_as_one_run(tiny_renders, tmp_path):
     assert log[0].startswith("step,") and len(log) == 5
 
 
+def test_resume_with_another_recipe_is_refused(tiny_renders, tmp_path):
+    """More steps may follow a finished run; another learning rate or seed on its checkpoint is one error."""
+    from pc4novis.nvs.errors import UserError
+
+    Trainer(tiny_config(tiny_renders, tmp_path, steps=1), log=lambda m: None).fit(progress=False)
+    for change, key in (({"lr": 1e-3}, "train.lr"), ({"seed": 3}, "train.seed")):
+        with pytest.raises(UserError, match=key):
+            Trainer(tiny_config(tiny_renders, tmp_path, steps=2, **change), log=lambda m: None)
+    assert Trainer(tiny_config(tiny_renders, tmp_path, steps=2, log_every=5), log=lambda m: None).step == 1
+
+
 def test_kill_then_resume(tiny_renders, tmp_path):
     """SIGKILL a CLI training run mid-way; the rerun resumes from the last checkpoint and ends where one run ends."""
     ref = _yaml(tmp_path / "ref.yaml", tiny_renders, tmp_path / "ref", 12)

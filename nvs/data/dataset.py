@@ -126,6 +126,19 @@ def view_pairs(azimuths: np.ndarray, elevations: np.ndarray, mode: str = "same-e
     return pairs
 
 
+def copies_in(roots, objects) -> list[tuple[str, list[str]]]:
+    """(root, ids) for each of ``roots``: its render folders made from the meshes of ``objects`` (by
+    ``base_object_id``, e.g. the stretched copies of ``pc4novis render --copies``), so a copy of a held-out mesh
+    stays out. A root without one is an error."""
+    train, parts = {base_object_id(o) for o in objects}, []
+    for r in roots:
+        more = [o for o in list_render_folders(r) if base_object_id(o) in train]
+        if not more:
+            raise UserError(f"no objects in {r} are copies of this run's training objects")
+        parts.append((r, more))
+    return parts
+
+
 class PairDataset(Dataset):
     """(source, target) pairs of rendered views of the given objects.
 
@@ -143,15 +156,21 @@ class PairDataset(Dataset):
         mode: pair mode (``view_pairs``).
         max_pairs_per_object: keep a seeded random subset of pairs per object.
         cache: keep decoded views in memory (training at small sizes).
+        extra: more (root, object ids) parts (``copies_in``); all renders must have one size.
     """
 
     def __init__(self, root: str, objects: list[str] | None = None, mode: str = "same-elevation",
                  background: float = 1.0, max_pairs_per_object: int | None = None, seed: int = 0,
-                 cache: bool = False):
+                 cache: bool = False, extra: list[tuple[str, list[str]]] = ()):
         objects = list_render_folders(root) if objects is None else list(objects)
         if not objects:
             raise UserError(f"no render folders in {root}")
-        self.folders = [RenderFolder(os.path.join(root, o)) for o in objects]
+        parts = [(root, objects), *extra]
+        self.folders = [RenderFolder(os.path.join(r, o)) for r, ids in parts for o in ids]
+        sizes = {tuple(f.cameras["image_size"]) for f in self.folders}
+        if len(sizes) > 1:
+            raise UserError(f"renders of several sizes ({', '.join(f'{h}x{w}' for h, w in sorted(sizes))}) in "
+                            f"{', '.join(r for r, _ in parts)}; render every root with one --size")
         self.background = background
         self._cache: dict | None = {} if cache else None
         rng = np.random.default_rng(seed)
