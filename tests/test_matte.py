@@ -206,14 +206,25 @@ def test_coarse_to_fine_probability_shapes():
     assert p.max() < 0.5
 
 
-def test_clutter_adds_background_objects_not_foreground(cutouts):
+def _examples(raw, n, size=48, **kw):
+    """``synth_example`` for seeds 0 .. n-1: a list of (image, coverage)."""
     from pc4novis.nvs.data.cutouts import synth_example
 
+    return [synth_example(raw, np.random.default_rng(s), size, **kw) for s in range(n)]
+
+
+def _off_keeps_old_batches(raw, n, size=48, **off):
+    """An augmentation at 0 draws nothing: the very examples (image and coverage) of before it existed."""
+    plain, same = _examples(raw, n, size), _examples(raw, n, size, **off)
+    assert all(np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1]) for a, b in zip(plain, same))
+    return plain
+
+
+def test_clutter_adds_background_objects_not_foreground(cutouts):
+
     cut = np.load(cutouts)["rgba"]
-    plain = [synth_example(cut, np.random.default_rng(s), 48) for s in range(6)]
-    again = [synth_example(cut, np.random.default_rng(s), 48, clutter=0.0) for s in range(6)]
-    assert all(np.array_equal(a[0], b[0]) for a, b in zip(plain, again))  # off: the same batches as before
-    busy = [synth_example(cut, np.random.default_rng(s), 48, clutter=1.0) for s in range(6)]
+    plain = _off_keeps_old_batches(cut, 6, clutter=0.0)
+    busy = _examples(cut, 6, clutter=1.0)
     assert sum(not np.array_equal(a[0], b[0]) for a, b in zip(plain, busy)) >= 5  # clutter was drawn
     for img, a in busy:
         assert img.shape == (48, 48, 3) and 0 <= img.min() and img.max() <= 1 and 0 <= a.min() and a.max() <= 1
@@ -224,7 +235,7 @@ def test_clutter_adds_background_objects_not_foreground(cutouts):
 def test_wire_objects_are_thin_frames_that_enclose_background(cutouts):
     from scipy.ndimage import binary_fill_holes
 
-    from pc4novis.nvs.data.cutouts import synth_example, wire_object
+    from pc4novis.nvs.data.cutouts import wire_object
 
     enclosing = 0
     for s in range(8):
@@ -236,17 +247,15 @@ def test_wire_objects_are_thin_frames_that_enclose_background(cutouts):
         enclosing += binary_fill_holes(a > 0.5).sum() > 1.3 * (a > 0.5).sum()
     assert enclosing >= 6  # the closed polygon encloses background (unless it is a thin sliver)
     cut = np.load(cutouts)["rgba"]
-    plain = [synth_example(cut, np.random.default_rng(s), 48) for s in range(6)]
-    off = [synth_example(cut, np.random.default_rng(s), 48, wire=0.0) for s in range(6)]
-    assert all(np.array_equal(a[0], b[0]) for a, b in zip(plain, off))  # off: the same batches as before
-    wired = [synth_example(cut, np.random.default_rng(s), 48, wire=1.0) for s in range(6)]
+    plain = _off_keeps_old_batches(cut, 6, wire=0.0)
+    wired = _examples(cut, 6, wire=1.0)
     for img, a in wired:
         assert img.shape == (48, 48, 3) and 0 <= a.min() and a.max() <= 1
     assert np.mean([a.mean() for _, a in wired]) < 0.5 * np.mean([a.mean() for _, a in plain])
 
 
 def test_punched_holes_only_take_alpha_away(cutouts):
-    from pc4novis.nvs.data.cutouts import punch_holes, synth_example
+    from pc4novis.nvs.data.cutouts import punch_holes
 
     raw = np.load(cutouts)["rgba"]
     cut = raw.astype(np.float32) / 255.0
@@ -258,15 +267,13 @@ def test_punched_holes_only_take_alpha_away(cutouts):
         assert np.all(out[..., 3] <= c[..., 3] + 1e-6) and out[..., 3].min() >= 0
         took += out[..., 3].sum() < 0.97 * c[..., 3].sum()
     assert took >= 5  # most draws remove some of the object
-    plain = [synth_example(raw, np.random.default_rng(s), 48) for s in range(4)]
-    off = [synth_example(raw, np.random.default_rng(s), 48, holes=0.0) for s in range(4)]
-    assert all(np.array_equal(a[1], b[1]) for a, b in zip(plain, off))
+    _off_keeps_old_batches(raw, 4, holes=0.0)
 
 
 def test_decals_repaint_only_the_inside_of_the_object_and_keep_its_alpha(cutouts):
     from scipy.ndimage import binary_erosion
 
-    from pc4novis.nvs.data.cutouts import add_decals, synth_example
+    from pc4novis.nvs.data.cutouts import add_decals
 
     yy, xx = np.mgrid[:40, :60]
     a = ((((yy - 20) / 16.0) ** 2 + ((xx - 30) / 24.0) ** 2) <= 1).astype(np.float32)[..., None]  # an ellipse
@@ -281,17 +288,14 @@ def test_decals_repaint_only_the_inside_of_the_object_and_keep_its_alpha(cutouts
     assert changed >= 6  # most draws paint something visible
     assert np.array_equal(add_decals(rgb, np.zeros_like(a), np.random.default_rng(0)), rgb)  # nothing inside
     raw = np.load(cutouts)["rgba"]
-    plain = [synth_example(raw, np.random.default_rng(s), 48) for s in range(4)]
-    off = [synth_example(raw, np.random.default_rng(s), 48, decals=0.0) for s in range(4)]
-    assert all(np.array_equal(p[0], o[0]) for p, o in zip(plain, off))  # off: the same batches as before
-    on = [synth_example(raw, np.random.default_rng(s), 48, decals=1.0) for s in range(4)]
+    plain = _off_keeps_old_batches(raw, 4, decals=0.0)
+    on = _examples(raw, 4, decals=1.0)
     for img, cov in on:
         assert img.shape == (48, 48, 3) and 0 <= img.min() and img.max() <= 1 and 0 <= cov.min() and cov.max() <= 1
     assert sum(not np.array_equal(p[0], o[0]) for p, o in zip(plain, on)) >= 3  # decals were drawn
 
 
 def test_stretch_changes_the_silhouette_aspect_only_when_asked(cutouts):
-    from pc4novis.nvs.data.cutouts import synth_example
 
     raw = np.load(cutouts)["rgba"][:1]  # one object: any change of aspect is the stretch's
 
@@ -299,11 +303,8 @@ def test_stretch_changes_the_silhouette_aspect_only_when_asked(cutouts):
         ys, xs = np.nonzero(alpha > 0.5)
         return (np.ptp(ys) + 1) / (np.ptp(xs) + 1)
 
-    plain = [synth_example(raw, np.random.default_rng(s), 64) for s in range(6)]
-    off = [synth_example(raw, np.random.default_rng(s), 64, stretch=0.0) for s in range(6)]
-    assert all(np.array_equal(a[1], b[1]) for a, b in zip(plain, off))  # stretch=0: the same batches
-    spread = [np.std([np.log(aspect(synth_example(raw, np.random.default_rng(s), 64, stretch=p)[1]))
-                      for s in range(24)]) for p in (0.0, 1.0)]
+    _off_keeps_old_batches(raw, 6, 64, stretch=0.0)
+    spread = [np.std([np.log(aspect(cov)) for _, cov in _examples(raw, 24, 64, stretch=p)]) for p in (0.0, 1.0)]
     assert spread[1] > 1.5 * spread[0], spread  # one object: the stretch, not the cropping, spreads its aspect
 
 
@@ -483,9 +484,7 @@ def test_photo_like_examples_are_valid_seeded_and_keep_old_batches(cutouts, tmp_
     from pc4novis.nvs.errors import UserError
 
     cut = np.load(cutouts)["rgba"]
-    plain = [synth_example(cut, np.random.default_rng(s), 48) for s in range(4)]
-    off = [synth_example(cut, np.random.default_rng(s), 48, photo=0.0) for s in range(4)]
-    assert all(np.array_equal(a[0], b[0]) for a, b in zip(plain, off))  # off: the same batches as before
+    _off_keeps_old_batches(cut, 4, photo=0.0)
     with pytest.raises(UserError, match="fetch_backgrounds"):
         BackgroundBank(str(tmp_path))
     os.makedirs(tmp_path / "photos")
