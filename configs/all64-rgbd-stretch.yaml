@@ -3,7 +3,8 @@
 # copy existed and on an older depth network's coarse views) trained further with the depth network frozen
 # (train.freeze_depth: it runs as at inference, so the coarse views are those `reconstruct` makes), on the renders
 # and the 9 stretched copies of every training mesh (data/r64-stretch: the three render commands of docs/data.md;
-# data.extra_roots leaves the copies of held-out meshes out).
+# data.extra_roots leaves the copies of held-out meshes out). Not shipped: validation 360° F@1 % .340 -> .325
+# (README, "The completion network on the copies").
 data:
   root: data/r64-all
   extra_roots: [data/r64-stretch]
@@ -25,7 +26,7 @@ train:
   out_dir: runs/all64-rgbd-stretch
   init_weights: weights/pc4novis64.safetensors  # the default of 2026-12-17, late (commit 774a6e4)
   freeze_depth: true
-  steps: 8000
+  steps: 5000
   batch_size: 8
   lr: 0.0001
   checkpoint_every: 250
