@@ -117,9 +117,8 @@ def run_settings(options, drop: tuple = (), **more) -> dict:
     ``more``, without ``SESSION_KEYS`` and ``drop`` (matched on a dotted key's last part)."""
     import dataclasses
 
-    def flat(d, prefix=""):
+    def flat(d, prefix=""):  # asdict has already turned nested dataclasses into dicts
         for k, v in d.items():
-            v = dataclasses.asdict(v) if dataclasses.is_dataclass(v) else v
             yield from flat(v, f"{prefix}{k}.") if isinstance(v, dict) else [(prefix + k, v)]
 
     d = dataclasses.asdict(options) if dataclasses.is_dataclass(options) else dict(options)
