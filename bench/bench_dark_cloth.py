@@ -34,14 +34,17 @@ def renders(n: int = 50) -> dict:
         return dict(np.load(CACHE))
     import torch
 
-    from pc4novis.nvs.data.dataset import load_split
+    from pc4novis.nvs.data.dataset import load_split, object_classes
     from pc4novis.nvs.export import atomic_path
     from pc4novis.nvs.data.mesh import canonicalize, load_mesh
     from pc4novis.nvs.data.render import Renderer
     from pc4novis.nvs.geometry import intrinsics_from_fov, pose_from_angles
 
-    seen = set().union(*(load_split(os.path.join(ROOT, f"data/r64-{c}"))["test"] for c in ("chairs", "cars")))
-    oids = [o for o in load_split(os.path.join(ROOT, "data/r64-all"))["test"] if o not in seen]
+    # the mixed root holds out exactly the chairs and cars that the per-class roots hold out: one root is enough
+    all64 = os.path.join(ROOT, "data/r64-all")
+    test = load_split(all64)["test"]
+    classes = object_classes(all64, test)
+    oids = [o for o in test if classes[o] not in ("chairs", "cars")]
     sh = os.path.join(ROOT, "data/sh3d-all")
     manifest = {o["id"]: o for o in json.load(open(os.path.join(sh, "manifest.json")))["objects"]}
     K = intrinsics_from_fov(40.0, 256, 256, dtype=torch.float64).numpy()

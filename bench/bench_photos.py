@@ -3,8 +3,8 @@
     python bench/bench_photos.py [--weights W] [--objects test|val] [--mask-only] [--json docs/results/photos.json]
     PC4NOVIS_MATTE=other/matte.safetensors python bench/bench_photos.py ...   (another matting net)
 
-For every held-out chair and car (the test splits of data/r64-chairs and
-data/r64-cars; meshes from data/sh3d-*), renders RGBA views at 256 px
+For every held-out chair and car (the test split of data/r64-all, which holds
+out the per-class roots' chairs and cars; meshes from data/sh3d-all), renders RGBA views at 256 px
 (azimuths 40, 160, 280; elevation 10) and pastes each on a random
 background (solid colour, linear gradient, two-colour checker, smooth
 colour noise, or a photo-like blur of colour blobs; ``--kinds photo``:
@@ -131,7 +131,7 @@ def main() -> None:
     torch.set_num_threads(a.threads)
     from PIL import Image
 
-    from pc4novis.nvs.data.dataset import load_split
+    from pc4novis.nvs.data.dataset import load_split, object_classes
     from pc4novis.nvs.data.layout import RenderFolder
     from pc4novis.nvs.data.mesh import canonicalize, load_mesh
     from pc4novis.nvs.data.render import Renderer
@@ -157,13 +157,13 @@ def main() -> None:
     tmp = os.path.join(ROOT, "out", "bench_photos")
     os.makedirs(tmp, exist_ok=True)
     t0 = time.time()
+    # data/r64-all holds out exactly the chairs and cars of the per-class roots (load_split), in the same order
+    test = load_split(os.path.join(ROOT, "data/r64-all"))["test"]
+    classes = object_classes(os.path.join(ROOT, "data/r64-all"), test)
     if a.objects == "test":
-        sources = [(c, f"data/r64-{c}", f"data/sh3d-{c}", load_split(os.path.join(ROOT, f"data/r64-{c}"))["test"])
-                   for c in ("chairs", "cars")]
+        sources = [(c, "data/r64-all", "data/sh3d-all", [o for o in test if classes[o] == c]) for c in ("chairs", "cars")]
     else:
-        seen = set().union(*(load_split(os.path.join(ROOT, f"data/r64-{c}"))["test"] for c in ("chairs", "cars")))
-        sources = [("other", "data/r64-all", "data/sh3d-all",
-                    [o for o in load_split(os.path.join(ROOT, "data/r64-all"))["test"] if o not in seen])]
+        sources = [("other", "data/r64-all", "data/sh3d-all", [o for o in test if classes[o] not in ("chairs", "cars")])]
     for cls, r64, sh, oids in sources:
         r64, sh = os.path.join(ROOT, r64), os.path.join(ROOT, sh)
         manifest = {o["id"]: o for o in json.load(open(os.path.join(sh, "manifest.json")))["objects"]}

@@ -194,9 +194,11 @@ class Trainer:
         src, tgt, ms, mt = b["src_rgb"], b["tgt_rgb"], b["src_mask"], b["tgt_mask"]
         out = self.g_ddp(src, ms, b["K"], b["theta"], b["src_pose"])
         fake = out["output"]
-        # depth: reconstruct the source from the target through the predicted depth
-        warped, valid = backward_warp(tgt, out["depth"], b["K"], b["theta"], mt)
-        ld, dstats = L.depth_loss(src, warped, tgt, out["depth"], ms * valid, cfg.loss.w_smooth, cfg.loss.alpha)
+        frozen = cfg.train.freeze_depth  # then the depth net's own losses would be constants: not computed
+        ld, dstats = torch.zeros((), device=src.device), {}
+        if not frozen:  # depth: reconstruct the source from the target through the predicted depth
+            warped, valid = backward_warp(tgt, out["depth"], b["K"], b["theta"], mt)
+            ld, dstats = L.depth_loss(src, warped, tgt, out["depth"], ms * valid, cfg.loss.w_smooth, cfg.loss.alpha)
         # discriminator on real and (detached) fake in one forward
         logits, _ = self.d_ddp(torch.cat([tgt, fake.detach()]))
         real_l, fake_l = logits.chunk(2)
@@ -212,7 +214,7 @@ class Trainer:
             if self.vgg is not None:
                 g_perc = g_perc + L.feature_loss(self.vgg(tgt), self.vgg(fake))
         g_loss = cfg.loss.w_adv * g_adv + cfg.loss.w_gen * g_rec + cfg.loss.w_perc * g_perc + cfg.loss.w_depth * ld
-        if cfg.loss.depth_supervision == "true-depth":
+        if cfg.loss.depth_supervision == "true-depth" and not frozen:
             lt, tstats = L.true_depth_loss(out["depth"], b["src_depth"], ms, cfg.loss.w_depth_grad)
             g_loss = g_loss + cfg.loss.w_true_depth * lt
             dstats = {**dstats, **tstats}

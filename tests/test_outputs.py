@@ -270,18 +270,23 @@ def test_sigkill_at_random_moments_never_leaves_a_partial_file(tiny_weights, inp
     out = tmp_path / "out"
     args = [sys.executable, "-m", "pc4novis.apps.cli", "reconstruct", input_png, "-o", str(out), "--weights",
             tiny_weights, "--views", "6", "--mesh", "poisson", "--gif", "--quiet"]
+    # The first run is often the slowest (cold file cache): kill moments are drawn from the fastest
+    # uninterrupted run so far, so that most runs are killed however busy the machine was at the start.
     t = time.perf_counter()
     subprocess.run(args, cwd=ROOT, check=True, capture_output=True, timeout=300)
     full = time.perf_counter() - t
     rng = random.Random(0)
     kills = 0
     for _ in range(20):
+        t = time.perf_counter()
         p = subprocess.Popen(args, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         try:
-            p.wait(rng.uniform(0.3, 1.1) * full)
+            p.wait(rng.uniform(0.2, 1.0) * full)
         except subprocess.TimeoutExpired:
             p.send_signal(signal.SIGKILL)
             kills += 1
+        else:
+            full = min(full, time.perf_counter() - t)
         p.wait(30)
         for name in os.listdir(out):
             assert not name.startswith("."), f"a temp file in the output folder: {name}"
