@@ -161,9 +161,10 @@ def main() -> None:
     test = load_split(os.path.join(ROOT, "data/r64-all"))["test"]
     classes = object_classes(os.path.join(ROOT, "data/r64-all"), test)
     if a.objects == "test":
-        sources = [(c, "data/r64-all", "data/sh3d-all", [o for o in test if classes[o] == c]) for c in ("chairs", "cars")]
+        groups = [(c, [o for o in test if classes[o] == c]) for c in ("chairs", "cars")]
     else:
-        sources = [("other", "data/r64-all", "data/sh3d-all", [o for o in test if classes[o] not in ("chairs", "cars")])]
+        groups = [("other", [o for o in test if classes[o] not in ("chairs", "cars")])]
+    sources = [(c, "data/r64-all", "data/sh3d-all", ids) for c, ids in groups]
     for cls, r64, sh, oids in sources:
         r64, sh = os.path.join(ROOT, r64), os.path.join(ROOT, sh)
         manifest = {o["id"]: o for o in json.load(open(os.path.join(sh, "manifest.json")))["objects"]}
