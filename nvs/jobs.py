@@ -153,6 +153,8 @@ class DepthTrainOptions:
     w_grad: float = O.option(0.5, "weight of the gradient-matching term in the true-depth loss", parse=O.non_negative)
     mirror: float = O.option(0.5, "probability of a left-right flip of a view", parse=O.probability)
     hue: float = O.option(30.0, "largest hue rotation, degrees", parse=O.non_negative)
+    roll: float = O.option(0.0, "half the views turned about the optical axis by up to this many degrees (a "
+                                "camera roll: their depth stays exact; 0: off)", parse=O.non_negative)
     max_minutes: float = O.option(0.0, "stop with a checkpoint after this much wall clock (0: no limit); run "
                                        "again to go on", parse=O.non_negative)
     extra_data: tuple = O.option((), "more render roots, comma-separated, e.g. stretched copies (pc4novis render "

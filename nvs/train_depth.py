@@ -56,10 +56,11 @@ def load_views(parts: list[tuple[str, list[str]]], size: int, progress: bool = T
 
 
 def depth_batch(rgb_u8: torch.Tensor, depth: torch.Tensor, batch: int, step: int, seed: int, mirror: float,
-                hue: float) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+                hue: float, roll: float = 0.0) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     """The batch of ``step`` (it depends on the step alone, so a resumed run is the uninterrupted one):
-    (rgb (B, 3, H, W) 0..1, depth (B, 1, H, W), mask (B, 1, H, W))."""
-    from .data.augment import hue_rotate
+    (rgb (B, 3, H, W) 0..1, depth (B, 1, H, W), mask (B, 1, H, W)). ``roll`` > 0: half the views turned about
+    the optical axis by up to that many degrees (``augment.roll_views``)."""
+    from .data.augment import hue_rotate, roll_views
 
     g = torch.Generator().manual_seed(seed * 1_000_003 + step)
     idx = torch.randint(len(rgb_u8), (batch,), generator=g)
@@ -69,6 +70,9 @@ def depth_batch(rgb_u8: torch.Tensor, depth: torch.Tensor, batch: int, step: int
     angle = (torch.rand(batch, generator=g) * 2 - 1) * hue
     if hue > 0:
         x = hue_rotate(x, angle)
+    if roll > 0:  # (no draws without roll: the batches of older runs stay as they were)
+        turn = (torch.rand(batch, generator=g) < 0.5) * (torch.rand(batch, generator=g) * 2 - 1) * roll
+        x, d = roll_views(x, d, turn)
     return x, d, (d > 0).to(x.dtype)
 
 
@@ -120,7 +124,8 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
     def step_fn(step: int) -> dict:
         for group in opt.param_groups:
             group["lr"] = lr_at(step)
-        x, d, m = depth_batch(rgb, depth, opts.batch_size, step, opts.seed, opts.mirror, opts.hue)
+        x, d, m = depth_batch(rgb, depth, opts.batch_size, step, opts.seed, opts.mirror, opts.hue,
+                              opts.roll)
         loss, stats = L.true_depth_loss(net(x.to(device))["depth"], d.to(device), m.to(device), opts.w_grad)
         opt.zero_grad(set_to_none=True)
         loss.backward()

@@ -59,3 +59,38 @@ def test_augment_batch_is_seeded():
     a2 = augment_batch(b, 0.5, 30.0, torch.Generator().manual_seed(3))
     assert all(torch.equal(a1[k], a2[k]) for k in a1)
     assert not torch.equal(a1["src_rgb"], b["src_rgb"])
+
+
+def test_rolled_view_is_the_render_of_the_rolled_camera(chair_mesh):
+    """roll_views(view of T, a) is the render from R_z(-a) T (a roll about the optical axis): the same silhouette
+    and, where both see the object, the same depth (z is unchanged by a roll)."""
+    import numpy as np
+
+    from pc4novis.nvs.data.augment import roll_views
+    from pc4novis.nvs.data.render import Renderer
+
+    r = render_pair(chair_mesh, [30.0], [10.0], size=128)
+    a = 25.0
+    c, s = np.cos(np.deg2rad(-a)), np.sin(np.deg2rad(-a))
+    Rz = np.eye(4)
+    Rz[:2, :2] = [[c, -s], [s, c]]
+    T = Rz @ r["T"][0].double().numpy()
+    out = Renderer(chair_mesh).render(T[None], r["K"].double().numpy(), 128, 128, 1)
+    true_mask = torch.from_numpy(out["hit"][0])
+    true_depth = torch.from_numpy(out["depth"][0]).float()
+    x, d = roll_views(r["rgb"], r["depth"] * r["mask"], torch.tensor([a]))
+    mask = d[0, 0] > 0
+    iou = (mask & true_mask).sum() / (mask | true_mask).sum()
+    assert iou > 0.93, f"rolled silhouette IoU {iou:.3f}: the turn is not the camera's roll"
+    both = mask & true_mask
+    err = (d[0, 0] - true_depth)[both].abs()
+    assert err.median() < 0.01 and (err < 0.05).float().mean() > 0.95  # nearest sampling: up to half a pixel off
+    near = torch.nn.functional.max_pool2d(mask[None, None].float(), 5, 1, 2)[0, 0] > 0
+    assert torch.allclose(x[0][:, ~near], torch.ones(1), atol=1e-4)  # white away from the object, corners too
+    # the other way round is a different picture: the test can tell the sign
+    _, wrong = roll_views(r["rgb"], r["depth"] * r["mask"], torch.tensor([-a]))
+    w = wrong[0, 0] > 0
+    assert (w & true_mask).sum() / (w | true_mask).sum() < 0.8
+    # a turn of 0 changes nothing
+    x0, d0 = roll_views(r["rgb"], r["depth"], torch.zeros(1))
+    assert torch.allclose(d0, r["depth"]) and torch.allclose(x0, r["rgb"], atol=1e-5)

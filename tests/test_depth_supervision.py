@@ -351,3 +351,24 @@ def test_load_views_fills_every_view_in_order_and_checks_the_size(tiny_renders, 
     render_mesh_dir(EXAMPLES, str(other), RenderSettings(size=24, azimuths=(0.0,), elevations=(0.0,)), progress=False)
     with pytest.raises(UserError, match="render with --size 32"):
         load_views([(tiny_renders, ids[:1]), (str(other), list_render_folders(str(other))[:1])], 32)
+
+
+def test_depth_batch_roll_turns_half_the_views_and_leaves_older_batches_alone():
+    """--roll 0 draws nothing more (a run without it gets the batches it always got); --roll > 0 turns about half
+    the views, each one's depth values taken from its own view (nearest sampling: exact values)."""
+    from pc4novis.nvs.train_depth import depth_batch
+
+    g = torch.Generator().manual_seed(3)
+    depth = torch.zeros(40, 1, 32, 32)
+    depth[:, :, 8:24, 12:20] = 2 + torch.rand(40, 1, 16, 8, generator=g)  # an upright bar: a turn shows
+    rgb = ((1 - (depth > 0).float()) * 255).expand(40, 3, 32, 32).to(torch.uint8).contiguous()
+    x0, d0, m0 = depth_batch(rgb, depth, 16, step=5, seed=1, mirror=0.5, hue=0.0)
+    x1, d1, m1 = depth_batch(rgb, depth, 16, step=5, seed=1, mirror=0.5, hue=0.0, roll=0.0)
+    assert torch.equal(d0, d1) and torch.equal(x0, x1)
+    x2, d2, m2 = depth_batch(rgb, depth, 16, step=5, seed=1, mirror=0.5, hue=0.0, roll=40.0)
+    turned = [(m2[i] != m0[i]).any().item() for i in range(16)]
+    assert 3 <= sum(turned) <= 13, f"{sum(turned)} of 16 views turned"
+    for i in range(16):
+        vals = set(d0[i][d0[i] > 0].tolist())
+        assert set(d2[i][d2[i] > 0].tolist()) <= vals
+    assert torch.equal(m2, (d2 > 0).float())

@@ -6,6 +6,10 @@ x = 0 plane (M) from the pose F T M; so depth flips with the image, the
 relative transform becomes F theta F and the poses F T M. K is unchanged
 because the principal point is the image centre (cx = (W-1)/2).
 
+roll: turn a single view about the optical axis (the camera's roll). z-depth is
+the same for every point under a roll, so the turned depth map is exact; with
+the principal point at the image centre K is unchanged.
+
 hue: rotate both views' colours by one angle about the grey axis (YIQ),
 so white background and grey shading stay as they are and the pair's
 colours stay consistent.
@@ -16,6 +20,7 @@ from __future__ import annotations
 import math
 
 import torch
+import torch.nn.functional as F
 
 _F = torch.diag(torch.tensor([-1.0, 1.0, 1.0, 1.0]))
 
@@ -33,6 +38,25 @@ def hue_rotate(rgb: torch.Tensor, degrees: torch.Tensor) -> torch.Tensor:
     rot[:, 1, 1], rot[:, 1, 2], rot[:, 2, 1], rot[:, 2, 2] = c, -s, s, c
     m = _YIQ2RGB.to(rgb) @ rot @ _RGB2YIQ.to(rgb)  # (B, 3, 3)
     return torch.einsum("bij,bjhw->bihw", m, rgb).clamp(0, 1)
+
+
+def roll_views(rgb: torch.Tensor, depth: torch.Tensor, degrees: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """Turn square views about the image centre by ``degrees`` (B,): the view of pose T becomes the render from
+    R_z(-degrees) T, the camera rolled about its optical axis (R_z the right-handed turn about camera z; axes in
+    docs/camera.md; ``tests/test_augment.py`` checks it against the renderer).
+
+    rgb (B, 3, S, S) 0..1 on white, depth (B, 1, S, S) 0 = background -> the same shapes: the image sampled
+    bilinearly with white coming in at the corners, the depth nearest (its values are exact, see above)."""
+    if rgb.ndim != 4 or rgb.shape[-1] != rgb.shape[-2] or depth.shape[-2:] != rgb.shape[-2:]:
+        raise ValueError(f"roll_views needs square (B, C, S, S) views, got {tuple(rgb.shape)}, {tuple(depth.shape)}")
+    a = degrees.to(rgb) * (math.pi / 180)
+    c, s, z = torch.cos(a), torch.sin(a), torch.zeros_like(a)
+    # output pixel p samples the input at R p (normalised coordinates, the centre at 0): R turns by +a
+    theta = torch.stack([torch.stack([c, -s, z], -1), torch.stack([s, c, z], -1)], 1)
+    grid = F.affine_grid(theta, list(rgb.shape), align_corners=False)
+    x = 1 - F.grid_sample(1 - rgb, grid, mode="bilinear", padding_mode="zeros", align_corners=False)
+    d = F.grid_sample(depth, grid, mode="nearest", padding_mode="zeros", align_corners=False)
+    return x, d
 
 
 def mirror_pair(b: dict, flip: torch.Tensor) -> dict:
