@@ -100,13 +100,17 @@ def main() -> None:
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--mode", default="texture", choices=("texture", "white", "red"))
-    ap.add_argument("--refine", default="none")
+    ap.add_argument("--refine", default=None, help="mask refinement (default: the shipped one, refine.DEFAULT_REFINE)")
     ap.add_argument("--threshold", type=float, default=None, help="the net's foreground threshold (default: shipped)")
     ap.add_argument("--json", default=None)
     a = ap.parse_args()
     if a.threshold is not None:
         matte.NET_THRESHOLD = a.threshold
     torch.set_num_threads(2)
+    if a.refine is None:
+        from pc4novis.nvs.photo.refine import DEFAULT_REFINE
+
+        a.refine = DEFAULT_REFINE
     rng, ious = np.random.default_rng(1), []
     for oid, rgba in renders().items():
         img, true = dark_cloth_image(rgba.astype(np.float32), rng, a.mode)

@@ -123,11 +123,16 @@ def main() -> None:
     p.add_argument("--objects", default="test", choices=("test", "val"),
                    help="test: the held-out chairs and cars (the reported figures); val: the other test objects of "
                         "data/r64-all (also unseen by the matting net; for choosing settings without the test set)")
-    p.add_argument("--refine", default="none", help="mask refinement (nvs.photo.refine.REFINE_METHODS)")
+    p.add_argument("--refine", default=None,
+                   help="mask refinement (nvs.photo.refine.REFINE_METHODS; default: the shipped DEFAULT_REFINE)")
     p.add_argument("--mask-only", action="store_true", help="only the masks (no reconstruction, no symmetry plane)")
     p.add_argument("--kinds", default=",".join(KINDS),
                    help=f"background kinds, cycled over the images (default {','.join(KINDS)}; also: photo)")
     a = p.parse_args()
+    if a.refine is None:
+        from pc4novis.nvs.photo.refine import DEFAULT_REFINE
+
+        a.refine = DEFAULT_REFINE
     torch.set_num_threads(a.threads)
     from PIL import Image
 
@@ -226,7 +231,8 @@ def main() -> None:
     from pc4novis.nvs.photo.matte import _matte_net
 
     summary = {"images": len(rows), "objects": a.objects, "kinds": list(kinds),
-               "mask_method": "net" if _matte_net(None) is not None else "colour", **mask_summary(rows, kinds),
+               "mask_method": "net" if _matte_net(None) is not None else "colour", "refine": a.refine,
+               **mask_summary(rows, kinds),
                "mask_ms_median_320px": 1000 * float(np.median([r["mask_seconds"] for r in rows[1:]])),
                "colour_method": {"mask_iou_median": float(np.median(icol)),
                                  "share_iou_ge_0.9": float((icol >= 0.9).mean())}}

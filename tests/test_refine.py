@@ -127,3 +127,22 @@ def test_app_box_field_reaches_the_mask(tmp_path):
     r = Reconstructor(AppOptions(workdir=str(tmp_path))).run(photo, default_weights(), 4, "", "none", "auto",
                                                               box="60,30,290,200", refine="grabcut")
     assert r["summary"]["mask_source"] == "auto-net+box"
+
+
+def test_auto_refine_runs_grabcut_on_a_dark_background_only():
+    """The default refinement: GrabCut where the photo's border is dark (a dark cloth), the mask untouched on a
+    lighter one."""
+    from pc4novis.nvs.photo.refine import DEFAULT_REFINE, DARK_BORDER, auto_refine, dark_background
+
+    assert DEFAULT_REFINE == "auto" and REFINE_METHODS["auto"] is auto_refine
+    rgb, true = _scene(2)
+    dark = rgb.copy()
+    dark[~true] *= 0.25  # the same scene on a dark cloth: border luminance ~0.1
+    assert dark_background(dark) and not dark_background(rgb)
+    shrunk = true.copy()
+    shrunk[:, 120:] = False  # a mask that lost a strip of the disc: GrabCut's ring brings part of it back
+    assert (auto_refine(rgb, shrunk) == shrunk).all()
+    assert np.array_equal(auto_refine(dark, shrunk), grabcut_refine(dark, shrunk))
+    assert _iou(auto_refine(dark, shrunk), true) > _iou(shrunk, true)
+    grey = np.full((40, 40, 3), DARK_BORDER + 0.01, np.float32)  # the threshold is on luminance
+    assert not dark_background(grey) and dark_background(grey - 0.02)

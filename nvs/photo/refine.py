@@ -115,9 +115,31 @@ def no_refine(rgb: np.ndarray, mask: np.ndarray) -> np.ndarray:
     return mask
 
 
+# Below this median luminance of the photo's border the background counts as dark (``auto_refine``). The dark
+# cloth validation photos lie at 0.00-0.17; 0.15-0.25 gave the same validation figures (README, Real photos).
+DARK_BORDER = 0.2
+
+
+def dark_background(rgb: np.ndarray) -> bool:
+    """Whether the median luminance (Rec. 601) of the photo's outermost pixels, rgb (H, W, 3) 0..1, is below
+    ``DARK_BORDER``: a dark cloth, a black studio sweep, a dark room."""
+    b = np.concatenate([rgb[0], rgb[-1], rgb[:, 0], rgb[:, -1]])
+    return float(np.median(b @ np.array([0.299, 0.587, 0.114], b.dtype))) < DARK_BORDER
+
+
+def auto_refine(rgb: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    """``grabcut_refine`` on a dark background (``dark_background``), the mask as it is elsewhere.
+
+    Why: on validation photos lit on a dark cloth GrabCut finds the object's dark, shaded parts that the net
+    leaves out (mean IoU .859 -> .875, white objects .916 -> .952), while on clean light backgrounds, where the
+    net's edges are already right, its colour models move them (pasted renders on plain colours: share of
+    IoU >= 0.9 .933 -> .878); with the dark test the pasted validation renders keep their figures."""
+    return grabcut_refine(rgb, mask) if dark_background(rgb) else mask
+
+
 # name -> (rgb (H, W, 3), mask (H, W) bool) -> mask; the CLI's --refine choices and the API read it
-REFINE_METHODS = {"none": no_refine, "grabcut": grabcut_refine}
-DEFAULT_REFINE = "none"
+REFINE_METHODS = {"auto": auto_refine, "none": no_refine, "grabcut": grabcut_refine}
+DEFAULT_REFINE = "auto"
 
 
 def refine_mask(rgb: np.ndarray, mask: np.ndarray, method: str = DEFAULT_REFINE) -> np.ndarray:
