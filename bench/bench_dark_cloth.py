@@ -34,17 +34,14 @@ def renders(n: int = 50) -> dict:
         return dict(np.load(CACHE))
     import torch
 
-    from pc4novis.nvs.data.dataset import load_split, object_classes
+    from pc4novis.nvs.data.dataset import split_part
     from pc4novis.nvs.export import atomic_path
     from pc4novis.nvs.data.mesh import canonicalize, load_mesh
     from pc4novis.nvs.data.render import Renderer
     from pc4novis.nvs.geometry import intrinsics_from_fov, pose_from_angles
 
     # the mixed root holds out exactly the chairs and cars that the per-class roots hold out: one root is enough
-    all64 = os.path.join(ROOT, "data/r64-all")
-    test = load_split(all64)["test"]
-    classes = object_classes(all64, test)
-    oids = [o for o in test if classes[o] not in ("chairs", "cars")]
+    oids = split_part(os.path.join(ROOT, "data/r64-all"), other_than=("chairs", "cars"))
     sh = os.path.join(ROOT, "data/sh3d-all")
     manifest = {o["id"]: o for o in json.load(open(os.path.join(sh, "manifest.json")))["objects"]}
     K = intrinsics_from_fov(40.0, 256, 256, dtype=torch.float64).numpy()
@@ -97,20 +94,17 @@ def main() -> None:
     from bench.bench_real_photos import iou, summary
     from pc4novis.nvs.export import atomic_write_json
     from pc4novis.nvs.photo import matte
+    from pc4novis.nvs.photo.refine import DEFAULT_REFINE
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--mode", default="texture", choices=("texture", "white", "red"))
-    ap.add_argument("--refine", default=None, help="mask refinement (default: the shipped one, refine.DEFAULT_REFINE)")
+    ap.add_argument("--refine", default=DEFAULT_REFINE, help="mask refinement (default: the shipped one)")
     ap.add_argument("--threshold", type=float, default=None, help="the net's foreground threshold (default: shipped)")
     ap.add_argument("--json", default=None)
     a = ap.parse_args()
     if a.threshold is not None:
         matte.NET_THRESHOLD = a.threshold
     torch.set_num_threads(2)
-    if a.refine is None:
-        from pc4novis.nvs.photo.refine import DEFAULT_REFINE
-
-        a.refine = DEFAULT_REFINE
     rng, ious = np.random.default_rng(1), []
     for oid, rgba in renders().items():
         img, true = dark_cloth_image(rgba.astype(np.float32), rng, a.mode)

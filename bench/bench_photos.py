@@ -113,6 +113,8 @@ def mask_summary(rows: list[dict], kinds) -> dict:
 
 
 def main() -> None:
+    from pc4novis.nvs.photo.refine import DEFAULT_REFINE
+
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--weights", default=os.path.join(ROOT, "weights", "pc4novis64.safetensors"))
     p.add_argument("--azimuths", default="40,160,280")
@@ -123,20 +125,16 @@ def main() -> None:
     p.add_argument("--objects", default="test", choices=("test", "val"),
                    help="test: the held-out chairs and cars (the reported figures); val: the other test objects of "
                         "data/r64-all (also unseen by the matting net; for choosing settings without the test set)")
-    p.add_argument("--refine", default=None,
-                   help="mask refinement (nvs.photo.refine.REFINE_METHODS; default: the shipped DEFAULT_REFINE)")
+    p.add_argument("--refine", default=DEFAULT_REFINE,
+                   help="mask refinement (nvs.photo.refine.REFINE_METHODS; default: the shipped one)")
     p.add_argument("--mask-only", action="store_true", help="only the masks (no reconstruction, no symmetry plane)")
     p.add_argument("--kinds", default=",".join(KINDS),
                    help=f"background kinds, cycled over the images (default {','.join(KINDS)}; also: photo)")
     a = p.parse_args()
-    if a.refine is None:
-        from pc4novis.nvs.photo.refine import DEFAULT_REFINE
-
-        a.refine = DEFAULT_REFINE
     torch.set_num_threads(a.threads)
     from PIL import Image
 
-    from pc4novis.nvs.data.dataset import load_split, object_classes
+    from pc4novis.nvs.data.dataset import split_part
     from pc4novis.nvs.data.layout import RenderFolder
     from pc4novis.nvs.data.mesh import canonicalize, load_mesh
     from pc4novis.nvs.data.render import Renderer
@@ -163,12 +161,11 @@ def main() -> None:
     os.makedirs(tmp, exist_ok=True)
     t0 = time.time()
     # data/r64-all holds out exactly the chairs and cars of the per-class roots (load_split), in the same order
-    test = load_split(os.path.join(ROOT, "data/r64-all"))["test"]
-    classes = object_classes(os.path.join(ROOT, "data/r64-all"), test)
+    all64 = os.path.join(ROOT, "data/r64-all")
     if a.objects == "test":
-        groups = [(c, [o for o in test if classes[o] == c]) for c in ("chairs", "cars")]
+        groups = [(c, split_part(all64, only=(c,))) for c in ("chairs", "cars")]
     else:
-        groups = [("other", [o for o in test if classes[o] not in ("chairs", "cars")])]
+        groups = [("other", split_part(all64, other_than=("chairs", "cars")))]
     sources = [(c, "data/r64-all", "data/sh3d-all", ids) for c, ids in groups]
     for cls, r64, sh, oids in sources:
         r64, sh = os.path.join(ROOT, r64), os.path.join(ROOT, sh)

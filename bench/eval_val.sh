@@ -10,10 +10,8 @@ cd "$(dirname "$0")/.."
 W=${1:?weights}; TAG=${2:?tag}
 OUT=docs/results/val_${TAG}
 IDS=$(python - <<'PY'
-from pc4novis.nvs.data.dataset import load_split, object_classes
-test = sorted(load_split("data/r64-all")["test"])
-cls = object_classes("data/r64-all", test)
-print(",".join(o for o in test if cls[o] not in ("chairs", "cars")))
+from pc4novis.nvs.data.dataset import split_part
+print(",".join(split_part("data/r64-all", other_than=("chairs", "cars"))))
 PY
 )
 python bench/bench_depth.py data/r64-all --classes sofas+other --weights "$W" --json ${OUT}_depth.json ${THREADS:+--threads $THREADS}

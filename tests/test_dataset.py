@@ -87,3 +87,18 @@ def test_stratified_split_holds_out_each_class_as_its_own_split():
     assert set(s["train"]) | set(s["test"]) == set(classes) and not set(s["train"]) & set(s["test"])
     # two singleton classes are pooled and still give a test object
     assert len(stratified_split({"a": "x", "b": "y"})["test"]) == 1
+
+
+def test_split_part_keeps_the_split_order_and_filters_by_class(tmp_path):
+    import json
+
+    from pc4novis.nvs.data.dataset import split_part
+
+    classes = {"a1": "chairs", "b2": "cars", "c3": "sofas", "d4": "chairs", "e5": ""}
+    (tmp_path / "renders.json").write_text(json.dumps(
+        {"objects": [{"object_id": k, "catalog": {"class": c}} for k, c in classes.items()]}))
+    (tmp_path / "split.json").write_text(json.dumps({"train": ["x"], "test": ["a1", "b2", "c3", "d4", "e5"]}))
+    assert split_part(str(tmp_path)) == ["a1", "b2", "c3", "d4", "e5"]
+    assert split_part(str(tmp_path), only=("chairs",)) == ["a1", "d4"]
+    assert split_part(str(tmp_path), other_than=("chairs", "cars")) == ["c3", "e5"]
+    assert split_part(str(tmp_path), "train") == ["x"]

@@ -58,6 +58,14 @@ def object_classes(root: str, ids: list[str]) -> dict[str, str]:
     return classes
 
 
+def split_part(root: str, part: str = "test", only: tuple = (), other_than: tuple = ()) -> list[str]:
+    """``load_split(root)[part]`` (in its order) kept to the classes ``only`` (all when empty) minus ``other_than``,
+    e.g. ``split_part("data/r64-all", other_than=("chairs", "cars"))``: the validation objects of the benches."""
+    ids = load_split(root)[part]
+    classes = object_classes(root, ids)
+    return [o for o in ids if (not only or classes[o] in only) and classes[o] not in other_than]
+
+
 def load_split(root: str, test_fraction: float = 0.2, seed: int = 0) -> dict:
     """The split of a render root: ``root/split.json`` if present, else computed.
 
