@@ -170,6 +170,38 @@ def test_method_errors_and_colour_fallback(tmp_path, monkeypatch):
         load_matte_net(str(tmp_path / "bad.safetensors"))
 
 
+def _guided_filter_reference(guide, p, r, eps):
+    """He et al.'s guided filter as the paper writes it, in float64 numpy (scipy's box filter, LAPACK's solve)."""
+    from scipy.ndimage import uniform_filter
+
+    def box(x):
+        return uniform_filter(x, 2 * r + 1, mode="reflect")
+
+    mI = np.stack([box(guide[..., k]) for k in range(3)], -1)
+    mp = box(p)
+    cov = np.stack([box(guide[..., k] * p) for k in range(3)], -1) - mI * mp[..., None]
+    var = np.stack([np.stack([box(guide[..., i] * guide[..., j]) - mI[..., i] * mI[..., j] for j in range(3)], -1)
+                    for i in range(3)], -2) + eps * np.eye(3)
+    a = np.linalg.solve(var, cov[..., None])[..., 0]
+    b = mp - (a * mI).sum(-1)
+    return (np.stack([box(a[..., k]) for k in range(3)], -1) * guide).sum(-1) + box(b)
+
+
+def test_guided_filter_matches_the_reference():
+    from pc4novis.nvs.photo.matte import _reflect, guided_filter
+
+    for n, r in [(4, 5), (3, 7), (10, 2)]:  # scipy's "reflect" is numpy's "symmetric", for any radius
+        assert _reflect(n, r).tolist() == np.pad(np.arange(n), r, mode="symmetric").tolist()
+    rng = np.random.default_rng(1)
+    for (h, w), r, eps in [((37, 52), 3, 1e-3), ((20, 9), 6, 1e-4), ((64, 64), 1, 1e-2), ((5, 7), 9, 1e-3)]:
+        guide = rng.uniform(0, 1, (h, w, 3))
+        guide[:, w // 2:] *= 0.2  # an edge, and flat parts where the systems are eps-sized
+        p = (rng.uniform(0, 1, (h, w)) > 0.5).astype(float)
+        q = guided_filter(guide, p, r, eps)
+        assert q.shape == (h, w) and q.dtype == np.float32
+        np.testing.assert_allclose(q, _guided_filter_reference(guide, p, r, eps), atol=2e-4)
+
+
 def test_guided_filter_reference_and_edges():
     from scipy.ndimage import uniform_filter
 

@@ -56,33 +56,41 @@ def distance_to_border_colours(rgb: np.ndarray, centres: np.ndarray, segments: b
 
 
 def _distance_to_colours(x: np.ndarray, centres: np.ndarray, segments: bool = True,
-                         chunk: int = 65536) -> np.ndarray:
+                         chunk: int = 8192) -> np.ndarray:
     """Lab distance (N,) from each colour to the nearest border colour or (``segments``) to a mix of two
     of them (the segment between two centres: anti-aliased edges of a two-colour texture, gradients).
-    All segments at once as (chunk, segments) matrices."""
+    x (N, 3), centres (k, 3) -> (N,) float32.
+
+    One (chunk, 3) x (3, k + 2 * pairs) product per chunk for the centres and the segments together, in torch
+    (its element-wise ops use every thread; numpy's use one): 12 MP photo's colour test 82 -> ~22 ms on 2
+    threads. Chunks of 8192 rows keep the (chunk, pairs) matrices in cache."""
+    import torch
+
     # float32 on colours centred on the centres' mean: the expansions |x|^2 - 2 x.c + |c|^2 below then cancel
-    # to within ~1e-4 Lab at the thresholds (~10 Lab; ~0.04 right at 0), 3-4x faster than float64
+    # to within ~1e-3 Lab from 5 Lab on (the thresholds lie at ~10), a few hundredths right at 0
     m = centres.mean(0)
-    c = (centres - m).astype(np.float32)
+    c = torch.from_numpy((centres - m).astype(np.float32))
     i, j = np.triu_indices(len(c), 1) if segments else (np.zeros(0, int),) * 2  # the pairs of centres
     a, ab = c[i], c[j] - c[i]
     L = (ab * ab).sum(1)
     keep = L > 1e-9  # a repeated centre has no segment
     a, ab, L = a[keep], ab[keep], L[keep]
     a_ab, aa, cc = (a * ab).sum(1), (a * a).sum(1), (c * c).sum(1)
-    out = np.empty(len(x), np.float32)
+    weights = torch.cat([c, a, ab]).T.contiguous()
+    nc, na = len(c), len(a)
+    xs_all = torch.from_numpy(np.ascontiguousarray(x - m, dtype=np.float32))
+    out = torch.empty(len(x))
     for s in range(0, len(x), chunk):
-        xs = (x[s:s + chunk] - m).astype(np.float32)
-        xx = (xs * xs).sum(1)[:, None]
-        d2 = (xx - 2 * xs @ c.T + cc).min(1)  # nearest centre
-        if len(a):
-            xa = xs @ ab.T - a_ab  # (x - a) . ab
-            t = np.clip(xa / L, 0, 1)
-            # |x - a - t ab|^2 = |x - a|^2 - 2 t (x - a).ab + t^2 |ab|^2
-            seg = xx - 2 * xs @ a.T + aa - 2 * t * xa + t * t * L
-            d2 = np.minimum(d2, seg.min(1))
-        out[s:s + chunk] = np.sqrt(np.maximum(d2, 0))
-    return out
+        xs = xs_all[s:s + chunk]
+        prod = xs @ weights
+        d2 = (cc - 2 * prod[:, :nc]).amin(1)  # nearest centre, less |x|^2
+        if na:
+            xa = prod[:, nc + na:] - a_ab  # (x - a) . ab
+            t = (xa / L).clamp_(0, 1)
+            # |x - a - t ab|^2 - |x|^2 = |a|^2 - 2 x.a - 2 t (x - a).ab + t^2 |ab|^2
+            d2 = torch.minimum(d2, (aa - 2 * prod[:, nc:nc + na] + t * (t * L - 2 * xa)).amin(1))
+        out[s:s + chunk] = (d2 + (xs * xs).sum(1)).clamp_(min=0).sqrt_()
+    return out.numpy()
 
 
 def _kmeans(x: np.ndarray, k: int = 6, iters: int = 10, seed: int = 0) -> np.ndarray:

@@ -76,9 +76,9 @@ def predict_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WORK_SI
     return p[0, 0].numpy()
 
 
-def _solve3(A: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """x with A x = b for symmetric (..., 3, 3) A and (..., 3) b, by the adjugate (Cramer): the guided filter's
-    per-pixel systems, several times faster than LAPACK's batched solve."""
+def _solve3(A, b):
+    """x with A x = b for symmetric (..., 3, 3) A and (..., 3) b (numpy or torch), by the adjugate (Cramer):
+    the guided filter's per-pixel systems, several times faster than LAPACK's batched solve."""
     a, b_, c = A[..., 0, 0], A[..., 0, 1], A[..., 0, 2]
     e, f, i = A[..., 1, 1], A[..., 1, 2], A[..., 2, 2]
     c00, c01, c02 = e * i - f * f, c * f - b_ * i, b_ * f - c * e
@@ -87,31 +87,57 @@ def _solve3(A: np.ndarray, b: np.ndarray) -> np.ndarray:
     x0 = c00 * b[..., 0] + c01 * b[..., 1] + c02 * b[..., 2]
     x1 = c01 * b[..., 0] + c11 * b[..., 1] + c12 * b[..., 2]
     x2 = c02 * b[..., 0] + c12 * b[..., 1] + c22 * b[..., 2]
-    return np.stack([x0, x1, x2], -1) / det[..., None]
+    stack = torch.stack if isinstance(A, torch.Tensor) else np.stack
+    return stack([x0, x1, x2], -1) / det[..., None]
+
+
+def _reflect(n: int, r: int) -> torch.Tensor:
+    """Indices -r .. n+r-1 folded into 0..n-1 as scipy.ndimage's mode "reflect" does (d c b a | a b c d | d c ...),
+    for any r."""
+    j = torch.arange(-r, n + r).remainder(2 * n)
+    return torch.where(j < n, j, 2 * n - 1 - j)
+
+
+def _box_filter(x: torch.Tensor, r: int) -> torch.Tensor:
+    """Mean over the (2r+1)^2 window of each pixel of x (1, C, H, W), windows mirrored at the border
+    (``_reflect``): differences of running sums along each axis, in float64 (a float32 sum over a 1000-px row
+    drifts by ~1e-4, a tenth of the filter's eps), two channels at a time (13 at once: 3x slower, out of cache).
+    Several times faster than avg_pool2d at stride 1."""
+    k = 2 * r + 1
+    out = []
+    for y in x.split(2, 1):
+        for dim in (-2, -1):
+            c = y.index_select(dim, _reflect(y.shape[dim], r)).double().cumsum(dim)
+            c = torch.cat([torch.zeros_like(c.narrow(dim, 0, 1)), c], dim)
+            n = c.shape[dim] - k
+            y = c.narrow(dim, k, n) - c.narrow(dim, 0, n)
+        out.append((y / (k * k)).float())
+    return torch.cat(out, 1)
 
 
 def guided_filter(guide: np.ndarray, p: np.ndarray, r: int, eps: float = 1e-3) -> np.ndarray:
     """He et al.'s guided filter with a colour guide: edge-aware smoothing of ``p`` (H, W) that follows
-    the edges of ``guide`` (H, W, 3) 0..1; box radius ``r`` px, regulariser ``eps``. (H, W) float32."""
-    from scipy.ndimage import uniform_filter
+    the edges of ``guide`` (H, W, 3) 0..1; box radius ``r`` px (windows mirrored at the border), regulariser
+    ``eps``. (H, W) float32.
 
-    I, p = guide.astype(np.float32), p.astype(np.float32)  # float32: eps (1e-3) dwarfs its rounding; 1.3x faster
-
-    def box(x):
-        return uniform_filter(x, 2 * r + 1, mode="reflect")
-
-    mI = np.stack([box(I[..., k]) for k in range(3)], -1)
-    mp = box(p)
-    cov = np.stack([box(I[..., k] * p) for k in range(3)], -1) - mI * mp[..., None]
-    var = np.empty(I.shape[:2] + (3, 3), np.float32)
-    for i in range(3):
-        for j in range(i, 3):
-            var[..., i, j] = var[..., j, i] = box(I[..., i] * I[..., j]) - mI[..., i] * mI[..., j]
-    var += eps * np.eye(3, dtype=np.float32)
-    a = _solve3(var.astype(np.float64), cov.astype(np.float64)).astype(np.float32)  # float64: eps-sized dets
-    b = mp - (a * mI).sum(-1)
-    q = (np.stack([box(a[..., k]) for k in range(3)], -1) * I).sum(-1) + box(b)
-    return q.astype(np.float32)
+    In torch, the 13 box filters of the means and (co)variances as one (1, 13, H, W) tensor (every thread; 12 MP
+    photo's filter ~40 -> ~15 ms on 2 threads); the same as the textbook numpy version to ~1e-5
+    (``tests/test_matte.py``)."""
+    I = torch.from_numpy(np.ascontiguousarray(guide, dtype=np.float32)).permute(2, 0, 1)
+    q = torch.from_numpy(np.ascontiguousarray(p, dtype=np.float32))[None]
+    H, W = q.shape[-2:]
+    pairs = [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)]
+    means = _box_filter(torch.cat([I, q, I * q, torch.stack([I[i] * I[j] for i, j in pairs])])[None], r)[0]
+    mI, mp, mIp, mII = means[:3], means[3], means[4:7], means[7:]
+    cov = (mIp - mI * mp).permute(1, 2, 0)
+    var = torch.empty(H, W, 3, 3)
+    for n, (i, j) in enumerate(pairs):
+        var[..., i, j] = var[..., j, i] = mII[n] - mI[i] * mI[j]
+    var += eps * torch.eye(3)
+    a = _solve3(var.double(), cov.double()).float()  # float64: eps-sized determinants
+    b = mp - (a * mI.permute(1, 2, 0)).sum(-1)
+    ab = _box_filter(torch.cat([a.permute(2, 0, 1), b[None]])[None], r)[0]
+    return ((ab[:3] * I).sum(0) + ab[3]).numpy()
 
 
 def predict_mask_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WORK_SIZE, object_px: int = 200,
