@@ -1,5 +1,6 @@
 # The diagnostic run after configs/all64-rgbd-stretch.yaml (README, "The completion network on the copies"): the
-# same without the adversarial term, 2000 steps, seed 7. Measurement only: scored on the first 50 validation objects.
+# same without the adversarial term, 2000 steps, seed 7. Scored on the first 50 validation objects; its completion
+# network is one of the three averaged into the default since 2026-12-17, evening (README, "Averaged completion networks").
 data:
   root: data/r64-all
   extra_roots: [data/r64-stretch]
@@ -20,7 +21,8 @@ loss:
   w_alpha: 10.0
 train:
   out_dir: runs/all64-rgbd-stretch-noadv
-  init_weights: weights/pc4novis64.safetensors  # the default of 2026-12-17, late (commit 774a6e4)
+  init_weights: weights/pc4novis64.safetensors  # the default of 2026-12-17, late (commit 774a6e4, sha256 2de414a8…;
+  # `git show 774a6e4:weights/pc4novis64.safetensors`: the file here is now the average)
   freeze_depth: true
   steps: 2000
   batch_size: 8

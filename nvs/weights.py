@@ -121,6 +121,48 @@ def load_model(path: str, device: str | torch.device = "cpu"):
     return model.to(device).eval(), card
 
 
+SOUP_PARTS = ("depth", "completion", "all")
+
+
+def average_weights(paths: list[str], out: str, part: str = "completion") -> dict:
+    """The uniform average of ``part``'s parameters over several models (a "model soup", Wortsman et al.
+    2022); the first model's other tensors are kept. Writes OUT (.safetensors + card) atomically and returns the
+    card's new ``training.lineage`` entry.
+
+    Averaging only makes sense for models fine-tuned from one start (the networks then lie in one basin), so the
+    models must share the architecture and the held-out objects (``data.test_objects``: an average must not
+    have seen what one of them holds out). Why: the default's completion network averaged with one trained
+    5000 more steps on the stretched copies beat both on the validation objects' 360-degree F-score (README).
+    """
+    if part not in SOUP_PARTS:
+        raise UserError(f"the part to average must be one of {', '.join(SOUP_PARTS)}; got {part!r}")
+    if len(paths) < 2:
+        raise UserError("give two or more weights to average")
+    models = [load_model(p) for p in paths]  # each checks its file against its card
+    first, card = models[0]
+    for p, (_, c) in zip(paths[1:], models[1:]):
+        if c["model"] != card["model"]:
+            raise UserError(f"{p} is another architecture than {paths[0]}; only models of one architecture average")
+        if (c.get("data") or {}).get("test_objects") != (card.get("data") or {}).get("test_objects"):
+            raise UserError(f"{p} holds out other objects than {paths[0]} (data.test_objects); an average of them "
+                            f"would have trained on held-out objects")
+    states = [m.state_dict() for m, _ in models]
+    averaged = {}
+    for k, v in states[0].items():
+        if (part == "all" or k.startswith(part + ".")) and v.is_floating_point():
+            averaged[k] = torch.stack([s[k] for s in states]).mean(0)
+    if not averaged:
+        raise UserError(f"the models have no {part} network")
+    first.load_state_dict({**states[0], **averaged})
+    entry = {"stage": "average", "part": part, "tensors": len(averaged),
+             "from": [{"path": os.path.abspath(p), "sha256": sha256(_paths(p)[0])} for p in paths]}
+    new = {k: v for k, v in card.items() if k not in ("format", "model", "sha256", "parameters", "metrics")}
+    training = dict(new.get("training") or {})
+    training["lineage"] = list(training.get("lineage") or []) + [entry]
+    save_weights(first, out, {**new, "training": training, "metrics": {}})
+    return entry
+
+
 def record_metrics(path: str, key: str, metrics: dict) -> None:
     """Add one evaluation's figures to the model card (atomically; the weights file is untouched)."""
     _, js = _paths(path)

@@ -166,3 +166,40 @@ def test_depth_flip_average_is_mirror_equivariant_and_off_in_training():
         assert torch.equal(net(x)["depth"], plain)
         net.eval().flip_average = False
         assert torch.equal(net(x)["depth"], plain)
+
+
+def test_average_weights_averages_one_network_and_refuses_what_does_not_average(tmp_path):
+    from safetensors.torch import load_file
+
+    from pc4novis.nvs.errors import UserError
+    from pc4novis.nvs.weights import average_weights, read_card, save_weights
+
+    cfg = model_config_from_dict({**TINY_MODEL, "image_size": 32})
+    paths = []
+    for seed, held_out in ((0, ["a"]), (1, ["a"]), (2, ["a"]), (3, ["b"])):
+        torch.manual_seed(seed)
+        save_weights(NVSModel(cfg), str(tmp_path / f"m{seed}"), {"data": {"test_objects": held_out}, "metrics": {}})
+        paths.append(str(tmp_path / f"m{seed}.safetensors"))
+    s = [load_file(p) for p in paths]
+    out = str(tmp_path / "soup.safetensors")
+    entry = average_weights(paths[:3], out, "completion")
+    got = load_file(out)
+    k_c = next(k for k in got if k.startswith("completion.") and k.endswith("weight"))
+    k_d = next(k for k in got if k.startswith("depth.") and k.endswith("weight"))
+    torch.testing.assert_close(got[k_c], (s[0][k_c] + s[1][k_c] + s[2][k_c]) / 3)
+    assert torch.equal(got[k_d], s[0][k_d])  # the other network is the first model's
+    card = read_card(out)
+    assert card["training"]["lineage"][-1] == entry and len(entry["from"]) == 3
+    assert card["data"]["test_objects"] == ["a"] and card["metrics"] == {}
+    average_weights(paths[:2], out, "all")
+    torch.testing.assert_close(load_file(out)[k_d], (s[0][k_d] + s[1][k_d]) / 2)
+    with pytest.raises(UserError, match="held-out|holds out"):
+        average_weights([paths[0], paths[3]], out)
+    with pytest.raises(UserError, match="two or more"):
+        average_weights(paths[:1], out)
+    with pytest.raises(UserError, match="one of"):
+        average_weights(paths[:2], out, "matte")
+    save_weights(NVSModel(model_config_from_dict({**TINY_MODEL, "image_size": 32, "theta_dim": 16})),
+                 str(tmp_path / "other"), {"data": {"test_objects": ["a"]}})
+    with pytest.raises(UserError, match="architecture"):
+        average_weights([paths[0], str(tmp_path / "other.safetensors")], out)
