@@ -85,7 +85,7 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
     from .evaluate import evaluate_depth
     from .export import make_output_folder
     from .loop import Loop, run_settings
-    from .weights import load_model, save_weights
+    from .weights import card_after_stage, load_model, save_weights
 
     out = out if out.endswith(".safetensors") else out + ".safetensors"
     base = out[:-len(".safetensors")]
@@ -142,7 +142,7 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
             "train_objects": len(objects), "views": len(rgb), "options": asdict(opts),
             "seconds": round(res["total_seconds"], 1), "held_out_within5_before": before,
             "held_out_within5_after": after, "only": "depth network (completion untouched)"}
-    save_weights(model, base, _card_after(card, info))
+    save_weights(model, base, card_after_stage(card, info))
     loop.finish()
     log(f"train-depth: {len(objects)} objects, {len(rgb)} views, {time.perf_counter() - t0:.0f} s this session")
     return {**info, "finished": True, "steps": loop.step, "output": out}
@@ -163,16 +163,6 @@ def _training_views(root: str, card: dict, size: int, progress: bool, extra: tup
     rgb, depth = load_views(parts, size, progress)
     test = [o for o in split["test"] if os.path.isdir(os.path.join(root, o))]
     return [o for _, ids in parts for o in ids], test, rgb, depth
-
-
-def _card_after(card: dict, info: dict) -> dict:
-    """The start weights' card with this stage appended to ``training.lineage``; its old figures go (they
-    describe the old depth network: re-evaluate the new weights)."""
-    new = {k: v for k, v in card.items() if k not in ("format", "model", "sha256", "parameters", "metrics")}
-    training = dict(new.get("training") or {})
-    training["lineage"] = list(training.get("lineage") or []) + [info]
-    new["training"], new["metrics"] = training, {}
-    return new
 
 
 def summary(info: dict) -> str:

@@ -156,11 +156,18 @@ def average_weights(paths: list[str], out: str, part: str = "completion") -> dic
     first.load_state_dict({**states[0], **averaged})
     entry = {"stage": "average", "part": part, "tensors": len(averaged),
              "from": [{"path": os.path.abspath(p), "sha256": sha256(_paths(p)[0])} for p in paths]}
+    save_weights(first, out, card_after_stage(card, entry))
+    return entry
+
+
+def card_after_stage(card: dict, entry: dict) -> dict:
+    """The start weights' card with one more stage in ``training.lineage`` (``train-depth``, an average); its old
+    figures go (they describe other networks: re-evaluate the new weights)."""
     new = {k: v for k, v in card.items() if k not in ("format", "model", "sha256", "parameters", "metrics")}
     training = dict(new.get("training") or {})
     training["lineage"] = list(training.get("lineage") or []) + [entry]
-    save_weights(first, out, {**new, "training": training, "metrics": {}})
-    return entry
+    new["training"], new["metrics"] = training, {}
+    return new
 
 
 def record_metrics(path: str, key: str, metrics: dict) -> None:

@@ -199,7 +199,7 @@ def test_guided_filter_matches_the_reference():
         p = (rng.uniform(0, 1, (h, w)) > 0.5).astype(float)
         q = guided_filter(guide, p, r, eps)
         assert q.shape == (h, w) and q.dtype == np.float32
-        np.testing.assert_allclose(q, _guided_filter_reference(guide, p, r, eps), atol=2e-4)
+        np.testing.assert_allclose(q, _guided_filter_reference(guide, p, r, eps), atol=1e-5)  # measured ~4e-7
 
 
 def test_guided_filter_reference_and_edges():
@@ -563,5 +563,6 @@ def test_closed_form_3x3_solve_matches_lapack():
     M = rng.random((500, 3, 3))
     A = M @ M.transpose(0, 2, 1) + 1e-3 * np.eye(3)  # covariances + eps, as in the filter; some nearly singular
     b = rng.random((500, 3))
-    np.testing.assert_allclose(_solve3(A, b), np.linalg.solve(A, b[..., None])[..., 0], rtol=1e-6, atol=1e-8)
-    assert _solve3(np.eye(3)[None] * 2, np.array([[2.0, 4.0, 6.0]])).tolist() == [[1.0, 2.0, 3.0]]
+    x = _solve3(torch.from_numpy(A), torch.from_numpy(b)).numpy()
+    np.testing.assert_allclose(x, np.linalg.solve(A, b[..., None])[..., 0], rtol=1e-6, atol=1e-8)
+    assert _solve3(torch.eye(3)[None] * 2, torch.tensor([[2.0, 4.0, 6.0]])).tolist() == [[1.0, 2.0, 3.0]]

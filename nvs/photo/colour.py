@@ -62,7 +62,7 @@ def _distance_to_colours(x: np.ndarray, centres: np.ndarray, segments: bool = Tr
     x (N, 3), centres (k, 3) -> (N,) float32.
 
     One (chunk, 3) x (3, k + 2 * pairs) product per chunk for the centres and the segments together, in torch
-    (its element-wise ops use every thread; numpy's use one): 12 MP photo's colour test 82 -> ~22 ms on 2
+    (its element-wise ops use every thread; numpy's use one): a 12 MP photo's distances ~60 -> ~30 ms on 2
     threads. Chunks of 8192 rows keep the (chunk, pairs) matrices in cache."""
     import torch
 

@@ -76,9 +76,9 @@ def predict_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WORK_SI
     return p[0, 0].numpy()
 
 
-def _solve3(A, b):
-    """x with A x = b for symmetric (..., 3, 3) A and (..., 3) b (numpy or torch), by the adjugate (Cramer):
-    the guided filter's per-pixel systems, several times faster than LAPACK's batched solve."""
+def _solve3(A: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
+    """x with A x = b for symmetric (..., 3, 3) A and (..., 3) b, by the adjugate (Cramer): the guided filter's
+    per-pixel systems, several times faster than LAPACK's batched solve."""
     a, b_, c = A[..., 0, 0], A[..., 0, 1], A[..., 0, 2]
     e, f, i = A[..., 1, 1], A[..., 1, 2], A[..., 2, 2]
     c00, c01, c02 = e * i - f * f, c * f - b_ * i, b_ * f - c * e
@@ -87,8 +87,7 @@ def _solve3(A, b):
     x0 = c00 * b[..., 0] + c01 * b[..., 1] + c02 * b[..., 2]
     x1 = c01 * b[..., 0] + c11 * b[..., 1] + c12 * b[..., 2]
     x2 = c02 * b[..., 0] + c12 * b[..., 1] + c22 * b[..., 2]
-    stack = torch.stack if isinstance(A, torch.Tensor) else np.stack
-    return stack([x0, x1, x2], -1) / det[..., None]
+    return torch.stack([x0, x1, x2], -1) / det[..., None]
 
 
 def _reflect(n: int, r: int) -> torch.Tensor:
@@ -100,9 +99,9 @@ def _reflect(n: int, r: int) -> torch.Tensor:
 
 def _box_filter(x: torch.Tensor, r: int) -> torch.Tensor:
     """Mean over the (2r+1)^2 window of each pixel of x (1, C, H, W), windows mirrored at the border
-    (``_reflect``): differences of running sums along each axis, in float64 (a float32 sum over a 1000-px row
-    drifts by ~1e-4, a tenth of the filter's eps), two channels at a time (13 at once: 3x slower, out of cache).
-    Several times faster than avg_pool2d at stride 1."""
+    (``_reflect``): differences of running sums along each axis, in float64 (the sums along a 1000-px row reach
+    ~1000, where float32's step is 6e-5, against the filter's eps of 1e-3), two channels at a time (all 13 at once
+    was 3x slower: out of cache). avg_pool2d at stride 1 was ~6x slower."""
     k = 2 * r + 1
     out = []
     for y in x.split(2, 1):
@@ -120,8 +119,8 @@ def guided_filter(guide: np.ndarray, p: np.ndarray, r: int, eps: float = 1e-3) -
     the edges of ``guide`` (H, W, 3) 0..1; box radius ``r`` px (windows mirrored at the border), regulariser
     ``eps``. (H, W) float32.
 
-    In torch, the 13 box filters of the means and (co)variances as one (1, 13, H, W) tensor (every thread; 12 MP
-    photo's filter ~40 -> ~15 ms on 2 threads); the same as the textbook numpy version to ~1e-5
+    In torch, the 13 box filters of the means and (co)variances on one (1, 13, H, W) tensor (every thread; a 12 MP
+    photo's filter ~40 -> ~25 ms on 2 threads); the same as the textbook numpy version to ~1e-6
     (``tests/test_matte.py``)."""
     I = torch.from_numpy(np.ascontiguousarray(guide, dtype=np.float32)).permute(2, 0, 1)
     q = torch.from_numpy(np.ascontiguousarray(p, dtype=np.float32))[None]
