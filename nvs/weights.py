@@ -155,7 +155,9 @@ def average_weights(paths: list[str], out: str, part: str = "completion") -> dic
         raise UserError(f"the models have no {part} network")
     first.load_state_dict({**states[0], **averaged})
     entry = {"stage": "average", "part": part, "tensors": len(averaged),
-             "from": [{"path": os.path.abspath(p), "sha256": sha256(_paths(p)[0])} for p in paths]}
+             # load_model has checked each file against its card's sha256; hash only a card that has none
+             "from": [{"path": os.path.abspath(p), "sha256": c.get("sha256") or sha256(_paths(p)[0])}
+                      for p, (_, c) in zip(paths, models)]}
     save_weights(first, out, card_after_stage(card, entry))
     return entry
 
