@@ -149,8 +149,9 @@ def finetune_depth(weights: str, images_dir: str, out: str, opts: FinetuneOption
     info = {"from": os.path.abspath(weights), "images": os.path.abspath(images_dir), "pairs": len(pairs),
             "options": asdict(opts), "photometric_before": before, "photometric_after": after,
             "seconds": round(res["seconds"], 1), "only": "depth network (completion untouched)"}
-    new_card = {k: v for k, v in card.items() if k not in ("format", "model", "sha256", "parameters")}
-    new_card["finetune"] = list(new_card.get("finetune") or []) + [info]
+    # the start card's figures describe the depth network before fine-tuning: they go (re-evaluate)
+    new_card = {k: v for k, v in card.items() if k not in ("format", "model", "sha256", "parameters", "metrics")}
+    new_card["finetune"], new_card["metrics"] = list(new_card.get("finetune") or []) + [info], {}
     save_weights(model, base, new_card)
     loop.finish()
     return {**info, "output": out}

@@ -1,6 +1,7 @@
 """finetune-depth: only the depth network changes, and the photometric error on held-out photos with another look drops."""
 
 import os
+import shutil
 
 import numpy as np
 import pytest
@@ -28,15 +29,18 @@ def _write_turntable(folder: RenderFolder, out: str, bg=(0.55, 0.6, 0.7), tint=(
 def test_finetune_depth_lowers_held_out_photometric_error(tiny_renders, tiny_weights, tmp_path):
     from pc4novis.apps.cli import main
     from pc4novis.nvs.finetune import FinetuneOptions, load_turntables, photometric_eval
-    from pc4novis.nvs.weights import load_model
+    from pc4novis.nvs.weights import load_model, record_metrics
 
     ids = sorted(d for d in os.listdir(tiny_renders) if os.path.isdir(os.path.join(tiny_renders, d)))
     train_dir, held_dir = str(tmp_path / "photos"), str(tmp_path / "held")
     step = _write_turntable(RenderFolder(os.path.join(tiny_renders, ids[0])), os.path.join(train_dir, "obj"))
     _write_turntable(RenderFolder(os.path.join(tiny_renders, ids[1])), os.path.join(held_dir, "obj"))
-    out = str(tmp_path / "ft.safetensors")
+    out, start = str(tmp_path / "ft.safetensors"), str(tmp_path / "start")
+    for ext in (".safetensors", ".json"):  # a start card with a figure of its own, which must not carry over
+        shutil.copy(tiny_weights.removesuffix(".safetensors") + ext, start + ext)
+    record_metrics(start, "depth_test", {"within5": 0.5})
     rc = main(["finetune-depth", train_dir, "--azimuth-step", str(step), "--elevation", "0", "--steps", "60",
-               "--batch-size", "4", "--lr", "1e-3", "--weights", tiny_weights, "-o", out, "--quiet"])
+               "--batch-size", "4", "--lr", "1e-3", "--weights", start + ".safetensors", "-o", out, "--quiet"])
     assert rc == 0
     before, _ = load_model(tiny_weights)
     after, card = load_model(out)
@@ -50,6 +54,7 @@ def test_finetune_depth_lowers_held_out_photometric_error(tiny_renders, tiny_wei
     assert all(torch.equal(sd0[k], sd1[k]) for k in sd0 if k.startswith("completion."))
     assert any(not torch.equal(sd0[k], sd1[k]) for k in sd0 if k.startswith("depth."))
     assert card["finetune"][0]["photometric_after"] < card["finetune"][0]["photometric_before"]
+    assert card["metrics"] == {}  # the start card's figures described the depth network before fine-tuning
     assert not os.path.exists(str(tmp_path / "ft.finetune.safetensors"))
 
 
