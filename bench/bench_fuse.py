@@ -1,6 +1,7 @@
 """``fuse`` without poses on held-out renders (issue 17's bar: registers >= 4 of 5 objects' 4-view sets).
 
     python bench/bench_fuse.py data/r64-all [--objects ID,ID,...] [--azimuths 0,90,180,270] [--weights W] [--json OUT]
+        [--heading W --heading-ratio 2]
 
 For each object (default: the 2 test cars and the first 3 test chairs, sorted), its views at the given
 azimuths and elevation 10 go through ``recon.multiview.fuse_images`` with no poses, as ``pc4novis fuse`` runs
@@ -28,7 +29,7 @@ def _angle_between(Ra, Rb) -> float:
     return math.degrees(math.acos(max(-1.0, min(1.0, c))))
 
 
-def bench_object(model, folder, azimuths, elevation, mesh_dir=None) -> dict:
+def bench_object(model, folder, azimuths, elevation, mesh_dir=None, heading=None, heading_ratio=2.0) -> dict:
     import numpy as np
     import torch
 
@@ -50,7 +51,7 @@ def bench_object(model, folder, azimuths, elevation, mesh_dir=None) -> dict:
     # the first view's azimuth given (as `fuse --input-azimuth`): the cloud is in the mesh's frame, F comparable
     given = ReconOptions(**{**opts.__dict__, "azimuth": float(folder.azimuths[idx[0]])})
     try:
-        cloud, info = fuse_images(model, rgbs, masks, None, given, 0.3)
+        cloud, info = fuse_images(model, rgbs, masks, None, given, 0.3, heading=heading, heading_ratio=heading_ratio)
         out["fscore@2%_estimated_poses"] = round(chamfer_fscore(np.asarray(cloud.points), gt)["fscore@2%"], 4)
         est = np.asarray(info["poses"])
         # relative rotations to the first view, estimated vs true
@@ -80,6 +81,8 @@ def main() -> int:
     ap.add_argument("--weights", default=None)
     ap.add_argument("--meshes", default=None)
     ap.add_argument("--json", default=None)
+    ap.add_argument("--heading", default=None, help="a heading net's weights for the front/back choice (off by default)")
+    ap.add_argument("--heading-ratio", type=float, default=2.0)
     a = ap.parse_args()
     import torch
 
@@ -99,7 +102,8 @@ def main() -> int:
     azimuths = [float(x) for x in a.azimuths.split(",")]
     rows = []
     for oid in ids:
-        r = bench_object(model, RenderFolder(os.path.join(a.root, oid)), azimuths, a.elevation, a.meshes)
+        r = bench_object(model, RenderFolder(os.path.join(a.root, oid)), azimuths, a.elevation, a.meshes, a.heading,
+                         a.heading_ratio)
         rows.append(r)
         print(f"{oid:40s} registered {str(r['registered']):5s} pose errors {r.get('pose_error_deg', '-')} "
               f"F@2% known poses {r['fscore@2%_known_poses']:.3f} | estimated "

@@ -9,6 +9,11 @@ the same) into ``bins`` classes; a left-right flip of the image is the view
 of the mirrored object from azimuth -a, so flips are exact augmentation.
 The estimate is the circular mean (angles doubled) of the top classes.
 
+With ``period=360`` the same network tells the whole azimuth (the object's
+front from its back), which ``recon.multiview.fuse_images(heading=...)``
+can use to choose between a turn t and t + 180 when photos are registered
+(off by default: measured, not better than free space alone; README).
+
 Trained by ``pc4novis train-azimuth RENDER_ROOT -o weights/azimuth64.safetensors``
 on the training split only; shipped as safetensors with a JSON card.
 """
@@ -31,11 +36,12 @@ FORMAT = "pc4novis-azimuth/1"
 
 
 class AzimuthNet(nn.Module):
-    """image (B, 3, S, S) in 0..1 -> logits (B, bins) over azimuth mod 180 (bin k = k * 180 / bins degrees)."""
+    """image (B, 3, S, S) in 0..1 -> logits (B, bins) over azimuth mod ``period`` (bin k = k * period / bins
+    degrees; period 180: the symmetry plane, 360: the heading)."""
 
-    def __init__(self, bins: int = 9, channels=(16, 32, 64, 128)):
+    def __init__(self, bins: int = 9, channels=(16, 32, 64, 128), period: float = 180.0):
         super().__init__()
-        self.bins = bins
+        self.bins, self.period = bins, float(period)
         layers, cin = [], 3
         for c in channels:
             layers += [nn.Conv2d(cin, c, 3, 2, 1), nn.GroupNorm(4, c), nn.ReLU(inplace=True),
@@ -50,13 +56,13 @@ class AzimuthNet(nn.Module):
         return self.head(f)
 
 
-def logits_to_azimuth(logits: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-    """(B, bins) -> (azimuth mod 180 in degrees (B,), confidence = resultant length (B,))."""
+def logits_to_azimuth(logits: torch.Tensor, period: float = 180.0) -> tuple[torch.Tensor, torch.Tensor]:
+    """(B, bins) -> (azimuth mod ``period`` in degrees (B,), confidence = resultant length (B,))."""
     p = logits.softmax(-1)
     bins = logits.shape[-1]
-    ang = torch.arange(bins, dtype=p.dtype) * (2 * math.pi / bins)  # doubled angles
+    ang = torch.arange(bins, dtype=p.dtype) * (2 * math.pi / bins)  # angles times 360 / period
     c, s = (p * ang.cos()).sum(-1), (p * ang.sin()).sum(-1)
-    az = (torch.atan2(s, c) * (180 / math.pi) / 2) % 180
+    az = (torch.atan2(s, c) * (period / (2 * math.pi))) % period
     return az, torch.sqrt(c * c + s * s)
 
 
@@ -102,13 +108,17 @@ def photo_augment(x: torch.Tensor, g: torch.Generator, zoom=(0.8, 1.3), shift: f
     return x.clamp(0, 1)
 
 
-def _label(az: np.ndarray, bins: int) -> np.ndarray:
-    return np.round((az % 180.0) / (180.0 / bins)).astype(np.int64) % bins
+def _channels(width: int) -> tuple[int, ...]:
+    return tuple(width * c for c in (16, 32, 64, 128))
+
+
+def _label(az: np.ndarray, bins: int, period: float = 180.0) -> np.ndarray:
+    return np.round((az % period) / (period / bins)).astype(np.int64) % bins
 
 
 def train_azimuth(root: str, out: str, steps: int = 4000, batch: int = 64, lr: float = 2e-3, seed: int = 0,
-                  bins: int = 9, threads: int = 0, progress: bool = True, frame: bool = False,
-                  augment: bool = True, cutouts: str | None = None) -> dict:
+                  bins: int | None = None, threads: int = 0, progress: bool = True, frame: bool = False,
+                  augment: bool = True, cutouts: str | None = None, period: float = 180.0, width: int = 1) -> dict:
     """Train on the split's training objects of ``root`` (all views); write ``out`` (.safetensors + .json).
 
     ``cutouts``: also the RGBA cut-outs of ``nvs.data.cutouts.render_cutouts`` (higher resolution, with their
@@ -125,7 +135,10 @@ def train_azimuth(root: str, out: str, steps: int = 4000, batch: int = 64, lr: f
     make_output_folder(out)
     X, A, n_render, n_objects = _training_views(root, frame, cutouts, progress)
     torch.manual_seed(seed)
-    net = AzimuthNet(bins)
+    if period not in (180.0, 360.0):
+        raise UserError(f"--period must be 180 (symmetry plane) or 360 (heading), not {period:g}")
+    bins = bins or round(period / 20)  # one class per 20 degrees
+    net = AzimuthNet(bins, _channels(width), period=period)
     opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=1e-4)
     sched = torch.optim.lr_scheduler.OneCycleLR(opt, lr, total_steps=steps)
 
@@ -146,7 +159,7 @@ def train_azimuth(root: str, out: str, steps: int = 4000, batch: int = 64, lr: f
         x = (x * (0.8 + 0.4 * torch.rand(batch, 3, 1, 1, generator=g))).clamp(0, 1)
         if augment:
             x = photo_augment(x, g)
-        loss = F.cross_entropy(net(x), torch.from_numpy(_label(a, bins)), label_smoothing=0.05)
+        loss = F.cross_entropy(net(x), torch.from_numpy(_label(a, bins, period)), label_smoothing=0.05)
         opt.zero_grad(set_to_none=True)
         loss.backward()
         opt.step()
@@ -160,7 +173,7 @@ def train_azimuth(root: str, out: str, steps: int = 4000, batch: int = 64, lr: f
     loop.resume()
     res = loop.run(step_fn)
     net.eval()
-    card = {"format": FORMAT, "bins": bins, "image_size": X.shape[-1], "data": os.path.abspath(root),
+    card = {"format": FORMAT, "bins": bins, "period": float(period), "width": width, "image_size": X.shape[-1], "data": os.path.abspath(root),
             "train_objects": n_objects, "views": n_render, "cutouts": os.path.abspath(cutouts) if cutouts else None,
             "cutout_views": len(X) - n_render, "steps": steps, "batch": batch,
             "seconds": round(res["total_seconds"], 1), "framed": frame,
@@ -211,14 +224,24 @@ def _training_views(root: str, frame: bool, cutouts: str | None, progress: bool)
 def load_azimuth_net(path: str) -> tuple[AzimuthNet, dict]:
     from .weights import load_helper_net
 
-    return load_helper_net(path, FORMAT, lambda card: AzimuthNet(int(card["bins"])), "azimuth")
+    return load_helper_net(path, FORMAT, lambda card: AzimuthNet(int(card["bins"]), _channels(int(card.get("width", 1))),
+                                                                  period=float(card.get("period", 180.0))),
+                           "azimuth")
 
 
 @torch.no_grad()
 def predict_azimuth(net: AzimuthNet, rgb: torch.Tensor, mask: torch.Tensor | None = None) -> tuple[float, float]:
     """rgb (3, S, S) on white [, mask (1, S, S): re-frame first, for nets trained framed]
-    -> (azimuth mod 180 degrees, confidence 0..1)."""
-    if mask is not None:
-        rgb = framed(rgb, mask)
-    az, conf = logits_to_azimuth(net(rgb[None]))
+    -> (azimuth mod the net's period (180 or 360) in degrees, confidence 0..1)."""
+    az, conf = logits_to_azimuth(net(_framed_input(rgb, mask)[None]), net.period)
     return float(az[0]), float(conf[0])
+
+
+@torch.no_grad()
+def azimuth_probs(net: AzimuthNet, rgb: torch.Tensor, mask: torch.Tensor | None = None) -> torch.Tensor:
+    """The net's distribution over its bins (bins,): bin k is azimuth k * period / bins degrees."""
+    return net(_framed_input(rgb, mask)[None])[0].softmax(-1)
+
+
+def _framed_input(rgb: torch.Tensor, mask: torch.Tensor | None) -> torch.Tensor:
+    return framed(rgb, mask) if mask is not None else rgb

@@ -184,7 +184,8 @@ class DepthTrainJob:
 class AzimuthTrainOptions:
     """``pc4novis train-azimuth``: the symmetry-plane prior (azimuth mod 180 from the image)."""
 
-    EXAMPLES: ClassVar[str] = 'pc4novis train-azimuth data/r64-all -o weights/azimuth64.safetensors'
+    EXAMPLES: ClassVar[str] = ('pc4novis train-azimuth data/r64-all -o weights/azimuth64.safetensors\n'
+                               'pc4novis train-azimuth data/r64-all --period 360 -o weights/heading64.safetensors')
 
     data_dir: str = O.option(help="render folder root (its training split is used)", positional=True)
     output: str = O.option(help="weights (.safetensors, with its .json card)", short="-o")
@@ -194,6 +195,11 @@ class AzimuthTrainOptions:
                                          "/ render_cutouts)")
     augment: bool = O.option(True, "no zoom / shift / blur augmentation (the photo-like variation)",
                              flag="--no-augment")
+    period: float = O.option(180.0, "180: the symmetry plane (azimuth mod 180); 360: the heading (the whole "
+                                    "azimuth, front told from back), which `fuse` uses to register photos",
+                             parse=float, choices=(180.0, 360.0))
+    bins: int | None = O.option(None, "classes over the period (default: one per 20 degrees)", parse=O.positive_int)
+    width: int = O.option(1, "channel multiplier of the net (1: 16-32-64-128 channels)", parse=O.positive_int)
 
 
 @dataclass

@@ -197,12 +197,13 @@ def registration_at(source: o3d.geometry.PointCloud, target: o3d.geometry.PointC
 @torch.no_grad()
 def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Tensor | None = None,
                 opts: ReconOptions | None = None, min_fitness: float = 0.3, names: list[str] | None = None,
-                reference=None) -> tuple[o3d.geometry.PointCloud, dict]:
+                reference=None, heading: str | None = None, heading_ratio: float = 2.0
+                ) -> tuple[o3d.geometry.PointCloud, dict]:
     """Fuse V real views (V, 3, S, S) / (V, 1, S, S). Returns (cloud, info with per-view poses and fitness).
 
     The first photo's 360-degree reconstruction (``reference``: reuse one made with the same ``opts``)
     registers the others when ``poses`` is None, and its generated views fill what no photo sees
-    (``with_generated_views``).
+    (``with_generated_views``). ``heading``, ``heading_ratio``: ``prior_turns``'.
     """
     opts = opts or ReconOptions()
     V, _, S, _ = rgbs.shape
@@ -214,7 +215,7 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
         ref = reference or reconstruct(model, rgbs[0], masks[0], opts)  # estimates the azimuth if not given
         assumed = pose_from_angles(torch.tensor([ref.azimuth]), torch.tensor([opts.elevation]))[0]
         est = [assumed]
-        turns = prior_turns(rgbs, masks, depth, K, opts.elevation)
+        turns = prior_turns(rgbs, masks, depth, K, opts.elevation, heading, heading_ratio)
         info["views"].append({"image": names[0], "fitness": 1.0, "reference": True})
         for i in range(1, V):
             # the search wants clean points; a known turn only measures the overlap: every object pixel
@@ -245,7 +246,7 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
 
 
 def prior_turns(rgbs: torch.Tensor, masks: torch.Tensor, depth: torch.Tensor, K: torch.Tensor, elevation: float,
-                ) -> list[float] | None:
+                heading: str | None = None, heading_ratio: float = 2.0) -> list[float] | None:
     """Per photo, the turn about the vertical axis (degrees) that brings its cloud onto the first photo's, from
     the symmetry-plane prior (``recon.symmetry.prior_azimuth``: each photo's azimuth modulo 180, within 10
     degrees on ~95 % of held-out renders); None without the prior's weights (or at a resolution it was not
@@ -255,6 +256,8 @@ def prior_turns(rgbs: torch.Tensor, masks: torch.Tensor, depth: torch.Tensor, K:
     choice is made for all photos together (``front_back``) by free space: no photo's surface may lie in front
     of what another photo sees, or where it sees background. A partial cloud's nearest-point fit cannot make
     it: a back view fits the well-reconstructed front of the reference better than its generated back.
+    ``heading``: weights of a heading net that fixes the flips it is sure of first (``heading_flips``; off by
+    default: measured, not better, README).
     """
     from .symmetry import prior_azimuth
 
@@ -265,8 +268,31 @@ def prior_turns(rgbs: torch.Tensor, masks: torch.Tensor, depth: torch.Tensor, K:
             return None
         az.append(a)
     d = [(a - az[0]) % 180.0 for a in az]
-    flips = front_back(depth, masks, K, d, elevation)
+    fixed = heading_flips(rgbs, masks, d, heading, heading_ratio) if heading else {}
+    flips = front_back(depth, masks, K, d, elevation, fixed=fixed)
     return [d[i] + 180.0 * flips[i] for i in range(len(d))]
+
+
+def heading_flips(rgbs: torch.Tensor, masks: torch.Tensor, rel: list[float], path: str, ratio: float = 2.0
+                  ) -> dict[int, int]:
+    """The flips (photo -> 0 or 1: turn ``rel[i]`` or ``rel[i]`` + 180 degrees from the first photo) that the
+    heading net of ``path`` (``recon.symmetry.heading_probs``: the whole azimuth from the image) makes at least
+    ``ratio`` times likelier than the other; {} without its weights. A turn t is as likely as the two photos' headings
+    agree at it: sum_k p_0[k] p_i[k + t], so a photo whose front and back look alike (a stool, a table) leaves
+    the choice to free space. rgbs (V, 3, S, S), masks (V, 1, S, S)."""
+    from .symmetry import heading_probs
+
+    P = [heading_probs(rgb * m + (1 - m), m, path) for rgb, m in zip(rgbs, masks)]
+    if any(p is None for p in P):
+        return {}
+    width = 360.0 / len(P[0])
+    out = {}
+    for i in range(1, len(P)):
+        like = [float((P[0] * P[i].roll(-round((rel[i] + 180.0 * f) / width))).sum()) for f in (0, 1)]
+        f = int(like[1] > like[0])
+        if like[f] >= ratio * max(like[1 - f], 1e-12):
+            out[i] = f
+    return out
 
 
 def free_space_violation(depth_i: torch.Tensor, mask_i: torch.Tensor, pose_i: torch.Tensor, depth_j: torch.Tensor,
@@ -291,12 +317,13 @@ def free_space_violation(depth_i: torch.Tensor, mask_i: torch.Tensor, pose_i: to
 
 
 def front_back(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, rel: list[float], elevation: float,
-               max_exhaustive: int = 10, slack: int = 1) -> list[int]:
+               max_exhaustive: int = 10, slack: int = 1, fixed: dict[int, int] | None = None) -> list[int]:
     """For photos at relative azimuths ``rel`` (degrees, the first 0) each known up to 180 degrees, the flips
     (0 or 1 each, the first 0: +180 degrees or not) whose cameras make the least free-space violation summed
     over every ordered pair of photos (``free_space_violation`` with ``slack``). All 2^(V-1) choices are tried up to
     ``max_exhaustive`` photos (a pair's violation depends only on its two flips: 4 values per pair, computed
-    once); beyond that each photo is flipped against the first alone. depth, masks (V, 1, H, W)."""
+    once); beyond that each photo is flipped against the first alone. ``fixed``: photo -> flip decided already
+    (``heading_flips``), kept. depth, masks (V, 1, H, W)."""
     import itertools
 
     V = len(rel)
@@ -309,11 +336,13 @@ def front_back(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, rel: l
         if i != j and (not pairwise or 0 in (i, j)):
             cost[i, j, fi, fj] = free_space_violation(depth[i], masks[i], poses[fi * V + i], depth[j], masks[j],
                                                       poses[fj * V + j], Kd, slack=slack)
+    fixed = {i: f for i, f in (fixed or {}).items() if 0 < i < V}
     if pairwise:
-        return [0] + [int(cost[0, i, 0, 1] + cost[i, 0, 1, 0] < cost[0, i, 0, 0] + cost[i, 0, 0, 0])
+        return [0] + [fixed.get(i, int(cost[0, i, 0, 1] + cost[i, 0, 1, 0] < cost[0, i, 0, 0] + cost[i, 0, 0, 0]))
                       for i in range(1, V)]
     idx = np.arange(V)
-    choices = [np.array((0,) + bits) for bits in itertools.product((0, 1), repeat=V - 1)]
+    choices = [np.array((0,) + bits) for bits in itertools.product((0, 1), repeat=V - 1)
+               if all(bits[i - 1] == f for i, f in fixed.items())]
     totals = [cost[idx[:, None], idx[None, :], f[:, None], f[None, :]].sum() for f in choices]
     return choices[int(np.argmin(totals))].tolist()
 

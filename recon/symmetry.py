@@ -98,17 +98,40 @@ DEFAULT_PRIOR = shipped("weights", "azimuth64.safetensors")
 def prior_azimuth(rgb: torch.Tensor, path: str | None = None, mask: torch.Tensor | None = None) -> float | None:
     """The image-based azimuth prior (``nvs.azimuth``) from the shipped ``weights/azimuth64.safetensors``
     (or ``path``); None when no such weights exist or the resolution differs."""
-    from pc4novis.nvs.azimuth import load_azimuth_net, predict_azimuth
+    from pc4novis.nvs.azimuth import predict_azimuth
 
-    path = path or DEFAULT_PRIOR
-    if path not in _PRIOR:
-        _PRIOR[path] = load_azimuth_net(path) if os.path.isfile(path) else None
-    if _PRIOR[path] is None or _PRIOR[path][1].get("image_size") != rgb.shape[-1]:
+    got = _prior_net(path or DEFAULT_PRIOR, rgb.shape[-1])
+    if got is None:
         return None
-    net, card = _PRIOR[path]
+    net, card = got
     if mask is None:
         mask = ((1.0 - rgb).amax(0, keepdim=True) > 0.02).float()
     return predict_azimuth(net, rgb, mask if card.get("framed") else None)[0]
+
+
+def _prior_net(path: str, size: int):
+    """The azimuth net of ``path`` and its card, loaded once; None when the file is missing or the net was
+    trained at another resolution."""
+    from pc4novis.nvs.azimuth import load_azimuth_net
+
+    if path not in _PRIOR:
+        _PRIOR[path] = load_azimuth_net(path) if os.path.isfile(path) else None
+    if _PRIOR[path] is None or _PRIOR[path][1].get("image_size") != size:
+        return None
+    return _PRIOR[path]
+
+
+def heading_probs(rgb: torch.Tensor, mask: torch.Tensor, path: str) -> torch.Tensor | None:
+    """The heading net's (``train-azimuth --period 360``, weights ``path``) distribution over the whole azimuth
+    (bins,), bin k at k * 360 / bins degrees, for a photo on white (3, S, S) with its mask (1, S, S); None when
+    ``path`` is missing or the net was trained at another resolution."""
+    from pc4novis.nvs.azimuth import azimuth_probs
+
+    got = _prior_net(path, rgb.shape[-1])
+    if got is None:
+        return None
+    net, card = got
+    return azimuth_probs(net, rgb, mask if card.get("framed") else None)
 
 
 def plane_error(a: float, b: float) -> float:

@@ -122,6 +122,36 @@ def test_front_back_tells_back_views_by_free_space(chair_mesh):
     assert ok < 0.05 and bad > 0.2
 
 
+def test_heading_decides_front_or_back_where_it_is_sure(chair_mesh, monkeypatch):
+    """Headings (18 bins of 20 degrees) that agree at turn t + 180 fix that flip, and the fixed flip is kept by
+    ``front_back`` even against free space; a heading that looks the same from front and back decides nothing."""
+    from pc4novis.recon import multiview, symmetry
+
+    def one_hot(deg, back=0.0):
+        p = torch.full((18,), 1e-4)
+        p[round(deg / 20) % 18] = 1.0
+        p[round((deg + 180) / 20) % 18] += back  # back: mass also at the opposite heading
+        return p / p.sum()
+
+    assert symmetry.heading_probs(torch.ones(3, 64, 64), torch.ones(1, 64, 64), "no/such.safetensors") is None
+    heads = [one_hot(40.0), one_hot(40.0 + 200.0), one_hot(40.0 + 90.0, back=1.0)]
+    monkeypatch.setattr(symmetry, "heading_probs", lambda rgb, m, path: heads.pop(0))
+    rgbs, masks = torch.rand(3, 3, 64, 64), torch.ones(3, 1, 64, 64)
+    # photo 1 turned 200 degrees, given as 20 (mod 180): the heading says +180; photo 2 is two-faced
+    assert multiview.heading_flips(rgbs, masks, [0.0, 20.0, 90.0], "h.safetensors") == {1: 1}
+    monkeypatch.setattr(symmetry, "heading_probs", lambda rgb, m, path: None)
+    assert multiview.heading_flips(rgbs, masks, [0.0, 20.0, 90.0], "h.safetensors") == {}  # no weights: no decision
+    v = render_pair(chair_mesh, [30.0, 210.0, 120.0, 300.0], [10.0] * 4, size=64)
+    free = multiview.front_back(v["depth"], v["mask"], v["K"], [0.0, 0.0, 90.0, 90.0], 10.0)
+    assert free == [0, 1, 0, 1]
+    for fixed in ({1: 0}, {1: 0, 3: 0}):
+        got = multiview.front_back(v["depth"], v["mask"], v["K"], [0.0, 0.0, 90.0, 90.0], 10.0, fixed=fixed)
+        assert got[0] == 0 and all(got[i] == f for i, f in fixed.items())
+        assert multiview.front_back(v["depth"], v["mask"], v["K"], [0.0, 0.0, 90.0, 90.0], 10.0, max_exhaustive=2,
+                                    fixed=fixed) == [0] + [fixed.get(i, free[i]) for i in (1, 2, 3)]
+    assert multiview.front_back(v["depth"], v["mask"], v["K"], [0.0, 0.0, 90.0, 90.0], 10.0, fixed={1: 1}) == free
+
+
 def test_registration_at_a_known_turn_keeps_the_turn_and_tolerates_an_offset(car_mesh):
     """The transform is the turn alone (cameras on the framing sphere differ by a turn); the fitness is measured
     after the best translation, so a view whose depth sits 0.1 off still fits, and a wrong turn does not."""
@@ -334,7 +364,9 @@ def test_reconstruct_creates_missing_parent_folders(tiny_weights, input_png, tmp
 def test_azimuth_prior_reference_values_and_round_trip(tiny_renders, tmp_path):
     import math
 
-    from pc4novis.nvs.azimuth import AzimuthNet, load_azimuth_net, logits_to_azimuth, predict_azimuth, train_azimuth
+    from pc4novis.nvs.azimuth import (AzimuthNet, azimuth_probs, load_azimuth_net, logits_to_azimuth,
+                                      predict_azimuth, train_azimuth)
+    from pc4novis.nvs.errors import UserError
 
     # one-hot bins decode to their centres; 170 and 10 degrees average to 0 (planes wrap at 180)
     big = torch.full((3, 9), -1e4)
@@ -352,6 +384,17 @@ def test_azimuth_prior_reference_values_and_round_trip(tiny_renders, tmp_path):
     assert isinstance(net, AzimuthNet) and card2["bins"] == 9
     a, c = predict_azimuth(net, torch.rand(3, 32, 32))
     assert 0 <= a < 180 and 0 <= c <= 1 + 1e-6 and math.isfinite(a)
+    # the heading (period 360): one-hot bins decode to their centres over the whole circle
+    az, _ = logits_to_azimuth(torch.where(torch.arange(18) == 13, 1e4, -1e4)[None], 360.0)
+    assert az[0] == pytest.approx(260.0, abs=1e-3)
+    card = train_azimuth(tiny_renders, out, steps=2, batch=4, progress=False, period=360.0, bins=18)
+    net, card2 = load_azimuth_net(out)
+    assert net.period == 360.0 and card2["period"] == 360.0 and card2["bins"] == 18
+    a, _ = predict_azimuth(net, torch.rand(3, 32, 32))
+    p = azimuth_probs(net, torch.rand(3, 32, 32))
+    assert 0 <= a < 360 and p.shape == (18,) and float(p.sum()) == pytest.approx(1.0, abs=1e-5)
+    with pytest.raises(UserError, match="period"):
+        train_azimuth(tiny_renders, out, steps=1, batch=4, progress=False, period=90.0)
 
 
 def test_azimuth_prior_photo_augmentation_and_cutouts(tiny_renders, tmp_path):
