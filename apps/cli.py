@@ -183,8 +183,7 @@ def _open_flag(p) -> None:
 
 CPU, NO_NET = {"device_flag": False}, {"device_flag": False, "threads": False}  # trainers on the CPU; no network
 OUT_FILE, OUT_DIR = (("output", "file"),), (("output", "folder"),)
-# name: (help, option dataclasses (spec, only fields), add_common's flags, run, output paths); the epilog is the
-# first dataclass's EXAMPLES
+# name: (help, option dataclasses (spec, only fields), add_common's flags, run, outputs); epilog: the first's EXAMPLES
 COMMANDS = {
     "render": Command("render meshes into view folders (RGBA, depth, cameras)", ((f"{JOBS}:RenderOptions",),),
                       NO_NET, run_render, (("out_dir", "folder"),)),
@@ -211,7 +210,8 @@ COMMANDS = {
                      (IMAGE, ("matte", "refine"))), NET, run_fuse, OUT_DIR),
     "evaluate-recon": Command("Chamfer / F-score of reconstructions of held-out rendered objects",
                               (("pc4novis.recon.jobs:ReconEvalJob",),  # the input azimuths are the renders'
-                               (RECON, ("elevation", "fov", "symmetry", "view_depth", "voxel", "fusion")), (IMAGE, ("matte",))),
+                               (RECON, ("elevation", "fov", "symmetry", "align", "view_depth", "voxel", "fusion")),
+                               (IMAGE, ("matte",))),
                               NET, run_evaluate_recon, (("json", "file"),)),
     "finetune-depth": Command("fine-tune only the depth network on unlabelled turntable photos",
                               (("pc4novis.nvs.jobs:FinetuneJob",), ("pc4novis.nvs.jobs:FinetuneOptions",)),

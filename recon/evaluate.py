@@ -5,11 +5,11 @@ azimuths), rows:
   input view    the input's own predicted-depth cloud;
   360 fused     the orbit of generated views, fused (``reconstruct``);
   K views       K real rendered views (K = 2, 4, 8: the grid views nearest to
-                input + j * 360 / K), predicted depth, known poses, aligned and fused.
+                input + j * 360 / K), predicted depth, known poses, fused (``fuse_images``).
 The ground truth is the object's mesh, put in the object frame by the
 normalisation the renderer recorded in cameras.json, sampled where at least
 one render camera sees it. Nothing is fitted per object beyond what the
-method does itself (the depth alignment between views).
+method does itself (the depth alignment between an orbit's views).
 """
 
 from __future__ import annotations

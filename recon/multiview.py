@@ -1,7 +1,7 @@
 """Several real photos of one object -> one cloud (paper 4.3, "Multi-view inputs").
 
 With poses (azimuth / elevation per image, or full world-to-camera matrices)
-the views are back-projected, depth-aligned and fused directly. Without
+the views are back-projected and fused directly (their depth as predicted). Without
 them, the first image's 360-degree reconstruction is the reference and every
 other image's own cloud is placed on it: the turn about the vertical axis from
 the symmetry prior's azimuths (``prior_turns``: front or back chosen for all
@@ -237,7 +237,9 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
         ref = reference or reconstruct(model, rgbs[0], masks[0],
                                        replace(opts, elevation=float(_angles(poses[:1])[1][0])))
     order = azimuth_order(*_angles(poses))
-    vp, aligned, _ = views_to_points(rgbs, depth, masks, K, poses, order, align=opts.align, max_jump=opts.max_jump)
+    # the photos' depth is not aligned (scaled and shifted to the cloud so far, as an orbit's views are): photos lie
+    # far apart, their overlap is thin, and the fit moved good depth (4 posed views of held-out objects, README)
+    vp, aligned, _ = views_to_points(rgbs, depth, masks, K, poses, order, align=False, max_jump=opts.max_jump)
     info["poses"] = poses.tolist()
     f = FusionInput(vp, rgbs, aligned, masks, K, poses, real=V)
     f, info["generated_views"] = with_generated_views(f, ref, poses[0])

@@ -189,6 +189,41 @@ def test_fuse_without_poses_places_photos_by_the_prior(chair_mesh):
     assert err < 20
 
 
+def test_fuse_with_poses_keeps_each_photos_depth(tiny_weights, chair_mesh, monkeypatch):
+    """Posed photos reach the fusion with the depth the network gave them, not scaled or shifted to the cloud so
+    far (the orbit's alignment moved good depth of photos 90 degrees apart); their points lie where that depth
+    puts them: true depth, one photo's 5 % too far, comes back 5 % too far."""
+    from pc4novis.nvs.geometry.depth import transform_points, unproject
+    from pc4novis.nvs.weights import load_model
+    from pc4novis.recon import multiview
+
+    model, _ = load_model(tiny_weights)
+    v = render_pair(chair_mesh, [0.0, 90.0, 180.0, 270.0], [10.0] * 4, size=32)
+    given = v["depth"].clone()
+    given[2] *= 1.05
+    photos, net = v["rgb"] * v["mask"] + (1 - v["mask"]), model.depth
+
+    class Given(torch.nn.Module):  # the photos' depth as given; any other batch (the orbit's) from the network
+        def forward(self, x):
+            return {"depth": given} if x.shape == photos.shape and torch.equal(x, photos) else net(x)
+
+    model.depth = Given()
+    seen = {}
+
+    def capture(method, f, voxel):
+        seen["f"] = f
+        return real(method, f, voxel)
+
+    real = multiview.run_fusion
+    monkeypatch.setattr(multiview, "run_fusion", capture)
+    multiview.fuse_images(model, photos, v["mask"], v["T"], ReconOptions(views=4))
+    f = seen["f"]
+    assert torch.equal(f.depths[:4], given * v["mask"])
+    P = transform_points(torch.linalg.inv(v["T"][2])[None], unproject(given[2:3], v["K"]))[0][v["mask"][2, 0] > 0.5]
+    got = f.points.points[f.points.view == 2]
+    assert len(got) and np.abs(got[:, None] - P.double().numpy()[None]).sum(-1).min(1).max() < 1e-4
+
+
 def test_reconstruct_runs_with_any_weights(tiny_weights, chair_views):
     from pc4novis.nvs.weights import load_model
 
