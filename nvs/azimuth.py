@@ -173,7 +173,8 @@ def train_azimuth(root: str, out: str, steps: int = 4000, batch: int = 64, lr: f
     loop.resume()
     res = loop.run(step_fn)
     net.eval()
-    card = {"format": FORMAT, "bins": bins, "period": float(period), "width": width, "image_size": X.shape[-1], "data": os.path.abspath(root),
+    card = {"format": FORMAT, "bins": bins, "period": float(period), "width": width, "image_size": X.shape[-1],
+            "data": os.path.abspath(root),
             "train_objects": n_objects, "views": n_render, "cutouts": os.path.abspath(cutouts) if cutouts else None,
             "cutout_views": len(X) - n_render, "steps": steps, "batch": batch,
             "seconds": round(res["total_seconds"], 1), "framed": frame,

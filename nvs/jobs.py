@@ -182,7 +182,7 @@ class DepthTrainJob:
 
 @dataclass
 class AzimuthTrainOptions:
-    """``pc4novis train-azimuth``: the symmetry-plane prior (azimuth mod 180 from the image)."""
+    """``pc4novis train-azimuth``: the symmetry-plane prior (azimuth mod 180 from the image), or the heading."""
 
     EXAMPLES: ClassVar[str] = ('pc4novis train-azimuth data/r64-all -o weights/azimuth64.safetensors\n'
                                'pc4novis train-azimuth data/r64-all --period 360 -o weights/heading64.safetensors')
@@ -196,7 +196,7 @@ class AzimuthTrainOptions:
     augment: bool = O.option(True, "no zoom / shift / blur augmentation (the photo-like variation)",
                              flag="--no-augment")
     period: float = O.option(180.0, "180: the symmetry plane (azimuth mod 180); 360: the heading (the whole "
-                                    "azimuth, front told from back), which `fuse` uses to register photos",
+                                    "azimuth, front told from back; recon.multiview.fuse_images(heading=W))",
                              parse=float, choices=(180.0, 360.0))
     bins: int | None = O.option(None, "classes over the period (default: one per 20 degrees)", parse=O.positive_int)
     width: int = O.option(1, "channel multiplier of the net (1: 16-32-64-128 channels)", parse=O.positive_int)

@@ -270,6 +270,8 @@ def prior_turns(rgbs: torch.Tensor, masks: torch.Tensor, depth: torch.Tensor, K:
             return None
         az.append(a)
     d = [(a - az[0]) % 180.0 for a in az]
+    if heading and not os.path.isfile(heading):
+        raise UserError(f"no heading weights at {heading}")
     fixed = heading_flips(rgbs, masks, d, heading, heading_ratio) if heading else {}
     flips = front_back(depth, masks, K, d, elevation, fixed=fixed)
     return [d[i] + 180.0 * flips[i] for i in range(len(d))]

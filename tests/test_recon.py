@@ -141,6 +141,12 @@ def test_heading_decides_front_or_back_where_it_is_sure(chair_mesh, monkeypatch)
     assert multiview.heading_flips(rgbs, masks, [0.0, 20.0, 90.0], "h.safetensors") == {1: 1}
     monkeypatch.setattr(symmetry, "heading_probs", lambda rgb, m, path: None)
     assert multiview.heading_flips(rgbs, masks, [0.0, 20.0, 90.0], "h.safetensors") == {}  # no weights: no decision
+    from pc4novis.nvs.errors import UserError
+    from pc4novis.nvs.geometry import Camera
+
+    with pytest.raises(UserError, match="no heading weights"):  # a path given in error is said, not ignored
+        multiview.prior_turns(rgbs, masks, torch.full((3, 1, 64, 64), 3.0), Camera.from_fov(40.0, 64).K[0], 10.0,
+                              heading="no/such.safetensors")
     v = render_pair(chair_mesh, [30.0, 210.0, 120.0, 300.0], [10.0] * 4, size=64)
     free = multiview.front_back(v["depth"], v["mask"], v["K"], [0.0, 0.0, 90.0, 90.0], 10.0)
     assert free == [0, 1, 0, 1]
