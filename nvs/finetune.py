@@ -23,7 +23,7 @@ from .errors import UserError
 from .export import make_output_folder
 from .geometry import Camera, backward_warp
 from .loop import Loop, run_settings
-from .weights import load_model, save_weights
+from .weights import card_without_figures, load_model, save_weights
 
 
 def _sequences(root: str) -> list[list[str]]:
@@ -149,9 +149,8 @@ def finetune_depth(weights: str, images_dir: str, out: str, opts: FinetuneOption
     info = {"from": os.path.abspath(weights), "images": os.path.abspath(images_dir), "pairs": len(pairs),
             "options": asdict(opts), "photometric_before": before, "photometric_after": after,
             "seconds": round(res["seconds"], 1), "only": "depth network (completion untouched)"}
-    # the start card's figures describe the depth network before fine-tuning: they go (re-evaluate)
-    new_card = {k: v for k, v in card.items() if k not in ("format", "model", "sha256", "parameters", "metrics")}
-    new_card["finetune"], new_card["metrics"] = list(new_card.get("finetune") or []) + [info], {}
+    new_card = card_without_figures(card)  # its figures described the depth network before fine-tuning
+    new_card["finetune"] = list(new_card.get("finetune") or []) + [info]
     save_weights(model, base, new_card)
     loop.finish()
     return {**info, "output": out}

@@ -162,13 +162,21 @@ def average_weights(paths: list[str], out: str, part: str = "completion") -> dic
     return entry
 
 
-def card_after_stage(card: dict, entry: dict) -> dict:
-    """The start weights' card with one more stage in ``training.lineage`` (``train-depth``, an average); its old
-    figures go (they describe other networks: re-evaluate the new weights)."""
+def card_without_figures(card: dict) -> dict:
+    """A start card for weights trained further: what ``save_weights`` writes anew (format, model, hash,
+    parameters) and the old figures (they describe other networks: re-evaluate) go."""
     new = {k: v for k, v in card.items() if k not in ("format", "model", "sha256", "parameters", "metrics")}
+    new["metrics"] = {}
+    return new
+
+
+def card_after_stage(card: dict, entry: dict) -> dict:
+    """The start weights' card (``card_without_figures``) with one more stage in ``training.lineage``
+    (``train-depth``, an average)."""
+    new = card_without_figures(card)
     training = dict(new.get("training") or {})
     training["lineage"] = list(training.get("lineage") or []) + [entry]
-    new["training"], new["metrics"] = training, {}
+    new["training"] = training
     return new
 
 
