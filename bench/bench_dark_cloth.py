@@ -1,6 +1,6 @@
 """Masks of unseen objects lit like photos on a dark cloth, a turntable-like validation set (issue 18).
 
-    python bench/bench_dark_cloth.py [--mode texture|white|red] [--refine none|grabcut] [--threshold T] [--json OUT]
+    python bench/bench_dark_cloth.py [--mode texture|white|red] [--refine none|grabcut] [--threshold T] [--box] [--json OUT]
 
 50 of the validation objects (every third of data/r64-all's test split that is neither a chair nor a car; the
 matting net never saw them, and the real-photo test set is not used) rendered once at 256 px from a seeded
@@ -10,7 +10,8 @@ whole frame (``camera_effects``: exposure, white balance, vignetting, noise, blu
 paint every object plain white / red first (its shading kept). Reports mean / median IoU with the true alpha
 and the share >= 0.9 for the default mask (``remove_background``, the net when its weights exist); this set
 chose the net's foreground threshold (``nvs.photo.matte.NET_THRESHOLD``; ``--threshold`` tries another) beside
-the pasted validation renders.
+the pasted validation renders. ``--box``: the box prompt (``foreground(box=...)``) with the box a user would draw
+(``bench_real_photos.user_box``: the true mask's box grown by 4 %).
 The renders are cached in out/bench_dark_cloth_renders.npz.
 """
 
@@ -91,7 +92,7 @@ def dark_cloth_image(rgba: np.ndarray, rng, mode: str = "texture", S: int = 128)
 def main() -> None:
     import torch
 
-    from bench.bench_real_photos import iou, summary
+    from bench.bench_real_photos import iou, summary, user_box
     from pc4novis.nvs.export import atomic_write_json
     from pc4novis.nvs.photo import matte
     from pc4novis.nvs.photo.refine import DEFAULT_REFINE
@@ -100,6 +101,7 @@ def main() -> None:
     ap.add_argument("--mode", default="texture", choices=("texture", "white", "red"))
     ap.add_argument("--refine", default=DEFAULT_REFINE, help="mask refinement (default: the shipped one)")
     ap.add_argument("--threshold", type=float, default=None, help="the net's foreground threshold (default: shipped)")
+    ap.add_argument("--box", action="store_true", help="with the box a user would draw (the true box grown 4 %%)")
     ap.add_argument("--json", default=None)
     a = ap.parse_args()
     if a.threshold is not None:
@@ -108,8 +110,12 @@ def main() -> None:
     rng, ious = np.random.default_rng(1), []
     for oid, rgba in renders().items():
         img, true = dark_cloth_image(rgba.astype(np.float32), rng, a.mode)
-        ious.append(iou(matte.remove_background(img, refine=a.refine), true))
-    res = {"mode": a.mode, "refine": a.refine, "threshold": matte.NET_THRESHOLD, **summary(ious)}
+        if a.box:
+            opaque = np.concatenate([img, np.ones(img.shape[:2] + (1,), img.dtype)], -1)
+            ious.append(iou(matte.foreground(opaque, box=user_box(true), refine=a.refine)[0], true))
+        else:
+            ious.append(iou(matte.remove_background(img, refine=a.refine), true))
+    res = {"mode": a.mode, "refine": a.refine, "threshold": matte.NET_THRESHOLD, "box": a.box, **summary(ious)}
     print("  ".join(f"{k} {x}" for k, x in res.items()))
     if a.json:
         atomic_write_json(a.json, res)

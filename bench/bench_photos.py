@@ -1,6 +1,6 @@
 """Real-photo robustness (issue: real photos): automatic masks and reconstruction on pasted renders.
 
-    python bench/bench_photos.py [--weights W] [--objects test|val] [--mask-only] [--json docs/results/photos.json]
+    python bench/bench_photos.py [--weights W] [--objects test|val] [--mask-only [--box]] [--json docs/results/photos.json]
     PC4NOVIS_MATTE=other/matte.safetensors python bench/bench_photos.py ...   (another matting net)
 
 For every held-out chair and car (the test split of data/r64-all, which holds
@@ -128,6 +128,8 @@ def main() -> None:
     p.add_argument("--refine", default=DEFAULT_REFINE,
                    help="mask refinement (nvs.photo.refine.REFINE_METHODS; default: the shipped one)")
     p.add_argument("--mask-only", action="store_true", help="only the masks (no reconstruction, no symmetry plane)")
+    p.add_argument("--box", action="store_true",
+                   help="with --mask-only: the box prompt, with the box a user would draw (the true box grown 4 %%)")
     p.add_argument("--kinds", default=",".join(KINDS),
                    help=f"background kinds, cycled over the images (default {','.join(KINDS)}; also: photo)")
     a = p.parse_args()
@@ -142,11 +144,21 @@ def main() -> None:
     from pc4novis.nvs.weights import load_model
     from pc4novis.recon.evaluate import ground_truth_points
     from pc4novis.nvs.photo.load import load_image
-    from pc4novis.nvs.photo.matte import remove_background
+    from pc4novis.nvs.photo.matte import foreground, remove_background
+    from bench.bench_real_photos import user_box
     from pc4novis.nvs.errors import UserError
     from pc4novis.recon.metrics import chamfer_fscore
     from pc4novis.recon.reconstruct import ReconOptions, reconstruct
     from pc4novis.recon.symmetry import estimate_input_azimuth, plane_error, prior_azimuth
+
+    if a.box and not a.mask_only:
+        sys.exit("error: --box needs --mask-only")
+
+    def masker(img, true_mask, method):
+        if not a.box:
+            return remove_background(img, method, refine=a.refine)
+        opaque = np.concatenate([img, np.ones(img.shape[:2] + (1,), img.dtype)], -1)
+        return foreground(opaque, matte=method, box=user_box(true_mask), refine=a.refine)[0]
 
     model, _ = load_model(a.weights)
     S = model.cfg.image_size
@@ -185,10 +197,10 @@ def main() -> None:
                 kind = kinds[len(rows) % len(kinds)]
                 img, true_mask = paste(rgba, background(kind, rng), rng)
                 tm = time.perf_counter()
-                m = remove_background(img, refine=a.refine)  # what load_image does: the net when its weights exist
+                m = masker(img, true_mask, "auto")  # what load_image does: the net when its weights exist
                 t_mask = time.perf_counter() - tm
                 iou = float((m & true_mask).sum() / max((m | true_mask).sum(), 1))
-                mc = remove_background(img, "colour", refine=a.refine)
+                mc = masker(img, true_mask, "colour")
                 iou_colour = float((mc & true_mask).sum() / max((mc | true_mask).sum(), 1))
                 res = {"object": oid, "class": cls, "azimuth": az, "background": kind, "mask_iou": iou,
                        "mask_iou_colour": iou_colour, "mask_seconds": t_mask}
@@ -228,7 +240,7 @@ def main() -> None:
     from pc4novis.nvs.photo.matte import _matte_net
 
     summary = {"images": len(rows), "objects": a.objects, "kinds": list(kinds),
-               "mask_method": "net" if _matte_net(None) is not None else "colour", "refine": a.refine,
+               "mask_method": "net" if _matte_net(None) is not None else "colour", "refine": a.refine, "box": a.box,
                **mask_summary(rows, kinds),
                "mask_ms_median_320px": 1000 * float(np.median([r["mask_seconds"] for r in rows[1:]])),
                "colour_method": {"mask_iou_median": float(np.median(icol)),
