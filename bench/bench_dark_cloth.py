@@ -92,7 +92,7 @@ def dark_cloth_image(rgba: np.ndarray, rng, mode: str = "texture", S: int = 128)
 def main() -> None:
     import torch
 
-    from bench.bench_real_photos import iou, summary, user_box
+    from bench.bench_real_photos import box_prompt_mask, iou, summary
     from pc4novis.nvs.export import atomic_write_json
     from pc4novis.nvs.photo import matte
     from pc4novis.nvs.photo.refine import DEFAULT_REFINE
@@ -111,8 +111,7 @@ def main() -> None:
     for oid, rgba in renders().items():
         img, true = dark_cloth_image(rgba.astype(np.float32), rng, a.mode)
         if a.box:
-            opaque = np.concatenate([img, np.ones(img.shape[:2] + (1,), img.dtype)], -1)
-            ious.append(iou(matte.foreground(opaque, box=user_box(true), refine=a.refine)[0], true))
+            ious.append(iou(box_prompt_mask(img, true, refine=a.refine), true))
         else:
             ious.append(iou(matte.remove_background(img, refine=a.refine), true))
     res = {"mode": a.mode, "refine": a.refine, "threshold": matte.NET_THRESHOLD, "box": a.box, **summary(ious)}

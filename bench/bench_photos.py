@@ -144,8 +144,8 @@ def main() -> None:
     from pc4novis.nvs.weights import load_model
     from pc4novis.recon.evaluate import ground_truth_points
     from pc4novis.nvs.photo.load import load_image
-    from pc4novis.nvs.photo.matte import foreground, remove_background
-    from bench.bench_real_photos import user_box
+    from pc4novis.nvs.photo.matte import remove_background
+    from bench.bench_real_photos import box_prompt_mask
     from pc4novis.nvs.errors import UserError
     from pc4novis.recon.metrics import chamfer_fscore
     from pc4novis.recon.reconstruct import ReconOptions, reconstruct
@@ -157,8 +157,7 @@ def main() -> None:
     def masker(img, true_mask, method):
         if not a.box:
             return remove_background(img, method, refine=a.refine)
-        opaque = np.concatenate([img, np.ones(img.shape[:2] + (1,), img.dtype)], -1)
-        return foreground(opaque, matte=method, box=user_box(true_mask), refine=a.refine)[0]
+        return box_prompt_mask(img, true_mask, matte=method, refine=a.refine)
 
     model, _ = load_model(a.weights)
     S = model.cfg.image_size

@@ -54,6 +54,15 @@ def user_box(mask: np.ndarray, grow: float = 0.04) -> tuple[int, int, int, int]:
     return (max(0, xs.min() - g), max(0, ys.min() - g), min(W, xs.max() + 1 + g), min(H, ys.max() + 1 + g))
 
 
+def box_prompt_mask(rgb: np.ndarray, true: np.ndarray, **kw) -> np.ndarray:
+    """The box prompt's mask of the photo ``rgb`` (H, W, 3) with the box a user would draw round ``true``
+    (``user_box``); ``kw``: ``foreground``'s (matte, refine)."""
+    from pc4novis.nvs.photo.matte import foreground
+
+    opaque = np.concatenate([rgb, np.ones_like(rgb[..., :1])], -1)
+    return foreground(opaque, box=user_box(true), **kw)[0]
+
+
 def summary(ious: list[float]) -> dict:
     a = np.asarray(ious)
     return {"mean_iou": round(float(a.mean()), 4), "median_iou": round(float(np.median(a)), 4),
@@ -80,7 +89,7 @@ def failure_sheet(rows, masks, path: str, tile: int = 120) -> None:
 
 
 def main() -> None:
-    from pc4novis.nvs.photo.matte import MATTE_METHODS, foreground, remove_background
+    from pc4novis.nvs.photo.matte import MATTE_METHODS, remove_background
     from pc4novis.nvs.photo.refine import DEFAULT_REFINE, REFINE_METHODS
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -117,15 +126,13 @@ def main() -> None:
     box_rows = []
     for w in worst:
         name, rgb, true = next(p for p in photos if p[0] == w["photo"])
-        rgba = np.concatenate([rgb, np.ones_like(rgb[..., :1])], -1)
-        mask, _ = foreground(rgba, matte=methods[0], box=user_box(true), refine=default.split("+")[1])
+        mask = box_prompt_mask(rgb, true, matte=methods[0], refine=default.split("+")[1])
         box_rows.append({"photo": name, "iou_auto": w["iou"], "iou_box": round(iou(mask, true), 4)})
         print(f"--box on {name}: {w['iou']:.3f} -> {box_rows[-1]['iou_box']:.3f}")
     if a.box_all:
         ious = []
         for name, rgb, true in photos:
-            rgba = np.concatenate([rgb, np.ones_like(rgb[..., :1])], -1)
-            ious.append(iou(foreground(rgba, matte=methods[0], box=user_box(true))[0], true))
+            ious.append(iou(box_prompt_mask(rgb, true, matte=methods[0]), true))
         results["box_all"] = summary(ious)
         print("--box on every photo: " + "  ".join(f"{k} {v}" for k, v in results["box_all"].items()))
     results["default"] = default
