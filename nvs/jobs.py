@@ -155,6 +155,9 @@ class DepthTrainOptions:
     hue: float = O.option(30.0, "largest hue rotation, degrees", parse=O.non_negative)
     roll: float = O.option(0.0, "half the views turned about the optical axis by up to this many degrees (a "
                                 "camera roll: their depth stays exact; 0: off)", parse=O.non_negative)
+    union: float = O.option(0.0, "share of the views composited by depth with another object's view of the same "
+                                 "elevation (the two objects' union: its depth is exact; 0: off)",
+                            parse=O.probability)
     max_minutes: float = O.option(0.0, "stop with a checkpoint after this much wall clock (0: no limit); run "
                                        "again to go on", parse=O.non_negative)
     extra_data: tuple = O.option((), "more render roots, comma-separated, e.g. stretched copies (pc4novis render "

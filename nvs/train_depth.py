@@ -56,15 +56,29 @@ def load_views(parts: list[tuple[str, list[str]]], size: int, progress: bool = T
 
 
 def depth_batch(rgb_u8: torch.Tensor, depth: torch.Tensor, batch: int, step: int, seed: int, mirror: float,
-                hue: float, roll: float = 0.0) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+                hue: float, roll: float = 0.0, union: float = 0.0, elevation: torch.Tensor | None = None
+                ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     """The batch of ``step`` (it depends on the step alone, so a resumed run is the uninterrupted one):
     (rgb (B, 3, H, W) 0..1, depth (B, 1, H, W), mask (B, 1, H, W)). ``roll`` > 0: half the views turned about
-    the optical axis by up to that many degrees (``augment.roll_views``)."""
-    from .data.augment import hue_rotate, roll_views
+    the optical axis by up to that many degrees (``augment.roll_views``). ``union`` > 0: that share of the
+    views composited with a random other view of the same ``elevation`` (N,) (``augment.union_views``)."""
+    from .data.augment import hue_rotate, roll_views, union_views
 
     g = torch.Generator().manual_seed(seed * 1_000_003 + step)
     idx = torch.randint(len(rgb_u8), (batch,), generator=g)
     x, d = rgb_u8[idx].float() / 255, depth[idx]
+    if union > 0:  # (no draws without union: the batches of older runs stay as they were)
+        if elevation is None or len(elevation) != len(rgb_u8):
+            raise ValueError("union needs each view's elevation")
+        # a partner of the same elevation: the r-th view of that elevation, views sorted by elevation
+        order = torch.argsort(elevation, stable=True)
+        levels, counts = torch.unique(elevation, return_counts=True)
+        start = torch.cumsum(counts, 0) - counts
+        lvl = torch.searchsorted(levels, elevation[idx])
+        partner = order[start[lvl] + (torch.rand(batch, generator=g) * counts[lvl]).long().clamp(max=counts[lvl] - 1)]
+        use = (torch.rand(batch, generator=g) < union).view(-1, 1, 1, 1)
+        xu, du = union_views(x, d, rgb_u8[partner].float() / 255, depth[partner])
+        x, d = torch.where(use, xu, x), torch.where(use, du, d)
     flip = (torch.rand(batch, generator=g) < mirror).view(-1, 1, 1, 1)
     x, d = torch.where(flip, x.flip(-1), x), torch.where(flip, d.flip(-1), d)
     angle = (torch.rand(batch, generator=g) * 2 - 1) * hue
@@ -94,7 +108,8 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
     make_output_folder(out)
     device = resolve_device(opts.device)
     model, card = load_model(weights, device)
-    objects, test, rgb, depth = _training_views(root, card, model.cfg.image_size, progress, opts.extra_data)
+    objects, test, rgb, depth, elevation = _training_views(root, card, model.cfg.image_size, progress,
+                                                           opts.extra_data)
     net = model.depth
     opt = torch.optim.Adam(net.parameters(), lr=opts.lr)
 
@@ -125,7 +140,7 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
         for group in opt.param_groups:
             group["lr"] = lr_at(step)
         x, d, m = depth_batch(rgb, depth, opts.batch_size, step, opts.seed, opts.mirror, opts.hue,
-                              opts.roll)
+                              opts.roll, opts.union, elevation)
         loss, stats = L.true_depth_loss(net(x.to(device))["depth"], d.to(device), m.to(device), opts.w_grad)
         opt.zero_grad(set_to_none=True)
         loss.backward()
@@ -149,7 +164,7 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
 
 
 def _training_views(root: str, card: dict, size: int, progress: bool, extra: tuple = ()):
-    """(training objects, held-out objects present, rgb, depth): the split's train part minus the start
+    """(training objects, held-out objects present, rgb, depth, elevation (N,) degrees): the split's train part minus the start
     weights' own test objects, every view loaded, then the ``extra`` roots' objects rendered from those same
     meshes (``base_object_id``: a stretched copy of a held-out object stays out); the renders must be ``size`` px."""
     from .data.dataset import copies_in, load_split
@@ -162,7 +177,15 @@ def _training_views(root: str, card: dict, size: int, progress: bool, extra: tup
     parts = [(root, objects), *copies_in(extra, objects)]
     rgb, depth = load_views(parts, size, progress)
     test = [o for o in split["test"] if os.path.isdir(os.path.join(root, o))]
-    return [o for _, ids in parts for o in ids], test, rgb, depth
+    return [o for _, ids in parts for o in ids], test, rgb, depth, view_elevations(parts)
+
+
+def view_elevations(parts: list[tuple[str, list[str]]]) -> torch.Tensor:
+    """Each view's camera elevation (N,) float32 degrees, in ``load_views``' order."""
+    from .data.layout import RenderFolder
+
+    return torch.tensor([e for r, ids in parts for oid in ids
+                         for e in RenderFolder(os.path.join(r, oid)).elevations], dtype=torch.float32)
 
 
 def summary(info: dict) -> str:

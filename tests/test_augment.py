@@ -94,3 +94,54 @@ def test_rolled_view_is_the_render_of_the_rolled_camera(chair_mesh):
     # a turn of 0 changes nothing
     x0, d0 = roll_views(r["rgb"], r["depth"], torch.zeros(1))
     assert torch.allclose(d0, r["depth"]) and torch.allclose(x0, r["rgb"], atol=1e-5)
+
+
+def _ray_depth(vertices, faces, T, K, size):
+    """z-depth (size, size) of a triangle soup from world-to-camera T (4, 4): rays through pixel centres with
+    camera-z 1, so open3d's t_hit is the z-depth (0 where nothing is hit)."""
+    import numpy as np
+    import open3d as o3d
+
+    scene = o3d.t.geometry.RaycastingScene()
+    scene.add_triangles(o3d.core.Tensor(vertices.astype(np.float32)), o3d.core.Tensor(faces.astype(np.uint32)))
+    v, u = np.mgrid[:size, :size].astype(np.float64)
+    d_cam = np.stack([u, v, np.ones_like(u)], -1) @ np.linalg.inv(K).T
+    R, t = T[:3, :3], T[:3, 3]
+    origin = np.broadcast_to(-R.T @ t, d_cam.shape)
+    rays = np.concatenate([origin, d_cam @ R], -1).astype(np.float32)  # world direction R^T d per pixel
+    hit = scene.cast_rays(o3d.core.Tensor(rays))["t_hit"].numpy()
+    return np.where(np.isfinite(hit), hit, 0.0)
+
+
+def test_union_of_two_views_is_the_render_of_the_two_objects(chair_mesh, car_mesh):
+    """union_views(chair from T_a, car from T_b) is the depth of the chair plus the car turned by T_a^-1 T_b, seen
+    from T_a (one elevation: the turn is about the vertical axis), cast here by open3d's own rays."""
+    import numpy as np
+
+    from pc4novis.nvs.data.augment import union_views
+
+    a, b = render_pair(chair_mesh, [30.0], [10.0], size=96), render_pair(car_mesh, [100.0], [10.0], size=96)
+    Ta, Tb, K = a["T"][0].double().numpy(), b["T"][0].double().numpy(), a["K"].double().numpy()
+    M = np.linalg.inv(Ta) @ Tb
+    assert np.allclose(M[:3, 3], 0, atol=1e-6) and np.allclose(M[:3, :3] @ [0, 1, 0], [0, 1, 0], atol=1e-6)
+    car_turned = car_mesh.vertices @ M[:3, :3].T
+    verts = np.concatenate([chair_mesh.vertices, car_turned])
+    faces = np.concatenate([chair_mesh.faces, car_mesh.faces + len(chair_mesh.vertices)])
+    true = torch.from_numpy(_ray_depth(verts, faces, Ta, K, 96)).float()
+    x, d = union_views(a["rgb"], a["depth"] * a["mask"], b["rgb"], b["depth"] * b["mask"])
+    got = d[0, 0]
+    both = (got > 0) & (true > 0)
+    iou = both.sum() / ((got > 0) | (true > 0)).sum()
+    assert iou > 0.97, f"union silhouette IoU {iou:.3f}"
+    err = (got - true)[both].abs()
+    assert err.median() < 1e-3 and (err < 0.02).float().mean() > 0.97
+    # each pixel's colour is its nearer object's
+    b_front = (b["depth"][0, 0] * b["mask"][0, 0] > 0) & (got == b["depth"][0, 0]) & (got > 0)
+    assert b_front.any() and (~b_front & (got > 0)).any()
+    assert torch.equal(x[0][:, b_front], b["rgb"][0][:, b_front])
+    assert torch.equal(x[0][:, ~b_front], a["rgb"][0][:, ~b_front])
+    # a turn the other way is a different object: the test can tell
+    wrong_verts = np.concatenate([chair_mesh.vertices, car_mesh.vertices @ M[:3, :3]])
+    wrong = torch.from_numpy(_ray_depth(wrong_verts, faces, Ta, K, 96)).float()
+    w_both = (got > 0) & (wrong > 0)
+    assert ((got - wrong)[w_both].abs() < 0.02).float().mean() < 0.9

@@ -372,3 +372,31 @@ def test_depth_batch_roll_turns_half_the_views_and_leaves_older_batches_alone():
         vals = set(d0[i][d0[i] > 0].tolist())
         assert set(d2[i][d2[i] > 0].tolist()) <= vals
     assert torch.equal(m2, (d2 > 0).float())
+
+
+def test_depth_batch_union_composites_views_of_one_elevation_only():
+    """--union 0 draws nothing more; --union 1 composites every view with a partner of its own elevation (the
+    only cameras whose union is exact): a pixel's depth is the nearer of the two, and no partner of another
+    elevation ever shows."""
+    from pc4novis.nvs.train_depth import depth_batch
+
+    n, g = 48, torch.Generator().manual_seed(4)
+    elevation = torch.tensor([0.0, 10.0, 20.0]).repeat(n // 3)
+    depth = torch.zeros(n, 1, 16, 16)
+    for i in range(n):  # view i: a bar at its own place and depth; the elevation's band of depths apart
+        c = int(torch.randint(0, 12, (1,), generator=g))
+        depth[i, :, 2:14, c:c + 4] = 1 + elevation[i] / 10 + 0.01 * i
+    rgb = ((1 - (depth > 0).float()) * 255).expand(n, 3, 16, 16).to(torch.uint8).contiguous()
+    x0, d0, _ = depth_batch(rgb, depth, 24, step=7, seed=2, mirror=0.0, hue=0.0)
+    x1, d1, _ = depth_batch(rgb, depth, 24, step=7, seed=2, mirror=0.0, hue=0.0, union=0.0, elevation=elevation)
+    assert torch.equal(d0, d1) and torch.equal(x0, x1)
+    x2, d2, m2 = depth_batch(rgb, depth, 24, step=7, seed=2, mirror=0.0, hue=0.0, union=1.0, elevation=elevation)
+    grown = 0
+    for i in range(24):
+        band = torch.floor(d0[i][d0[i] > 0][0])  # this view's elevation band
+        assert (torch.floor(d2[i][d2[i] > 0]) == band).all(), "a partner of another elevation"
+        assert (d2[i][d0[i] > 0] <= d0[i][d0[i] > 0]).all()  # nearer of the two wherever the view had a surface
+        grown += int(m2[i].sum() > (d0[i] > 0).sum())
+    assert grown >= 12, f"only {grown} of 24 views gained a partner's pixels"
+    with pytest.raises(ValueError, match="elevation"):
+        depth_batch(rgb, depth, 4, step=0, seed=0, mirror=0.0, hue=0.0, union=0.5)

@@ -10,6 +10,11 @@ roll: turn a single view about the optical axis (the camera's roll). z-depth is
 the same for every point under a roll, so the turned depth map is exact; with
 the principal point at the image centre K is unchanged.
 
+union: two views from cameras of one elevation (same K, same distance to the object's centre) composited by
+their depth, nearer surface wins: that is the render of the two objects' union, the second turned about the
+vertical axis by the azimuth difference, so its depth is exact (its shading keeps its own lights, which are in
+its object frame: the colours are not a render of that scene, the geometry is).
+
 hue: rotate both views' colours by one angle about the grey axis (YIQ),
 so white background and grey shading stay as they are and the pair's
 colours stay consistent.
@@ -57,6 +62,20 @@ def roll_views(rgb: torch.Tensor, depth: torch.Tensor, degrees: torch.Tensor) ->
     x = 1 - F.grid_sample(1 - rgb, grid, mode="bilinear", padding_mode="zeros", align_corners=False)
     d = F.grid_sample(depth, grid, mode="nearest", padding_mode="zeros", align_corners=False)
     return x, d
+
+
+def union_views(rgb_a: torch.Tensor, depth_a: torch.Tensor, rgb_b: torch.Tensor, depth_b: torch.Tensor
+                ) -> tuple[torch.Tensor, torch.Tensor]:
+    """Composite view b over view a by depth (see the module docstring: the union of the two objects, exact
+    when both cameras share the elevation, distance and K).
+
+    rgb (B, 3, H, W) on white, depth (B, 1, H, W), 0 = background -> (rgb, depth) of the same shapes: at each
+    pixel the nearer of the two surfaces, b where a is background."""
+    if rgb_a.shape != rgb_b.shape or depth_a.shape != depth_b.shape or depth_a.shape[-2:] != rgb_a.shape[-2:]:
+        raise ValueError(f"union_views needs views of one shape, got {tuple(rgb_a.shape)}, {tuple(rgb_b.shape)}, "
+                         f"{tuple(depth_a.shape)}, {tuple(depth_b.shape)}")
+    b_front = (depth_b > 0) & ((depth_a <= 0) | (depth_b < depth_a))
+    return torch.where(b_front, rgb_b, rgb_a), torch.where(b_front, depth_b, depth_a)
 
 
 def mirror_pair(b: dict, flip: torch.Tensor) -> dict:
