@@ -1,14 +1,17 @@
 """Background removal on real photographs: the project's own test set ``bench/real_photos`` (issue 18).
 
-    python bench/bench_real_photos.py [--methods net,colour] [--refine none,grabcut] [--json docs/results/real_photos.json]
-                                      [--box-worst 5] [--sheet docs/images/real_photo_failures.png]
+    python bench/bench_real_photos.py [--set test|val] [--methods net,colour] [--refine none,grabcut]
+                                      [--json docs/results/real_photos.json] [--box-worst 5]
+                                      [--sheet docs/images/real_photo_failures.png]
 
-For every photo of ``bench/real_photos/images`` (52 photos of single objects from four sources, see its
-LICENSES) the automatic mask of each method (``nvs.photo.matte.MATTE_METHODS``) and refinement
+For every photo of ``bench/real_photos/images`` (50 photos of single objects from four sources, see its
+LICENSES; ``--set val``: the 12 photos of ``bench/real_photos_val``, other objects of one of those sources, for
+choosing settings without the test set) the automatic mask of each method (``nvs.photo.matte.MATTE_METHODS``) and refinement
 (``nvs.photo.refine.REFINE_METHODS``) is compared with the hand-checked mask in ``masks/``: IoU per photo,
 the mean, the share of photos with IoU >= 0.9 (the issue's bars: >= 85 %, mean >= 0.92). ``--box-worst K``
-reruns the K worst photos of the default method (net, no refinement) with a ``--box`` a user would draw: the true mask's bounding
-box grown by 4 % of its size (``--box-all``: every photo so). ``--sheet`` draws the photos under 0.9 of the default method (photo, true mask,
+reruns the K worst photos of the default (the first method with the default refinement, else the first listed)
+with a ``--box`` a user would draw: the true mask's bounding box grown by 4 % of its size (``--box-all``: every
+photo so, with the same method and refinement). ``--sheet`` draws the photos under 0.9 of the default method (photo, true mask,
 automatic mask) so every failure is seen.
 """
 
@@ -26,6 +29,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 
 SET = os.path.join(ROOT, "bench", "real_photos")
+SETS = {"test": SET, "val": os.path.join(ROOT, "bench", "real_photos_val")}
 
 
 def load_set(folder: str = SET) -> list[tuple[str, np.ndarray, np.ndarray]]:
@@ -93,6 +97,7 @@ def main() -> None:
     from pc4novis.nvs.photo.refine import DEFAULT_REFINE, REFINE_METHODS
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--set", choices=tuple(SETS), default="test", help="test: bench/real_photos; val: bench/real_photos_val")
     ap.add_argument("--methods", default="net,colour")
     ap.add_argument("--refine", default=",".join(REFINE_METHODS))
     ap.add_argument("--box-worst", type=int, default=5)
@@ -100,10 +105,10 @@ def main() -> None:
     ap.add_argument("--json", default=None)
     ap.add_argument("--sheet", default=None)
     a = ap.parse_args()
-    photos = load_set()
+    photos = load_set(SETS[a.set])
     methods = [m for m in a.methods.split(",") if m in MATTE_METHODS and m != "auto"]
     refines = a.refine.split(",")
-    results: dict = {"photos": len(photos), "methods": {}}
+    results: dict = {"set": a.set, "photos": len(photos), "methods": {}}
     default = f"{methods[0]}+{DEFAULT_REFINE if DEFAULT_REFINE in refines else refines[0]}"  # what users get
     per_photo: dict = {}
     shown: dict = {}
@@ -132,7 +137,7 @@ def main() -> None:
     if a.box_all:
         ious = []
         for name, rgb, true in photos:
-            ious.append(iou(box_prompt_mask(rgb, true, matte=methods[0]), true))
+            ious.append(iou(box_prompt_mask(rgb, true, matte=methods[0], refine=default.split("+")[1]), true))
         results["box_all"] = summary(ious)
         print("--box on every photo: " + "  ".join(f"{k} {v}" for k, v in results["box_all"].items()))
     results["default"] = default

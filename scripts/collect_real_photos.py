@@ -14,6 +14,10 @@ Run once by a developer with the sources at hand (``--gcompris`` an extracted .d
 repositories); the set itself is kept in the repository, so nothing here runs in CI.
 
     python scripts/collect_real_photos.py --gcompris /tmp/gc --mirror /work/.mirror --out bench/real_photos
+    python scripts/collect_real_photos.py --gcompris /tmp/gc --set val --out bench/real_photos_val
+
+``--set val`` writes the validation set instead: 12 other GCompris photos (``GCOMPRIS_VAL``), for choosing
+settings on real photos without looking at the test set.
 """
 
 from __future__ import annotations
@@ -32,6 +36,12 @@ GCOMPRIS_TOOLS = ("cuttingTool hammer1 hammer2 hammer4 hammer5 hammer6 hammer7 m
                   "plier1 plier2 plier3 plier4 scissors1 scissors2 scissors4 screwDriver screwDriver1 "
                   "screwDriver2 spray wrench wrench1").split()
 GCOMPRIS_OTHERS = "blackslate buffetset bulb cup pan pencil plate weighingMachine".split()
+# the validation set (``bench/real_photos_val``, ``--set val``): other photos of the same activity, no object of
+# the test set; left out after a look, as above: a chair against a wall of its colour, a baseball and a tape
+# measure white on white, spoons and tweezers on a woven cloth, side cutters on corrugated cardboard, a
+# multimeter filling the frame, fish on a reef or half in the dark (GrabCut's masks of them were not right)
+GCOMPRIS_VAL = {"tools": "hammer3 hammer8 hammer9 scissors3 screwDriver3 tweezer1".split(),
+                "others": "erasers knife volleyball".split(), "fishes": "fish17 fish18 fish28".split()}
 ABO = {"B074M5HPBD/dcace9b5.jpg": "led-bulb", "B0799CK52K/528c608a.jpg": "sports-bag",
        "B0799CK52K/d80a51d3.jpg": "sports-bag-strap",
        "B07GTFSCHB/844a1cce.jpg": "vitamin-jar"}
@@ -116,14 +126,19 @@ def git_blob(repo: str, path: str) -> bytes:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--gcompris", required=True, help="gcompris-qt-data extracted (dpkg-deb -x)")
-    ap.add_argument("--mirror", required=True, help="folder of fetched repositories (owner+name/repo)")
-    ap.add_argument("--out", default="bench/real_photos")
+    ap.add_argument("--mirror", help="folder of fetched repositories (owner+name/repo); the test set needs it")
+    ap.add_argument("--set", choices=("test", "val"), default="test")
+    ap.add_argument("--out", default=None, help="default: bench/real_photos (test), bench/real_photos_val (val)")
     a = ap.parse_args()
+    a.out = a.out or ("bench/real_photos" if a.set == "test" else "bench/real_photos_val")
+    if a.set == "test" and not a.mirror:
+        ap.error("the test set needs --mirror")
     os.makedirs(os.path.join(a.out, "images"), exist_ok=True)
     rows = []
     rcc = rcc_files(os.path.join(a.gcompris, "usr/share/gcompris-qt/rcc/categorization.rcc"))
     base = "/gcompris/src/activities/categorization/resource/images/"
-    for folder, names in (("tools", GCOMPRIS_TOOLS), ("others", GCOMPRIS_OTHERS)):
+    groups = (("tools", GCOMPRIS_TOOLS), ("others", GCOMPRIS_OTHERS)) if a.set == "test" else GCOMPRIS_VAL.items()
+    for folder, names in groups:
         credits = readme_credits(rcc[base + folder + "/README"].decode())
         for n in names:
             out = f"gcompris-{n}.png"
@@ -131,29 +146,42 @@ def main() -> None:
             # the README spells one name wrong
             author, licence, source = credits.get(f"{n}.webp") or credits[README_TYPOS[f"{n}.webp"]]
             rows.append((out, author, licence, f"{source} via Debian gcompris-qt-data 3.1-2 ({folder}/{n}.webp)"))
-    repo = os.path.join(a.mirror, "aws-samples+aws-smart-product-onboarding/repo")
+    if a.set == "test":
+        rows += _other_sources(a.mirror, a.out)
+    _write_licenses(a.out, rows, a.set)
+    print(f"{len(rows)} photos -> {a.out}")
+
+
+def _other_sources(mirror: str, out_dir: str) -> list[tuple]:
+    """The test set's photos from fetched repositories (ABO, the Buddha, the skull): their LICENSES rows."""
+    rows = []
+    repo = os.path.join(mirror, "aws-samples+aws-smart-product-onboarding/repo")
     for path, n in ABO.items():
         out = f"abo-{n}.png"
-        save(Image.open(io.BytesIO(git_blob(repo, "samples/" + path))), os.path.join(a.out, "images", out))
+        save(Image.open(io.BytesIO(git_blob(repo, "samples/" + path))), os.path.join(out_dir, "images", out))
         rows.append((out, *ABO_CREDIT[:2], f"{ABO_CREDIT[2]} ({path})"))
-    repo = os.path.join(a.mirror, "alicevision+dataset_buddha/repo")
+    repo = os.path.join(mirror, "alicevision+dataset_buddha/repo")
     for n in BUDDHA:
         out = f"buddha-{n}.png"
-        save(Image.open(io.BytesIO(git_blob(repo, f"buddha/{n}._c.png"))), os.path.join(a.out, "images", out))
+        save(Image.open(io.BytesIO(git_blob(repo, f"buddha/{n}._c.png"))), os.path.join(out_dir, "images", out))
         rows.append((out, *BUDDHA_CREDIT[:2], f"{BUDDHA_CREDIT[2]} (buddha/{n}._c.png)"))
-    repo = os.path.join(a.mirror, "KarmenKei+HiimelOyunUhaan/repo")
+    repo = os.path.join(mirror, "KarmenKei+HiimelOyunUhaan/repo")
     for n in SKULL:
         out = f"skull-{n}.png"
         p = f"bd2/photogrammetry_backend/jobs/skull01/images/{n}.JPG"
-        save(Image.open(io.BytesIO(git_blob(repo, p))), os.path.join(a.out, "images", out))
+        save(Image.open(io.BytesIO(git_blob(repo, p))), os.path.join(out_dir, "images", out))
         rows.append((out, *SKULL_CREDIT[:2], f"{SKULL_CREDIT[2]} (skull01/images/{n}.JPG)"))
-    with open(os.path.join(a.out, "LICENSES"), "w") as f:
-        f.write("# Real-photo test set of background removal: file, author, licence, source.\n"
+    return rows
+
+
+def _write_licenses(out_dir: str, rows: list[tuple], which: str) -> None:
+    with open(os.path.join(out_dir, "LICENSES"), "w") as f:
+        f.write(f"# Real-photo {'test' if which == 'test' else 'validation'} set of background removal: file, "
+                "author, licence, source.\n"
                 "# Every photo was resized to at most 640 pixels on its longer side; the masks in masks/ are ours\n"
                 "# (made with scripts/make_photo_masks.py, checked by eye on contact_sheet.png), CC0-1.0.\n")
         for r in rows:
             f.write("\t".join(r) + "\n")
-    print(f"{len(rows)} photos -> {a.out}")
 
 
 if __name__ == "__main__":

@@ -3,7 +3,8 @@
 Each mask is OpenCV's GrabCut seeded by hints a person wrote in ``hints.json`` after looking at the photo (never
 by pc4novis' own background removal, which the set measures): ``box`` (x0, y0, x1, y1) holds the object
 (default: the photo inset by 2 %), ``fg`` / ``bg`` rectangles are surely object / surely background (``cut``: removed afterwards), ``t``
-a colour-distance start for plain light backgrounds (``threshold_init``), ``holes`` opens the object's holes
+a colour-distance start for plain light backgrounds (``threshold_init``; ``parts`` keeps every part of it at least
+that share of the largest, for photos of several objects), ``holes`` opens the object's holes
 that show background (``open_holes``), ``iters``
 the GrabCut iterations. ``contact_sheet.png`` shows every photo with its mask's outline and the background
 dimmed, for the check by eye; a mask that looks wrong there gets more hints and is made again.
@@ -36,8 +37,9 @@ def threshold_init(rgb: np.ndarray, hint: dict, box: tuple) -> np.ndarray:
     k = np.ones((3, 3), np.uint8)
     init = cv2.morphologyEx((init & inside).astype(np.uint8), cv2.MORPH_CLOSE, k, iterations=hint.get("close", 2))
     n, lab, stats, _ = cv2.connectedComponentsWithStats(init, connectivity=8)
-    if n > 1:
-        init = (lab == 1 + np.argmax(stats[1:, cv2.CC_STAT_AREA])).astype(np.uint8)
+    if n > 1:  # the largest part, or with ``parts`` every part at least that share of the largest (a set of spoons)
+        area = stats[1:, cv2.CC_STAT_AREA]
+        init = np.isin(lab, 1 + np.nonzero(area >= hint.get("parts", 1.0) * area.max())[0]).astype(np.uint8)
     flood = np.pad(1 - init, 1, constant_values=1)  # fill holes: what the outside cannot reach
     cv2.floodFill(flood, None, (0, 0), 2)
     init = (flood[1:-1, 1:-1] != 2).astype(np.uint8)

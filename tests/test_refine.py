@@ -67,15 +67,19 @@ def test_unknown_refinement_is_a_user_error():
     assert set(REFINE_METHODS) >= {"none", "grabcut"}
 
 
-def test_real_photo_set_is_complete_and_licensed():
-    """Every photo has a mask of its size and a LICENSES row naming an allowed licence; at least 40 photos."""
+@pytest.mark.parametrize("which, least", [("real_photos", 40), ("real_photos_val", 10)])
+def test_real_photo_set_is_complete_and_licensed(which, least):
+    """Every photo has a mask of its size and a LICENSES row naming an allowed licence; at least 40 test photos,
+    10 validation photos, and no photo in both sets."""
     from PIL import Image
 
-    folder = os.path.join(ROOT, "bench", "real_photos")
+    folder = os.path.join(ROOT, "bench", which)
     names = sorted(f for f in os.listdir(os.path.join(folder, "images")) if f.endswith(".png"))
     rows = {r.split("\t")[0]: r.split("\t") for r in open(os.path.join(folder, "LICENSES")).read().splitlines()
             if r and not r.startswith("#")}
-    assert len(names) >= 40 and sorted(rows) == names
+    assert len(names) >= least and sorted(rows) == names
+    other = os.path.join(ROOT, "bench", "real_photos" if which.endswith("_val") else "real_photos_val", "images")
+    assert not set(names) & set(os.listdir(other))
     for n in names:
         assert rows[n][2] in ("CC0-1.0", "Public Domain", "CC-BY-4.0"), rows[n]
         im, m = Image.open(os.path.join(folder, "images", n)), Image.open(os.path.join(folder, "masks", n))
