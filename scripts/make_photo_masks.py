@@ -5,7 +5,7 @@ by pc4novis' own background removal, which the set measures): ``box`` (x0, y0, x
 (default: the photo inset by 2 %), ``fg`` / ``bg`` rectangles are surely object / surely background (``cut``: removed afterwards), ``t``
 a colour-distance start for plain light backgrounds (``threshold_init``; ``parts`` keeps every part of it at least
 that share of the largest, for photos of several objects), ``holes`` opens the object's holes
-that show background (``open_holes``), ``iters``
+that show background (``open_holes``; ``holes_t``: those within that colour distance of the border's median), ``iters``
 the GrabCut iterations. ``contact_sheet.png`` shows every photo with its mask's outline and the background
 dimmed, for the check by eye; a mask that looks wrong there gets more hints and is made again.
 
@@ -101,6 +101,15 @@ def grabcut_mask(rgb: np.ndarray, hint: dict) -> np.ndarray:
     out = (mask == cv2.GC_FGD) | (mask == cv2.GC_PR_FGD)
     if hint.get("holes"):
         out = open_holes(np.ascontiguousarray(rgb[..., ::-1]), out, bgd, fgd)
+    if "holes_t" in hint:  # holes by colour: parts of the mask within holes_t of the border's median colour
+        x = rgb.astype(np.float32)
+        border = np.concatenate([x[0], x[-1], x[:, 0], x[:, -1]])
+        like_bg = (np.linalg.norm(x - np.median(border, 0), axis=-1) < hint["holes_t"]) & out
+        n, lab, stats, _ = cv2.connectedComponentsWithStats(like_bg.astype(np.uint8), connectivity=4)
+        for i in range(1, n):
+            if stats[i, cv2.CC_STAT_AREA] >= 0.002 * out.size:
+                out[lab == i] = False
+        out = cv2.morphologyEx(out.astype(np.uint8), cv2.MORPH_OPEN, np.ones((3, 3), np.uint8)).astype(bool)
     for a, b, c, d in hint.get("cut", ()):  # not the object, whatever GrabCut says (a thing beside it)
         out[b:d, a:c] = False
     if hint.get("largest", True):  # one object: keep its largest piece (and what touches it)
