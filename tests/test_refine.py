@@ -150,3 +150,47 @@ def test_auto_refine_runs_grabcut_on_a_dark_background_only():
     assert _iou(auto_refine(dark, shrunk), true) > _iou(shrunk, true)
     grey = np.full((40, 40, 3), DARK_BORDER + 0.01, np.float32)  # the threshold is on luminance
     assert not dark_background(grey) and dark_background(grey - 0.02)
+
+
+def _scene_with_patch():
+    """The disc scene with a green patch of background inside a user's box, a colour seen nowhere outside it."""
+    rgb, true = _scene(5)
+    rgb = rgb.copy()
+    rgb[22:45, 128:152] = (0.2, 0.7, 0.25)  # in the box, off the disc
+    return rgb, true, (30, 20, 155, 140)
+
+
+def test_box_prompt_from_a_right_mask_keeps_it_where_grabcut_from_the_box_takes_the_patch():
+    """grabcut_in_box starts from the mask (probably object) and the rest of the box (probably background): a
+    right mask stays right and what lies outside the box goes; grabcut_from_box's box-wide "probably object"
+    puts the patch, whose colour its background model never sees, into the object."""
+    from pc4novis.nvs.photo.refine import grabcut_from_box, grabcut_in_box
+
+    rgb, true, box = _scene_with_patch()
+    patch = np.zeros_like(true)
+    patch[22:45, 128:152] = True
+    spilled = true.copy()
+    spilled[:, 160:] = True  # the mask also took background outside the box
+    out = grabcut_in_box(rgb, spilled, box)
+    assert _iou(out, true) > 0.95 and not out[:, 155:].any()
+    assert (out & patch).sum() < 0.05 * patch.sum()
+    assert (grabcut_from_box(rgb, true, box) & patch).sum() > 0.5 * patch.sum()  # the failure it avoids
+    assert not grabcut_in_box(rgb, np.zeros_like(true), box).any()  # nothing of the mask in the box: nothing
+
+
+def test_foreground_box_seeds_by_whether_the_automatic_mask_looks_wrong(monkeypatch):
+    """With --box, a doubtful automatic mask (doubtful_mask gives a reason) gets grabcut_from_box, a right-looking
+    one grabcut_in_box; both only inside the box."""
+    import pc4novis.nvs.photo.matte as M
+
+    rgb, true, box = _scene_with_patch()
+    rgba = np.concatenate([rgb, np.ones_like(rgb[..., :1])], -1)
+    calls = []
+    for name in ("grabcut_from_box", "grabcut_in_box"):
+        real = getattr(M, name)
+        monkeypatch.setattr(M, name, lambda *a, _r=real, _n=name, **k: calls.append(_n) or _r(*a, **k))
+    for reason, expected in (("reaches 2 image borders", "grabcut_from_box"), (None, "grabcut_in_box")):
+        monkeypatch.setattr(M, "doubtful_mask", lambda mask, rgb=None, _r=reason: _r)
+        mask, src = M.foreground(rgba, matte="colour", box=box)
+        assert calls[-1] == expected and src == "auto-colour+box"
+        assert not mask[:, 155:].any() and not mask[:20].any()

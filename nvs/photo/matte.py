@@ -24,7 +24,7 @@ from pc4novis.nvs.photo.colour import (
     remove_background_colour,
 )
 from pc4novis.nvs.photo.read import read_rgba
-from pc4novis.nvs.photo.refine import DEFAULT_REFINE, grabcut_from_box, refine_mask
+from pc4novis.nvs.photo.refine import DEFAULT_REFINE, grabcut_from_box, grabcut_in_box, refine_mask
 
 
 # ---------------------------------------------------------------------------------------------- inference
@@ -302,9 +302,11 @@ def foreground(rgba: np.ndarray, mask_path: str | None = None, matte: str = "aut
     background removal by ``matte`` and ``refine`` (``remove_background``; source "auto-net" or "auto-colour").
 
     ``box`` (x0, y0, x1, y1), photo pixels: the object is inside it. Automatic removal then runs on the box
-    (with a margin of a tenth of its size, so the method sees background around the object), GrabCut starts
-    from the box with that mask's core as sure object (``grabcut_from_box``), and nothing outside the box is
-    foreground; a given mask or alpha is cut to the box too."""
+    (with a margin of a tenth of its size, so the method sees background around the object) and GrabCut starts
+    from that mask and the box: where the automatic mask of the whole photo looks wrong (``doubtful_mask``, the
+    test that asks users for a box) from the box with the mask's core as sure object (``grabcut_from_box``),
+    else from the mask inside the box (``grabcut_in_box``); nothing outside the box is foreground. A given mask
+    or alpha is cut to the box too."""
     H, W = rgba.shape[:2]
     if box is not None:
         x0, y0, x1, y1 = box
@@ -326,8 +328,10 @@ def foreground(rgba: np.ndarray, mask_path: str | None = None, matte: str = "aut
     cx0, cy0, cx1, cy1 = max(0, x0 - mx), max(0, y0 - my), min(W, x1 + mx), min(H, y1 + my)
     out = np.zeros((H, W), bool)
     out[cy0:cy1, cx0:cx1] = remove_background(rgba[cy0:cy1, cx0:cx1, :3], used, refine=refine)
-    # the box also seeds GrabCut: inside it probably object, outside surely not, the net's core surely object
-    return grabcut_from_box(rgba[..., :3], _in_box(out, box), box), f"auto-{used}+box"
+    # a box-wide "probably object" rescues a wrong mask and spoils a right one (validation photos, README)
+    rgb = rgba[..., :3]
+    seed = grabcut_from_box if doubtful_mask(remove_background(rgb, used, refine=refine), rgb) else grabcut_in_box
+    return seed(rgb, _in_box(out, box), box), f"auto-{used}+box"
 
 
 def _in_box(mask: np.ndarray, box: tuple[int, int, int, int] | None) -> np.ndarray:

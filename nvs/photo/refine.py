@@ -79,32 +79,72 @@ def grabcut_refine(rgb: np.ndarray, mask: np.ndarray, band: float = 0.04, max_si
     return full
 
 
+def _box_labels(shape: tuple[int, int], box: tuple[int, int, int, int], s: float, inside: int) -> np.ndarray:
+    """GrabCut labels (h, w) at scale ``s`` of the photo: ``inside`` in the box (x0, y0, x1, y1), sure background
+    outside; a box that is the whole photo leaves its frame as the background."""
+    import cv2
+
+    x0, y0, x1, y1 = box
+    labels = np.full(shape, cv2.GC_BGD, np.uint8)
+    labels[int(y0 * s):max(int(y0 * s) + 1, int(np.ceil(y1 * s))),
+           int(x0 * s):max(int(x0 * s) + 1, int(np.ceil(x1 * s)))] = inside
+    if not (labels == cv2.GC_BGD).any():
+        labels[[0, -1], :] = cv2.GC_BGD
+        labels[:, [0, -1]] = cv2.GC_BGD
+    return labels
+
+
+def _clip_box(box: tuple[int, int, int, int], H: int, W: int) -> tuple[int, int, int, int]:
+    return max(0, box[0]), max(0, box[1]), min(W, box[2]), min(H, box[3])
+
+
 def grabcut_from_box(rgb: np.ndarray, mask: np.ndarray, box: tuple[int, int, int, int], iters: int = 5,
                      max_side: int = 400) -> np.ndarray:
-    """The box prompt: GrabCut as its authors meant it, from the user's box (x0, y0, x1, y1) -- outside it
-    background, inside it probably object -- with the automatic ``mask``'s core (eroded by 3 % of the photo) as
-    sure object. rgb (H, W, 3) float 0..1, mask (H, W) bool -> mask (H, W) bool, nothing outside the box.
+    """The box prompt where the automatic mask looks wrong: GrabCut as its authors meant it, from the user's box
+    (x0, y0, x1, y1) -- outside it background, inside it probably object -- with the automatic ``mask``'s core
+    (eroded by 3 % of the photo) as sure object. rgb (H, W, 3) float 0..1, mask (H, W) bool -> mask (H, W) bool,
+    nothing outside the box.
 
-    On the real-photo set with a box a user would draw, this lifts the share of IoU >= 0.9 from 0.46 (the net
-    inside the box) to 0.74 (``bench/bench_real_photos.py``; that set's masks are GrabCut's too, see its README).
+    It rescues masks the net got badly wrong (on the real-photo test set with a box a user would draw: a teacup
+    0.23 -> 0.99, a hammer on granite 0.39 -> 1.00), and it spoils right ones: its colour models, started from a
+    box-wide "probably object", spread over the background (erasers on grey 0.93 -> 0.42 on the validation
+    photos); ``grabcut_in_box`` is for those.
     """
     import cv2
 
     H, W = mask.shape
-    x0, y0, x1, y1 = max(0, box[0]), max(0, box[1]), min(W, box[2]), min(H, box[3])
+    x0, y0, x1, y1 = _clip_box(box, H, W)
     if x1 - x0 < 4 or y1 - y0 < 4:
         return mask
     img, m, s = _shrunk(rgb, mask, max_side)
-    h, w = m.shape
-    labels = np.full((h, w), cv2.GC_BGD, np.uint8)
-    labels[int(y0 * s):max(int(y0 * s) + 1, int(np.ceil(y1 * s))),
-           int(x0 * s):max(int(x0 * s) + 1, int(np.ceil(x1 * s)))] = cv2.GC_PR_FGD
-    r = max(1, int(0.03 * max(h, w)))
+    labels = _box_labels(m.shape, (x0, y0, x1, y1), s, cv2.GC_PR_FGD)
+    r = max(1, int(0.03 * max(m.shape)))
     core = cv2.erode(m.astype(np.uint8), np.ones((2 * r + 1, 2 * r + 1), np.uint8)).astype(bool)
     labels[core & (labels == cv2.GC_PR_FGD)] = cv2.GC_FGD
-    if not (labels == cv2.GC_BGD).any():  # the box is the whole photo: its frame stands for the background
-        labels[[0, -1], :] = cv2.GC_BGD
-        labels[:, [0, -1]] = cv2.GC_BGD
+    out = _grabcut(img, labels, iters, (H, W))
+    full = np.zeros_like(mask)
+    full[y0:y1, x0:x1] = out[y0:y1, x0:x1]
+    return full
+
+
+def grabcut_in_box(rgb: np.ndarray, mask: np.ndarray, box: tuple[int, int, int, int], iters: int = 5,
+                   max_side: int = 400) -> np.ndarray:
+    """The box prompt where the automatic mask looks right: GrabCut from the automatic ``mask`` inside the box as
+    probably object, the rest of the box probably background, outside it background, nothing sure -- the mask's
+    edges snap to the photo and what the box leaves out goes, without the box-wide colour model that spoils good
+    masks (``grabcut_from_box``). rgb (H, W, 3) float 0..1, mask (H, W) bool -> mask (H, W) bool, nothing outside
+    the box; empty when the mask has nothing in the box."""
+    import cv2
+
+    H, W = mask.shape
+    x0, y0, x1, y1 = _clip_box(box, H, W)
+    if x1 - x0 < 4 or y1 - y0 < 4:
+        return mask
+    img, m, s = _shrunk(rgb, mask, max_side)
+    labels = _box_labels(m.shape, (x0, y0, x1, y1), s, cv2.GC_PR_BGD)
+    labels[m & (labels == cv2.GC_PR_BGD)] = cv2.GC_PR_FGD
+    if not (labels == cv2.GC_PR_FGD).any():
+        return np.zeros_like(mask)
     out = _grabcut(img, labels, iters, (H, W))
     full = np.zeros_like(mask)
     full[y0:y1, x0:x1] = out[y0:y1, x0:x1]
