@@ -108,8 +108,8 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
     make_output_folder(out)
     device = resolve_device(opts.device)
     model, card = load_model(weights, device)
-    objects, test, rgb, depth, elevation = _training_views(root, card, model.cfg.image_size, progress,
-                                                           opts.extra_data)
+    objects, test, rgb, depth, parts = _training_views(root, card, model.cfg.image_size, progress, opts.extra_data)
+    elevation = view_elevations(parts) if opts.union > 0 else None  # only the union needs them
     net = model.depth
     opt = torch.optim.Adam(net.parameters(), lr=opts.lr)
 
@@ -164,9 +164,10 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
 
 
 def _training_views(root: str, card: dict, size: int, progress: bool, extra: tuple = ()):
-    """(training objects, held-out objects present, rgb, depth, elevation (N,) degrees): the split's train part minus the start
+    """(training objects, held-out objects present, rgb, depth, parts): the split's train part minus the start
     weights' own test objects, every view loaded, then the ``extra`` roots' objects rendered from those same
-    meshes (``base_object_id``: a stretched copy of a held-out object stays out); the renders must be ``size`` px."""
+    meshes (``base_object_id``: a stretched copy of a held-out object stays out); the renders must be ``size`` px.
+    ``parts``: the (root, objects) the views came from, in their order (``view_elevations``)."""
     from .data.dataset import copies_in, load_split
 
     if not os.path.isdir(root):
@@ -177,7 +178,7 @@ def _training_views(root: str, card: dict, size: int, progress: bool, extra: tup
     parts = [(root, objects), *copies_in(extra, objects)]
     rgb, depth = load_views(parts, size, progress)
     test = [o for o in split["test"] if os.path.isdir(os.path.join(root, o))]
-    return [o for _, ids in parts for o in ids], test, rgb, depth, view_elevations(parts)
+    return [o for _, ids in parts for o in ids], test, rgb, depth, parts
 
 
 def view_elevations(parts: list[tuple[str, list[str]]]) -> torch.Tensor:

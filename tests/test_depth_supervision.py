@@ -400,3 +400,17 @@ def test_depth_batch_union_composites_views_of_one_elevation_only():
     assert grown >= 12, f"only {grown} of 24 views gained a partner's pixels"
     with pytest.raises(ValueError, match="elevation"):
         depth_batch(rgb, depth, 4, step=0, seed=0, mirror=0.0, hue=0.0, union=0.5)
+
+
+def test_train_depth_with_union_runs_and_records_it(tiny_renders, tiny_weights, tmp_path):
+    """--union reaches the batches through the views' elevations read from each render folder: a run finishes and
+    its card records the share."""
+    from pc4novis.nvs.data.layout import list_render_folders
+    from pc4novis.nvs.train_depth import train_depth, view_elevations
+
+    ids = [os.path.basename(p) for p in list_render_folders(tiny_renders)][:2]
+    elev = view_elevations([(tiny_renders, ids)])
+    assert len(set(elev.tolist())) == 2 and len(elev) == 24  # the tiny renders: 6 azimuths x 2 elevations each
+    r = train_depth(tiny_weights, tiny_renders, str(tmp_path / "u"), _depth_opts(steps=2, union=0.5),
+                    progress=False, log=lambda m: None)
+    assert r["finished"] and r["options"]["union"] == 0.5
