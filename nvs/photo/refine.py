@@ -94,8 +94,26 @@ def _box_labels(shape: tuple[int, int], box: tuple[int, int, int, int], s: float
     return labels
 
 
-def _clip_box(box: tuple[int, int, int, int], H: int, W: int) -> tuple[int, int, int, int]:
-    return max(0, box[0]), max(0, box[1]), min(W, box[2]), min(H, box[3])
+def _box_prompt(rgb: np.ndarray, mask: np.ndarray, box: tuple[int, int, int, int], iters: int, max_side: int,
+                inside: int, seed) -> np.ndarray:
+    """What the two box prompts share: GrabCut at most ``max_side`` long from labels ``inside`` in the box (clipped
+    to the photo) and sure background outside, which ``seed(labels, m)`` (m: the mask at that size) then edits in
+    place; the result cut to the box. A box under 4 px returns the mask as it is; no object label left, nothing."""
+    import cv2
+
+    H, W = mask.shape
+    x0, y0, x1, y1 = max(0, box[0]), max(0, box[1]), min(W, box[2]), min(H, box[3])
+    if x1 - x0 < 4 or y1 - y0 < 4:
+        return mask
+    img, m, s = _shrunk(rgb, mask, max_side)
+    labels = _box_labels(m.shape, (x0, y0, x1, y1), s, inside)
+    seed(labels, m)
+    if not np.isin(labels, (cv2.GC_FGD, cv2.GC_PR_FGD)).any():
+        return np.zeros_like(mask)
+    out = _grabcut(img, labels, iters, (H, W))
+    full = np.zeros_like(mask)
+    full[y0:y1, x0:x1] = out[y0:y1, x0:x1]
+    return full
 
 
 def grabcut_from_box(rgb: np.ndarray, mask: np.ndarray, box: tuple[int, int, int, int], iters: int = 5,
@@ -112,19 +130,12 @@ def grabcut_from_box(rgb: np.ndarray, mask: np.ndarray, box: tuple[int, int, int
     """
     import cv2
 
-    H, W = mask.shape
-    x0, y0, x1, y1 = _clip_box(box, H, W)
-    if x1 - x0 < 4 or y1 - y0 < 4:
-        return mask
-    img, m, s = _shrunk(rgb, mask, max_side)
-    labels = _box_labels(m.shape, (x0, y0, x1, y1), s, cv2.GC_PR_FGD)
-    r = max(1, int(0.03 * max(m.shape)))
-    core = cv2.erode(m.astype(np.uint8), np.ones((2 * r + 1, 2 * r + 1), np.uint8)).astype(bool)
-    labels[core & (labels == cv2.GC_PR_FGD)] = cv2.GC_FGD
-    out = _grabcut(img, labels, iters, (H, W))
-    full = np.zeros_like(mask)
-    full[y0:y1, x0:x1] = out[y0:y1, x0:x1]
-    return full
+    def core_is_sure(labels: np.ndarray, m: np.ndarray) -> None:
+        r = max(1, int(0.03 * max(m.shape)))
+        core = cv2.erode(m.astype(np.uint8), np.ones((2 * r + 1, 2 * r + 1), np.uint8)).astype(bool)
+        labels[core & (labels == cv2.GC_PR_FGD)] = cv2.GC_FGD
+
+    return _box_prompt(rgb, mask, box, iters, max_side, cv2.GC_PR_FGD, core_is_sure)
 
 
 def grabcut_in_box(rgb: np.ndarray, mask: np.ndarray, box: tuple[int, int, int, int], iters: int = 5,
@@ -136,19 +147,10 @@ def grabcut_in_box(rgb: np.ndarray, mask: np.ndarray, box: tuple[int, int, int, 
     the box; empty when the mask has nothing in the box."""
     import cv2
 
-    H, W = mask.shape
-    x0, y0, x1, y1 = _clip_box(box, H, W)
-    if x1 - x0 < 4 or y1 - y0 < 4:
-        return mask
-    img, m, s = _shrunk(rgb, mask, max_side)
-    labels = _box_labels(m.shape, (x0, y0, x1, y1), s, cv2.GC_PR_BGD)
-    labels[m & (labels == cv2.GC_PR_BGD)] = cv2.GC_PR_FGD
-    if not (labels == cv2.GC_PR_FGD).any():
-        return np.zeros_like(mask)
-    out = _grabcut(img, labels, iters, (H, W))
-    full = np.zeros_like(mask)
-    full[y0:y1, x0:x1] = out[y0:y1, x0:x1]
-    return full
+    def mask_is_probable(labels: np.ndarray, m: np.ndarray) -> None:
+        labels[m & (labels == cv2.GC_PR_BGD)] = cv2.GC_PR_FGD
+
+    return _box_prompt(rgb, mask, box, iters, max_side, cv2.GC_PR_BGD, mask_is_probable)
 
 
 def no_refine(rgb: np.ndarray, mask: np.ndarray) -> np.ndarray:
