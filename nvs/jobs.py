@@ -163,6 +163,8 @@ class DepthTrainOptions:
     extra_data: tuple = O.option((), "more render roots, comma-separated, e.g. stretched copies (pc4novis render "
                                      "--stretch); only objects whose mesh is in the training objects are used",
                                  parse=O.paths)
+    extra_shapes: tuple = O.option((), "render roots of new training shapes, comma-separated, every object used, "
+                                       "e.g. procedural furniture (scripts/make_shapes.py)", parse=O.paths)
     seed: int = O.option(0, "random seed of the batches, flips and hue rotations (a run is reproducible)",
                          parse=O.int_in(0, 2**31 - 1))
     checkpoint_every: int = O.option(250, cli=False)

@@ -108,7 +108,8 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
     make_output_folder(out)
     device = resolve_device(opts.device)
     model, card = load_model(weights, device)
-    objects, test, rgb, depth, parts = _training_views(root, card, model.cfg.image_size, progress, opts.extra_data)
+    objects, test, rgb, depth, parts = _training_views(root, card, model.cfg.image_size, progress, opts.extra_data,
+                                                           opts.extra_shapes)
     elevation = view_elevations(parts) if opts.union > 0 else None  # only the union needs them
     net = model.depth
     opt = torch.optim.Adam(net.parameters(), lr=opts.lr)
@@ -163,10 +164,12 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
     return {**info, "finished": True, "steps": loop.step, "output": out}
 
 
-def _training_views(root: str, card: dict, size: int, progress: bool, extra: tuple = ()):
+def _training_views(root: str, card: dict, size: int, progress: bool, extra: tuple = (), shapes: tuple = ()):
     """(training objects, held-out objects present, rgb, depth, parts): the split's train part minus the start
     weights' own test objects, every view loaded, then the ``extra`` roots' objects rendered from those same
-    meshes (``base_object_id``: a stretched copy of a held-out object stays out); the renders must be ``size`` px.
+    meshes (``base_object_id``: a stretched copy of a held-out object stays out), then every object of the
+    ``shapes`` roots (new shapes, e.g. procedural furniture; an id of this root's split there is an error); the
+    renders must be ``size`` px.
     ``parts``: the (root, objects) the views came from, in their order (``view_elevations``)."""
     from .data.dataset import copies_in, load_split
 
@@ -175,10 +178,30 @@ def _training_views(root: str, card: dict, size: int, progress: bool, extra: tup
     split = load_split(root)
     held_out = set(card.get("data", {}).get("test_objects") or []) | set(split["test"])
     objects = [o for o in split["train"] if o not in held_out]
-    parts = [(root, objects), *copies_in(extra, objects)]
+    parts = [(root, objects), *copies_in(extra, objects), *_new_shapes(shapes, split)]
     rgb, depth = load_views(parts, size, progress)
     test = [o for o in split["test"] if os.path.isdir(os.path.join(root, o))]
     return [o for _, ids in parts for o in ids], test, rgb, depth, parts
+
+
+def _new_shapes(roots: tuple, split: dict) -> list[tuple[str, list[str]]]:
+    """(root, every object) for each root of new shapes; one whose ids meet the split's objects is refused, so a
+    render root of the benchmark's own meshes cannot slip in as "new shapes"."""
+    from .data.dataset import base_object_id
+    from .data.layout import list_render_folders
+
+    known = {base_object_id(o) for o in split["train"] + split["test"]}
+    parts = []
+    for r in roots:
+        ids = list_render_folders(r) if os.path.isdir(r) else []
+        if not ids:
+            raise UserError(f"no render folders in {r}")
+        clash = [o for o in ids if base_object_id(o) in known]
+        if clash:
+            raise UserError(f"{r} holds objects of the training root's split ({clash[0]}, ...); give it as "
+                            "--extra-data, which keeps held-out copies out")
+        parts.append((r, ids))
+    return parts
 
 
 def view_elevations(parts: list[tuple[str, list[str]]]) -> torch.Tensor:

@@ -414,3 +414,26 @@ def test_train_depth_with_union_runs_and_records_it(tiny_renders, tiny_weights, 
     r = train_depth(tiny_weights, tiny_renders, str(tmp_path / "u"), _depth_opts(steps=2, union=0.5),
                     progress=False, log=lambda m: None)
     assert r["finished"] and r["options"]["union"] == 0.5
+
+
+def test_train_depth_extra_shapes_takes_every_new_object_and_refuses_the_split_s_own(tiny_renders, tiny_weights,
+                                                                                    tmp_path):
+    """--extra-shapes: every object of a root of new shapes joins the views; a root holding objects of the
+    training root's split (which could hold a held-out object) is refused with a one-line error."""
+    from pc4novis.nvs.data.batch import RenderSettings, render_mesh_dir
+    from pc4novis.nvs.data.procedural import write_furniture
+    from pc4novis.nvs.errors import UserError
+    from pc4novis.nvs.train_depth import train_depth
+
+    write_furniture(str(tmp_path / "shapes"), 2, seed=3, progress=False)
+    shapes = tmp_path / "r_shapes"
+    render_mesh_dir(str(tmp_path / "shapes"), str(shapes), RenderSettings(size=32, azimuths=(0.0, 90.0, 180.0),
+                                                                          elevations=(0.0,)), progress=False)
+    base = train_depth(tiny_weights, tiny_renders, str(tmp_path / "a"), _depth_opts(steps=1), progress=False,
+                       log=lambda m: None)
+    r = train_depth(tiny_weights, tiny_renders, str(tmp_path / "b"), _depth_opts(steps=1, extra_shapes=(str(shapes),)),
+                    progress=False, log=lambda m: None)
+    assert r["train_objects"] == base["train_objects"] + 2 and r["views"] == base["views"] + 2 * 3
+    with pytest.raises(UserError, match="split"):
+        train_depth(tiny_weights, tiny_renders, str(tmp_path / "c"), _depth_opts(steps=1, extra_shapes=(tiny_renders,)),
+                    progress=False, log=lambda m: None)

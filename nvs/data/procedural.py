@@ -1,0 +1,265 @@
+"""Procedural furniture: chairs, stools, tables, armchairs and shelves built from boxes and cylinders.
+
+Why: the depth network has learnt the 656 training meshes' shapes and fails on held-out chairs of unusual build
+(README, Geometry); these are new shapes of the kinds the product sees (legs, slats, frames, thin parts), not
+chimeras. Every shape is mirror-symmetric about x = 0, up +y, front +z (docs/conventions.md), coloured per part
+(vertex colours), written as PLY so ``pc4novis render`` takes the folder like any other.
+"""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+
+KINDS = ("chair", "stool", "table", "armchair", "shelf")
+_KIND_P = (0.45, 0.15, 0.2, 0.1, 0.1)
+
+
+def _palette(rng: np.random.Generator) -> dict:
+    """Colours of one object's materials (RGB 0..1): wood, metal, fabric, paint."""
+    wood = np.array([0.55, 0.35, 0.18]) * rng.uniform(0.5, 1.4) + rng.uniform(-0.05, 0.05, 3)
+    metal = np.full(3, rng.uniform(0.1, 0.8)) + rng.uniform(-0.03, 0.03, 3)
+    hsv = np.array([rng.uniform(), rng.uniform(0.1, 0.9), rng.uniform(0.15, 0.95)])
+    fabric = _hsv_to_rgb(hsv)
+    paint = _hsv_to_rgb(np.array([rng.uniform(), rng.uniform(0.0, 0.7), rng.uniform(0.2, 1.0)]))
+    return {k: np.clip(v, 0.02, 0.98) for k, v in dict(wood=wood, metal=metal, fabric=fabric, paint=paint).items()}
+
+
+def _hsv_to_rgb(hsv: np.ndarray) -> np.ndarray:
+    from skimage.color import hsv2rgb
+
+    return hsv2rgb(hsv[None, None])[0, 0]
+
+
+class _Parts:
+    """Accumulates coloured primitives; ``mirrored`` adds a part and its mirror image about x = 0."""
+
+    def __init__(self):
+        self.meshes = []
+
+    def add(self, mesh, colour) -> None:
+        c = np.clip(np.asarray(colour) * 255, 0, 255).astype(np.uint8)
+        mesh.visual.vertex_colors = np.concatenate([np.tile(c, (len(mesh.vertices), 1)),
+                                                    np.full((len(mesh.vertices), 1), 255, np.uint8)], 1)
+        self.meshes.append(mesh)
+
+    def box(self, centre, size, colour, tilt_x: float = 0.0, mirrored: bool = False) -> None:
+        import trimesh
+
+        for sx in ((1, -1) if mirrored else (1,)):
+            m = trimesh.creation.box(extents=size)
+            if tilt_x:
+                m.apply_transform(trimesh.transformations.rotation_matrix(np.radians(tilt_x), [1, 0, 0]))
+            m.apply_translation([centre[0] * sx, centre[1], centre[2]])
+            self.add(m, colour)
+
+    def rod(self, a, b, radius: float, colour, round_: bool, mirrored: bool = False) -> None:
+        """A cylinder (or square bar) from point a to point b."""
+        import trimesh
+
+        for sx in ((1, -1) if mirrored else (1,)):
+            p, q = np.array(a, float) * [sx, 1, 1], np.array(b, float) * [sx, 1, 1]
+            if round_:
+                m = trimesh.creation.cylinder(radius=radius, segment=[p, q], sections=10)
+            else:
+                d = q - p
+                L = float(np.linalg.norm(d))
+                m = trimesh.creation.box(extents=[2 * radius, L, 2 * radius])
+                axis = np.cross([0, 1, 0], d / L)
+                ang = float(np.arccos(np.clip(d[1] / L, -1, 1)))
+                if np.linalg.norm(axis) > 1e-8:
+                    m.apply_transform(trimesh.transformations.rotation_matrix(ang, axis))
+                m.apply_translation((p + q) / 2)
+            self.add(m, colour)
+
+    def mesh(self):
+        import trimesh
+
+        return trimesh.util.concatenate(self.meshes)
+
+
+def _legs(P: _Parts, rng, w: float, d: float, h: float, colour, inset: float) -> tuple[float, bool]:
+    """Four legs (mirrored pairs) under a w x d top at height h, with optional splay and stretchers."""
+    t = rng.uniform(0.012, 0.045)
+    round_ = rng.random() < 0.5
+    splay = rng.uniform(0, 0.08) if rng.random() < 0.4 else 0.0
+    x, z = w / 2 - inset, d / 2 - inset
+    for zz in (z, -z):
+        P.rod([x, h, zz], [x + splay, 0, zz + np.sign(zz) * splay], t, colour, round_, mirrored=True)
+    if rng.random() < 0.4:  # stretchers
+        y = h * rng.uniform(0.15, 0.4)
+        P.rod([-x - splay * 0.7, y, z], [x + splay * 0.7, y, z], t * 0.7, colour, round_)
+        P.rod([-x - splay * 0.7, y, -z], [x + splay * 0.7, y, -z], t * 0.7, colour, round_)
+        P.rod([x + splay * 0.7, y, -z], [x + splay * 0.7, y, z], t * 0.7, colour, round_, mirrored=True)
+    return t, round_
+
+
+def _pedestal(P: _Parts, rng, h: float, colour, star: bool) -> None:
+    r = rng.uniform(0.02, 0.05)
+    P.rod([0, h, 0], [0, 0.06, 0], r, colour, True)
+    if star:
+        n = int(rng.choice([4, 5]))
+        L = rng.uniform(0.22, 0.32)
+        for k in range(n):
+            a = 2 * np.pi * k / n + (np.pi / 2 if n == 4 else 0)
+            P.rod([0, 0.06, 0], [L * np.sin(a), 0.02, L * np.cos(a)], 0.018, colour, False)
+    else:
+        import trimesh
+
+        m = trimesh.creation.cylinder(radius=rng.uniform(0.15, 0.28), height=0.03, sections=24)
+        m.apply_transform(trimesh.transformations.rotation_matrix(np.pi / 2, [1, 0, 0]))
+        m.apply_translation([0, 0.015, 0])
+        P.add(m, colour)
+
+
+def chair(rng: np.random.Generator, pal: dict):
+    P = _Parts()
+    w, d, h = rng.uniform(0.38, 0.6), rng.uniform(0.38, 0.58), rng.uniform(0.38, 0.5)
+    seat_t = rng.uniform(0.02, 0.1)
+    seat_c = pal[rng.choice(["wood", "fabric", "paint"])]
+    frame_c = pal[rng.choice(["wood", "metal", "paint"])]
+    P.box([0, h, 0], [w, seat_t, d], seat_c)
+    if rng.random() < 0.2:
+        _pedestal(P, rng, h - seat_t / 2, frame_c, star=rng.random() < 0.7)
+        t, round_ = 0.025, True
+    else:
+        t, round_ = _legs(P, rng, w, d, h - seat_t / 2, frame_c, inset=rng.uniform(0.01, 0.06))
+    # the back: a panel, vertical slats, horizontal rails or a spindle frame, between two posts
+    bh, tilt = rng.uniform(0.25, 0.6), rng.uniform(0, 18)
+    top = h + seat_t / 2
+    zb = -d / 2 + 0.02
+    dz = -np.tan(np.radians(tilt)) * bh
+    style = rng.choice(["panel", "slats", "rails", "panel"])
+    if style == "panel":
+        P.box([0, top + bh / 2, zb + dz / 2], [w * rng.uniform(0.8, 1.0), bh, rng.uniform(0.02, 0.08)],
+              pal[rng.choice(["wood", "fabric", "paint"])], tilt_x=-tilt)
+    else:
+        px = w / 2 - t
+        P.rod([px, top, zb], [px, top + bh, zb + dz], t, frame_c, round_, mirrored=True)
+        if style == "slats":
+            n = int(rng.integers(2, 7))
+            for x in np.linspace(-px, px, n + 2)[1:-1]:
+                P.rod([x, top, zb], [x, top + bh * 0.9, zb + dz * 0.9], rng.uniform(0.008, 0.03), frame_c, round_)
+            P.rod([-px, top + bh * 0.9, zb + dz * 0.9], [px, top + bh * 0.9, zb + dz * 0.9], t, frame_c, round_)
+        else:
+            for f in np.linspace(0.35, 1.0, int(rng.integers(2, 5))):
+                P.rod([-px, top + bh * f, zb + dz * f], [px, top + bh * f, zb + dz * f], t, frame_c, round_)
+    if rng.random() < 0.3:  # arms
+        ah = rng.uniform(0.18, 0.28)
+        P.rod([w / 2, top + ah, -d / 2 + 0.03], [w / 2, top + ah, d / 2 - 0.03], t * 1.2, frame_c, round_,
+              mirrored=True)
+        P.rod([w / 2, top, d / 2 - 0.05], [w / 2, top + ah, d / 2 - 0.05], t, frame_c, round_, mirrored=True)
+    return P.mesh()
+
+
+def stool(rng, pal):
+    P = _Parts()
+    h = rng.uniform(0.4, 0.8)
+    r = rng.uniform(0.14, 0.24)
+    c = pal[rng.choice(["wood", "fabric", "paint"])]
+    frame = pal[rng.choice(["wood", "metal"])]
+    if rng.random() < 0.5:
+        import trimesh
+
+        m = trimesh.creation.cylinder(radius=r, height=rng.uniform(0.03, 0.08), sections=24)
+        m.apply_transform(trimesh.transformations.rotation_matrix(np.pi / 2, [1, 0, 0]))
+        m.apply_translation([0, h, 0])
+        P.add(m, c)
+    else:
+        P.box([0, h, 0], [2 * r, rng.uniform(0.03, 0.08), 2 * r], c)
+    n = int(rng.choice([3, 4]))
+    t = rng.uniform(0.012, 0.03)
+    splay = rng.uniform(1.0, 1.4)
+    for k in range(n):
+        a = 2 * np.pi * k / n + (np.pi / n if n == 4 else 0)
+        top = [0.75 * r * np.sin(a), h, 0.75 * r * np.cos(a)]
+        P.rod(top, [top[0] * splay, 0, top[2] * splay], t, frame, rng.random() < 0.7)
+    if rng.random() < 0.5:  # a foot ring as n bars
+        y = h * rng.uniform(0.25, 0.4)
+        f = 0.75 * r * (1 + (splay - 1) * (1 - y / h))
+        pts = [[f * np.sin(2 * np.pi * k / n + (np.pi / n if n == 4 else 0)), y,
+                f * np.cos(2 * np.pi * k / n + (np.pi / n if n == 4 else 0))] for k in range(n)]
+        for k in range(n):
+            P.rod(pts[k], pts[(k + 1) % n], t * 0.7, frame, True)
+    return P.mesh()
+
+
+def table(rng, pal):
+    P = _Parts()
+    w, d, h = rng.uniform(0.5, 1.6), rng.uniform(0.4, 0.9), rng.uniform(0.4, 0.78)
+    tt = rng.uniform(0.02, 0.07)
+    top_c = pal[rng.choice(["wood", "paint", "metal"])]
+    P.box([0, h, 0], [w, tt, d], top_c)
+    if rng.random() < 0.2 and w < 1.0:
+        _pedestal(P, rng, h - tt / 2, pal[rng.choice(["wood", "metal"])], star=False)
+    else:
+        frame = pal[rng.choice(["wood", "metal", "paint"])]
+        _legs(P, rng, w, d, h - tt / 2, frame, inset=rng.uniform(0.02, 0.1))
+        if rng.random() < 0.4:  # an apron or a lower shelf
+            y = h - tt / 2 - 0.04 if rng.random() < 0.5 else h * 0.2
+            P.box([0, y, 0], [w * 0.9, 0.02, d * 0.85], top_c)
+    return P.mesh()
+
+
+def armchair(rng, pal):
+    P = _Parts()
+    w, d = rng.uniform(0.6, 1.8), rng.uniform(0.6, 0.9)
+    fab = pal["fabric"]
+    base_h = rng.uniform(0.15, 0.35)
+    y0 = rng.uniform(0.0, 0.12)
+    P.box([0, y0 + base_h / 2, 0], [w, base_h, d], fab)
+    cush = rng.uniform(0.05, 0.15)
+    P.box([0, y0 + base_h + cush / 2, 0.05], [w * 0.85, cush, d * 0.85], fab * rng.uniform(0.85, 1.1))
+    bt = rng.uniform(0.1, 0.22)
+    P.box([0, y0 + base_h + 0.25, -d / 2 + bt / 2], [w, rng.uniform(0.35, 0.7), bt], fab)
+    if rng.random() < 0.8:
+        at, ah = rng.uniform(0.06, 0.2), rng.uniform(0.15, 0.35)
+        P.box([w / 2 - at / 2, y0 + base_h + ah / 2, 0], [at, ah, d], fab, mirrored=True)
+    if y0 > 0.02:
+        x, z = w / 2 - 0.06, d / 2 - 0.06
+        for zz in (z, -z):
+            P.rod([x, y0, zz], [x, 0, zz], 0.02, pal[rng.choice(["wood", "metal"])], True, mirrored=True)
+    return P.mesh()
+
+
+def shelf(rng, pal):
+    P = _Parts()
+    w, d, h = rng.uniform(0.4, 1.2), rng.uniform(0.25, 0.5), rng.uniform(0.5, 1.8)
+    t = rng.uniform(0.015, 0.04)
+    c = pal[rng.choice(["wood", "paint", "metal"])]
+    P.box([w / 2 - t / 2, h / 2, 0], [t, h, d], c, mirrored=True)
+    for y in np.linspace(t / 2, h - t / 2, int(rng.integers(2, 6))):
+        P.box([0, y, 0], [w - 2 * t, t, d], c)
+    if rng.random() < 0.6:
+        P.box([0, h / 2, -d / 2 + t / 4], [w, h, t / 2], c * 0.9)
+    return P.mesh()
+
+
+_MAKERS = {"chair": chair, "stool": stool, "table": table, "armchair": armchair, "shelf": shelf}
+
+
+def random_furniture(seed: int, kind: str | None = None):
+    """(trimesh.Trimesh with vertex colours, kind) of one random object; the same seed gives the same object."""
+    rng = np.random.default_rng(seed)
+    kind = kind or str(rng.choice(KINDS, p=_KIND_P))
+    if kind not in _MAKERS:
+        raise ValueError(f"kind must be one of {', '.join(KINDS)}; got {kind!r}")
+    return _MAKERS[kind](rng, _palette(rng)), kind
+
+
+def write_furniture(out_dir: str, n: int, seed: int = 0, progress: bool = True) -> list[str]:
+    """``n`` random objects as ``out_dir/proc-KIND-NNNNN.ply`` (written atomically; existing ones kept)."""
+    from tqdm import tqdm
+
+    os.makedirs(out_dir, exist_ok=True)
+    paths = []
+    for i in tqdm(range(n), desc="shapes", disable=not progress):
+        mesh, kind = random_furniture(seed * 1_000_003 + i)
+        path = os.path.join(out_dir, f"proc-{kind}-{i:05d}.ply")
+        if not os.path.exists(path):
+            tmp = path + ".tmp.ply"
+            mesh.export(tmp)
+            os.replace(tmp, path)
+        paths.append(path)
+    return paths
