@@ -109,7 +109,7 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
     device = resolve_device(opts.device)
     model, card = load_model(weights, device)
     objects, test, rgb, depth, parts = _training_views(root, card, model.cfg.image_size, progress, opts.extra_data,
-                                                           opts.extra_shapes)
+                                                       opts.extra_shapes)
     elevation = view_elevations(parts) if opts.union > 0 else None  # only the union needs them
     net = model.depth
     opt = torch.optim.Adam(net.parameters(), lr=opts.lr)
@@ -178,19 +178,20 @@ def _training_views(root: str, card: dict, size: int, progress: bool, extra: tup
     split = load_split(root)
     held_out = set(card.get("data", {}).get("test_objects") or []) | set(split["test"])
     objects = [o for o in split["train"] if o not in held_out]
-    parts = [(root, objects), *copies_in(extra, objects), *_new_shapes(shapes, split)]
+    parts = [(root, objects), *copies_in(extra, objects), *_new_shapes(shapes, set(split["train"]) | held_out)]
     rgb, depth = load_views(parts, size, progress)
     test = [o for o in split["test"] if os.path.isdir(os.path.join(root, o))]
     return [o for _, ids in parts for o in ids], test, rgb, depth, parts
 
 
-def _new_shapes(roots: tuple, split: dict) -> list[tuple[str, list[str]]]:
-    """(root, every object) for each root of new shapes; one whose ids meet the split's objects is refused, so a
-    render root of the benchmark's own meshes cannot slip in as "new shapes"."""
+def _new_shapes(roots: tuple, known: set) -> list[tuple[str, list[str]]]:
+    """(root, every object) for each root of new shapes; one with a copy of a ``known`` object (the training
+    root's split, the start weights' held-out objects) is refused, so the benchmark's own meshes cannot slip in as
+    "new shapes"."""
     from .data.dataset import base_object_id
     from .data.layout import list_render_folders
 
-    known = {base_object_id(o) for o in split["train"] + split["test"]}
+    known = {base_object_id(o) for o in known}
     parts = []
     for r in roots:
         ids = list_render_folders(r) if os.path.isdir(r) else []
