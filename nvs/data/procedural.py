@@ -54,14 +54,14 @@ class _Parts:
             m.apply_translation([centre[0] * sx, centre[1], centre[2]])
             self.add(m, colour)
 
-    def rod(self, a, b, radius: float, colour, round_: bool, mirrored: bool = False) -> None:
-        """A cylinder (or square bar) from point a to point b."""
+    def rod(self, a, b, radius: float, colour, round_: bool, mirrored: bool = False, sections: int = 10) -> None:
+        """A cylinder (or square bar) from point a to point b; a short, wide one is a disc."""
         import trimesh
 
         for sx in ((1, -1) if mirrored else (1,)):
             p, q = np.array(a, float) * [sx, 1, 1], np.array(b, float) * [sx, 1, 1]
             if round_:
-                m = trimesh.creation.cylinder(radius=radius, segment=[p, q], sections=10)
+                m = trimesh.creation.cylinder(radius=radius, segment=[p, q], sections=sections)
             else:
                 d = q - p
                 L = float(np.linalg.norm(d))
@@ -104,13 +104,8 @@ def _pedestal(P: _Parts, rng, h: float, colour, star: bool) -> None:
         for k in range(n):
             a = 2 * np.pi * k / n + (np.pi / 2 if n == 4 else 0)
             P.rod([0, 0.06, 0], [L * np.sin(a), 0.02, L * np.cos(a)], 0.018, colour, False)
-    else:
-        import trimesh
-
-        m = trimesh.creation.cylinder(radius=rng.uniform(0.15, 0.28), height=0.03, sections=24)
-        m.apply_transform(trimesh.transformations.rotation_matrix(np.pi / 2, [1, 0, 0]))
-        m.apply_translation([0, 0.015, 0])
-        P.add(m, colour)
+    else:  # a round foot
+        P.rod([0, 0, 0], [0, 0.03, 0], rng.uniform(0.15, 0.28), colour, True, sections=24)
 
 
 def chair(rng: np.random.Generator, pal: dict):
@@ -159,27 +154,22 @@ def stool(rng, pal):
     r = rng.uniform(0.14, 0.24)
     c = pal[rng.choice(["wood", "fabric", "paint"])]
     frame = pal[rng.choice(["wood", "metal"])]
-    if rng.random() < 0.5:
-        import trimesh
-
-        m = trimesh.creation.cylinder(radius=r, height=rng.uniform(0.03, 0.08), sections=24)
-        m.apply_transform(trimesh.transformations.rotation_matrix(np.pi / 2, [1, 0, 0]))
-        m.apply_translation([0, h, 0])
-        P.add(m, c)
+    if rng.random() < 0.5:  # a round seat
+        ht = rng.uniform(0.03, 0.08)
+        P.rod([0, h - ht / 2, 0], [0, h + ht / 2, 0], r, c, True, sections=24)
     else:
         P.box([0, h, 0], [2 * r, rng.uniform(0.03, 0.08), 2 * r], c)
     n = int(rng.choice([3, 4]))
     t = rng.uniform(0.012, 0.03)
     splay = rng.uniform(1.0, 1.4)
-    for k in range(n):
-        a = 2 * np.pi * k / n + (np.pi / n if n == 4 else 0)
+    angles = 2 * np.pi * np.arange(n) / n + (np.pi / n if n == 4 else 0)
+    for a in angles:
         top = [0.75 * r * np.sin(a), h, 0.75 * r * np.cos(a)]
         P.rod(top, [top[0] * splay, 0, top[2] * splay], t, frame, rng.random() < 0.7)
     if rng.random() < 0.5:  # a foot ring as n bars
         y = h * rng.uniform(0.25, 0.4)
         f = 0.75 * r * (1 + (splay - 1) * (1 - y / h))
-        pts = [[f * np.sin(2 * np.pi * k / n + (np.pi / n if n == 4 else 0)), y,
-                f * np.cos(2 * np.pi * k / n + (np.pi / n if n == 4 else 0))] for k in range(n)]
+        pts = [[f * np.sin(a), y, f * np.cos(a)] for a in angles]
         for k in range(n):
             P.rod(pts[k], pts[(k + 1) % n], t * 0.7, frame, True)
     return P.mesh()
@@ -239,12 +229,18 @@ def shelf(rng, pal):
 _MAKERS = {"chair": chair, "stool": stool, "table": table, "armchair": armchair, "shelf": shelf}
 
 
-def random_furniture(seed: int, kind: str | None = None):
-    """(trimesh.Trimesh with vertex colours, kind) of one random object; the same seed gives the same object."""
+def _drawn_kind(seed: int, kind: str | None) -> tuple[np.random.Generator, str]:
+    """(the object's generator, its kind): the kind is the seed's first draw unless given."""
     rng = np.random.default_rng(seed)
     kind = kind or str(rng.choice(KINDS, p=_KIND_P))
     if kind not in _MAKERS:
         raise ValueError(f"kind must be one of {', '.join(KINDS)}; got {kind!r}")
+    return rng, kind
+
+
+def random_furniture(seed: int, kind: str | None = None):
+    """(trimesh.Trimesh with vertex colours, kind) of one random object; the same seed gives the same object."""
+    rng, kind = _drawn_kind(seed, kind)
     return _MAKERS[kind](rng, _palette(rng)), kind
 
 
@@ -255,11 +251,11 @@ def write_furniture(out_dir: str, n: int, seed: int = 0, progress: bool = True) 
     os.makedirs(out_dir, exist_ok=True)
     paths = []
     for i in tqdm(range(n), desc="shapes", disable=not progress):
-        mesh, kind = random_furniture(seed * 1_000_003 + i)
+        rng, kind = _drawn_kind(seed * 1_000_003 + i, None)  # the name needs only the kind: a kept file is not rebuilt
         path = os.path.join(out_dir, f"proc-{kind}-{i:05d}.ply")
         if not os.path.exists(path):
             tmp = path + ".tmp.ply"
-            mesh.export(tmp)
+            _MAKERS[kind](rng, _palette(rng)).export(tmp)
             os.replace(tmp, path)
         paths.append(path)
     return paths
