@@ -29,7 +29,8 @@ from .jobs import DepthTrainOptions
 def load_views(parts: list[tuple[str, list[str]]], size: int, progress: bool = True
                ) -> tuple[torch.Tensor, torch.Tensor]:
     """Every view of each (root, objects) part, in that order: rgb (N, 3, size, size) uint8 on white, depth
-    (N, 1, size, size) float32 (0 = background). Both are allocated once and filled (a list of per-view
+    (N, 1, size, size) float16 (0 = background; within 0.05 % of the render's float32, far under the 5 % that is
+    measured, and 800k views at 64² fit in 24 GiB). Both are allocated once and filled (a list of per-view
     tensors stacked at the end held every view twice: 250k views at 64² did not fit in 24 GiB)."""
     from tqdm import tqdm
 
@@ -41,7 +42,7 @@ def load_views(parts: list[tuple[str, list[str]]], size: int, progress: bool = T
     if n == 0:
         raise UserError(f"no views of the training objects in {parts[0][0]}")
     rgb = torch.empty(n, 3, size, size, dtype=torch.uint8)
-    depth = torch.empty(n, 1, size, size)
+    depth = torch.empty(n, 1, size, size, dtype=torch.float16)
     k = 0
     for r, f in tqdm(folders, desc="load views", disable=not progress):
         for i in range(len(f.azimuths)):
@@ -66,7 +67,7 @@ def depth_batch(rgb_u8: torch.Tensor, depth: torch.Tensor, batch: int, step: int
 
     g = torch.Generator().manual_seed(seed * 1_000_003 + step)
     idx = torch.randint(len(rgb_u8), (batch,), generator=g)
-    x, d = rgb_u8[idx].float() / 255, depth[idx]
+    x, d = rgb_u8[idx].float() / 255, depth[idx].float()
     if union > 0:  # (no draws without union: the batches of older runs stay as they were)
         if elevation is None or len(elevation) != len(rgb_u8):
             raise ValueError("union needs each view's elevation")
@@ -77,7 +78,7 @@ def depth_batch(rgb_u8: torch.Tensor, depth: torch.Tensor, batch: int, step: int
         lvl = torch.searchsorted(levels, elevation[idx])
         partner = order[start[lvl] + (torch.rand(batch, generator=g) * counts[lvl]).long().clamp(max=counts[lvl] - 1)]
         use = (torch.rand(batch, generator=g) < union).view(-1, 1, 1, 1)
-        xu, du = union_views(x, d, rgb_u8[partner].float() / 255, depth[partner])
+        xu, du = union_views(x, d, rgb_u8[partner].float() / 255, depth[partner].float())
         x, d = torch.where(use, xu, x), torch.where(use, du, d)
     flip = (torch.rand(batch, generator=g) < mirror).view(-1, 1, 1, 1)
     x, d = torch.where(flip, x.flip(-1), x), torch.where(flip, d.flip(-1), d)

@@ -332,8 +332,8 @@ def test_train_depth_extra_data_takes_copies_of_training_objects_only(tiny_rende
 
 
 def test_load_views_fills_every_view_in_order_and_checks_the_size(tiny_renders, tmp_path):
-    """load_views allocates once: the same tensors as loading view by view (the reference), parts in order;
-    renders of another size are a one-line error naming --size."""
+    """load_views allocates once: the same tensors as loading view by view (the reference), parts in order, the
+    depth as float16 within 0.05 % of the render's; renders of another size are a one-line error naming --size."""
     from pc4novis.nvs.data.batch import RenderSettings, render_mesh_dir
     from pc4novis.nvs.data.dataset import load_split, load_view
     from pc4novis.nvs.data.layout import RenderFolder, list_render_folders
@@ -346,7 +346,9 @@ def test_load_views_fills_every_view_in_order_and_checks_the_size(tiny_renders, 
            for o in ids[1:] + ids[:1] for i in range(len(RenderFolder(os.path.join(tiny_renders, o)).azimuths))]
     assert rgb.dtype == torch.uint8 and rgb.shape == (len(ref), 3, 32, 32) and depth.shape == (len(ref), 1, 32, 32)
     assert torch.equal(rgb, torch.stack([(x * 255 + 0.5).clamp(0, 255).to(torch.uint8) for x, _, _ in ref]))
-    assert torch.equal(depth, torch.stack([d for _, _, d in ref]))
+    d_ref = torch.stack([d for _, _, d in ref])
+    assert depth.dtype == torch.float16 and torch.equal(depth > 0, d_ref > 0)
+    assert ((depth.float() - d_ref).abs() <= 5e-4 * d_ref).all()
     other = tmp_path / "r24"
     render_mesh_dir(EXAMPLES, str(other), RenderSettings(size=24, azimuths=(0.0,), elevations=(0.0,)), progress=False)
     with pytest.raises(UserError, match="render with --size 32"):

@@ -11,17 +11,20 @@ def test_each_kind_is_upright_mirror_symmetric_and_coloured(kind):
     """Every kind stands on the floor (lowest point y = 0 within 1 cm: a splayed leg's cap tilts), up +y, is
     mirror-symmetric about x = 0 (the conventions' symmetry plane) and carries per-vertex colours; the same seed
     gives the same object."""
-    from scipy.spatial import cKDTree
+    import open3d as o3d
+
+    from pc4novis.nvs.data.mesh import sample_triangles
 
     mesh, k = random_furniture(7, kind)
     assert k == kind
     v = np.asarray(mesh.vertices)
     assert abs(v[:, 1].min()) < 0.01 and v[:, 1].max() > 0.2
-    from pc4novis.nvs.data.mesh import sample_triangles
-
     f = np.asarray(mesh.faces)
-    d, _ = cKDTree(sample_triangles(v, f, 20000, seed=1)).query(sample_triangles(v, f, 3000, seed=0) * [-1, 1, 1])
-    assert np.median(d) < 0.01, "the mirror image of the surface is not the surface"
+    scene = o3d.t.geometry.RaycastingScene()
+    scene.add_triangles(v.astype(np.float32), f.astype(np.uint32))
+    mirrored = (sample_triangles(v, f, 3000, seed=0) * [-1, 1, 1]).astype(np.float32)
+    d = scene.compute_distance(o3d.core.Tensor(mirrored)).numpy()
+    assert np.quantile(d, 0.99) < 1e-3 * np.ptp(v, 0).max(), "the mirror image of the surface is not the surface"
     assert mesh.visual.vertex_colors.shape == (len(v), 4)
     again, _ = random_furniture(7, kind)
     assert np.array_equal(np.asarray(again.vertices), v)
@@ -32,7 +35,7 @@ def test_kinds_differ_and_a_wrong_kind_is_refused():
     b, _ = random_furniture(2, "chair")
     assert a.bounds.tolist() != b.bounds.tolist()  # another seed, another chair
     with pytest.raises(ValueError, match="kind must be one of"):
-        random_furniture(0, "lamp")
+        random_furniture(0, "spaceship")
 
 
 def test_write_furniture_keeps_existing_files_and_render_takes_the_folder(tmp_path):

@@ -1,4 +1,4 @@
-"""Procedural furniture: chairs, stools, tables, armchairs and shelves built from boxes and cylinders.
+"""Procedural furniture: chairs, stools, tables, armchairs, shelves and more, built from boxes, cylinders and lathes.
 
 Why: the depth network has learnt the 656 training meshes' shapes and fails on held-out chairs of unusual build
 (README, Geometry); these are new shapes of the kinds the product sees (legs, slats, frames, thin parts), not
@@ -12,8 +12,10 @@ import os
 
 import numpy as np
 
-KINDS = ("chair", "stool", "table", "armchair", "shelf")
-_KIND_P = (0.45, 0.15, 0.2, 0.1, 0.1)
+KINDS = ("chair", "stool", "table", "armchair", "shelf", "cabinet", "bed", "bench", "lamp", "vessel")
+FIRST_KINDS = KINDS[:5]  # the first set (2026-12-18, early), drawn with the weights below: its data stay reproducible
+_KIND_W = {"chair": 0.45, "stool": 0.15, "table": 0.2, "armchair": 0.1, "shelf": 0.1,
+           "cabinet": 0.1, "bed": 0.05, "bench": 0.08, "lamp": 0.08, "vessel": 0.1}
 
 
 def _palette(rng: np.random.Generator) -> dict:
@@ -72,6 +74,15 @@ class _Parts:
                     m.apply_transform(trimesh.transformations.rotation_matrix(ang, axis))
                 m.apply_translation((p + q) / 2)
             self.add(m, colour)
+
+    def lathe(self, profile, colour, y0: float = 0.0, sections: int = 24) -> None:
+        """A solid of revolution about the y axis: ``profile`` (N, 2) of (radius, height above y0), bottom to top."""
+        import trimesh
+
+        m = trimesh.creation.revolve(np.asarray(profile, float), sections=sections)  # about z
+        m.apply_transform(trimesh.transformations.rotation_matrix(-np.pi / 2, [1, 0, 0]))  # z -> y
+        m.apply_translation([0, y0, 0])
+        self.add(m, colour)
 
     def mesh(self):
         import trimesh
@@ -226,13 +237,139 @@ def shelf(rng, pal):
     return P.mesh()
 
 
-_MAKERS = {"chair": chair, "stool": stool, "table": table, "armchair": armchair, "shelf": shelf}
+def cabinet(rng, pal):
+    """A cupboard, dresser or sideboard: a body on a plinth or legs, doors or drawers standing proud, handles."""
+    P = _Parts()
+    w, d, h = rng.uniform(0.4, 1.6), rng.uniform(0.3, 0.6), rng.uniform(0.4, 2.0)
+    c = pal[rng.choice(["wood", "paint"])]
+    if rng.random() < 0.5:
+        base = rng.uniform(0.1, 0.3)
+        _legs(P, rng, w, d, base, pal[rng.choice(["wood", "metal"])], inset=0.03)
+    else:
+        base = rng.uniform(0.02, 0.1)
+        P.box([0, base / 2, -0.02], [w - 0.04, base, d - 0.04], c * 0.7)
+    P.box([0, base + h / 2, 0], [w, h, d], c)
+    if rng.random() < 0.5:  # a top that overhangs
+        P.box([0, base + h + 0.015, 0.01], [w + 0.04, 0.03, d + 0.03], c * rng.uniform(0.7, 1.1))
+    front = pal[rng.choice(["wood", "paint"])] if rng.random() < 0.4 else c * 0.92
+    knob = pal["metal"]
+    m = 0.02
+    if rng.random() < 0.5:  # two doors with a gap between them, knobs by the gap
+        dw = (w - 3 * m) / 2
+        P.box([m / 2 + dw / 2, base + h / 2, d / 2 + 0.008], [dw, h - 2 * m, 0.016], front, mirrored=True)
+        P.box([m + 0.03, base + h * rng.uniform(0.4, 0.6), d / 2 + 0.025], [0.015, 0.1, 0.02], knob, mirrored=True)
+    else:  # drawers, each with a bar handle
+        n = int(rng.integers(2, 6))
+        dh = (h - (n + 1) * m) / n
+        for k in range(n):
+            y = base + m + dh / 2 + k * (dh + m)
+            P.box([0, y, d / 2 + 0.008], [w - 2 * m, dh, 0.016], front)
+            P.rod([-w * 0.15, y, d / 2 + 0.03], [w * 0.15, y, d / 2 + 0.03], 0.008, knob, True)
+    return P.mesh()
 
 
-def _drawn_kind(seed: int, kind: str | None) -> tuple[np.random.Generator, str]:
-    """(the object's generator, its kind): the kind is the seed's first draw unless given."""
+def bed(rng, pal):
+    """A frame with a mattress, a headboard, maybe a footboard and pillows."""
+    P = _Parts()
+    w, L = rng.uniform(0.9, 1.9), rng.uniform(1.9, 2.2)
+    fh = rng.uniform(0.15, 0.4)
+    wood = pal[rng.choice(["wood", "paint", "metal"])]
+    y0 = rng.uniform(0.0, 0.15) if rng.random() < 0.5 else 0.0
+    P.box([0, y0 + fh / 2, 0], [w, fh - y0 if y0 else fh, L], wood)
+    if y0:
+        x, z = w / 2 - 0.05, L / 2 - 0.05
+        for zz in (z, -z):
+            P.rod([x, y0, zz], [x, 0, zz], 0.03, wood, rng.random() < 0.5, mirrored=True)
+    mt = rng.uniform(0.12, 0.3)
+    P.box([0, fh + mt / 2, 0.02], [w - 0.06, mt, L - 0.1], np.clip(pal["fabric"] * 0.3 + 0.65, 0, 1))
+    hb = rng.uniform(0.4, 1.0)
+    P.box([0, hb / 2, -L / 2 - 0.03], [w + 0.04, hb, 0.05], wood)
+    if rng.random() < 0.5:
+        fb = rng.uniform(fh + 0.05, max(hb, fh + 0.1))
+        P.box([0, fb / 2, L / 2 + 0.03], [w + 0.04, fb, 0.05], wood)
+    if rng.random() < 0.7:
+        pw = (w - 0.2) / 2
+        P.box([pw / 2 + 0.04, fh + mt + 0.05, -L / 2 + 0.25], [pw, 0.1, 0.35], pal["fabric"], mirrored=True)
+    return P.mesh()
+
+
+def bench(rng, pal):
+    """A long seat on legs or two slab ends, with or without a back."""
+    P = _Parts()
+    w, d, h = rng.uniform(0.8, 2.0), rng.uniform(0.3, 0.55), rng.uniform(0.35, 0.5)
+    st = rng.uniform(0.03, 0.08)
+    c = pal[rng.choice(["wood", "paint", "metal"])]
+    if rng.random() < 0.5:  # slats along its length
+        n = int(rng.integers(3, 7))
+        sw = d / n * 0.8
+        for z in np.linspace(-d / 2 + sw / 2, d / 2 - sw / 2, n):
+            P.box([0, h, z], [w, st, sw], c)
+    else:
+        P.box([0, h, 0], [w, st, d], c)
+    frame = pal[rng.choice(["wood", "metal", "paint"])]
+    if rng.random() < 0.5:
+        _legs(P, rng, w, d, h - st / 2, frame, inset=rng.uniform(0.03, 0.15))
+    else:
+        et = rng.uniform(0.03, 0.08)
+        P.box([w / 2 - rng.uniform(0.05, 0.2), (h - st / 2) / 2, 0], [et, h - st / 2, d * 0.9], frame, mirrored=True)
+    if rng.random() < 0.5:  # a back on two posts
+        bh = rng.uniform(0.25, 0.5)
+        x = w / 2 - 0.08
+        P.rod([x, h, -d / 2 + 0.03], [x, h + bh, -d / 2 - 0.03], 0.025, frame, False, mirrored=True)
+        for f in np.linspace(0.4, 1.0, int(rng.integers(1, 4))):
+            P.box([0, h + bh * f, -d / 2 + 0.03 - 0.06 * f], [w - 0.1, rng.uniform(0.04, 0.1), 0.025], c)
+    return P.mesh()
+
+
+def _bulge(rng, n: int = 7) -> np.ndarray:
+    """A smooth random radius profile (n, 2) of (radius, height 0..1): a vase, a pot, a bottle, a bin."""
+    t = np.linspace(0, 1, n)
+    base = rng.uniform(0.2, 0.5)
+    r = base + rng.uniform(-0.15, 0.35) * np.sin(np.pi * t * rng.uniform(0.5, 1.5) + rng.uniform(0, 1))
+    if rng.random() < 0.4:  # a neck
+        r[-2:] = r[-2:] * rng.uniform(0.25, 0.6)
+    return np.stack([np.clip(r, 0.05, 0.8), t], 1)
+
+
+def lamp(rng, pal):
+    """A floor or table lamp: a base, a pole and a turned shade."""
+    P = _Parts()
+    h = rng.uniform(0.4, 1.7)
+    metal = pal[rng.choice(["metal", "paint", "wood"])]
+    if rng.random() < 0.5:
+        P.rod([0, 0, 0], [0, 0.03, 0], rng.uniform(0.1, 0.2), metal, True, sections=24)
+    else:
+        P.lathe(_bulge(rng) * [rng.uniform(0.15, 0.35), h * rng.uniform(0.2, 0.4)], pal["paint"])
+    P.rod([0, 0.02, 0], [0, h, 0], rng.uniform(0.01, 0.025), metal, True)
+    sh = rng.uniform(0.15, 0.4)
+    r0, r1 = rng.uniform(0.12, 0.3), rng.uniform(0.06, 0.25)
+    P.lathe([[r0, 0], [r1, sh]], np.clip(pal["fabric"] * 0.5 + 0.45, 0, 1), y0=h - sh * 0.6)
+    return P.mesh()
+
+
+def vessel(rng, pal):
+    """A turned object: a vase, a pot, a bin, a jar or a bottle (a lathe of a smooth profile, closed below)."""
+    P = _Parts()
+    h = rng.uniform(0.3, 1.2)
+    prof = _bulge(rng, int(rng.integers(4, 9))) * [h * rng.uniform(0.4, 0.9), h]
+    prof = np.concatenate([[[0.0, 0.0]], prof], 0)  # the bottom, closed
+    P.lathe(prof, pal[rng.choice(["paint", "fabric", "wood", "metal"])], sections=int(rng.choice([8, 16, 32])))
+    return P.mesh()
+
+
+_MAKERS = {"chair": chair, "stool": stool, "table": table, "armchair": armchair, "shelf": shelf,
+           "cabinet": cabinet, "bed": bed, "bench": bench, "lamp": lamp, "vessel": vessel}
+
+
+def _drawn_kind(seed: int, kind: str | None, kinds: tuple = FIRST_KINDS) -> tuple[np.random.Generator, str]:
+    """(the object's generator, its kind): the kind is the seed's first draw among ``kinds`` unless given."""
     rng = np.random.default_rng(seed)
-    kind = kind or str(rng.choice(KINDS, p=_KIND_P))
+    if kind is None:
+        bad = [k for k in kinds if k not in _MAKERS]
+        if bad or not kinds:
+            raise ValueError(f"kinds must be among {', '.join(KINDS)}; got {', '.join(bad) or 'none'}")
+        w = np.array([_KIND_W[k] for k in kinds])
+        kind = str(rng.choice(list(kinds), p=w / w.sum()))
     if kind not in _MAKERS:
         raise ValueError(f"kind must be one of {', '.join(KINDS)}; got {kind!r}")
     return rng, kind
@@ -244,14 +381,16 @@ def random_furniture(seed: int, kind: str | None = None):
     return _MAKERS[kind](rng, _palette(rng)), kind
 
 
-def write_furniture(out_dir: str, n: int, seed: int = 0, progress: bool = True) -> list[str]:
-    """``n`` random objects as ``out_dir/proc-KIND-NNNNN.ply`` (written atomically; existing ones kept)."""
+def write_furniture(out_dir: str, n: int, seed: int = 0, progress: bool = True, kinds: tuple = FIRST_KINDS
+                    ) -> list[str]:
+    """``n`` random objects as ``out_dir/proc-KIND-NNNNN.ply`` (written atomically; existing ones kept), each of a
+    kind drawn among ``kinds`` by their weights (the default, the first five, gives the data of the first runs)."""
     from tqdm import tqdm
 
     os.makedirs(out_dir, exist_ok=True)
     paths = []
     for i in tqdm(range(n), desc="shapes", disable=not progress):
-        rng, kind = _drawn_kind(seed * 1_000_003 + i, None)  # the name needs only the kind: a kept file is not rebuilt
+        rng, kind = _drawn_kind(seed * 1_000_003 + i, None, tuple(kinds))  # the name needs only the kind: a kept file is not rebuilt
         path = os.path.join(out_dir, f"proc-{kind}-{i:05d}.ply")
         if not os.path.exists(path):
             tmp = path + ".tmp.ply"
