@@ -1,6 +1,7 @@
 """Masks of unseen objects lit like photos on a dark cloth, a turntable-like validation set (issue 18).
 
-    python bench/bench_dark_cloth.py [--mode texture|white|red] [--refine none|grabcut] [--threshold T] [--box] [--json OUT]
+    python bench/bench_dark_cloth.py [--mode texture|white|red] [--refine none|grabcut|...] [--threshold T] [--box]
+                                     [--draw 1|2] [--json OUT]
 
 50 of the validation objects (every third of data/r64-all's test split that is neither a chair nor a car; the
 matting net never saw them, and the real-photo test set is not used) rendered once at 256 px from a seeded
@@ -12,7 +13,9 @@ and the share >= 0.9 for the default mask (``remove_background``, the net when i
 chose the net's foreground threshold (``nvs.photo.matte.NET_THRESHOLD``; ``--threshold`` tries another) beside
 the pasted validation renders. ``--box``: the box prompt (``foreground(box=...)``) with the box a user would draw
 (``bench_real_photos.user_box``: the true mask's box grown by 4 %).
-The renders are cached in out/bench_dark_cloth_renders.npz.
+``--draw 2``: a second set for confirming what the first chose: the next 50 validation objects (every third from
+the second; none of the first draw's), other render and image seeds.
+The renders are cached in out/bench_dark_cloth_renders.npz (draw 2: ..._renders2.npz).
 """
 
 from __future__ import annotations
@@ -27,12 +30,15 @@ import numpy as np
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 CACHE = os.path.join(ROOT, "out", "bench_dark_cloth_renders.npz")
+DRAWS = {1: (0, 0, 1), 2: (1, 1, 2)}  # draw -> (first object of every third, render seed, image seed)
 
 
-def renders(n: int = 50) -> dict:
+def renders(n: int = 50, draw: int = 1) -> dict:
     """{object id: RGBA (256, 256, 4) float16} of the validation objects, rendered once and cached."""
-    if os.path.isfile(CACHE):
-        return dict(np.load(CACHE))
+    cache = CACHE if draw == 1 else CACHE.replace(".npz", f"{draw}.npz")
+    first, seed, _ = DRAWS[draw]
+    if os.path.isfile(cache):
+        return dict(np.load(cache))
     import torch
 
     from pc4novis.nvs.data.dataset import split_part
@@ -46,8 +52,8 @@ def renders(n: int = 50) -> dict:
     sh = os.path.join(ROOT, "data/sh3d-all")
     manifest = {o["id"]: o for o in json.load(open(os.path.join(sh, "manifest.json")))["objects"]}
     K = intrinsics_from_fov(40.0, 256, 256, dtype=torch.float64).numpy()
-    rng, out = np.random.default_rng(0), {}
-    for oid in oids[::3][:n]:
+    rng, out = np.random.default_rng(seed), {}
+    for oid in oids[first::3][:n]:
         e = manifest[oid]
         rot = np.asarray(e["model_rotation"]) if e.get("model_rotation") else None
         mesh = canonicalize(load_mesh(os.path.join(sh, e["mesh"])), rotation=rot)
@@ -55,8 +61,8 @@ def renders(n: int = 50) -> dict:
                              torch.tensor([15.0], dtype=torch.float64)).numpy()
         r = Renderer(mesh).render(T, K, 256, 256, samples=1)
         out[oid] = np.concatenate([r["rgb"][0], r["alpha"][0][..., None]], -1).astype(np.float16)
-    os.makedirs(os.path.dirname(CACHE), exist_ok=True)
-    with atomic_path(CACHE) as tmp:
+    os.makedirs(os.path.dirname(cache), exist_ok=True)
+    with atomic_path(cache) as tmp:
         np.savez_compressed(tmp, **out)
     return out
 
@@ -102,19 +108,21 @@ def main() -> None:
     ap.add_argument("--refine", default=DEFAULT_REFINE, help="mask refinement (default: the shipped one)")
     ap.add_argument("--threshold", type=float, default=None, help="the net's foreground threshold (default: shipped)")
     ap.add_argument("--box", action="store_true", help="with the box a user would draw (the true box grown 4 %%)")
+    ap.add_argument("--draw", type=int, default=1, choices=sorted(DRAWS), help="1: the set that chose; 2: a second")
     ap.add_argument("--json", default=None)
     a = ap.parse_args()
     if a.threshold is not None:
         matte.NET_THRESHOLD = a.threshold
     torch.set_num_threads(2)
-    rng, ious = np.random.default_rng(1), []
-    for oid, rgba in renders().items():
+    rng, ious = np.random.default_rng(DRAWS[a.draw][2]), []
+    for oid, rgba in renders(draw=a.draw).items():
         img, true = dark_cloth_image(rgba.astype(np.float32), rng, a.mode)
         if a.box:
             ious.append(iou(box_prompt_mask(img, true, refine=a.refine), true))
         else:
             ious.append(iou(matte.remove_background(img, refine=a.refine), true))
-    res = {"mode": a.mode, "refine": a.refine, "threshold": matte.NET_THRESHOLD, "box": a.box, **summary(ious)}
+    res = {"mode": a.mode, "draw": a.draw, "refine": a.refine, "threshold": matte.NET_THRESHOLD, "box": a.box,
+           **summary(ious)}
     print("  ".join(f"{k} {x}" for k, x in res.items()))
     if a.json:
         atomic_write_json(a.json, res)

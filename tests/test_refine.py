@@ -56,6 +56,31 @@ def test_grabcut_on_a_large_photo_works_at_a_bounded_size():
     assert out.shape == big.shape[:2] and _iou(out, ref) > 0.93
 
 
+def test_random_walker_snaps_a_rough_mask_and_keeps_thin_parts():
+    """scikit-image's random walker in GrabCut's ring: the wavy edge snaps to the disc; a bar thinner than the ring
+    keeps its seeds (the mask's skeleton), which the eroded core alone loses."""
+    from pc4novis.nvs.photo.refine import random_walker_refine
+
+    rgb, true = _scene()
+    yy, xx = np.mgrid[:160, :200]
+    r, th = np.hypot(yy - 80, xx - 95), np.arctan2(yy - 80, xx - 95)
+    rough = r < 45 + 3 * np.sin(7 * th)
+    assert _iou(rough, true) < 0.92 and _iou(random_walker_refine(rgb, rough, band=0.04, beta=400), true) > 0.97
+    bar = np.zeros_like(true)
+    bar[76:80, 20:180] = True  # 4 px thick, 160 long: the 4 % ring (6 px) erodes it away
+    thin = np.where(true[..., None], np.roll(rgb, 100, axis=1), rgb)  # the background alone, no disc
+    thin[bar] = (0.9, 0.5, 0.1)
+    bar[76:78, 120:180] = False  # the mask misses half the bar's width over a stretch
+    kept = random_walker_refine(thin, bar, band=0.04, beta=400)
+    lost = random_walker_refine(thin, bar, band=0.04, beta=400, skeleton=False)
+    whole = np.zeros_like(true)
+    whole[76:80, 20:180] = True
+    assert _iou(kept, whole) > 0.95 and _iou(lost, whole) == _iou(bar, whole) < 0.85, (_iou(kept, whole),
+                                                                                        _iou(lost, whole))
+    assert REFINE_METHODS["random-walker"] is random_walker_refine
+    assert not random_walker_refine(rgb, np.zeros_like(true)).any()
+
+
 def test_unknown_refinement_is_a_user_error():
     from pc4novis.nvs.errors import UserError
 
@@ -133,10 +158,11 @@ def test_app_box_field_reaches_the_mask(tmp_path):
     assert r["summary"]["mask_source"] == "auto-net+box"
 
 
-def test_auto_refine_runs_grabcut_on_a_dark_background_only():
-    """The default refinement: GrabCut where the photo's border is dark (a dark cloth), the mask untouched on a
-    lighter one."""
-    from pc4novis.nvs.photo.refine import DEFAULT_REFINE, DARK_BORDER, auto_refine, dark_background
+def test_auto_refine_runs_the_random_walker_on_a_dark_background_only():
+    """The default refinement: the random walker where the photo's border is dark (a dark cloth), the mask
+    untouched on a lighter one."""
+    from pc4novis.nvs.photo.refine import (AUTO_BAND, AUTO_BETA, DARK_BORDER, DEFAULT_REFINE, auto_refine,
+                                           dark_background, random_walker_refine)
 
     assert DEFAULT_REFINE == "auto" and REFINE_METHODS["auto"] is auto_refine
     rgb, true = _scene(2)
@@ -144,9 +170,10 @@ def test_auto_refine_runs_grabcut_on_a_dark_background_only():
     dark[~true] *= 0.25  # the same scene on a dark cloth: border luminance ~0.1
     assert dark_background(dark) and not dark_background(rgb)
     shrunk = true.copy()
-    shrunk[:, 120:] = False  # a mask that lost a strip of the disc: GrabCut's ring brings part of it back
+    shrunk[:, 132:] = False  # a mask that lost a strip of the disc: the ring brings part of it back
     assert (auto_refine(rgb, shrunk) == shrunk).all()
-    assert np.array_equal(auto_refine(dark, shrunk), grabcut_refine(dark, shrunk))
+    assert np.array_equal(auto_refine(dark, shrunk), random_walker_refine(dark, shrunk, band=AUTO_BAND,
+                                                                          beta=AUTO_BETA))
     assert _iou(auto_refine(dark, shrunk), true) > _iou(shrunk, true)
     grey = np.full((40, 40, 3), DARK_BORDER + 0.01, np.float32)  # the threshold is on luminance
     assert not dark_background(grey) and dark_background(grey - 0.02)

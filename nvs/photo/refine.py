@@ -1,4 +1,5 @@
-"""Refining an automatic mask on the photo's own colours: OpenCV's GrabCut, seeded by the mask.
+"""Refining an automatic mask on the photo's own colours: OpenCV's GrabCut (or scikit-image's random walker), seeded
+by the mask.
 
 The mask's core (eroded by ``band`` of the object's size) is sure object, what lies further than ``band`` outside
 it sure background, and GrabCut (``cv2.grabCut``: colour models of object and background, a graph cut along the
@@ -8,6 +9,8 @@ object's box at most ``max_side`` pixels long (a 12 MP photo stays cheap) and th
 """
 
 from __future__ import annotations
+
+import warnings
 
 import numpy as np
 
@@ -52,6 +55,16 @@ def _labels(mask: np.ndarray, r: int) -> np.ndarray:
     return labels
 
 
+def _ring_crop(mask: np.ndarray, band: float):
+    """(y0, y1, x0, x1, side) of the mask's box grown by twice the ring's half-width (``band`` of its longer box
+    side ``side``) and 2 pixels, clipped to the image."""
+    H, W = mask.shape
+    ys, xs = np.nonzero(mask.any(1))[0], np.nonzero(mask.any(0))[0]
+    side = max(ys[-1] - ys[0], xs[-1] - xs[0]) + 1
+    g = int(np.ceil(2 * band * side)) + 2
+    return max(0, ys[0] - g), min(H, ys[-1] + 1 + g), max(0, xs[0] - g), min(W, xs[-1] + 1 + g), side
+
+
 def grabcut_refine(rgb: np.ndarray, mask: np.ndarray, band: float = 0.04, max_side: int = 320,
                    iters: int = 3) -> np.ndarray:
     """rgb (H, W, 3) float 0..1, mask (H, W) bool -> refined mask (H, W) bool.
@@ -65,17 +78,47 @@ def grabcut_refine(rgb: np.ndarray, mask: np.ndarray, band: float = 0.04, max_si
         raise ValueError(f"rgb {rgb.shape} and mask {mask.shape} disagree")
     if not mask.any() or mask.all():
         return mask
-    H, W = mask.shape
-    ys, xs = np.nonzero(mask.any(1))[0], np.nonzero(mask.any(0))[0]
-    side = max(ys[-1] - ys[0], xs[-1] - xs[0]) + 1
-    g = int(np.ceil(2 * band * side)) + 2
-    y0, y1, x0, x1 = max(0, ys[0] - g), min(H, ys[-1] + 1 + g), max(0, xs[0] - g), min(W, xs[-1] + 1 + g)
+    y0, y1, x0, x1, side = _ring_crop(mask, band)
     crop, m, s = _shrunk(rgb[y0:y1, x0:x1], mask[y0:y1, x0:x1], max_side)
     labels = _labels(m, max(2, int(round(band * side * s))))
     if not (labels == cv2.GC_FGD).any() or not np.isin(labels, (cv2.GC_BGD, cv2.GC_PR_BGD)).any():
         return mask
     full = np.zeros_like(mask)
     full[y0:y1, x0:x1] = _grabcut(crop, labels, iters, (y1 - y0, x1 - x0))
+    return full
+
+
+def random_walker_refine(rgb: np.ndarray, mask: np.ndarray, band: float = 0.04, max_side: int = 320,
+                         beta: float = 130.0, skeleton: bool = True) -> np.ndarray:
+    """scikit-image's random walker in the same ring as ``grabcut_refine``: the mask's core (eroded by ``band`` of
+    its size) seeds the object, beyond the ring the background, and each ring pixel goes to the seed a random walk
+    on the photo's colour edges (``beta``: how much an edge stops it) reaches first, most likely. No colour model:
+    only the edges between the seeds decide. ``skeleton``: the mask's skeleton seeds the object too, so a part
+    thinner than the ring keeps a seed. rgb (H, W, 3) float 0..1, mask (H, W) bool -> mask (H, W) bool."""
+    import cv2
+    from skimage.segmentation import random_walker
+    from skimage.transform import resize
+
+    if rgb.ndim != 3 or rgb.shape[:2] != mask.shape:
+        raise ValueError(f"rgb {rgb.shape} and mask {mask.shape} disagree")
+    if not mask.any() or mask.all():
+        return mask
+    y0, y1, x0, x1, side = _ring_crop(mask, band)
+    crop, m, s = _shrunk(rgb[y0:y1, x0:x1], mask[y0:y1, x0:x1], max_side)
+    gc = _labels(m, max(2, int(round(band * side * s))))
+    seeds = np.where(gc == cv2.GC_FGD, 1, np.where(gc == cv2.GC_BGD, 2, 0)).astype(np.int32)
+    if skeleton:
+        from skimage.morphology import skeletonize
+
+        seeds[skeletonize(m)] = 1
+    if not (seeds == 1).any() or not (seeds == 2).any():
+        return mask
+    with warnings.catch_warnings():  # "probability range outside [0, 1]": the labels are what is used
+        warnings.simplefilter("ignore", UserWarning)
+        out = (random_walker(np.clip(crop, 0, 1).astype(np.float64), seeds, beta=beta, mode="cg_j", tol=1e-3,
+                             channel_axis=-1) == 1).astype(np.float32)
+    full = np.zeros_like(mask)
+    full[y0:y1, x0:x1] = (resize(out, (y1 - y0, x1 - x0), order=1) if out.shape != (y1 - y0, x1 - x0) else out) > 0.5
     return full
 
 
@@ -169,18 +212,27 @@ def dark_background(rgb: np.ndarray) -> bool:
     return float(np.median(b @ np.array([0.299, 0.587, 0.114], b.dtype))) < DARK_BORDER
 
 
-def auto_refine(rgb: np.ndarray, mask: np.ndarray) -> np.ndarray:
-    """``grabcut_refine`` on a dark background (``dark_background``), the mask as it is elsewhere.
+# The random walker's settings on dark backgrounds (``auto_refine``), chosen on the first dark-cloth draw and the
+# real validation photos, confirmed on a second draw (README, Real photos).
+AUTO_BAND, AUTO_BETA = 0.02, 400.0
 
-    Why: on validation photos lit on a dark cloth GrabCut finds the object's dark, shaded parts that the net
-    leaves out (mean IoU .859 -> .875, white objects .916 -> .952), while on clean light backgrounds, where the
-    net's edges are already right, its colour models move them (pasted renders on plain colours: share of
-    IoU >= 0.9 .933 -> .878); with the dark test the pasted validation renders keep their figures."""
-    return grabcut_refine(rgb, mask) if dark_background(rgb) else mask
+
+def auto_refine(rgb: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    """``random_walker_refine`` (ring 2 % of the object's size, beta 400) on a dark background
+    (``dark_background``), the mask as it is elsewhere.
+
+    Why: on validation photos lit on a dark cloth the net leaves out the object's dark, shaded parts, which a
+    refinement on the photo's own edges takes back: GrabCut there lifted the mean IoU .859 -> .871 (white objects
+    .916 -> .953), the random walker, in GrabCut's place since 2026-12-18, .889 (.962), and on a second draw of
+    other objects .841 -> .870 (.928 -> .944); on clean light backgrounds, where the net's edges are already
+    right, a refinement moves them (GrabCut on pasted renders on plain colours: share of IoU >= 0.9 .933 ->
+    .878), so elsewhere the mask stays as it is."""
+    return random_walker_refine(rgb, mask, band=AUTO_BAND, beta=AUTO_BETA) if dark_background(rgb) else mask
 
 
 # name -> (rgb (H, W, 3), mask (H, W) bool) -> mask; the CLI's --refine choices and the API read it
-REFINE_METHODS = {"auto": auto_refine, "none": no_refine, "grabcut": grabcut_refine}
+REFINE_METHODS = {"auto": auto_refine, "none": no_refine, "grabcut": grabcut_refine,
+                  "random-walker": random_walker_refine}
 DEFAULT_REFINE = "auto"
 
 
