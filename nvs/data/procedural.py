@@ -275,7 +275,7 @@ def bed(rng, pal):
     fh = rng.uniform(0.15, 0.4)
     wood = pal[rng.choice(["wood", "paint", "metal"])]
     y0 = rng.uniform(0.0, 0.15) if rng.random() < 0.5 else 0.0
-    P.box([0, y0 + fh / 2, 0], [w, fh - y0 if y0 else fh, L], wood)
+    P.box([0, (y0 + fh) / 2, 0], [w, fh - y0, L], wood)  # the frame, from the legs (or the floor) up
     if y0:
         x, z = w / 2 - 0.05, L / 2 - 0.05
         for zz in (z, -z):
