@@ -223,8 +223,8 @@ def auto_refine(rgb: np.ndarray, mask: np.ndarray) -> np.ndarray:
 
     Why: on validation photos lit on a dark cloth the net leaves out the object's dark, shaded parts, which a
     refinement on the photo's own edges takes back: GrabCut there lifted the mean IoU .859 -> .871 (white objects
-    .916 -> .953), the random walker, in GrabCut's place since 2026-12-18, .889 (.962), and on a second draw of
-    other objects .841 -> .870 (.928 -> .944); on clean light backgrounds, where the net's edges are already
+    .916 -> .953), the random walker, in GrabCut's place since 2026-12-18, to .889 (.962), and on a second draw
+    of other objects GrabCut's .841 -> .870 (.928 -> .944); on clean light backgrounds, where the net's edges are already
     right, a refinement moves them (GrabCut on pasted renders on plain colours: share of IoU >= 0.9 .933 ->
     .878), so elsewhere the mask stays as it is."""
     return random_walker_refine(rgb, mask, band=AUTO_BAND, beta=AUTO_BETA) if dark_background(rgb) else mask
