@@ -1,5 +1,7 @@
 """Procedural furniture (nvs.data.procedural): new training shapes for the depth network."""
 
+import os
+
 import numpy as np
 import pytest
 
@@ -52,3 +54,25 @@ def test_write_furniture_keeps_existing_files_and_render_takes_the_folder(tmp_pa
     render_mesh_dir(str(tmp_path / "shapes"), str(out), RenderSettings(size=16, azimuths=(0.0,), elevations=(0.0,)),
                     progress=False)
     assert len(list_render_folders(str(out))) == 3
+
+
+def test_make_shapes_script_writes_a_sheet_and_refuses_an_unknown_kind(tmp_path):
+    """scripts/make_shapes.py: --kinds picks among the kinds (each file named by its kind), --sheet writes a
+    picture of them; an unknown kind is one line on stderr and a non-zero exit, with nothing written."""
+    import subprocess
+    import sys
+
+    from PIL import Image
+
+    script = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "scripts", "make_shapes.py")
+    out, sheet = tmp_path / "s", tmp_path / "sheet.png"
+    r = subprocess.run([sys.executable, script, str(out), "--n", "3", "--kinds", "lamp,vessel", "--sheet", str(sheet)],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    names = sorted(os.listdir(out))
+    assert len(names) == 3 and all(n.split("-")[1] in ("lamp", "vessel") for n in names)
+    assert Image.open(sheet).size[0] > 96
+    bad = subprocess.run([sys.executable, script, str(tmp_path / "b"), "--n", "2", "--kinds", "chair,sofa"],
+                         capture_output=True, text=True)
+    assert bad.returncode != 0 and "sofa" in bad.stderr and "Traceback" not in bad.stderr
+    assert not (tmp_path / "b").exists()

@@ -387,6 +387,7 @@ def write_furniture(out_dir: str, n: int, seed: int = 0, progress: bool = True, 
     kind drawn among ``kinds`` by their weights (the default, the first five, gives the data of the first runs)."""
     from tqdm import tqdm
 
+    _drawn_kind(0, None, tuple(kinds))  # an unknown kind is refused before anything is written
     os.makedirs(out_dir, exist_ok=True)
     paths = []
     for i in tqdm(range(n), desc="shapes", disable=not progress):
