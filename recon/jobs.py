@@ -54,8 +54,9 @@ class ImageOptions:
                                   "network (weights/matte.safetensors), colour = border colours (scikit-image); "
                                   "auto = net when its weights exist", choices=O.registry("pc4novis.nvs.photo.matte:MATTE_METHODS"))
     refine: str = O.option("auto", "refine the automatic mask on the photo's colours: grabcut = OpenCV's GrabCut "
-                                   "seeded by the mask (its core object, beyond its ring background); auto = "
-                                   "grabcut on a dark background (a dark cloth), none elsewhere",
+                                   "seeded by the mask (its core object, beyond its ring background); random-walker "
+                                   "= scikit-image's random walker in that ring; auto = the random walker on a "
+                                   "dark background (a dark cloth), none elsewhere",
                            choices=O.registry("pc4novis.nvs.photo.refine:REFINE_METHODS"))
     fill: float = O.option(0.73, "the object's longer side fills this share of the model's image (as the training "
                                  "renders)", parse=O.fill)
