@@ -65,6 +65,25 @@ def _ring_crop(mask: np.ndarray, band: float):
     return max(0, ys[0] - g), min(H, ys[-1] + 1 + g), max(0, xs[0] - g), min(W, xs[-1] + 1 + g), side
 
 
+def _ring_refine(rgb: np.ndarray, mask: np.ndarray, band: float, max_side: int, cut) -> np.ndarray:
+    """What the ring refinements share: the checks, the mask's box grown by the ring and shrunk to ``max_side``,
+    GrabCut labels of core / ring / beyond (``_labels``), and the result pasted back into the photo.
+    ``cut(crop, labels, m, shape)`` -> the object (``shape``: the box at the photo's size) bool, or None to keep
+    the mask. An empty or full mask is returned as it is."""
+    if rgb.ndim != 3 or rgb.shape[:2] != mask.shape:
+        raise ValueError(f"rgb {rgb.shape} and mask {mask.shape} disagree")
+    if not mask.any() or mask.all():
+        return mask
+    y0, y1, x0, x1, side = _ring_crop(mask, band)
+    crop, m, s = _shrunk(rgb[y0:y1, x0:x1], mask[y0:y1, x0:x1], max_side)
+    out = cut(crop, _labels(m, max(2, int(round(band * side * s)))), m, (y1 - y0, x1 - x0))
+    if out is None:
+        return mask
+    full = np.zeros_like(mask)
+    full[y0:y1, x0:x1] = out
+    return full
+
+
 def grabcut_refine(rgb: np.ndarray, mask: np.ndarray, band: float = 0.04, max_side: int = 320,
                    iters: int = 3) -> np.ndarray:
     """rgb (H, W, 3) float 0..1, mask (H, W) bool -> refined mask (H, W) bool.
@@ -74,18 +93,12 @@ def grabcut_refine(rgb: np.ndarray, mask: np.ndarray, band: float = 0.04, max_si
     """
     import cv2
 
-    if rgb.ndim != 3 or rgb.shape[:2] != mask.shape:
-        raise ValueError(f"rgb {rgb.shape} and mask {mask.shape} disagree")
-    if not mask.any() or mask.all():
-        return mask
-    y0, y1, x0, x1, side = _ring_crop(mask, band)
-    crop, m, s = _shrunk(rgb[y0:y1, x0:x1], mask[y0:y1, x0:x1], max_side)
-    labels = _labels(m, max(2, int(round(band * side * s))))
-    if not (labels == cv2.GC_FGD).any() or not np.isin(labels, (cv2.GC_BGD, cv2.GC_PR_BGD)).any():
-        return mask
-    full = np.zeros_like(mask)
-    full[y0:y1, x0:x1] = _grabcut(crop, labels, iters, (y1 - y0, x1 - x0))
-    return full
+    def cut(crop, labels, m, shape):
+        if not (labels == cv2.GC_FGD).any() or not np.isin(labels, (cv2.GC_BGD, cv2.GC_PR_BGD)).any():
+            return None
+        return _grabcut(crop, labels, iters, shape)
+
+    return _ring_refine(rgb, mask, band, max_side, cut)
 
 
 def random_walker_refine(rgb: np.ndarray, mask: np.ndarray, band: float = 0.04, max_side: int = 320,
@@ -99,27 +112,21 @@ def random_walker_refine(rgb: np.ndarray, mask: np.ndarray, band: float = 0.04, 
     from skimage.segmentation import random_walker
     from skimage.transform import resize
 
-    if rgb.ndim != 3 or rgb.shape[:2] != mask.shape:
-        raise ValueError(f"rgb {rgb.shape} and mask {mask.shape} disagree")
-    if not mask.any() or mask.all():
-        return mask
-    y0, y1, x0, x1, side = _ring_crop(mask, band)
-    crop, m, s = _shrunk(rgb[y0:y1, x0:x1], mask[y0:y1, x0:x1], max_side)
-    gc = _labels(m, max(2, int(round(band * side * s))))
-    seeds = np.where(gc == cv2.GC_FGD, 1, np.where(gc == cv2.GC_BGD, 2, 0)).astype(np.int32)
-    if skeleton:
-        from skimage.morphology import skeletonize
+    def cut(crop, labels, m, shape):
+        seeds = np.where(labels == cv2.GC_FGD, 1, np.where(labels == cv2.GC_BGD, 2, 0)).astype(np.int32)
+        if skeleton:
+            from skimage.morphology import skeletonize
 
-        seeds[skeletonize(m)] = 1
-    if not (seeds == 1).any() or not (seeds == 2).any():
-        return mask
-    with warnings.catch_warnings():  # "probability range outside [0, 1]": the labels are what is used
-        warnings.simplefilter("ignore", UserWarning)
-        out = (random_walker(np.clip(crop, 0, 1).astype(np.float64), seeds, beta=beta, mode="cg_j", tol=1e-3,
-                             channel_axis=-1) == 1).astype(np.float32)
-    full = np.zeros_like(mask)
-    full[y0:y1, x0:x1] = (resize(out, (y1 - y0, x1 - x0), order=1) if out.shape != (y1 - y0, x1 - x0) else out) > 0.5
-    return full
+            seeds[skeletonize(m)] = 1
+        if not (seeds == 1).any() or not (seeds == 2).any():
+            return None
+        with warnings.catch_warnings():  # "probability range outside [0, 1]": the labels are what is used
+            warnings.simplefilter("ignore", UserWarning)
+            out = (random_walker(np.clip(crop, 0, 1).astype(np.float64), seeds, beta=beta, mode="cg_j", tol=1e-3,
+                                 channel_axis=-1) == 1).astype(np.float32)
+        return (resize(out, shape, order=1) if out.shape != tuple(shape) else out) > 0.5
+
+    return _ring_refine(rgb, mask, band, max_side, cut)
 
 
 def _box_labels(shape: tuple[int, int], box: tuple[int, int, int, int], s: float, inside: int) -> np.ndarray:
