@@ -70,6 +70,9 @@ class DataConfig:
     # more render roots (e.g. `pc4novis render --stretch S --copies N`): their folders made from the training
     # objects' meshes join the pairs; copies of held-out meshes stay out (nvs.data.dataset.copies_in)
     extra_roots: list = field(default_factory=list)
+    # render roots of new shapes (e.g. scripts/make_shapes.py's procedural furniture): every object joins the
+    # pairs; a root holding an object of the training root's split is refused (nvs.data.dataset.new_shapes_in)
+    extra_shapes: list = field(default_factory=list)
 
 
 @dataclass

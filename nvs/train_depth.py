@@ -172,38 +172,17 @@ def _training_views(root: str, card: dict, size: int, progress: bool, extra: tup
     ``shapes`` roots (new shapes, e.g. procedural furniture; an id of this root's split there is an error); the
     renders must be ``size`` px.
     ``parts``: the (root, objects) the views came from, in their order (``view_elevations``)."""
-    from .data.dataset import copies_in, load_split
+    from .data.dataset import copies_in, load_split, new_shapes_in
 
     if not os.path.isdir(root):
         raise UserError(f"render folder not found: {root}")
     split = load_split(root)
     held_out = set(card.get("data", {}).get("test_objects") or []) | set(split["test"])
     objects = [o for o in split["train"] if o not in held_out]
-    parts = [(root, objects), *copies_in(extra, objects), *_new_shapes(shapes, set(split["train"]) | held_out)]
+    parts = [(root, objects), *copies_in(extra, objects), *new_shapes_in(shapes, set(split["train"]) | held_out)]
     rgb, depth = load_views(parts, size, progress)
     test = [o for o in split["test"] if os.path.isdir(os.path.join(root, o))]
     return [o for _, ids in parts for o in ids], test, rgb, depth, parts
-
-
-def _new_shapes(roots: tuple, known: set) -> list[tuple[str, list[str]]]:
-    """(root, every object) for each root of new shapes; one with a copy of a ``known`` object (the training
-    root's split, the start weights' held-out objects) is refused, so the benchmark's own meshes cannot slip in as
-    "new shapes"."""
-    from .data.dataset import base_object_id
-    from .data.layout import list_render_folders
-
-    known = {base_object_id(o) for o in known}
-    parts = []
-    for r in roots:
-        ids = list_render_folders(r) if os.path.isdir(r) else []
-        if not ids:
-            raise UserError(f"no render folders in {r}")
-        clash = [o for o in ids if base_object_id(o) in known]
-        if clash:
-            raise UserError(f"{r} holds objects of the training root's split ({clash[0]}, ...); give it as "
-                            "--extra-data, which keeps held-out copies out")
-        parts.append((r, ids))
-    return parts
 
 
 def view_elevations(parts: list[tuple[str, list[str]]]) -> torch.Tensor:

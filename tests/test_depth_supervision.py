@@ -439,3 +439,31 @@ def test_train_depth_extra_shapes_takes_every_new_object_and_refuses_the_split_s
     with pytest.raises(UserError, match="split"):
         train_depth(tiny_weights, tiny_renders, str(tmp_path / "c"), _depth_opts(steps=1, extra_shapes=(tiny_renders,)),
                     progress=False, log=lambda m: None)
+
+
+def test_train_extra_shapes_add_every_new_object_to_the_pairs(tiny_renders, tmp_path):
+    """data.extra_shapes: every object of a root of new shapes joins the completion network's pairs (after the
+    training root's); the training root itself (its split's objects) is refused with a one-line error."""
+    from pc4novis.nvs.data.batch import RenderSettings, render_mesh_dir
+    from pc4novis.nvs.data.dataset import load_split
+    from pc4novis.nvs.data.procedural import write_furniture
+    from pc4novis.nvs.errors import UserError
+    from pc4novis.nvs.train import Trainer
+
+    write_furniture(str(tmp_path / "shapes"), 2, seed=3, progress=False)
+    shapes = tmp_path / "r_shapes"
+    render_mesh_dir(str(tmp_path / "shapes"), str(shapes), RenderSettings(size=32, azimuths=(0.0, 90.0, 180.0),
+                                                                          elevations=(0.0,)), progress=False)
+    split = load_split(tiny_renders)
+    cfg = tiny_config(tiny_renders, tmp_path / "t", steps=1, batch_size=4)
+    cfg.data.extra_shapes = [str(shapes)]
+    t = Trainer(cfg, log=lambda m: None)
+    ids = [f.object_id for f in t.data.folders]
+    assert ids[:len(split["train"])] == split["train"] and len(ids) == len(split["train"]) + 2
+    assert all(i.startswith("proc-") for i in ids[len(split["train"]):])
+    plain = Trainer(tiny_config(tiny_renders, tmp_path / "p", steps=1), log=lambda m: None)
+    assert len(t.data) == len(plain.data) + 2 * 3 * 2  # 2 shapes x 3 views x 2 others, same elevation
+    assert t.fit(progress=False)["finished"]
+    cfg.data.extra_shapes = [tiny_renders]
+    with pytest.raises(UserError, match="split"):
+        Trainer(cfg, log=lambda m: None)

@@ -147,6 +147,24 @@ def copies_in(roots, objects) -> list[tuple[str, list[str]]]:
     return parts
 
 
+def new_shapes_in(roots, known) -> list[tuple[str, list[str]]]:
+    """(root, every object) for each of ``roots`` of new shapes (e.g. procedural furniture,
+    ``scripts/make_shapes.py``); a root with a copy of a ``known`` object (the training root's split, the start
+    weights' held-out objects) is refused, so the benchmark's own meshes cannot slip in as "new shapes"."""
+    known = {base_object_id(o) for o in known}
+    parts = []
+    for r in roots:
+        ids = list_render_folders(r) if os.path.isdir(r) else []
+        if not ids:
+            raise UserError(f"no render folders in {r}")
+        clash = [o for o in ids if base_object_id(o) in known]
+        if clash:
+            raise UserError(f"{r} holds objects of the training root's split ({clash[0]}, ...); give it as "
+                            "extra data (copies), which keeps held-out copies out")
+        parts.append((r, ids))
+    return parts
+
+
 class PairDataset(Dataset):
     """(source, target) pairs of rendered views of the given objects.
 
