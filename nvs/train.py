@@ -133,7 +133,7 @@ class Trainer:
         train_objects = cfg.data.objects or split["train"]
         self.data = PairDataset(root, train_objects, cfg.data.pair_mode, cfg.data.background, cache=True,
                                 extra=[*copies_in(cfg.data.extra_roots, train_objects),
-                                       *new_shapes_in(cfg.data.extra_shapes, set(split["train"]) | set(split["test"]))])
+                                       *new_shapes_in(cfg.data.extra_shapes, self._known_objects(split))])
         if self.data.image_size != (cfg.model.image_size, cfg.model.image_size):
             raise UserError(f"renders in {root} are {self.data.image_size[0]}x{self.data.image_size[1]}, the model "
                             f"expects {cfg.model.image_size}; render with --size {cfg.model.image_size}")
@@ -170,6 +170,15 @@ class Trainer:
             ids = [self.device.index] if self.device.type == "cuda" else None
             self.g_ddp = DDP(self.G, device_ids=ids)
             self.d_ddp = DDP(self.D, device_ids=ids)
+
+    def _known_objects(self, split: dict) -> set:
+        """The objects no root of new shapes may hold: the split's and the init weights' held-out ones."""
+        known = set(split["train"]) | set(split["test"])
+        if self.cfg.data.extra_shapes and self.cfg.train.init_weights:
+            from .weights import read_card
+
+            known |= set(read_card(self.cfg.train.init_weights).get("data", {}).get("test_objects") or [])
+        return known
 
     # -- checkpoints -------------------------------------------------------
     def _resume_parts(self) -> tuple[dict, dict]:
