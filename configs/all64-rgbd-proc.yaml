@@ -4,8 +4,9 @@
 # network frozen (it runs as at inference, so the coarse views are those `reconstruct` makes) on the renders, the 9
 # stretched copies of every training mesh and the 8000 procedural shapes of data/r64-proc and data/r64-proc2
 # (scripts/make_shapes.py; docs/data.md), so the completion network sees many more backs, seats and legs.
-# Not shipped (2026-12-18): validation 360° F@1 % .359 -> .358 alone, .364 averaged with the default's (README,
-# "The completion network on procedural furniture").
+# Validation 360° F@1 % .359 -> .358 alone, .364 averaged with the default's completion network; the average,
+# confirmed from other input azimuths, is the default since 2026-12-18, late (README, "The completion network on
+# procedural furniture").
 data:
   root: data/r64-all
   extra_roots: [data/r64-stretch]
