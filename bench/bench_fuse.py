@@ -1,7 +1,7 @@
 """``fuse`` without poses on held-out renders (issue 17's bar: registers >= 4 of 5 objects' 4-view sets).
 
     python bench/bench_fuse.py data/r64-all [--objects ID,ID,...] [--azimuths 0,90,180,270] [--weights W] [--json OUT]
-        [--heading W --heading-ratio 2]
+        [--search-weight L | --flips-only] [--heading W --heading-ratio 2]
 
 For each object (default: the 2 test cars and the first 3 test chairs, sorted), its views at the given
 azimuths and elevation 10 go through ``recon.multiview.fuse_images`` with no poses, as ``pc4novis fuse`` runs
@@ -9,7 +9,8 @@ them. A set counts as registered when every view is accepted (fitness >= 0.3, th
 estimated camera is within 20 degrees of the true one relative to the first view (the first view's own azimuth
 is given, as ``fuse --input-azimuth``, so the fused cloud lies in the mesh's frame; the others' are estimated).
 F@2 % against the mesh of that cloud (a refused set counts 0), of the same sets fused with their true poses, and
-of the single-image 360° cloud of the first view.
+of the single-image 360° cloud of the first view. ``--flips-only``: the prior's turns, front or back by free
+space (the default until 2026-12-18); else the turn search of ``recon.turns`` (the default since).
 """
 
 from __future__ import annotations
@@ -29,7 +30,8 @@ def _angle_between(Ra, Rb) -> float:
     return math.degrees(math.acos(max(-1.0, min(1.0, c))))
 
 
-def bench_object(model, folder, azimuths, elevation, mesh_dir=None, heading=None, heading_ratio=2.0) -> dict:
+def bench_object(model, folder, azimuths, elevation, mesh_dir=None, heading=None, heading_ratio=2.0,
+                 search_weight=None) -> dict:
     import numpy as np
     import torch
 
@@ -51,7 +53,8 @@ def bench_object(model, folder, azimuths, elevation, mesh_dir=None, heading=None
     # the first view's azimuth given (as `fuse --input-azimuth`): the cloud is in the mesh's frame, F comparable
     given = ReconOptions(**{**opts.__dict__, "azimuth": float(folder.azimuths[idx[0]])})
     try:
-        cloud, info = fuse_images(model, rgbs, masks, None, given, 0.3, heading=heading, heading_ratio=heading_ratio)
+        cloud, info = fuse_images(model, rgbs, masks, None, given, 0.3, heading=heading, heading_ratio=heading_ratio,
+                                   search_weight=search_weight)
         out["fscore@2%_estimated_poses"] = round(chamfer_fscore(np.asarray(cloud.points), gt)["fscore@2%"], 4)
         est = np.asarray(info["poses"])
         # relative rotations to the first view, estimated vs true
@@ -83,6 +86,10 @@ def main() -> int:
     ap.add_argument("--json", default=None)
     ap.add_argument("--heading", default=None, help="a heading net's weights for the front/back choice (off by default)")
     ap.add_argument("--heading-ratio", type=float, default=2.0)
+    ap.add_argument("--search-weight", type=float, default=None,
+                    help="the prior's pull in the turn search (recon.turns; default: SEARCH_WEIGHT, fuse's default)")
+    ap.add_argument("--flips-only", action="store_true",
+                    help="the prior's turns with front or back chosen by free space (the default until 2026-12-18)")
     a = ap.parse_args()
     import torch
 
@@ -100,10 +107,13 @@ def main() -> int:
         cls = {o: RenderFolder(os.path.join(a.root, o)).cameras.get("catalog", {}).get("class") for o in test}
         ids = ([o for o in test if cls[o] == "cars"][:2] + [o for o in test if cls[o] == "chairs"])[:5]
     azimuths = [float(x) for x in a.azimuths.split(",")]
+    from pc4novis.recon.turns import SEARCH_WEIGHT
+
+    search = SEARCH_WEIGHT if a.search_weight is None else a.search_weight
     rows = []
     for oid in ids:
         r = bench_object(model, RenderFolder(os.path.join(a.root, oid)), azimuths, a.elevation, a.meshes, a.heading,
-                         a.heading_ratio)
+                         a.heading_ratio, None if a.flips_only else search)
         rows.append(r)
         print(f"{oid:40s} registered {str(r['registered']):5s} pose errors {r.get('pose_error_deg', '-')} "
               f"F@2% known poses {r['fscore@2%_known_poses']:.3f} | estimated "

@@ -30,6 +30,7 @@ from pc4novis.nvs.geometry.depth import project, transform_points, unproject
 from .checks import check_cloud
 from .fusion import FusionInput, ViewPoints, backproject_views, run_fusion
 from .reconstruct import ReconOptions, azimuth_order, reconstruct, views_to_points
+from .turns import SEARCH_WEIGHT
 
 o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)  # Open3D's C++ warnings are noise here
 
@@ -197,13 +198,13 @@ def registration_at(source: o3d.geometry.PointCloud, target: o3d.geometry.PointC
 @torch.no_grad()
 def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Tensor | None = None,
                 opts: ReconOptions | None = None, min_fitness: float = 0.3, names: list[str] | None = None,
-                reference=None, heading: str | None = None, heading_ratio: float = 2.0
-                ) -> tuple[o3d.geometry.PointCloud, dict]:
+                reference=None, heading: str | None = None, heading_ratio: float = 2.0,
+                search_weight: float | None = SEARCH_WEIGHT) -> tuple[o3d.geometry.PointCloud, dict]:
     """Fuse V real views (V, 3, S, S) / (V, 1, S, S). Returns (cloud, info with per-view poses and fitness).
 
     The first photo's 360-degree reconstruction (``reference``: reuse one made with the same ``opts``)
     registers the others when ``poses`` is None, and its generated views fill what no photo sees
-    (``with_generated_views``). ``heading``, ``heading_ratio``: ``prior_turns``'.
+    (``with_generated_views``). ``heading``, ``heading_ratio``, ``search_weight``: ``prior_turns``'.
     """
     opts = opts or ReconOptions()
     V, _, S, _ = rgbs.shape
@@ -215,7 +216,7 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
         ref = reference or reconstruct(model, rgbs[0], masks[0], opts)  # estimates the azimuth if not given
         assumed = pose_from_angles(torch.tensor([ref.azimuth]), torch.tensor([opts.elevation]))[0]
         est = [assumed]
-        turns = prior_turns(rgbs, masks, depth, K, opts.elevation, heading, heading_ratio)
+        turns = prior_turns(rgbs, masks, depth, K, opts.elevation, heading, heading_ratio, search_weight)
         info["views"].append({"image": names[0], "fitness": 1.0, "reference": True})
         for i in range(1, V):
             # the search wants clean points; a known turn only measures the overlap: every object pixel
@@ -248,7 +249,8 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
 
 
 def prior_turns(rgbs: torch.Tensor, masks: torch.Tensor, depth: torch.Tensor, K: torch.Tensor, elevation: float,
-                heading: str | None = None, heading_ratio: float = 2.0) -> list[float] | None:
+                heading: str | None = None, heading_ratio: float = 2.0,
+                search_weight: float | None = SEARCH_WEIGHT) -> list[float] | None:
     """Per photo, the turn about the vertical axis (degrees) that brings its cloud onto the first photo's, from
     the symmetry-plane prior (``recon.symmetry.prior_azimuth``: each photo's azimuth modulo 180, within 10
     degrees on ~95 % of held-out renders); None without the prior's weights (or at a resolution it was not
@@ -259,9 +261,13 @@ def prior_turns(rgbs: torch.Tensor, masks: torch.Tensor, depth: torch.Tensor, K:
     of what another photo sees, or where it sees background. A partial cloud's nearest-point fit cannot make
     it: a back view fits the well-reconstructed front of the reference better than its generated back.
     ``heading``: weights of a heading net that fixes the flips it is sure of first (``heading_flips``; off by
-    default: measured, not better, README).
+    default: measured, not better, README; it chooses flips, so it turns the search off). ``search_weight``
+    (the default): not only the flips but every turn on a 5-degree grid by free space, the prior's two pulled
+    for with that weight (``recon.turns.search_turns``: mends a prior that misreads a photo, which no flip can);
+    None: the flips alone (the default until 2026-12-18, fourth stop).
     """
     from .symmetry import prior_azimuth
+    from .turns import search_turns
 
     az = []
     for rgb, m in zip(rgbs, masks):
@@ -272,6 +278,8 @@ def prior_turns(rgbs: torch.Tensor, masks: torch.Tensor, depth: torch.Tensor, K:
     d = [(a - az[0]) % 180.0 for a in az]
     if heading and not os.path.isfile(heading):
         raise UserError(f"no heading weights at {heading}")
+    if search_weight is not None and not heading:
+        return search_turns(depth, masks, K, elevation, d, search_weight)
     fixed = heading_flips(rgbs, masks, d, heading, heading_ratio) if heading else {}
     flips = front_back(depth, masks, K, d, elevation, fixed=fixed)
     return [d[i] + 180.0 * flips[i] for i in range(len(d))]

@@ -122,6 +122,36 @@ def test_front_back_tells_back_views_by_free_space(chair_mesh):
     assert ok < 0.05 and bad > 0.2
 
 
+def test_turn_search_matches_the_pairwise_test_and_mends_a_wrong_prior(chair_mesh):
+    """``recon.turns``: the batched violation equals ``free_space_violation`` for the same cameras (fast path vs
+    the obviously-correct one), and from true depth of a chair at 30, 210, 120, 300 degrees the grid search finds
+    the relative turns (0, 180, 90, 270) within a grid step -- also when the prior says 60 degrees for the third
+    photo (a misread side view, which no flip can mend), and with 3 photos by coordinate descent."""
+    from pc4novis.nvs.geometry import pose_from_angles
+    from pc4novis.recon.multiview import free_space_violation
+    from pc4novis.recon.turns import search_turns, violation_by_turn
+
+    v = render_pair(chair_mesh, [30.0, 210.0, 120.0, 300.0], [10.0] * 4, size=64)
+    turns = torch.tensor([0.0, 37.0, 90.0, 180.0, 301.0])
+    fast = violation_by_turn(v["depth"][1], v["mask"][1], v["depth"][0], v["mask"][0], v["K"], 10.0, turns)
+    for t, f in zip(turns.tolist(), fast.tolist()):
+        P = pose_from_angles(torch.tensor([100.0, 100.0 + t]), torch.tensor([10.0, 10.0]))
+        ref = free_space_violation(v["depth"][1], v["mask"][1], P[0], v["depth"][0], v["mask"][0], P[1], v["K"])
+        assert abs(f - ref) < 1e-6, (t, f, ref)
+    want = np.array([0.0, 180.0, 90.0, 270.0])
+
+    def err(got):
+        d = np.abs(np.array(got) - want[:len(got)]) % 360
+        return np.minimum(d, 360 - d).max()
+
+    for prior, w in ((None, 0.0), ([0.0, 0.0, 60.0, 90.0], 0.2), ([0.0, 0.0, 90.0, 90.0], 0.2)):
+        got = search_turns(v["depth"], v["mask"], v["K"], 10.0, prior, w)
+        print(f"prior {prior} weight {w}: turns {got}")
+        assert err(got) <= 5.0, got
+    got = search_turns(v["depth"][:3], v["mask"][:3], v["K"], 10.0, [0.0, 0.0, 90.0], 0.2, max_combinations=1)
+    assert err(got) <= 5.0, got
+
+
 def test_heading_decides_front_or_back_where_it_is_sure(chair_mesh, monkeypatch):
     """Headings (18 bins of 20 degrees) that agree at turn t + 180 fix that flip, and the fixed flip is kept by
     ``front_back`` even against free space; a heading that looks the same from front and back decides nothing."""

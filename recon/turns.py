@@ -1,0 +1,120 @@
+"""The photos' turns about the vertical axis by free space alone, searched on a grid (``fuse`` without poses).
+
+``recon.multiview.prior_turns`` takes each photo's turn from the symmetry prior (known up to 180 degrees) and
+chooses only front or back by free space. Where the prior is wrong (objects with no mirror plane, side views it
+misreads) no flip can mend it; here every turn on a grid is a candidate (the prior's two kept as candidates too,
+exactly), the cost of a set of turns is the summed free-space violation over every ordered pair of photos
+(``multiview.free_space_violation``, the same test) plus ``prior_weight`` times each photo's angular distance to
+the prior's nearer candidate (in units of 90 degrees: 0 on a prior candidate, 1 at the farthest).
+
+The default of ``fuse`` without poses since 2026-12-18 (fourth stop), at ``SEARCH_WEIGHT``: on 30 validation objects'
+4-view sets never used before, the fused cloud's F@2 % .334 -> .350 at the same number of registered sets (README).
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+
+from pc4novis.nvs.geometry import invert_pose, pose_from_angles
+from pc4novis.nvs.geometry.depth import project, transform_points, unproject
+
+SEARCH_WEIGHT = 0.2  # the prior's pull; 0 (free space alone) and .05 registered as many validation sets, 1 fewer
+
+
+def violation_by_turn(depth_i: torch.Tensor, mask_i: torch.Tensor, depth_j: torch.Tensor, mask_j: torch.Tensor,
+                      K: torch.Tensor, elevation: float, turns: torch.Tensor, tol: float = 0.05, slack: int = 1
+                      ) -> torch.Tensor:
+    """``free_space_violation`` of photo i by photo j for each turn of j relative to i, batched.
+
+    Both cameras on the viewing circle at ``elevation``, j at azimuth ``turns[k]`` (degrees) from i: the
+    violation depends only on that difference. depth, mask (1, H, W); K (3, 3); turns (T,). Returns (T,) in
+    [0, 1] (1.0 where none of i is seen by j).
+    """
+    H, W = depth_j.shape[-2:]
+    near = F.max_pool2d(mask_j[None], 2 * slack + 1, 1, slack)[0, 0] if slack > 0 else mask_j[0]
+    P = unproject(depth_i[None], K)[0][mask_i[0] > 0.5]  # (N, 3) in camera i
+    if not len(P):
+        return torch.ones(len(turns))
+    pose_i = pose_from_angles(torch.zeros(1), torch.full((1,), float(elevation))).to(P.dtype)
+    pose_j = pose_from_angles(turns.to(P.dtype), torch.full((len(turns),), float(elevation))).to(P.dtype)
+    rel = pose_j @ invert_pose(pose_i)  # (T, 4, 4): camera i -> camera j
+    Q = transform_points(rel, P[None].expand(len(turns), -1, -1))
+    uv, z = project(Q, K.to(P.dtype))
+    u, v = uv[..., 0].round().long(), uv[..., 1].round().long()
+    seen = (u >= 0) & (u < W) & (v >= 0) & (v < H) & (z > 0)
+    uc, vc = u.clamp(0, W - 1), v.clamp(0, H - 1)
+    bad = (near[vc, uc] < 0.5) | ((mask_j[0][vc, uc] >= 0.5) & (z < depth_j[0][vc, uc] - tol))
+    n = seen.sum(1)
+    out = ((bad & seen).sum(1).float() / n.clamp(min=1)).float()
+    return torch.where(n > 0, out, torch.ones_like(out))
+
+
+def _angle(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Absolute angular difference in degrees, in [0, 180]."""
+    d = np.abs(a - b) % 360.0
+    return np.minimum(d, 360.0 - d)
+
+
+def search_turns(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, elevation: float,
+                 prior: list[float] | None = None, prior_weight: float = 0.2, step: float = 5.0, slack: int = 1,
+                 max_combinations: int = 2_000_000) -> list[float]:
+    """Each photo's turn (degrees, the first 0) that minimises the summed free-space violation over every ordered
+    pair of photos, plus ``prior_weight`` * (angular distance to the nearer of ``prior[i]`` and ``prior[i]`` + 180)
+    / 90 per photo. ``prior``: the symmetry prior's relative azimuths modulo 180 (``prior_turns``' ``d``) or None.
+    Candidates: every ``step`` degrees and the prior's two. All combinations when there are at most
+    ``max_combinations`` (4 photos: 74^3), else coordinate descent from the best prior flips.
+    depth, masks (V, 1, H, W); K (3, 3).
+    """
+    V = len(depth)
+    if V == 1:
+        return [0.0]
+    grid = np.arange(0.0, 360.0, step)
+    cands = [np.array([0.0])] + [
+        np.unique(np.concatenate([grid, [prior[i] % 360.0, (prior[i] + 180.0) % 360.0]])) if prior else grid
+        for i in range(1, V)]
+    degs = torch.arange(360, dtype=torch.float32)
+    table = np.zeros((V, V, 360))  # violation of i by j when j's azimuth is i's + degree
+    for i, j in itertools.permutations(range(V), 2):
+        table[i, j] = violation_by_turn(depth[i], masks[i], depth[j], masks[j], K, elevation, degs,
+                                        slack=slack).numpy()
+
+    def pair(i: int, j: int) -> np.ndarray:  # (len(cands[i]), len(cands[j])) both directions of the pair
+        d = np.rint(cands[j][None, :] - cands[i][:, None]).astype(int) % 360
+        return table[i, j][d] + table[j, i][(-d) % 360]
+
+    unary = [np.zeros(1)] + [
+        prior_weight * np.minimum(_angle(c, prior[i]), _angle(c, prior[i] + 180.0)) / 90.0 if prior
+        else np.zeros(len(c)) for i, c in enumerate(cands) if i > 0]
+    unary = [u + pair(0, i)[0] if i > 0 else u for i, u in enumerate(unary)]
+    pairs = {(i, j): pair(i, j) for i in range(1, V) for j in range(i + 1, V)}
+    if np.prod([len(c) for c in cands[1:]], dtype=float) <= max_combinations:
+        total = np.zeros([len(c) for c in cands[1:]])
+        for i in range(1, V):
+            shape = [1] * (V - 1)
+            shape[i - 1] = -1
+            total = total + unary[i].reshape(shape)
+        for (i, j), m in pairs.items():
+            shape = [1] * (V - 1)
+            shape[i - 1], shape[j - 1] = m.shape
+            total = total + m.reshape(shape)
+        best = np.unravel_index(int(np.argmin(total)), total.shape)
+        return [0.0] + [float(cands[i][k]) for i, k in enumerate(best, start=1)]
+    # many photos: start at each photo's best candidate against the first alone, then coordinate descent
+    pick = [0] + [int(np.argmin(unary[i])) for i in range(1, V)]
+    for _ in range(10):
+        moved = False
+        for i in range(1, V):
+            c = unary[i].copy()
+            for j in range(1, V):
+                if j != i:
+                    c += pairs[(i, j)][:, pick[j]] if i < j else pairs[(j, i)][pick[j], :]
+            k = int(np.argmin(c))
+            moved |= k != pick[i]
+            pick[i] = k
+        if not moved:
+            break
+    return [0.0] + [float(cands[i][pick[i]]) for i in range(1, V)]
