@@ -30,7 +30,7 @@ from pc4novis.nvs.geometry.depth import project, transform_points, unproject
 from .checks import check_cloud
 from .fusion import FusionInput, ViewPoints, backproject_views, run_fusion
 from .reconstruct import ReconOptions, azimuth_order, reconstruct, views_to_points
-from .turns import SEARCH_WEIGHT
+from .turns import SEARCH_WEIGHT, search_turns
 
 o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)  # Open3D's C++ warnings are noise here
 
@@ -267,7 +267,6 @@ def prior_turns(rgbs: torch.Tensor, masks: torch.Tensor, depth: torch.Tensor, K:
     None: the flips alone (the default until 2026-12-18, fourth stop).
     """
     from .symmetry import prior_azimuth
-    from .turns import search_turns
 
     az = []
     for rgb, m in zip(rgbs, masks):

@@ -1,4 +1,4 @@
-"""The photos' turns about the vertical axis by free space alone, searched on a grid (``fuse`` without poses).
+"""The photos' turns about the vertical axis, searched on a grid by free space (``fuse`` without poses).
 
 ``recon.multiview.prior_turns`` takes each photo's turn from the symmetry prior (known up to 180 degrees) and
 chooses only front or back by free space. Where the prior is wrong (objects with no mirror plane, side views it
@@ -60,13 +60,13 @@ def _angle(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 def search_turns(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, elevation: float,
-                 prior: list[float] | None = None, prior_weight: float = 0.2, step: float = 5.0, slack: int = 1,
-                 max_combinations: int = 2_000_000) -> list[float]:
+                 prior: list[float] | None = None, prior_weight: float = SEARCH_WEIGHT, step: float = 5.0,
+                 slack: int = 1, max_combinations: int = 2_000_000) -> list[float]:
     """Each photo's turn (degrees, the first 0) that minimises the summed free-space violation over every ordered
     pair of photos, plus ``prior_weight`` * (angular distance to the nearer of ``prior[i]`` and ``prior[i]`` + 180)
     / 90 per photo. ``prior``: the symmetry prior's relative azimuths modulo 180 (``prior_turns``' ``d``) or None.
     Candidates: every ``step`` degrees and the prior's two. All combinations when there are at most
-    ``max_combinations`` (4 photos: 74^3), else coordinate descent from the best prior flips.
+    ``max_combinations`` (4 photos: 74^3), else coordinate descent from each photo's best turn against the first.
     depth, masks (V, 1, H, W); K (3, 3).
     """
     V = len(depth)
@@ -86,10 +86,10 @@ def search_turns(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, elev
         d = np.rint(cands[j][None, :] - cands[i][:, None]).astype(int) % 360
         return table[i, j][d] + table[j, i][(-d) % 360]
 
-    unary = [np.zeros(1)] + [
-        prior_weight * np.minimum(_angle(c, prior[i]), _angle(c, prior[i] + 180.0)) / 90.0 if prior
-        else np.zeros(len(c)) for i, c in enumerate(cands) if i > 0]
-    unary = [u + pair(0, i)[0] if i > 0 else u for i, u in enumerate(unary)]
+    unary = [np.zeros(1)]  # per photo and candidate: the prior's pull + the pair with the first photo (turn 0)
+    for i in range(1, V):
+        pull = np.minimum(_angle(cands[i], prior[i]), _angle(cands[i], prior[i] + 180.0)) / 90.0 if prior else 0.0
+        unary.append(prior_weight * pull + pair(0, i)[0])
     pairs = {(i, j): pair(i, j) for i in range(1, V) for j in range(i + 1, V)}
     if np.prod([len(c) for c in cands[1:]], dtype=float) <= max_combinations:
         total = np.zeros([len(c) for c in cands[1:]])
