@@ -133,7 +133,7 @@ class Trainer:
         train_objects = cfg.data.objects or split["train"]
         self.data = PairDataset(root, train_objects, cfg.data.pair_mode, cfg.data.background, cache=True,
                                 extra=[*copies_in(cfg.data.extra_roots, train_objects),
-                                       *new_shapes_in(cfg.data.extra_shapes, self._known_objects(split))])
+                                       *new_shapes_in(cfg.data.extra_shapes, split, self._init_card())])
         if self.data.image_size != (cfg.model.image_size, cfg.model.image_size):
             raise UserError(f"renders in {root} are {self.data.image_size[0]}x{self.data.image_size[1]}, the model "
                             f"expects {cfg.model.image_size}; render with --size {cfg.model.image_size}")
@@ -171,14 +171,13 @@ class Trainer:
             self.g_ddp = DDP(self.G, device_ids=ids)
             self.d_ddp = DDP(self.D, device_ids=ids)
 
-    def _known_objects(self, split: dict) -> set:
-        """The objects no root of new shapes may hold: the split's and the init weights' held-out ones."""
-        known = set(split["train"]) | set(split["test"])
-        if self.cfg.data.extra_shapes and self.cfg.train.init_weights:
-            from .weights import read_card
+    def _init_card(self) -> dict | None:
+        """The init weights' card where roots of new shapes need its held-out objects (``new_shapes_in``)."""
+        if not (self.cfg.data.extra_shapes and self.cfg.train.init_weights):
+            return None
+        from .weights import read_card
 
-            known |= set(read_card(self.cfg.train.init_weights).get("data", {}).get("test_objects") or [])
-        return known
+        return read_card(self.cfg.train.init_weights)
 
     # -- checkpoints -------------------------------------------------------
     def _resume_parts(self) -> tuple[dict, dict]:

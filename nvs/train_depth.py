@@ -179,7 +179,7 @@ def _training_views(root: str, card: dict, size: int, progress: bool, extra: tup
     split = load_split(root)
     held_out = set(card.get("data", {}).get("test_objects") or []) | set(split["test"])
     objects = [o for o in split["train"] if o not in held_out]
-    parts = [(root, objects), *copies_in(extra, objects), *new_shapes_in(shapes, set(split["train"]) | held_out)]
+    parts = [(root, objects), *copies_in(extra, objects), *new_shapes_in(shapes, split, card)]
     rgb, depth = load_views(parts, size, progress)
     test = [o for o in split["test"] if os.path.isdir(os.path.join(root, o))]
     return [o for _, ids in parts for o in ids], test, rgb, depth, parts

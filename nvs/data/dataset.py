@@ -147,11 +147,13 @@ def copies_in(roots, objects) -> list[tuple[str, list[str]]]:
     return parts
 
 
-def new_shapes_in(roots, known) -> list[tuple[str, list[str]]]:
+def new_shapes_in(roots, split: dict, card: dict | None = None) -> list[tuple[str, list[str]]]:
     """(root, every object) for each of ``roots`` of new shapes (e.g. procedural furniture,
-    ``scripts/make_shapes.py``); a root with a copy of a ``known`` object (the training root's split, the start
-    weights' held-out objects) is refused, so the benchmark's own meshes cannot slip in as "new shapes"."""
-    known = {base_object_id(o) for o in known}
+    ``scripts/make_shapes.py``); a root with a copy of a known object (the training root's ``split``, train and
+    test, or the start weights' held-out objects, ``card``'s ``data.test_objects``) is refused, so the benchmark's
+    own meshes cannot slip in as "new shapes"."""
+    held = ((card or {}).get("data") or {}).get("test_objects") or []
+    known = {base_object_id(o) for o in [*split["train"], *split["test"], *held]}
     parts = []
     for r in roots:
         ids = list_render_folders(r) if os.path.isdir(r) else []
