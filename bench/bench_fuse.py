@@ -1,7 +1,7 @@
 """``fuse`` without poses on held-out renders (issue 17's bar: registers >= 4 of 5 objects' 4-view sets).
 
     python bench/bench_fuse.py data/r64-all [--objects ID,ID,...] [--azimuths 0,90,180,270] [--weights W] [--json OUT]
-        [--search-weight L | --flips-only] [--heading W --heading-ratio 2]
+        [--search-weight L | --flips-only] [--refine-turns D] [--heading W --heading-ratio 2]
 
 For each object (default: the 2 test cars and the first 3 test chairs, sorted), its views at the given
 azimuths and elevation 10 go through ``recon.multiview.fuse_images`` with no poses, as ``pc4novis fuse`` runs
@@ -90,6 +90,9 @@ def main() -> int:
                     help="the prior's pull in the turn search (recon.turns; default: SEARCH_WEIGHT, fuse's default)")
     ap.add_argument("--flips-only", action="store_true",
                     help="the prior's turns with front or back chosen by free space (the default until 2026-12-18)")
+    ap.add_argument("--refine-turns", type=int, default=None,
+                    help="degrees the search's 5-degree answer is refined by in 1-degree steps (default: recon.turns."
+                         "REFINE; 0: off)")
     a = ap.parse_args()
     import torch
 
@@ -110,6 +113,10 @@ def main() -> int:
     from pc4novis.recon.turns import SEARCH_WEIGHT
 
     search = SEARCH_WEIGHT if a.search_weight is None else a.search_weight
+    if a.refine_turns is not None:
+        from pc4novis.recon import turns
+
+        turns.REFINE = a.refine_turns
     rows = []
     for oid in ids:
         r = bench_object(model, RenderFolder(os.path.join(a.root, oid)), azimuths, a.elevation, a.meshes, a.heading,

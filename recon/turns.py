@@ -5,7 +5,9 @@ chooses only front or back by free space. Where the prior is wrong (objects with
 misreads) no flip can mend it; here every turn on a grid is a candidate (the prior's two kept as candidates too,
 exactly), the cost of a set of turns is the summed free-space violation over every ordered pair of photos
 (``multiview.free_space_violation``, the same test) plus ``prior_weight`` times each photo's angular distance to
-the prior's nearer candidate (in units of 90 degrees: 0 on a prior candidate, 1 at the farthest).
+the prior's nearer candidate (in units of 90 degrees: 0 on a prior candidate, 1 at the farthest). The grid's
+answer is then refined in 1-degree steps within ``REFINE`` degrees (since 2026-12-18, fifth stop: on 30 fresh
+validation sets mean F@2 % .497 -> .503, as many registered; README).
 
 The default of ``fuse`` without poses since 2026-12-18 (fourth stop), at ``SEARCH_WEIGHT``: on 30 validation objects'
 4-view sets never used before, the fused cloud's F@2 % .334 -> .350 at the same number of registered sets (README).
@@ -23,6 +25,7 @@ from pc4novis.nvs.geometry import invert_pose, pose_from_angles
 from pc4novis.nvs.geometry.depth import project, transform_points, unproject
 
 SEARCH_WEIGHT = 0.2  # the prior's pull; 0 (free space alone) and .05 registered as many validation sets, 1 fewer
+REFINE = 4  # degrees: the grid's answer refined in 1-degree steps this far (R12, README)
 
 
 def violation_by_turn(depth_i: torch.Tensor, mask_i: torch.Tensor, depth_j: torch.Tensor, mask_j: torch.Tensor,
@@ -61,14 +64,16 @@ def _angle(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 def search_turns(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, elevation: float,
                  prior: list[float] | None = None, prior_weight: float = SEARCH_WEIGHT, step: float = 5.0,
-                 slack: int = 1, max_combinations: int = 2_000_000) -> list[float]:
+                 slack: int = 1, max_combinations: int = 2_000_000, refine: int | None = None) -> list[float]:
     """Each photo's turn (degrees, the first 0) that minimises the summed free-space violation over every ordered
     pair of photos, plus ``prior_weight`` * (angular distance to the nearer of ``prior[i]`` and ``prior[i]`` + 180)
     / 90 per photo. ``prior``: the symmetry prior's relative azimuths modulo 180 (``prior_turns``' ``d``) or None.
     Candidates: every ``step`` degrees and the prior's two. All combinations when there are at most
     ``max_combinations`` (4 photos: 74^3), else coordinate descent from each photo's best turn against the first.
-    depth, masks (V, 1, H, W); K (3, 3).
+    Then each turn is refined in 1-degree steps within ``refine`` degrees of its pick (coordinate descent on the
+    same cost; 0: off; None: ``REFINE``). depth, masks (V, 1, H, W); K (3, 3).
     """
+    refine = REFINE if refine is None else refine
     V = len(depth)
     if V == 1:
         return [0.0]
@@ -102,7 +107,8 @@ def search_turns(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, elev
             shape[i - 1], shape[j - 1] = m.shape
             total = total + m.reshape(shape)
         best = np.unravel_index(int(np.argmin(total)), total.shape)
-        return [0.0] + [float(cands[i][k]) for i, k in enumerate(best, start=1)]
+        turns = [0.0] + [float(cands[i][k]) for i, k in enumerate(best, start=1)]
+        return _refine(turns, table, prior, prior_weight, refine)
     # many photos: start at each photo's best candidate against the first alone, then coordinate descent
     pick = [0] + [int(np.argmin(unary[i])) for i in range(1, V)]
     for _ in range(10):
@@ -117,4 +123,32 @@ def search_turns(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, elev
             pick[i] = k
         if not moved:
             break
-    return [0.0] + [float(cands[i][pick[i]]) for i in range(1, V)]
+    turns = [0.0] + [float(cands[i][pick[i]]) for i in range(1, V)]
+    return _refine(turns, table, prior, prior_weight, refine)
+
+
+def _refine(turns: list[float], table: np.ndarray, prior: list[float] | None, prior_weight: float,
+            reach: int) -> list[float]:
+    """Coordinate descent of each turn (but the first) in 1-degree steps within ``reach`` of where it starts, on
+    ``search_turns``' cost (``table``: the violation of i by j per degree of j's turn from i)."""
+    V = len(turns)
+    if reach <= 0 or V < 2:
+        return turns
+    start = list(turns)
+    for _ in range(10):
+        moved = False
+        for i in range(1, V):
+            c = start[i] + np.arange(-reach, reach + 1, dtype=float)
+            cost = np.zeros(len(c))
+            if prior:
+                cost += prior_weight * np.minimum(_angle(c, prior[i]), _angle(c, prior[i] + 180.0)) / 90.0
+            for j in range(V):
+                if j != i:
+                    d = np.rint(turns[j] - c).astype(int) % 360  # j's turn from i
+                    cost += table[i, j][d] + table[j, i][(-d) % 360]
+            k = int(np.argmin(cost))
+            if c[k] != turns[i] and cost[k] < cost[np.argmin(np.abs(c - turns[i]))] - 1e-12:
+                turns[i], moved = float(c[k]), True
+        if not moved:
+            break
+    return [t % 360.0 for t in turns]

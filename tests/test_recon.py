@@ -152,6 +152,27 @@ def test_turn_search_matches_the_pairwise_test_and_mends_a_wrong_prior(chair_mes
     assert err(got) <= 5.0, got
 
 
+def test_turn_refinement_finds_the_degree_between_grid_steps(chair_mesh):
+    """On a cost whose minimum lies between grid steps (turns 0, 182, 93, 267: a synthetic table, each pair's
+    violation the angular error of its relative turn) the 1-degree refinement lands on it exactly, never moves
+    further than its reach, and on a chair's true depth at off-grid turns it comes within 2 degrees."""
+    from pc4novis.recon.turns import _angle, _refine, search_turns
+
+    want = np.array([0.0, 182.0, 93.0, 267.0])
+    table = np.zeros((4, 4, 360))
+    for i in range(4):
+        for j in range(4):
+            table[i, j] = _angle(np.arange(360.0), want[j] - want[i]) / 180.0
+    assert _refine([0.0, 180.0, 95.0, 265.0], table.copy(), None, 0.0, 4) == [0.0, 182.0, 93.0, 267.0]
+    assert _refine([0.0, 180.0, 95.0, 265.0], table.copy(), None, 0.0, 1) == [0.0, 181.0, 94.0, 266.0]
+    assert _refine([0.0, 180.0, 95.0, 265.0], table.copy(), None, 0.0, 0) == [0.0, 180.0, 95.0, 265.0]
+    v = render_pair(chair_mesh, [30.0, 212.0, 123.0, 297.0], [10.0] * 4, size=64)
+    for refine, tol in ((0, 5.0), (4, 2.0)):
+        got = search_turns(v["depth"], v["mask"], v["K"], 10.0, None, 0.0, refine=refine)
+        print(f"refine {refine}: turns {got}")
+        assert _angle(np.array(got), want).max() <= tol, got
+
+
 def test_heading_decides_front_or_back_where_it_is_sure(chair_mesh, monkeypatch):
     """Headings (18 bins of 20 degrees) that agree at turn t + 180 fix that flip, and the fixed flip is kept by
     ``front_back`` even against free space; a heading that looks the same from front and back decides nothing."""

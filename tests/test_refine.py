@@ -221,3 +221,24 @@ def test_foreground_box_seeds_by_whether_the_automatic_mask_looks_wrong(monkeypa
         mask, src = M.foreground(rgba, matte="colour", box=box)
         assert calls[-1] == expected and src == "auto-colour+box"
         assert not mask[:, 155:].any() and not mask[:20].any()
+
+
+def test_holes_of_the_objects_colours_are_filled_and_gaps_showing_background_stay_open():
+    """An orange disc on a textured grey-blue background whose mask lost a patch of the disc (a hole of the
+    object's colour: filled) and has a real gap the background shows through (a hole of the background's
+    colour: kept); a mask without holes and an empty one come back unchanged."""
+    from pc4novis.nvs.photo.refine import fill_object_holes
+
+    rgb, true = _scene()
+    yy, xx = np.mgrid[:160, :200]
+    gap = (yy - 80) ** 2 + (xx - 80) ** 2 < 10 ** 2  # the background shows through here
+    rgb[gap] = rgb[0, 0]
+    true = true & ~gap
+    lost = (yy - 80) ** 2 + (xx - 112) ** 2 < 9 ** 2  # the net dropped this part of the disc
+    got = fill_object_holes(rgb, true & ~lost)
+    assert got[lost].all() and not got[gap].any()
+    assert (got == true).all()
+    assert (fill_object_holes(rgb, true) == true).all()
+    assert not fill_object_holes(rgb, np.zeros_like(true)).any()
+    with pytest.raises(ValueError, match="disagree"):
+        fill_object_holes(rgb[:10], true)

@@ -24,7 +24,8 @@ from pc4novis.nvs.photo.colour import (
     remove_background_colour,
 )
 from pc4novis.nvs.photo.read import read_rgba
-from pc4novis.nvs.photo.refine import DEFAULT_REFINE, grabcut_from_box, grabcut_in_box, refine_mask
+from pc4novis.nvs.photo.refine import (DEFAULT_REFINE, fill_object_holes, grabcut_from_box, grabcut_in_box,
+                                      refine_mask)
 
 
 # ---------------------------------------------------------------------------------------------- inference
@@ -231,8 +232,8 @@ def matte_net_mask(rgb: np.ndarray, weights: str | None = None) -> np.ndarray:
     """The learnt matting net's mask (H, W) bool (``nvs.models.matte``; shipped as ``weights/matte.safetensors``,
     ``weights`` or $PC4NOVIS_MATTE for another)."""
     net = _required_matte_net(weights)
-    # no hole filling: the net leaves no pinholes, and the holes it leaves are real gaps (grilles, railings,
-    # the space between legs); filling the small ones cost 0.02 of the validation share >= 0.9
+    # no filling of holes by size: many are real gaps (grilles, railings, the space between legs); filling the
+    # small ones cost 0.02 of the validation share >= 0.9 -- remove_background fills them by colour instead
     return clean_mask(predict_mask_probability(net[0], rgb, net[1].get("work_size", 160)) > NET_THRESHOLD,
                       hole_fraction=0)
 
@@ -264,12 +265,13 @@ MASK_MAX_SIDE = 1024
 
 
 def remove_background(rgb: np.ndarray, method: str = "auto", weights: str | None = None,
-                      refine: str = DEFAULT_REFINE) -> np.ndarray:
+                      refine: str = DEFAULT_REFINE, fill_holes: bool = True) -> np.ndarray:
     """Foreground mask (H, W) bool of an object photographed on a background, by a ``MATTE_METHODS`` method.
 
     "net": ``matte_net_mask``; "colour": ``colour_mask``; "auto": the net when its weights exist, else colour.
     Both are cleaned up by ``clean_mask`` (the colour mask's small holes filled too); then ``refine``
-    (``nvs.photo.refine.REFINE_METHODS``: none, or grabcut on the photo's colours). A photo larger than
+    (``nvs.photo.refine.REFINE_METHODS``: none, or grabcut on the photo's colours); then the holes whose colours
+    are the object's are filled (``fill_object_holes``; ``fill_holes=False``: not). A photo larger than
     ``MASK_MAX_SIDE`` is masked at that size (area-averaged) and the mask resized back (bilinear, > 0.5).
     """
     from threadpoolctl import threadpool_limits
@@ -278,10 +280,10 @@ def remove_background(rgb: np.ndarray, method: str = "auto", weights: str | None
     # numpy's OpenBLAS threads spin-wait after each call and take the cores from torch's passes that follow
     # (12 MP photo, 2 threads: 0.36 -> 0.23 s); the colour test's products are (N, 3) x (3, k): one thread is plenty
     with threadpool_limits(1, user_api="blas"):
-        return _remove_background(rgb, used, weights, refine)
+        return _remove_background(rgb, used, weights, refine, fill_holes)
 
 
-def _remove_background(rgb: np.ndarray, used: str, weights: str | None, refine: str) -> np.ndarray:
+def _remove_background(rgb: np.ndarray, used: str, weights: str | None, refine: str, fill_holes: bool) -> np.ndarray:
     H, W = rgb.shape[:2]
     if max(H, W) > MASK_MAX_SIDE:
         import cv2
@@ -289,11 +291,12 @@ def _remove_background(rgb: np.ndarray, used: str, weights: str | None, refine: 
         s = MASK_MAX_SIDE / max(H, W)
         small = cv2.resize(np.ascontiguousarray(rgb, np.float32), (max(1, round(W * s)), max(1, round(H * s))),
                            interpolation=cv2.INTER_AREA)
-        m = _remove_background(small, used, weights, refine)
+        m = _remove_background(small, used, weights, refine, fill_holes)
         return cv2.resize(m.astype(np.uint8) * 255, (W, H), interpolation=cv2.INTER_LINEAR) > 127
     if float(np.ptp(rgb)) < 2.0 / 255:  # one flat colour: there is no object to find
         return np.zeros(rgb.shape[:2], bool)
-    return refine_mask(rgb, MATTE_METHODS[used](rgb, weights), refine)
+    m = refine_mask(rgb, MATTE_METHODS[used](rgb, weights), refine)
+    return fill_object_holes(rgb, m) if fill_holes else m
 
 
 def foreground(rgba: np.ndarray, mask_path: str | None = None, matte: str = "auto",
@@ -327,10 +330,12 @@ def foreground(rgba: np.ndarray, mask_path: str | None = None, matte: str = "aut
     mx, my = max(2, (x1 - x0) // 10), max(2, (y1 - y0) // 10)
     cx0, cy0, cx1, cy1 = max(0, x0 - mx), max(0, y0 - my), min(W, x1 + mx), min(H, y1 + my)
     out = np.zeros((H, W), bool)
-    out[cy0:cy1, cx0:cx1] = remove_background(rgba[cy0:cy1, cx0:cx1, :3], used, refine=refine)
+    # GrabCut's seeds without the holes filled by colour: with them the validation photos' box prompt lost (README)
+    out[cy0:cy1, cx0:cx1] = remove_background(rgba[cy0:cy1, cx0:cx1, :3], used, refine=refine, fill_holes=False)
     # a box-wide "probably object" rescues a wrong mask and spoils a right one (validation photos, README)
     rgb = rgba[..., :3]
-    seed = grabcut_from_box if doubtful_mask(remove_background(rgb, used, refine=refine), rgb) else grabcut_in_box
+    whole = remove_background(rgb, used, refine=refine, fill_holes=False)
+    seed = grabcut_from_box if doubtful_mask(whole, rgb) else grabcut_in_box
     return seed(rgb, _in_box(out, box), box), f"auto-{used}+box"
 
 

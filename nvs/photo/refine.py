@@ -237,6 +237,63 @@ def auto_refine(rgb: np.ndarray, mask: np.ndarray) -> np.ndarray:
     return random_walker_refine(rgb, mask, band=AUTO_BAND, beta=AUTO_BETA) if dark_background(rgb) else mask
 
 
+# a hole of the mask stays open while its colours are within this of the background around the object (Lab units;
+# set before it was measured, not tuned: about CLOSE_COLOUR of nvs.photo.matte)
+HOLE_BACKGROUND = 10.0
+
+
+def fill_object_holes(rgb: np.ndarray, mask: np.ndarray, t: float = HOLE_BACKGROUND, seed: int = 0) -> np.ndarray:
+    """The mask with each enclosed hole filled whose colours are the object's rather than the background's.
+
+    A hole (background of the mask not connected to the image border) is filled when the median distance (Lab)
+    of its pixels to their nearest colour of the background ring just outside the object (4 % of its size wide)
+    exceeds ``t`` and exceeds their median distance to the object's own colours. Why: on photos the net drops
+    object parts it is unsure of -- a scale's display, a tape measure's face -- and leaves them as holes; the
+    gaps of a chair's back or a scissor's finger holes show the background and stay open (so does a white part
+    on white: colour cannot tell it). rgb (H, W, 3) 0..1, mask (H, W) bool; returns (H, W) bool."""
+    from scipy import ndimage
+    from scipy.spatial import cKDTree
+    from skimage import color
+
+    if rgb.ndim != 3 or rgb.shape[:2] != mask.shape:
+        raise ValueError(f"rgb {rgb.shape} and mask {mask.shape} disagree")
+    if not mask.any():
+        return mask
+    H, W = mask.shape
+    ys, xs = np.nonzero(mask.any(1))[0], np.nonzero(mask.any(0))[0]
+    r = max(2, int(0.04 * (max(ys[-1] - ys[0], xs[-1] - xs[0]) + 1)))
+    y0, y1, x0, x1 = max(0, ys[0] - r - 1), min(H, ys[-1] + r + 2), max(0, xs[0] - r - 1), min(W, xs[-1] + r + 2)
+    m = mask[y0:y1, x0:x1]
+    # the crop keeps a 1-px margin of background where the box allows: what touches the image border stays outside
+    filled = ndimage.binary_fill_holes(m)
+    holes = filled & ~m
+    if not holes.any():
+        return mask
+    ring = ndimage.binary_dilation(filled, iterations=r) & ~filled
+    core = ndimage.binary_erosion(m)
+    if ring.sum() < 8 or core.sum() < 8:
+        return mask
+    rng = np.random.default_rng(seed)
+    crop = np.clip(rgb[y0:y1, x0:x1], 0, 1).astype(np.float32)
+
+    def lab(sel: np.ndarray, n: int) -> np.ndarray:  # Lab of at most n of the selected pixels
+        x = crop[sel]
+        x = x[rng.choice(len(x), n, replace=False)] if len(x) > n else x
+        return color.rgb2lab(x[None])[0]
+
+    bg, fg = cKDTree(lab(ring, 3000)), cKDTree(lab(core, 3000))
+    comp, _ = ndimage.label(holes)
+    out = mask.copy()
+    for j, sl in enumerate(ndimage.find_objects(comp), start=1):
+        sel = np.zeros_like(holes)
+        sel[sl] = comp[sl] == j
+        x = lab(sel, 500)
+        d_bg, d_fg = float(np.median(bg.query(x)[0])), float(np.median(fg.query(x)[0]))
+        if d_bg > t and d_bg > d_fg:
+            out[y0:y1, x0:x1] |= sel
+    return out
+
+
 # name -> (rgb (H, W, 3), mask (H, W) bool) -> mask; the CLI's --refine choices and the API read it
 REFINE_METHODS = {"auto": auto_refine, "none": no_refine, "grabcut": grabcut_refine,
                   "random-walker": random_walker_refine}
