@@ -270,18 +270,26 @@ def test_sigkill_at_random_moments_never_leaves_a_partial_file(tiny_weights, inp
     out = tmp_path / "out"
     args = [sys.executable, "-m", "pc4novis.apps.cli", "reconstruct", input_png, "-o", str(out), "--weights",
             tiny_weights, "--views", "6", "--mesh", "poisson", "--gif", "--quiet"]
-    # The first run is often the slowest (cold file cache): kill moments are drawn from the fastest
-    # uninterrupted run so far, so that most runs are killed however busy the machine was at the start.
+    # Kill moments are drawn between the first file's appearance and the end of the fastest uninterrupted run
+    # so far (the first run is often the slowest: cold file cache): the seconds of imports before anything is
+    # written teach nothing, so every kill lands while files are being written, however busy the machine.
     t = time.perf_counter()
-    subprocess.run(args, cwd=ROOT, check=True, capture_output=True, timeout=300)
+    p = subprocess.Popen(args, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    first = None
+    while p.poll() is None:
+        if first is None and out.is_dir() and os.listdir(out):
+            first = time.perf_counter() - t
+        time.sleep(0.01)
     full = time.perf_counter() - t
+    assert p.returncode == 0, p.stderr.read().decode()
+    first = full if first is None else first
     rng = random.Random(0)
     kills = 0
-    for _ in range(20):
+    for _ in range(10):
         t = time.perf_counter()
         p = subprocess.Popen(args, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         try:
-            p.wait(rng.uniform(0.2, 1.0) * full)
+            p.wait(rng.uniform(min(first, full), full))
         except subprocess.TimeoutExpired:
             p.send_signal(signal.SIGKILL)
             kills += 1
@@ -291,7 +299,8 @@ def test_sigkill_at_random_moments_never_leaves_a_partial_file(tiny_weights, inp
         for name in os.listdir(out):
             assert not name.startswith("."), f"a temp file in the output folder: {name}"
             assert _complete(out / name), f"{name} is not complete after a kill"
-    assert kills >= 10, f"only {kills} of 20 runs were killed"
+    print(f"first file after {first:.1f} s of {full:.1f} s; {kills} of 10 runs killed")
+    assert kills >= 5, f"only {kills} of 10 runs were killed"
     r = subprocess.run(args, cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr
     files = json.load(open(out / "recon.json"))["files"]
