@@ -279,6 +279,9 @@ def test_sigkill_at_random_moments_never_leaves_a_partial_file(tiny_weights, inp
     while p.poll() is None:
         if first is None and out.is_dir() and os.listdir(out):
             first = time.perf_counter() - t
+        if time.perf_counter() - t > 300:
+            p.kill()
+            pytest.fail("an uninterrupted reconstruct took over 300 s")
         time.sleep(0.01)
     full = time.perf_counter() - t
     assert p.returncode == 0, p.stderr.read().decode()
