@@ -31,6 +31,9 @@ class ModelConfig:
     # at inference (eval mode) the depth is averaged with that of the left-right mirrored image, flipped back
     # (exact: the mirror image is the view of the mirrored object); not in the paper; training is unchanged
     depth_flip_average: bool = True
+    # the same for each generated view (eval mode, with depth_flip_average): the completion of the mirrored
+    # problem (flipped coarse view, the mirrored image's features, F theta F), flipped back and averaged
+    completion_flip_average: bool = True
 
 
 @dataclass

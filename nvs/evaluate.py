@@ -145,9 +145,7 @@ def evaluate(root: str, weights: str, protocol: str = "same-elevation", inputs: 
             mirrors = torch.stack([mirror_transform(p, M) for p in poses], 1)
         cv = coarse_view_multi(torch.stack(imgs, 1), torch.stack(deps, 1), b["K"][0], torch.stack(thetas, 1),
                                torch.stack(masks, 1), cull=model.cfg.cull, mirrors=mirrors)
-        out = split_rgbd(model.completion(cv.image, cv.mask, d["features"] if model.cfg.ic else None,
-                                          b["theta"] if model.cfg.ic else None,
-                                          cv.depth if model.cfg.rgbd else None))[0]
+        out = split_rgbd(model.complete(cv, d, b["theta"]))[0]
         coarse = cv.image * cv.mask + (1 - cv.mask)
         for key, img in (("", out), ("coarse_", coarse), ("input_", src)):
             sums[key + "l1"] += float(L.l1(img, tgt).sum())

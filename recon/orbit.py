@@ -98,10 +98,8 @@ def generate_orbit(model, rgb: torch.Tensor, mask: torch.Tensor, *, views: int =
         mirror = mirror_transform(Ts, reflection_matrix(device=dev)) if use_sym else None
         cv = coarse_view(src.expand(n, -1, -1, -1), depth.expand(n, -1, -1, -1), K, theta, m.expand(n, -1, -1, -1),
                          cull=model.cfg.cull, mirror=mirror)
-        ic = model.cfg.ic
-        feats = d["features"].expand(n, *d["features"].shape[1:]) if ic else None
-        rgb_t, depth_t, alpha_t = split_rgbd(model.completion(cv.image, cv.mask, feats, theta if ic else None,
-                                                              cv.depth if model.cfg.rgbd else None))
+        dn = {k: v.expand(n, *v.shape[1:]) for k, v in d.items() if k.startswith("features")}
+        rgb_t, depth_t, alpha_t = split_rgbd(model.complete(cv, dn, theta))
         outs.append(rgb_t.clamp(0, 1).cpu())
         if depth_t is not None:
             tdepth.append(depth_t.cpu())

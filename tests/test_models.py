@@ -168,6 +168,37 @@ def test_depth_flip_average_is_mirror_equivariant_and_off_in_training():
         assert torch.equal(net(x)["depth"], plain)
 
 
+def test_completion_flip_average_is_mirror_equivariant():
+    """Eval mode with ``completion_flip_average``: the completion of the mirrored problem (flipped coarse view,
+    the depth net's output on the flipped image, F theta F) is the flipped completion, for RGB, depth and alpha;
+    off (or in training) one plain pass, which a random net does not make symmetric."""
+    from types import SimpleNamespace
+
+    from pc4novis.nvs.geometry import pose_from_angles
+
+    torch.manual_seed(0)
+    model = NVSModel(model_config_from_dict({**TINY_MODEL, "rgbd": True, "completion_flip_average": True})).eval()
+    x = torch.rand(2, 3, 32, 32)
+    cv = SimpleNamespace(image=torch.rand(2, 3, 32, 32), mask=(torch.rand(2, 1, 32, 32) > 0.5).float(),
+                         depth=torch.rand(2, 1, 32, 32) + 2)
+    flipped = SimpleNamespace(image=cv.image.flip(-1), mask=cv.mask.flip(-1), depth=cv.depth.flip(-1))
+    P = pose_from_angles(torch.tensor([0.0, 0.0]), torch.tensor([10.0, 10.0]))
+    theta = relative_transform(P, pose_from_angles(torch.tensor([50.0, -120.0]), torch.tensor([10.0, 25.0])))
+    F = torch.diag(torch.tensor([-1.0, 1.0, 1.0, 1.0]))
+    with torch.no_grad():
+        d, d_m = model.depth(x), model.depth(x.flip(-1))
+        y, y_m = model.complete(cv, d, theta), model.complete(flipped, d_m, F @ theta @ F)
+        torch.testing.assert_close(y_m, y.flip(-1), rtol=1e-5, atol=1e-5)
+        assert y.shape[1] == 5
+        model.cfg.completion_flip_average = False
+        plain, plain_m = model.complete(cv, d, theta), model.complete(flipped, d_m, F @ theta @ F)
+        assert not torch.allclose(plain_m, plain.flip(-1), atol=1e-4)  # the average is not a no-op
+        torch.testing.assert_close(y, (plain + plain_m.flip(-1)) / 2, rtol=1e-5, atol=1e-6)
+        model.cfg.completion_flip_average = True
+        model.train()
+        assert torch.equal(model.complete(cv, model.depth(x), theta), plain)  # training: no mirrored features
+
+
 def test_average_weights_averages_one_network_and_refuses_what_does_not_average(tmp_path):
     from safetensors.torch import load_file
 

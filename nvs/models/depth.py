@@ -61,7 +61,8 @@ class DepthNet(nn.Module):
         if self.flip_average and not self.training:
             both = self._run(torch.cat([image, image.flip(-1)]))
             d, d_flipped = both["depth"].chunk(2)
-            return {"depth": (d + d_flipped.flip(-1)) / 2, "features": both["features"][:len(image)]}
+            f, f_flipped = both["features"].chunk(2)  # the mirrored image's too, for the completion's own average
+            return {"depth": (d + d_flipped.flip(-1)) / 2, "features": f, "features_flipped": f_flipped}
         return self._run(image)
 
     def _run(self, image: torch.Tensor) -> dict:

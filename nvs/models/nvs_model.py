@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import torch
 import torch.nn as nn
 
 from ..config import ModelConfig
@@ -33,12 +34,24 @@ class NVSModel(nn.Module):
         mirror = mirror_transform(src_pose, reflection_matrix(device=src_rgb.device)) if self.cfg.symmetry else None
         return coarse_view(src_rgb, depth.detach() * src_mask, K, theta, src_mask, cull=self.cfg.cull, mirror=mirror)
 
+    def complete(self, cv, d: dict, theta):
+        """The completion net's output (B, 3|5, H, W) for the coarse view ``cv`` (``geometry.coarse_view``'s), the
+        depth net's output ``d`` and theta (B, 4, 4); averaged with the mirrored problem's, flipped back, when
+        ``cfg.completion_flip_average`` and the depth net gave the mirrored image's features (eval mode)."""
+        ic, rgbd = self.cfg.ic, self.cfg.rgbd
+        y = self.completion(cv.image, cv.mask, d["features"] if ic else None, theta if ic else None,
+                            cv.depth if rgbd else None)
+        if not (self.cfg.completion_flip_average and "features_flipped" in d):
+            return y
+        F = torch.diag(torch.tensor([-1.0, 1.0, 1.0, 1.0], dtype=theta.dtype, device=theta.device))
+        y_m = self.completion(cv.image.flip(-1), cv.mask.flip(-1), d["features_flipped"] if ic else None,
+                              F @ theta @ F if ic else None, cv.depth.flip(-1) if rgbd else None)
+        return (y + y_m.flip(-1)) / 2
+
     def forward(self, src_rgb, src_mask, K, theta, src_pose) -> dict:
         d = self.depth(src_rgb)
         cv = self.coarse(src_rgb, d["depth"], src_mask, K, theta, src_pose)
-        y = self.completion(cv.image, cv.mask, d["features"] if self.cfg.ic else None, theta if self.cfg.ic else None,
-                            cv.depth if self.cfg.rgbd else None)
-        rgb, depth, alpha = split_rgbd(y)
+        rgb, depth, alpha = split_rgbd(self.complete(cv, d, theta))
         out = {"depth": d["depth"], "features": d["features"], "coarse": cv.image, "coarse_mask": cv.mask,
                "output": rgb}
         if depth is not None:
