@@ -62,6 +62,17 @@ def _angle(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.minimum(d, 360.0 - d)
 
 
+def _pair_cost(table: np.ndarray, i: int, j: int, d: np.ndarray) -> np.ndarray:
+    """Both directions' violation of the pair (i, j) when j's turn from i is ``d`` degrees (int array, any shape)."""
+    d = d % 360
+    return table[i, j][d] + table[j, i][(-d) % 360]
+
+
+def _pull(turns: np.ndarray, prior: float) -> np.ndarray:
+    """Angular distance of ``turns`` to the nearer of the prior's two candidates, in units of 90 degrees."""
+    return np.minimum(_angle(turns, prior), _angle(turns, prior + 180.0)) / 90.0
+
+
 def search_turns(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, elevation: float,
                  prior: list[float] | None = None, prior_weight: float = SEARCH_WEIGHT, step: float = 5.0,
                  slack: int = 1, max_combinations: int = 2_000_000, refine: int | None = None) -> list[float]:
@@ -88,12 +99,11 @@ def search_turns(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, elev
                                         slack=slack).numpy()
 
     def pair(i: int, j: int) -> np.ndarray:  # (len(cands[i]), len(cands[j])) both directions of the pair
-        d = np.rint(cands[j][None, :] - cands[i][:, None]).astype(int) % 360
-        return table[i, j][d] + table[j, i][(-d) % 360]
+        return _pair_cost(table, i, j, np.rint(cands[j][None, :] - cands[i][:, None]).astype(int))
 
     unary = [np.zeros(1)]  # per photo and candidate: the prior's pull + the pair with the first photo (turn 0)
     for i in range(1, V):
-        pull = np.minimum(_angle(cands[i], prior[i]), _angle(cands[i], prior[i] + 180.0)) / 90.0 if prior else 0.0
+        pull = _pull(cands[i], prior[i]) if prior else 0.0
         unary.append(prior_weight * pull + pair(0, i)[0])
     pairs = {(i, j): pair(i, j) for i in range(1, V) for j in range(i + 1, V)}
     if np.prod([len(c) for c in cands[1:]], dtype=float) <= max_combinations:
@@ -139,13 +149,10 @@ def _refine(turns: list[float], table: np.ndarray, prior: list[float] | None, pr
         moved = False
         for i in range(1, V):
             c = start[i] + np.arange(-reach, reach + 1, dtype=float)
-            cost = np.zeros(len(c))
-            if prior:
-                cost += prior_weight * np.minimum(_angle(c, prior[i]), _angle(c, prior[i] + 180.0)) / 90.0
+            cost = prior_weight * _pull(c, prior[i]) if prior else np.zeros(len(c))
             for j in range(V):
                 if j != i:
-                    d = np.rint(turns[j] - c).astype(int) % 360  # j's turn from i
-                    cost += table[i, j][d] + table[j, i][(-d) % 360]
+                    cost = cost + _pair_cost(table, i, j, np.rint(turns[j] - c).astype(int))
             k = int(np.argmin(cost))
             if c[k] != turns[i] and cost[k] < cost[np.argmin(np.abs(c - turns[i]))] - 1e-12:
                 turns[i], moved = float(c[k]), True

@@ -276,21 +276,20 @@ def fill_object_holes(rgb: np.ndarray, mask: np.ndarray, t: float = HOLE_BACKGRO
     rng = np.random.default_rng(seed)
     crop = np.clip(rgb[y0:y1, x0:x1], 0, 1).astype(np.float32)
 
-    def lab(sel: np.ndarray, n: int) -> np.ndarray:  # Lab of at most n of the selected pixels
-        x = crop[sel]
+    def lab(x: np.ndarray, n: int) -> np.ndarray:  # Lab of at most n of these (N, 3) pixels
         x = x[rng.choice(len(x), n, replace=False)] if len(x) > n else x
         return color.rgb2lab(x[None])[0]
 
-    bg, fg = cKDTree(lab(ring, 3000)), cKDTree(lab(core, 3000))
+    bg, fg = cKDTree(lab(crop[ring], 3000)), cKDTree(lab(crop[core], 3000))
     comp, _ = ndimage.label(holes)
     out = mask.copy()
-    for j, sl in enumerate(ndimage.find_objects(comp), start=1):
-        sel = np.zeros_like(holes)
-        sel[sl] = comp[sl] == j
-        x = lab(sel, 500)
+    sub = out[y0:y1, x0:x1]  # a view: filling it fills out
+    for j, sl in enumerate(ndimage.find_objects(comp), start=1):  # each hole on its own box only
+        sel = comp[sl] == j
+        x = lab(crop[sl][sel], 500)
         d_bg, d_fg = float(np.median(bg.query(x)[0])), float(np.median(fg.query(x)[0]))
         if d_bg > t and d_bg > d_fg:
-            out[y0:y1, x0:x1] |= sel
+            sub[sl] |= sel
     return out
 
 
