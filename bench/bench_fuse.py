@@ -1,11 +1,11 @@
 """``fuse`` without poses on held-out renders (issue 17's bar: registers >= 4 of 5 objects' 4-view sets).
 
     python bench/bench_fuse.py data/r64-all [--objects ID,ID,...] [--azimuths 0,90,180,270] [--weights W] [--json OUT]
-        [--search-weight L | --flips-only] [--refine-turns D] [--heading W --heading-ratio 2]
+        [--search-weight L | --flips-only] [--refine-turns D] [--heading W --heading-ratio 2] [--min-fitness F]
 
 For each object (default: the 2 test cars and the first 3 test chairs, sorted), its views at the given
 azimuths and elevation 10 go through ``recon.multiview.fuse_images`` with no poses, as ``pc4novis fuse`` runs
-them. A set counts as registered when every view is accepted (fitness >= 0.3, the CLI's default) and each
+them. A set counts as registered when every view is accepted (fitness >= ``--min-fitness``, the CLI's default) and each
 estimated camera is within 20 degrees of the true one relative to the first view (the first view's own azimuth
 is given, as ``fuse --input-azimuth``, so the fused cloud lies in the mesh's frame; the others' are estimated).
 F@2 % against the mesh of that cloud (a refused set counts 0), of the same sets fused with their true poses, and
@@ -31,7 +31,7 @@ def _angle_between(Ra, Rb) -> float:
 
 
 def bench_object(model, folder, azimuths, elevation, mesh_dir=None, heading=None, heading_ratio=2.0,
-                 search_weight=None) -> dict:
+                 search_weight=None, min_fitness: float = 0.3) -> dict:
     import numpy as np
     import torch
 
@@ -53,7 +53,7 @@ def bench_object(model, folder, azimuths, elevation, mesh_dir=None, heading=None
     # the first view's azimuth given (as `fuse --input-azimuth`): the cloud is in the mesh's frame, F comparable
     given = ReconOptions(**{**opts.__dict__, "azimuth": float(folder.azimuths[idx[0]])})
     try:
-        cloud, info = fuse_images(model, rgbs, masks, None, given, 0.3, heading=heading, heading_ratio=heading_ratio,
+        cloud, info = fuse_images(model, rgbs, masks, None, given, min_fitness, heading=heading, heading_ratio=heading_ratio,
                                    search_weight=search_weight)
         out["fscore@2%_estimated_poses"] = round(chamfer_fscore(np.asarray(cloud.points), gt)["fscore@2%"], 4)
         est = np.asarray(info["poses"])
@@ -93,6 +93,8 @@ def main() -> int:
     ap.add_argument("--refine-turns", type=int, default=None,
                     help="degrees the search's 5-degree answer is refined by in 1-degree steps (default: recon.turns."
                          "REFINE; 0: off)")
+    ap.add_argument("--min-fitness", type=float, default=0.3,
+                    help="refuse a registration below this fitness (fuse's --min-fitness; default 0.3, the CLI's)")
     a = ap.parse_args()
     import torch
 
@@ -120,7 +122,7 @@ def main() -> int:
     rows = []
     for oid in ids:
         r = bench_object(model, RenderFolder(os.path.join(a.root, oid)), azimuths, a.elevation, a.meshes, a.heading,
-                         a.heading_ratio, None if a.flips_only else search)
+                         a.heading_ratio, None if a.flips_only else search, a.min_fitness)
         rows.append(r)
         print(f"{oid:40s} registered {str(r['registered']):5s} pose errors {r.get('pose_error_deg', '-')} "
               f"F@2% known poses {r['fscore@2%_known_poses']:.3f} | estimated "

@@ -28,6 +28,7 @@ class RenderSettings:
     samples: int = 1  # 2: 2x2 anti-aliased colour and alpha, about 4x the ray casting
     stretch: float = 0.0  # shape augmentation: each axis scaled by exp(U(-stretch, stretch)) (nvs.data.mesh.stretched)
     copies: int = 0  # with stretch: this many stretched copies of each mesh (ID~s1 ...) instead of the mesh itself
+    repaint: bool = False  # the copies also get new random albedos (appearance augmentation, nvs.data.mesh.repainted)
 
 
 @dataclass
@@ -59,18 +60,21 @@ class RenderOptions:
                                    "by exp(U(-S, S)), seeded by the object and copy (needs --copies)",
                               parse=O.stretch)
     copies: int = O.option(0, "render this many stretched copies of each mesh, named ID~s1 ... ID~sN, instead of "
-                              "the mesh itself (needs --stretch)", parse=O.int_in(0, 100))
+                              "the mesh itself (needs --stretch or --repaint)", parse=O.int_in(0, 100))
+    repaint: bool = O.option(False, "appearance augmentation for training data: each copy's materials get new "
+                                    "random colours or procedural textures (needs --copies)")
 
     def settings(self) -> RenderSettings:
         """The ``RenderSettings`` of these options."""
         if not 8 <= self.size <= 4096:
             raise UserError(f"--size must be in 8..4096, got {self.size}")
         az = self.azimuth_list or tuple(i * 360.0 / self.azimuths for i in range(self.azimuths))
-        if (self.stretch > 0) != (self.copies > 0):
-            raise UserError("--stretch and --copies go together (e.g. --stretch 0.3 --copies 2)")
+        if (self.stretch > 0 or self.repaint) != (self.copies > 0):
+            raise UserError("--copies goes with --stretch and/or --repaint (e.g. --stretch 0.3 --copies 2)")
         return RenderSettings(size=self.size, azimuths=tuple(float(a) for a in az), elevations=self.elevations,
                               fov_deg=self.fov, distance=self.distance, up=self.up, front=self.front,
-                              samples=self.samples, stretch=self.stretch, copies=self.copies)
+                              samples=self.samples, stretch=self.stretch, copies=self.copies,
+                              repaint=self.repaint)
 
 
 @dataclass

@@ -260,10 +260,42 @@ def test_render_stretched_copies_are_named_seeded_and_recorded(tmp_path):
     plain = RenderFolder(str(tmp_path / "plain" / base_object_id(ids[0])))
     off = np.median(cKDTree(ground_truth_points(plain, None, n=20000)).query(pts)[0])
     assert near < 0.012 and off > 2 * near, (near, off)
-    with pytest.raises(UserError, match="together"):
+    with pytest.raises(UserError, match="goes with"):
         from pc4novis.nvs.jobs import RenderOptions
 
         RenderOptions("m", "o", stretch=0.3).settings()
+
+
+def test_repainted_copies_keep_the_geometry_and_change_the_colours(tmp_path):
+    """--copies --repaint without --stretch: the same alpha and depth as the plain render, other colours, the same
+    colours on a rerun (seeded by object and copy), recorded in cameras.json; --repaint alone is refused."""
+    from pc4novis.nvs.data.layout import base_object_id
+    from pc4novis.nvs.data.mesh import repainted
+    from pc4novis.nvs.jobs import RenderOptions
+
+    one = RenderSettings(size=32, azimuths=(0.0, 120.0), elevations=(10.0,))
+    rep = RenderSettings(size=32, azimuths=(0.0, 120.0), elevations=(10.0,), copies=1, repaint=True)
+    render_mesh_dir(EXAMPLES, str(tmp_path / "plain"), one, progress=False)
+    render_mesh_dir(EXAMPLES, str(tmp_path / "a"), rep, progress=False)
+    render_mesh_dir(EXAMPLES, str(tmp_path / "b"), rep, progress=False)
+    ids = list_render_folders(str(tmp_path / "a"))
+    assert ids and all(i.endswith("~s1") for i in ids)
+    for i in ids:
+        f, g = RenderFolder(str(tmp_path / "a" / i)), RenderFolder(str(tmp_path / "b" / i))
+        p = RenderFolder(str(tmp_path / "plain" / base_object_id(i)))
+        assert f.cameras["repainted"] is True
+        for k in range(2):
+            fa, pa = f.rgba(k), p.rgba(k)
+            assert np.array_equal(fa[..., 3], pa[..., 3]) and np.allclose(f.depth(k), p.depth(k), atol=1e-3)
+            assert np.array_equal(fa, g.rgba(k))  # seeded: a rerun paints the same
+            obj = fa[..., 3] > 0.5
+            assert obj.sum() > 20 and np.abs(fa[obj, :3] - pa[obj, :3]).mean() > 0.04
+    m = canonicalize(load_mesh(find_meshes(EXAMPLES)[0].path))
+    r = repainted(m, np.random.default_rng(0))
+    assert np.array_equal(r.vertices, m.vertices) and np.array_equal(r.faces, m.faces) and r.corner_color is None
+    assert len(r.materials) == max(1, len(m.materials)) and r.face_material.max() < len(r.materials)
+    with pytest.raises(UserError, match="goes with"):
+        RenderOptions("m", "o", repaint=True).settings()
 
 
 def test_split_keeps_the_copies_of_one_mesh_together(tmp_path):

@@ -18,7 +18,7 @@ from tqdm import tqdm
 from ..jobs import RenderOptions, RenderSettings
 from ..errors import UserError
 from .layout import STRETCH_SEP, clean_stale, is_render_folder, write_index, write_render_folder
-from .mesh import MESH_SUFFIXES, canonicalize, load_mesh, stretched
+from .mesh import MESH_SUFFIXES, canonicalize, load_mesh, repainted, stretched
 from .render import render_views
 
 
@@ -29,17 +29,20 @@ class MeshJob:
     rotation: list | None = None
     meta: dict | None = None
     stretch: tuple | None = None  # per-axis scale of the canonical mesh (shape augmentation), or None
+    repaint: list | None = None  # seed of the copy's new albedos (appearance augmentation), or None
 
 
-def stretch_jobs(jobs: list[MeshJob], stretch: float, copies: int) -> list[MeshJob]:
+def stretch_jobs(jobs: list[MeshJob], stretch: float, copies: int, repaint: bool = False) -> list[MeshJob]:
     """``copies`` stretched copies of every job: each axis scaled by exp(U(-stretch, stretch)), drawn from a
-    generator seeded by the object id and the copy's number (the same factors on every machine and rerun)."""
+    generator seeded by the object id and the copy's number (the same factors on every machine and rerun);
+    ``repaint``: each copy also repainted (``repainted``), seeded the same way. Stretch 0 keeps the shape."""
     out = []
     for j in jobs:
         for k in range(1, copies + 1):
-            rng = np.random.default_rng([zlib.crc32(j.object_id.encode()), k])
-            f = tuple(float(x) for x in np.exp(rng.uniform(-stretch, stretch, 3)))
-            out.append(MeshJob(f"{j.object_id}{STRETCH_SEP}{k}", j.path, j.rotation, j.meta, f))
+            seed = [zlib.crc32(j.object_id.encode()), k]
+            f = tuple(float(x) for x in np.exp(np.random.default_rng(seed).uniform(-stretch, stretch, 3)))
+            out.append(MeshJob(f"{j.object_id}{STRETCH_SEP}{k}", j.path, j.rotation, j.meta, f,
+                               seed + [1] if repaint else None))
     return out
 
 
@@ -89,6 +92,8 @@ def render_one(job: MeshJob, out_dir: str, s: RenderSettings) -> tuple[str, int,
         mesh = canonicalize(load_mesh(job.path), rotation=job.rotation, up=s.up, front=s.front)
         if job.stretch is not None:
             mesh = stretched(mesh, job.stretch)
+        if job.repaint is not None:
+            mesh = repainted(mesh, np.random.default_rng(job.repaint))
         views = render_views(mesh, s.size, s.azimuths, s.elevations, s.fov_deg, s.distance, s.threads,
                              samples=s.samples)
         if not views.alpha.any():
@@ -101,6 +106,7 @@ def render_one(job: MeshJob, out_dir: str, s: RenderSettings) -> tuple[str, int,
             "normalization_formula": "p_object = scale * (rotation @ p_file - center)",
             "symmetry": mesh.info["symmetry"],
             **({"stretch": list(job.stretch)} if job.stretch is not None else {}),
+            **({"repainted": True} if job.repaint is not None else {}),
             **({"catalog": job.meta} if job.meta else {}),
         }
         write_render_folder(out_dir, job.object_id, views, meta)
@@ -131,7 +137,7 @@ def render_mesh_dir(mesh_dir: str, out_dir: str, settings: RenderSettings, worke
     if limit:
         jobs = jobs[:limit]
     if settings.copies:
-        jobs = stretch_jobs(jobs, settings.stretch, settings.copies)
+        jobs = stretch_jobs(jobs, settings.stretch, settings.copies, settings.repaint)
     if not jobs:
         raise UserError(f"no meshes ({', '.join(MESH_SUFFIXES)}) found in {mesh_dir}")
     os.makedirs(out_dir, exist_ok=True)

@@ -221,6 +221,29 @@ def stretched(mesh: MeshData, factors) -> MeshData:
                     mesh.corner_color, cn, info)
 
 
+def repainted(mesh: MeshData, rng) -> MeshData:
+    """The mesh with every material given a new random albedo: a flat colour, or (where the mesh has texture
+    coordinates, half the time) a procedural texture (``nvs.data.backgrounds.random_background``: stripes,
+    checkers, noise, blobs ...); vertex colours are dropped. Appearance augmentation for training renders
+    (``pc4novis render --repaint``): the depth network sees the same shapes in colours their files never had,
+    so it cannot lean on a known object's texture (training objects' depth is much better than unseen ones').
+    Geometry, shading normals and ``info`` are unchanged. ``rng``: a numpy Generator."""
+    from .backgrounds import random_background
+
+    mats = []
+    for _ in mesh.materials:
+        colour = rng.uniform(0.05, 1.0, 3).astype(np.float32)
+        tex = None
+        if mesh.corner_uv is not None and rng.random() < 0.5:
+            tex = np.ascontiguousarray(random_background(rng, 64, 64), np.float32)
+        mats.append(Material(colour, tex))
+    if not mats:
+        mats = [Material(rng.uniform(0.05, 1.0, 3).astype(np.float32))]
+    fm = mesh.face_material if mesh.materials else np.zeros(len(mesh.faces), np.int64)
+    return MeshData(mesh.vertices, mesh.faces, fm, mats, mesh.corner_uv, None, mesh.corner_normal,
+                    dict(mesh.info, repainted=True))
+
+
 def sample_surface(mesh: MeshData, n: int = 4000, seed: int = 0) -> np.ndarray:
     """Area-weighted random points on the surface: (n, 3)."""
     return sample_triangles(mesh.vertices, mesh.faces, n, seed)
