@@ -227,7 +227,7 @@ def repainted(mesh: MeshData, rng) -> MeshData:
     checkers, noise, blobs ...); vertex colours are dropped. Appearance augmentation for training renders
     (``pc4novis render --repaint``): the depth network sees the same shapes in colours their files never had,
     so it cannot lean on a known object's texture (training objects' depth is much better than unseen ones').
-    Geometry, shading normals and ``info`` are unchanged. ``rng``: a numpy Generator."""
+    Geometry and shading normals are unchanged; ``info`` gains ``repainted``. ``rng``: a numpy Generator."""
     from .backgrounds import random_background
 
     mats = []
