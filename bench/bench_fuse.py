@@ -5,9 +5,10 @@
 
 For each object (default: the 2 test cars and the first 3 test chairs, sorted), its views at the given
 azimuths and elevation 10 go through ``recon.multiview.fuse_images`` with no poses, as ``pc4novis fuse`` runs
-them. A set counts as registered when every view is accepted (fitness >= ``--min-fitness``, the CLI's default) and each
-estimated camera is within 20 degrees of the true one relative to the first view (the first view's own azimuth
-is given, as ``fuse --input-azimuth``, so the fused cloud lies in the mesh's frame; the others' are estimated).
+them. A set counts as registered when every view is accepted (fitness >= ``--min-fitness``, default 0.3 as the
+CLI's) and each estimated camera is within 20 degrees of the true one relative to the first view (the first view's
+own azimuth is given, as ``fuse --input-azimuth``, so the fused cloud lies in the mesh's frame; the others' are
+estimated).
 F@2 % against the mesh of that cloud (a refused set counts 0), of the same sets fused with their true poses, and
 of the single-image 360° cloud of the first view. ``--flips-only``: the prior's turns, front or back by free
 space (the default until 2026-12-18); else the turn search of ``recon.turns`` (the default since).
@@ -53,8 +54,8 @@ def bench_object(model, folder, azimuths, elevation, mesh_dir=None, heading=None
     # the first view's azimuth given (as `fuse --input-azimuth`): the cloud is in the mesh's frame, F comparable
     given = ReconOptions(**{**opts.__dict__, "azimuth": float(folder.azimuths[idx[0]])})
     try:
-        cloud, info = fuse_images(model, rgbs, masks, None, given, min_fitness, heading=heading, heading_ratio=heading_ratio,
-                                   search_weight=search_weight)
+        cloud, info = fuse_images(model, rgbs, masks, None, given, min_fitness, heading=heading,
+                                  heading_ratio=heading_ratio, search_weight=search_weight)
         out["fscore@2%_estimated_poses"] = round(chamfer_fscore(np.asarray(cloud.points), gt)["fscore@2%"], 4)
         est = np.asarray(info["poses"])
         # relative rotations to the first view, estimated vs true
