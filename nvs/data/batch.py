@@ -35,12 +35,13 @@ class MeshJob:
 def stretch_jobs(jobs: list[MeshJob], stretch: float, copies: int, repaint: bool = False) -> list[MeshJob]:
     """``copies`` stretched copies of every job: each axis scaled by exp(U(-stretch, stretch)), drawn from a
     generator seeded by the object id and the copy's number (the same factors on every machine and rerun);
-    ``repaint``: each copy also repainted (``repainted``), seeded the same way. Stretch 0 keeps the shape."""
+    ``repaint``: each copy also repainted (``repainted``), seeded the same way; with stretch 0 it is only that."""
     out = []
     for j in jobs:
         for k in range(1, copies + 1):
             seed = [zlib.crc32(j.object_id.encode()), k]
-            f = tuple(float(x) for x in np.exp(np.random.default_rng(seed).uniform(-stretch, stretch, 3)))
+            f = tuple(float(x) for x in np.exp(np.random.default_rng(seed).uniform(-stretch, stretch, 3))) \
+                if stretch else None  # repainted only: the shape as it is
             out.append(MeshJob(f"{j.object_id}{STRETCH_SEP}{k}", j.path, j.rotation, j.meta, f,
                                seed + [1] if repaint else None))
     return out

@@ -231,14 +231,10 @@ def repainted(mesh: MeshData, rng) -> MeshData:
     from .backgrounds import random_background
 
     mats = []
-    for _ in mesh.materials:
+    for _ in range(max(1, len(mesh.materials))):  # a mesh without materials gets one
         colour = rng.uniform(0.05, 1.0, 3).astype(np.float32)
-        tex = None
-        if mesh.corner_uv is not None and rng.random() < 0.5:
-            tex = np.ascontiguousarray(random_background(rng, 64, 64), np.float32)
-        mats.append(Material(colour, tex))
-    if not mats:
-        mats = [Material(rng.uniform(0.05, 1.0, 3).astype(np.float32))]
+        textured = mesh.corner_uv is not None and rng.random() < 0.5
+        mats.append(Material(colour, random_background(rng, 64, 64).astype(np.float32) if textured else None))
     fm = mesh.face_material if mesh.materials else np.zeros(len(mesh.faces), np.int64)
     return MeshData(mesh.vertices, mesh.faces, fm, mats, mesh.corner_uv, None, mesh.corner_normal,
                     dict(mesh.info, repainted=True))

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import torch
 import torch.nn as nn
 
 from ..config import ModelConfig
@@ -43,7 +42,7 @@ class NVSModel(nn.Module):
                             cv.depth if rgbd else None)
         if not (self.cfg.completion_flip_average and "features_flipped" in d):
             return y
-        F = torch.diag(torch.tensor([-1.0, 1.0, 1.0, 1.0], dtype=theta.dtype, device=theta.device))
+        F = reflection_matrix(dtype=theta.dtype, device=theta.device)  # x -> -x: the image flip in camera coordinates
         y_m = self.completion(cv.image.flip(-1), cv.mask.flip(-1), d["features_flipped"] if ic else None,
                               F @ theta @ F if ic else None, cv.depth.flip(-1) if rgbd else None)
         return (y + y_m.flip(-1)) / 2
