@@ -171,6 +171,9 @@ class DepthTrainOptions:
                                        "e.g. procedural furniture (scripts/make_shapes.py)", parse=O.paths)
     seed: int = O.option(0, "random seed of the batches, flips and hue rotations (a run is reproducible)",
                          parse=O.int_in(0, 2**31 - 1))
+    ema: float = O.option(0.0, "keep an exponential moving average of the depth network's weights with this decay "
+                               "(e.g. 0.999): OUTPUT holds the average, OUTPUT-raw.safetensors the last step's "
+                               "weights (0: off)", parse=O.decay)
     checkpoint_every: int = O.option(250, cli=False)
     log_every: int = O.option(50, cli=False)
     threads: int | None = O.option(None, cli=False)  # the shell's common --threads

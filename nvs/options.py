@@ -119,6 +119,7 @@ stretch = checked_float("a log stretch", lambda v: 0 <= v <= 1, "a log stretch i
 probability = checked_float("a probability", lambda v: 0 <= v <= 1, "a probability in 0..1")
 non_negative = checked_float("a number", lambda v: 0 <= v < math.inf, "a finite number >= 0")
 positive = checked_float("a number", lambda v: 0 < v < math.inf, "a finite number > 0")
+decay = checked_float("a decay", lambda v: 0 <= v < 1, "a decay in 0..1, below 1 (0: off; e.g. 0.999)")
 voxel = checked_float("a voxel size", lambda v: 0 < v <= 1, "a voxel size in (0, 1] object units (the object spans 2)")
 fill = checked_float("a share of the image", lambda v: 0.2 <= v <= 1, "a share in 0.2..1")
 

@@ -126,7 +126,8 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
         net.train()
         return round(r, 4)
 
-    loop = Loop(opts.steps, base + ".ckpt.safetensors", {"depth": net}, {"opt": opt},
+    ema = _ema(net, opts.ema)
+    loop = Loop(opts.steps, base + ".ckpt.safetensors", {"depth": net, **({"ema": ema} if ema else {})}, {"opt": opt},
                 checkpoint_every=opts.checkpoint_every, save_final=True, log_every=opts.log_every,
                 csv=base + ".log.csv", postfix=("within5", "loss"), desc="train-depth", progress=progress,
                 max_seconds=opts.max_minutes * 60 or None,
@@ -147,6 +148,8 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
         opt.zero_grad(set_to_none=True)
         loss.backward()
         opt.step()
+        if ema is not None:
+            ema.update_parameters(net)
         return {"loss": float(loss.detach()), **stats}
 
     t0 = time.perf_counter()
@@ -159,10 +162,34 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
             "train_objects": len(objects), "views": len(rgb), "options": asdict(opts),
             "seconds": round(res["total_seconds"], 1), "held_out_within5_before": before,
             "held_out_within5_after": after, "only": "depth network (completion untouched)"}
+    if ema is not None:
+        _take_average(model, ema, base, card, info, held_out_within5)
     save_weights(model, base, card_after_stage(card, info))
     loop.finish()
     log(f"train-depth: {len(objects)} objects, {len(rgb)} views, {time.perf_counter() - t0:.0f} s this session")
     return {**info, "finished": True, "steps": loop.step, "output": out}
+
+
+def _ema(net: torch.nn.Module, decay: float):
+    """An exponential moving average of ``net``'s weights and buffers (torch's ``AveragedModel``; its first update
+    copies the net), or None for decay 0. Checkpointed with the run, so a resumed run averages the same."""
+    if not decay:
+        return None
+    from torch.optim.swa_utils import AveragedModel, get_ema_multi_avg_fn
+
+    return AveragedModel(net, multi_avg_fn=get_ema_multi_avg_fn(decay), use_buffers=True)
+
+
+def _take_average(model, ema, base: str, card: dict, info: dict, held_out_within5) -> None:
+    """Write the last step's weights to BASE-raw (so the two can be compared), then put the average into the
+    model's depth network; ``info`` gains both figures."""
+    from .weights import card_after_stage, save_weights
+
+    save_weights(model, base + "-raw", card_after_stage(card, {**info, "weights": "last step"}))
+    model.depth.load_state_dict(ema.module.state_dict())
+    model.eval()
+    info.update(held_out_within5_after=held_out_within5(), held_out_within5_after_raw=info["held_out_within5_after"],
+                weights=f"exponential moving average, decay {info['options']['ema']}")
 
 
 def _training_views(root: str, card: dict, size: int, progress: bool, extra: tuple = (), shapes: tuple = ()):

@@ -253,6 +253,36 @@ def test_train_depth_touches_only_the_depth_network_and_resumes_exactly(tiny_ren
     assert all(torch.equal(wa[k], wc[k]) for k in wa)
 
 
+def test_train_depth_ema_averages_the_steps_and_resumes_exactly(tiny_renders, tiny_weights, tmp_path):
+    """--ema: OUTPUT-raw is the plain run's last step, OUTPUT the average (decay 0.5 over 2 steps: the mean of
+    step 1's and step 2's weights, buffers included), the card says which; a stopped run resumes the average."""
+    from safetensors.torch import load_file
+
+    from pc4novis.nvs.train_depth import train_depth
+    from pc4novis.nvs.weights import read_card
+
+    quiet = {"progress": False, "log": lambda m: None}
+    w1 = load_file(train_depth(tiny_weights, tiny_renders, str(tmp_path / "one"), _depth_opts(steps=1), **quiet)["output"])
+    w2 = load_file(train_depth(tiny_weights, tiny_renders, str(tmp_path / "two"), _depth_opts(steps=2), **quiet)["output"])
+    r = train_depth(tiny_weights, tiny_renders, str(tmp_path / "e"), _depth_opts(steps=2, ema=0.5), **quiet)
+    raw, avg = load_file(str(tmp_path / "e-raw.safetensors")), load_file(r["output"])
+    depth = [k for k in w2 if k.startswith("depth.") and w2[k].is_floating_point()]
+    assert all(torch.equal(raw[k], w2[k]) for k in w2)  # the average does not change the training
+    assert all(torch.allclose(avg[k], (w1[k] + w2[k]) / 2, atol=1e-6) for k in depth)
+    assert any(not torch.allclose(avg[k], w2[k]) for k in depth)
+    assert all(torch.equal(avg[k], w2[k]) for k in w2 if not k.startswith("depth."))
+    entry = read_card(r["output"])["training"]["lineage"][-1]
+    assert entry["options"]["ema"] == 0.5 and "average" in entry["weights"]
+    assert entry["held_out_within5_after_raw"] is not None
+    assert read_card(str(tmp_path / "e-raw.safetensors"))["training"]["lineage"][-1]["weights"] == "last step"
+    c1 = train_depth(tiny_weights, tiny_renders, str(tmp_path / "c"), _depth_opts(steps=2, ema=0.5, max_minutes=1e-6),
+                     **quiet)
+    assert not c1["finished"]
+    c2 = train_depth(tiny_weights, tiny_renders, str(tmp_path / "c"), _depth_opts(steps=2, ema=0.5), **quiet)
+    wc = load_file(c2["output"])
+    assert all(torch.equal(avg[k], wc[k]) for k in avg)
+
+
 def test_train_depth_lowers_the_true_depth_error(tiny_renders, tiny_weights, tmp_path):
     """30 steps: the training views' depth loss falls well below the start's (the start is a flat plane)."""
     import csv
