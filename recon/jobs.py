@@ -14,7 +14,7 @@ from pc4novis.nvs import options as O
 from pc4novis.nvs.conventions import DEFAULT_FOV_DEG
 
 
-VIEW_DEPTH = ("auto", "completion", "depth-net")
+VIEW_DEPTH = ("auto", "completion", "depth-net", "mean")
 
 
 @dataclass
@@ -41,7 +41,8 @@ class ReconOptions:
     input_only: bool = O.option(False, cli=False)  # no orbit: the input view's cloud alone (baseline)
     view_depth: str = O.option("auto", "depth of the generated views: completion = the RGB-D completion net's own "
                                        "(same pass as the image), depth-net = the depth network run on the "
-                                       "generated image (paper 4.3); auto = completion when the weights have it",
+                                       "generated image (paper 4.3), mean = the mean of the two; auto = "
+                                       "completion when the weights have it",
                                choices=VIEW_DEPTH)
 
 

@@ -116,14 +116,16 @@ def reconstruct(model, rgb: torch.Tensor, mask: torch.Tensor, opts: ReconOptions
     dev = next(model.parameters()).device
     if opts.view_depth not in VIEW_DEPTH:
         raise ValueError(f"unknown view_depth {opts.view_depth!r} ({' | '.join(VIEW_DEPTH)})")
-    if opts.view_depth == "completion" and orbit.depths is None and not opts.input_only:
-        raise UserError("view depth 'completion' needs an RGB-D completion network (model.rgbd); these weights "
-                        "have none: use depth-net or auto")
-    if orbit.depths is not None and opts.view_depth != "depth-net":
+    if opts.view_depth in ("completion", "mean") and orbit.depths is None and not opts.input_only:
+        raise UserError(f"view depth '{opts.view_depth}' needs an RGB-D completion network (model.rgbd); these "
+                        "weights have none: use depth-net or auto")
+    if orbit.depths is not None and opts.view_depth in ("auto", "completion"):
         depth = orbit.depths * orbit.masks
     else:
         depth = torch.cat([model.depth(orbit.images[i:i + 36].to(dev))["depth"].cpu()
                            for i in range(0, len(orbit.images), 36)]) * orbit.masks
+        if opts.view_depth == "mean" and orbit.depths is not None:  # two estimates of one view (view 0: the same)
+            depth = (depth + orbit.depths * orbit.masks) / 2
     t["depth"] = time.perf_counter() - t1
     t2 = time.perf_counter()
     order = azimuth_order(orbit.azimuths, orbit.elevations)
