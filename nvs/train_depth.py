@@ -226,4 +226,7 @@ def summary(info: dict) -> str:
         return f"stopped at step {info['steps']} of {info['of']} (--max-minutes); run the same command again to go on"
     before, after = info["held_out_within5_before"], info["held_out_within5_after"]
     fig = f"; held-out depth within 5 %: {before} -> {after}" if after is not None else ""
+    if "held_out_within5_after_raw" in info:  # --ema: the figure above is the average's
+        raw = info["output"][:-len(".safetensors")] + "-raw.safetensors"
+        fig += f" (the moving average; the last step {info['held_out_within5_after_raw']}: {raw})"
     return f"trained the depth network {info['steps']} steps on {info['views']} views{fig}; wrote {info['output']}"

@@ -265,7 +265,7 @@ def test_train_depth_ema_averages_the_steps_and_resumes_exactly(tiny_renders, ti
     step 1's and step 2's weights, buffers included), the card says which; a stopped run resumes the average."""
     from safetensors.torch import load_file
 
-    from pc4novis.nvs.train_depth import train_depth
+    from pc4novis.nvs.train_depth import summary, train_depth
     from pc4novis.nvs.weights import read_card
 
     quiet = {"progress": False, "log": lambda m: None}
@@ -282,6 +282,7 @@ def test_train_depth_ema_averages_the_steps_and_resumes_exactly(tiny_renders, ti
     assert entry["options"]["ema"] == 0.5 and "average" in entry["weights"]
     assert entry["held_out_within5_after_raw"] is not None
     assert read_card(str(tmp_path / "e-raw.safetensors"))["training"]["lineage"][-1]["weights"] == "last step"
+    assert "e-raw.safetensors" in summary(r) and "moving average" in summary(r)
     c1 = train_depth(tiny_weights, tiny_renders, str(tmp_path / "c"), _depth_opts(steps=2, ema=0.5, max_minutes=1e-6),
                      **quiet)
     assert not c1["finished"]
