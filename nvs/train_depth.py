@@ -127,7 +127,7 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
         return round(r, 4)
 
     ema = _ema(net, opts.ema)
-    loop = Loop(opts.steps, base + ".ckpt.safetensors", {"depth": net, **({"ema": ema} if ema else {})}, {"opt": opt},
+    loop = Loop(opts.steps, base + ".ckpt.safetensors", {"depth": net, **({"ema": ema} if ema is not None else {})}, {"opt": opt},
                 checkpoint_every=opts.checkpoint_every, save_final=True, log_every=opts.log_every,
                 csv=base + ".log.csv", postfix=("within5", "loss"), desc="train-depth", progress=progress,
                 max_seconds=opts.max_minutes * 60 or None,
@@ -185,11 +185,11 @@ def _take_average(model, ema, base: str, card: dict, info: dict, held_out_within
     model's depth network; ``info`` gains both figures."""
     from .weights import card_after_stage, save_weights
 
-    save_weights(model, base + "-raw", card_after_stage(card, {**info, "weights": "last step"}))
+    raw, _ = save_weights(model, base + "-raw", card_after_stage(card, {**info, "weights": "last step"}))
     model.depth.load_state_dict(ema.module.state_dict())
     model.eval()
     info.update(held_out_within5_after=held_out_within5(), held_out_within5_after_raw=info["held_out_within5_after"],
-                weights=f"exponential moving average, decay {info['options']['ema']}")
+                weights=f"exponential moving average, decay {info['options']['ema']}", raw_output=raw)
 
 
 def _training_views(root: str, card: dict, size: int, progress: bool, extra: tuple = (), shapes: tuple = ()):
@@ -226,7 +226,6 @@ def summary(info: dict) -> str:
         return f"stopped at step {info['steps']} of {info['of']} (--max-minutes); run the same command again to go on"
     before, after = info["held_out_within5_before"], info["held_out_within5_after"]
     fig = f"; held-out depth within 5 %: {before} -> {after}" if after is not None else ""
-    if "held_out_within5_after_raw" in info:  # --ema: the figure above is the average's
-        raw = info["output"][:-len(".safetensors")] + "-raw.safetensors"
-        fig += f" (the moving average; the last step {info['held_out_within5_after_raw']}: {raw})"
+    if "raw_output" in info:  # --ema: the figure above is the average's
+        fig += f" (the moving average; the last step {info['held_out_within5_after_raw']}: {info['raw_output']})"
     return f"trained the depth network {info['steps']} steps on {info['views']} views{fig}; wrote {info['output']}"
