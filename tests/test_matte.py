@@ -566,3 +566,38 @@ def test_closed_form_3x3_solve_matches_lapack():
     x = _solve3(torch.from_numpy(A), torch.from_numpy(b)).numpy()
     np.testing.assert_allclose(x, np.linalg.solve(A, b[..., None])[..., 0], rtol=1e-6, atol=1e-8)
     assert _solve3(torch.eye(3)[None] * 2, torch.tensor([[2.0, 4.0, 6.0]])).tolist() == [[1.0, 2.0, 3.0]]
+
+
+def test_pass2_scales_average_the_passes():
+    from pc4novis.nvs.models.matte import MatteNet
+    from pc4novis.nvs.photo.matte import _pass2, predict_mask_probability, predict_probability
+
+    torch.manual_seed(0)
+    net = MatteNet((4, 8, 8)).eval()
+    crop = np.random.default_rng(0).random((70, 50, 3)).astype(np.float32)
+    one, half = (predict_probability(net, crop, ws) for ws in (48, 24))
+    assert np.array_equal(_pass2(net, crop, 48, None, (1.0,)), one)
+    np.testing.assert_allclose(_pass2(net, crop, 48, None, (1.0, 0.5)), (one + half) / 2, atol=1e-6)
+    assert not np.allclose(one, half, atol=1e-3)  # the two sizes differ, so the mean is not one of them
+    with pytest.raises(ValueError, match="at least one"):
+        _pass2(net, crop, 48, None, ())
+    with torch.no_grad():
+        net.head.bias.fill_(3.0)
+    photo = np.random.default_rng(1).random((90, 60, 3)).astype(np.float32)
+    a = predict_mask_probability(net, photo, work_size=40, object_px=48)
+    b = predict_mask_probability(net, photo, work_size=40, object_px=48, scales=(1.0,))
+    c = predict_mask_probability(net, photo, work_size=40, object_px=48, scales=(1.0, 0.75))
+    assert np.array_equal(a, b) and a.shape == c.shape == (90, 60) and not np.array_equal(a, c)
+
+
+def test_with_pass2_scales_runs_a_bench_with_the_setting(tmp_path):
+    import subprocess
+    import sys
+
+    runner = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "bench", "with_pass2_scales.py")
+    probe = tmp_path / "probe.py"
+    probe.write_text("import sys, pc4novis.nvs.photo.matte as m\nprint(m.PASS2_SCALES, sys.argv[1:])\n")
+    r = subprocess.run([sys.executable, runner, "1.0,1.33", str(probe), "--x", "1"], capture_output=True, text=True)
+    assert r.returncode == 0 and r.stdout.strip() == "(1.0, 1.33) ['--x', '1']", (r.stdout, r.stderr)
+    bad = subprocess.run([sys.executable, runner, "1.0,x", str(probe)], capture_output=True, text=True)
+    assert bad.returncode == 2 and bad.stderr.startswith("error: scales must be numbers")

@@ -140,8 +140,14 @@ def guided_filter(guide: np.ndarray, p: np.ndarray, r: int, eps: float = 1e-3) -
     return ((ab[:3] * I).sum(0) + ab[3]).numpy()
 
 
+# pass 2's object sizes, as factors of object_px; several: their probabilities averaged (a test-time ensemble
+# over scale; README, Real photos)
+PASS2_SCALES: tuple[float, ...] = (1.0,)
+
+
 def predict_mask_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WORK_SIZE, object_px: int = 200,
-                             margin: float = 0.15, refine: bool = True, colour: float = 12.0) -> np.ndarray:
+                             margin: float = 0.15, refine: bool = True, colour: float = 12.0,
+                             scales: tuple[float, ...] | None = None) -> np.ndarray:
     """Foreground probability (H, W) of a photo at any resolution, coarse to fine.
 
     Pass 1 at ``work_size`` finds the object; pass 2 runs on the object's box
@@ -155,6 +161,8 @@ def predict_mask_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WO
     backgrounds the colour test finds what the net misses on unseen objects
     (large plain parts, thin legs) and rejects what it wrongly takes (big
     checker squares); validation share IoU >= 0.9 0.821 -> 0.875. Outside the box: 0.
+    ``scales`` (default ``PASS2_SCALES``): pass 2 at each object size ``object_px * s``, the probabilities
+    averaged at the first one's resolution.
     """
     from skimage.transform import resize
 
@@ -178,7 +186,7 @@ def predict_mask_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WO
     y0, y1, x0, x1 = max(0, y0 - g), min(H, y1 + g), max(0, x0 - g), min(W, x1 + g)
     crop = rgb[y0:y1, x0:x1]
     ws2 = max(16, int(round(max(crop.shape[:2]) * object_px / side)))
-    p2 = predict_probability(net, crop, ws2, background)
+    p2 = _pass2(net, crop, ws2, background, PASS2_SCALES if scales is None else scales)
     if refine or k > 0:
         # at most at twice the pass-2 resolution (a 24 MP photo stays cheap), then back to the photo
         s = min(1.0, 2.0 * ws2 / max(crop.shape[:2]))
@@ -193,6 +201,14 @@ def predict_mask_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WO
     p = np.zeros((H, W), np.float32)
     p[y0:y1, x0:x1] = np.clip(p2, 0, 1)
     return p
+
+
+def _pass2(net: MatteNet, crop: np.ndarray, ws2: int, background, scales: tuple[float, ...]) -> np.ndarray:
+    """The mean of pass 2's probabilities (crop's size) over the object sizes ``ws2 * s``."""
+    if not scales:
+        raise ValueError("scales must name at least one object size")
+    ps = [predict_probability(net, crop, max(16, int(round(ws2 * s))), background) for s in scales]
+    return ps[0] if len(ps) == 1 else np.mean(ps, axis=0, dtype=np.float32)
 
 
 DEFAULT_MATTE = shipped("weights", "matte.safetensors")
