@@ -161,8 +161,8 @@ def predict_mask_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WO
     backgrounds the colour test finds what the net misses on unseen objects
     (large plain parts, thin legs) and rejects what it wrongly takes (big
     checker squares); validation share IoU >= 0.9 0.821 -> 0.875. Outside the box: 0.
-    ``scales`` (default ``PASS2_SCALES``): pass 2 at each object size ``object_px * s``, the probabilities
-    averaged at the first one's resolution.
+    ``scales`` (default ``PASS2_SCALES``): pass 2 at each object size ``object_px * s``, each probability
+    resized back to the crop and averaged; the guided filter's resolution and radius stay those of ``object_px``.
     """
     from skimage.transform import resize
 
@@ -204,7 +204,7 @@ def predict_mask_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WO
 
 
 def _pass2(net: MatteNet, crop: np.ndarray, ws2: int, background, scales: tuple[float, ...]) -> np.ndarray:
-    """The mean of pass 2's probabilities (crop's size) over the object sizes ``ws2 * s``."""
+    """crop (h, w, 3) -> the mean over ``scales`` of pass 2's probability (h, w) at working size ``ws2 * s``."""
     if not scales:
         raise ValueError("scales must name at least one object size")
     ps = [predict_probability(net, crop, max(16, int(round(ws2 * s))), background) for s in scales]
