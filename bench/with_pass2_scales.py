@@ -23,7 +23,7 @@ def main() -> int:
     except ValueError:
         print(f"error: scales must be numbers separated by commas, got {sys.argv[1]!r}", file=sys.stderr)
         return 2
-    if not scales or min(scales) <= 0:
+    if min(scales) <= 0:  # checked before the bench starts, not at its first photo
         print(f"error: scales must be positive, got {sys.argv[1]!r}", file=sys.stderr)
         return 2
     if not os.path.isfile(sys.argv[2]):

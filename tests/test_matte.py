@@ -581,6 +581,8 @@ def test_pass2_scales_average_the_passes():
     assert not np.allclose(one, half, atol=1e-3)  # the two sizes differ, so the mean is not one of them
     with pytest.raises(ValueError, match="at least one"):
         _pass2(net, crop, 48, None, ())
+    with pytest.raises(ValueError, match="positive"):
+        _pass2(net, crop, 48, None, (1.0, 0.0))
     with torch.no_grad():
         net.head.bias.fill_(3.0)
     photo = np.random.default_rng(1).random((90, 60, 3)).astype(np.float32)

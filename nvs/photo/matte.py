@@ -205,8 +205,8 @@ def predict_mask_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WO
 
 def _pass2(net: MatteNet, crop: np.ndarray, ws2: int, background, scales: tuple[float, ...]) -> np.ndarray:
     """crop (h, w, 3) -> the mean over ``scales`` of pass 2's probability (h, w) at working size ``ws2 * s``."""
-    if not scales:
-        raise ValueError("scales must name at least one object size")
+    if not scales or min(scales) <= 0:  # a size of 0 would silently become the 16-px floor
+        raise ValueError(f"scales must name at least one positive object size, got {scales!r}")
     ps = [predict_probability(net, crop, max(16, int(round(ws2 * s))), background) for s in scales]
     return ps[0] if len(ps) == 1 else np.mean(ps, axis=0, dtype=np.float32)
 
