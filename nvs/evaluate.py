@@ -2,7 +2,9 @@
 
 For each source/target pair: L1 (on [0, 1]) and SSIM (Gaussian 11x11,
 sigma 1.5, as skimage) of the final view, of the coarse view alone
-(composited on white) and of the input image itself, averaged over pairs.
+(composited on white) and of the input image itself, averaged over pairs;
+the same three again over the pairs turned at least 120 degrees alone
+(``far``: the target shows mostly the side the input did not).
 
 Protocols:
   same-elevation  all 18 x 17 ordered azimuth pairs at each elevation (or a
@@ -12,7 +14,8 @@ Protocols:
 Multi-view (Table 3): with K inputs, the source at azimuth a is joined by the
 views nearest to a + j * 360 / K (same elevation; on the paper's 20 degree
 grid, K = 4 takes a + 80/180/280); their predicted clouds are merged
-before splatting; the completion network is conditioned on the first source.
+before splatting; the completion network is conditioned on the first source
+(its depth features and, for ``model.colour_code`` nets, its colours).
 """
 
 from __future__ import annotations
@@ -28,7 +31,7 @@ from .jobs import PROTOCOLS, EvalOptions
 from . import losses as L
 from .data.dataset import PairDataset, load_split
 from .errors import UserError
-from .models.completion import split_rgbd
+from .models.completion import colour_code, split_rgbd
 from .geometry import coarse_view_multi, mirror_transform, reflection_matrix, relative_transform
 from .weights import load_model
 
@@ -106,6 +109,15 @@ def _add_variant_stats(sums: dict, cv, model, mirrors, views: tuple, K, tgt, tgt
             sums[key] = sums.get(key, 0.0) + float(val.sum())
 
 
+FAR_DEG = 120.0  # pairs turned at least this far: the target shows mostly what the input did not (the far side)
+
+
+def rotation_angle_deg(theta: torch.Tensor) -> torch.Tensor:
+    """The angle of each transformation's rotation: (B, 4, 4) -> (B,) degrees in [0, 180]."""
+    tr = theta[:, 0, 0] + theta[:, 1, 1] + theta[:, 2, 2]
+    return torch.rad2deg(torch.acos(((tr - 1) / 2).clamp(-1, 1)))
+
+
 @torch.no_grad()
 def evaluate(root: str, weights: str, protocol: str = "same-elevation", inputs: int = 1, objects=None,
              max_pairs_per_object: int | None = None, batch_size: int = 32, seed: int = 0, device: str = "cpu",
@@ -124,7 +136,7 @@ def evaluate(root: str, weights: str, protocol: str = "same-elevation", inputs: 
     if inputs < 1 or 360 % inputs:
         raise UserError(f"--inputs must divide 360 (1, 2, 4, 8, ...), got {inputs}")
     sums = {k: 0.0 for k in ("l1", "ssim", "coarse_l1", "coarse_ssim", "input_l1", "input_ssim")}
-    n = 0
+    n = n_far = 0
     order = list(range(len(ds)))
     from tqdm import tqdm
 
@@ -145,11 +157,16 @@ def evaluate(root: str, weights: str, protocol: str = "same-elevation", inputs: 
             mirrors = torch.stack([mirror_transform(p, M) for p in poses], 1)
         cv = coarse_view_multi(torch.stack(imgs, 1), torch.stack(deps, 1), b["K"][0], torch.stack(thetas, 1),
                                torch.stack(masks, 1), cull=model.cfg.cull, mirrors=mirrors)
-        out = split_rgbd(model.complete(cv, d, b["theta"]))[0]
+        out = split_rgbd(model.complete(cv, d, b["theta"], colour_code(src, ms)))[0]
         coarse = cv.image * cv.mask + (1 - cv.mask)
+        far = rotation_angle_deg(b["theta"]) >= FAR_DEG
         for key, img in (("", out), ("coarse_", coarse), ("input_", src)):
-            sums[key + "l1"] += float(L.l1(img, tgt).sum())
-            sums[key + "ssim"] += float(L.ssim(img, tgt).sum())
+            l1, ssim = L.l1(img, tgt), L.ssim(img, tgt)
+            sums[key + "l1"] += float(l1.sum())
+            sums[key + "ssim"] += float(ssim.sum())
+            sums[f"far_{key}l1"] = sums.get(f"far_{key}l1", 0.0) + float(l1[far].sum())
+            sums[f"far_{key}ssim"] = sums.get(f"far_{key}ssim", 0.0) + float(ssim[far].sum())
+        n_far += int(far.sum())
         _add_variant_stats(sums, cv, model, mirrors, (imgs, deps, thetas, masks), b["K"][0], tgt, b["tgt_mask"])
         n += len(idx)
         if sample_png and len(samples) < 6:
@@ -158,7 +175,9 @@ def evaluate(root: str, weights: str, protocol: str = "same-elevation", inputs: 
                     samples.append(torch.cat([src[j], coarse[j], out[j], tgt[j]], 2))
     if n == 0:
         raise UserError("no pairs to evaluate")
-    res = {k: v / n for k, v in sums.items() if not k.startswith("variant_")}
+    res = {k: v / n for k, v in sums.items() if not k.startswith(("variant_", "far_"))}
+    res["far"] = {"pairs": n_far, "min_angle_deg": FAR_DEG,
+                  **{k[4:]: v / n_far for k, v in sums.items() if k.startswith("far_") and n_far}}
     res["coarse_variants"] = {name: {k: sums[f"variant_{name}_{k}"] / n for k in ("l1", "ssim", "hit_l1", "coverage")}
                               for name in ("naive", "culled", "culled+symmetry")}
     res.update({"pairs": n, "objects": len(ds.folders), "protocol": protocol, "inputs": inputs,
@@ -187,6 +206,11 @@ def format_table(rows: list[dict]) -> str:
     for r in rows:
         lines.append(f"{r['protocol']:16s} {r['inputs']:3d} {r['pairs']:6d} | {r['input_l1']:8.4f} {r['input_ssim']:6.4f} | "
                      f"{r['coarse_l1']:9.4f} {r['coarse_ssim']:6.4f} | {r['l1']:8.4f} {r['ssim']:6.4f}")
+        f = r.get("far", {})
+        if f.get("pairs"):  # the far side alone: where the coarse view is nearly empty
+            lines.append(f"{'  turned >=' + format(f['min_angle_deg'], '.0f') + ' deg':16s} {'':3s} {f['pairs']:6d} | "
+                         f"{f['input_l1']:8.4f} {f['input_ssim']:6.4f} | {f['coarse_l1']:9.4f} {f['coarse_ssim']:6.4f} | "
+                         f"{f['l1']:8.4f} {f['ssim']:6.4f}")
     return "\n".join(lines)
 
 
