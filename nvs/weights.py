@@ -138,7 +138,7 @@ def average_weights(paths: list[str], out: str, part: str = "completion") -> dic
         raise UserError(f"the part to average must be one of {', '.join(SOUP_PARTS)}; got {part!r}")
     if len(paths) < 2:
         raise UserError("give two or more weights to average")
-    models = [load_model(p) for p in paths]  # each checks its file against its card
+    models = _grown_to_colour([load_model(p) for p in paths])  # each checks its file against its card
     first, card = models[0]
     for p, (_, c) in zip(paths[1:], models[1:]):
         if c["model"] != card["model"]:
@@ -160,6 +160,25 @@ def average_weights(paths: list[str], out: str, part: str = "completion") -> dic
                       for p, (_, c) in zip(paths, models)]}
     save_weights(first, out, card_after_stage(card, entry))
     return entry
+
+
+def _grown_to_colour(models: list) -> list:
+    """Where some models take the input's colours (``model.colour_code``) and others are the same architecture
+    without, the others grown into it (the new bottleneck inputs at zero: the same function), so they average."""
+    from .models import NVSModel
+    from .train import grown_state
+
+    if not any(m.cfg.colour_code for m, _ in models):
+        return models
+    out = []
+    for m, c in models:
+        if not m.cfg.colour_code:
+            cfg = model_config_from_dict({**c["model"], "colour_code": True})
+            g = NVSModel(cfg)
+            g.load_state_dict(grown_state(m.state_dict(), g.state_dict()))
+            m, c = g.eval(), {**c, "model": json.loads(json.dumps(to_dict(cfg)))}  # as a card holds it
+        out.append((m, c))
+    return out
 
 
 def card_without_figures(card: dict) -> dict:

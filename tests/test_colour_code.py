@@ -101,3 +101,28 @@ def test_training_grows_a_model_into_one_with_the_colour_code(tiny_renders, tmp_
     back = tiny_config(tiny_renders, tmp_path / "back", steps=1, init_weights=str(tmp_path / "colour" / "model.safetensors"))
     with pytest.raises(Exception, match="colour"):
         Trainer(back, log=lambda m: None)
+
+
+def test_a_plain_model_averages_with_one_that_takes_colours(tmp_path):
+    from pc4novis.nvs.weights import average_weights, load_model, save_weights
+
+    torch.manual_seed(2)
+    small = dict(image_size=32, depth_channels=(8, 8, 16, 16), completion_channels=(8, 8, 16, 16), rgbd=True)
+    plain = NVSModel(ModelConfig(**small))
+    colour = NVSModel(ModelConfig(**small, colour_code=True))
+    colour.load_state_dict(grown_state(plain.state_dict(), colour.state_dict()))
+    with torch.no_grad():
+        for p in colour.completion.parameters():
+            p.add_(0.1)
+    card = {"data": {"test_objects": ["a"]}, "training": {}, "metrics": {}}
+    save_weights(plain, str(tmp_path / "plain"), card)
+    save_weights(colour, str(tmp_path / "colour"), card)
+    average_weights([str(tmp_path / "plain.safetensors"), str(tmp_path / "colour.safetensors")],
+                    str(tmp_path / "soup"))
+    soup, c = load_model(str(tmp_path / "soup.safetensors"))
+    assert soup.cfg.colour_code and c["model"]["colour_code"]
+    w0, w1 = plain.completion.fuse[0].weight, colour.completion.fuse[0].weight
+    ws = soup.completion.fuse[0].weight
+    torch.testing.assert_close(ws[:, -6:], w1[:, -6:] / 2)  # the plain model's colour weights are zero
+    torch.testing.assert_close(ws[:, :-6], (w0 + w1[:, :-6]) / 2)
+    torch.testing.assert_close(soup.depth.head.weight, plain.depth.head.weight)  # the first model's depth net
