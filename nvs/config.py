@@ -34,8 +34,8 @@ class ModelConfig:
     # the same for each generated view (eval mode, with depth_flip_average): the completion of the mirrored
     # problem (flipped coarse view, the mirrored image's features, F theta F), flipped back and averaged
     completion_flip_average: bool = True
-    # the completion net also takes the input object's colours (mean and std over its mask, at the bottleneck):
-    # the far side's coarse view is nearly empty, and without them it comes out in the data's average colour
+    # the completion net also takes the input object's colours (mean and std over its mask, at the bottleneck),
+    # for the far side, whose coarse view is nearly empty; measured without a gain (README, R25), off by default
     colour_code: bool = False
 
 

@@ -28,9 +28,9 @@ class ThetaEmbedding(nn.Module):
 def colour_code(rgb: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
     """The input object's colours in six numbers: per-channel mean and standard deviation over its mask.
 
-    The coarse view of a far target view (the back of a chair) holds almost no warped pixel, and the depth
-    encoder's features carry little colour, so without this the completion net paints the unseen side in the
-    training set's average colour (a grey or brown blob).
+    For ``CompletionNet(colour=True)``: the coarse view of a far target view (the back of a chair) holds almost
+    no warped pixel, and the depth encoder's features were trained for depth. Measured (README, R25): it did not
+    bring the far side's colours closer; off in the shipped models.
 
     Args:
         rgb: (B, 3, H, W) in [0, 1]; mask: (B, 1, H, W), 1 on the object.
