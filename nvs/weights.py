@@ -140,8 +140,8 @@ def average_weights(paths: list[str], out: str, part: str = "completion") -> dic
         raise UserError("give two or more weights to average")
     models = _grown_to_colour([load_model(p) for p in paths])  # each checks its file against its card
     first, card = models[0]
-    for p, (_, c) in zip(paths[1:], models[1:]):
-        if c["model"] != card["model"]:
+    for p, (m, c) in zip(paths[1:], models[1:]):
+        if to_dict(m.cfg) != to_dict(first.cfg):  # the configs, not the cards: an older card lacks newer keys
             raise UserError(f"{p} is another architecture than {paths[0]}; only models of one architecture average")
         if (c.get("data") or {}).get("test_objects") != (card.get("data") or {}).get("test_objects"):
             raise UserError(f"{p} holds out other objects than {paths[0]} (data.test_objects); an average of them "

@@ -126,3 +126,21 @@ def test_a_plain_model_averages_with_one_that_takes_colours(tmp_path):
     torch.testing.assert_close(ws[:, -6:], w1[:, -6:] / 2)  # the plain model's colour weights are zero
     torch.testing.assert_close(ws[:, :-6], (w0 + w1[:, :-6]) / 2)
     torch.testing.assert_close(soup.depth.head.weight, plain.depth.head.weight)  # the first model's depth net
+
+
+def test_a_card_written_before_a_config_key_existed_still_averages(tmp_path):
+    import json
+
+    from pc4novis.nvs.weights import average_weights, save_weights
+
+    small = dict(image_size=32, depth_channels=(8, 8, 16, 16), completion_channels=(8, 8, 16, 16), rgbd=True)
+    card = {"data": {"test_objects": ["a"]}, "training": {}, "metrics": {}}
+    for name, seed in (("old", 3), ("new", 4)):
+        torch.manual_seed(seed)
+        save_weights(NVSModel(ModelConfig(**small)), str(tmp_path / name), card)
+    old = tmp_path / "old.json"
+    c = json.loads(old.read_text())
+    del c["model"]["colour_code"]  # as the shipped cards written before 2026-12-19
+    old.write_text(json.dumps(c))
+    average_weights([str(old.with_suffix(".safetensors")), str(tmp_path / "new.safetensors")], str(tmp_path / "soup"))
+    assert (tmp_path / "soup.safetensors").is_file()
