@@ -30,7 +30,7 @@ from .export import atomic_write_json
 from .geometry import backward_warp
 from .models import NVSModel
 from .models.nvs_model import build_discriminator
-from .weights import save_weights
+from .weights import grown_state, save_weights
 
 CHECKPOINT = "checkpoint.safetensors"
 LEGACY_CHECKPOINT = "checkpoint.pt"  # before safetensors checkpoints: refused, never unpickled
@@ -332,24 +332,6 @@ def _init_lineage(path: str) -> list:
     except (UserError, OSError, ValueError):
         return []
     return list(training.get("lineage") or [])
-
-
-def grown_state(old: dict, new: dict) -> dict:
-    """``old`` weights in ``new``'s shapes: where a layer grew (RGB-D completion's extra input and output
-    channels), the old weights fill their slice and the new part starts at zero, so the grown network computes
-    what the old one did on the old channels."""
-    out = {}
-    for k, v in new.items():
-        w = old.get(k)
-        if w is None or w.shape == v.shape:
-            out[k] = v if w is None else w
-            continue
-        if w.dim() != v.dim() or any(a > b for a, b in zip(w.shape, v.shape)):
-            raise UserError(f"cannot grow {k} from {tuple(w.shape)} to {tuple(v.shape)}")
-        g = torch.zeros_like(v)
-        g[tuple(slice(0, n) for n in w.shape)] = w
-        out[k] = g
-    return out
 
 
 def params_digest(*modules) -> str:

@@ -162,11 +162,28 @@ def average_weights(paths: list[str], out: str, part: str = "completion") -> dic
     return entry
 
 
+def grown_state(old: dict, new: dict) -> dict:
+    """``old`` weights in ``new``'s shapes: where a layer grew (RGB-D completion's extra input and output
+    channels), the old weights fill their slice and the new part starts at zero, so the grown network computes
+    what the old one did on the old channels."""
+    out = {}
+    for k, v in new.items():
+        w = old.get(k)
+        if w is None or w.shape == v.shape:
+            out[k] = v if w is None else w
+            continue
+        if w.dim() != v.dim() or any(a > b for a, b in zip(w.shape, v.shape)):
+            raise UserError(f"cannot grow {k} from {tuple(w.shape)} to {tuple(v.shape)}")
+        g = torch.zeros_like(v)
+        g[tuple(slice(0, n) for n in w.shape)] = w
+        out[k] = g
+    return out
+
+
 def _grown_to_colour(models: list) -> list:
     """Where some models take the input's colours (``model.colour_code``) and others are the same architecture
     without, the others grown into it (the new bottleneck inputs at zero: the same function), so they average."""
     from .models import NVSModel
-    from .train import grown_state
 
     if not any(m.cfg.colour_code for m, _ in models):
         return models

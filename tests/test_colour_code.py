@@ -7,7 +7,8 @@ from pc4novis.nvs.config import ModelConfig
 from pc4novis.nvs.models import NVSModel
 from pc4novis.nvs.models.completion import CompletionNet, colour_code
 from pc4novis.nvs.evaluate import rotation_angle_deg
-from pc4novis.nvs.train import Trainer, grown_state
+from pc4novis.nvs.train import Trainer
+from pc4novis.nvs.weights import grown_state
 from conftest import tiny_config
 
 

@@ -121,7 +121,7 @@ def test_rgbd_completion_outputs_depth_and_silhouette():
 
 
 def test_rgbd_net_grown_from_an_rgb_net_computes_the_same_image():
-    from pc4novis.nvs.train import grown_state
+    from pc4novis.nvs.weights import grown_state
 
     old, new = _tiny(False).eval(), _tiny(True, seed=1).eval()
     new.load_state_dict(grown_state(old.state_dict(), new.state_dict()))

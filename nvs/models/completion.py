@@ -57,7 +57,7 @@ class CompletionNet(nn.Module):
         rgbd: RGB-D completion: the coarse view's warped depth is a 5th input, and the net also outputs the
             target view's depth (in [min_depth, max_depth]) and its silhouette (alpha in [0, 1]).
         colour: the input object's ``colour_code`` (B, 6) joins the bottleneck (after the theta embedding, so
-            a net without it grows into one with it: ``train.grown_state``).
+            a net without it grows into one with it: ``weights.grown_state``).
     Forward:
         coarse (B, 3, H, W), mask (B, 1, H, W), features (B, Cd, H/16, W/16) or None,
         theta (B, 4, 4) or None[, coarse_depth (B, 1, H, W), 0 where empty][, colour (B, 6)]
