@@ -67,15 +67,13 @@ def _run(model, inputs, mode: str, train: bool):
 def _run_completion_bf16(model, rgb, mask, K, theta, src, train: bool):
     import torch
 
-    from pc4novis.nvs.models.completion import colour_code
-
     model.train(train)
     with torch.set_grad_enabled(train):
         d = model.depth(rgb)
         cv = model.coarse(rgb, d["depth"], mask, K, theta, src)
         with torch.autocast("cpu", dtype=torch.bfloat16):
             out = model.completion(cv.image, cv.mask, d["features"], theta, cv.depth if model.cfg.rgbd else None,
-                                   colour_code(rgb, mask) if model.cfg.colour_code else None).float()[:, :3]
+                                   model.colour_of(rgb, mask)).float()[:, :3]
         if train:
             ((out - rgb).abs().mean() + d["depth"].mean()).backward()
             model.zero_grad(set_to_none=True)

@@ -31,7 +31,7 @@ from .jobs import PROTOCOLS, EvalOptions
 from . import losses as L
 from .data.dataset import PairDataset, load_split
 from .errors import UserError
-from .models.completion import colour_code, split_rgbd
+from .models.completion import split_rgbd
 from .geometry import coarse_view_multi, mirror_transform, reflection_matrix, relative_transform
 from .weights import load_model
 
@@ -135,7 +135,8 @@ def evaluate(root: str, weights: str, protocol: str = "same-elevation", inputs: 
         raise UserError(f"renders are {ds.image_size[0]}px, the model expects {model.cfg.image_size}px")
     if inputs < 1 or 360 % inputs:
         raise UserError(f"--inputs must divide 360 (1, 2, 4, 8, ...), got {inputs}")
-    sums = {k: 0.0 for k in ("l1", "ssim", "coarse_l1", "coarse_ssim", "input_l1", "input_ssim")}
+    metrics = ("l1", "ssim", "coarse_l1", "coarse_ssim", "input_l1", "input_ssim")
+    sums = {k: 0.0 for m in metrics for k in (m, "far_" + m)}
     n = n_far = 0
     order = list(range(len(ds)))
     from tqdm import tqdm
@@ -157,15 +158,15 @@ def evaluate(root: str, weights: str, protocol: str = "same-elevation", inputs: 
             mirrors = torch.stack([mirror_transform(p, M) for p in poses], 1)
         cv = coarse_view_multi(torch.stack(imgs, 1), torch.stack(deps, 1), b["K"][0], torch.stack(thetas, 1),
                                torch.stack(masks, 1), cull=model.cfg.cull, mirrors=mirrors)
-        out = split_rgbd(model.complete(cv, d, b["theta"], colour_code(src, ms)))[0]
+        out = split_rgbd(model.complete(cv, d, b["theta"], model.colour_of(src, ms)))[0]
         coarse = cv.image * cv.mask + (1 - cv.mask)
         far = rotation_angle_deg(b["theta"]) >= FAR_DEG
         for key, img in (("", out), ("coarse_", coarse), ("input_", src)):
             l1, ssim = L.l1(img, tgt), L.ssim(img, tgt)
             sums[key + "l1"] += float(l1.sum())
             sums[key + "ssim"] += float(ssim.sum())
-            sums[f"far_{key}l1"] = sums.get(f"far_{key}l1", 0.0) + float(l1[far].sum())
-            sums[f"far_{key}ssim"] = sums.get(f"far_{key}ssim", 0.0) + float(ssim[far].sum())
+            sums[f"far_{key}l1"] += float(l1[far].sum())
+            sums[f"far_{key}ssim"] += float(ssim[far].sum())
         n_far += int(far.sum())
         _add_variant_stats(sums, cv, model, mirrors, (imgs, deps, thetas, masks), b["K"][0], tgt, b["tgt_mask"])
         n += len(idx)

@@ -183,17 +183,18 @@ def grown_state(old: dict, new: dict) -> dict:
 def _grown_to_colour(models: list) -> list:
     """Where some models take the input's colours (``model.colour_code``) and others are the same architecture
     without, the others grown into it (the new bottleneck inputs at zero: the same function), so they average."""
+    from dataclasses import replace
+
     from .models import NVSModel
 
     if not any(m.cfg.colour_code for m, _ in models):
         return models
     out = []
     for m, c in models:
-        if not m.cfg.colour_code:
-            cfg = model_config_from_dict({**c["model"], "colour_code": True})
-            g = NVSModel(cfg)
+        if not m.cfg.colour_code:  # the card stays: save_weights writes the model section from the config
+            g = NVSModel(replace(m.cfg, colour_code=True))
             g.load_state_dict(grown_state(m.state_dict(), g.state_dict()))
-            m, c = g.eval(), {**c, "model": json.loads(json.dumps(to_dict(cfg)))}  # as a card holds it
+            m = g.eval()
         out.append((m, c))
     return out
 

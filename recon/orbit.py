@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import torch
 import torch.nn.functional as F
 
-from pc4novis.nvs.models.completion import colour_code, split_rgbd
+from pc4novis.nvs.models.completion import split_rgbd
 
 from pc4novis.nvs.geometry import (DEFAULT_FOV_DEG, Camera, coarse_view, mirror_transform,
                           reflection_matrix, relative_transform)
@@ -87,7 +87,7 @@ def generate_orbit(model, rgb: torch.Tensor, mask: torch.Tensor, *, views: int =
     src, m = rgb[None].to(dev), mask[None].to(dev)
     d = model.depth(src)
     depth = d["depth"] * m
-    colours = colour_code(src, m)
+    colours = model.colour_of(src, m)
     use_sym = symmetry and model.cfg.symmetry
     outs, coarse, cmask = [src.cpu()], [src.cpu()], [m.cpu()]
     tdepth, talpha = [depth.cpu()], [m.cpu()]  # RGB-D completion: each view's depth and silhouette
@@ -100,7 +100,7 @@ def generate_orbit(model, rgb: torch.Tensor, mask: torch.Tensor, *, views: int =
         cv = coarse_view(src.expand(n, -1, -1, -1), depth.expand(n, -1, -1, -1), K, theta, m.expand(n, -1, -1, -1),
                          cull=model.cfg.cull, mirror=mirror)
         dn = {k: v.expand(n, *v.shape[1:]) for k, v in d.items() if k.startswith("features")}
-        rgb_t, depth_t, alpha_t = split_rgbd(model.complete(cv, dn, theta, colours.expand(n, -1)))
+        rgb_t, depth_t, alpha_t = split_rgbd(model.complete(cv, dn, theta, None if colours is None else colours.expand(n, -1)))
         outs.append(rgb_t.clamp(0, 1).cpu())
         if depth_t is not None:
             tdepth.append(depth_t.cpu())

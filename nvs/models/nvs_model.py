@@ -33,14 +33,17 @@ class NVSModel(nn.Module):
         mirror = mirror_transform(src_pose, reflection_matrix(device=src_rgb.device)) if self.cfg.symmetry else None
         return coarse_view(src_rgb, depth.detach() * src_mask, K, theta, src_mask, cull=self.cfg.cull, mirror=mirror)
 
+    def colour_of(self, src_rgb, src_mask):
+        """The input's ``colour_code`` (B, 6) for ``complete`` when ``cfg.colour_code``, else None."""
+        return colour_code(src_rgb, src_mask) if self.cfg.colour_code else None
+
     def complete(self, cv, d: dict, theta, colour=None):
         """The completion net's output (B, 3|5, H, W) for the coarse view ``cv`` (``geometry.coarse_view``'s), the
         depth net's output ``d`` and theta (B, 4, 4); averaged with the mirrored problem's, flipped back, when
         ``cfg.completion_flip_average`` and the depth net gave the mirrored image's features (eval mode).
-        ``colour``: the input's ``colour_code`` (B, 6), needed when ``cfg.colour_code`` (ignored otherwise; the
-        same for the mirrored problem: a flip keeps an image's colours)."""
+        ``colour``: ``colour_of(src_rgb, src_mask)``, needed when ``cfg.colour_code`` (the same for the mirrored
+        problem: a flip keeps an image's colours)."""
         ic, rgbd = self.cfg.ic, self.cfg.rgbd
-        colour = colour if self.cfg.colour_code else None
         y = self.completion(cv.image, cv.mask, d["features"] if ic else None, theta if ic else None,
                             cv.depth if rgbd else None, colour)
         if not (self.cfg.completion_flip_average and "features_flipped" in d):
@@ -53,7 +56,7 @@ class NVSModel(nn.Module):
     def forward(self, src_rgb, src_mask, K, theta, src_pose) -> dict:
         d = self.depth(src_rgb)
         cv = self.coarse(src_rgb, d["depth"], src_mask, K, theta, src_pose)
-        rgb, depth, alpha = split_rgbd(self.complete(cv, d, theta, colour_code(src_rgb, src_mask)))
+        rgb, depth, alpha = split_rgbd(self.complete(cv, d, theta, self.colour_of(src_rgb, src_mask)))
         out = {"depth": d["depth"], "features": d["features"], "coarse": cv.image, "coarse_mask": cv.mask,
                "output": rgb}
         if depth is not None:
