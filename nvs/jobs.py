@@ -255,6 +255,9 @@ class MatteTrainOptions:
                             parse=O.probability)
     decals: float = O.option(0.0, "probability that a training object gets labels, prints or a display inside "
                                   "it (a photograph's crop or a flat colour; still object)", parse=O.probability)
+    camouflage: float = O.option(0.0, "probability that a part of a training object (or all of it) takes the colour "
+                                      "of the ground beneath it, with its own shading (white on white, chrome on "
+                                      "grey)", parse=O.probability)
     backgrounds: str | None = O.option(None, "folder of background photos/ and textures/ for --photo "
                                              "(scripts/fetch_backgrounds.py); without it studio and plain ones only")
     enclosed_weight: float = O.option(0.0, "weigh the background inside the object's convex hull (between legs, "

@@ -41,7 +41,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
                 channels=None, init: str | None = None, clutter: float = 0.0,
                 context: bool | None = None, border: bool | None = None, wire: float = 0.0,
                 holes: float = 0.0, enclosed: float = 0.0, stretch: float = 0.0, adapters=None, photo: float = 0.0,
-                backgrounds: str | None = None, decals: float = 0.0) -> dict:
+                backgrounds: str | None = None, decals: float = 0.0, camouflage: float = 0.0) -> dict:
     """Train on cut-outs (``render_cutouts``) pasted on random backgrounds; write ``out`` (.safetensors + .json).
 
     ``cutouts_npz`` may be several files joined by commas; ``channels``: U-Net widths per level, finest
@@ -54,7 +54,8 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
     ``enclosed``: the BCE weighs the background inside the object's convex hull ``1 + enclosed`` times
     (``enclosed_background``). ``photo``: the share of photo-like examples (``synth_example``), with the
     photographs and textures of ``backgrounds`` (``BackgroundBank``; without it studio and plain backgrounds).
-    ``decals``: the probability that an object gets labels or prints inside it (``add_decals``).
+    ``decals`` / ``camouflage``: the probability that an object gets labels or prints inside it (``add_decals``) /
+    that a part of it takes the colour of the ground beneath it (``camouflage_part``).
 
     Resumes from ``out``'s checkpoint (``.ckpt.safetensors``: weights, AdamW state, step) after a kill.
     """
@@ -77,6 +78,8 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
     base = out[:-len(".safetensors")] if out.endswith(".safetensors") else out
     torch.manual_seed(seed)
     net, channels, context, border, adapters = _matte_net_to_train(init, channels, context, border, adapters)
+    aug = {"clutter": clutter, "wire": wire, "holes": holes, "enclosed": enclosed, "stretch": stretch, "photo": photo,
+           "decals": decals, "camouflage": camouflage}  # matte_batch's augmentations, recorded on the card
     opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=1e-4)
     sched = torch.optim.lr_scheduler.OneCycleLR(opt, lr, total_steps=steps, pct_start=0.1)
 
@@ -90,8 +93,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
 
     def step_fn(step: int) -> dict:
         rng = np.random.default_rng([seed, step])  # the batch depends only on the step: resuming is exact
-        x, y, w = matte_batch(cut, rng, batch, size, clutter=clutter, border=border, wire=wire, holes=holes,
-                              enclosed=enclosed, stretch=stretch, photo=photo, bank=bank, decals=decals)
+        x, y, w = matte_batch(cut, rng, batch, size, border=border, bank=bank, **aug)
         loss = matte_loss(net(x), y, w)
         opt.zero_grad(set_to_none=True)
         loss.backward()
@@ -109,9 +111,8 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
             "adapters": list(adapters), "work_size": WORK_SIZE, "train_size": size,
             "cutouts": [_card_path(p) for p in cutouts_npz.split(",")], "init": init and _card_path(init),
             "images": int(len(cut)), "objects": int(len(set(ids.tolist()))),
-            "steps": steps, "batch": batch, "lr": lr, "seed": seed, "clutter": clutter, "wire": wire, "holes": holes,
-            "enclosed": enclosed, "stretch": stretch, "seconds": round(res["total_seconds"], 1),
-            "photo": photo, "decals": decals, "backgrounds": _backgrounds_note(photo, backgrounds, bank)}
+            "steps": steps, "batch": batch, "lr": lr, "seed": seed, **aug, "seconds": round(res["total_seconds"], 1),
+            "backgrounds": _backgrounds_note(photo, backgrounds, bank)}
     save_helper_net(net, out, card)
     loop.finish()
     return card
@@ -173,6 +174,7 @@ def train_matte_job(o: MatteTrainOptions, progress: bool = True, log=None) -> di
     """Render the cut-outs unless cached, then ``train_matte`` (None with ``render_only``); returns its card."""
     from pc4novis.nvs.data.cutouts import render_cutouts
     from pc4novis.nvs.data.dataset import load_split
+    from pc4novis.nvs.export import make_output_folder
 
     log = log or (lambda message: None)
     if o.channels and o.init:
@@ -182,6 +184,7 @@ def train_matte_job(o: MatteTrainOptions, progress: bool = True, log=None) -> di
     if not all(os.path.isfile(c) for c in cut.split(",")):
         if "," in cut:
             raise UserError(f"cut-out files not found: {cut}")
+        make_output_folder(cut)  # before the render (minutes), not at its end
         exclude = set().union(*(set(load_split(root)["test"]) for root in o.exclude_test or []))
         info = render_cutouts(o.mesh_dir, cut, size=o.size, views=o.views, exclude=exclude, limit=o.limit,
                               seed=o.render_seed, progress=progress)
@@ -194,5 +197,5 @@ def train_matte_job(o: MatteTrainOptions, progress: bool = True, log=None) -> di
                        progress=progress, lr=o.lr, init=o.init, clutter=o.clutter, context=o.context,
                        border=o.border_colours, seed=o.seed, wire=o.wire, holes=o.holes, enclosed=o.enclosed_weight,
                        stretch=o.stretch, adapters=o.adapters, channels=o.channels, photo=o.photo,
-                       backgrounds=o.backgrounds, decals=o.decals)
+                       backgrounds=o.backgrounds, decals=o.decals, camouflage=o.camouflage)
     return {**card, "output": out}

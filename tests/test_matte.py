@@ -603,3 +603,45 @@ def test_with_pass2_scales_runs_a_bench_with_the_setting(tmp_path):
     assert r.returncode == 0 and r.stdout.strip() == "(1.0, 1.33) ['--x', '1']", (r.stdout, r.stderr)
     bad = subprocess.run([sys.executable, runner, "1.0,x", str(probe)], capture_output=True, text=True)
     assert bad.returncode == 2 and bad.stderr.startswith("error: scales must be numbers")
+
+
+def test_camouflage_paints_a_part_the_ground_colour_and_keeps_the_shading(cutouts):
+    from pc4novis.nvs.data.cutouts import camouflage_part
+
+    yy, xx = np.mgrid[:40, :60]
+    a = ((((yy - 20) / 16.0) ** 2 + ((xx - 30) / 24.0) ** 2) <= 1).astype(np.float32)[..., None]
+    rgb = np.zeros((40, 60, 3), np.float32)
+    rgb[..., 0], rgb[..., 2] = 0.8, 0.1 + 0.4 * (xx / 60.0)  # a red object with a shading ramp
+    under = np.full((40, 60, 3), (0.9, 0.9, 0.85), np.float32)  # a pale ground
+    painted = 0
+    for s in range(10):
+        out = camouflage_part(rgb, a, under, np.random.default_rng(s))
+        assert out.shape == rgb.shape and out.dtype == np.float32 and np.array_equal(
+            out, camouflage_part(rgb, a, under, np.random.default_rng(s)))
+        diff = np.abs(out - rgb).max(-1) > 1e-6
+        assert not (diff & (a[..., 0] <= 0.5)).any()  # only the object changes
+        if diff.sum() > 0.1 * a.sum():
+            painted += 1
+            part = out[diff]
+            assert np.median(np.abs(part - under[diff]).max(-1)) < 0.25  # near the ground's colour
+            assert np.std(part.mean(-1)) > 0.005  # the object's shading is still there
+    assert painted >= 7
+    assert np.array_equal(camouflage_part(rgb, np.zeros_like(a), under, np.random.default_rng(0)), rgb)
+    raw = np.load(cutouts)["rgba"]
+    plain = _off_keeps_old_batches(raw, 4, camouflage=0.0)
+    on = _examples(raw, 4, camouflage=1.0)
+    for img, cov in on:
+        assert img.shape == (48, 48, 3) and 0 <= img.min() and img.max() <= 1 and 0 <= cov.min() and cov.max() <= 1
+    assert sum(not np.array_equal(p[0], o[0]) for p, o in zip(plain, on)) >= 3
+
+
+def test_cutout_cache_in_a_new_folder_is_made_before_the_render(tmp_path):
+    """The cache's folder is made first: it used to fail after the render, minutes in, on a new folder."""
+    from pc4novis.nvs.jobs import MatteTrainOptions
+    from pc4novis.nvs.train_matte import train_matte_job
+
+    cut = tmp_path / "new" / "cut.npz"
+    o = MatteTrainOptions(EXAMPLES, str(tmp_path / "w.safetensors"), cutouts=str(cut), size=32, views=1, limit=1,
+                          render_only=True)
+    assert train_matte_job(o, progress=False) is None
+    assert cut.is_file() and len(np.load(cut)["rgba"]) == 1

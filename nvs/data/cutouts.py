@@ -228,6 +228,46 @@ def add_decals(rgb: np.ndarray, a: np.ndarray, rng, bank=None) -> np.ndarray:
     return rgb
 
 
+def camouflage_part(rgb: np.ndarray, a: np.ndarray, under: np.ndarray, rng) -> np.ndarray:
+    """Paint a part of the object the colour of the ground beneath it, keeping the object's own shading:
+    all of it, one side of a straight split (a hammer's head, a wrench's jaw) or a smooth blob, sometimes with
+    a metal-like highlight band. Why: on real photos the net drops pale parts on pale ground (a bulb, a cup,
+    chrome on white); the renders seldom have an object the colour of its background. rgb, under (h, w, 3),
+    a (h, w, 1) 0..1 -> rgb (h, w, 3); the alpha is unchanged."""
+    from scipy.ndimage import gaussian_filter
+
+    h, w = rgb.shape[:2]
+    inside = a[..., 0] > 0.5
+    if inside.sum() < 8:
+        return rgb
+    yy, xx = np.mgrid[:h, :w].astype(np.float32) / max(h, w)
+    kind = rng.random()
+    if kind < 0.3:
+        region = inside
+    elif kind < 0.65:  # a straight split through the object
+        ang, cy, cx = rng.uniform(0, 2 * np.pi), *(rng.uniform(0.3, 0.7, 2) * (h, w) / max(h, w))
+        region = inside & (np.cos(ang) * (xx - cx) + np.sin(ang) * (yy - cy) > 0)
+    else:
+        region = inside & (_smooth_noise(rng, h, w, rng.uniform(3, 12) * max(h, w) / 64)[..., 0]
+                           > rng.uniform(0.3, 0.6))
+    if region.sum() < 4:
+        return rgb
+    sigma = rng.uniform(0.1, 0.3) * max(h, w)  # the ground's local colour, not its texture
+    ground = np.stack([gaussian_filter(under[..., k], sigma) for k in range(3)], -1)
+    ground = np.clip(ground + rng.normal(0, 0.03, 3), 0, 1)
+    lum = rgb.mean(-1)
+    shade = 1 + rng.uniform(0.3, 1.0) * (lum / max(float(lum[region].mean()), 1e-3) - 1)
+    paint = ground * np.clip(shade, 0.35, 1.3)[..., None]
+    if rng.random() < 0.35:  # a specular band: polished metal, glazed china
+        ang, off = rng.uniform(0, np.pi), rng.uniform(-0.3, 0.3)
+        d = np.cos(ang) * (xx - xx.mean()) + np.sin(ang) * (yy - yy.mean()) - off
+        paint = paint + rng.uniform(0.1, 0.4) * np.exp(-(d / rng.uniform(0.02, 0.08)) ** 2)[..., None] \
+            - rng.uniform(0.0, 0.25) * np.exp(-((d - 0.1) / rng.uniform(0.03, 0.1)) ** 2)[..., None]
+    out = rgb.copy()
+    out[region] = np.clip(paint, 0, 1)[region]
+    return out.astype(np.float32)
+
+
 def cast_shadow(img: np.ndarray, alpha: np.ndarray, rng) -> np.ndarray:
     """The object's shadow on the ground plane behind or beside it: its silhouette flattened, sheared away
     from a light, blurred with distance, darkening the background (img (H, W, 3), alpha (H, W))."""
@@ -289,16 +329,16 @@ def _paste(img: np.ndarray, rgb: np.ndarray, a: np.ndarray, box: tuple, hw: tupl
     return img
 
 
-def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0,
-                  wire: float = 0.0, holes: float = 0.0, stretch: float = 0.0, photo: float = 0.0,
-                  bank=None, decals: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0, wire: float = 0.0, holes: float = 0.0,
+                  stretch: float = 0.0, photo: float = 0.0, bank=None, decals: float = 0.0,
+                  camouflage: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     """One training pair: image (size, size, 3) float32 and true coverage (size, size) float32 0..1.
     ``clutter``: probability of other (non-foreground) objects in the background; ``wire``: probability
     that an object is a synthetic wire frame (``wire_object``) instead of a cut-out; ``holes``: that
     a cut-out has holes punched in it (``punch_holes``); ``stretch``: that its aspect ratio is changed
     (up to 1.5x; new silhouettes from the same objects); ``photo``: that the example looks like a photo
-    (``photo_like_background`` from ``bank``, ``light_object``, ``cast_shadow``, ``camera_effects``);
-    ``decals``: that an object gets labels or prints inside it (``add_decals``)."""
+    (``photo_like_background`` from ``bank``, ``light_object``, ``cast_shadow``, ``camera_effects``); ``decals`` /
+    ``camouflage``: that an object gets labels inside it / a part the ground's colour (``camouflage_part``)."""
     from skimage.transform import resize
 
     looks_photo = bool(photo) and rng.random() < photo  # (no extra draws without photo: same batches)
@@ -348,6 +388,8 @@ def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0,
         if rng.random() < 0.15:  # plain one-colour object with its shading: big plain parts are foreground too
             lum = rgb.mean(-1, keepdims=True)
             rgb = np.clip(rng.uniform(0.03, 1, 3) * (0.6 + 0.4 * lum / max(float(lum.max()), 1e-3)), 0, 1)
+        if camouflage and rng.random() < camouflage:  # (no extra draws without camouflage: same batches)
+            rgb = camouflage_part(rgb, a, img[y0:y1, x0:x1], rng)
         img = _paste(img, rgb, a, (y0, y1, x0, x1), (h, w), rng, looks_photo)
         alpha_all[y0:y1, x0:x1] = np.maximum(alpha_all[y0:y1, x0:x1] * (1 - a[..., 0]), a[..., 0])
     if looks_photo:
@@ -382,10 +424,11 @@ def enclosed_background(alpha: np.ndarray) -> np.ndarray:
 
 def matte_batch(cutouts, rng, n: int, size: int, clutter: float = 0.0, border: bool = False, wire: float = 0.0,
                 holes: float = 0.0, enclosed: float = 0.0, stretch: float = 0.0, photo: float = 0.0,
-                bank=None, decals: float = 0.0) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
+                bank=None, decals: float = 0.0, camouflage: float = 0.0
+                ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
     """(x (n, 3 + border, size, size), alpha (n, 1, size, size), per-pixel BCE weight or None)."""
     pairs = [synth_example(cutouts, rng, size, clutter=clutter, wire=wire, holes=holes, stretch=stretch,
-                           photo=photo, bank=bank, decals=decals) for _ in range(n)]
+                           photo=photo, bank=bank, decals=decals, camouflage=camouflage) for _ in range(n)]
     imgs = [np.concatenate([p[0], border_channel(p[0])[..., None]], -1) if border else p[0] for p in pairs]
     x = torch.from_numpy(np.stack(imgs)).permute(0, 3, 1, 2).contiguous()
     y = torch.from_numpy(np.stack([p[1] for p in pairs]))[:, None]
