@@ -627,6 +627,9 @@ def test_camouflage_paints_a_part_the_ground_colour_and_keeps_the_shading(cutout
             assert np.std(part.mean(-1)) > 0.005  # the object's shading is still there
     assert painted >= 7
     assert np.array_equal(camouflage_part(rgb, np.zeros_like(a), under, np.random.default_rng(0)), rgb)
+    wire = np.zeros_like(a)
+    wire[5:35, 29:31] = 1  # a 2-px wire: left alone
+    assert np.array_equal(camouflage_part(rgb, wire, under, np.random.default_rng(0)), rgb)
     raw = np.load(cutouts)["rgba"]
     plain = _off_keeps_old_batches(raw, 4, camouflage=0.0)
     on = _examples(raw, 4, camouflage=1.0)

@@ -234,12 +234,12 @@ def camouflage_part(rgb: np.ndarray, a: np.ndarray, under: np.ndarray, rng) -> n
     a metal-like highlight band. Why: on real photos the net drops pale parts on pale ground (a bulb, a cup,
     chrome on white); the renders seldom have an object the colour of its background. rgb, under (h, w, 3),
     a (h, w, 1) 0..1 -> rgb (h, w, 3); the alpha is unchanged."""
-    from scipy.ndimage import gaussian_filter
+    from scipy.ndimage import binary_erosion, gaussian_filter
 
     h, w = rgb.shape[:2]
     inside = a[..., 0] > 0.5
-    if inside.sum() < 8:
-        return rgb
+    if inside.sum() < 8 or binary_erosion(inside, iterations=2).sum() < 0.3 * inside.sum():
+        return rgb  # thin wire or legs only: painted the ground's colour they would be invisible, not a lesson
     yy, xx = np.mgrid[:h, :w].astype(np.float32) / max(h, w)
     kind = rng.random()
     if kind < 0.3:
