@@ -234,7 +234,8 @@ def camouflage_part(rgb: np.ndarray, a: np.ndarray, under: np.ndarray, rng) -> n
     a metal-like highlight band. Why: on real photos the net drops pale parts on pale ground (a bulb, a cup,
     chrome on white); the renders seldom have an object the colour of its background. rgb, under (h, w, 3),
     a (h, w, 1) 0..1 -> rgb (h, w, 3); the alpha is unchanged."""
-    from scipy.ndimage import binary_erosion, gaussian_filter
+    from scipy.ndimage import binary_erosion
+    from skimage.transform import resize
 
     h, w = rgb.shape[:2]
     inside = a[..., 0] > 0.5
@@ -252,8 +253,11 @@ def camouflage_part(rgb: np.ndarray, a: np.ndarray, under: np.ndarray, rng) -> n
                            > rng.uniform(0.3, 0.6))
     if region.sum() < 4:
         return rgb
-    sigma = rng.uniform(0.1, 0.3) * max(h, w)  # the ground's local colour, not its texture
-    ground = np.stack([gaussian_filter(under[..., k], sigma) for k in range(3)], -1)
+    n = int(rng.integers(2, 6))  # the ground's local colour, not its texture: block means, interpolated (cheap)
+    edges = [np.linspace(0, m, n + 1).astype(int)[:-1] for m in (h, w)]
+    sums = np.add.reduceat(np.add.reduceat(under, edges[0], 0), edges[1], 1)
+    counts = np.add.reduceat(np.add.reduceat(np.ones((h, w, 1)), edges[0], 0), edges[1], 1)
+    ground = resize(sums / counts, (h, w), order=1, mode="edge")
     ground = np.clip(ground + rng.normal(0, 0.03, 3), 0, 1)
     lum = rgb.mean(-1)
     shade = 1 + rng.uniform(0.3, 1.0) * (lum / max(float(lum[region].mean()), 1e-3) - 1)
