@@ -613,7 +613,7 @@ def test_camouflage_paints_a_part_the_ground_colour_and_keeps_the_shading(cutout
     rgb = np.zeros((40, 60, 3), np.float32)
     rgb[..., 0], rgb[..., 2] = 0.8, 0.1 + 0.4 * (xx / 60.0)  # a red object with a shading ramp
     under = np.full((40, 60, 3), (0.9, 0.9, 0.85), np.float32)  # a pale ground
-    painted = 0
+    painted, shading = 0, []
     for s in range(10):
         out = camouflage_part(rgb, a, under, np.random.default_rng(s))
         assert out.shape == rgb.shape and out.dtype == np.float32 and np.array_equal(
@@ -624,8 +624,9 @@ def test_camouflage_paints_a_part_the_ground_colour_and_keeps_the_shading(cutout
             painted += 1
             part = out[diff]
             assert np.median(np.abs(part - under[diff]).max(-1)) < 0.25  # near the ground's colour
-            assert np.std(part.mean(-1)) > 0.005  # the object's shading is still there
+            shading.append(np.corrcoef(part.mean(-1), rgb[diff].mean(-1))[0, 1])
     assert painted >= 7
+    assert np.median(shading) > 0.9 and min(shading) > 0.3  # the object's shading is kept (a highlight aside)
     assert np.array_equal(camouflage_part(rgb, np.zeros_like(a), under, np.random.default_rng(0)), rgb)
     wire = np.zeros_like(a)
     wire[5:35, 29:31] = 1  # a 2-px wire: left alone
