@@ -256,7 +256,7 @@ def camouflage_part(rgb: np.ndarray, a: np.ndarray, under: np.ndarray, rng) -> n
     n = int(rng.integers(2, 6))  # the ground's local colour, not its texture: block means, interpolated (cheap)
     edges = [np.linspace(0, m, n + 1).astype(int)[:-1] for m in (h, w)]
     sums = np.add.reduceat(np.add.reduceat(under, edges[0], 0), edges[1], 1)
-    counts = np.add.reduceat(np.add.reduceat(np.ones((h, w, 1)), edges[0], 0), edges[1], 1)
+    counts = np.outer(np.diff(edges[0], append=h), np.diff(edges[1], append=w))[..., None]  # the blocks' sizes
     ground = resize(sums / counts, (h, w), order=1, mode="edge")
     ground = np.clip(ground + rng.normal(0, 0.03, 3), 0, 1)
     lum = rgb.mean(-1)
