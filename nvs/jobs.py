@@ -258,6 +258,8 @@ class MatteTrainOptions:
     camouflage: float = O.option(0.0, "probability that a part of a training object (or all of it) takes the colour "
                                       "of the ground beneath it, with its own shading (white on white, chrome on "
                                       "grey)", parse=O.probability)
+    sheet: float = O.option(0.0, "probability that a training object stands on a sheet of paper, card or a mat "
+                                 "(background) reaching under and round it", parse=O.probability)
     backgrounds: str | None = O.option(None, "folder of background photos/ and textures/ for --photo "
                                              "(scripts/fetch_backgrounds.py); without it studio and plain ones only")
     enclosed_weight: float = O.option(0.0, "weigh the background inside the object's convex hull (between legs, "

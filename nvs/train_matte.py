@@ -41,7 +41,8 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
                 channels=None, init: str | None = None, clutter: float = 0.0,
                 context: bool | None = None, border: bool | None = None, wire: float = 0.0,
                 holes: float = 0.0, enclosed: float = 0.0, stretch: float = 0.0, adapters=None, photo: float = 0.0,
-                backgrounds: str | None = None, decals: float = 0.0, camouflage: float = 0.0) -> dict:
+                backgrounds: str | None = None, decals: float = 0.0, camouflage: float = 0.0,
+                sheet: float = 0.0) -> dict:
     """Train on cut-outs (``render_cutouts``) pasted on random backgrounds; write ``out`` (.safetensors + .json).
 
     ``cutouts_npz`` may be several files joined by commas; ``channels``: U-Net widths per level, finest
@@ -49,13 +50,12 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
     giving ``channels`` too is an error). ``context`` (default: as ``init``, else off): the extra context level of
     ``MatteNet``; asked for on a plain ``init``, the net grows it (zero-initialised: same mask at step 0).
     ``border`` (default: as ``init``, else off): the border-colour input channel; grown the same way.
-    ``adapters`` (default: as ``init``, else none): widths of ``MatteNet``'s residual adapters; more of them
-    than ``init`` has grows the new ones (zero output: the same mask at step 0).
+    ``adapters`` (default: as ``init``, else none): ``MatteNet``'s residual adapters' widths; new ones output zero.
     ``enclosed``: the BCE weighs the background inside the object's convex hull ``1 + enclosed`` times
-    (``enclosed_background``). ``photo``: the share of photo-like examples (``synth_example``), with the
-    photographs and textures of ``backgrounds`` (``BackgroundBank``; without it studio and plain backgrounds).
-    ``decals`` / ``camouflage``: the probability that an object gets labels or prints inside it (``add_decals``) /
-    that a part of it takes the colour of the ground beneath it (``camouflage_part``).
+    (``enclosed_background``). ``photo``: the share of photo-like examples (``synth_example``), with
+    ``backgrounds``' photographs and textures (``BackgroundBank``; without it studio and plain backgrounds).
+    ``decals`` / ``camouflage`` / ``sheet``: the probability of labels inside an object (``add_decals``) / a part
+    of it the ground's colour (``camouflage_part``) / a sheet under it (``lay_sheet``).
 
     Resumes from ``out``'s checkpoint (``.ckpt.safetensors``: weights, AdamW state, step) after a kill.
     """
@@ -79,7 +79,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
     torch.manual_seed(seed)
     net, channels, context, border, adapters = _matte_net_to_train(init, channels, context, border, adapters)
     aug = {"clutter": clutter, "wire": wire, "holes": holes, "enclosed": enclosed, "stretch": stretch, "photo": photo,
-           "decals": decals, "camouflage": camouflage}  # matte_batch's augmentations, recorded on the card
+           "decals": decals, "camouflage": camouflage, "sheet": sheet}  # matte_batch's, recorded on the card
     opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=1e-4)
     sched = torch.optim.lr_scheduler.OneCycleLR(opt, lr, total_steps=steps, pct_start=0.1)
 
@@ -197,5 +197,5 @@ def train_matte_job(o: MatteTrainOptions, progress: bool = True, log=None) -> di
                        progress=progress, lr=o.lr, init=o.init, clutter=o.clutter, context=o.context,
                        border=o.border_colours, seed=o.seed, wire=o.wire, holes=o.holes, enclosed=o.enclosed_weight,
                        stretch=o.stretch, adapters=o.adapters, channels=o.channels, photo=o.photo,
-                       backgrounds=o.backgrounds, decals=o.decals, camouflage=o.camouflage)
+                       backgrounds=o.backgrounds, decals=o.decals, camouflage=o.camouflage, sheet=o.sheet)
     return {**card, "output": out}

@@ -649,3 +649,25 @@ def test_cutout_cache_in_a_new_folder_is_made_before_the_render(tmp_path):
                           render_only=True)
     assert train_matte_job(o, progress=False) is None
     assert cut.is_file() and len(np.load(cut)["rgba"]) == 1
+
+
+def test_sheet_lies_under_the_objects_foot_and_is_background(cutouts):
+    from pc4novis.nvs.data.cutouts import lay_sheet
+
+    img = np.full((64, 80, 3), 0.5, np.float32)
+    box = (20, 50, 30, 50)  # the object's (y0, y1, x0, x1): its foot at row 50
+    laid = 0
+    for s in range(10):
+        out = lay_sheet(img, box, np.random.default_rng(s))
+        assert out.shape == img.shape and out.dtype == np.float32 and 0 <= out.min() and out.max() <= 1
+        assert np.array_equal(out, lay_sheet(img, box, np.random.default_rng(s)))
+        changed = np.abs(out - img).max(-1) > 0.02
+        assert not changed[:box[0] - 2].any()  # nothing far above the object: the sheet is on the ground
+        laid += changed[47:50, 36:44].mean() > 0.5  # under the foot (a sheet may be as grey as the ground)
+    assert laid >= 8
+    raw = np.load(cutouts)["rgba"]
+    plain = _off_keeps_old_batches(raw, 4, sheet=0.0)
+    on = _examples(raw, 4, sheet=1.0)
+    for img, cov in on:
+        assert img.shape == (48, 48, 3) and 0 <= img.min() and img.max() <= 1 and 0 <= cov.min() and cov.max() <= 1
+    assert sum(not np.array_equal(p[0], o[0]) for p, o in zip(plain, on)) >= 3

@@ -13,7 +13,7 @@ import sys
 import numpy as np
 import torch
 
-from pc4novis.nvs.data.backgrounds import _smooth_noise, photo_like_background, random_background
+from pc4novis.nvs.data.backgrounds import _smooth_noise, _tiled, photo_like_background, random_background
 from pc4novis.nvs.errors import UserError
 from pc4novis.nvs.photo.colour import border_channel
 
@@ -333,16 +333,67 @@ def _paste(img: np.ndarray, rgb: np.ndarray, a: np.ndarray, box: tuple, hw: tupl
     return img
 
 
+def lay_sheet(img: np.ndarray, box: tuple, rng, bank=None) -> np.ndarray:
+    """A sheet the object stands on (paper, card, a cutting mat, a cloth, a board: background), under its foot
+    and round it, seen at an angle. Why: on real photos the net takes such a sheet in with the object (a figure
+    on its cardboard). img (H, W, 3); box: the object's (y0, y1, x0, x1) on the canvas (it may reach outside)."""
+    from scipy.ndimage import gaussian_filter
+    from skimage.draw import polygon
+
+    H, W = img.shape[:2]
+    y0, y1, x0, x1 = box
+    h, w = y1 - y0, x1 - x0
+    foot = y1 - rng.uniform(0, 0.08) * h
+    near, far = foot + rng.uniform(0.05, 0.5) * h, foot - rng.uniform(0.15, 0.8) * h
+    cx, half = (x0 + x1) / 2 + rng.normal(0, 0.15) * w, rng.uniform(0.6, 1.6) * w
+    narrow, skew = rng.uniform(0.55, 1.0), rng.normal(0, 0.2) * w  # perspective, a turn
+    ys = np.array([near, near, far, far])
+    xs = np.array([cx - half, cx + half, cx + skew + half * narrow, cx + skew - half * narrow])
+    m = np.zeros((H, W), np.float32)
+    m[polygon(ys, xs, (H, W))] = 1
+    m = gaussian_filter(m, 0.6)[..., None]
+    kind = rng.random()
+    if kind < 0.15 and bank is not None and bank.textures:
+        sheet = _tiled(rng, bank.textures[rng.integers(len(bank.textures))], H, W)
+    else:
+        base = (rng.uniform(0.82, 0.98) + rng.normal(0, 0.02, 3) if kind < 0.4 else  # paper
+                np.array([0.55, 0.42, 0.28]) * rng.uniform(0.6, 1.3) if kind < 0.6 else  # cardboard
+                rng.uniform(0.03, 0.25) * rng.uniform(0.6, 1.4, 3) if kind < 0.8 else  # a dark mat
+                rng.uniform(0.05, 1, 3))  # coloured card
+        sheet = base + rng.uniform(0.01, 0.06) * (_smooth_noise(rng, H, W, rng.uniform(2, 20)) - 0.5)
+    ramp = np.linspace(-1, 1, H, dtype=np.float32)[:, None, None] * rng.uniform(-0.08, 0.08)
+    return (img * (1 - m) + np.clip(sheet + ramp, 0, 1) * m).astype(np.float32)
+
+
+def _dress_object(rgb: np.ndarray, a: np.ndarray, under: np.ndarray, rng, looks_photo: bool, bank,
+                  decals: float, camouflage: float) -> np.ndarray:
+    """An object patch's colours for ``synth_example``: jitter, labels, photo light, plain paint, camouflage."""
+    rgb = _jitter_object(rgb, rng)
+    if decals and rng.random() < decals:  # (no extra draws without decals: same batches)
+        rgb = add_decals(rgb, a, rng, bank)
+    if looks_photo:
+        if rng.random() < 0.5:
+            rgb = recolour_object(rgb, rng)
+        rgb = light_object(rgb, a, rng)
+    if rng.random() < 0.15:  # plain one-colour object with its shading: big plain parts are foreground too
+        lum = rgb.mean(-1, keepdims=True)
+        rgb = np.clip(rng.uniform(0.03, 1, 3) * (0.6 + 0.4 * lum / max(float(lum.max()), 1e-3)), 0, 1)
+    if camouflage and rng.random() < camouflage:  # (no extra draws without camouflage: same batches)
+        rgb = camouflage_part(rgb, a, under, rng)
+    return rgb
+
+
 def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0, wire: float = 0.0, holes: float = 0.0,
                   stretch: float = 0.0, photo: float = 0.0, bank=None, decals: float = 0.0,
-                  camouflage: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+                  camouflage: float = 0.0, sheet: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     """One training pair: image (size, size, 3) float32 and true coverage (size, size) float32 0..1.
     ``clutter``: probability of other (non-foreground) objects in the background; ``wire``: probability
     that an object is a synthetic wire frame (``wire_object``) instead of a cut-out; ``holes``: that
     a cut-out has holes punched in it (``punch_holes``); ``stretch``: that its aspect ratio is changed
     (up to 1.5x; new silhouettes from the same objects); ``photo``: that the example looks like a photo
     (``photo_like_background`` from ``bank``, ``light_object``, ``cast_shadow``, ``camera_effects``); ``decals`` /
-    ``camouflage``: that an object gets labels inside it / a part the ground's colour (``camouflage_part``)."""
+    ``camouflage``: that an object gets labels inside it / a part the ground's colour (``camouflage_part``);
+    ``sheet``: that the (first) object stands on a sheet of paper, card or a mat (``lay_sheet``)."""
     from skimage.transform import resize
 
     looks_photo = bool(photo) and rng.random() < photo  # (no extra draws without photo: same batches)
@@ -380,20 +431,11 @@ def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0, wir
         y0, x0, y1, x1 = max(oy, 0), max(ox, 0), min(oy + h, size), min(ox + w, size)
         if y1 <= y0 or x1 <= x0:
             continue
+        if i == 0 and sheet and rng.random() < sheet:  # (no extra draws without sheet: same batches)
+            img = lay_sheet(img, (oy, oy + h, ox, ox + w), rng, bank)
         patch = c[y0 - oy:y1 - oy, x0 - ox:x1 - ox]
         a = patch[..., 3:]
-        rgb = _jitter_object(patch[..., :3], rng)
-        if decals and rng.random() < decals:  # (no extra draws without decals: same batches)
-            rgb = add_decals(rgb, a, rng, bank)
-        if looks_photo:
-            if rng.random() < 0.5:
-                rgb = recolour_object(rgb, rng)
-            rgb = light_object(rgb, a, rng)
-        if rng.random() < 0.15:  # plain one-colour object with its shading: big plain parts are foreground too
-            lum = rgb.mean(-1, keepdims=True)
-            rgb = np.clip(rng.uniform(0.03, 1, 3) * (0.6 + 0.4 * lum / max(float(lum.max()), 1e-3)), 0, 1)
-        if camouflage and rng.random() < camouflage:  # (no extra draws without camouflage: same batches)
-            rgb = camouflage_part(rgb, a, img[y0:y1, x0:x1], rng)
+        rgb = _dress_object(patch[..., :3], a, img[y0:y1, x0:x1], rng, looks_photo, bank, decals, camouflage)
         img = _paste(img, rgb, a, (y0, y1, x0, x1), (h, w), rng, looks_photo)
         alpha_all[y0:y1, x0:x1] = np.maximum(alpha_all[y0:y1, x0:x1] * (1 - a[..., 0]), a[..., 0])
     if looks_photo:
@@ -428,11 +470,12 @@ def enclosed_background(alpha: np.ndarray) -> np.ndarray:
 
 def matte_batch(cutouts, rng, n: int, size: int, clutter: float = 0.0, border: bool = False, wire: float = 0.0,
                 holes: float = 0.0, enclosed: float = 0.0, stretch: float = 0.0, photo: float = 0.0,
-                bank=None, decals: float = 0.0, camouflage: float = 0.0
+                bank=None, decals: float = 0.0, camouflage: float = 0.0, sheet: float = 0.0
                 ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
     """(x (n, 3 + border, size, size), alpha (n, 1, size, size), per-pixel BCE weight or None)."""
     pairs = [synth_example(cutouts, rng, size, clutter=clutter, wire=wire, holes=holes, stretch=stretch,
-                           photo=photo, bank=bank, decals=decals, camouflage=camouflage) for _ in range(n)]
+                           photo=photo, bank=bank, decals=decals, camouflage=camouflage, sheet=sheet)
+             for _ in range(n)]
     imgs = [np.concatenate([p[0], border_channel(p[0])[..., None]], -1) if border else p[0] for p in pairs]
     x = torch.from_numpy(np.stack(imgs)).permute(0, 3, 1, 2).contiguous()
     y = torch.from_numpy(np.stack([p[1] for p in pairs]))[:, None]
