@@ -287,12 +287,13 @@ def test_sigkill_at_random_moments_never_leaves_a_partial_file(tiny_weights, inp
     assert p.returncode == 0, p.stderr.read().decode()
     first = full if first is None else first
     rng = random.Random(0)
-    kills = 0
-    for _ in range(10):
+    kills = runs = 0
+    while kills < 6 and runs < 20:  # runs vary in length: go on until six were killed (a slow machine once had 4 of 10)
+        runs += 1
         t = time.perf_counter()
         p = subprocess.Popen(args, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        try:
-            p.wait(rng.uniform(min(first, full), full))
+        try:  # inside the first 90 % of the writing window, so that a slightly faster run is still caught
+            p.wait(rng.uniform(min(first, full), min(first, full) + 0.9 * max(full - first, 0.0)))
         except subprocess.TimeoutExpired:
             p.send_signal(signal.SIGKILL)
             kills += 1
@@ -302,8 +303,8 @@ def test_sigkill_at_random_moments_never_leaves_a_partial_file(tiny_weights, inp
         for name in os.listdir(out):
             assert not name.startswith("."), f"a temp file in the output folder: {name}"
             assert _complete(out / name), f"{name} is not complete after a kill"
-    print(f"first file after {first:.1f} s of {full:.1f} s; {kills} of 10 runs killed")
-    assert kills >= 5, f"only {kills} of 10 runs were killed"
+    print(f"first file after {first:.1f} s of {full:.1f} s; {kills} of {runs} runs killed")
+    assert kills >= 6, f"only {kills} of {runs} runs were killed"
     r = subprocess.run(args, cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr
     files = json.load(open(out / "recon.json"))["files"]
