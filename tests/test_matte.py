@@ -671,3 +671,14 @@ def test_sheet_lies_under_the_objects_foot_and_is_background(cutouts):
     for img, cov in on:
         assert img.shape == (48, 48, 3) and 0 <= img.min() and img.max() <= 1 and 0 <= cov.min() and cov.max() <= 1
     assert sum(not np.array_equal(p[0], o[0]) for p, o in zip(plain, on)) >= 3
+
+
+def test_close_ups_fill_the_frame_and_leave_it(cutouts):
+    raw = np.load(cutouts)["rgba"]
+    plain = _off_keeps_old_batches(raw, 6, close_up=0.0)
+    close = _examples(raw, 6, close_up=1.0)
+    for img, cov in close:
+        assert img.shape == (48, 48, 3) and 0 <= cov.min() and cov.max() <= 1
+    touching = [sum(bool((edge > 0.5).any()) for edge in (c[0], c[-1], c[:, 0], c[:, -1])) for _, c in close]
+    assert min(touching) >= 1  # every close-up leaves the frame
+    assert np.mean([c.mean() for _, c in close]) > 1.5 * np.mean([c.mean() for _, c in plain])

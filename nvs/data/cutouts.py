@@ -385,7 +385,7 @@ def _dress_object(rgb: np.ndarray, a: np.ndarray, under: np.ndarray, rng, looks_
 
 def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0, wire: float = 0.0, holes: float = 0.0,
                   stretch: float = 0.0, photo: float = 0.0, bank=None, decals: float = 0.0,
-                  camouflage: float = 0.0, sheet: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+                  camouflage: float = 0.0, sheet: float = 0.0, close_up: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     """One training pair: image (size, size, 3) float32 and true coverage (size, size) float32 0..1.
     ``clutter``: probability of other (non-foreground) objects in the background; ``wire``: probability
     that an object is a synthetic wire frame (``wire_object``) instead of a cut-out; ``holes``: that
@@ -393,7 +393,8 @@ def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0, wir
     (up to 1.5x; new silhouettes from the same objects); ``photo``: that the example looks like a photo
     (``photo_like_background`` from ``bank``, ``light_object``, ``cast_shadow``, ``camera_effects``); ``decals`` /
     ``camouflage``: that an object gets labels inside it / a part the ground's colour (``camouflage_part``);
-    ``sheet``: that the (first) object stands on a sheet of paper, card or a mat (``lay_sheet``)."""
+    ``sheet``: that the (first) object stands on a sheet of paper, card or a mat (``lay_sheet``); ``close_up``: that
+    it fills the frame, 1-1.6 times the image, and leaves it (never a wire) (a volleyball, a hammer photographed close)."""
     from skimage.transform import resize
 
     looks_photo = bool(photo) and rng.random() < photo  # (no extra draws without photo: same batches)
@@ -412,10 +413,11 @@ def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0, wir
             c = c[:, ::-1]
         ys, xs = np.nonzero(c[..., 3] > 0.02)
         c = c[ys.min():ys.max() + 1, xs.min():xs.max() + 1]
-        side = rng.uniform(0.3, 1.1) * size
+        close = i == 0 and close_up and rng.random() < close_up  # (no extra draws without close_up)
+        side = (rng.uniform(1.0, 1.6) if close else rng.uniform(0.3, 1.1)) * size
         if i == 0 and clutter and rng.random() < clutter:  # (no extra draws without clutter: same batches)
             img = _clutter(img, cutouts, rng, side)
-        if wire and rng.random() < wire:  # (no extra draws without wire: same batches)
+        if wire and not close and rng.random() < wire:  # (no extra draws without wire: same batches)
             c = wire_object(rng, int(side))
             h, w = c.shape[:2]
         else:
@@ -427,7 +429,10 @@ def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0, wir
             c = resize(c, (h, w), order=1, anti_aliasing=min(sy, sx) < 1)
             if holes and rng.random() < holes:  # (no extra draws without holes)
                 c = punch_holes(c, rng)
-        oy, ox = rng.integers(-h // 6, size - h + h // 6 + 1), rng.integers(-w // 6, size - w + w // 6 + 1)
+        if close:  # a close-up: the object fills the frame and leaves it on one side or more
+            oy, ox = (int(rng.integers(*sorted((-m // 3, size - m + m // 3)), endpoint=True)) for m in (h, w))
+        else:
+            oy, ox = rng.integers(-h // 6, size - h + h // 6 + 1), rng.integers(-w // 6, size - w + w // 6 + 1)
         y0, x0, y1, x1 = max(oy, 0), max(ox, 0), min(oy + h, size), min(ox + w, size)
         if y1 <= y0 or x1 <= x0:
             continue
@@ -470,12 +475,12 @@ def enclosed_background(alpha: np.ndarray) -> np.ndarray:
 
 def matte_batch(cutouts, rng, n: int, size: int, clutter: float = 0.0, border: bool = False, wire: float = 0.0,
                 holes: float = 0.0, enclosed: float = 0.0, stretch: float = 0.0, photo: float = 0.0,
-                bank=None, decals: float = 0.0, camouflage: float = 0.0, sheet: float = 0.0
+                bank=None, decals: float = 0.0, camouflage: float = 0.0, sheet: float = 0.0, close_up: float = 0.0
                 ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
     """(x (n, 3 + border, size, size), alpha (n, 1, size, size), per-pixel BCE weight or None)."""
     pairs = [synth_example(cutouts, rng, size, clutter=clutter, wire=wire, holes=holes, stretch=stretch,
-                           photo=photo, bank=bank, decals=decals, camouflage=camouflage, sheet=sheet)
-             for _ in range(n)]
+                           photo=photo, bank=bank, decals=decals, camouflage=camouflage, sheet=sheet,
+                           close_up=close_up) for _ in range(n)]
     imgs = [np.concatenate([p[0], border_channel(p[0])[..., None]], -1) if border else p[0] for p in pairs]
     x = torch.from_numpy(np.stack(imgs)).permute(0, 3, 1, 2).contiguous()
     y = torch.from_numpy(np.stack([p[1] for p in pairs]))[:, None]
