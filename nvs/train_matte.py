@@ -55,7 +55,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
     (``enclosed_background``). ``photo``: the share of photo-like examples (``synth_example``), with
     ``backgrounds``' photographs and textures (``BackgroundBank``; without it studio and plain backgrounds).
     ``decals`` / ``camouflage`` / ``sheet``: the probability of labels inside an object (``add_decals``) / a part
-    of it the ground's colour (``camouflage_part``) / a sheet under it (``lay_sheet``); ``close_up``: ``synth_example``.
+    of it the ground's colour (``camouflage_part``) / a sheet under it (``lay_sheet``); ``close_up``: see synth_example.
 
     Resumes from ``out``'s checkpoint (``.ckpt.safetensors``: weights, AdamW state, step) after a kill.
     """

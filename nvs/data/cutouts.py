@@ -394,7 +394,7 @@ def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0, wir
     (``photo_like_background`` from ``bank``, ``light_object``, ``cast_shadow``, ``camera_effects``); ``decals`` /
     ``camouflage``: that an object gets labels inside it / a part the ground's colour (``camouflage_part``);
     ``sheet``: that the (first) object stands on a sheet of paper, card or a mat (``lay_sheet``); ``close_up``: that
-    it fills the frame, 1-1.6 times the image, and leaves it (never a wire) (a volleyball, a hammer photographed close)."""
+    it fills the frame, 1-1.6 times the image, and leaves it, never a wire (a volleyball, a hammer shot close)."""
     from skimage.transform import resize
 
     looks_photo = bool(photo) and rng.random() < photo  # (no extra draws without photo: same batches)
