@@ -252,6 +252,15 @@ def _off_keeps_old_batches(raw, n, size=48, **off):
     return plain
 
 
+def _drawn_when_on(raw, name, n=4):
+    """``name`` at 0 keeps the old batches; at 1 the examples stay valid and most of them change."""
+    plain = _off_keeps_old_batches(raw, n, **{name: 0.0})
+    on = _examples(raw, n, **{name: 1.0})
+    for img, cov in on:
+        assert img.shape == (48, 48, 3) and 0 <= img.min() and img.max() <= 1 and 0 <= cov.min() and cov.max() <= 1
+    assert sum(not np.array_equal(p[0], o[0]) for p, o in zip(plain, on)) >= 3
+
+
 def test_clutter_adds_background_objects_not_foreground(cutouts):
 
     cut = np.load(cutouts)["rgba"]
@@ -631,12 +640,7 @@ def test_camouflage_paints_a_part_the_ground_colour_and_keeps_the_shading(cutout
     wire = np.zeros_like(a)
     wire[5:35, 29:31] = 1  # a 2-px wire: left alone
     assert np.array_equal(camouflage_part(rgb, wire, under, np.random.default_rng(0)), rgb)
-    raw = np.load(cutouts)["rgba"]
-    plain = _off_keeps_old_batches(raw, 4, camouflage=0.0)
-    on = _examples(raw, 4, camouflage=1.0)
-    for img, cov in on:
-        assert img.shape == (48, 48, 3) and 0 <= img.min() and img.max() <= 1 and 0 <= cov.min() and cov.max() <= 1
-    assert sum(not np.array_equal(p[0], o[0]) for p, o in zip(plain, on)) >= 3
+    _drawn_when_on(np.load(cutouts)["rgba"], "camouflage")
 
 
 def test_cutout_cache_in_a_new_folder_is_made_before_the_render(tmp_path):
@@ -665,12 +669,7 @@ def test_sheet_lies_under_the_objects_foot_and_is_background(cutouts):
         assert not changed[:box[0] - 2].any()  # nothing far above the object: the sheet is on the ground
         laid += changed[47:50, 36:44].mean() > 0.5  # under the foot (a sheet may be as grey as the ground)
     assert laid >= 8
-    raw = np.load(cutouts)["rgba"]
-    plain = _off_keeps_old_batches(raw, 4, sheet=0.0)
-    on = _examples(raw, 4, sheet=1.0)
-    for img, cov in on:
-        assert img.shape == (48, 48, 3) and 0 <= img.min() and img.max() <= 1 and 0 <= cov.min() and cov.max() <= 1
-    assert sum(not np.array_equal(p[0], o[0]) for p, o in zip(plain, on)) >= 3
+    _drawn_when_on(np.load(cutouts)["rgba"], "sheet")
 
 
 def test_close_ups_fill_the_frame_and_leave_it(cutouts):
