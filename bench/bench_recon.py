@@ -1,6 +1,7 @@
 """Speed of ``reconstruct`` end to end on this machine.
 
     python bench/bench_recon.py [--weights W] [--image examples/images/chair.png] [--views 18] [--runs 5] [--threads 2]
+        [--no-carve]
 
 In a fresh subprocess (so peak memory is the job's own): Python start-up and
 imports are excluded; each run times load weights -> load image -> symmetry plane (prior) -> orbit ->
@@ -22,7 +23,7 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
-def worker(weights: str, image: str, views: int, runs: int, threads: int) -> dict:
+def worker(weights: str, image: str, views: int, runs: int, threads: int, carve: bool = True) -> dict:
     import resource
 
     import torch
@@ -42,7 +43,7 @@ def worker(weights: str, image: str, views: int, runs: int, threads: int) -> dic
         t_load = time.perf_counter() - t0
         inp = load_image(image, model.cfg.image_size)
         t_img = time.perf_counter() - t0 - t_load
-        r = reconstruct(model, inp.rgb, inp.mask, ReconOptions(views=views, azimuth=None))  # as the CLI: plane estimated
+        r = reconstruct(model, inp.rgb, inp.mask, ReconOptions(views=views, azimuth=None, carve=carve))  # as the CLI: plane estimated
         t1 = time.perf_counter()
         save_cloud(r.cloud, os.path.join(out, "cloud.ply"))
         t_save = time.perf_counter() - t1
@@ -64,13 +65,14 @@ def main() -> None:
     p.add_argument("--views", type=int, default=18)
     p.add_argument("--runs", type=int, default=5)
     p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--no-carve", action="store_true", help="without the input-silhouette carve (recon.carve)")
     p.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
     a = p.parse_args()
     if a.worker:
-        print(json.dumps(worker(a.weights, a.image, a.views, a.runs, a.threads)))
+        print(json.dumps(worker(a.weights, a.image, a.views, a.runs, a.threads, not a.no_carve)))
         return
     r = subprocess.run([sys.executable, __file__, "--worker", "--weights", a.weights, "--image", a.image, "--views",
-                        str(a.views), "--runs", str(a.runs), "--threads", str(a.threads)], capture_output=True, text=True)
+                        str(a.views), "--runs", str(a.runs), "--threads", str(a.threads)] + ["--no-carve"] * a.no_carve, capture_output=True, text=True)
     if r.returncode:
         sys.exit(r.stderr.strip().splitlines()[-1] if r.stderr.strip() else "worker failed")
     m = json.loads(r.stdout.strip().splitlines()[-1])

@@ -91,7 +91,7 @@ def write_input_reconstruction(model, inp: InputImage, out_dir: str, opts: Recon
     summary = {"image": os.path.abspath(image), "weights": weights, "points": int(len(pts)),
                "views": int(len(r.orbit.images)), "options": {k: (list(v) if isinstance(v, tuple) else v)
                                                               for k, v in opts.__dict__.items()},
-               "alignment": r.alignment, "input_azimuth": r.azimuth, "symmetry_estimate": r.symmetry_estimate,
+               "alignment": r.alignment, "carved": r.carved, "input_azimuth": r.azimuth, "symmetry_estimate": r.symmetry_estimate,
                "input_frame": inp.frame, "mask_source": inp.mask_source,
                "notes": inp.notes + ([r.symmetry_estimate["note"]] if (r.symmetry_estimate or {}).get("note") else []),
                "frame": "object frame of docs/camera.md (y up, input camera at "

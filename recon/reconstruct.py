@@ -19,6 +19,7 @@ from pc4novis.nvs.geometry import Camera, invert_pose, transform_points, unproje
 
 from pc4novis.nvs.errors import UserError
 
+from .carve import carve_cloud
 from .fusion import FusionInput, ViewPoints, align_depth, cloud_depth, input_colours, reliable_mask, run_fusion
 from .jobs import VIEW_DEPTH, ReconOptions  # noqa: F401  (ReconOptions: the API's name here too)
 from .orbit import Orbit, generate_orbit
@@ -35,6 +36,7 @@ class Reconstruction:
     alignment: list = field(default_factory=list)  # per view: {"view", "scale", "shift", "overlap"}
     timings: dict = field(default_factory=dict)
     azimuth: float = 0.0  # the input azimuth used (given or estimated)
+    carved: int = 0  # fused points dropped outside the input's silhouette (recon.carve)
     symmetry_estimate: dict | None = None  # resolve_azimuth's answer when estimated
 
 
@@ -145,7 +147,10 @@ def reconstruct(model, rgb: torch.Tensor, mask: torch.Tensor, opts: ReconOptions
         cols, _ = input_colours(np.asarray(cloud.points), np.asarray(cloud.colors), orbit.images[0], aligned[0],
                                 orbit.masks[0], orbit.K, orbit.poses[0])
         cloud.colors = o3d.utility.Vector3dVector(cols)
+    carved = 0
+    if opts.carve and gen.any():  # the input camera proves its background empty (R30)
+        cloud, carved = carve_cloud(cloud, orbit.masks[0], orbit.K, orbit.poses[0])
     t["fusion"] = time.perf_counter() - t3
     t["total"] = time.perf_counter() - t0
     return Reconstruction(cloud=cloud, orbit=orbit, depths=aligned, points=vp, alignment=log, timings=t,
-                          azimuth=float(opts.azimuth), symmetry_estimate=estimate)
+                          azimuth=float(opts.azimuth), symmetry_estimate=estimate, carved=carved)

@@ -127,3 +127,47 @@ def test_tsdf_weights_pull_the_surface_towards_the_heavier_view():
     assert f.view_weights() == [6] + [1] * 18  # an 18-view orbit's input counts as 6 generated views
     f.real = 2  # several photos share the weight: 17 / (3 x 2) -> 3 each
     assert f.view_weights() == [3] * 2 + [1] * 17
+
+
+def test_silhouette_carve_keeps_the_true_surface_and_drops_the_inputs_background(car_mesh):
+    import open3d as o3d
+
+    from pc4novis.nvs.geometry import camera_center_from_angles, intrinsics_from_fov
+    from pc4novis.recon.carve import carve_cloud, inside_silhouette
+
+    v = render_pair(car_mesh, [30.0], [10.0], size=64)
+    mask, K, T = v["mask"][0], v["K"], v["T"][0]
+    cams = camera_center_from_angles(torch.arange(0.0, 360.0, 30.0, dtype=torch.float64),
+                                     torch.full((12,), 10.0, dtype=torch.float64)).numpy()
+    gt = visible_surface_samples(car_mesh.vertices, car_mesh.faces, cams, 20000, seed=2)
+    # every surface point, seen or hidden, lies in the cone of the silhouette: all of them reach a mask value
+    # above 0 in the right pixel convention, fewer with K's centre half a pixel off
+    assert inside_silhouette(gt, mask, K, T, threshold=0.01).mean() > 0.999
+    off = K.clone()
+    off[1, 2] -= 0.5
+    assert inside_silhouette(gt, mask, off, T, threshold=0.01).mean() < 0.99
+    # the default threshold (.3) gives up points within a pixel of the edge that the mask's pixels do not cover
+    assert 0.95 < inside_silhouette(gt, mask, K, T).mean() < 0.999
+    # moved sideways by a third of the object (along the camera's x axis): mostly off the silhouette
+    right = torch.linalg.inv(T)[:3, 0].numpy()
+    assert inside_silhouette(gt + 0.6 * right, mask, K, T).mean() < 0.5
+    # behind the camera: never kept, even where it would project onto the object
+    centre = torch.linalg.inv(T)[:3, 3].numpy()
+    assert not inside_silhouette(2 * centre - gt[:100], mask, K, T).any()
+    # reference values: a one-pixel mask at (u, v) = (10, 20), read bilinearly (pixel centres at integers)
+    K8 = intrinsics_from_fov(40.0, 32, 32, dtype=torch.float64)
+    one = torch.zeros(1, 32, 32)
+    one[0, 20, 10] = 1.0
+    eye = torch.eye(4, dtype=torch.float64)
+    fx, cx, cy = float(K8[0, 0]), float(K8[0, 2]), float(K8[1, 2])
+    pts = np.array([[(u - cx) / fx * 2.0, (20 - cy) / fx * 2.0, 2.0] for u in (10.0, 10.6, 10.8, 9.2)])
+    assert inside_silhouette(pts, one, K8, eye).tolist() == [True, True, False, False]
+    assert inside_silhouette(pts, one, K8, eye, threshold=0.1).tolist() == [True, True, True, True]
+    # the Open3D cloud: points and normals of the kept ones, the count of the dropped
+    pc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(np.concatenate([gt[:50], gt[:50] + 0.6 * right])))
+    pc.estimate_normals()
+    carved, dropped = carve_cloud(pc, mask, K, T)
+    assert dropped == 100 - len(carved.points) and carved.has_normals()
+    assert inside_silhouette(np.asarray(carved.points), mask, K, T).all()
+    with pytest.raises(ValueError, match=r"\(1, H, W\)"):
+        inside_silhouette(gt, mask[0], K, T)

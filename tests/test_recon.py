@@ -295,6 +295,14 @@ def test_reconstruct_runs_with_any_weights(tiny_weights, chair_views):
     single = reconstruct(model, rgb, mask, ReconOptions(input_only=True))
     assert len(single.orbit.images) == 1 and not single.orbit.generated.any()
     assert torch.equal(single.orbit.images[0], r.orbit.images[0])
+    # the input camera carves the 360 cloud: what it kept projects onto the mask, and without the carve the cloud
+    # is the same fusion with those points back
+    from pc4novis.recon.carve import inside_silhouette
+
+    pts = np.asarray(r.cloud.points)
+    assert inside_silhouette(pts, r.orbit.masks[0], r.orbit.K, r.orbit.poses[0]).all()
+    raw = reconstruct(model, rgb, mask, ReconOptions(views=6, elevations=(10.0, 30.0), carve=False))
+    assert raw.carved == 0 and len(raw.cloud.points) == len(pts) + r.carved
 
 
 def _cli(*args, cwd=None):

@@ -1,0 +1,114 @@
+"""The input-silhouette carve of the 360° cloud, its variants on validation objects (R30, README).
+
+    python bench/bench_carve.py data/r64-all --meshes data/sh3d-all [--every 5] [--azimuths 40] [--weights W]
+        [--thresholds 0.5,0.3,0.15,0.05] [--votes 2,3,5] [--json OUT]
+
+Each object of the split's held-out part that is neither a chair nor a car (the validation objects; every
+``--every``-th) is reconstructed once per input azimuth with the carve off (``ReconOptions(carve=False)``), and
+that one cloud is scored (``chamfer_fscore`` against the mesh, as ``evaluate-recon``) as it is and carved each
+way: by the input's mask read at the nearest pixel (> 0.5), read bilinearly above each threshold
+(``recon.carve.inside_silhouette``), and by a vote of the generated views' own silhouettes (a point dropped when
+it lands outside k of them, each dilated by one pixel; no input carve). Means of F@1 % / F@2 %, precision and
+recall at 1 %; Chamfer median.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def _nearest_inside(points, mask, K, pose):
+    import torch
+
+    from pc4novis.nvs.geometry import project, transform_points
+
+    H, W = mask.shape[-2:]
+    cam = transform_points(pose.double()[None], torch.from_numpy(points).double()[None])[0]
+    uv, z = project(cam[None], K.double())
+    u, v = uv[0, :, 0].round().long(), uv[0, :, 1].round().long()
+    ok = (u >= 0) & (u < W) & (v >= 0) & (v < H) & (z[0] > 0)
+    return (ok & (mask[0][v.clamp(0, H - 1), u.clamp(0, W - 1)] > 0.5)).numpy()
+
+
+def _outside_votes(points, masks, K, poses):
+    import numpy as np
+    import torch.nn.functional as F
+
+    count = np.zeros(len(points), dtype=int)
+    for m, T in zip(masks[1:], poses[1:]):
+        grown = F.max_pool2d(m[None].float(), 3, 1, 1)[0]
+        count += ~_nearest_inside(points, grown, K, T)
+    return count
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("data")
+    p.add_argument("--meshes", required=True)
+    p.add_argument("--weights", default=os.path.join(ROOT, "weights", "pc4novis64.safetensors"))
+    p.add_argument("--every", type=int, default=5)
+    p.add_argument("--azimuths", default="40")
+    p.add_argument("--thresholds", default="0.5,0.3,0.15,0.05")
+    p.add_argument("--votes", default="2,3,5")
+    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--json")
+    a = p.parse_args()
+    sys.path.insert(0, ROOT)
+    import numpy as np
+    import torch
+    from tqdm import tqdm
+
+    from pc4novis.nvs.data.dataset import load_view, split_part
+    from pc4novis.nvs.data.layout import RenderFolder
+    from pc4novis.nvs.weights import load_model
+    from pc4novis.recon.carve import inside_silhouette
+    from pc4novis.recon.evaluate import _view_index, ground_truth_points
+    from pc4novis.recon.metrics import chamfer_fscore
+    from pc4novis.recon.reconstruct import ReconOptions, reconstruct
+
+    torch.set_num_threads(a.threads)
+    ids = split_part(a.data, other_than=("chairs", "cars"))[::a.every]
+    model, _ = load_model(a.weights)
+    thresholds = [float(t) for t in a.thresholds.split(",") if t]
+    votes = [int(k) for k in a.votes.split(",") if k]
+    rows: dict[str, list[dict]] = {}
+    for oid in tqdm(ids, desc="bench_carve"):
+        f = RenderFolder(os.path.join(a.data, oid))
+        gt = ground_truth_points(f, a.meshes)
+        for az in (float(x) for x in a.azimuths.split(",")):
+            i = _view_index(f, az, 10.0)
+            rgb, mask, _ = load_view(f, i)
+            r = reconstruct(model, rgb, mask, ReconOptions(azimuth=float(f.azimuths[i]),
+                                                           elevation=float(f.elevations[i]), carve=False))
+            pts, ob = np.asarray(r.cloud.points), r.orbit
+            keeps = {"no carve": np.ones(len(pts), bool),
+                     "input mask, nearest pixel": _nearest_inside(pts, ob.masks[0], ob.K, ob.poses[0])}
+            for t in thresholds:
+                keeps[f"input mask, bilinear > {t:g}"] = inside_silhouette(pts, ob.masks[0], ob.K, ob.poses[0], t)
+            if votes:
+                out = _outside_votes(pts, ob.masks, ob.K, ob.poses)
+                for k in votes:
+                    keeps[f"generated silhouettes, outside >= {k}"] = out < k
+            for name, keep in keeps.items():
+                rows.setdefault(name, []).append(chamfer_fscore(pts[keep], gt))
+    res = {"weights": a.weights, "objects": ids, "azimuths": a.azimuths, "rows": {}}
+    print(f"{len(ids)} objects x {len(a.azimuths.split(','))} azimuths; means (Chamfer: median)")
+    for name, ms in rows.items():
+        m = {k: float(np.mean([x[k] for x in ms])) for k in ("fscore@1%", "fscore@2%", "precision@1%", "recall@1%")}
+        m["chamfer_l1"] = float(np.median([x["chamfer_l1"] for x in ms]))
+        res["rows"][name] = m
+        print(f"  {name:38s} F@1 {m['fscore@1%']:.4f}  F@2 {m['fscore@2%']:.4f}  P@1 {m['precision@1%']:.4f}  "
+              f"R@1 {m['recall@1%']:.4f}  Chamfer {m['chamfer_l1']:.4f}")
+    if a.json:
+        from pc4novis.nvs.export import atomic_write_json
+
+        atomic_write_json(a.json, res)
+
+
+if __name__ == "__main__":
+    main()
