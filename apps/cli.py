@@ -206,11 +206,11 @@ COMMANDS = {
                     NO_NET, run_mesh, OUT_FILE),
     "fuse": Command("several real photos of one object -> one cloud",
                     (("pc4novis.recon.jobs:FuseJob",),
-                     (RECON, ("azimuth", "elevation", "fov", "symmetry", "view_depth", "voxel", "fusion")),
+                     (RECON, ("azimuth", "elevation", "fov", "symmetry", "view_depth", "voxel", "fusion", "carve")),
                      (IMAGE, ("matte", "refine"))), NET, run_fuse, OUT_DIR),
     "evaluate-recon": Command("Chamfer / F-score of reconstructions of held-out rendered objects",
                               (("pc4novis.recon.jobs:ReconEvalJob",),  # the input azimuths are the renders'
-                               (RECON, ("elevation", "fov", "symmetry", "align", "view_depth", "voxel", "fusion")),
+                               (RECON, ("elevation", "fov", "symmetry", "align", "view_depth", "voxel", "fusion", "carve")),
                                (IMAGE, ("matte",))),
                               NET, run_evaluate_recon, (("json", "file"),)),
     "finetune-depth": Command("fine-tune only the depth network on unlabelled turntable photos",

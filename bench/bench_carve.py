@@ -9,13 +9,13 @@ that one cloud is scored (``chamfer_fscore`` against the mesh, as ``evaluate-rec
 way: by the input's mask read at the nearest pixel (> 0.5), read bilinearly above each threshold
 (``recon.carve.inside_silhouette``), and by a vote of the generated views' own silhouettes (a point dropped when
 it lands outside k of them, each dilated by one pixel; no input carve). Means of F@1 % / F@2 %, precision and
-recall at 1 %; Chamfer median.
+recall at 1 %; Chamfer median. Where no generated view adds a point (a flat sign seen edge-on), nothing is
+carved, as in ``reconstruct``.
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import sys
 
@@ -59,6 +59,8 @@ def main() -> None:
     p.add_argument("--json")
     a = p.parse_args()
     sys.path.insert(0, ROOT)
+    from dataclasses import replace
+
     import numpy as np
     import torch
     from tqdm import tqdm
@@ -86,6 +88,8 @@ def main() -> None:
             r = reconstruct(model, rgb, mask, ReconOptions(azimuth=float(f.azimuths[i]),
                                                            elevation=float(f.elevations[i]), carve=False))
             pts, ob = np.asarray(r.cloud.points), r.orbit
+            if not (r.points.view != 0).any():  # no generated view added a point: reconstruct carves nothing
+                ob = replace(ob, masks=torch.ones_like(ob.masks))
             keeps = {"no carve": np.ones(len(pts), bool),
                      "input mask, nearest pixel": _nearest_inside(pts, ob.masks[0], ob.K, ob.poses[0])}
             for t in thresholds:

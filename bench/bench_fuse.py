@@ -2,6 +2,7 @@
 
     python bench/bench_fuse.py data/r64-all [--objects ID,ID,...] [--azimuths 0,90,180,270] [--weights W] [--json OUT]
         [--search-weight L | --flips-only] [--refine-turns D] [--heading W --heading-ratio 2] [--min-fitness F]
+        [--no-carve]
 
 For each object (default: the 2 test cars and the first 3 test chairs, sorted), its views at the given
 azimuths and elevation 10 go through ``recon.multiview.fuse_images`` with no poses, as ``pc4novis fuse`` runs
@@ -12,6 +13,9 @@ estimated).
 F@2 % against the mesh of that cloud (a refused set counts 0), of the same sets fused with their true poses, and
 of the single-image 360° cloud of the first view. ``--flips-only``: the prior's turns, front or back by free
 space (the default until 2026-12-18); else the turn search of ``recon.turns`` (the default since).
+The first photo's 360° cloud (the reference the others register to, and the single-image row) is carved by its
+silhouette as ``reconstruct`` carves it (``--no-carve``: not). Each fused cloud is scored as fused and carved by
+every photo's silhouette at its pose (the ``_carved`` keys; ``recon.carve.carve_by_views``).
 """
 
 from __future__ import annotations
@@ -32,7 +36,7 @@ def _angle_between(Ra, Rb) -> float:
 
 
 def bench_object(model, folder, azimuths, elevation, mesh_dir=None, heading=None, heading_ratio=2.0,
-                 search_weight=None, min_fitness: float = 0.3) -> dict:
+                 search_weight=None, min_fitness: float = 0.3, carve: bool = True) -> dict:
     import numpy as np
     import torch
 
@@ -42,6 +46,10 @@ def bench_object(model, folder, azimuths, elevation, mesh_dir=None, heading=None
     from pc4novis.recon.jobs import ReconOptions
     from pc4novis.recon.metrics import chamfer_fscore
     from pc4novis.recon.multiview import fuse_images
+    from dataclasses import replace
+
+    from pc4novis.nvs.geometry import Camera
+    from pc4novis.recon.carve import carve_by_views
     from pc4novis.recon.reconstruct import reconstruct
 
     idx = [_view_index(folder, a, elevation) for a in azimuths]
@@ -52,11 +60,22 @@ def bench_object(model, folder, azimuths, elevation, mesh_dir=None, heading=None
     out = {"object": folder.object_id, "views": [float(folder.azimuths[i]) for i in idx]}
     gt = ground_truth_points(folder, mesh_dir)
     # the first view's azimuth given (as `fuse --input-azimuth`): the cloud is in the mesh's frame, F comparable
-    given = ReconOptions(**{**opts.__dict__, "azimuth": float(folder.azimuths[idx[0]])})
+    given = ReconOptions(**{**opts.__dict__, "azimuth": float(folder.azimuths[idx[0]]), "carve": carve})
+    # one reference (the first photo's 360° cloud, carved as `reconstruct` carves it) for every row; the fused
+    # clouds come uncarved and are scored as they are and carved by the photos' silhouettes at their poses
+    single = reconstruct(model, rgbs[0], masks[0], given)
+    plain = replace(given, carve=False)
+    K = Camera.from_fov(given.fov, rgbs.shape[-1]).K[0]
+
+    def score(cloud, poses, key):
+        out[key] = round(chamfer_fscore(np.asarray(cloud.points), gt)["fscore@2%"], 4)
+        carved, _ = carve_by_views(cloud, masks, K, torch.as_tensor(poses, dtype=torch.float32))
+        out[key + "_carved"] = round(chamfer_fscore(np.asarray(carved.points), gt)["fscore@2%"], 4)
+
     try:
-        cloud, info = fuse_images(model, rgbs, masks, None, given, min_fitness, heading=heading,
+        cloud, info = fuse_images(model, rgbs, masks, None, plain, min_fitness, reference=single, heading=heading,
                                   heading_ratio=heading_ratio, search_weight=search_weight)
-        out["fscore@2%_estimated_poses"] = round(chamfer_fscore(np.asarray(cloud.points), gt)["fscore@2%"], 4)
+        score(cloud, info["poses"], "fscore@2%_estimated_poses")
         est = np.asarray(info["poses"])
         # relative rotations to the first view, estimated vs true
         T = true.numpy()
@@ -67,11 +86,11 @@ def bench_object(model, folder, azimuths, elevation, mesh_dir=None, heading=None
     except UserError as exc:
         out.update(accepted=False, registered=False, error=str(exc))
     try:
-        known, _ = fuse_images(model, rgbs, masks, true, given)
-        out["fscore@2%_known_poses"] = round(chamfer_fscore(np.asarray(known.points), gt)["fscore@2%"], 4)
+        known, _ = fuse_images(model, rgbs, masks, true, plain, reference=single)
+        score(known, true, "fscore@2%_known_poses")
     except UserError as exc:  # what `pc4novis fuse --poses` would refuse (a degenerate merged cloud): F = 0
-        out["fscore@2%_known_poses"], out["known_poses_error"] = 0.0, str(exc)
-    single = reconstruct(model, rgbs[0], masks[0], given)
+        out["fscore@2%_known_poses"] = out["fscore@2%_known_poses_carved"] = 0.0
+        out["known_poses_error"] = str(exc)
     out["fscore@2%_single_360"] = round(chamfer_fscore(np.asarray(single.cloud.points), gt)["fscore@2%"], 4)
     return out
 
@@ -94,6 +113,8 @@ def main() -> int:
     ap.add_argument("--refine-turns", type=int, default=None,
                     help="degrees the search's 5-degree answer is refined by in 1-degree steps (default: recon.turns."
                          "REFINE; 0: off)")
+    ap.add_argument("--no-carve", action="store_true",
+                    help="the first photo's 360° reference uncarved (recon.carve; as before 2026-12-20, third stop)")
     ap.add_argument("--min-fitness", type=float, default=0.3,
                     help="refuse a registration below this fitness (fuse's --min-fitness; default 0.3, the CLI's)")
     a = ap.parse_args()
@@ -123,22 +144,29 @@ def main() -> int:
     rows = []
     for oid in ids:
         r = bench_object(model, RenderFolder(os.path.join(a.root, oid)), azimuths, a.elevation, a.meshes, a.heading,
-                         a.heading_ratio, None if a.flips_only else search, a.min_fitness)
+                         a.heading_ratio, None if a.flips_only else search, a.min_fitness, not a.no_carve)
         rows.append(r)
         print(f"{oid:40s} registered {str(r['registered']):5s} pose errors {r.get('pose_error_deg', '-')} "
               f"F@2% known poses {r['fscore@2%_known_poses']:.3f} | estimated "
               f"{r.get('fscore@2%_estimated_poses', 0):.3f} | single image 360 {r['fscore@2%_single_360']:.3f}",
               flush=True)
     n = sum(r["registered"] for r in rows)
-    better = sum(r["fscore@2%_known_poses"] > r["fscore@2%_single_360"] for r in rows)
-    est = [r.get("fscore@2%_estimated_poses", 0.0) for r in rows]  # a refused set: F = 0, as the CLI makes none
+    tail = "" if a.no_carve else "_carved"  # the summary: as `fuse` makes the clouds
+    better = sum(r["fscore@2%_known_poses" + tail] > r["fscore@2%_single_360"] for r in rows)
+    est = [r.get("fscore@2%_estimated_poses" + tail, 0.0) for r in rows]  # a refused set: F = 0, as the CLI makes none
     better_est = sum(e > r["fscore@2%_single_360"] for e, r in zip(est, rows))
-    print(f"registered {n} of {len(rows)}; with known poses F@2 % beats the single image on {better} of {len(rows)} "
-          f"(means {sum(r['fscore@2%_known_poses'] for r in rows) / len(rows):.3f} vs "
+    mean = {k: sum(r.get(k, 0.0) for r in rows) / len(rows) for k in
+            ("fscore@2%_known_poses", "fscore@2%_known_poses_carved", "fscore@2%_estimated_poses",
+             "fscore@2%_estimated_poses_carved")}
+    print("mean F@2 %: known poses {:.4f}, carved by the photos {:.4f}; estimated {:.4f}, carved {:.4f}".format(
+        *mean.values()))
+    print(f"registered {n} of {len(rows)}; as fuse makes them{' (uncarved)' if a.no_carve else ' (carved)'}: with known poses F@2 % beats the single image on {better} of {len(rows)} "
+          f"(means {sum(r['fscore@2%_known_poses' + tail] for r in rows) / len(rows):.3f} vs "
           f"{sum(r['fscore@2%_single_360'] for r in rows) / len(rows):.3f}); with estimated poses on {better_est} "
           f"(mean {sum(est) / len(rows):.3f}, refused sets 0)")
     if a.json:
-        atomic_write_json(a.json, {"root": a.root, "azimuths": azimuths, "rows": rows, "registered": n})
+        atomic_write_json(a.json, {"root": a.root, "azimuths": azimuths, "rows": rows, "registered": n, "means": mean,
+                                   "reference_carved": not a.no_carve})
     return 0
 
 

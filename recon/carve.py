@@ -46,7 +46,16 @@ def inside_silhouette(points: np.ndarray, mask: torch.Tensor, K: torch.Tensor, p
 
 def carve_cloud(cloud, mask: torch.Tensor, K: torch.Tensor, pose: torch.Tensor, threshold: float = THRESHOLD):
     """``cloud`` (an Open3D point cloud) without its points outside the silhouette; (carved cloud, points dropped)."""
-    keep = inside_silhouette(np.asarray(cloud.points), mask, K, pose, threshold)
+    return carve_by_views(cloud, mask[None], K, pose[None], threshold)
+
+
+def carve_by_views(cloud, masks: torch.Tensor, K: torch.Tensor, poses: torch.Tensor, threshold: float = THRESHOLD):
+    """``cloud`` without the points outside any of V views' silhouettes (their visual hull); masks (V, 1, H, W),
+    poses (V, 4, 4). Returns (carved cloud, points dropped)."""
+    pts = np.asarray(cloud.points)
+    keep = np.ones(len(pts), dtype=bool)
+    for m, T in zip(masks, poses):
+        keep &= inside_silhouette(pts, m, K, T, threshold)
     if keep.all():
         return cloud, 0
     return cloud.select_by_index(np.flatnonzero(keep).tolist()), int((~keep).sum())

@@ -33,8 +33,8 @@ class ReconOptions:
     fov: float = O.option(DEFAULT_FOV_DEG, "input camera vertical field of view", parse=O.fov)
     symmetry: bool = O.option(True, "do not mirror the cloud across the symmetry plane", flag="--no-symmetry")
     align: bool = O.option(True, "do not align each view's depth to the cloud so far", flag="--no-align")
-    carve: bool = O.option(True, "keep the fused points outside the input's silhouette (by default the input camera "
-                                 "carves them: recon.carve)", flag="--no-carve")
+    carve: bool = O.option(True, "keep the fused points outside the input's silhouette (by default each input "
+                                 "photo's camera carves them: recon.carve)", flag="--no-carve")
     fusion: str = O.option("tsdf", "tsdf: Open3D's TSDF volume averages the views' depths; points: merge + voxel + "
                                    "outlier removal; or any method registered in recon.fusion.FUSION_METHODS",
                            choices=O.registry("pc4novis.recon.fusion:FUSION_METHODS"))

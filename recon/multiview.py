@@ -27,6 +27,7 @@ from pc4novis.nvs.errors import UserError
 from pc4novis.nvs.geometry import Camera, invert_pose, pose_from_angles
 from pc4novis.nvs.geometry.depth import project, transform_points, unproject
 
+from .carve import carve_by_views
 from .checks import check_cloud
 from .fusion import FusionInput, ViewPoints, backproject_views, run_fusion
 from .reconstruct import ReconOptions, azimuth_order, reconstruct, views_to_points
@@ -205,6 +206,8 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
     The first photo's 360-degree reconstruction (``reference``: reuse one made with the same ``opts``)
     registers the others when ``poses`` is None, and its generated views fill what no photo sees
     (``with_generated_views``). ``heading``, ``heading_ratio``, ``search_weight``: ``prior_turns``'.
+    With ``opts.carve`` the fused cloud is carved by every photo's silhouette at its pose, given or estimated
+    (``recon.carve.carve_by_views``; R31, README); ``info["carved"]``: the points dropped.
     """
     opts = opts or ReconOptions()
     V, _, S, _ = rgbs.shape
@@ -245,7 +248,11 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
     f = FusionInput(vp, rgbs, aligned, masks, K, poses, real=V)
     f, info["generated_views"] = with_generated_views(f, ref, poses[0])
     check_cloud(f.points.points, "the merged cloud of the views")
-    return run_fusion(opts.fusion, f, opts.voxel), info
+    cloud = run_fusion(opts.fusion, f, opts.voxel)
+    info["carved"] = 0
+    if opts.carve:  # the photos' visual hull (R31)
+        cloud, info["carved"] = carve_by_views(cloud, masks, K, poses)
+    return cloud, info
 
 
 def prior_turns(rgbs: torch.Tensor, masks: torch.Tensor, depth: torch.Tensor, K: torch.Tensor, elevation: float,

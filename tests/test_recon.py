@@ -273,8 +273,16 @@ def test_fuse_with_poses_keeps_each_photos_depth(tiny_weights, chair_mesh, monke
 
     real = multiview.run_fusion
     monkeypatch.setattr(multiview, "run_fusion", capture)
-    multiview.fuse_images(model, photos, v["mask"], v["T"], ReconOptions(views=4))
+    cloud, info = multiview.fuse_images(model, photos, v["mask"], v["T"], ReconOptions(views=4))
     f = seen["f"]
+    # the photos' visual hull: what is left lies inside every photo's silhouette at its pose; without the carve
+    # the same fusion keeps the dropped points
+    from pc4novis.recon.carve import inside_silhouette
+
+    pts = np.asarray(cloud.points)
+    assert all(inside_silhouette(pts, m, v["K"], T).all() for m, T in zip(v["mask"], v["T"]))
+    raw, raw_info = multiview.fuse_images(model, photos, v["mask"], v["T"], ReconOptions(views=4, carve=False))
+    assert raw_info["carved"] == 0 and len(raw.points) == len(pts) + info["carved"]
     assert torch.equal(f.depths[:4], given * v["mask"])
     P = transform_points(torch.linalg.inv(v["T"][2])[None], unproject(given[2:3], v["K"]))[0][v["mask"][2, 0] > 0.5]
     got = f.points.points[f.points.view == 2]
