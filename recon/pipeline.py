@@ -91,7 +91,8 @@ def write_input_reconstruction(model, inp: InputImage, out_dir: str, opts: Recon
     summary = {"image": os.path.abspath(image), "weights": weights, "points": int(len(pts)),
                "views": int(len(r.orbit.images)), "options": {k: (list(v) if isinstance(v, tuple) else v)
                                                               for k, v in opts.__dict__.items()},
-               "alignment": r.alignment, "carved": r.carved, "input_azimuth": r.azimuth, "symmetry_estimate": r.symmetry_estimate,
+               "alignment": r.alignment, "carved": r.carved, "input_azimuth": r.azimuth,
+               "symmetry_estimate": r.symmetry_estimate,
                "input_frame": inp.frame, "mask_source": inp.mask_source,
                "notes": inp.notes + ([r.symmetry_estimate["note"]] if (r.symmetry_estimate or {}).get("note") else []),
                "frame": "object frame of docs/camera.md (y up, input camera at "
@@ -245,7 +246,9 @@ def _fuse_files(model, job: FuseJob, poses, opts: ReconOptions, image: ImageOpti
     cloud, info = fuse_images(model, torch.stack([i.rgb for i in inps]), torch.stack([i.mask for i in inps]),
                               poses, opts, job.min_fitness, [os.path.basename(p) for p in job.images])
     if len(cloud.points) < 10:
-        raise UserError(f"the fused cloud has only {len(cloud.points)} points")
+        hint = f" after the photos' silhouettes carved {info['carved']} (are the poses right? --no-carve keeps them)" \
+            if info.get("carved") else ""
+        raise UserError(f"the fused cloud has only {len(cloud.points)} points{hint}")
     pts, cols = np.asarray(cloud.points), np.asarray(cloud.colors)
     info = {"images": [os.path.abspath(p) for p in job.images], **info}
     with staged_dir(job.output, "fuse.json") as st:
