@@ -22,27 +22,16 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
-def _nearest_inside(points, mask, K, pose):
-    import torch
-
-    from pc4novis.nvs.geometry import project, transform_points
-
-    H, W = mask.shape[-2:]
-    cam = transform_points(pose.double()[None], torch.from_numpy(points).double()[None])[0]
-    uv, z = project(cam[None], K.double())
-    u, v = uv[0, :, 0].round().long(), uv[0, :, 1].round().long()
-    ok = (u >= 0) & (u < W) & (v >= 0) & (v < H) & (z[0] > 0)
-    return (ok & (mask[0][v.clamp(0, H - 1), u.clamp(0, W - 1)] > 0.5)).numpy()
-
-
 def _outside_votes(points, masks, K, poses):
     import numpy as np
     import torch.nn.functional as F
 
+    from pc4novis.recon.carve import inside_silhouette
+
     count = np.zeros(len(points), dtype=int)
     for m, T in zip(masks[1:], poses[1:]):
         grown = F.max_pool2d(m[None].float(), 3, 1, 1)[0]
-        count += ~_nearest_inside(points, grown, K, T)
+        count += ~inside_silhouette(points, grown, K, T, 0.5, mode="nearest")
     return count
 
 
@@ -91,7 +80,8 @@ def main() -> None:
             if not (r.points.view != 0).any():  # no generated view added a point: reconstruct carves nothing
                 ob = replace(ob, masks=torch.ones_like(ob.masks))
             keeps = {"no carve": np.ones(len(pts), bool),
-                     "input mask, nearest pixel": _nearest_inside(pts, ob.masks[0], ob.K, ob.poses[0])}
+                     "input mask, nearest pixel": inside_silhouette(pts, ob.masks[0], ob.K, ob.poses[0], 0.5,
+                                                                    mode="nearest")}
             for t in thresholds:
                 keeps[f"input mask, bilinear > {t:g}"] = inside_silhouette(pts, ob.masks[0], ob.K, ob.poses[0], t)
             if votes:

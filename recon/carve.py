@@ -21,8 +21,9 @@ THRESHOLD = 0.3  # the bilinear mask value below which a projected point is back
 
 
 def inside_silhouette(points: np.ndarray, mask: torch.Tensor, K: torch.Tensor, pose: torch.Tensor,
-                      threshold: float = THRESHOLD) -> np.ndarray:
-    """Which points project onto the mask's object (bilinear value > ``threshold``), in front of the camera.
+                      threshold: float = THRESHOLD, mode: str = "bilinear") -> np.ndarray:
+    """Which points project onto the mask's object (value > ``threshold``, read ``bilinear`` or ``nearest``),
+    in front of the camera.
 
     Args:
         points: (N, 3) object-frame points.
@@ -40,7 +41,7 @@ def inside_silhouette(points: np.ndarray, mask: torch.Tensor, K: torch.Tensor, p
     cam = transform_points(pose.double()[None], torch.from_numpy(pts)[None])[0]
     uv, z = project(cam[None], K.double())
     grid = torch.stack([(uv[0, :, 0] + 0.5) / W * 2 - 1, (uv[0, :, 1] + 0.5) / H * 2 - 1], -1).float()
-    value = F.grid_sample(mask[None].float(), grid[None, None], mode="bilinear", padding_mode="zeros",
+    value = F.grid_sample(mask[None].float(), grid[None, None], mode=mode, padding_mode="zeros",
                           align_corners=False)[0, 0, 0]
     return ((value > threshold) & (z[0] > 0)).numpy()
 

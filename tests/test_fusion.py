@@ -163,6 +163,8 @@ def test_silhouette_carve_keeps_the_true_surface_and_drops_the_inputs_background
     pts = np.array([[(u - cx) / fx * 2.0, (20 - cy) / fx * 2.0, 2.0] for u in (10.0, 10.6, 10.8, 9.2)])
     assert inside_silhouette(pts, one, K8, eye).tolist() == [True, True, False, False]
     assert inside_silhouette(pts, one, K8, eye, threshold=0.1).tolist() == [True, True, True, True]
+    # read at the nearest pixel: 10.6 and 9.2 round to other pixels, 10.8 too
+    assert inside_silhouette(pts, one, K8, eye, 0.5, mode="nearest").tolist() == [True, False, False, False]
     # the Open3D cloud: points and normals of the kept ones, the count of the dropped
     pc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(np.concatenate([gt[:50], gt[:50] + 0.6 * right])))
     pc.estimate_normals()
