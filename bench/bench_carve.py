@@ -1,7 +1,8 @@
 """The input-silhouette carve of the 360° cloud, its variants on validation objects (R30, README).
 
     python bench/bench_carve.py data/r64-all --meshes data/sh3d-all [--every 5] [--azimuths 40] [--weights W]
-        [--thresholds 0.5,0.3,0.15,0.05] [--votes 2,3,5] [--json OUT]
+        [--thresholds 0.5,0.3,0.15,0.05] [--votes 2,3,5] [--mirror-thresholds 0.3,0.1] [--mirror-grow 0,1]
+        [--estimate-azimuth] [--json OUT]
 
 Each object of the split's held-out part that is neither a chair nor a car (the validation objects; every
 ``--every``-th) is reconstructed once per input azimuth with the carve off (``ReconOptions(carve=False)``), and
@@ -11,6 +12,12 @@ way: by the input's mask read at the nearest pixel (> 0.5), read bilinearly abov
 it lands outside k of them, each dilated by one pixel; no input carve). Means of F@1 % / F@2 %, precision and
 recall at 1 %; Chamfer median. Where no generated view adds a point (a flat sign seen edge-on), nothing is
 carved, as in ``reconstruct``.
+
+``--mirror-thresholds`` / ``--mirror-grow`` add the input carve (bilinear > 0.3) and the mirrored input's (R33,
+README): a point is also dropped where its mirror across the symmetry plane x = 0 projects onto the input's
+background (the input camera mirrored, ``pose @ reflection_matrix()``; the mask grown by k pixels first).
+``--estimate-azimuth`` reconstructs as the CLI does (the symmetry plane and azimuth estimated,
+``ReconOptions(azimuth=None)``), carves in that frame and scores the cloud turned back into the mesh's frame.
 """
 
 from __future__ import annotations
@@ -44,6 +51,9 @@ def main() -> None:
     p.add_argument("--azimuths", default="40")
     p.add_argument("--thresholds", default="0.5,0.3,0.15,0.05")
     p.add_argument("--votes", default="2,3,5")
+    p.add_argument("--mirror-thresholds", default="")
+    p.add_argument("--mirror-grow", default="0")
+    p.add_argument("--estimate-azimuth", action="store_true")
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--json")
     a = p.parse_args()
@@ -52,11 +62,13 @@ def main() -> None:
 
     import numpy as np
     import torch
+    import torch.nn.functional as F
     from tqdm import tqdm
 
     from pc4novis.nvs.data.dataset import load_view, split_part
     from pc4novis.nvs.data.layout import RenderFolder
     from pc4novis.nvs.weights import load_model
+    from pc4novis.nvs.geometry.camera import pose_from_angles, reflection_matrix
     from pc4novis.recon.carve import inside_silhouette
     from pc4novis.recon.evaluate import _view_index, ground_truth_points
     from pc4novis.recon.metrics import chamfer_fscore
@@ -67,6 +79,8 @@ def main() -> None:
     model, _ = load_model(a.weights)
     thresholds = [float(t) for t in a.thresholds.split(",") if t]
     votes = [int(k) for k in a.votes.split(",") if k]
+    mirror_ts = [float(t) for t in a.mirror_thresholds.split(",") if t]
+    grows = [int(k) for k in a.mirror_grow.split(",") if k]
     rows: dict[str, list[dict]] = {}
     for oid in tqdm(ids, desc="bench_carve"):
         f = RenderFolder(os.path.join(a.data, oid))
@@ -74,9 +88,14 @@ def main() -> None:
         for az in (float(x) for x in a.azimuths.split(",")):
             i = _view_index(f, az, 10.0)
             rgb, mask, _ = load_view(f, i)
-            r = reconstruct(model, rgb, mask, ReconOptions(azimuth=float(f.azimuths[i]),
-                                                           elevation=float(f.elevations[i]), carve=False))
+            az_true, el = float(f.azimuths[i]), float(f.elevations[i])
+            r = reconstruct(model, rgb, mask, ReconOptions(azimuth=None if a.estimate_azimuth else az_true,
+                                                           elevation=el, carve=False))
             pts, ob = np.asarray(r.cloud.points), r.orbit
+            # the mesh's frame: the same camera coordinates under the true pose
+            true_pose = pose_from_angles(az_true, el).reshape(4, 4).double()
+            to_true = (torch.linalg.inv(true_pose) @ ob.poses[0].double()).numpy()
+            pts_true = pts @ to_true[:3, :3].T + to_true[:3, 3]
             if not (r.points.view != 0).any():  # no generated view added a point: reconstruct carves nothing
                 ob = replace(ob, masks=torch.ones_like(ob.masks))
             keeps = {"no carve": np.ones(len(pts), bool),
@@ -88,8 +107,15 @@ def main() -> None:
                 out = _outside_votes(pts, ob.masks, ob.K, ob.poses)
                 for k in votes:
                     keeps[f"generated silhouettes, outside >= {k}"] = out < k
+            base = inside_silhouette(pts, ob.masks[0], ob.K, ob.poses[0], 0.3)
+            mirrored_pose = ob.poses[0].double() @ reflection_matrix(dtype=torch.float64)
+            for g in grows:
+                m = F.max_pool2d(ob.masks[0][None].float(), 2 * g + 1, 1, g)[0] if g else ob.masks[0]
+                for t in mirror_ts:
+                    keeps[f"input > 0.3 + mirrored > {t:g}, grown {g}"] = base & inside_silhouette(
+                        pts, m, ob.K, mirrored_pose, t)
             for name, keep in keeps.items():
-                rows.setdefault(name, []).append(chamfer_fscore(pts[keep], gt))
+                rows.setdefault(name, []).append(chamfer_fscore(pts_true[keep], gt))
     res = {"weights": a.weights, "objects": ids, "azimuths": a.azimuths, "rows": {}}
     print(f"{len(ids)} objects x {len(a.azimuths.split(','))} azimuths; means (Chamfer: median)")
     for name, ms in rows.items():

@@ -1,0 +1,95 @@
+"""The TSDF volume's knobs with the carve on, on validation objects (R36, README: "Measured, not shipped").
+
+    python bench/bench_fusion_weights.py data/r64-all --meshes data/sh3d-all [--every 5] [--input-weights 6,3,12]
+        [--truncs 3,5] [--near-weight 2]
+
+Each object of the split's held-out part that is neither a chair nor a car (every ``--every``-th; input azimuth 40,
+the true azimuth, as ``evaluate-recon``) is reconstructed once per variant with the shipped options, but with the
+input view integrated ``w`` times in the volume (``--input-weights``; the shipped weight is 6 for an 18-view orbit,
+``FusionInput.view_weights``), the truncation at ``t`` voxels (``--truncs``; shipped 4), or the generated views
+within 60° of the input at weight ``--near-weight``. Means of F@1 % / F@2 %, precision and recall at 1 %; Chamfer
+median (``chamfer_fscore`` against the mesh). The variants are made by wrapping ``recon.fusion``'s functions in
+this process only.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("data")
+    p.add_argument("--meshes", required=True)
+    p.add_argument("--weights", default=os.path.join(ROOT, "weights", "pc4novis64.safetensors"))
+    p.add_argument("--every", type=int, default=5)
+    p.add_argument("--input-weights", default="6,3,12", help="the first is the reference row")
+    p.add_argument("--truncs", default="3,5")
+    p.add_argument("--near-weight", type=int, default=2, help="0: no such row")
+    p.add_argument("--threads", type=int, default=2)
+    a = p.parse_args()
+    sys.path.insert(0, ROOT)
+    import numpy as np
+    import torch
+    from tqdm import tqdm
+
+    import pc4novis.recon.fusion as FU
+    from pc4novis.nvs.data.dataset import load_view, split_part
+    from pc4novis.nvs.data.layout import RenderFolder
+    from pc4novis.nvs.weights import load_model
+    from pc4novis.recon.evaluate import _view_index, ground_truth_points
+    from pc4novis.recon.metrics import chamfer_fscore
+    from pc4novis.recon.reconstruct import ReconOptions, reconstruct
+
+    tsdf_fuse, view_weights, cfg = FU.tsdf_fuse, FU.FusionInput.view_weights, {}
+
+    def tsdf(*args, **kw):
+        if cfg.get("trunc"):
+            kw["trunc"] = cfg["trunc"] * kw.get("voxel", 0.01)
+        return tsdf_fuse(*args, **kw)
+
+    def weights(self):
+        w = view_weights(self)
+        if cfg.get("input"):
+            w[0] = cfg["input"]
+        if cfg.get("near"):
+            P = self.poses.double()
+            c = -(P[:, :3, :3].transpose(1, 2) @ P[:, :3, 3:])[..., 0]  # camera centres
+            c = c / c.norm(dim=1, keepdim=True)
+            ang = torch.rad2deg(torch.arccos((c @ c[0]).clamp(-1, 1)))
+            w = [cfg["near"] if v >= self.real and ang[v] <= 60 else x for v, x in enumerate(w)]
+        return w
+
+    FU.tsdf_fuse, FU.FusionInput.view_weights = tsdf, weights
+    variants = {f"input weight {w}": {"input": int(w)} for w in a.input_weights.split(",") if w}
+    variants.update({f"truncation {t} voxels": {"trunc": float(t)} for t in a.truncs.split(",") if t})
+    if a.near_weight:
+        variants[f"generated views within 60° at weight {a.near_weight}"] = {"near": a.near_weight}
+    torch.set_num_threads(a.threads)
+    ids = split_part(a.data, other_than=("chairs", "cars"))[::a.every]
+    model, _ = load_model(a.weights)
+    rows: dict[str, list[dict]] = {}
+    for oid in tqdm(ids, desc="bench_fusion_weights"):
+        f = RenderFolder(os.path.join(a.data, oid))
+        gt = ground_truth_points(f, a.meshes)
+        i = _view_index(f, 40.0, 10.0)
+        rgb, mask, _ = load_view(f, i)
+        for name, c in variants.items():
+            cfg.clear()
+            cfg.update(c)
+            r = reconstruct(model, rgb, mask, ReconOptions(azimuth=float(f.azimuths[i]),
+                                                           elevation=float(f.elevations[i])))
+            rows.setdefault(name, []).append(chamfer_fscore(np.asarray(r.cloud.points), gt))
+    print(f"{len(ids)} objects, input azimuth 40; means (Chamfer: median)")
+    for name, ms in rows.items():
+        m = {k: float(np.mean([x[k] for x in ms])) for k in ("fscore@1%", "fscore@2%", "precision@1%", "recall@1%")}
+        print(f"  {name:40s} F@1 {m['fscore@1%']:.4f}  F@2 {m['fscore@2%']:.4f}  P@1 {m['precision@1%']:.4f}  "
+              f"R@1 {m['recall@1%']:.4f}  Chamfer {float(np.median([x['chamfer_l1'] for x in ms])):.4f}")
+
+
+if __name__ == "__main__":
+    main()
