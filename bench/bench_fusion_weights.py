@@ -1,15 +1,16 @@
 """The TSDF volume's knobs with the carve on, on validation objects (R36, README: "Measured, not shipped").
 
     python bench/bench_fusion_weights.py data/r64-all --meshes data/sh3d-all [--every 5] [--input-weights 6,3,12]
-        [--truncs 3,5] [--near-weight 2]
+        [--truncs 3,5] [--near-weight 2] [--ring 6,12]
 
 Each object of the split's held-out part that is neither a chair nor a car (every ``--every``-th; input azimuth 40,
 the true azimuth, as ``evaluate-recon``) is reconstructed once per variant with the shipped options, but with the
 input view integrated ``w`` times in the volume (``--input-weights``; the shipped weight is 6 for an 18-view orbit,
 ``FusionInput.view_weights``), the truncation at ``t`` voxels (``--truncs``; shipped 4), or the generated views
-within 60° of the input at weight ``--near-weight``. Means of F@1 % / F@2 %, precision and recall at 1 %; Chamfer
-median (``chamfer_fscore`` against the mesh). The variants are made by wrapping ``recon.fusion``'s functions in
-this process only.
+within 60° of the input at weight ``--near-weight``, or (``--ring``, total weights) the input's mask integrated once
+and its interior (the mask eroded by one pixel) the remaining times: its silhouette pixels at weight 1 (R39). Means
+of F@1 % / F@2 %, precision and recall at 1 %; Chamfer median (``chamfer_fscore`` against the mesh). The variants
+are made by wrapping ``recon.fusion``'s functions in this process only.
 """
 
 from __future__ import annotations
@@ -30,11 +31,13 @@ def main() -> None:
     p.add_argument("--input-weights", default="6,3,12", help="the first is the reference row")
     p.add_argument("--truncs", default="3,5")
     p.add_argument("--near-weight", type=int, default=2, help="0: no such row")
+    p.add_argument("--ring", default="", help="total input weights with the silhouette ring at 1, e.g. 6,12")
     p.add_argument("--threads", type=int, default=2)
     a = p.parse_args()
     sys.path.insert(0, ROOT)
     import numpy as np
     import torch
+    import torch.nn.functional as F
     from tqdm import tqdm
 
     import pc4novis.recon.fusion as FU
@@ -47,10 +50,15 @@ def main() -> None:
 
     tsdf_fuse, view_weights, cfg = FU.tsdf_fuse, FU.FusionInput.view_weights, {}
 
-    def tsdf(*args, **kw):
+    def tsdf(rgb, depth, mask, K, poses, **kw):
         if cfg.get("trunc"):
             kw["trunc"] = cfg["trunc"] * kw.get("voxel", 0.01)
-        return tsdf_fuse(*args, **kw)
+        if cfg.get("ring"):  # view 0 twice: its whole mask at weight 1, its interior at the rest
+            inner = -F.max_pool2d(-mask[:1].float(), 3, 1, 1)
+            rgb, depth, poses = torch.cat([rgb[:1], rgb]), torch.cat([depth[:1], depth]), torch.cat([poses[:1], poses])
+            mask = torch.cat([mask[:1], inner, mask[1:]])
+            kw["weights"] = [1, cfg["ring"] - 1] + list(kw["weights"][1:])
+        return tsdf_fuse(rgb, depth, mask, K, poses, **kw)
 
     def weights(self):
         w = view_weights(self)
@@ -67,6 +75,7 @@ def main() -> None:
     FU.tsdf_fuse, FU.FusionInput.view_weights = tsdf, weights
     variants = {f"input weight {w}": {"input": int(w)} for w in a.input_weights.split(",") if w}
     variants.update({f"truncation {t} voxels": {"trunc": float(t)} for t in a.truncs.split(",") if t})
+    variants.update({f"input weight {w}, its silhouette ring at 1": {"ring": int(w)} for w in a.ring.split(",") if w})
     if a.near_weight:
         variants[f"generated views within 60° at weight {a.near_weight}"] = {"near": a.near_weight}
     torch.set_num_threads(a.threads)
