@@ -1,7 +1,7 @@
 """The TSDF volume's knobs with the carve on, on validation objects (R36, README: "Measured, not shipped").
 
     python bench/bench_fusion_weights.py data/r64-all --meshes data/sh3d-all [--every 5] [--input-weights 6,3,12]
-        [--truncs 3,5] [--near-weight 2] [--ring 6,12]
+        [--truncs 3,5] [--near-weight 2] [--ring 6,12] [--keep-every 2:6,2:3,3:4]
 
 Each object of the split's held-out part that is neither a chair nor a car (every ``--every``-th; input azimuth 40,
 the true azimuth, as ``evaluate-recon``) is reconstructed once per variant with the shipped options, but with the
@@ -32,6 +32,7 @@ def main() -> None:
     p.add_argument("--truncs", default="3,5")
     p.add_argument("--near-weight", type=int, default=2, help="0: no such row")
     p.add_argument("--ring", default="", help="total input weights with the silhouette ring at 1, e.g. 6,12")
+    p.add_argument("--keep-every", default="", help="k:w pairs: every k-th generated view alone, the input at w")
     p.add_argument("--threads", type=int, default=2)
     a = p.parse_args()
     sys.path.insert(0, ROOT)
@@ -53,6 +54,10 @@ def main() -> None:
     def tsdf(rgb, depth, mask, K, poses, **kw):
         if cfg.get("trunc"):
             kw["trunc"] = cfg["trunc"] * kw.get("voxel", 0.01)
+        if cfg.get("every"):  # the input and every k-th generated view (orbit order: view v at v x 360 / 18 degrees)
+            keep = [v for v in range(len(poses)) if v % cfg["every"] == 0]
+            rgb, depth, mask, poses = rgb[keep], depth[keep], mask[keep], poses[keep]
+            kw["weights"] = [cfg["input"]] + [1] * (len(keep) - 1)
         if cfg.get("ring"):  # view 0 twice: its whole mask at weight 1, its interior at the rest
             inner = -F.max_pool2d(-mask[:1].float(), 3, 1, 1)
             rgb, depth, poses = torch.cat([rgb[:1], rgb]), torch.cat([depth[:1], depth]), torch.cat([poses[:1], poses])
@@ -76,6 +81,9 @@ def main() -> None:
     variants = {f"input weight {w}": {"input": int(w)} for w in a.input_weights.split(",") if w}
     variants.update({f"truncation {t} voxels": {"trunc": float(t)} for t in a.truncs.split(",") if t})
     variants.update({f"input weight {w}, its silhouette ring at 1": {"ring": int(w)} for w in a.ring.split(",") if w})
+    for kw_ in (x for x in a.keep_every.split(",") if x):
+        k, w = (int(v) for v in kw_.split(":"))
+        variants[f"every {k}. generated view, input weight {w}"] = {"every": k, "input": w}
     if a.near_weight:
         variants[f"generated views within 60° at weight {a.near_weight}"] = {"near": a.near_weight}
     torch.set_num_threads(a.threads)
