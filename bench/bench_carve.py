@@ -42,6 +42,20 @@ def _outside_votes(points, masks, K, poses):
     return count
 
 
+def summarise(rows: dict[str, list[dict]], width: int = 38) -> dict[str, dict]:
+    """Per row: means of F@1 % / F@2 %, precision and recall at 1 %, the median Chamfer (printed, returned)."""
+    import numpy as np
+
+    out = {}
+    for name, ms in rows.items():
+        m = {k: float(np.mean([x[k] for x in ms])) for k in ("fscore@1%", "fscore@2%", "precision@1%", "recall@1%")}
+        m["chamfer_l1"] = float(np.median([x["chamfer_l1"] for x in ms]))
+        out[name] = m
+        print(f"  {name:{width}s} F@1 {m['fscore@1%']:.4f}  F@2 {m['fscore@2%']:.4f}  P@1 {m['precision@1%']:.4f}  "
+              f"R@1 {m['recall@1%']:.4f}  Chamfer {m['chamfer_l1']:.4f}")
+    return out
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("data")
@@ -68,8 +82,8 @@ def main() -> None:
     from pc4novis.nvs.data.dataset import load_view, split_part
     from pc4novis.nvs.data.layout import RenderFolder
     from pc4novis.nvs.weights import load_model
-    from pc4novis.nvs.geometry.camera import pose_from_angles, reflection_matrix
-    from pc4novis.recon.carve import inside_silhouette
+    from pc4novis.nvs.geometry.camera import invert_pose, pose_from_angles, reflection_matrix
+    from pc4novis.recon.carve import THRESHOLD, inside_silhouette
     from pc4novis.recon.evaluate import _view_index, ground_truth_points
     from pc4novis.recon.metrics import chamfer_fscore
     from pc4novis.recon.reconstruct import ReconOptions, reconstruct
@@ -93,8 +107,7 @@ def main() -> None:
                                                            elevation=el, carve=False))
             pts, ob = np.asarray(r.cloud.points), r.orbit
             # the mesh's frame: the same camera coordinates under the true pose
-            true_pose = pose_from_angles(az_true, el).reshape(4, 4).double()
-            to_true = (torch.linalg.inv(true_pose) @ ob.poses[0].double()).numpy()
+            to_true = (invert_pose(pose_from_angles(az_true, el).double())[0] @ ob.poses[0].double()).numpy()
             pts_true = pts @ to_true[:3, :3].T + to_true[:3, 3]
             if not (r.points.view != 0).any():  # no generated view added a point: reconstruct carves nothing
                 ob = replace(ob, masks=torch.ones_like(ob.masks))
@@ -107,23 +120,18 @@ def main() -> None:
                 out = _outside_votes(pts, ob.masks, ob.K, ob.poses)
                 for k in votes:
                     keeps[f"generated silhouettes, outside >= {k}"] = out < k
-            base = inside_silhouette(pts, ob.masks[0], ob.K, ob.poses[0], 0.3)
-            mirrored_pose = ob.poses[0].double() @ reflection_matrix(dtype=torch.float64)
-            for g in grows:
-                m = F.max_pool2d(ob.masks[0][None].float(), 2 * g + 1, 1, g)[0] if g else ob.masks[0]
-                for t in mirror_ts:
-                    keeps[f"input > 0.3 + mirrored > {t:g}, grown {g}"] = base & inside_silhouette(
-                        pts, m, ob.K, mirrored_pose, t)
+            if mirror_ts:  # the shipped carve and the mirrored input's
+                base = inside_silhouette(pts, ob.masks[0], ob.K, ob.poses[0])
+                mirrored_pose = ob.poses[0].double() @ reflection_matrix(dtype=torch.float64)
+                for g in grows:
+                    m = F.max_pool2d(ob.masks[0][None].float(), 2 * g + 1, 1, g)[0] if g else ob.masks[0]
+                    for t in mirror_ts:
+                        keeps[f"input > {THRESHOLD:g} + mirrored > {t:g}, grown {g}"] = base & inside_silhouette(
+                            pts, m, ob.K, mirrored_pose, t)
             for name, keep in keeps.items():
                 rows.setdefault(name, []).append(chamfer_fscore(pts_true[keep], gt))
-    res = {"weights": a.weights, "objects": ids, "azimuths": a.azimuths, "rows": {}}
     print(f"{len(ids)} objects x {len(a.azimuths.split(','))} azimuths; means (Chamfer: median)")
-    for name, ms in rows.items():
-        m = {k: float(np.mean([x[k] for x in ms])) for k in ("fscore@1%", "fscore@2%", "precision@1%", "recall@1%")}
-        m["chamfer_l1"] = float(np.median([x["chamfer_l1"] for x in ms]))
-        res["rows"][name] = m
-        print(f"  {name:38s} F@1 {m['fscore@1%']:.4f}  F@2 {m['fscore@2%']:.4f}  P@1 {m['precision@1%']:.4f}  "
-              f"R@1 {m['recall@1%']:.4f}  Chamfer {m['chamfer_l1']:.4f}")
+    res = {"weights": a.weights, "objects": ids, "azimuths": a.azimuths, "rows": summarise(rows)}
     if a.json:
         from pc4novis.nvs.export import atomic_write_json
 

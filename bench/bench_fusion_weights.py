@@ -8,7 +8,8 @@ the true azimuth, as ``evaluate-recon``) is reconstructed once per variant with 
 input view integrated ``w`` times in the volume (``--input-weights``; the shipped weight is 6 for an 18-view orbit,
 ``FusionInput.view_weights``), the truncation at ``t`` voxels (``--truncs``; shipped 4), or the generated views
 within 60° of the input at weight ``--near-weight``, or (``--ring``, total weights) the input's mask integrated once
-and its interior (the mask eroded by one pixel) the remaining times: its silhouette pixels at weight 1 (R39). Means
+and its interior (the mask eroded by one pixel) the remaining times: its silhouette pixels at weight 1 (R39), or
+(``--keep-every k:w``) the input at weight w and only every k-th generated view (R41). Means
 of F@1 % / F@2 %, precision and recall at 1 %; Chamfer median (``chamfer_fscore`` against the mesh). The variants
 are made by wrapping ``recon.fusion``'s functions in this process only.
 """
@@ -42,6 +43,8 @@ def main() -> None:
     from tqdm import tqdm
 
     import pc4novis.recon.fusion as FU
+    from bench.bench_carve import summarise
+    from pc4novis.nvs.geometry import invert_pose
     from pc4novis.nvs.data.dataset import load_view, split_part
     from pc4novis.nvs.data.layout import RenderFolder
     from pc4novis.nvs.weights import load_model
@@ -70,9 +73,7 @@ def main() -> None:
         if cfg.get("input"):
             w[0] = cfg["input"]
         if cfg.get("near"):
-            P = self.poses.double()
-            c = -(P[:, :3, :3].transpose(1, 2) @ P[:, :3, 3:])[..., 0]  # camera centres
-            c = c / c.norm(dim=1, keepdim=True)
+            c = F.normalize(invert_pose(self.poses.double())[:, :3, 3], dim=1)  # camera directions
             ang = torch.rad2deg(torch.arccos((c @ c[0]).clamp(-1, 1)))
             w = [cfg["near"] if v >= self.real and ang[v] <= 60 else x for v, x in enumerate(w)]
         return w
@@ -102,10 +103,7 @@ def main() -> None:
                                                            elevation=float(f.elevations[i])))
             rows.setdefault(name, []).append(chamfer_fscore(np.asarray(r.cloud.points), gt))
     print(f"{len(ids)} objects, input azimuth 40; means (Chamfer: median)")
-    for name, ms in rows.items():
-        m = {k: float(np.mean([x[k] for x in ms])) for k in ("fscore@1%", "fscore@2%", "precision@1%", "recall@1%")}
-        print(f"  {name:40s} F@1 {m['fscore@1%']:.4f}  F@2 {m['fscore@2%']:.4f}  P@1 {m['precision@1%']:.4f}  "
-              f"R@1 {m['recall@1%']:.4f}  Chamfer {float(np.median([x['chamfer_l1'] for x in ms])):.4f}")
+    summarise(rows, 40)
 
 
 if __name__ == "__main__":
