@@ -19,6 +19,7 @@ from .errors import UserError
 class ModelConfig:
     image_size: int = 64
     depth_channels: tuple = (16, 32, 64, 128)
+    depth_blocks: int = 2  # residual blocks per depth-encoder stage (``train-depth --depth-blocks`` grows them)
     completion_channels: tuple = (32, 64, 128, 192)
     disc_channels: tuple = (32, 64, 128)
     theta_dim: int = 64

@@ -174,6 +174,9 @@ class DepthTrainOptions:
     ema: float = O.option(0.0, "keep an exponential moving average of the depth network's weights with this decay "
                                "(e.g. 0.999): OUTPUT holds the average, OUTPUT-raw.safetensors the last step's "
                                "weights (0: off)", parse=O.decay)
+    depth_blocks: int = O.option(0, "first grow the depth encoder to this many residual blocks per stage (new blocks "
+                                    "start as the identity, so training goes on from the same function; 0: keep)",
+                                 parse=O.int_in(0, 8))
     checkpoint_every: int = O.option(250, cli=False)
     log_every: int = O.option(50, cli=False)
     threads: int | None = O.option(None, cli=False)  # the shell's common --threads

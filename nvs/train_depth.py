@@ -109,6 +109,7 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
     make_output_folder(out)
     device = resolve_device(opts.device)
     model, card = load_model(weights, device)
+    _grow(model, opts.depth_blocks)
     objects, test, rgb, depth, parts = _training_views(root, card, model.cfg.image_size, progress, opts.extra_data,
                                                        opts.extra_shapes)
     elevation = view_elevations(parts) if opts.union > 0 else None  # only the union needs them
@@ -168,6 +169,19 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
     loop.finish()
     log(f"train-depth: {len(objects)} objects, {len(rgb)} views, {time.perf_counter() - t0:.0f} s this session")
     return {**info, "finished": True, "steps": loop.step, "output": out}
+
+
+def _grow(model, blocks: int) -> None:
+    """``DepthNet.grow`` to ``blocks`` per stage (0 or no more than now: unchanged); the config follows, so the
+    weights' card describes the grown net."""
+    from dataclasses import replace
+
+    if blocks and blocks != model.cfg.depth_blocks:
+        if blocks < model.cfg.depth_blocks:
+            raise UserError(f"--depth-blocks {blocks}: the start weights already have {model.cfg.depth_blocks} "
+                            "blocks per stage (a net cannot shrink)")
+        model.depth.grow(blocks)
+        model.cfg = replace(model.cfg, depth_blocks=blocks)
 
 
 def _ema(net: torch.nn.Module, decay: float):

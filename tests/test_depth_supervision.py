@@ -505,3 +505,52 @@ def test_train_extra_shapes_add_every_new_object_to_the_pairs(tiny_renders, tmp_
     cfg.data.extra_shapes = [tiny_renders]
     with pytest.raises(UserError, match="split"):
         Trainer(cfg, log=lambda m: None)
+
+
+def test_depth_net_grown_by_blocks_computes_the_same_and_then_learns():
+    """DepthNet.grow: new identity blocks leave depth and features bit for bit; after a step they have changed
+    (the zero-initialised norm gets a gradient), and a net cannot shrink."""
+    from pc4novis.nvs.models.depth import DepthNet
+
+    torch.manual_seed(0)
+    net = DepthNet((8, 8, 16, 16), blocks=2)
+    for p in net.parameters():  # trained-looking weights, not the init (norm scales away from 1)
+        p.data.add_(0.1 * torch.randn_like(p))
+    x = torch.rand(2, 3, 32, 32)
+    net.eval()
+    with torch.no_grad():
+        a = net(x)
+    net.grow(3)
+    assert [len(s) for s in net.enc] == [3, 3, 3, 3] and net.blocks == 3
+    with torch.no_grad():
+        b = net(x)
+    assert torch.equal(a["depth"], b["depth"]) and torch.equal(a["features"], b["features"])
+    new = net.enc[1][2]
+    before = new.n2.weight.detach().clone()
+    net.train()
+    opt = torch.optim.SGD(net.parameters(), lr=0.1)
+    net(x)["depth"].mean().backward()
+    opt.step()
+    assert not torch.equal(new.n2.weight, before)
+    with pytest.raises(ValueError, match="shrink"):
+        net.grow(2)
+
+
+def test_train_depth_depth_blocks_grows_the_net_and_the_card_says_so(tiny_renders, tiny_weights, tmp_path):
+    """--depth-blocks: the output's card builds the grown net (load_model checks every tensor), the completion
+    network is copied, and a start with more blocks than asked is a one-line error."""
+    from safetensors.torch import load_file
+
+    from pc4novis.nvs.errors import UserError
+    from pc4novis.nvs.train_depth import train_depth
+    from pc4novis.nvs.weights import load_model
+
+    quiet = {"progress": False, "log": lambda m: None}
+    r = train_depth(tiny_weights, tiny_renders, str(tmp_path / "g"), _depth_opts(steps=1, depth_blocks=3), **quiet)
+    model, card = load_model(r["output"])
+    assert card["model"]["depth_blocks"] == 3 and all(len(s) == 3 for s in model.depth.enc)
+    w0, wg = load_file(tiny_weights), load_file(r["output"])
+    assert all(torch.equal(w0[k], wg[k]) for k in w0 if not k.startswith("depth."))
+    assert set(wg) - set(w0) and all(k.startswith("depth.enc.") and ".2." in k for k in set(wg) - set(w0))
+    with pytest.raises(UserError, match="cannot shrink"):
+        train_depth(r["output"], tiny_renders, str(tmp_path / "s"), _depth_opts(steps=1, depth_blocks=2), **quiet)

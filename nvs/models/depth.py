@@ -27,22 +27,27 @@ class DepthNet(nn.Module):
         flip_average: in eval mode, average the depth with that of the mirrored image (flipped back): a
             left-right flip is exact (the view of the mirrored object), and the average is more accurate
             (held-out within 5 %: chairs .626 -> .637, cars .959 -> .965). The features are the image's own.
+        blocks: residual blocks per encoder stage (the first one strides); ``grow`` adds more to a trained net.
     Forward:
         image (B, 3, H, W) -> {"depth": (B, 1, H, W), "features": (B, channels[-1], H/16, W/16)}
     """
 
     def __init__(self, channels=(16, 32, 64, 128), min_depth: float = 1.5, max_depth: float = 4.5,
-                 flip_average: bool = False):
+                 flip_average: bool = False, blocks: int = 2):
         super().__init__()
         self.flip_average = flip_average
         self.channels = tuple(channels)
+        if blocks < 1:
+            raise ValueError(f"blocks must be at least 1, got {blocks}")
+        self.blocks = blocks
         self.min_depth, self.max_depth = min_depth, max_depth
         c = self.channels
         self.stem = ConvBlock(3, c[0])
         self.enc = nn.ModuleList()
         cin = c[0]
         for cout in c:
-            self.enc.append(nn.Sequential(BasicBlock(cin, cout, 2), BasicBlock(cout, cout)))
+            rest = [BasicBlock(cout, cout) for _ in range(blocks - 1)]
+            self.enc.append(nn.Sequential(BasicBlock(cin, cout, 2), *rest))
             cin = cout
         skips = [c[0]] + list(c[:-1])  # resolutions H, H/2, H/4, H/8
         self.dec = nn.ModuleList()
@@ -52,6 +57,23 @@ class DepthNet(nn.Module):
             cin = cs
         self.head = nn.Conv2d(c[0], 1, 3, 1, 1)
         self.feature_channels = c[-1]
+
+    def grow(self, blocks: int) -> None:
+        """Append residual blocks to every encoder stage up to ``blocks`` each, without changing the function.
+
+        A new block's second norm starts at zero (its residual branch adds 0) and the block's input is already a
+        ReLU's output, so ``relu(0 + x) = x``: the grown net computes exactly what the trained one did, and
+        training can use the extra capacity from there (the zero-init residual of Goyal et al. 2017)."""
+        if blocks < self.blocks:
+            raise ValueError(f"cannot shrink the depth encoder from {self.blocks} to {blocks} blocks per stage")
+        for stage in self.enc:
+            cout = stage[0].c2.out_channels
+            for _ in range(blocks - self.blocks):
+                b = BasicBlock(cout, cout).to(stage[0].c2.weight.device)
+                nn.init.zeros_(b.n2.weight)
+                nn.init.zeros_(b.n2.bias)
+                stage.append(b)
+        self.blocks = blocks
 
     def forward(self, image: torch.Tensor) -> dict:
         if image.ndim != 4 or image.shape[1] != 3:

@@ -23,7 +23,8 @@ class NVSModel(nn.Module):
     def __init__(self, cfg: ModelConfig):
         super().__init__()
         self.cfg = cfg
-        self.depth = DepthNet(cfg.depth_channels, cfg.min_depth, cfg.max_depth, cfg.depth_flip_average)
+        self.depth = DepthNet(cfg.depth_channels, cfg.min_depth, cfg.max_depth, cfg.depth_flip_average,
+                              cfg.depth_blocks)
         self.completion = CompletionNet(cfg.completion_channels,
                                         depth_features=self.depth.feature_channels if cfg.ic else 0,
                                         theta_dim=cfg.theta_dim if cfg.ic else 0, rgbd=cfg.rgbd,
