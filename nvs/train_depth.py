@@ -109,7 +109,7 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
     make_output_folder(out)
     device = resolve_device(opts.device)
     model, card = load_model(weights, device)
-    _grow(model, opts.depth_blocks)
+    _grow(model, opts.depth_blocks, opts.seed)
     objects, test, rgb, depth, parts = _training_views(root, card, model.cfg.image_size, progress, opts.extra_data,
                                                        opts.extra_shapes)
     elevation = view_elevations(parts) if opts.union > 0 else None  # only the union needs them
@@ -171,16 +171,19 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
     return {**info, "finished": True, "steps": loop.step, "output": out}
 
 
-def _grow(model, blocks: int) -> None:
-    """``DepthNet.grow`` to ``blocks`` per stage (0 or no more than now: unchanged); the config follows, so the
-    weights' card describes the grown net."""
+def _grow(model, blocks: int, seed: int = 0) -> None:
+    """``DepthNet.grow`` to ``blocks`` per stage (0 or the count it has: unchanged; fewer: a UserError); the config
+    follows, so the weights' card describes the grown net. The new blocks' random convolutions are drawn from
+    ``seed`` (a run is reproducible); done before a resume, so the checkpoint's net fits."""
     from dataclasses import replace
 
     if blocks and blocks != model.cfg.depth_blocks:
         if blocks < model.cfg.depth_blocks:
             raise UserError(f"--depth-blocks {blocks}: the start weights already have {model.cfg.depth_blocks} "
                             "blocks per stage (a net cannot shrink)")
-        model.depth.grow(blocks)
+        with torch.random.fork_rng(devices=[]):
+            torch.manual_seed(seed)
+            model.depth.grow(blocks)
         model.cfg = replace(model.cfg, depth_blocks=blocks)
 
 

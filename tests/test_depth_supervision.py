@@ -554,3 +554,11 @@ def test_train_depth_depth_blocks_grows_the_net_and_the_card_says_so(tiny_render
     assert set(wg) - set(w0) and all(k.startswith("depth.enc.") and ".2." in k for k in set(wg) - set(w0))
     with pytest.raises(UserError, match="cannot shrink"):
         train_depth(r["output"], tiny_renders, str(tmp_path / "s"), _depth_opts(steps=1, depth_blocks=2), **quiet)
+    # a grown run stopped and resumed gives the one-run weights (the growth is redone before the resume)
+    one = load_file(train_depth(tiny_weights, tiny_renders, str(tmp_path / "o"), _depth_opts(steps=2, depth_blocks=3),
+                                **quiet)["output"])
+    c1 = train_depth(tiny_weights, tiny_renders, str(tmp_path / "c"),
+                     _depth_opts(steps=2, depth_blocks=3, max_minutes=1e-6), **quiet)
+    assert not c1["finished"]
+    c2 = train_depth(tiny_weights, tiny_renders, str(tmp_path / "c"), _depth_opts(steps=2, depth_blocks=3), **quiet)
+    assert c2["finished"] and all(torch.equal(one[k], v) for k, v in load_file(c2["output"]).items())
