@@ -46,8 +46,10 @@ class DepthNet(nn.Module):
         self.enc = nn.ModuleList()
         cin = c[0]
         for cout in c:
-            rest = [BasicBlock(cout, cout) for _ in range(blocks - 1)]
-            self.enc.append(nn.Sequential(BasicBlock(cin, cout, 2), *rest))
+            stage = nn.Sequential(BasicBlock(cin, cout, 2))  # built in this order: the same random init as before
+            for _ in range(blocks - 1):
+                stage.append(BasicBlock(cout, cout))
+            self.enc.append(stage)
             cin = cout
         skips = [c[0]] + list(c[:-1])  # resolutions H, H/2, H/4, H/8
         self.dec = nn.ModuleList()
