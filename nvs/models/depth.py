@@ -39,7 +39,6 @@ class DepthNet(nn.Module):
         self.channels = tuple(channels)
         if blocks < 1:
             raise ValueError(f"blocks must be at least 1, got {blocks}")
-        self.blocks = blocks
         self.min_depth, self.max_depth = min_depth, max_depth
         c = self.channels
         self.stem = ConvBlock(3, c[0])
@@ -60,6 +59,11 @@ class DepthNet(nn.Module):
         self.head = nn.Conv2d(c[0], 1, 3, 1, 1)
         self.feature_channels = c[-1]
 
+    @property
+    def blocks(self) -> int:
+        """Residual blocks per encoder stage (every stage has the same count)."""
+        return len(self.enc[0])
+
     def grow(self, blocks: int) -> None:
         """Append residual blocks to every encoder stage up to ``blocks`` each, without changing the function.
 
@@ -68,14 +72,14 @@ class DepthNet(nn.Module):
         training can use the extra capacity from there (the zero-init residual of Goyal et al. 2017)."""
         if blocks < self.blocks:
             raise ValueError(f"cannot shrink the depth encoder from {self.blocks} to {blocks} blocks per stage")
+        add = blocks - self.blocks
         for stage in self.enc:
             cout = stage[0].c2.out_channels
-            for _ in range(blocks - self.blocks):
+            for _ in range(add):
                 b = BasicBlock(cout, cout).to(stage[0].c2.weight.device)
                 nn.init.zeros_(b.n2.weight)
                 nn.init.zeros_(b.n2.bias)
                 stage.append(b)
-        self.blocks = blocks
 
     def forward(self, image: torch.Tensor) -> dict:
         if image.ndim != 4 or image.shape[1] != 3:
