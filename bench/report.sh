@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The README's benchmark report (issue: default models), every figure from these commands.
+# The benchmark report (README and docs/benchmarks.md; issue: default models), every figure from these commands.
 # Needs the renders: pc4novis data sweethome3d data/sh3d-{chairs,cars,all} --category {chairs,cars,all}
 #                    pc4novis render data/sh3d-X data/r64-X --size 64 --workers 2
 set -euo pipefail

@@ -4,7 +4,7 @@
     python bench/with_pass2_scales.py 1.0,0.75 bench/bench_dark_cloth.py --mode texture --json OUT
 
 The first argument: the factors of ``object_px`` (the default: 1.0 alone); the rest: the bench and its arguments,
-run in this process with the setting changed (README, Real photos: "Pass 2 averaged over object sizes").
+run in this process with the setting changed (docs/benchmarks.md, Real photos: "Pass 2 averaged over object sizes").
 """
 
 from __future__ import annotations

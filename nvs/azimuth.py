@@ -12,7 +12,7 @@ The estimate is the circular mean (angles doubled) of the top classes.
 With ``period=360`` the same network tells the whole azimuth (the object's
 front from its back), which ``recon.multiview.fuse_images(heading=...)``
 can use to choose between a turn t and t + 180 when photos are registered
-(off by default: measured, not better than free space alone; README).
+(off by default: measured, not better than free space alone; docs/benchmarks.md).
 
 Trained by ``pc4novis train-azimuth RENDER_ROOT -o weights/azimuth64.safetensors``
 on the training split only; shipped as safetensors with a JSON card.

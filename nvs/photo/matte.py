@@ -141,7 +141,7 @@ def guided_filter(guide: np.ndarray, p: np.ndarray, r: int, eps: float = 1e-3) -
 
 
 # pass 2's object sizes, as factors of object_px; several: their probabilities averaged (a test-time ensemble
-# over scale; README, Real photos)
+# over scale; docs/benchmarks.md, Real photos)
 PASS2_SCALES: tuple[float, ...] = (1.0,)
 
 
@@ -346,9 +346,9 @@ def foreground(rgba: np.ndarray, mask_path: str | None = None, matte: str = "aut
     mx, my = max(2, (x1 - x0) // 10), max(2, (y1 - y0) // 10)
     cx0, cy0, cx1, cy1 = max(0, x0 - mx), max(0, y0 - my), min(W, x1 + mx), min(H, y1 + my)
     out = np.zeros((H, W), bool)
-    # GrabCut's seeds without the holes filled by colour: with them the validation photos' box prompt lost (README)
+    # GrabCut's seeds without the holes filled by colour: with them the validation photos' box prompt lost (docs/benchmarks.md)
     out[cy0:cy1, cx0:cx1] = remove_background(rgba[cy0:cy1, cx0:cx1, :3], used, refine=refine, fill_holes=False)
-    # a box-wide "probably object" rescues a wrong mask and spoils a right one (validation photos, README)
+    # a box-wide "probably object" rescues a wrong mask and spoils a right one (validation photos, docs/benchmarks.md)
     rgb = rgba[..., :3]
     whole = remove_background(rgb, used, refine=refine, fill_holes=False)
     seed = grabcut_from_box if doubtful_mask(whole, rgb) else grabcut_in_box

@@ -208,7 +208,7 @@ def no_refine(rgb: np.ndarray, mask: np.ndarray) -> np.ndarray:
 
 
 # Below this median luminance of the photo's border the background counts as dark (``auto_refine``). The dark
-# cloth validation photos lie at 0.00-0.17; 0.15-0.25 gave the same validation figures (README, Real photos).
+# cloth validation photos lie at 0.00-0.17; 0.15-0.25 gave the same validation figures (docs/benchmarks.md, Real photos).
 DARK_BORDER = 0.2
 
 
@@ -220,7 +220,7 @@ def dark_background(rgb: np.ndarray) -> bool:
 
 
 # The random walker's settings on dark backgrounds (``auto_refine``), chosen on the first dark-cloth draw and the
-# real validation photos, confirmed on a second draw (README, Real photos).
+# real validation photos, confirmed on a second draw (docs/benchmarks.md, Real photos).
 AUTO_BAND, AUTO_BETA = 0.02, 400.0
 
 
