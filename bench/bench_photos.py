@@ -9,7 +9,7 @@ out the per-class roots' chairs and cars; meshes from data/sh3d-all), renders RG
 background (solid colour, linear gradient, two-colour checker, smooth
 colour noise, or a photo-like blur of colour blobs; ``--kinds photo``:
 crops of scikit-image's bundled photographs) at a random scale (0.45-0.9
-of a 320 px canvas) and offset, seeded. Reports:
+of a 320 px canvas; ``--close-up``: 1.0-1.5, past the borders) and offset, seeded. Reports:
   * the automatic mask's IoU with the true mask (share of images >= 0.9),
     for the default method (the matting net when weights/matte.safetensors
     exists) and for the colour method on the same images. The net trains on
@@ -88,18 +88,23 @@ def background(kind: str, rng, H=320, W=320) -> np.ndarray:
 KINDS = ("solid", "gradient", "checker", "noise", "blobs")
 
 
-def paste(rgba: np.ndarray, bg: np.ndarray, rng) -> tuple[np.ndarray, np.ndarray]:
+def paste(rgba: np.ndarray, bg: np.ndarray, rng, close_up: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """The render ``rgba`` pasted on ``bg`` at a random scale (0.45-0.9 of the canvas) and offset; ``close_up``:
+    1.0-1.5 of the canvas at an offset that may put it past the borders (an object filling the frame, cut by it)."""
     from skimage.transform import resize
 
     H = bg.shape[0]
-    side = int(rng.uniform(0.45, 0.9) * H)
+    side = int(rng.uniform(1.0, 1.5) * H) if close_up else int(rng.uniform(0.45, 0.9) * H)
     small = resize(rgba, (side, side), order=1, anti_aliasing=True)
-    oy, ox = rng.integers(0, H - side + 1, 2)
+    oy, ox = rng.integers(H - side, 1, 2) if close_up else rng.integers(0, H - side + 1, 2)
+    # the part of the pasted square inside the canvas: canvas rows y0:y1 take the square's rows y0-oy:y1-oy
+    y0, x0, y1, x1 = max(0, oy), max(0, ox), min(H, oy + side), min(H, ox + side)
+    small = small[y0 - oy:y1 - oy, x0 - ox:x1 - ox]
     out = bg.copy()
     a = small[..., 3:]
-    out[oy:oy + side, ox:ox + side] = small[..., :3] * a + out[oy:oy + side, ox:ox + side] * (1 - a)
+    out[y0:y1, x0:x1] = small[..., :3] * a + out[y0:y1, x0:x1] * (1 - a)
     gt = np.zeros(bg.shape[:2], bool)
-    gt[oy:oy + side, ox:ox + side] = a[..., 0] > 0.5
+    gt[y0:y1, x0:x1] = a[..., 0] > 0.5
     return out.astype(np.float32), gt
 
 
@@ -130,6 +135,8 @@ def main() -> None:
     p.add_argument("--mask-only", action="store_true", help="only the masks (no reconstruction, no symmetry plane)")
     p.add_argument("--box", action="store_true",
                    help="with --mask-only: the box prompt, with the box a user would draw (the true box grown 4 %%)")
+    p.add_argument("--close-up", action="store_true",
+                   help="paste each object at 1.0-1.5 of the canvas, possibly past its borders (filling the frame)")
     p.add_argument("--kinds", default=",".join(KINDS),
                    help=f"background kinds, cycled over the images (default {','.join(KINDS)}; also: photo)")
     a = p.parse_args()
@@ -194,7 +201,7 @@ def main() -> None:
             for k, az in enumerate(az_list):
                 rgba = np.concatenate([ren["rgb"][k], ren["alpha"][k][..., None]], -1).astype(np.float32)
                 kind = kinds[len(rows) % len(kinds)]
-                img, true_mask = paste(rgba, background(kind, rng), rng)
+                img, true_mask = paste(rgba, background(kind, rng), rng, a.close_up)
                 tm = time.perf_counter()
                 m = masker(img, true_mask, "auto")  # what load_image does: the net when its weights exist
                 t_mask = time.perf_counter() - tm
@@ -239,7 +246,7 @@ def main() -> None:
     from pc4novis.nvs.photo.matte import _matte_net
 
     summary = {"images": len(rows), "objects": a.objects, "kinds": list(kinds),
-               "mask_method": "net" if _matte_net(None) is not None else "colour", "refine": a.refine, "box": a.box,
+               "mask_method": "net" if _matte_net(None) is not None else "colour", "refine": a.refine, "box": a.box, "close_up": a.close_up,
                **mask_summary(rows, kinds),
                "mask_ms_median_320px": 1000 * float(np.median([r["mask_seconds"] for r in rows[1:]])),
                "colour_method": {"mask_iou_median": float(np.median(icol)),
