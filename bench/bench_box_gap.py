@@ -52,15 +52,8 @@ def main() -> int:
     fired = {str(g): 0 for g in GAPS}
 
     def box_prompt_mask(rgb, true, matte="auto", refine=M.DEFAULT_REFINE):
-        box, (H, W) = B.user_box(true), true.shape
-        used = M.resolve_matte(matte)
-        x0, y0, x1, y1 = box  # the automatic masks exactly as ``foreground(box=...)`` makes them
-        mx, my = max(2, (x1 - x0) // 10), max(2, (y1 - y0) // 10)
-        cx0, cy0, cx1, cy1 = max(0, x0 - mx), max(0, y0 - my), min(W, x1 + mx), min(H, y1 + my)
-        out = np.zeros((H, W), bool)
-        out[cy0:cy1, cx0:cx1] = M.remove_background(rgb[cy0:cy1, cx0:cx1], used, refine=refine, fill_holes=False)
-        inside = M._in_box(out, box)
-        doubt = M.doubtful_mask(M.remove_background(rgb, used, refine=refine, fill_holes=False), rgb) is not None
+        box = B.user_box(true)
+        inside, doubt = M.box_prompt_start(rgb, box, M.resolve_matte(matte), refine)  # as ``foreground`` starts
         cache = {}
 
         def run(f):

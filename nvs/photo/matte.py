@@ -342,17 +342,27 @@ def foreground(rgba: np.ndarray, mask_path: str | None = None, matte: str = "aut
     used = resolve_matte(matte)
     if box is None:
         return remove_background(rgba[..., :3], used, refine=refine), f"auto-{used}"
+    rgb = rgba[..., :3]
+    inside, doubt = box_prompt_start(rgb, box, used, refine)
+    # a box-wide "probably object" rescues a wrong mask and spoils a right one (validation photos, docs/benchmarks.md)
+    seed = grabcut_from_box if doubt else grabcut_in_box
+    return seed(rgb, inside, box), f"auto-{used}+box"
+
+
+def box_prompt_start(rgb: np.ndarray, box: tuple[int, int, int, int], used: str,
+                     refine: str = DEFAULT_REFINE) -> tuple[np.ndarray, bool]:
+    """What the box prompt starts from: the automatic mask (method ``used``) of the box seen with a margin of a
+    tenth of its size, cut to the box (H, W) bool, and whether the automatic mask of the whole photo looks wrong
+    (``doubtful_mask``). rgb (H, W, 3) 0..1; box (x0, y0, x1, y1)."""
+    H, W = rgb.shape[:2]
     x0, y0, x1, y1 = box
     mx, my = max(2, (x1 - x0) // 10), max(2, (y1 - y0) // 10)
     cx0, cy0, cx1, cy1 = max(0, x0 - mx), max(0, y0 - my), min(W, x1 + mx), min(H, y1 + my)
     out = np.zeros((H, W), bool)
     # GrabCut's seeds without the holes filled by colour: with them the validation photos' box prompt lost (docs/benchmarks.md)
-    out[cy0:cy1, cx0:cx1] = remove_background(rgba[cy0:cy1, cx0:cx1, :3], used, refine=refine, fill_holes=False)
-    # a box-wide "probably object" rescues a wrong mask and spoils a right one (validation photos, docs/benchmarks.md)
-    rgb = rgba[..., :3]
+    out[cy0:cy1, cx0:cx1] = remove_background(rgb[cy0:cy1, cx0:cx1], used, refine=refine, fill_holes=False)
     whole = remove_background(rgb, used, refine=refine, fill_holes=False)
-    seed = grabcut_from_box if doubtful_mask(whole, rgb) else grabcut_in_box
-    return seed(rgb, _in_box(out, box), box), f"auto-{used}+box"
+    return _in_box(out, box), doubtful_mask(whole, rgb) is not None
 
 
 def _in_box(mask: np.ndarray, box: tuple[int, int, int, int] | None) -> np.ndarray:
