@@ -108,6 +108,30 @@ def paste(rgba: np.ndarray, bg: np.ndarray, rng, close_up: bool = False) -> tupl
     return out.astype(np.float32), gt
 
 
+def rotate_in_plane(rgba: np.ndarray, degrees: float) -> np.ndarray:
+    """The render ``rgba`` (S, S, 4) turned in the image plane by ``degrees`` (an object lying at any angle, as a
+    tool on a table), re-framed so that its longer side fills the same share of the square as before."""
+    from skimage.transform import rotate
+
+    S = rgba.shape[0]
+    ys, xs = np.nonzero(rgba[..., 3] > 0.02)
+    fill = max(ys.max() - ys.min() + 1, xs.max() - xs.min() + 1) / S
+    P = int(np.ceil(S * 1.5))  # room for the diagonal: nothing is cut
+    pad = np.zeros((P, P, 4), np.float32)
+    o = (P - S) // 2
+    pad[o:o + S, o:o + S] = np.concatenate([rgba[..., :3] * rgba[..., 3:], rgba[..., 3:]], -1)  # premultiplied:
+    r = rotate(pad, degrees, order=1, mode="constant", cval=0.0)  # no dark fringe from the empty corners
+    r[..., :3] /= np.maximum(r[..., 3:], 1e-6)
+    ys, xs = np.nonzero(r[..., 3] > 0.02)
+    side = int(round(max(ys.max() - ys.min() + 1, xs.max() - xs.min() + 1) / fill))
+    cy, cx = (ys.min() + ys.max() + 1) // 2, (xs.min() + xs.max() + 1) // 2
+    out = np.zeros((side, side, 4), np.float32)
+    y0, x0 = cy - side // 2, cx - side // 2  # the square round the object's centre, zero outside the padded canvas
+    sy0, sx0, sy1, sx1 = max(y0, 0), max(x0, 0), min(y0 + side, P), min(x0 + side, P)
+    out[sy0 - y0:sy1 - y0, sx0 - x0:sx1 - x0] = r[sy0:sy1, sx0:sx1]
+    return out
+
+
 def mask_summary(rows: list[dict], kinds) -> dict:
     """The mask figures of ``rows`` (each with mask_iou, background): share >= 0.9, median, mean, by kind."""
     v = np.array([r["mask_iou"] for r in rows])
@@ -137,6 +161,9 @@ def main() -> None:
                    help="with --mask-only: the box prompt, with the box a user would draw (the true box grown 4 %%)")
     p.add_argument("--close-up", action="store_true",
                    help="paste each object at 1.0-1.5 of the canvas, possibly past its borders (filling the frame)")
+    p.add_argument("--rotate", action="store_true",
+                   help="turn each object in the image plane by a random angle (its own seeded draws: the backgrounds, "
+                        "scales and offsets stay those of the upright run)")
     p.add_argument("--kinds", default=",".join(KINDS),
                    help=f"background kinds, cycled over the images (default {','.join(KINDS)}; also: photo)")
     a = p.parse_args()
@@ -169,6 +196,7 @@ def main() -> None:
     model, _ = load_model(a.weights)
     S = model.cfg.image_size
     rng = np.random.default_rng(a.seed)
+    rot_rng = np.random.default_rng(a.seed + 1000)  # apart from rng: --rotate changes nothing else
     kinds = tuple(a.kinds.split(","))
     bad = [k for k in kinds if k not in KINDS + ("photo",)]
     if bad:
@@ -201,6 +229,8 @@ def main() -> None:
             for k, az in enumerate(az_list):
                 rgba = np.concatenate([ren["rgb"][k], ren["alpha"][k][..., None]], -1).astype(np.float32)
                 kind = kinds[len(rows) % len(kinds)]
+                if a.rotate:
+                    rgba = rotate_in_plane(rgba, float(rot_rng.uniform(0, 360)))
                 img, true_mask = paste(rgba, background(kind, rng), rng, a.close_up)
                 tm = time.perf_counter()
                 m = masker(img, true_mask, "auto")  # what load_image does: the net when its weights exist
@@ -246,7 +276,7 @@ def main() -> None:
     from pc4novis.nvs.photo.matte import _matte_net
 
     summary = {"images": len(rows), "objects": a.objects, "kinds": list(kinds),
-               "mask_method": "net" if _matte_net(None) is not None else "colour", "refine": a.refine, "box": a.box, "close_up": a.close_up,
+               "mask_method": "net" if _matte_net(None) is not None else "colour", "refine": a.refine, "box": a.box, "close_up": a.close_up, "rotate": a.rotate,
                **mask_summary(rows, kinds),
                "mask_ms_median_320px": 1000 * float(np.median([r["mask_seconds"] for r in rows[1:]])),
                "colour_method": {"mask_iou_median": float(np.median(icol)),

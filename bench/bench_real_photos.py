@@ -2,7 +2,7 @@
 
     python bench/bench_real_photos.py [--set test|val] [--methods net,colour] [--refine none,grabcut]
                                       [--json docs/results/real_photos.json] [--box-worst 5]
-                                      [--sheet docs/images/real_photo_failures.png]
+                                      [--sheet docs/images/real_photo_failures.png] [--rotations 0,90,180,270]
 
 For every photo of ``bench/real_photos/images`` (50 photos of single objects from four sources, see its
 LICENSES; ``--set val``: the 12 photos of ``bench/real_photos_val``, other objects of one of those sources, for
@@ -11,8 +11,9 @@ choosing settings without the test set) the automatic mask of each method (``nvs
 the mean, the share of photos with IoU >= 0.9 (the issue's bars: >= 85 %, mean >= 0.92). ``--box-worst K``
 reruns the K worst photos of the default (the first method with the default refinement, else the first listed)
 with a ``--box`` a user would draw: the true mask's bounding box grown by 4 % of its size (``--box-all``: every
-photo so, with the same method and refinement). ``--sheet`` draws the photos under 0.9 of the default method (photo, true mask,
-automatic mask) so every failure is seen.
+photo so, with the same method and refinement); ``--rotations``: every photo turned by each listed angle (multiples
+of 90 degrees; a tool lies at any angle: the figures pool all turns). ``--sheet`` draws the photos under 0.9 of the
+default method (photo, true mask, automatic mask) so every failure is seen.
 """
 
 from __future__ import annotations
@@ -67,6 +68,14 @@ def box_prompt_mask(rgb: np.ndarray, true: np.ndarray, **kw) -> np.ndarray:
     return foreground(opaque, box=user_box(true), **kw)[0]
 
 
+def turned(photos: list, rotations: list[int]) -> list:
+    """``photos`` turned by each of ``rotations`` (multiples of 90 degrees), the masks with them; 0 keeps a name."""
+    if any(r % 90 for r in rotations):
+        raise SystemExit("error: --rotations takes multiples of 90")
+    return [(name if r % 360 == 0 else f"{name}@{r % 360}", np.ascontiguousarray(np.rot90(rgb, r // 90)),
+             np.ascontiguousarray(np.rot90(mask, r // 90))) for r in rotations for name, rgb, mask in photos]
+
+
 def summary(ious: list[float]) -> dict:
     a = np.asarray(ious)
     return {"mean_iou": round(float(a.mean()), 4), "median_iou": round(float(np.median(a)), 4),
@@ -108,7 +117,7 @@ def main() -> None:
     photos = load_set(SETS[a.set])
     methods = [m for m in a.methods.split(",") if m in MATTE_METHODS and m != "auto"]
     refines = a.refine.split(",")
-    results: dict = {"set": a.set, "photos": len(photos), "methods": {}}
+    results: dict = {"set": a.set, "photos": len(photos), "rotations": a.rotations, "methods": {}}
     default = f"{methods[0]}+{DEFAULT_REFINE if DEFAULT_REFINE in refines else refines[0]}"  # what users get
     per_photo: dict = {}
     shown: dict = {}

@@ -265,6 +265,8 @@ class MatteTrainOptions:
                                  "(background) reaching under and round it", parse=O.probability)
     close_up: float = O.option(0.0, "probability that a training object fills the frame (1-1.6 times the image) "
                                     "and leaves it on one side or more", parse=O.probability)
+    turn: float = O.option(0.0, "probability that a training object is turned in the image plane by a random angle "
+                                "(a tool lying at any angle; the renders are upright)", parse=O.probability)
     backgrounds: str | None = O.option(None, "folder of background photos/ and textures/ for --photo "
                                              "(scripts/fetch_backgrounds.py); without it studio and plain ones only")
     enclosed_weight: float = O.option(0.0, "weigh the background inside the object's convex hull (between legs, "

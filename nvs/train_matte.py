@@ -42,7 +42,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
                 context: bool | None = None, border: bool | None = None, wire: float = 0.0,
                 holes: float = 0.0, enclosed: float = 0.0, stretch: float = 0.0, adapters=None, photo: float = 0.0,
                 backgrounds: str | None = None, decals: float = 0.0, camouflage: float = 0.0,
-                sheet: float = 0.0, close_up: float = 0.0) -> dict:
+                sheet: float = 0.0, close_up: float = 0.0, turn: float = 0.0) -> dict:
     """Train on cut-outs (``render_cutouts``) pasted on random backgrounds; write ``out`` (.safetensors + .json).
 
     ``cutouts_npz`` may be several files joined by commas; ``channels``: U-Net widths per level, finest
@@ -55,7 +55,8 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
     (``enclosed_background``). ``photo``: the share of photo-like examples (``synth_example``), with
     ``backgrounds``' photographs and textures (``BackgroundBank``; without it studio and plain backgrounds).
     ``decals`` / ``camouflage`` / ``sheet``: the probability of labels inside an object (``add_decals``) / a part
-    of it the ground's colour (``camouflage_part``) / a sheet under it (``lay_sheet``); ``close_up``: see synth_example.
+    of it the ground's colour (``camouflage_part``) / a sheet under it (``lay_sheet``); ``close_up`` / ``turn``: see
+    synth_example.
 
     Resumes from ``out``'s checkpoint (``.ckpt.safetensors``: weights, AdamW state, step) after a kill.
     """
@@ -79,7 +80,8 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
     torch.manual_seed(seed)
     net, channels, context, border, adapters = _matte_net_to_train(init, channels, context, border, adapters)
     aug = {"clutter": clutter, "wire": wire, "holes": holes, "enclosed": enclosed, "stretch": stretch, "photo": photo,
-           "decals": decals, "camouflage": camouflage, "sheet": sheet, "close_up": close_up}  # on the card too
+           "decals": decals, "camouflage": camouflage, "sheet": sheet, "close_up": close_up,
+           "turn": turn}  # on the card too
     opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=1e-4)
     sched = torch.optim.lr_scheduler.OneCycleLR(opt, lr, total_steps=steps, pct_start=0.1)
 
@@ -198,5 +200,5 @@ def train_matte_job(o: MatteTrainOptions, progress: bool = True, log=None) -> di
                        border=o.border_colours, seed=o.seed, wire=o.wire, holes=o.holes, enclosed=o.enclosed_weight,
                        stretch=o.stretch, adapters=o.adapters, channels=o.channels, photo=o.photo,
                        backgrounds=o.backgrounds, decals=o.decals, camouflage=o.camouflage, sheet=o.sheet,
-                       close_up=o.close_up)
+                       close_up=o.close_up, turn=o.turn)
     return {**card, "output": out}

@@ -681,3 +681,20 @@ def test_close_ups_fill_the_frame_and_leave_it(cutouts):
     touching = [sum(bool((edge > 0.5).any()) for edge in (c[0], c[-1], c[:, 0], c[:, -1])) for _, c in close]
     assert min(touching) >= 1  # every close-up leaves the frame
     assert np.mean([c.mean() for _, c in close]) > 1.5 * np.mean([c.mean() for _, c in plain])
+
+
+def test_turned_cutouts_keep_their_object_at_any_angle(cutouts):
+    from pc4novis.nvs.data.cutouts import turn_cutout
+
+    bar = np.zeros((10, 40, 4), np.float32)
+    bar[2:8, 2:38] = (0.2, 0.6, 0.9, 1.0)  # a 36 x 6 bar lying flat, with a colour
+    up = turn_cutout(bar, 90.0)
+    assert up.shape[0] > 30 and up.shape[1] < 10  # now standing, cropped to its object
+    assert abs(up[..., 3].sum() - bar[..., 3].sum()) < 0.05 * bar[..., 3].sum()  # the same object, not cut
+    inside = up[..., 3] > 0.99
+    np.testing.assert_allclose(up[inside][:, :3], np.broadcast_to((0.2, 0.6, 0.9), (inside.sum(), 3)), atol=1e-4)
+    diag = turn_cutout(bar, 45.0)
+    assert abs(diag.shape[0] - diag.shape[1]) <= 2 and diag.shape[0] > 25
+    edge = (diag[..., 3] > 0.1) & (diag[..., 3] < 0.9)  # premultiplied: its edge keeps its colour, no dark fringe
+    assert edge.sum() > 20 and np.abs(diag[edge][:, :3] - (0.2, 0.6, 0.9)).max() < 0.02
+    _drawn_when_on(np.load(cutouts)["rgba"], "turn")

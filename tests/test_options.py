@@ -69,7 +69,8 @@ def test_the_functions_behind_the_options_have_their_defaults():
                                            "context": "context", "border": "border_colours", "wire": "wire",
                                            "holes": "holes", "enclosed": "enclosed_weight", "stretch": "stretch",
                                            "adapters": "adapters", "photo": "photo", "decals": "decals",
-                                           "camouflage": "camouflage", "sheet": "sheet", "close_up": "close_up"},
+                                           "camouflage": "camouflage", "sheet": "sheet", "close_up": "close_up",
+                                           "turn": "turn"},
           mesh_dir="m", output="o")
     _same(import_catalogs, ImportOptions, {"category": "category", "deb": "deb"}, out_dir="o")
     _same(render_mesh_dir, RenderOptions, {"workers": "workers", "overwrite": "overwrite", "limit": "limit"},

@@ -314,6 +314,21 @@ def camera_effects(img: np.ndarray, rng) -> np.ndarray:
     return np.clip(img, 0, 1).astype(np.float32)
 
 
+def turn_cutout(c: np.ndarray, degrees: float) -> np.ndarray:
+    """The cut-out ``c`` (h, w, 4) float 0..1 turned in the image plane by ``degrees`` and cropped to its object:
+    a tool lying at any angle on a table, a photo taken with the camera rolled (the renders are all upright)."""
+    from skimage.transform import rotate
+
+    pre = np.concatenate([c[..., :3] * c[..., 3:], c[..., 3:]], -1)  # premultiplied: no dark fringe at the edges
+    r = rotate(pre, degrees, resize=True, order=1, mode="constant", cval=0.0)
+    ys, xs = np.nonzero(r[..., 3] > 0.02)
+    if not len(ys):
+        return c
+    r = r[ys.min():ys.max() + 1, xs.min():xs.max() + 1]
+    r[..., :3] /= np.maximum(r[..., 3:], 1e-6)
+    return np.clip(r, 0, 1).astype(np.float32)
+
+
 def _paste(img: np.ndarray, rgb: np.ndarray, a: np.ndarray, box: tuple, hw: tuple, rng,
            looks_photo: bool) -> np.ndarray:
     """The object patch (rgb, alpha a) over ``img`` at box (y0, y1, x0, x1), after its shadows on the ground."""
@@ -385,7 +400,8 @@ def _dress_object(rgb: np.ndarray, a: np.ndarray, under: np.ndarray, rng, looks_
 
 def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0, wire: float = 0.0, holes: float = 0.0,
                   stretch: float = 0.0, photo: float = 0.0, bank=None, decals: float = 0.0,
-                  camouflage: float = 0.0, sheet: float = 0.0, close_up: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+                  camouflage: float = 0.0, sheet: float = 0.0, close_up: float = 0.0,
+                  turn: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     """One training pair: image (size, size, 3) float32 and true coverage (size, size) float32 0..1.
     ``clutter``: probability of other (non-foreground) objects in the background; ``wire``: probability
     that an object is a synthetic wire frame (``wire_object``) instead of a cut-out; ``holes``: that
@@ -394,7 +410,8 @@ def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0, wir
     (``photo_like_background`` from ``bank``, ``light_object``, ``cast_shadow``, ``camera_effects``); ``decals`` /
     ``camouflage``: that an object gets labels inside it / a part the ground's colour (``camouflage_part``);
     ``sheet``: that the (first) object stands on a sheet of paper, card or a mat (``lay_sheet``); ``close_up``: that
-    it fills the frame, 1-1.6 times the image, and leaves it, never a wire (a volleyball, a hammer shot close)."""
+    it fills the frame, 1-1.6 times the image, and leaves it, never a wire (a volleyball, a hammer shot close);
+    ``turn``: that an object is turned in the image plane by a random angle (``turn_cutout``)."""
     from skimage.transform import resize
 
     looks_photo = bool(photo) and rng.random() < photo  # (no extra draws without photo: same batches)
@@ -413,6 +430,8 @@ def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0, wir
             c = c[:, ::-1]
         ys, xs = np.nonzero(c[..., 3] > 0.02)
         c = c[ys.min():ys.max() + 1, xs.min():xs.max() + 1]
+        if turn and rng.random() < turn:  # (no extra draws without turn: same batches)
+            c = turn_cutout(c, float(rng.uniform(0, 360)))
         close = i == 0 and close_up and rng.random() < close_up  # (no extra draws without close_up)
         side = (rng.uniform(1.0, 1.6) if close else rng.uniform(0.3, 1.1)) * size
         if i == 0 and clutter and rng.random() < clutter:  # (no extra draws without clutter: same batches)
@@ -475,12 +494,12 @@ def enclosed_background(alpha: np.ndarray) -> np.ndarray:
 
 def matte_batch(cutouts, rng, n: int, size: int, clutter: float = 0.0, border: bool = False, wire: float = 0.0,
                 holes: float = 0.0, enclosed: float = 0.0, stretch: float = 0.0, photo: float = 0.0,
-                bank=None, decals: float = 0.0, camouflage: float = 0.0, sheet: float = 0.0, close_up: float = 0.0
-                ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
+                bank=None, decals: float = 0.0, camouflage: float = 0.0, sheet: float = 0.0, close_up: float = 0.0,
+                turn: float = 0.0) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
     """(x (n, 3 + border, size, size), alpha (n, 1, size, size), per-pixel BCE weight or None)."""
     pairs = [synth_example(cutouts, rng, size, clutter=clutter, wire=wire, holes=holes, stretch=stretch,
                            photo=photo, bank=bank, decals=decals, camouflage=camouflage, sheet=sheet,
-                           close_up=close_up) for _ in range(n)]
+                           close_up=close_up, turn=turn) for _ in range(n)]
     imgs = [np.concatenate([p[0], border_channel(p[0])[..., None]], -1) if border else p[0] for p in pairs]
     x = torch.from_numpy(np.stack(imgs)).permute(0, 3, 1, 2).contiguous()
     y = torch.from_numpy(np.stack([p[1] for p in pairs]))[:, None]
