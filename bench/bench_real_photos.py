@@ -113,8 +113,11 @@ def main() -> None:
     ap.add_argument("--box-all", action="store_true", help="also every photo with a user's box")
     ap.add_argument("--json", default=None)
     ap.add_argument("--sheet", default=None)
+    ap.add_argument("--rotations", default="0",
+                    help="each photo turned by these multiples of 90 degrees (e.g. 0,90,180,270: objects lying at "
+                         "any angle), its true mask with it; the figures pool every turn")
     a = ap.parse_args()
-    photos = load_set(SETS[a.set])
+    photos = turned(load_set(SETS[a.set]), [int(r) for r in a.rotations.split(",")])
     methods = [m for m in a.methods.split(",") if m in MATTE_METHODS and m != "auto"]
     refines = a.refine.split(",")
     results: dict = {"set": a.set, "photos": len(photos), "rotations": a.rotations, "methods": {}}
