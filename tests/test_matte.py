@@ -1,6 +1,7 @@
 """The learnt matting net (nvs.models.matte, nvs.photo.matte, nvs.train_matte): shapes, data synthesis, training that helps, exact resume, errors."""
 
 import os
+import sys
 
 import numpy as np
 import pytest
@@ -599,6 +600,34 @@ def test_pass2_scales_average_the_passes():
     b = predict_mask_probability(net, photo, work_size=40, object_px=48, scales=(1.0,))
     c = predict_mask_probability(net, photo, work_size=40, object_px=48, scales=(1.0, 0.75))
     assert np.array_equal(a, b) and a.shape == c.shape == (90, 60) and not np.array_equal(a, c)
+
+
+def test_pass2_views_average_turned_and_mirrored_copies(monkeypatch):
+    import pc4novis.nvs.photo.matte as matte
+    from pc4novis.nvs.models.matte import MatteNet
+
+    torch.manual_seed(0)
+    net = MatteNet((4, 8, 8)).eval()
+    crop = np.random.default_rng(0).random((70, 50, 3)).astype(np.float32)
+    one = matte.predict_probability(net, crop, 48)
+    turned = np.rot90(matte.predict_probability(net, np.ascontiguousarray(np.rot90(crop)), 48), -1)
+    mirrored = matte.predict_probability(net, np.ascontiguousarray(crop[:, ::-1]), 48)[:, ::-1]
+    assert turned.shape == mirrored.shape == (70, 50) and not np.allclose(one, turned, atol=1e-3)
+    monkeypatch.setattr(matte, "PASS2_VIEWS", ("id",))
+    assert np.array_equal(matte._pass2(net, crop, 48, None, (1.0,)), one)  # the default: unchanged
+    monkeypatch.setattr(matte, "PASS2_VIEWS", ("id", "r90", "mirror"))
+    np.testing.assert_allclose(matte._pass2(net, crop, 48, None, (1.0,)), (one + turned + mirrored) / 3, atol=1e-6)
+    monkeypatch.setattr(matte, "PASS2_VIEWS", ("id", "r45"))
+    with pytest.raises(ValueError, match="PASS2_VIEWS"):
+        matte._pass2(net, crop, 48, None, (1.0,))
+
+
+def test_with_pass2_views_refuses_an_unknown_view():
+    import subprocess
+
+    runner = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "bench", "with_pass2_views.py")
+    bad = subprocess.run([sys.executable, runner, "id,r45", runner], capture_output=True, text=True)
+    assert bad.returncode == 2 and bad.stderr.startswith("error: unknown view(s) ['r45']")
 
 
 def test_with_pass2_scales_runs_a_bench_with_the_setting(tmp_path):

@@ -143,6 +143,9 @@ def guided_filter(guide: np.ndarray, p: np.ndarray, r: int, eps: float = 1e-3) -
 # pass 2's object sizes, as factors of object_px; several: their probabilities averaged (a test-time ensemble
 # over scale; docs/benchmarks.md, Real photos)
 PASS2_SCALES: tuple[float, ...] = (1.0,)
+# copies of pass 2's crop the net also sees, each turned back before the mean (test-time averaging)
+PASS2_VIEWS: tuple[str, ...] = ("id",)
+_VIEWS = {"id": (0, False), "r90": (1, False), "r180": (2, False), "r270": (3, False), "mirror": (0, True)}
 
 
 def predict_mask_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WORK_SIZE, object_px: int = 200,
@@ -207,8 +210,21 @@ def _pass2(net: MatteNet, crop: np.ndarray, ws2: int, background, scales: tuple[
     """crop (h, w, 3) -> the mean over ``scales`` of pass 2's probability (h, w) at working size ``ws2 * s``."""
     if not scales or min(scales) <= 0:  # a size of 0 would silently become the 16-px floor
         raise ValueError(f"scales must name at least one positive object size, got {scales!r}")
-    ps = [predict_probability(net, crop, max(16, int(round(ws2 * s))), background) for s in scales]
+    bad = [v for v in PASS2_VIEWS if v not in _VIEWS]
+    if not PASS2_VIEWS or bad:
+        raise ValueError(f"PASS2_VIEWS must name views of {tuple(_VIEWS)}, got {PASS2_VIEWS!r}")
+    ps = [_in_view(net, crop, max(16, int(round(ws2 * s))), background, v) for s in scales for v in PASS2_VIEWS]
     return ps[0] if len(ps) == 1 else np.mean(ps, axis=0, dtype=np.float32)
+
+
+def _in_view(net: MatteNet, crop: np.ndarray, ws: int, background, view: str) -> np.ndarray:
+    """Pass 2's probability (h, w) of ``crop`` seen turned by k quarter turns and/or mirrored, turned back."""
+    k, mirror = _VIEWS[view]
+    if not k and not mirror:
+        return predict_probability(net, crop, ws, background)
+    x = np.rot90(crop[:, ::-1] if mirror else crop, k)
+    p = np.rot90(predict_probability(net, np.ascontiguousarray(x), ws, background), -k)
+    return np.ascontiguousarray(p[:, ::-1] if mirror else p)
 
 
 DEFAULT_MATTE = shipped("weights", "matte.safetensors")
