@@ -4,8 +4,8 @@
     python bench/with_pass2_views.py id,mirror bench/bench_dark_cloth.py --mode texture --json OUT
 
 The first argument: the views of ``nvs.photo.matte._VIEWS`` (the default: id alone); the rest: the bench and its
-arguments, run in this process with the setting changed (docs/benchmarks.md, Real photos: "Pass 2 averaged over
-turned copies").
+arguments, run in this process with the setting changed (docs/benchmarks.md, Real photos: "Objects at any
+angle", R48).
 """
 
 from __future__ import annotations

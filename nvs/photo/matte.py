@@ -143,7 +143,8 @@ def guided_filter(guide: np.ndarray, p: np.ndarray, r: int, eps: float = 1e-3) -
 # pass 2's object sizes, as factors of object_px; several: their probabilities averaged (a test-time ensemble
 # over scale; docs/benchmarks.md, Real photos)
 PASS2_SCALES: tuple[float, ...] = (1.0,)
-# copies of pass 2's crop the net also sees, each turned back before the mean (test-time averaging)
+# copies of pass 2's crop the net also sees, each turned back before the mean (a test-time ensemble over
+# orientation; the quarter turns and the mirror were measured and not shipped: docs/benchmarks.md, Real photos, R48)
 PASS2_VIEWS: tuple[str, ...] = ("id",)
 _VIEWS = {"id": (0, False), "r90": (1, False), "r180": (2, False), "r270": (3, False), "mirror": (0, True)}
 
@@ -207,7 +208,8 @@ def predict_mask_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WO
 
 
 def _pass2(net: MatteNet, crop: np.ndarray, ws2: int, background, scales: tuple[float, ...]) -> np.ndarray:
-    """crop (h, w, 3) -> the mean over ``scales`` of pass 2's probability (h, w) at working size ``ws2 * s``."""
+    """crop (h, w, 3) -> the mean over ``scales`` and ``PASS2_VIEWS`` of pass 2's probability (h, w) at working
+    size ``ws2 * s``."""
     if not scales or min(scales) <= 0:  # a size of 0 would silently become the 16-px floor
         raise ValueError(f"scales must name at least one positive object size, got {scales!r}")
     bad = [v for v in PASS2_VIEWS if v not in _VIEWS]
