@@ -36,6 +36,11 @@ def _card_path(path: str) -> str:
     return os.path.abspath(path) if rel.startswith("..") else rel
 
 
+# train_matte's arguments that matte_batch takes (and the card records)
+AUGMENTATIONS = ("clutter", "wire", "holes", "enclosed", "stretch", "photo", "decals", "camouflage", "sheet",
+                 "close_up", "turn")
+
+
 def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, size: int = 128, lr: float = 2e-3,
                 seed: int = 0, threads: int = 0, progress: bool = True, ckpt_every: int = 250,
                 channels=None, init: str | None = None, clutter: float = 0.0,
@@ -55,8 +60,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
     (``enclosed_background``). ``photo``: the share of photo-like examples (``synth_example``), with
     ``backgrounds``' photographs and textures (``BackgroundBank``; without it studio and plain backgrounds).
     ``decals`` / ``camouflage`` / ``sheet``: the probability of labels inside an object (``add_decals``) / a part
-    of it the ground's colour (``camouflage_part``) / a sheet under it (``lay_sheet``); ``close_up`` / ``turn``: see
-    synth_example.
+    of it the ground's colour (``camouflage_part``) / a sheet under it (``lay_sheet``); close_up, turn: synth_example.
 
     Resumes from ``out``'s checkpoint (``.ckpt.safetensors``: weights, AdamW state, step) after a kill.
     """
@@ -79,9 +83,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
     base = out[:-len(".safetensors")] if out.endswith(".safetensors") else out
     torch.manual_seed(seed)
     net, channels, context, border, adapters = _matte_net_to_train(init, channels, context, border, adapters)
-    aug = {"clutter": clutter, "wire": wire, "holes": holes, "enclosed": enclosed, "stretch": stretch, "photo": photo,
-           "decals": decals, "camouflage": camouflage, "sheet": sheet, "close_up": close_up,
-           "turn": turn}  # on the card too
+    aug = {k: run[k] for k in AUGMENTATIONS}  # on the card too
     opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=1e-4)
     sched = torch.optim.lr_scheduler.OneCycleLR(opt, lr, total_steps=steps, pct_start=0.1)
 

@@ -329,6 +329,17 @@ def turn_cutout(c: np.ndarray, degrees: float) -> np.ndarray:
     return np.clip(r, 0, 1).astype(np.float32)
 
 
+def _posed(c: np.ndarray, rng, turn: float) -> np.ndarray:
+    """A cut-out mirrored half the time, cropped to its object, turned with probability ``turn``."""
+    if rng.random() < 0.5:
+        c = c[:, ::-1]
+    ys, xs = np.nonzero(c[..., 3] > 0.02)
+    c = c[ys.min():ys.max() + 1, xs.min():xs.max() + 1]
+    if turn and rng.random() < turn:  # (no extra draws without turn: same batches)
+        c = turn_cutout(c, float(rng.uniform(0, 360)))
+    return c
+
+
 def _paste(img: np.ndarray, rgb: np.ndarray, a: np.ndarray, box: tuple, hw: tuple, rng,
            looks_photo: bool) -> np.ndarray:
     """The object patch (rgb, alpha a) over ``img`` at box (y0, y1, x0, x1), after its shadows on the ground."""
@@ -426,12 +437,7 @@ def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0, wir
     img = bg
     for i in range(n):
         c = (c0 if looks_photo and i == 0 else cutouts[rng.integers(len(cutouts))].astype(np.float32) / 255.0)
-        if rng.random() < 0.5:
-            c = c[:, ::-1]
-        ys, xs = np.nonzero(c[..., 3] > 0.02)
-        c = c[ys.min():ys.max() + 1, xs.min():xs.max() + 1]
-        if turn and rng.random() < turn:  # (no extra draws without turn: same batches)
-            c = turn_cutout(c, float(rng.uniform(0, 360)))
+        c = _posed(c, rng, turn)
         close = i == 0 and close_up and rng.random() < close_up  # (no extra draws without close_up)
         side = (rng.uniform(1.0, 1.6) if close else rng.uniform(0.3, 1.1)) * size
         if i == 0 and clutter and rng.random() < clutter:  # (no extra draws without clutter: same batches)
