@@ -26,14 +26,20 @@ def main() -> int:
     if min(scales) <= 0:  # checked before the bench starts, not at its first photo
         print(f"error: scales must be positive, got {sys.argv[1]!r}", file=sys.stderr)
         return 2
-    if not os.path.isfile(sys.argv[2]):
-        print(f"error: no such bench: {sys.argv[2]}", file=sys.stderr)
+    return run_with("PASS2_SCALES", scales, sys.argv[2:])
+
+
+def run_with(setting: str, value, argv: list[str]) -> int:
+    """Run the bench ``argv[0]`` with its arguments ``argv[1:]`` in this process, ``nvs.photo.matte.<setting>``
+    set to ``value`` (also for bench/with_pass2_views.py); 2 with a one-line error if there is no such bench."""
+    if not os.path.isfile(argv[0]):
+        print(f"error: no such bench: {argv[0]}", file=sys.stderr)
         return 2
     import pc4novis.nvs.photo.matte as matte
 
-    matte.PASS2_SCALES = scales
-    sys.argv = sys.argv[2:]
-    runpy.run_path(sys.argv[0], run_name="__main__")
+    setattr(matte, setting, value)
+    sys.argv = list(argv)
+    runpy.run_path(argv[0], run_name="__main__")
     return 0
 
 

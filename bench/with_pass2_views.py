@@ -10,9 +10,9 @@ angle", R48).
 
 from __future__ import annotations
 
-import os
-import runpy
 import sys
+
+from with_pass2_scales import run_with  # the same runner, another setting (bench/ is this script's sys.path[0])
 
 
 def main() -> int:
@@ -26,13 +26,7 @@ def main() -> int:
     if bad:  # checked before the bench starts, not at its first photo
         print(f"error: unknown view(s) {bad}; views: {','.join(matte._VIEWS)}", file=sys.stderr)
         return 2
-    if not os.path.isfile(sys.argv[2]):
-        print(f"error: no such bench: {sys.argv[2]}", file=sys.stderr)
-        return 2
-    matte.PASS2_VIEWS = views
-    sys.argv = sys.argv[2:]
-    runpy.run_path(sys.argv[0], run_name="__main__")
-    return 0
+    return run_with("PASS2_VIEWS", views, sys.argv[2:])
 
 
 if __name__ == "__main__":
