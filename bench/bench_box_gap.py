@@ -8,7 +8,9 @@ Runs a box bench (one that calls ``bench_real_photos.box_prompt_mask``) as it is
 also with the variant: GrabCut from the box (``grabcut_from_box``) where the automatic mask looks wrong (as
 ``foreground`` does) *or* where the automatic mask inside the box stops short of a side of the box by more than
 g x the box's longer side (``loose_in_box``: a box is drawn tight round its object, the tightness prior of
-Lempitsky et al., ICCV 2009), for g in ``GAPS``. The variants reuse the bench's own automatic masks. OUT.json:
+Lempitsky et al., ICCV 2009), for g in ``GAPS``; and "keep" (R50c): where the automatic mask looks right, that
+mask of the box (its holes filled by colour, as ``remove_background`` does) cut to the box, no GrabCut -- where it
+looks wrong, ``grabcut_from_box`` as shipped. The variants reuse the bench's own automatic masks. OUT.json:
 the summaries of the shipped choice ("none") and each g, how often the test fired, and every image's IoU in call
 order (``bench_photos`` calls the prompt twice per image, the net's first, then the colour method's).
 """
@@ -46,9 +48,9 @@ def main() -> int:
     sys.path.insert(0, ROOT)
     import bench.bench_real_photos as B
     import pc4novis.nvs.photo.matte as M
-    from pc4novis.nvs.photo.refine import grabcut_from_box, grabcut_in_box
+    from pc4novis.nvs.photo.refine import fill_object_holes, grabcut_from_box, grabcut_in_box
 
-    rec = {"none": [], **{str(g): [] for g in GAPS}}
+    rec = {"none": [], **{str(g): [] for g in GAPS}, "keep": []}
     fired = {str(g): 0 for g in GAPS}
 
     def box_prompt_mask(rgb, true, matte="auto", refine=M.DEFAULT_REFINE):
@@ -67,6 +69,8 @@ def main() -> int:
             loose = loose_in_box(inside, box, g)
             fired[str(g)] += loose and not doubt
             rec[str(g)].append(B.iou(run(grabcut_from_box if doubt or loose else grabcut_in_box), true))
+        keep = run(grabcut_from_box) if doubt else M._in_box(fill_object_holes(rgb, inside), box)
+        rec["keep"].append(B.iou(keep, true))
         return shipped
 
     B.box_prompt_mask = box_prompt_mask

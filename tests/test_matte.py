@@ -727,3 +727,52 @@ def test_turned_cutouts_keep_their_object_at_any_angle(cutouts):
     edge = (diag[..., 3] > 0.1) & (diag[..., 3] < 0.9)  # premultiplied: its edge keeps its colour, no dark fringe
     assert edge.sum() > 20 and np.abs(diag[edge][:, :3] - (0.2, 0.6, 0.9)).max() < 0.02
     _drawn_when_on(np.load(cutouts)["rgba"], "turn")
+
+
+def test_photo_stamps_filter_keeps_photos_and_drops_drawings(tmp_path):
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "scripts"))
+    from fetch_stamps import MIN_COLOUR_SHARE, colour_share, is_photo_stamp
+
+    rng = np.random.default_rng(0)
+    photo = np.zeros((64, 64, 4), np.uint8)
+    photo[8:56, 8:56, :3] = rng.integers(0, 256, (48, 48, 3))
+    photo[8:56, 8:56, 3] = 255
+    drawing = photo.copy()
+    drawing[8:56, 8:56, :3] = (200, 30, 30)  # flat shading, one colour
+    drawing[8:20, 8:56, :3] = 0  # and a black outline band
+    assert colour_share(photo) > 0.5 and colour_share(drawing) < MIN_COLOUR_SHARE
+    root = tmp_path / "stamps"
+    for rel in ("household/tools/hammer.png", "food/fruit/cartoon/apple.png", "symbols/math/plus.png",
+                "animals/fish/cod.png", "animals/fish/cod_back.png", "food/fruit/pear.png"):
+        (root / rel).parent.mkdir(parents=True, exist_ok=True)
+        (root / rel).write_bytes(b"")
+    (root / "food/fruit/pear.svg").write_bytes(b"")  # a drawing shipped as SVG with a PNG beside it
+    keep = [rel for rel in ("household/tools/hammer.png", "food/fruit/cartoon/apple.png", "symbols/math/plus.png",
+                            "animals/fish/cod.png", "animals/fish/cod_back.png", "food/fruit/pear.png")
+            if is_photo_stamp(str(root / rel), str(root))]
+    assert keep == ["household/tools/hammer.png", "animals/fish/cod.png"]
+
+
+def test_bench_stamps_scores_a_folder_and_says_how_to_make_one(tmp_path):
+    import json
+    import subprocess
+
+    from PIL import Image
+
+    bench = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "bench", "bench_stamps.py")
+    bad = subprocess.run([sys.executable, bench, "--stamps", str(tmp_path / "none")], capture_output=True, text=True)
+    assert bad.returncode == 1 and "scripts/fetch_stamps.py" in bad.stderr and "Traceback" not in bad.stderr
+    (tmp_path / "images").mkdir()
+    yy, xx = np.mgrid[:60, :90]
+    disc = np.zeros((60, 90, 4), np.uint8)
+    disc[..., :3] = (40, 90, 200)
+    disc[..., 3] = 255 * ((yy - 30) ** 2 / 28 ** 2 + (xx - 45) ** 2 / 40 ** 2 < 1)
+    Image.fromarray(disc).save(tmp_path / "images" / "household__disc.png")
+    (tmp_path / "manifest.json").write_text(json.dumps({"stamps": [{"image": "household__disc.png"}]}))
+    out = tmp_path / "r.json"
+    r = subprocess.run([sys.executable, bench, "--stamps", str(tmp_path), "--kinds", "solid", "--json", str(out)],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    s = json.loads(out.read_text())
+    assert s["summary"]["all"]["n"] == 1 and s["summary"]["by_group"]["objects"]["n"] == 1
+    assert s["rows"][0]["iou"] > 0.9  # a blue disc on one flat colour: any working mask finds it
