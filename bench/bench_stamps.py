@@ -10,7 +10,11 @@ white ceramics -- photographed and cut out by hand by the stamps' authors, so th
 GrabCut's, not ours). Each stamp is padded to a square and pasted once by ``bench_photos.paste`` (0.45-0.9 of a
 320 px canvas, seeded offset) on one of the background kinds, cycled: scikit-image's photographs (``photo``, a
 family the matting net never trained on) and ``bench_photos``' procedural ones. Reports mean / median IoU and the
-share >= 0.9, by background kind and by stamp folder (animals apart from the rest: half the stamps are animals).
+share >= 0.9, by background kind and by stamp folder (animals apart from the rest: half the stamps are animals),
+and how well the note that asks for ``--box`` (``doubtful_mask`` or ``unsure_reason``, what the CLI prints) tells
+the failures: the
+share of masks under IoU 0.8 it flags, of those at 0.9 or more it flags needlessly, and the share of images that
+get a mask of IoU >= 0.8 or the note (issue 18's bar for its hard cases, here on real objects).
 The stamps are never trained on (the matting net's cut-outs are Sweet Home 3D renders).
 """
 
@@ -52,6 +56,17 @@ def stats(ious) -> dict:
             "share_iou_0.9": round(float((v >= 0.9).mean()), 4)} if v.size else {"n": 0}
 
 
+def note_figures(rows: list[dict]) -> dict:
+    """How the --box note (rows' "doubt") splits the masks: flagged share under IoU 0.8 and at >= 0.9, and the
+    share with IoU >= 0.8 or a note."""
+    bad = [r["doubt"] is not None for r in rows if r["iou"] < 0.8]
+    good = [r["doubt"] is not None for r in rows if r["iou"] >= 0.9]
+    ok = [r["iou"] >= 0.8 or r["doubt"] is not None for r in rows]
+    return {"flagged_of_iou_below_0.8": round(float(np.mean(bad)), 4) if bad else None, "n_below_0.8": len(bad),
+            "flagged_of_iou_0.9_or_more": round(float(np.mean(good)), 4) if good else None,
+            "share_iou_0.8_or_note": round(float(np.mean(ok)), 4)}
+
+
 def main() -> None:
     from pc4novis.nvs.photo.refine import DEFAULT_REFINE
 
@@ -75,22 +90,25 @@ def main() -> None:
     torch.set_num_threads(a.threads)
     from bench.bench_photos import background, paste
     from bench.bench_real_photos import box_prompt_mask
-    from pc4novis.nvs.photo.matte import matte_weights_path, remove_background
+    from pc4novis.nvs.photo.matte import doubtful_mask, matte_weights_path, remove_background, unsure_reason
 
     rng = np.random.default_rng(a.seed)
     rows, t0 = [], time.time()
     for i, s in enumerate(json.load(open(manifest))["stamps"]):
         kind = kinds[i % len(kinds)]
         img, true = paste(square_rgba(os.path.join(a.stamps, "images", s["image"])), background(kind, rng), rng)
+        info: dict = {}
         m = (box_prompt_mask(img, true, matte="auto", refine=a.refine) if a.box
-             else remove_background(img, "auto", refine=a.refine))
+             else remove_background(img, "auto", refine=a.refine, info=info))
         iou = float((m & true).sum() / max((m | true).sum(), 1))
-        rows.append({"image": s["image"], "background": kind, "iou": round(iou, 4)})
+        doubt = None if a.box else doubtful_mask(m, img) or unsure_reason(info)  # the CLI's note (load_image)
+        rows.append({"image": s["image"], "background": kind, "iou": round(iou, 4), "doubt": doubt})
         print(f"[{time.time() - t0:5.0f} s] {s['image'][:40]:40s} {kind:8s} IoU {iou:.3f}", flush=True)
     summary = {"all": stats([r["iou"] for r in rows]),
                "by_background": {k: stats([r["iou"] for r in rows if r["background"] == k]) for k in kinds},
                "by_group": {g: stats([r["iou"] for r in rows if group_of(r["image"]) == g])
                             for g in ("objects", "animals")},
+               **({} if a.box else {"note": note_figures(rows)}),
                "refine": a.refine, "box": a.box, "seed": a.seed, "matte_weights": matte_weights_path()}
     print(json.dumps(summary, indent=1))
     if a.json:

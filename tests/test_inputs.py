@@ -133,9 +133,33 @@ def test_a_mask_reaching_the_borders_is_flagged(tmp_path, monkeypatch):
     assert not any("image borders" in n for n in load_image(p, 32, matte="colour").notes)
     band = np.zeros((120, 160), bool)
     band[40:80, :] = True  # an automatic mask across the whole image: the note says so
-    monkeypatch.setattr(images, "remove_background", lambda rgb, method="auto", weights=None, refine="none": band)
+    monkeypatch.setattr(images, "remove_background", lambda rgb, method="auto", weights=None, refine="none", **kw: band)
     inp = load_image(p, 32, matte="colour")
     assert inp.mask_source == "auto-colour" and any("image borders" in n for n in inp.notes)
+
+
+def test_an_unsure_net_names_the_box_and_keeps_its_mask(tmp_path, monkeypatch):
+    from pc4novis.nvs.photo import matte
+    from pc4novis.nvs.photo.load import load_image
+
+    prob = np.zeros((100, 100), np.float32)
+    prob[20:80, 20:80] = 0.95
+    prob[20:80, 20:30] = 0.5  # 600 of the mask's 3600 pixels in the unsure band
+    assert matte.unsure_share(prob) == pytest.approx(600 / 3600)
+    assert matte.unsure_share(np.zeros((8, 8))) == 0.0
+    assert matte.unsure_reason({"unsure": 0.1}) is None and matte.unsure_reason({}) is None
+    img = np.full((100, 100, 3), 0.9, np.float32)
+    img[20:80, 20:80] = (0.2, 0.3, 0.7)
+    p = str(tmp_path / "obj.png")
+    Image.fromarray(np.round(img * 255).astype(np.uint8)).save(p)
+    for band, named in ((0.5, True), (0.95, False)):
+        q = prob.copy()
+        q[20:80, 20:30] = band
+        monkeypatch.setattr(matte, "predict_mask_probability", lambda net, rgb, ws, q=q: q)
+        inp = load_image(p, 32, matte="net", refine="none")
+        notes = [n for n in inp.notes if "--box" in n]
+        assert bool(notes) == named and all("unsure" in n for n in notes), inp.notes
+        assert inp.mask_source == "auto-net"  # the note only: the mask is the net's either way
 
 
 def test_box_prompt_restricts_the_mask_and_a_doubtful_mask_names_it(tmp_path):

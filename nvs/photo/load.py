@@ -15,7 +15,7 @@ import torch
 
 from pc4novis.nvs.errors import UserError
 from pc4novis.nvs.photo.frame import FILL, frame_object
-from pc4novis.nvs.photo.matte import doubtful_mask, foreground, matte_weights_path
+from pc4novis.nvs.photo.matte import doubtful_mask, foreground, matte_weights_path, unsure_reason
 from pc4novis.nvs.photo.refine import DEFAULT_REFINE
 from pc4novis.nvs.photo.read import read_rgba
 
@@ -47,13 +47,15 @@ def load_image(path: str, size: int, mask_path: str | None = None, fill: float |
     notes: list = []
     rgba = read_rgba(path, notes)
     H, W = rgba.shape[:2]
-    mask, source = foreground(rgba, mask_path, matte, box, refine)
+    info: dict = {}
+    mask, source = foreground(rgba, mask_path, matte, box, refine, info)
     if source == "auto-colour" and matte == "auto":
         notes.append(f"the matting net's weights are missing ({matte_weights_path()}): the mask comes from the "
                      "image border's colours only (less reliable); reinstall pc4novis or set $PC4NOVIS_MATTE")
     if mask.sum() < 16:
         raise UserError(f"no foreground object found in {path} (the image is empty or all background)")
-    doubt = doubtful_mask(mask, rgba[..., :3]) if source.startswith("auto") and box is None else None
+    doubt = (doubtful_mask(mask, rgba[..., :3]) or unsure_reason(info)) if source.startswith("auto") and box is None \
+        else None
     if doubt:  # on busy photographic backgrounds the automatic mask tends to take in background objects
         notes.append(f"{os.path.basename(path)}: the automatic mask {doubt}; check mask.png, or give --box "
                      "x0,y0,x1,y1 (photo pixels) around the object, or --mask / an RGBA cut-out")

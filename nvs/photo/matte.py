@@ -262,14 +262,38 @@ def _required_matte_net(weights: str | None):
 NET_THRESHOLD = 0.3
 
 
-def matte_net_mask(rgb: np.ndarray, weights: str | None = None) -> np.ndarray:
+# the net is unsure of a pixel whose probability lies in UNSURE_BAND; when such pixels are more than UNSURE_SHARE of
+# the mask's, the note that asks for --box says so. Read off the stamps validation set (the 95th percentile of its
+# right masks, IoU >= 0.9), decided on the others (R52, docs/benchmarks.md); the masks themselves do not change.
+UNSURE_BAND = (0.3, 0.7)
+UNSURE_SHARE = 0.15
+
+
+def unsure_share(prob: np.ndarray) -> float:
+    """Pixels of ``prob`` (H, W) in ``UNSURE_BAND``, as a share of the mask's (prob > ``NET_THRESHOLD``); 0 if none."""
+    n = int((prob > NET_THRESHOLD).sum())
+    return float(((prob > UNSURE_BAND[0]) & (prob < UNSURE_BAND[1])).sum() / n) if n else 0.0
+
+
+def matte_net_mask(rgb: np.ndarray, weights: str | None = None, info: dict | None = None) -> np.ndarray:
     """The learnt matting net's mask (H, W) bool (``nvs.models.matte``; shipped as ``weights/matte.safetensors``,
-    ``weights`` or $PC4NOVIS_MATTE for another)."""
+    ``weights`` or $PC4NOVIS_MATTE for another). ``info``: gets "unsure" (``unsure_share`` of the probability)."""
     net = _required_matte_net(weights)
+    prob = predict_mask_probability(net[0], rgb, net[1].get("work_size", 160))
+    if info is not None:
+        info["unsure"] = unsure_share(prob)
     # no filling of holes by size: many are real gaps (grilles, railings, the space between legs); filling the
     # small ones cost 0.02 of the validation share >= 0.9 -- remove_background fills them by colour instead
-    return clean_mask(predict_mask_probability(net[0], rgb, net[1].get("work_size", 160)) > NET_THRESHOLD,
-                      hole_fraction=0)
+    return clean_mask(prob > NET_THRESHOLD, hole_fraction=0)
+
+
+def unsure_reason(info: dict) -> str | None:
+    """The --box note's reason when the net was unsure of its mask (``info`` from ``remove_background``), or None."""
+    u = info.get("unsure", 0.0)
+    if u <= UNSURE_SHARE:
+        return None
+    return (f"is unsure: {100 * u:.0f} % as many pixels as the mask holds have a probability between "
+            f"{UNSURE_BAND[0]} and {UNSURE_BAND[1]}")
 
 
 def colour_mask(rgb: np.ndarray, weights: str | None = None) -> np.ndarray:
@@ -299,7 +323,7 @@ MASK_MAX_SIDE = 1024
 
 
 def remove_background(rgb: np.ndarray, method: str = "auto", weights: str | None = None,
-                      refine: str = DEFAULT_REFINE, fill_holes: bool = True) -> np.ndarray:
+                      refine: str = DEFAULT_REFINE, fill_holes: bool = True, info: dict | None = None) -> np.ndarray:
     """Foreground mask (H, W) bool of an object photographed on a background, by a ``MATTE_METHODS`` method.
 
     "net": ``matte_net_mask``; "colour": ``colour_mask``; "auto": the net when its weights exist, else colour.
@@ -307,6 +331,7 @@ def remove_background(rgb: np.ndarray, method: str = "auto", weights: str | None
     (``nvs.photo.refine.REFINE_METHODS``: none, or grabcut on the photo's colours); then the holes whose colours
     are the object's are filled (``fill_object_holes``; ``fill_holes=False``: not). A photo larger than
     ``MASK_MAX_SIDE`` is masked at that size (area-averaged) and the mask resized back (bilinear, > 0.5).
+    ``info`` (a dict): the net's method writes "unsure" into it (``matte_net_mask``; ``unsure_reason``).
     """
     from threadpoolctl import threadpool_limits
 
@@ -314,10 +339,11 @@ def remove_background(rgb: np.ndarray, method: str = "auto", weights: str | None
     # numpy's OpenBLAS threads spin-wait after each call and take the cores from torch's passes that follow
     # (12 MP photo, 2 threads: 0.36 -> 0.23 s); the colour test's products are (N, 3) x (3, k): one thread is plenty
     with threadpool_limits(1, user_api="blas"):
-        return _remove_background(rgb, used, weights, refine, fill_holes)
+        return _remove_background(rgb, used, weights, refine, fill_holes, info)
 
 
-def _remove_background(rgb: np.ndarray, used: str, weights: str | None, refine: str, fill_holes: bool) -> np.ndarray:
+def _remove_background(rgb: np.ndarray, used: str, weights: str | None, refine: str, fill_holes: bool,
+                       info: dict | None = None) -> np.ndarray:
     H, W = rgb.shape[:2]
     if max(H, W) > MASK_MAX_SIDE:
         import cv2
@@ -325,16 +351,18 @@ def _remove_background(rgb: np.ndarray, used: str, weights: str | None, refine: 
         s = MASK_MAX_SIDE / max(H, W)
         small = cv2.resize(np.ascontiguousarray(rgb, np.float32), (max(1, round(W * s)), max(1, round(H * s))),
                            interpolation=cv2.INTER_AREA)
-        m = _remove_background(small, used, weights, refine, fill_holes)
+        m = _remove_background(small, used, weights, refine, fill_holes, info)
         return cv2.resize(m.astype(np.uint8) * 255, (W, H), interpolation=cv2.INTER_LINEAR) > 127
     if float(np.ptp(rgb)) < 2.0 / 255:  # one flat colour: there is no object to find
         return np.zeros(rgb.shape[:2], bool)
-    m = refine_mask(rgb, MATTE_METHODS[used](rgb, weights), refine)
+    extra = {"info": info} if info is not None and used == "net" else {}
+    m = refine_mask(rgb, MATTE_METHODS[used](rgb, weights, **extra), refine)
     return fill_object_holes(rgb, m) if fill_holes else m
 
 
 def foreground(rgba: np.ndarray, mask_path: str | None = None, matte: str = "auto",
-               box: tuple[int, int, int, int] | None = None, refine: str = DEFAULT_REFINE) -> tuple[np.ndarray, str]:
+               box: tuple[int, int, int, int] | None = None, refine: str = DEFAULT_REFINE,
+               info: dict | None = None) -> tuple[np.ndarray, str]:
     """(mask (H, W) bool, source): the file's alpha ("alpha"), the given mask file ("file"), or automatic
     background removal by ``matte`` and ``refine`` (``remove_background``; source "auto-net" or "auto-colour").
 
@@ -343,7 +371,7 @@ def foreground(rgba: np.ndarray, mask_path: str | None = None, matte: str = "aut
     from that mask and the box: where the automatic mask of the whole photo looks wrong (``doubtful_mask``, the
     test that asks users for a box) from the box with the mask's core as sure object (``grabcut_from_box``),
     else from the mask inside the box (``grabcut_in_box``); nothing outside the box is foreground. A given mask
-    or alpha is cut to the box too."""
+    or alpha is cut to the box too. ``info``: as ``remove_background``'s, without a box."""
     H, W = rgba.shape[:2]
     if box is not None:
         x0, y0, x1, y1 = box
@@ -359,7 +387,7 @@ def foreground(rgba: np.ndarray, mask_path: str | None = None, matte: str = "aut
         return _in_box(a >= 0.5, box), "alpha"
     used = resolve_matte(matte)
     if box is None:
-        return remove_background(rgba[..., :3], used, refine=refine), f"auto-{used}"
+        return remove_background(rgba[..., :3], used, refine=refine, info=info), f"auto-{used}"
     rgb = rgba[..., :3]
     inside, doubt = box_prompt_start(rgb, box, used, refine)
     # a box-wide "probably object" rescues a wrong mask and spoils a right one (validation photos, docs/benchmarks.md)
