@@ -158,7 +158,7 @@ def test_an_unsure_net_names_the_box_and_keeps_its_mask(tmp_path, monkeypatch):
         monkeypatch.setattr(matte, "predict_mask_probability", lambda net, rgb, ws, q=q: q)
         inp = load_image(p, 32, matte="net", refine="none")
         notes = [n for n in inp.notes if "--box" in n]
-        assert bool(notes) == named and all("unsure" in n for n in notes), inp.notes
+        assert bool(notes) == named and all("uncertain" in n for n in notes), inp.notes
         assert inp.mask_source == "auto-net"  # the note only: the mask is the net's either way
 
 

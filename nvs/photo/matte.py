@@ -292,8 +292,8 @@ def unsure_reason(info: dict) -> str | None:
     u = info.get("unsure", 0.0)
     if u <= UNSURE_SHARE:
         return None
-    return (f"is unsure: {100 * u:.0f} % as many pixels as the mask holds have a probability between "
-            f"{UNSURE_BAND[0]} and {UNSURE_BAND[1]}")
+    return (f"is uncertain: the net's probability lies between {UNSURE_BAND[0]} and {UNSURE_BAND[1]} on "
+            f"{100 * u:.0f} % as many pixels as the mask holds")
 
 
 def colour_mask(rgb: np.ndarray, weights: str | None = None) -> np.ndarray:
