@@ -12,9 +12,8 @@ GrabCut's, not ours). Each stamp is padded to a square and pasted once by ``benc
 family the matting net never trained on) and ``bench_photos``' procedural ones. Reports mean / median IoU and the
 share >= 0.9, by background kind and by stamp folder (animals apart from the rest: half the stamps are animals),
 and how well the note that asks for ``--box`` (``doubtful_mask`` or ``unsure_reason``, what the CLI prints) tells
-the failures: the
-share of masks under IoU 0.8 it flags, of those at 0.9 or more it flags needlessly, and the share of images that
-get a mask of IoU >= 0.8 or the note (issue 18's bar for its hard cases, here on real objects).
+the failures: the share of masks under IoU 0.8 it flags, of those at 0.9 or more it flags needlessly, and the share
+of images that get a mask of IoU >= 0.8 or the note (issue 18's bar for its hard cases, here on real objects).
 The stamps are never trained on (the matting net's cut-outs are Sweet Home 3D renders).
 """
 
@@ -68,7 +67,7 @@ def note_figures(rows: list[dict]) -> dict:
 
 
 def main() -> None:
-    from pc4novis.nvs.photo.refine import DEFAULT_REFINE
+    from pc4novis.nvs.photo.refine import DEFAULT_REFINE, REFINE_METHODS
 
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--stamps", default=os.path.join(ROOT, "data", "stamps"))
@@ -82,6 +81,8 @@ def main() -> None:
     manifest = os.path.join(a.stamps, "manifest.json")
     if not os.path.exists(manifest):
         sys.exit(f"error: {manifest} not found; run: python scripts/fetch_stamps.py {a.stamps}")
+    if a.refine not in REFINE_METHODS:
+        sys.exit(f"error: --refine takes {', '.join(REFINE_METHODS)}")
     kinds = tuple(a.kinds.split(","))
     if any(k not in KINDS for k in kinds):
         sys.exit(f"error: --kinds takes {','.join(KINDS)}")

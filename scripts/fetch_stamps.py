@@ -50,8 +50,11 @@ def main() -> None:
     os.makedirs(os.path.join(out, "images"), exist_ok=True)
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
-        subprocess.run(["apt-get", "download", "tuxpaint-stamps-default"], cwd=tmp, check=True,
-                       stdout=subprocess.DEVNULL)
+        got = subprocess.run(["apt-get", "download", "tuxpaint-stamps-default"], cwd=tmp, stdout=subprocess.DEVNULL,
+                             stderr=subprocess.PIPE, text=True)
+        if got.returncode:  # no network, no apt: one line, not a traceback
+            last = (got.stderr.strip().splitlines() or ["?"])[-1]
+            sys.exit(f"error: apt-get download tuxpaint-stamps-default failed: {last}")
         deb = glob.glob(os.path.join(tmp, "*.deb"))[0]
         subprocess.run(["dpkg-deb", "-x", deb, os.path.join(tmp, "x")], check=True)
         root = os.path.join(tmp, "x/usr/share/tuxpaint/stamps")
