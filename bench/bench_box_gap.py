@@ -11,8 +11,8 @@ g x the box's longer side (``loose_in_box``: a box is drawn tight round its obje
 Lempitsky et al., ICCV 2009), for g in ``GAPS``; and "keep" (R50c): where the automatic mask looks right, that
 mask of the box (its holes filled by colour, as ``remove_background`` does) cut to the box, no GrabCut -- where it
 looks wrong, ``grabcut_from_box`` as shipped; and "unsure" (R53): ``grabcut_from_box`` also where the net is
-unsure of the whole photo's mask (``unsure_reason``, the --box note's second reason; one more automatic mask of the
-whole photo to read it). The variants reuse the bench's own automatic masks. OUT.json:
+unsure of the whole photo's mask (``unsure_reason``, the --box note's second reason, read off the automatic mask
+``box_prompt_start`` makes anyway). The variants reuse the bench's own automatic masks. OUT.json:
 the summaries of the shipped choice ("none") and each g, how often the test fired, and every image's IoU in call
 order (``bench_photos`` calls the prompt twice per image, the net's first, then the colour method's).
 """
@@ -57,7 +57,8 @@ def main() -> int:
 
     def box_prompt_mask(rgb, true, matte="auto", refine=M.DEFAULT_REFINE):
         box = B.user_box(true)
-        inside, doubt = M.box_prompt_start(rgb, box, M.resolve_matte(matte), refine)  # as ``foreground`` starts
+        info: dict = {}  # the whole photo's unsure share, for "unsure"
+        inside, doubt = M.box_prompt_start(rgb, box, M.resolve_matte(matte), refine, info)  # as ``foreground`` starts
         cache = {}
 
         def run(f):
@@ -73,8 +74,6 @@ def main() -> int:
             rec[str(g)].append(B.iou(run(grabcut_from_box if doubt or loose else grabcut_in_box), true))
         keep = run(grabcut_from_box) if doubt else M._in_box(fill_object_holes(rgb, inside), box)
         rec["keep"].append(B.iou(keep, true))
-        info: dict = {}
-        M.remove_background(rgb, M.resolve_matte(matte), refine=refine, fill_holes=False, info=info)
         unsure = M.unsure_reason(info) is not None
         fired["unsure"] += unsure and not doubt
         rec["unsure"].append(B.iou(run(grabcut_from_box if doubt or unsure else grabcut_in_box), true))

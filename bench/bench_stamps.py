@@ -49,10 +49,11 @@ def group_of(image: str) -> str:
     return "animals" if image.startswith("animals__") else "objects"
 
 
-def stats(ious) -> dict:
-    v = np.asarray(ious, float)
-    return {"n": int(v.size), "mean_iou": round(float(v.mean()), 4), "median_iou": round(float(np.median(v)), 4),
-            "share_iou_0.9": round(float((v >= 0.9).mean()), 4)} if v.size else {"n": 0}
+def stats(ious: list) -> dict:
+    """``bench_real_photos.summary`` (mean, median, share >= 0.9, n); {"n": 0} for an empty group."""
+    from bench.bench_real_photos import summary
+
+    return summary(ious) if ious else {"n": 0}
 
 
 def note_figures(rows: list[dict]) -> dict:
@@ -90,7 +91,7 @@ def main() -> None:
 
     torch.set_num_threads(a.threads)
     from bench.bench_photos import background, paste
-    from bench.bench_real_photos import box_prompt_mask
+    from bench.bench_real_photos import box_prompt_mask, iou
     from pc4novis.nvs.photo.matte import doubtful_mask, matte_weights_path, remove_background, unsure_reason
 
     rng = np.random.default_rng(a.seed)
@@ -101,10 +102,10 @@ def main() -> None:
         info: dict = {}
         m = (box_prompt_mask(img, true, matte="auto", refine=a.refine) if a.box
              else remove_background(img, "auto", refine=a.refine, info=info))
-        iou = float((m & true).sum() / max((m | true).sum(), 1))
+        v = iou(m, true)
         doubt = None if a.box else doubtful_mask(m, img) or unsure_reason(info)  # the CLI's note (load_image)
-        rows.append({"image": s["image"], "background": kind, "iou": round(iou, 4), "doubt": doubt})
-        print(f"[{time.time() - t0:5.0f} s] {s['image'][:40]:40s} {kind:8s} IoU {iou:.3f}", flush=True)
+        rows.append({"image": s["image"], "background": kind, "iou": round(v, 4), "doubt": doubt})
+        print(f"[{time.time() - t0:5.0f} s] {s['image'][:40]:40s} {kind:8s} IoU {v:.3f}", flush=True)
     summary = {"all": stats([r["iou"] for r in rows]),
                "by_background": {k: stats([r["iou"] for r in rows if r["background"] == k]) for k in kinds},
                "by_group": {g: stats([r["iou"] for r in rows if group_of(r["image"]) == g])

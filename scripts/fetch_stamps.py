@@ -40,7 +40,7 @@ def colour_share(rgba: np.ndarray) -> float:
 def is_photo_stamp(path: str, root: str) -> bool:
     rel = os.path.relpath(path, root)
     stem = path[:-4]
-    if any(rel.startswith(f + "/") or f"/{f}/" in "/" + rel for f in SKIP_FOLDERS) or os.path.exists(stem + ".svg"):
+    if any(f"/{f}/" in "/" + rel for f in SKIP_FOLDERS) or os.path.exists(stem + ".svg"):  # a folder at any depth
         return False
     return not stem.endswith(("_back", "_mirror", "_flip"))
 

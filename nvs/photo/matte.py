@@ -296,12 +296,14 @@ def unsure_reason(info: dict) -> str | None:
             f"{100 * u:.0f} % as many pixels as the mask holds")
 
 
-def colour_mask(rgb: np.ndarray, weights: str | None = None) -> np.ndarray:
-    """``remove_background_colour``: the border's colours are background (scikit-image, no weights)."""
+def colour_mask(rgb: np.ndarray, weights: str | None = None, info: dict | None = None) -> np.ndarray:
+    """``remove_background_colour``: the border's colours are background (scikit-image, no weights; ``info``
+    stays as it is: the colour test has no probability to be unsure of)."""
     return remove_background_colour(rgb)
 
 
-# name -> method (rgb (H, W, 3), weights) -> mask (H, W) bool; "auto" picks one of them (resolve_matte).
+# name -> method (rgb (H, W, 3), weights, info) -> mask (H, W) bool (info: None or a dict the method may write
+# into, as matte_net_mask's "unsure"); "auto" picks one of them (resolve_matte).
 # The CLI's --matte choices, the API and the web app read this dict.
 MATTE_METHODS = {"auto": None, "net": matte_net_mask, "colour": colour_mask}
 
@@ -355,8 +357,7 @@ def _remove_background(rgb: np.ndarray, used: str, weights: str | None, refine: 
         return cv2.resize(m.astype(np.uint8) * 255, (W, H), interpolation=cv2.INTER_LINEAR) > 127
     if float(np.ptp(rgb)) < 2.0 / 255:  # one flat colour: there is no object to find
         return np.zeros(rgb.shape[:2], bool)
-    extra = {"info": info} if info is not None and used == "net" else {}
-    m = refine_mask(rgb, MATTE_METHODS[used](rgb, weights, **extra), refine)
+    m = refine_mask(rgb, MATTE_METHODS[used](rgb, weights, info), refine)
     return fill_object_holes(rgb, m) if fill_holes else m
 
 
@@ -396,10 +397,11 @@ def foreground(rgba: np.ndarray, mask_path: str | None = None, matte: str = "aut
 
 
 def box_prompt_start(rgb: np.ndarray, box: tuple[int, int, int, int], used: str,
-                     refine: str = DEFAULT_REFINE) -> tuple[np.ndarray, bool]:
+                     refine: str = DEFAULT_REFINE, info: dict | None = None) -> tuple[np.ndarray, bool]:
     """What the box prompt starts from: the automatic mask (method ``used``) of the box seen with a margin of a
     tenth of its size, cut to the box (H, W) bool, and whether the automatic mask of the whole photo looks wrong
-    (``doubtful_mask``). rgb (H, W, 3) 0..1; box (x0, y0, x1, y1)."""
+    (``doubtful_mask``). rgb (H, W, 3) 0..1; box (x0, y0, x1, y1); ``info``: ``remove_background``'s, of the whole
+    photo."""
     H, W = rgb.shape[:2]
     x0, y0, x1, y1 = box
     mx, my = max(2, (x1 - x0) // 10), max(2, (y1 - y0) // 10)
@@ -407,7 +409,7 @@ def box_prompt_start(rgb: np.ndarray, box: tuple[int, int, int, int], used: str,
     out = np.zeros((H, W), bool)
     # GrabCut's seeds without the holes filled by colour: with them the validation photos' box prompt lost (docs/benchmarks.md)
     out[cy0:cy1, cx0:cx1] = remove_background(rgb[cy0:cy1, cx0:cx1], used, refine=refine, fill_holes=False)
-    whole = remove_background(rgb, used, refine=refine, fill_holes=False)
+    whole = remove_background(rgb, used, refine=refine, fill_holes=False, info=info)
     return _in_box(out, box), doubtful_mask(whole, rgb) is not None
 
 
