@@ -267,6 +267,9 @@ class MatteTrainOptions:
                                     "and leaves it on one side or more", parse=O.probability)
     turn: float = O.option(0.0, "probability that a training object is turned in the image plane by a random angle "
                                 "(a tool lying at any angle; the renders are upright)", parse=O.probability)
+    box_crop: float = O.option(0.0, "probability that a training example is what --box shows the net: the object "
+                                    "large, the view cut to its box (a little slack and a tenth's margin), other "
+                                    "objects in it background", parse=O.probability)
     backgrounds: str | None = O.option(None, "folder of background photos/ and textures/ for --photo "
                                              "(scripts/fetch_backgrounds.py); without it studio and plain ones only")
     enclosed_weight: float = O.option(0.0, "weigh the background inside the object's convex hull (between legs, "

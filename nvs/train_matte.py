@@ -38,7 +38,7 @@ def _card_path(path: str) -> str:
 
 # train_matte's arguments that matte_batch takes (and the card records)
 AUGMENTATIONS = ("clutter", "wire", "holes", "enclosed", "stretch", "photo", "decals", "camouflage", "sheet",
-                 "close_up", "turn")
+                 "close_up", "turn", "box_crop")
 
 
 def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, size: int = 128, lr: float = 2e-3,
@@ -47,7 +47,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
                 context: bool | None = None, border: bool | None = None, wire: float = 0.0,
                 holes: float = 0.0, enclosed: float = 0.0, stretch: float = 0.0, adapters=None, photo: float = 0.0,
                 backgrounds: str | None = None, decals: float = 0.0, camouflage: float = 0.0,
-                sheet: float = 0.0, close_up: float = 0.0, turn: float = 0.0) -> dict:
+                sheet: float = 0.0, close_up: float = 0.0, turn: float = 0.0, box_crop: float = 0.0) -> dict:
     """Train on cut-outs (``render_cutouts``) pasted on random backgrounds; write ``out`` (.safetensors + .json).
 
     ``cutouts_npz`` may be several files joined by commas; ``channels``: U-Net widths per level, finest
@@ -60,7 +60,8 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
     (``enclosed_background``). ``photo``: the share of photo-like examples (``synth_example``), with
     ``backgrounds``' photographs and textures (``BackgroundBank``; without it studio and plain backgrounds).
     ``decals`` / ``camouflage`` / ``sheet``: the probability of labels inside an object (``add_decals``) / a part
-    of it the ground's colour (``camouflage_part``) / a sheet under it (``lay_sheet``); close_up, turn: synth_example.
+    of it the ground's colour (``camouflage_part``) / a sheet under it (``lay_sheet``); close_up, turn, box_crop:
+    synth_example.
 
     Resumes from ``out``'s checkpoint (``.ckpt.safetensors``: weights, AdamW state, step) after a kill.
     """
@@ -202,5 +203,5 @@ def train_matte_job(o: MatteTrainOptions, progress: bool = True, log=None) -> di
                        border=o.border_colours, seed=o.seed, wire=o.wire, holes=o.holes, enclosed=o.enclosed_weight,
                        stretch=o.stretch, adapters=o.adapters, channels=o.channels, photo=o.photo,
                        backgrounds=o.backgrounds, decals=o.decals, camouflage=o.camouflage, sheet=o.sheet,
-                       close_up=o.close_up, turn=o.turn)
+                       close_up=o.close_up, turn=o.turn, box_crop=o.box_crop)
     return {**card, "output": out}

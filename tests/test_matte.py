@@ -729,6 +729,27 @@ def test_turned_cutouts_keep_their_object_at_any_angle(cutouts):
     _drawn_when_on(np.load(cutouts)["rgba"], "turn")
 
 
+def test_box_crops_show_one_object_spanning_the_view_as_the_box_prompt_does(cutouts):
+    """--box-crop: the example is the view the --box prompt shows the box net: the object's box (a little slack)
+    with a tenth's margin, squared, so the object spans most of it; a second object in it is background."""
+    from pc4novis.nvs.data.cutouts import box_view
+
+    raw = np.load(cutouts)["rgba"]
+    _drawn_when_on(raw, "box_crop")
+    for img, cov in _examples(raw, 8, box_crop=1.0):
+        ys, xs = np.nonzero((cov > 0.5).any(1))[0], np.nonzero((cov > 0.5).any(0))[0]
+        assert max(ys[-1] + 1 - ys[0], xs[-1] + 1 - xs[0]) >= 0.65 * 48
+    img = np.zeros((60, 60, 3), np.float32)
+    target = np.zeros((60, 60), np.float32)
+    target[20:40, 10:50] = 1.0  # a 40 x 20 object; an intruder's pixels are simply not in the target
+    img[target > 0] = 1.0
+    out, t = box_view(img, target, np.random.default_rng(0), slack=0.0)
+    assert out.shape == (60, 60, 3) and t.shape == (60, 60)
+    cols = np.nonzero((t > 0.5).any(0))[0]  # 40 px + a 4 px margin each side, at 60 / 48
+    assert abs((cols[-1] + 1 - cols[0]) - 40 * 60 / 48) <= 2
+    np.testing.assert_allclose(out[..., 0], t, atol=1e-5)  # the image and its target cut alike
+
+
 def test_photo_stamps_filter_keeps_photos_and_drops_drawings(tmp_path):
     sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "scripts"))
     from fetch_stamps import MIN_COLOUR_SHARE, colour_share, is_photo_stamp

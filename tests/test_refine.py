@@ -242,3 +242,44 @@ def test_holes_of_the_objects_colours_are_filled_and_gaps_showing_background_sta
     assert not fill_object_holes(rgb, np.zeros_like(true)).any()
     with pytest.raises(ValueError, match="disagree"):
         fill_object_holes(rgb[:10], true)
+
+
+def test_box_context_grows_the_box_by_a_tenth_and_squares_it_inside_the_image():
+    from pc4novis.nvs.photo.frame import box_context
+
+    assert box_context((10, 20, 50, 40), (100, 200)) == (6, 18, 54, 42)  # a tenth per axis, at least 2 px
+    assert box_context((10, 20, 50, 40), (100, 200), square=True) == (6, 6, 54, 54)  # the shorter side grown
+    assert box_context((0, 0, 200, 30), (100, 200), square=True) == (0, 0, 200, 100)  # clipped to the image
+    assert box_context((150, 80, 198, 98), (100, 200), square=True) == (146, 46, 200, 100)  # kept inside it
+
+
+def test_box_prompt_shows_the_box_net_its_square_view_and_the_matting_net_the_plain_one(monkeypatch, tmp_path):
+    """With a box net's weights ($PC4NOVIS_MATTE_BOX) the prompt's mask of the box is the box net's, on the square
+    view it trained on; without them ("none") the matting net's, on the box and its margin only."""
+    import pc4novis.nvs.photo.matte as M
+
+    rgb, true, box = _scene_with_patch()
+    seen = []
+
+    def fake(img, method="auto", weights=None, refine="auto", fill_holes=True, info=None):
+        seen.append((img.shape[:2], weights))
+        return np.ones(img.shape[:2], bool)
+
+    monkeypatch.setattr(M, "remove_background", fake)
+    monkeypatch.setattr(M, "doubtful_mask", lambda mask, rgb=None: None)
+    weights = tmp_path / "box.safetensors"
+    weights.write_bytes(b"")
+    monkeypatch.setenv("PC4NOVIS_MATTE_BOX", str(weights))
+    inside, _ = M.box_prompt_start(rgb, box, "net")
+    (x0, y0, x1, y1) = M.box_context(box, rgb.shape[:2], square=True)
+    assert seen[0] == ((y1 - y0, x1 - x0), str(weights)) and y1 - y0 == x1 - x0
+    assert inside.sum() == (box[2] - box[0]) * (box[3] - box[1])  # cut to the box
+    seen.clear()
+    monkeypatch.setenv("PC4NOVIS_MATTE_BOX", "none")
+    M.box_prompt_start(rgb, box, "net")
+    (x0, y0, x1, y1) = M.box_context(box, rgb.shape[:2])
+    assert seen[0] == ((y1 - y0, x1 - x0), None)
+    seen.clear()
+    monkeypatch.setenv("PC4NOVIS_MATTE_BOX", str(weights))
+    M.box_prompt_start(rgb, box, "colour")  # the colour test has no box net
+    assert seen[0][1] is None

@@ -412,7 +412,7 @@ def _dress_object(rgb: np.ndarray, a: np.ndarray, under: np.ndarray, rng, looks_
 def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0, wire: float = 0.0, holes: float = 0.0,
                   stretch: float = 0.0, photo: float = 0.0, bank=None, decals: float = 0.0,
                   camouflage: float = 0.0, sheet: float = 0.0, close_up: float = 0.0,
-                  turn: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+                  turn: float = 0.0, box_crop: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     """One training pair: image (size, size, 3) float32 and true coverage (size, size) float32 0..1.
     ``clutter``: probability of other (non-foreground) objects in the background; ``wire``: probability
     that an object is a synthetic wire frame (``wire_object``) instead of a cut-out; ``holes``: that
@@ -422,9 +422,12 @@ def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0, wir
     ``camouflage``: that an object gets labels inside it / a part the ground's colour (``camouflage_part``);
     ``sheet``: that the (first) object stands on a sheet of paper, card or a mat (``lay_sheet``); ``close_up``: that
     it fills the frame, 1-1.6 times the image, and leaves it, never a wire (a volleyball, a hammer shot close);
-    ``turn``: that an object is turned in the image plane by a random angle (``turn_cutout``)."""
+    ``turn``: that an object is turned in the image plane by a random angle (``turn_cutout``); ``box_crop``: that
+    the example is what the ``--box`` prompt shows the net (``box_view``: the first object large, the view cut to
+    its box, other objects intruders, not foreground)."""
     from skimage.transform import resize
 
+    boxed = bool(box_crop) and rng.random() < box_crop  # (no extra draws without box_crop: same batches)
     looks_photo = bool(photo) and rng.random() < photo  # (no extra draws without photo: same batches)
     if looks_photo:  # the first object is drawn now: a background close to its colour needs it
         c0 = cutouts[rng.integers(len(cutouts))].astype(np.float32) / 255.0
@@ -432,14 +435,15 @@ def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0, wir
         bg = photo_like_background(rng, size, size, bank, near)
     else:
         bg = random_background(rng, size, size)
-    n = rng.integers(1, 3) if rng.random() < 0.15 else 1  # sometimes a second object: keep both
-    alpha_all = np.zeros((size, size), np.float32)
+    n = rng.integers(1, 3) if rng.random() < (0.5 if boxed else 0.15) else 1  # sometimes a second object: kept (boxed: an intruder)
+    alpha_all, first = np.zeros((size, size), np.float32), np.zeros((size, size), np.float32)
     img = bg
-    for i in range(n):
+    for i in (range(n)[::-1] if boxed else range(n)):  # boxed: the intruders first, the boxed object in front
         c = (c0 if looks_photo and i == 0 else cutouts[rng.integers(len(cutouts))].astype(np.float32) / 255.0)
         c = _posed(c, rng, turn)
         close = i == 0 and close_up and rng.random() < close_up  # (no extra draws without close_up)
-        side = (rng.uniform(1.0, 1.6) if close else rng.uniform(0.3, 1.1)) * size
+        side = (rng.uniform(1.0, 1.6) if close else rng.uniform(0.45, 0.95) if boxed and i == 0
+                else rng.uniform(0.3, 1.1)) * size
         if i == 0 and clutter and rng.random() < clutter:  # (no extra draws without clutter: same batches)
             img = _clutter(img, cutouts, rng, side)
         if wire and not close and rng.random() < wire:  # (no extra draws without wire: same batches)
@@ -468,6 +472,15 @@ def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0, wir
         rgb = _dress_object(patch[..., :3], a, img[y0:y1, x0:x1], rng, looks_photo, bank, decals, camouflage)
         img = _paste(img, rgb, a, (y0, y1, x0, x1), (h, w), rng, looks_photo)
         alpha_all[y0:y1, x0:x1] = np.maximum(alpha_all[y0:y1, x0:x1] * (1 - a[..., 0]), a[..., 0])
+        first[y0:y1, x0:x1] = a[..., 0] if i == 0 else first[y0:y1, x0:x1] * (1 - a[..., 0])
+    if boxed and (first > 0.5).any():
+        img, alpha_all = box_view(img, first, rng)
+    return _camera(img, rng, looks_photo), alpha_all
+
+
+def _camera(img: np.ndarray, rng, looks_photo: bool) -> np.ndarray:
+    """A composed example as a camera gives it: a photo's effects (``camera_effects``) or the renders' own blur
+    and noise, then sometimes JPEG."""
     if looks_photo:
         img = camera_effects(img, rng)
     else:  # the renders' own blur and noise
@@ -484,7 +497,26 @@ def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0, wir
         buf = io.BytesIO()
         Image.fromarray(np.round(img * 255).astype(np.uint8)).save(buf, "JPEG", quality=int(rng.integers(40, 95)))
         img = np.asarray(Image.open(buf), np.float32) / 255.0
-    return img, alpha_all
+    return img
+
+
+def box_view(img: np.ndarray, target: np.ndarray, rng, slack: float = 0.08) -> tuple[np.ndarray, np.ndarray]:
+    """What the ``--box`` prompt shows the box net, made from a composed example: the box a user draws round
+    ``target`` (its bounding box grown by up to ``slack`` of its longer side, clipped to the canvas), seen as
+    ``nvs.photo.frame.box_context`` (square) frames it, resized back to the canvas's size.
+    img (S, S, 3), target (S, S) 0..1 -> (img, target) at (S, S)."""
+    from skimage.transform import resize
+
+    from pc4novis.nvs.photo.frame import box_context
+
+    S = img.shape[0]
+    ys, xs = np.nonzero((target > 0.5).any(1))[0], np.nonzero((target > 0.5).any(0))[0]
+    g = int(round(rng.uniform(0, slack) * max(ys[-1] + 1 - ys[0], xs[-1] + 1 - xs[0])))
+    box = (max(0, xs[0] - g), max(0, ys[0] - g), min(S, xs[-1] + 1 + g), min(S, ys[-1] + 1 + g))
+    x0, y0, x1, y1 = box_context(box, (S, S), square=True)
+    crop = resize(img[y0:y1, x0:x1], (S, S), order=1, anti_aliasing=(y1 - y0) > S)
+    t = resize(target[y0:y1, x0:x1], (S, S), order=1)
+    return crop.astype(np.float32), np.clip(t, 0, 1).astype(np.float32)
 
 
 def enclosed_background(alpha: np.ndarray) -> np.ndarray:
@@ -501,11 +533,11 @@ def enclosed_background(alpha: np.ndarray) -> np.ndarray:
 def matte_batch(cutouts, rng, n: int, size: int, clutter: float = 0.0, border: bool = False, wire: float = 0.0,
                 holes: float = 0.0, enclosed: float = 0.0, stretch: float = 0.0, photo: float = 0.0,
                 bank=None, decals: float = 0.0, camouflage: float = 0.0, sheet: float = 0.0, close_up: float = 0.0,
-                turn: float = 0.0) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
+                turn: float = 0.0, box_crop: float = 0.0) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
     """(x (n, 3 + border, size, size), alpha (n, 1, size, size), per-pixel BCE weight or None)."""
     pairs = [synth_example(cutouts, rng, size, clutter=clutter, wire=wire, holes=holes, stretch=stretch,
                            photo=photo, bank=bank, decals=decals, camouflage=camouflage, sheet=sheet,
-                           close_up=close_up, turn=turn) for _ in range(n)]
+                           close_up=close_up, turn=turn, box_crop=box_crop) for _ in range(n)]
     imgs = [np.concatenate([p[0], border_channel(p[0])[..., None]], -1) if border else p[0] for p in pairs]
     x = torch.from_numpy(np.stack(imgs)).permute(0, 3, 1, 2).contiguous()
     y = torch.from_numpy(np.stack([p[1] for p in pairs]))[:, None]

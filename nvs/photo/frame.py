@@ -50,3 +50,26 @@ def frame_object(rgb: np.ndarray, mask: np.ndarray, size: int, fill: float = FIL
     t = t.clamp(0, 1) * m + (1 - m)
     s = size / canvas_side
     return t[0], m[0], {"scale": s, "offset": [ox * s + 0.5 * s - 0.5, oy * s + 0.5 * s - 0.5], "fill": fill}
+
+
+def box_context(box: tuple[int, int, int, int], shape: tuple[int, int], square: bool = False
+                ) -> tuple[int, int, int, int]:
+    """The view of a ``--box`` the matting net is shown (``matte.box_prompt_start``; the box net trains on it,
+    ``nvs.data.cutouts.box_view``): the box (x0, y0, x1, y1) grown by a tenth of its size per axis (at least
+    2 px) so the net sees background round the object, clipped to the image ``shape`` (H, W); ``square``: its
+    shorter side then grown about its centre to the longer one where the image allows. Returns (x0, y0, x1, y1)."""
+    H, W = shape
+    x0, y0, x1, y1 = box
+    mx, my = max(2, (x1 - x0) // 10), max(2, (y1 - y0) // 10)
+    x0, y0, x1, y1 = max(0, x0 - mx), max(0, y0 - my), min(W, x1 + mx), min(H, y1 + my)
+    if not square:
+        return x0, y0, x1, y1
+    side = max(x1 - x0, y1 - y0)
+
+    def grown(a: int, b: int, n: int) -> tuple[int, int]:
+        s = min(side, n)
+        a = min(max(0, (a + b - s) // 2), n - s)
+        return a, a + s
+
+    (x0, x1), (y0, y1) = grown(x0, x1, W), grown(y0, y1, H)
+    return x0, y0, x1, y1

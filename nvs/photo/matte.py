@@ -23,6 +23,7 @@ from pc4novis.nvs.photo.colour import (
     colour_weight,
     remove_background_colour,
 )
+from pc4novis.nvs.photo.frame import box_context
 from pc4novis.nvs.photo.read import read_rgba
 from pc4novis.nvs.photo.refine import (DEFAULT_REFINE, fill_object_holes, grabcut_from_box, grabcut_in_box,
                                       refine_mask)
@@ -235,6 +236,18 @@ DEFAULT_MATTE = shipped("weights", "matte.safetensors")
 _MATTE_NETS: dict = {}
 
 
+# the box net: the matting net fine-tuned on what the --box prompt shows it (train-matte --box-crop; R56,
+# docs/benchmarks.md); without its weights the prompt uses the matting net
+DEFAULT_BOX_MATTE = shipped("weights", "matte_box.safetensors")
+
+
+def box_matte_weights() -> str | None:
+    """The box net's weights: $PC4NOVIS_MATTE_BOX ("none": no box net), else ``DEFAULT_BOX_MATTE``; None when
+    that file is not there."""
+    path = os.environ.get("PC4NOVIS_MATTE_BOX") or DEFAULT_BOX_MATTE
+    return path if path != "none" and os.path.isfile(path) else None
+
+
 def matte_weights_path(weights: str | None = None) -> str:
     """The matting net's weights: ``weights``, else $PC4NOVIS_MATTE, else ``DEFAULT_MATTE``."""
     return weights or os.environ.get("PC4NOVIS_MATTE") or DEFAULT_MATTE
@@ -399,16 +412,16 @@ def foreground(rgba: np.ndarray, mask_path: str | None = None, matte: str = "aut
 def box_prompt_start(rgb: np.ndarray, box: tuple[int, int, int, int], used: str,
                      refine: str = DEFAULT_REFINE, info: dict | None = None) -> tuple[np.ndarray, bool]:
     """What the box prompt starts from: the automatic mask (method ``used``) of the box seen with a margin of a
-    tenth of its size, cut to the box (H, W) bool, and whether the automatic mask of the whole photo looks wrong
-    (``doubtful_mask``). rgb (H, W, 3) 0..1; box (x0, y0, x1, y1); ``info``: ``remove_background``'s, of the whole
-    photo."""
+    tenth of its size (``frame.box_context``), cut to the box (H, W) bool, and whether the automatic mask of the
+    whole photo looks wrong (``doubtful_mask``). The net's mask of the box is the box net's (``box_matte_weights``)
+    where it is there, on the square view it trained on. rgb (H, W, 3) 0..1; box (x0, y0, x1, y1); ``info``:
+    ``remove_background``'s, of the whole photo."""
     H, W = rgb.shape[:2]
-    x0, y0, x1, y1 = box
-    mx, my = max(2, (x1 - x0) // 10), max(2, (y1 - y0) // 10)
-    cx0, cy0, cx1, cy1 = max(0, x0 - mx), max(0, y0 - my), min(W, x1 + mx), min(H, y1 + my)
+    boxed = box_matte_weights() if used == "net" else None
+    cx0, cy0, cx1, cy1 = box_context(box, (H, W), square=boxed is not None)
     out = np.zeros((H, W), bool)
     # GrabCut's seeds without the holes filled by colour: with them the validation photos' box prompt lost (docs/benchmarks.md)
-    out[cy0:cy1, cx0:cx1] = remove_background(rgb[cy0:cy1, cx0:cx1], used, refine=refine, fill_holes=False)
+    out[cy0:cy1, cx0:cx1] = remove_background(rgb[cy0:cy1, cx0:cx1], used, boxed, refine=refine, fill_holes=False)
     whole = remove_background(rgb, used, refine=refine, fill_holes=False, info=info)
     return _in_box(out, box), doubtful_mask(whole, rgb) is not None
 
