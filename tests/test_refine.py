@@ -283,3 +283,6 @@ def test_box_prompt_shows_the_box_net_its_square_view_and_the_matting_net_the_pl
     monkeypatch.setenv("PC4NOVIS_MATTE_BOX", str(weights))
     M.box_prompt_start(rgb, box, "colour")  # the colour test has no box net
     assert seen[0][1] is None
+    monkeypatch.setenv("PC4NOVIS_MATTE_BOX", str(tmp_path / "missing.safetensors"))
+    with pytest.raises(M.UserError, match="box net weights not found"):  # a path given and wrong: said, not ignored
+        M.box_prompt_start(rgb, box, "net")

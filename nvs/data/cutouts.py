@@ -435,7 +435,8 @@ def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0, wir
         bg = photo_like_background(rng, size, size, bank, near)
     else:
         bg = random_background(rng, size, size)
-    n = rng.integers(1, 3) if rng.random() < (0.5 if boxed else 0.15) else 1  # sometimes a second object: kept (boxed: an intruder)
+    # sometimes a second object: kept (boxed: an intruder, background)
+    n = rng.integers(1, 3) if rng.random() < (0.5 if boxed else 0.15) else 1
     alpha_all, first = np.zeros((size, size), np.float32), np.zeros((size, size), np.float32)
     img = bg
     for i in (range(n)[::-1] if boxed else range(n)):  # boxed: the intruders first, the boxed object in front

@@ -242,10 +242,16 @@ DEFAULT_BOX_MATTE = shipped("weights", "matte_box.safetensors")
 
 
 def box_matte_weights() -> str | None:
-    """The box net's weights: $PC4NOVIS_MATTE_BOX ("none": no box net), else ``DEFAULT_BOX_MATTE``; None when
-    that file is not there."""
-    path = os.environ.get("PC4NOVIS_MATTE_BOX") or DEFAULT_BOX_MATTE
-    return path if path != "none" and os.path.isfile(path) else None
+    """The box net's weights: $PC4NOVIS_MATTE_BOX ("none": no box net; a path that is not a file: an error), else
+    ``DEFAULT_BOX_MATTE`` where that file is there; None without a box net."""
+    path = os.environ.get("PC4NOVIS_MATTE_BOX")
+    if path == "none":
+        return None
+    if path and not os.path.isfile(path):
+        raise UserError(f"box net weights not found: {path} ($PC4NOVIS_MATTE_BOX; train them with "
+                        "pc4novis train-matte --box-crop, or set it to none)")
+    path = path or DEFAULT_BOX_MATTE
+    return path if os.path.isfile(path) else None
 
 
 def matte_weights_path(weights: str | None = None) -> str:
