@@ -515,7 +515,7 @@ def box_view(img: np.ndarray, target: np.ndarray, rng, slack: float = 0.08) -> t
     g = int(round(rng.uniform(0, slack) * max(ys[-1] + 1 - ys[0], xs[-1] + 1 - xs[0])))
     box = (max(0, xs[0] - g), max(0, ys[0] - g), min(S, xs[-1] + 1 + g), min(S, ys[-1] + 1 + g))
     x0, y0, x1, y1 = box_context(box, (S, S), square=True)
-    crop = resize(img[y0:y1, x0:x1], (S, S), order=1, anti_aliasing=(y1 - y0) > S)
+    crop = resize(img[y0:y1, x0:x1], (S, S), order=1)  # a crop of the canvas: only ever enlarged
     t = resize(target[y0:y1, x0:x1], (S, S), order=1)
     return crop.astype(np.float32), np.clip(t, 0, 1).astype(np.float32)
 
