@@ -222,13 +222,25 @@ def depth_metrics(pred: torch.Tensor, true: torch.Tensor, mask: torch.Tensor) ->
         pred, true: (..., H, W) z-depth; mask: where the object is (true depth > 0 is required too).
     Returns:
         {"within5", "within10": share of pixels with |pred / true - 1| below 5 % / 10 %,
-         "abs_rel": mean |pred - true| / true, "pixels"}.
+         "abs_rel": mean |pred - true| / true, "pixels",
+         "within5_shifted": within5 after each view's depth is shifted by its median error over its object
+         pixels (views: the leading dimension of a (V, ..., H, W) input; one view for (H, W)) -- the error of
+         the object's shape alone, without that of its distance}.
     """
     m = (mask > 0.5) & (true > 0)
     p, t = pred[m].double(), true[m].double()
     rel = (p - t).abs() / t
     return {"within5": float((rel < 0.05).double().mean()), "within10": float((rel < 0.10).double().mean()),
-            "abs_rel": float(rel.mean()), "pixels": int(m.sum())}
+            "abs_rel": float(rel.mean()), "pixels": int(m.sum()), "within5_shifted": _within5_shifted(pred, true, m)}
+
+
+def _within5_shifted(pred: torch.Tensor, true: torch.Tensor, m: torch.Tensor) -> float:
+    V = pred.shape[0] if pred.dim() > 2 else 1
+    P, T, M = pred.reshape(V, -1).double(), true.expand_as(pred).reshape(V, -1).double(), m.expand_as(pred).reshape(V, -1)
+    err = torch.where(M, T - P, torch.full_like(P, float("nan")))
+    shift = torch.nan_to_num(err.nanmedian(dim=1).values)[:, None]  # a view without object pixels: no shift
+    rel = ((P + shift - T).abs() / T.clamp_min(1e-12))[M]
+    return float((rel < 0.05).double().mean()) if rel.numel() else float("nan")
 
 
 @torch.no_grad()

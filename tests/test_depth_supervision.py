@@ -39,6 +39,25 @@ def test_depth_metrics_reference_values():
     assert m["abs_rel"] == pytest.approx((0.01 + 0.15 + 0.075 + 0) / 4)
 
 
+def test_depth_metrics_shifted_separates_distance_from_shape():
+    from pc4novis.nvs.evaluate import depth_metrics
+
+    true = torch.full((2, 1, 4, 4), 3.0)
+    true[:, :, :, 2:] = 3.4  # a step: the object's shape
+    mask = torch.ones_like(true)
+    mask[:, :, 0] = 0  # 12 object pixels a view
+    pred = true.clone()
+    pred[0] += 0.3  # view 0: the right shape, 0.3 too far (10 % off everywhere)
+    pred[1, :, :, 2:] = 3.0  # view 1: the right distance of its near half, the step flattened (11.8 % off)
+    pred[1, :, 0] = 99.0  # background: ignored
+    m = depth_metrics(pred, true, mask)
+    assert m["within5"] == pytest.approx(6 / 24)  # only view 1's near half
+    # view 0 shifted back exactly; view 1's median error is 0 or 0.4 (6 pixels each): its shift mends one half
+    assert m["within5_shifted"] == pytest.approx((12 + 6) / 24)
+    one = depth_metrics(pred[0, 0], true[0, 0], mask[0, 0])  # (H, W): one view
+    assert one["within5"] == 0.0 and one["within5_shifted"] == 1.0
+
+
 def test_config_switch_is_checked():
     from pc4novis.nvs.config import config_from_dict
     from pc4novis.nvs.errors import UserError

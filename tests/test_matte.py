@@ -797,3 +797,32 @@ def test_bench_stamps_scores_a_folder_and_says_how_to_make_one(tmp_path):
     s = json.loads(out.read_text())
     assert s["summary"]["all"]["n"] == 1 and s["summary"]["by_group"]["objects"]["n"] == 1
     assert s["rows"][0]["iou"] > 0.9  # a blue disc on one flat colour: any working mask finds it
+
+
+def test_stamp_cutouts_split_keeps_variants_together_and_writes_half_a(tmp_path):
+    import json
+    import subprocess
+
+    from PIL import Image
+
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    sys.path.insert(0, os.path.join(root, "bench"))
+    from stamp_cutouts import stamp_half
+
+    assert stamp_half("animals__frog.png") == stamp_half("animals__frog-1.png") == stamp_half("animals__frog_2.png")
+    assert {stamp_half(f"food__fruit{i}x.png") for i in range(20)} == {"A", "B"}  # both halves occur
+    (tmp_path / "images").mkdir()
+    names = [f"household__thing{i}x.png" for i in range(6)]
+    for n in names:
+        Image.fromarray(np.full((30, 50, 4), 200, np.uint8)).save(tmp_path / "images" / n)
+    (tmp_path / "manifest.json").write_text(json.dumps({"stamps": [{"image": n} for n in names]}))
+    out = tmp_path / "o" / "cut.npz"
+    script = os.path.join(root, "bench", "stamp_cutouts.py")
+    r = subprocess.run([sys.executable, script, "--stamps", str(tmp_path), "--repeat", "3", "-o", str(out)],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    split = json.loads((tmp_path / "o" / "cut.json").read_text())
+    assert sorted(split["A"] + split["B"]) == sorted(names) and split["A"] == [n for n in names if stamp_half(n) == "A"]
+    with np.load(out) as z:
+        assert z["rgba"].shape == (3 * len(split["A"]), 256, 256, 4)
+        assert z["rgba"][0, 0, 0, 3] == 0 and z["rgba"][0, 128, 128, 3] == 200  # padded square, centred
