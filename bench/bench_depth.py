@@ -24,7 +24,7 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("roots", nargs="+", help="render roots (their test split is used, or --split)")
     ap.add_argument("--weights", action="append", default=None)
-    ap.add_argument("--classes", default=None, help="only test objects of these classes, e.g. chairs,cars (one row each; sofas+other: one row)")
+    ap.add_argument("--classes", default=None, help="only objects of these classes, e.g. chairs,cars (one row each; sofas+other: one row)")
     ap.add_argument("--split", choices=("test", "train"), default="test", help="whose objects (default: test)")
     ap.add_argument("--json", default=None)
     ap.add_argument("--threads", type=int, default=2)

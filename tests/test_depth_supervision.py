@@ -47,7 +47,7 @@ def test_depth_metrics_shifted_separates_distance_from_shape():
     mask = torch.ones_like(true)
     mask[:, :, 0] = 0  # 12 object pixels a view
     pred = true.clone()
-    pred[0] += 0.3  # view 0: the right shape, 0.3 too far (10 % off everywhere)
+    pred[0] += 0.3  # view 0: the right shape, 0.3 too far (8.8-10 % off everywhere)
     pred[1, :, :, 2:] = 3.0  # view 1: the right distance of its near half, the step flattened (11.8 % off)
     pred[1, :, 0] = 99.0  # background: ignored
     m = depth_metrics(pred, true, mask)
