@@ -221,7 +221,7 @@ COMMANDS = {
     "train-azimuth": Command("train the symmetry-plane prior (azimuth mod 180 from the image)",
                              (("pc4novis.nvs.jobs:AzimuthTrainOptions",),), CPU, run_train_azimuth, OUT_FILE),
     "train-matte": Command("train the background-removal network on renders pasted on random backgrounds",
-                           (("pc4novis.nvs.jobs:MatteTrainOptions",),), CPU, run_train_matte, OUT_FILE),
+                           (("pc4novis.nvs.jobs:MatteTrainOptions",),), {}, run_train_matte, OUT_FILE),
     "app": Command("the web app: upload a photo, turn the cloud and mesh in 3D, download them",
                    (("pc4novis.apps.app:AppOptions",),), {}, run_app, (("workdir", "folder"),)),
     "data sweethome3d": Command("Debian's sweethome3d-furniture catalogues (CC0 / CC-BY)",

@@ -285,3 +285,4 @@ class MatteTrainOptions:
     batch_size: int = O.option(10, "", parse=O.positive_int)
     train_size: int = O.option(128, "training image side", parse=O.positive_int)
     threads: int | None = O.option(None, cli=False)  # the shell's common --threads
+    device: str = O.option("auto", cli=False)  # the shell's common --device

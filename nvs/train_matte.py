@@ -47,7 +47,8 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
                 context: bool | None = None, border: bool | None = None, wire: float = 0.0,
                 holes: float = 0.0, enclosed: float = 0.0, stretch: float = 0.0, adapters=None, photo: float = 0.0,
                 backgrounds: str | None = None, decals: float = 0.0, camouflage: float = 0.0,
-                sheet: float = 0.0, close_up: float = 0.0, turn: float = 0.0, box_crop: float = 0.0) -> dict:
+                sheet: float = 0.0, close_up: float = 0.0, turn: float = 0.0, box_crop: float = 0.0,
+                device: str = "cpu") -> dict:
     """Train on cut-outs (``render_cutouts``) pasted on random backgrounds; write ``out`` (.safetensors + .json).
 
     ``cutouts_npz`` may be several files joined by commas; ``channels``: U-Net widths per level, finest
@@ -61,11 +62,13 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
     ``backgrounds``' photographs and textures (``BackgroundBank``; without it studio and plain backgrounds).
     ``decals`` / ``camouflage`` / ``sheet``: the probability of labels inside an object (``add_decals``) / a part
     of it the ground's colour (``camouflage_part``) / a sheet under it (``lay_sheet``); close_up, turn, box_crop:
-    synth_example.
+    synth_example. ``device``: where the net trains (``nvs.device.resolve_device``: auto, cpu, cuda[:N]); the batches
+    are made on the CPU either way, and the same step gives the same batch on any device.
 
     Resumes from ``out``'s checkpoint (``.ckpt.safetensors``: weights, AdamW state, step) after a kill.
     """
-    run = {k: v for k, v in locals().items() if k != "out"}  # the run's settings, checked on resume
+    run = {k: v for k, v in locals().items() if k != "out"}  # the run's settings, checked on resume (not device)
+    from pc4novis.nvs.device import resolve_device
     from pc4novis.nvs.export import make_output_folder
     from pc4novis.nvs.loop import Loop, run_settings
     from pc4novis.nvs.weights import save_helper_net
@@ -84,21 +87,16 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
     base = out[:-len(".safetensors")] if out.endswith(".safetensors") else out
     torch.manual_seed(seed)
     net, channels, context, border, adapters = _matte_net_to_train(init, channels, context, border, adapters)
+    dev = resolve_device(device)
+    net.to(dev)
     aug = {k: run[k] for k in AUGMENTATIONS}  # on the card too
     opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=1e-4)
     sched = torch.optim.lr_scheduler.OneCycleLR(opt, lr, total_steps=steps, pct_start=0.1)
 
-    def replay(start: int) -> None:
-        import warnings
-
-        with warnings.catch_warnings():  # replaying the schedule, not skipping an optimiser step
-            warnings.simplefilter("ignore", UserWarning)
-            for _ in range(start):
-                sched.step()
-
     def step_fn(step: int) -> dict:
         rng = np.random.default_rng([seed, step])  # the batch depends only on the step: resuming is exact
         x, y, w = matte_batch(cut, rng, batch, size, border=border, bank=bank, **aug)
+        x, y, w = (None if t is None else t.to(dev, non_blocking=True) for t in (x, y, w))
         loss = matte_loss(net(x), y, w)
         opt.zero_grad(set_to_none=True)
         loss.backward()
@@ -107,11 +105,11 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
         return {"loss": loss.item()}
 
     loop = Loop(steps, base + ".ckpt.safetensors", {"net": net}, {"opt": opt}, checkpoint_every=ckpt_every,
-                log_every=20, postfix=("loss",), desc="train-matte", progress=progress, on_resume=replay,
-                settings=run_settings(run))
+                log_every=20, postfix=("loss",), desc="train-matte", progress=progress,
+                on_resume=lambda start: _replay(sched, start), settings=run_settings(run))
     loop.resume()
     res = loop.run(step_fn)
-    net.eval()
+    net.eval().cpu()
     card = {"format": FORMAT, "channels": list(channels), "context": context, "border": border,
             "adapters": list(adapters), "work_size": WORK_SIZE, "train_size": size,
             "cutouts": [_card_path(p) for p in cutouts_npz.split(",")], "init": init and _card_path(init),
@@ -121,6 +119,16 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
     save_helper_net(net, out, card)
     loop.finish()
     return card
+
+
+def _replay(sched, start: int) -> None:
+    """Step the learning-rate schedule to ``start`` on resume."""
+    import warnings
+
+    with warnings.catch_warnings():  # replaying the schedule, not skipping an optimiser step
+        warnings.simplefilter("ignore", UserWarning)
+        for _ in range(start):
+            sched.step()
 
 
 def _backgrounds_note(photo: float, folder: str | None, bank) -> str:
@@ -203,5 +211,5 @@ def train_matte_job(o: MatteTrainOptions, progress: bool = True, log=None) -> di
                        border=o.border_colours, seed=o.seed, wire=o.wire, holes=o.holes, enclosed=o.enclosed_weight,
                        stretch=o.stretch, adapters=o.adapters, channels=o.channels, photo=o.photo,
                        backgrounds=o.backgrounds, decals=o.decals, camouflage=o.camouflage, sheet=o.sheet,
-                       close_up=o.close_up, turn=o.turn, box_crop=o.box_crop)
+                       close_up=o.close_up, turn=o.turn, box_crop=o.box_crop, device=o.device)
     return {**card, "output": out}

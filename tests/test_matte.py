@@ -148,6 +148,37 @@ def test_training_resumes_exactly_after_a_kill(cutouts, tmp_path, monkeypatch):
     assert not os.path.exists(tmp_path / "c.safetensors")
 
 
+def test_training_device_is_a_session_setting(cutouts, tmp_path, monkeypatch):
+    import pc4novis.nvs.train_matte as M
+    from safetensors.torch import load_file
+
+    from pc4novis.nvs.errors import UserError
+
+    kw = dict(steps=8, batch=2, size=32, threads=1, progress=False, ckpt_every=4, channels=(4, 8, 8))
+    M.train_matte(cutouts, str(tmp_path / "a.safetensors"), device="cpu", **kw)
+    real, calls = M.matte_batch, {"n": 0}
+
+    def dying(*args, **kwargs):
+        calls["n"] += 1
+        if calls["n"] == 6:
+            raise KeyboardInterrupt
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(M, "matte_batch", dying)
+    with pytest.raises(KeyboardInterrupt):
+        M.train_matte(cutouts, str(tmp_path / "b.safetensors"), device="cpu", **kw)
+    monkeypatch.setattr(M, "matte_batch", real)
+    # resumed under another device name (auto: CUDA where there is one), not refused as a changed run
+    M.train_matte(cutouts, str(tmp_path / "b.safetensors"), device="auto", **kw)
+    a, b = load_file(tmp_path / "a.safetensors"), load_file(tmp_path / "b.safetensors")
+    assert all(v.device.type == "cpu" for v in b.values())  # the weights are saved from the CPU
+    if not torch.cuda.is_available():  # the same arithmetic: the same weights
+        assert all(torch.allclose(a[k], b[k], atol=1e-6) for k in a)
+    with pytest.raises(UserError, match="unknown device"):
+        M.train_matte(cutouts, str(tmp_path / "c.safetensors"), device="tpu", **kw)
+    assert not os.path.exists(tmp_path / "c.safetensors")
+
+
 def test_method_errors_and_colour_fallback(tmp_path, monkeypatch):
     from pc4novis.nvs.photo import matte as images
     from pc4novis.nvs.errors import UserError

@@ -221,8 +221,9 @@ def test_common_flags_on_every_subcommand_that_can_use_them():
     from pc4novis.apps.cli import build_parser
 
     sub = next(a for a in build_parser()._actions if a.dest == "command").choices
-    networks = {"train", "train-depth", "evaluate", "reconstruct", "synthesize", "fuse", "evaluate-recon", "app"}
-    cpu_trainers = {"finetune-depth", "train-azimuth", "train-matte"}  # their loops run on the CPU
+    networks = {"train", "train-depth", "train-matte", "evaluate", "reconstruct", "synthesize", "fuse",
+                "evaluate-recon", "app"}
+    cpu_trainers = {"finetune-depth", "train-azimuth"}  # their loops run on the CPU
     for name, p in sub.items():
         flags = {s for a in p._actions for s in a.option_strings}
         if name == "data":
