@@ -36,7 +36,8 @@ def main() -> None:
     from PIL import Image
 
     from bench.bench_stamps import square_rgba
-    from pc4novis.nvs.export import atomic_path, atomic_write_json
+    from pc4novis.nvs.data.cutouts import save_cutouts
+    from pc4novis.nvs.export import atomic_write_json
 
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--stamps", default=os.path.join(ROOT, "data", "stamps"))
@@ -56,10 +57,7 @@ def main() -> None:
         rgba.append(np.asarray(Image.fromarray(x, "RGBA").resize((256, 256), Image.LANCZOS)))
     rep = np.concatenate([np.stack(rgba)] * a.repeat)
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
-    with atomic_path(a.out) as tmp:
-        with open(tmp, "wb") as f:
-            np.savez_compressed(f, rgba=rep, ids=np.asarray([f"stamp:{n}" for n in split["A"]] * a.repeat),
-                                azimuths=np.zeros(len(rep)), elevations=np.zeros(len(rep)))
+    save_cutouts(a.out, rep, [f"stamp:{n}" for n in split["A"]] * a.repeat, np.zeros(len(rep)), np.zeros(len(rep)))
     atomic_write_json(a.out[:-len(".npz")] + ".json", split)
     print(f"{len(split['A'])} stamps (A) x {a.repeat} -> {a.out}; {len(split['B'])} held out (B)")
 

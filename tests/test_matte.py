@@ -114,21 +114,27 @@ def test_training_learns_the_foreground(cutouts, tmp_path):
     assert after > before + 0.2 and after > 0.5, (before, after)
 
 
+def _die_at_batch(M, monkeypatch, n: int):
+    """Make train_matte's n-th batch raise KeyboardInterrupt (a kill mid-run); returns the real matte_batch."""
+    real, calls = M.matte_batch, {"n": 0}
+
+    def dying(*args, **kwargs):
+        calls["n"] += 1
+        if calls["n"] == n:
+            raise KeyboardInterrupt
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(M, "matte_batch", dying)
+    return real
+
+
 def test_training_resumes_exactly_after_a_kill(cutouts, tmp_path, monkeypatch):
     import pc4novis.nvs.train_matte as M
     from safetensors.torch import load_file
 
     kw = dict(steps=12, batch=2, size=32, threads=1, progress=False, ckpt_every=4, channels=(4, 8, 8))
     M.train_matte(cutouts, str(tmp_path / "new" / "a.safetensors"), **kw)  # the folder is made first
-    real, calls = M.matte_batch, {"n": 0}
-
-    def dying(*args, **kwargs):
-        calls["n"] += 1
-        if calls["n"] == 7:
-            raise KeyboardInterrupt
-        return real(*args, **kwargs)
-
-    monkeypatch.setattr(M, "matte_batch", dying)
+    real = _die_at_batch(M, monkeypatch, 7)
     with pytest.raises(KeyboardInterrupt):
         M.train_matte(cutouts, str(tmp_path / "b.safetensors"), **kw)
     assert os.path.isfile(tmp_path / "b.ckpt.safetensors") and not os.path.exists(tmp_path / "b.safetensors")
@@ -156,15 +162,7 @@ def test_training_device_is_a_session_setting(cutouts, tmp_path, monkeypatch):
 
     kw = dict(steps=8, batch=2, size=32, threads=1, progress=False, ckpt_every=4, channels=(4, 8, 8))
     M.train_matte(cutouts, str(tmp_path / "a.safetensors"), device="cpu", **kw)
-    real, calls = M.matte_batch, {"n": 0}
-
-    def dying(*args, **kwargs):
-        calls["n"] += 1
-        if calls["n"] == 6:
-            raise KeyboardInterrupt
-        return real(*args, **kwargs)
-
-    monkeypatch.setattr(M, "matte_batch", dying)
+    real = _die_at_batch(M, monkeypatch, 6)
     with pytest.raises(KeyboardInterrupt):
         M.train_matte(cutouts, str(tmp_path / "b.safetensors"), device="cpu", **kw)
     monkeypatch.setattr(M, "matte_batch", real)

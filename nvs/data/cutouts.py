@@ -29,7 +29,6 @@ def render_cutouts(mesh_dir: str, out: str, size: int = 160, views: int = 6, exc
     from pc4novis.nvs.data.batch import find_meshes
     from pc4novis.nvs.data.mesh import canonicalize, load_mesh
     from pc4novis.nvs.data.render import Renderer
-    from pc4novis.nvs.export import atomic_path
     from pc4novis.nvs.geometry import intrinsics_from_fov, pose_from_angles
 
     jobs = [j for j in find_meshes(mesh_dir) if j.object_id not in (exclude or set())]
@@ -58,11 +57,19 @@ def render_cutouts(mesh_dir: str, out: str, size: int = 160, views: int = 6, exc
             angles.append((az[k], el[k]))
     if not rgba:
         raise UserError(f"nothing visible in any render of {mesh_dir}")
+    save_cutouts(out, np.stack(rgba), ids, [x[0] for x in angles], [x[1] for x in angles])
+    return {"cutouts": len(rgba), "objects": len(set(ids)), "skipped": skipped}
+
+
+def save_cutouts(out: str, rgba: np.ndarray, ids, azimuths, elevations) -> None:
+    """Write a cut-out file (what ``render_cutouts`` makes and ``train-matte --cutouts`` reads) atomically:
+    rgba (N, S, S, 4) uint8, ids (N,) object ids, azimuths / elevations (N,) degrees."""
+    from pc4novis.nvs.export import atomic_path
+
     with atomic_path(out) as tmp:
         with open(tmp, "wb") as f:
-            np.savez_compressed(f, rgba=np.stack(rgba), ids=np.asarray(ids),
-                                azimuths=np.asarray([x[0] for x in angles]), elevations=np.asarray([x[1] for x in angles]))
-    return {"cutouts": len(rgba), "objects": len(set(ids)), "skipped": skipped}
+            np.savez_compressed(f, rgba=rgba, ids=np.asarray(ids), azimuths=np.asarray(azimuths),
+                                elevations=np.asarray(elevations))
 
 
 def _jitter_object(rgb: np.ndarray, rng) -> np.ndarray:
