@@ -1,9 +1,11 @@
 """``pc4novis app``: the web front-end (Gradio), over the same Python API as the CLI.
 
-Upload a photo (or pick a bundled example) -> its mask over the framed photo
--> generated views and turntable -> the fused cloud and mesh in an interactive
-3D view (the ``viewer.html`` that ``reconstruct`` writes, shown in an iframe)
--> downloads (PLY, mesh, a zip of the output folder). One reconstruction at a
+Upload a photo (or pick a bundled example) -> the photo, on which a box can be
+dragged round the object, and its mask over it at the photo's resolution (the
+cut-out step; a mask image can be uploaded instead) -> generated views and
+turntable -> the fused cloud and mesh in an interactive 3D view (the
+``viewer.html`` that ``reconstruct`` writes, shown in an iframe) -> downloads
+(PLY, mesh, a zip of the output folder). One reconstruction at a
 time per worker; the others wait in Gradio's queue. Needs the ``app`` extra
 (``pip install -e ".[app]"``).
 """
@@ -27,7 +29,7 @@ from pc4novis.nvs.errors import UserError
 
 EXAMPLES_DIR = shipped("examples", "images")
 WEIGHTS_DIR = shipped("weights")
-AUX_WEIGHTS = ("matte", "azimuth64")  # shipped helpers, not view-synthesis models
+AUX_WEIGHTS = ("matte", "azimuth64", "u2netp")  # shipped helpers, not view-synthesis models
 RUN_ID = re.compile(r"^[0-9a-f]{32}$")
 
 
@@ -87,19 +89,26 @@ def parse_elevations(text: str) -> tuple[float, ...]:
     return els
 
 
-def mask_overlay(rgb, mask, size: int = 256):
-    """The framed photo with the background tinted red and the mask's outline, as a PIL image."""
+def photo_overlay(photo):
+    """The mask over the photo at the photo's working resolution (``recon.preview.photo_mask_pictures``)."""
+    from pc4novis.recon.preview import photo_mask_pictures
+
+    return photo_mask_pictures(photo.rgb, photo.mask, photo.original_size)[1]
+
+
+def photo_preview(path: str, workdir: str) -> tuple[str, float]:
+    """A copy of the uploaded photo the browser can show (HEIC / AVIF / 16-bit become an 8-bit PNG) at the size the
+    mask is made at, and that size's scale (1: the photo's own; boxes are read in the preview's pixels)."""
     import numpy as np
     from PIL import Image
-    from scipy.ndimage import binary_erosion
 
-    im = rgb.permute(1, 2, 0).numpy().clip(0, 1)
-    m = mask[0].numpy() > 0.5
-    tint = np.array([1.0, 0.25, 0.25])
-    out = np.where(m[..., None], im, 0.45 * im + 0.55 * tint)
-    edge = m & ~binary_erosion(m)
-    out[edge] = (0.0, 0.8, 0.2)
-    return Image.fromarray(np.round(out * 255).astype(np.uint8)).resize((size, size), Image.NEAREST)
+    from pc4novis.nvs.photo.read import read_photo
+
+    photo = read_photo(path)
+    out = os.path.join(workdir, f"preview-{uuid.uuid4().hex}.png")
+    rgb = np.round(np.clip(photo.rgba[..., :3], 0, 1) * 255).astype(np.uint8)
+    Image.fromarray(rgb).save(out, compress_level=1)
+    return out, photo.scale
 
 
 def parse_box(text: str | None) -> tuple[int, int, int, int] | None:
@@ -144,18 +153,32 @@ class Reconstructor:
                             f"{self.opts.max_upload_mb:g} MB")
         return path
 
+    def cutout(self, image: str, weights: str, matte: str = "auto", refine: str = "none", box: str = "",
+               mask: str | None = None, scale: float = 1.0):
+        """The mask of ``image`` as the reconstruction would use it: (InputImage, overlay at the photo's resolution).
+        ``box`` in the preview's pixels (``scale`` x the photo's), ``mask``: a mask file. A MaskedError carries the
+        mask of a photo it stopped on."""
+        from pc4novis.nvs.photo.load import load_image
+
+        self.check_upload(image)
+        box_t = parse_box(box)
+        if box_t is not None and scale != 1.0:
+            box_t = tuple(int(round(v / scale)) for v in box_t)
+        inp = load_image(image, self.model(weights).cfg.image_size, mask or None, matte=matte, box=box_t,
+                         refine=refine)
+        return inp, photo_overlay(inp.photo)
+
     def run(self, image: str, weights: str, views: int, elevations: str, mesh: str, azimuth: str,
             matte: str = "auto", fusion: str = "tsdf", on_stage=None, on_mask=None, refine: str = "none",
-            box: str = "") -> dict:
+            box: str = "", mask: str | None = None, scale: float = 1.0) -> dict:
         """Reconstruct ``image`` into a new run folder; returns {run_id, out, summary, overlay}.
-        ``box``: "x0,y0,x1,y1" in the photo's pixels (the box prompt, as ``--box``), or empty."""
-        from pc4novis.nvs.photo.load import load_image
+        ``box``: "x0,y0,x1,y1" in the preview's pixels (the box prompt, as ``--box``; ``scale``: the preview's size
+        over the photo's), or empty; ``mask``: a mask file (as ``--mask``)."""
         from pc4novis.recon.pipeline import write_input_reconstruction
         from pc4novis.recon.reconstruct import ReconOptions
 
         stage = on_stage or (lambda name, fraction: None)
         self.check_upload(image)
-        box_t = parse_box(box)
         if not 1 <= int(views) <= 360:
             raise UserError(f"views must be in 1..360, got {views}")
         opts = ReconOptions(views=int(views), elevations=parse_elevations(elevations), azimuth=parse_azimuth(azimuth),
@@ -167,16 +190,16 @@ class Reconstructor:
 
                 torch.set_num_threads(self.opts.threads)
             stage("loading the model", 0.0)
-            model = self.model(weights)
+            self.model(weights)
             stage("reading the image and its mask", 0.05)
-            inp = load_image(image, model.cfg.image_size, matte=matte, box=box_t, refine=refine)
-            overlay = mask_overlay(inp.rgb, inp.mask)
+            inp, overlay = self.cutout(image, weights, matte, refine, box, mask, scale)
             if on_mask:
                 on_mask(overlay)
             run_id = uuid.uuid4().hex
             out = os.path.join(self.workdir, run_id)
-            summary = write_input_reconstruction(model, inp, out, opts, mesh=None if mesh == "none" else mesh,
-                                                 fmt="glb", weights=weights, gif=True, on_stage=stage, t0=t0)
+            summary = write_input_reconstruction(self.model(weights), inp, out, opts,
+                                                 mesh=None if mesh == "none" else mesh, fmt="glb", weights=weights,
+                                                 gif=True, on_stage=stage, t0=t0)
             stage("packing the downloads", 0.95)
             zip_path = shutil.make_archive(os.path.join(self.workdir, f"pc4novis-{run_id[:8]}"), "zip", out)
         return {"run_id": run_id, "out": out, "summary": summary, "overlay": overlay, "zip": zip_path,
@@ -187,10 +210,11 @@ class Reconstructor:
         return p if RUN_ID.match(run_id) and os.path.isfile(p) else None
 
 
-def _outputs(result: dict | None, status: str):
-    """The values of the page's output components for a result (or for an error: status only)."""
+def _outputs(result: dict | None, status: str, overlay=None):
+    """The values of the page's output components for a result (or for an error: the mask if there was one, and
+    the status)."""
     if result is None:
-        return None, None, None, "", None, status
+        return overlay, None, None, "", None, status
     out, s = result["out"], result["summary"]
     files = [os.path.join(out, "cloud.ply")] + ([os.path.join(out, s["mesh"]["file"])] if "mesh" in s else [])
     frame = (f'<iframe id="pc4novis-viewer" src="viewer/{result["run_id"]}" title="3D view" '
@@ -199,9 +223,122 @@ def _outputs(result: dict | None, status: str):
             files + [result["zip"]], status)
 
 
-def build_app(opts: AppOptions):
-    """The Gradio Blocks of the page, and the Reconstructor behind it."""
-    os.environ.setdefault("GRADIO_ANALYTICS_ENABLED", "False")
+def user_message(exc: Exception, upload: str | None) -> str:
+    """One line for the page: the user's file named by its own name, never a temp path or a class name."""
+    if not isinstance(exc, UserError):
+        return "internal error: the reconstruction failed (the server's log has the details)"
+    text = str(exc)
+    if upload:
+        text = text.replace(upload, os.path.basename(upload))
+    return re.sub(r"(/[^\s/]+)*/(tmp|gradio)[^\s]*/([^\s/]+)", r"\3", text)
+
+
+# Drag a box on the photo (#photo img): the box field (#box) gets x0,y0,x1,y1 in the image's own pixels (the image
+# is shown scaled, "object-fit" inside its frame), then "Cut out" is pressed.
+BOX_JS = r"""
+() => {
+  if (window.pc4novisBox) return;
+  window.pc4novisBox = true;
+  let start = null, rect = null;
+  const shown = (im) => {  // the drawn bitmap's rectangle inside the <img> element (object-fit contain / scale-down)
+    const r = im.getBoundingClientRect(), fit = getComputedStyle(im).objectFit;
+    let s = Math.min(r.width / im.naturalWidth, r.height / im.naturalHeight);
+    if (fit === "scale-down") s = Math.min(s, 1);
+    if (fit === "fill" || fit === "" ) s = r.width / im.naturalWidth;
+    const w = im.naturalWidth * s, h = im.naturalHeight * s;
+    return {left: r.left + (r.width - w) / 2, top: r.top + (r.height - h) / 2, s: s};
+  };
+  const at = (e, im) => {
+    const b = shown(im);
+    return [Math.max(0, Math.min(im.naturalWidth, Math.round((e.clientX - b.left) / b.s))),
+            Math.max(0, Math.min(im.naturalHeight, Math.round((e.clientY - b.top) / b.s)))];
+  };
+  document.addEventListener("pointerdown", (e) => {
+    const im = document.querySelector("#photo img");
+    if (!im || e.target !== im) return;
+    e.preventDefault();
+    start = {p: at(e, im), x: e.clientX, y: e.clientY, im: im};
+    rect = document.createElement("div");
+    rect.id = "pc4novis-box";
+    rect.style.cssText = "position:fixed;border:2px solid #22dd44;pointer-events:none;z-index:1000";
+    document.body.appendChild(rect);
+  });
+  document.addEventListener("pointermove", (e) => {
+    if (!start) return;
+    Object.assign(rect.style, {left: Math.min(e.clientX, start.x) + "px", top: Math.min(e.clientY, start.y) + "px",
+                               width: Math.abs(e.clientX - start.x) + "px", height: Math.abs(e.clientY - start.y) + "px"});
+  });
+  document.addEventListener("pointerup", (e) => {
+    if (!start) return;
+    const a = start.p, b = at(e, start.im);
+    start = null;
+    rect.remove();
+    const box = [Math.min(a[0], b[0]), Math.min(a[1], b[1]), Math.max(a[0], b[0]), Math.max(a[1], b[1])];
+    if (box[2] - box[0] < 4 || box[3] - box[1] < 4) return;  // a click, not a box
+    const field = document.querySelector("#box textarea, #box input");
+    field.value = box.join(",");
+    field.dispatchEvent(new Event("input", {bubbles: true}));
+    setTimeout(() => document.querySelector("#cutout").click(), 50);  // the page cuts the photo out again
+  });
+}
+"""
+
+
+def _handlers(rec: Reconstructor):
+    """The page's three actions over ``rec``: (show_photo, cutout, reconstruct)."""
+    import gradio as gr
+
+    from pc4novis.nvs.photo.load import MaskedError
+
+    requests = itertools.count(1)  # in the status line, so an answer is told from the previous one
+
+    def show_photo(upload):
+        """A new photo: shown (the box is drawn on it), the box and the mask emptied."""
+        if not upload:
+            return None, 1.0, "", None
+        try:
+            preview, scale = photo_preview(rec.check_upload(upload), rec.workdir)
+        except Exception:  # the message comes with the cut-out
+            return None, 1.0, "", None
+        return preview, scale, "", None
+
+    def cutout(upload, weights, matte, refine, box, mask_file, scale):
+        """The mask over the photo, before any reconstruction, with what the doubt says."""
+        if not upload:  # the upload was cleared: nothing to say
+            return gr.skip(), gr.skip()
+        n = next(requests)
+        try:
+            inp, overlay = rec.cutout(upload, weights, matte, refine, box, mask_file, float(scale or 1.0))
+        except MaskedError as exc:
+            return photo_overlay(exc.photo), f"**error:** {user_message(exc, upload)} (request {n})"
+        except Exception as exc:
+            return None, f"**error:** {user_message(exc, upload)} (request {n})"
+        doubt = (f"\n- the automatic mask {inp.doubt}: drag a box round the object on the photo, or upload a mask"
+                 if inp.doubt else "")
+        return overlay, f"**mask** ({inp.mask_source}): check it, then Reconstruct (request {n}){doubt}"
+
+    def reconstruct(upload, weights, views, elevations, mesh, azimuth, matte, fusion, refine, box, mask_file, scale,
+                    progress=gr.Progress()):
+        n = next(requests)
+        try:
+            r = rec.run(upload, weights, views, elevations, mesh, azimuth, matte, fusion,
+                        on_stage=lambda stage, f: progress(f, desc=stage), refine=refine, box=box, mask=mask_file,
+                        scale=float(scale or 1.0))
+        except MaskedError as exc:  # the mask it stopped on is shown
+            return _outputs(None, f"**error:** {user_message(exc, upload)} (request {n})", photo_overlay(exc.photo))
+        except Exception as exc:  # never a traceback, a temp path or a class name in the page
+            return _outputs(None, f"**error:** {user_message(exc, upload)} (request {n})")
+        s = r["summary"]
+        notes = "".join(f"\n- note: {user_message(UserError(t), upload)}" for t in s.get("notes", []))
+        mesh_txt = f", mesh {s['mesh']['faces']} faces" if "mesh" in s else ""
+        return _outputs(r, f"**done** in {r['seconds']:.1f} s: {s['points']} points{mesh_txt}; mask "
+                           f"{s['mask_source']}; input azimuth {s['input_azimuth']:.0f}° (request {n}){notes}")
+
+    return show_photo, cutout, reconstruct
+
+
+def _options(choices, default):
+    """The options accordion's components, by name."""
     import gradio as gr
 
     from pc4novis.nvs.photo.matte import MATTE_METHODS
@@ -209,54 +346,50 @@ def build_app(opts: AppOptions):
     from pc4novis.recon.fusion import FUSION_METHODS
     from pc4novis.recon.mesh import MESH_METHODS
 
+    with gr.Accordion("options", open=False):
+        return {"weights": gr.Dropdown(choices=choices, value=default, label="weights", elem_id="weights"),
+                "views": gr.Slider(4, 72, value=18, step=1, label="views per orbit elevation"),
+                "elevations": gr.Textbox(value="", label="orbit elevations (degrees, e.g. 0,20; empty: the input's)"),
+                "mesh": gr.Dropdown(choices=["none", *MESH_METHODS], value="poisson", label="mesh"),
+                "azimuth": gr.Textbox(value="auto", label="input azimuth (degrees, or auto)"),
+                "matte": gr.Dropdown(choices=list(MATTE_METHODS), value="auto", label="background removal"),
+                "fusion": gr.Dropdown(choices=list(FUSION_METHODS), value="tsdf", label="fusion"),
+                "refine": gr.Dropdown(choices=list(REFINE_METHODS), value=DEFAULT_REFINE, label="mask refinement")}
+
+
+def build_app(opts: AppOptions):
+    """The Gradio Blocks of the page, and the Reconstructor behind it."""
+    os.environ.setdefault("GRADIO_ANALYTICS_ENABLED", "False")
+    import gradio as gr
+
     rec = Reconstructor(opts)
     models = shipped_weights()
     default = opts.weights or os.environ.get("PC4NOVIS_WEIGHTS") or models.get("pc4novis64") or next(iter(models.values()), "")
     choices = [(n, p) for n, p in models.items()]
     if default and default not in models.values():
         choices.insert(0, (os.path.basename(default), default))
-
-    requests = itertools.count(1)
-
-    def reconstruct(upload, weights, views, elevations, mesh, azimuth, matte, fusion, refine, box,
-                    progress=gr.Progress()):
-        n = next(requests)  # in the status line, so a result is told from the previous one
-        name = os.path.basename(upload) if upload else ""
-        try:
-            r = rec.run(upload, weights, views, elevations, mesh, azimuth, matte, fusion,
-                        on_stage=lambda stage, f: progress(f, desc=stage), refine=refine, box=box)
-        except UserError as exc:  # name the user's file, not Gradio's temp copy
-            return _outputs(None, f"**error:** {str(exc).replace(upload or '', name)} (request {n})")
-        except Exception as exc:  # never a traceback in the page
-            return _outputs(None, f"**error:** internal error ({type(exc).__name__}: {exc}) (request {n})")
-        s = r["summary"]
-        notes = "".join(f"\n- note: {t.replace(upload, name)}" for t in s.get("notes", []))
-        mesh_txt = f", mesh {s['mesh']['faces']} faces" if "mesh" in s else ""
-        return _outputs(r, f"**done** in {r['seconds']:.1f} s: {s['points']} points{mesh_txt}; input azimuth "
-                           f"{s['input_azimuth']:.0f}° (request {n}){notes}")
-
+    show_photo, cutout, reconstruct = _handlers(rec)
     with gr.Blocks(title="pc4novis") as demo:
         gr.Markdown("# pc4novis\nOne photo of an object → views all around it → a coloured 3D point cloud and mesh.")
+        scale = gr.State(1.0)
         with gr.Row():
             with gr.Column(scale=1):
-                upload = gr.File(label="photo (PNG, JPEG, WebP, …)", file_types=["image"], type="filepath",
-                                 elem_id="upload")
+                upload = gr.File(label="photo (PNG, JPEG, HEIC, AVIF, WebP, …)", file_types=["image"],
+                                 type="filepath", elem_id="upload")
                 gr.Examples(examples=[[p] for p in example_images()], inputs=[upload], label="bundled examples",
                             elem_id="examples")
-                with gr.Accordion("options", open=False):
-                    weights = gr.Dropdown(choices=choices, value=default, label="weights", elem_id="weights")
-                    views = gr.Slider(4, 72, value=18, step=1, label="views per orbit elevation")
-                    elevations = gr.Textbox(value="", label="orbit elevations (degrees, e.g. 0,20; empty: the input's)")
-                    mesh = gr.Dropdown(choices=["none", *MESH_METHODS], value="poisson", label="mesh")
-                    azimuth = gr.Textbox(value="auto", label="input azimuth (degrees, or auto)")
-                    matte = gr.Dropdown(choices=list(MATTE_METHODS), value="auto", label="background removal")
-                    fusion = gr.Dropdown(choices=list(FUSION_METHODS), value="tsdf", label="fusion")
-                    refine = gr.Dropdown(choices=list(REFINE_METHODS), value=DEFAULT_REFINE, label="mask refinement")
-                    box = gr.Textbox(value="", label="object box x0,y0,x1,y1 (photo pixels; when the mask is wrong)",
-                                     elem_id="box")
-                go = gr.Button("Reconstruct", variant="primary", elem_id="run")
+                photo = gr.Image(label="the photo: drag a box round the object when the mask is wrong",
+                                 type="filepath", interactive=False, buttons=[], elem_id="photo")
+                box = gr.Textbox(value="", label="object box x0,y0,x1,y1 (photo pixels; drag on the photo or type, "
+                                                 "Enter)", elem_id="box")
+                mask_file = gr.File(label="or a mask image (white = object, the photo's size)", file_types=["image"],
+                                    type="filepath", height=90, elem_id="mask_upload")
+                o = _options(choices, default)
+                with gr.Row():
+                    cut = gr.Button("Cut out", elem_id="cutout")
+                    go = gr.Button("Reconstruct", variant="primary", elem_id="run")
                 status = gr.Markdown(elem_id="status")
-                overlay = gr.Image(label="mask over the framed photo (red: background)", type="pil",
+                overlay = gr.Image(label="the mask over the photo (dark red: background)", type="pil",
                                    interactive=False, elem_id="overlay")
             with gr.Column(scale=2):
                 viewer = gr.HTML(elem_id="viewer")
@@ -264,8 +397,15 @@ def build_app(opts: AppOptions):
                     sheet = gr.Image(label="generated views", interactive=False, elem_id="views")
                     turntable = gr.Image(label="turntable", interactive=False, elem_id="turntable")
                 files = gr.File(label="downloads", file_count="multiple", interactive=False, elem_id="downloads")
-        go.click(reconstruct, [upload, weights, views, elevations, mesh, azimuth, matte, fusion, refine, box],
-                 [overlay, sheet, turntable, viewer, files, status], concurrency_limit=1)
+        cut_in = [upload, o["weights"], o["matte"], o["refine"], box, mask_file, scale]
+        one_bar = {"show_progress_on": [status], "concurrency_limit": 1}  # one progress bar, on the status
+        upload.change(show_photo, [upload], [photo, scale, box, mask_file], show_progress="hidden").then(
+            cutout, cut_in, [overlay, status], **one_bar)
+        for trigger in (cut.click, box.submit, mask_file.upload):
+            trigger(cutout, cut_in, [overlay, status], **one_bar)
+        go.click(reconstruct, [upload, *(o[k] for k in ("weights", "views", "elevations", "mesh", "azimuth", "matte",
+                                                         "fusion", "refine")), box, mask_file, scale],
+                 [overlay, sheet, turntable, viewer, files, status], **one_bar)
     demo.queue(max_size=opts.queue_size, default_concurrency_limit=1)
     return demo, rec
 
@@ -288,7 +428,7 @@ def make_server(opts: AppOptions):
 
     theme = gr.themes.Default(font=["system-ui", "sans-serif"], font_mono=["ui-monospace", "monospace"])  # no web fonts
     app = gr.mount_gradio_app(app, demo, path="/", max_file_size=f"{opts.max_upload_mb:g}mb", theme=theme,
-                              footer_links=[], allowed_paths=[rec.workdir])
+                              footer_links=[], allowed_paths=[rec.workdir], js=BOX_JS)
     return app, rec
 
 

@@ -26,7 +26,7 @@ def main() -> None:
     ap.add_argument("--size", default="4000x3000")
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--threads", type=int, default=2)
-    ap.add_argument("--matte", default="net")
+    ap.add_argument("--matte", default="auto")
     ap.add_argument("--refine", default="auto", help="mask refinement (nvs.photo.refine.REFINE_METHODS)")
     ap.add_argument("--dark", action="store_true", help="the photo at a fifth of its brightness (a dark background)")
     a = ap.parse_args()

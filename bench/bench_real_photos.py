@@ -1,6 +1,6 @@
 """Background removal on real photographs: the project's own test set ``bench/real_photos`` (issue 18).
 
-    python bench/bench_real_photos.py [--set test|val] [--methods net,colour] [--refine none,grabcut]
+    python bench/bench_real_photos.py [--set test|val] [--methods auto,salient,net,colour] [--refine none,grabcut]
                                       [--json docs/results/real_photos.json] [--box-worst 5]
                                       [--sheet docs/images/real_photo_failures.png] [--rotations 0,90,180,270]
 
@@ -107,7 +107,8 @@ def main() -> None:
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--set", choices=tuple(SETS), default="test", help="test: bench/real_photos; val: bench/real_photos_val")
-    ap.add_argument("--methods", default="net,colour")
+    ap.add_argument("--methods", default="auto,salient,net,colour",
+                    help="nvs.photo.matte.MATTE_METHODS, the first is the default's (auto: salient + matting net)")
     ap.add_argument("--refine", default=",".join(REFINE_METHODS))
     ap.add_argument("--box-worst", type=int, default=5)
     ap.add_argument("--box-all", action="store_true", help="also every photo with a user's box")
@@ -118,7 +119,12 @@ def main() -> None:
                          "any angle), its true mask with it; the figures pool every turn")
     a = ap.parse_args()
     photos = turned(load_set(SETS[a.set]), [int(r) for r in a.rotations.split(",")])
-    methods = [m for m in a.methods.split(",") if m in MATTE_METHODS and m != "auto"]
+    methods = a.methods.split(",")
+    if any(m not in MATTE_METHODS for m in methods):
+        sys.exit(f"error: --methods takes {','.join(MATTE_METHODS)}")
+    import torch
+
+    torch.set_num_threads(2)  # as recorded: the benches run on 2 threads
     refines = a.refine.split(",")
     results: dict = {"set": a.set, "photos": len(photos), "rotations": a.rotations, "methods": {}}
     default = f"{methods[0]}+{DEFAULT_REFINE if DEFAULT_REFINE in refines else refines[0]}"  # what users get

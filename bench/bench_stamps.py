@@ -103,7 +103,7 @@ def main() -> None:
         m = (box_prompt_mask(img, true, matte="auto", refine=a.refine) if a.box
              else remove_background(img, "auto", refine=a.refine, info=info))
         v = iou(m, true)
-        doubt = None if a.box else doubtful_mask(m, img) or unsure_reason(info)  # the CLI's note (load_image)
+        doubt = None if a.box else doubtful_mask(m, img, info) or unsure_reason(info)  # the CLI's note (load_image)
         rows.append({"image": s["image"], "background": kind, "iou": round(v, 4), "doubt": doubt})
         print(f"[{time.time() - t0:5.0f} s] {s['image'][:40]:40s} {kind:8s} IoU {v:.3f}", flush=True)
     summary = {"all": stats([r["iou"] for r in rows]),

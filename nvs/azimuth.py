@@ -14,6 +14,12 @@ front from its back), which ``recon.multiview.fuse_images(heading=...)``
 can use to choose between a turn t and t + 180 when photos are registered
 (off by default: measured, not better than free space alone; docs/benchmarks.md).
 
+With ``target="elevation"`` the same network tells the camera's elevation above the object (classes of
+``ELEVATION_STEP`` degrees from 0, the estimate the mean over the classes): what ``reconstruct`` assumes for a
+photo when ``--input-elevation`` is not given (``recon.reconstruct.resolve_elevation``), so a photo from above
+is not taken for a view from the side. Trained on renders at elevations 0-60 (``pc4novis render --elevations
+0,15,30,45,60``).
+
 Trained by ``pc4novis train-azimuth RENDER_ROOT -o weights/azimuth64.safetensors``
 on the training split only; shipped as safetensors with a JSON card.
 """
@@ -33,6 +39,7 @@ import torch.nn.functional as F
 from .errors import UserError
 
 FORMAT = "pc4novis-azimuth/1"
+ELEVATION_STEP = 10.0  # degrees per class of an elevation net
 
 
 class AzimuthNet(nn.Module):
@@ -116,10 +123,23 @@ def _label(az: np.ndarray, bins: int, period: float = 180.0) -> np.ndarray:
     return np.round((az % period) / (period / bins)).astype(np.int64) % bins
 
 
+def _elevation_label(el: np.ndarray, bins: int) -> np.ndarray:
+    return np.clip(np.round(el / ELEVATION_STEP), 0, bins - 1).astype(np.int64)
+
+
+def logits_to_elevation(logits: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """(B, bins) -> (elevation in degrees (B,): the mean over the classes' elevations, the top class's probability)."""
+    p = logits.softmax(-1)
+    centres = torch.arange(logits.shape[-1], dtype=p.dtype) * ELEVATION_STEP
+    return (p * centres).sum(-1), p.max(-1).values
+
+
 def train_azimuth(root: str, out: str, steps: int = 4000, batch: int = 64, lr: float = 2e-3, seed: int = 0,
                   bins: int | None = None, threads: int = 0, progress: bool = True, frame: bool = False,
-                  augment: bool = True, cutouts: str | None = None, period: float = 180.0, width: int = 1) -> dict:
+                  augment: bool = True, cutouts: str | None = None, period: float = 180.0, width: int = 1,
+                  target: str = "azimuth") -> dict:
     """Train on the split's training objects of ``root`` (all views); write ``out`` (.safetensors + .json).
+    ``target``: "azimuth" (the symmetry plane or heading, ``period``) or "elevation" (``ELEVATION_STEP`` classes).
 
     ``cutouts``: also the RGBA cut-outs of ``nvs.data.cutouts.render_cutouts`` (higher resolution, with their
     azimuths), each framed exactly as a photo is (``frame_object``, fill 0.73); half of every batch
@@ -133,11 +153,20 @@ def train_azimuth(root: str, out: str, steps: int = 4000, batch: int = 64, lr: f
     if threads:
         torch.set_num_threads(threads)
     make_output_folder(out)
-    X, A, n_render, n_objects = _training_views(root, frame, cutouts, progress)
+    if target not in ("azimuth", "elevation"):
+        raise UserError(f"--target must be azimuth or elevation, not {target!r}")
+    if cutouts and target == "elevation":
+        raise UserError("--cutouts carry azimuths only; an elevation net trains on renders")
+    X, A, n_render, n_objects = _training_views(root, frame, cutouts, progress, target)
     torch.manual_seed(seed)
     if period not in (180.0, 360.0):
         raise UserError(f"--period must be 180 (symmetry plane) or 360 (heading), not {period:g}")
-    bins = bins or round(period / 20)  # one class per 20 degrees
+    if target == "elevation":
+        bins = bins or int(round(A.max() / ELEVATION_STEP)) + 1
+        labels = lambda a: _elevation_label(a, bins)  # noqa: E731 - a left-right flip keeps the elevation
+    else:
+        bins = bins or round(period / 20)  # one class per 20 degrees
+        labels = lambda a: _label(a, bins, period)  # noqa: E731
     net = AzimuthNet(bins, _channels(width), period=period)
     opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=1e-4)
     sched = torch.optim.lr_scheduler.OneCycleLR(opt, lr, total_steps=steps)
@@ -154,12 +183,12 @@ def train_azimuth(root: str, out: str, steps: int = 4000, batch: int = 64, lr: f
         x, a = X[idx], A[idx.numpy()]
         flip = torch.rand(batch, generator=g) < 0.5
         x = torch.where(flip.view(-1, 1, 1, 1), x.flip(-1), x)
-        a = np.where(flip.numpy(), -a, a)
+        a = a if target == "elevation" else np.where(flip.numpy(), -a, a)
         # colour jitter: the plane does not depend on the object's colours
         x = (x * (0.8 + 0.4 * torch.rand(batch, 3, 1, 1, generator=g))).clamp(0, 1)
         if augment:
             x = photo_augment(x, g)
-        loss = F.cross_entropy(net(x), torch.from_numpy(_label(a, bins, period)), label_smoothing=0.05)
+        loss = F.cross_entropy(net(x), torch.from_numpy(labels(a)), label_smoothing=0.05)
         opt.zero_grad(set_to_none=True)
         loss.backward()
         opt.step()
@@ -173,7 +202,8 @@ def train_azimuth(root: str, out: str, steps: int = 4000, batch: int = 64, lr: f
     loop.resume()
     res = loop.run(step_fn)
     net.eval()
-    card = {"format": FORMAT, "bins": bins, "period": float(period), "width": width, "image_size": X.shape[-1],
+    card = {"format": FORMAT, "target": target, "bins": bins, "period": float(period), "width": width,
+            "image_size": X.shape[-1],
             "data": os.path.abspath(root),
             "train_objects": n_objects, "views": n_render, "cutouts": os.path.abspath(cutouts) if cutouts else None,
             "cutout_views": len(X) - n_render, "steps": steps, "batch": batch,
@@ -184,9 +214,9 @@ def train_azimuth(root: str, out: str, steps: int = 4000, batch: int = 64, lr: f
     return card
 
 
-def _training_views(root: str, frame: bool, cutouts: str | None, progress: bool):
-    """(images (N, 3, S, S), azimuths (N,), how many are renders, training objects): every view of the split's
-    training objects, then the cut-outs framed as photos are."""
+def _training_views(root: str, frame: bool, cutouts: str | None, progress: bool, target: str = "azimuth"):
+    """(images (N, 3, S, S), azimuths or elevations (N,), how many are renders, training objects): every view of
+    the split's training objects, then the cut-outs framed as photos are."""
     from tqdm import tqdm
 
     from .data.dataset import load_split, load_view
@@ -199,7 +229,7 @@ def _training_views(root: str, frame: bool, cutouts: str | None, progress: bool)
         for i in range(len(f.azimuths)):
             rgb, mask, _ = load_view(f, i)
             imgs.append(framed(rgb, mask) if frame else rgb)
-            labels.append(float(f.azimuths[i]))
+            labels.append(float(f.elevations[i] if target == "elevation" else f.azimuths[i]))
     if not imgs:
         raise UserError(f"no training views in {root}")
     X, A = torch.stack(imgs), np.asarray(labels)
@@ -242,6 +272,14 @@ def predict_azimuth(net: AzimuthNet, rgb: torch.Tensor, mask: torch.Tensor | Non
 def azimuth_probs(net: AzimuthNet, rgb: torch.Tensor, mask: torch.Tensor | None = None) -> torch.Tensor:
     """The net's distribution over its bins (bins,): bin k is azimuth k * period / bins degrees."""
     return net(_framed_input(rgb, mask)[None])[0].softmax(-1)
+
+
+@torch.no_grad()
+def predict_elevation(net: AzimuthNet, rgb: torch.Tensor, mask: torch.Tensor | None = None) -> tuple[float, float]:
+    """An elevation net's (``target="elevation"``) estimate: rgb (3, S, S) on white [, mask (1, S, S): re-framed
+    first] -> (elevation in degrees, the top class's probability)."""
+    el, conf = logits_to_elevation(net(_framed_input(rgb, mask)[None]))
+    return float(el[0]), float(conf[0])
 
 
 def _framed_input(rgb: torch.Tensor, mask: torch.Tensor | None) -> torch.Tensor:

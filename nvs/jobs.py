@@ -200,7 +200,9 @@ class AzimuthTrainOptions:
     """``pc4novis train-azimuth``: the symmetry-plane prior (azimuth mod 180 from the image), or the heading."""
 
     EXAMPLES: ClassVar[str] = ('pc4novis train-azimuth data/r64-all -o weights/azimuth64.safetensors\n'
-                               'pc4novis train-azimuth data/r64-all --period 360 -o weights/heading64.safetensors')
+                               'pc4novis train-azimuth data/r64-all --period 360 -o weights/heading64.safetensors\n'
+                               'pc4novis train-azimuth data/r64-elev --target elevation --framed '
+                               '-o weights/elevation64.safetensors')
 
     data_dir: str = O.option(help="render folder root (its training split is used)", positional=True)
     output: str = O.option(help="weights (.safetensors, with its .json card)", short="-o")
@@ -215,6 +217,9 @@ class AzimuthTrainOptions:
                              parse=float, choices=(180.0, 360.0))
     bins: int | None = O.option(None, "classes over the period (default: one per 20 degrees)", parse=O.positive_int)
     width: int = O.option(1, "channel multiplier of the net (1: 16-32-64-128 channels)", parse=O.positive_int)
+    target: str = O.option("azimuth", "what the net tells from the image: azimuth (--period), or elevation (the "
+                                      "camera's, classes of 10 degrees from 0; renders at several elevations)",
+                           choices=("azimuth", "elevation"))
 
 
 @dataclass

@@ -112,6 +112,11 @@ def device(text: str) -> str:
 finite = checked_float("a number", math.isfinite, "a finite number")
 angle = checked_float("an angle in degrees", math.isfinite, "a finite angle")
 elevation = checked_float("an elevation in degrees", lambda v: -89 <= v <= 89, "an elevation in -89..89 degrees")
+
+
+def elevation_or_auto(text: str):
+    """``elevation``, or "auto" (None: estimated from the image)."""
+    return None if str(text).strip().lower() == "auto" else elevation(text)
 elevations = checked_float_list("an elevation in degrees", lambda v: -89 <= v <= 89, "elevations in -89..89 degrees")
 angles = checked_float_list("an angle in degrees", math.isfinite, "finite angles")
 fov = checked_float("a field of view in degrees", lambda v: 5 <= v <= 120, "a field of view in 5..120 degrees")

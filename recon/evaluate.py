@@ -78,11 +78,13 @@ def _generated_share(points: np.ndarray, raw_points: np.ndarray, raw_view: np.nd
 
 
 def evaluate_recon(model, data_dir: str, mesh_dir: str | None = None, inputs=(1, 2, 4, 8), objects: str = "test",
-                   azimuths=(40.0, 160.0, 280.0), elevation: float = 10.0, opts: ReconOptions | None = None,
+                   azimuths=(40.0, 160.0, 280.0), elevation: float | None = None, opts: ReconOptions | None = None,
                    progress: bool = True) -> dict:
-    """Per-row means of Chamfer-L1, precision / recall / F-score at 1 % and 2 %, over objects x input views."""
+    """Per-row means of Chamfer-L1, precision / recall / F-score at 1 % and 2 %, over objects x input views
+    (the views nearest azimuths x ``elevation``, default 10; each reconstructed at its true camera)."""
     from tqdm import tqdm
 
+    elevation = 10.0 if elevation is None else elevation
     ids = list_render_folders(data_dir) if objects == "all" else (
         load_split(data_dir)["test"] if objects == "test" else [o for o in objects.split(",") if o])
     if not ids:

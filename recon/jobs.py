@@ -28,8 +28,11 @@ class ReconOptions:
     azimuth: float | None = O.option(None, "input camera azimuth in the object frame, degrees (the symmetry plane "
                                            "is x = 0 of that frame); default: estimated from the image "
                                            "(symmetry-plane search)", parse=O.angle, flag="--input-azimuth")
-    elevation: float = O.option(10.0, "input camera elevation, degrees (evaluate-recon: the input views')",
-                                parse=O.elevation)
+    elevation: float | None = O.option(None, "input camera elevation above the object, degrees, or auto: estimated "
+                                             "from the image by the elevation prior (weights/elevation64; "
+                                             "without it 10); evaluate-recon: the input views' (default 10)",
+                                       parse=O.elevation_or_auto, flag="--input-elevation", short="--elevation",
+                                       metavar="DEG|auto")
     fov: float = O.option(DEFAULT_FOV_DEG, "input camera vertical field of view", parse=O.fov)
     symmetry: bool = O.option(True, "do not mirror the cloud across the symmetry plane", flag="--no-symmetry")
     align: bool = O.option(True, "do not align each view's depth to the cloud so far", flag="--no-align")
@@ -66,6 +69,8 @@ class ImageOptions:
     keep_framing: bool = O.option(False, "keep the photo's framing (inputs already taken with the training camera)")
     box: tuple | None = O.option(None, "x0,y0,x1,y1: the object lies in this box of the photo (pixels); when the "
                                        "automatic mask is wrong", parse=O.box, metavar="X0,Y0,X1,Y1")
+    force: bool = O.option(False, "go on when the automatic mask looks doubtful (by default the run stops before "
+                                  "the model, leaving mask.png and mask_overlay.png to look at)")
 
 
 @dataclass

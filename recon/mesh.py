@@ -46,21 +46,19 @@ def _to_trimesh(v: np.ndarray, f: np.ndarray, cloud: o3d.geometry.PointCloud) ->
     return m
 
 
-def _largest_component(m: trimesh.Trimesh) -> trimesh.Trimesh:
-    """The component (faces joined through shared edges, as trimesh's ``split``) with the most faces.
+def component_labels(m: trimesh.Trimesh) -> np.ndarray:
+    """Each face's component (faces joined through shared edges, as trimesh's ``split``), (F,) int: trimesh's
+    ``graph.connected_component_labels`` over the face adjacency (``split`` itself builds every component as a
+    mesh: 6-9 s on a 300 000-face Poisson mesh, this 0.2 s)."""
+    return trimesh.graph.connected_component_labels(m.face_adjacency, node_count=len(m.faces))
 
-    scipy's connected components over trimesh's face adjacency: ``split`` itself took 9 s on a
-    270 000-face Poisson mesh of a TSDF cloud.
-    """
+
+def _largest_component(m: trimesh.Trimesh) -> trimesh.Trimesh:
+    """The component (``component_labels``) with the most faces."""
     if len(m.faces) == 0:
         return m
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import connected_components
-
-    adj = m.face_adjacency
-    n, label = connected_components(coo_matrix((np.ones(len(adj)), (adj[:, 0], adj[:, 1])),
-                                               shape=(len(m.faces),) * 2), directed=False)
-    if n == 1:
+    label = component_labels(m)
+    if label.max() == 0:
         return m
     m.update_faces(label == np.bincount(label).argmax())
     m.remove_unreferenced_vertices()
@@ -147,7 +145,8 @@ def mesh_report(m: trimesh.Trimesh, cloud: o3d.geometry.PointCloud, n: int = 200
     samples, _ = trimesh.sample.sample_surface(m, n, seed=0)
     d, _ = cKDTree(pts).query(samples)
     return {"vertices": int(len(m.vertices)), "faces": int(len(m.faces)),
-            "components": int(len(m.split(only_watertight=False))), "watertight": bool(m.is_watertight),
+            "components": int(component_labels(m).max() + 1) if len(m.faces) else 0,
+            "watertight": bool(m.is_watertight),
             "surface_to_cloud_mean": float(d.mean()), "surface_to_cloud_mean_rel": float(d.mean() / diag),
             "diagonal": diag}
 

@@ -22,6 +22,7 @@ import numpy as np
 import open3d as o3d
 import torch
 import torch.nn.functional as F
+from scipy.spatial import cKDTree
 
 from pc4novis.nvs.errors import UserError
 from pc4novis.nvs.geometry import Camera, invert_pose, pose_from_angles
@@ -104,19 +105,20 @@ def _yaw(deg: float) -> np.ndarray:
     return T
 
 
-def _score(s: o3d.geometry.PointCloud, t: o3d.geometry.PointCloud, tree: o3d.geometry.KDTreeFlann, T: np.ndarray,
+def _score(s: o3d.geometry.PointCloud, t: o3d.geometry.PointCloud, tree, T: np.ndarray,
            dist: float, colour_tol: float = 0.15) -> float:
     """Share of source points with a target point within ``dist`` whose colour also agrees (a boxy shape
-    fits a partial view in several places; its colours rarely do)."""
+    fits a partial view in several places; its colours rarely do). ``tree``: scipy's cKDTree of the target's
+    points (one query for all points)."""
     P = np.asarray(s.points) @ T[:3, :3].T + T[:3, 3]
+    if not len(P):
+        return 0.0
     cs, ct = np.asarray(s.colors), np.asarray(t.colors)
-    tp = np.asarray(t.points)
-    good = 0
-    for k, p in enumerate(P):
-        n, idx, _ = tree.search_knn_vector_3d(p, 1)
-        if n and np.sum((tp[idx[0]] - p) ** 2) <= dist * dist and                 (not len(cs) or np.abs(ct[idx[0]] - cs[k]).max() <= colour_tol):
-            good += 1
-    return good / max(len(P), 1)
+    d, idx = tree.query(P, distance_upper_bound=dist)
+    ok = np.isfinite(d)
+    if len(cs):
+        ok[ok] = np.abs(ct[idx[ok]] - cs[ok]).max(1) <= colour_tol
+    return float(ok.sum()) / len(P)
 
 
 def register(source: o3d.geometry.PointCloud, target: o3d.geometry.PointCloud, voxel: float = 0.05,
@@ -140,7 +142,7 @@ def register(source: o3d.geometry.PointCloud, target: o3d.geometry.PointCloud, v
         [reg.CorrespondenceCheckerBasedOnEdgeLength(0.9), reg.CorrespondenceCheckerBasedOnDistance(1.5 * voxel)],
         reg.RANSACConvergenceCriteria(100000, 0.999))
     inits = [glob.transformation] + [_yaw(a) for a in np.arange(0, 360, yaw_step)]
-    tree = o3d.geometry.KDTreeFlann(t)
+    tree = cKDTree(np.asarray(t.points))
     best, best_score = np.eye(4), -1.0
     for T0 in inits:
         icp = reg.registration_icp(s, t, 2 * voxel, T0, reg.TransformationEstimationPointToPlane(),
@@ -171,8 +173,6 @@ def registration_at(source: o3d.geometry.PointCloud, target: o3d.geometry.PointC
     translation cost F@2 % (the seat Leon .678 -> .459 at the same turns); not fitting it at all for the
     fitness refused 3 more of 15 sets. Free ICP from the right turn drifted 30-70 degrees on 2 of 5 sets (the
     reference's generated back fits worse than its front)."""
-    from scipy.spatial import cKDTree
-
     fine = voxel / 2
     s, t = source.voxel_down_sample(fine), target.voxel_down_sample(fine)
     t.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=2.5 * fine, max_nn=30))
@@ -211,6 +211,11 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
     """
     opts = opts or ReconOptions()
     V, _, S, _ = rgbs.shape
+    if opts.elevation is None:  # one camera height for all photos: the median of their estimates
+        from .symmetry import resolve_elevation
+
+        opts = replace(opts, elevation=float(np.median([resolve_elevation(rgbs[i], masks[i])["elevation"]
+                                                        for i in range(V)])))
     names = names or [f"view {i}" for i in range(V)]
     K = Camera.from_fov(opts.fov, S).K[0]
     depth = model.depth(rgbs)["depth"] * masks

@@ -12,7 +12,7 @@ import torch
 
 from pc4novis.nvs.errors import UserError
 from pc4novis.nvs.export import atomic_save_image
-from pc4novis.nvs.photo.load import InputImage, load_image
+from pc4novis.nvs.photo.load import InputImage, MaskedError, PhotoMask, load_image
 from pc4novis.nvs.photo.read import IMAGE_SUFFIXES
 from pc4novis.nvs.photo.refine import DEFAULT_REFINE
 
@@ -62,23 +62,61 @@ def output_names(images: list[str]) -> list[str]:
 def write_reconstruction(model, image: str, out_dir: str, opts: ReconOptions, *, mesh: str | None = None,
                          fmt: str = "ply", weights: str = "", mask: str | None = None, fill: float | None = 0.73,
                          gif: bool = False, matte: str = "auto", box: tuple | None = None, refine: str = DEFAULT_REFINE,
-                         on_stage=None) -> dict:
+                         force: bool = True, on_stage=None) -> dict:
     """Run ``reconstruct`` on one image file and write OUT_DIR/{cloud.ply, views.png, coarse.png, mask.png,
-    preview.png, viewer.html, recon.json[, mesh.FMT][, turntable.gif]}. Returns the summary (timings, points, mesh report).
+    mask_overlay.png, model_mask.png, preview.png, viewer.html, recon.json[, mesh.FMT][, turntable.gif]}. Returns
+    the summary (timings, points, mesh report).
 
-    ``on_stage(name, fraction)``, when given, is called as each stage starts (for a progress display)."""
+    ``force=False``: a doubtful automatic mask stops the run before the model. Whenever the run fails once the
+    photo's mask exists (that stop included), OUT gets only mask.png, mask_overlay.png and a recon.json saying
+    why (``write_stopped``), and the error is raised. ``on_stage(name, fraction)``, when given, is called as each
+    stage starts (for a progress display)."""
     t0 = time.perf_counter()
     if on_stage:
         on_stage("reading the image and its mask", 0.0)
-    inp = load_image(image, model.cfg.image_size, mask, fill=fill, matte=matte, box=box, refine=refine)
+    try:
+        inp = load_image(image, model.cfg.image_size, mask, fill=fill, matte=matte, box=box, refine=refine,
+                         force=force)
+    except MaskedError as exc:
+        write_stopped(out_dir, image, exc.photo, str(exc))
+        raise
     return write_input_reconstruction(model, inp, out_dir, opts, mesh=mesh, fmt=fmt, weights=weights, gif=gif,
                                       on_stage=on_stage, t0=t0)
+
+
+def write_stopped(out_dir: str, image: str, photo: PhotoMask, reason: str, notes: list | None = None) -> None:
+    """OUT/{mask.png, mask_overlay.png, recon.json} of a run that stopped (``reason``) once the mask existed: the
+    mask at the photo's resolution (reusable as --mask), the mask over the photo, and why; an earlier run's
+    other files go (the folder tells this run's story, ``recon.outputs.staged_dir``)."""
+    import contextlib
+
+    from .preview import photo_mask_pictures
+
+    mask_png, overlay = photo_mask_pictures(photo.rgb, photo.mask, photo.original_size)
+    # a folder we cannot write must not hide the error that stopped the run
+    with contextlib.suppress(OSError, UserError), staged_dir(out_dir, "recon.json") as st:
+        mask_png.save(os.path.join(st, "mask.png"))
+        overlay.save(os.path.join(st, "mask_overlay.png"), compress_level=1)
+        with open(os.path.join(st, "recon.json"), "w") as f:
+            json.dump({"image": os.path.abspath(image), "status": "stopped", "reason": reason,
+                       "notes": notes or []}, f, indent=1)
 
 
 def write_input_reconstruction(model, inp: InputImage, out_dir: str, opts: ReconOptions, *, mesh: str | None = None,
                                fmt: str = "ply", weights: str = "", gif: bool = False, on_stage=None,
                                t0: float | None = None) -> dict:
     """``write_reconstruction`` of an image already read by ``load_image`` (the web app shows its mask first)."""
+    try:
+        return _write_input_reconstruction(model, inp, out_dir, opts, mesh, fmt, weights, gif, on_stage, t0)
+    except Exception as exc:
+        if inp.photo is not None:  # what the user needs to see why: the mask on the photo
+            write_stopped(out_dir, inp.path, inp.photo, str(exc) if isinstance(exc, UserError) else
+                          f"internal error: {type(exc).__name__}", inp.notes)
+        raise
+
+
+def _write_input_reconstruction(model, inp: InputImage, out_dir: str, opts: ReconOptions, mesh, fmt, weights, gif,
+                                on_stage, t0) -> dict:
     stage = on_stage or (lambda name, fraction: None)
     image = inp.path
     t0 = time.perf_counter() if t0 is None else t0
@@ -87,16 +125,19 @@ def write_input_reconstruction(model, inp: InputImage, out_dir: str, opts: Recon
     stage("writing the cloud and pictures", 0.6)
     pts, cols = np.asarray(r.cloud.points), np.asarray(r.cloud.colors)
     if len(pts) < 10:
-        raise UserError(f"{image}: the reconstruction has only {len(pts)} points (is the object visible?)")
+        raise UserError(f"{image}: the reconstruction has only {len(pts)} points (is the object visible? see "
+                        "mask_overlay.png)")
     summary = {"image": os.path.abspath(image), "weights": weights, "points": int(len(pts)),
                "views": int(len(r.orbit.images)), "options": {k: (list(v) if isinstance(v, tuple) else v)
                                                               for k, v in opts.__dict__.items()},
                "alignment": r.alignment, "carved": r.carved, "input_azimuth": r.azimuth,
-               "symmetry_estimate": r.symmetry_estimate,
-               "input_frame": inp.frame, "mask_source": inp.mask_source,
+               "symmetry_estimate": r.symmetry_estimate, "input_elevation": r.elevation,
+               "elevation_estimate": r.elevation_estimate,
+               "input_frame": inp.frame, "mask_source": inp.mask_source, "mask_doubt": inp.doubt,
+               "photo_size": list(inp.original_size),
                "notes": inp.notes + ([r.symmetry_estimate["note"]] if (r.symmetry_estimate or {}).get("note") else []),
                "frame": "object frame of docs/camera.md (y up, input camera at "
-                        f"azimuth {r.azimuth:g}, elevation {opts.elevation:g}, distance 3)"}
+                        f"azimuth {r.azimuth:g}, elevation {r.elevation:g}, distance 3)"}
     with staged_dir(out_dir, "recon.json") as st:
         save_cloud(r.cloud, os.path.join(st, "cloud.ply"))
         labels = [f"{'input' if i == 0 else ''} {a:.0f}/{e:.0f}".strip() for i, (a, e) in
@@ -105,7 +146,13 @@ def write_input_reconstruction(model, inp: InputImage, out_dir: str, opts: Recon
         shown = torch.cat([r.orbit.images[:1], inp.mask.expand(3, -1, -1)[None], r.orbit.images[1:]])
         contact_sheet(shown, labels[:1] + ["mask"] + labels[1:]).save(os.path.join(st, "views.png"))
         contact_sheet(r.orbit.coarse, labels).save(os.path.join(st, "coarse.png"))
-        to_pil(inp.mask.expand(3, -1, -1)).save(os.path.join(st, "mask.png"))
+        to_pil(inp.mask.expand(3, -1, -1)).save(os.path.join(st, "model_mask.png"))  # what the model saw
+        if inp.photo is not None:
+            from .preview import photo_mask_pictures
+
+            mask_png, overlay = photo_mask_pictures(inp.photo.rgb, inp.photo.mask, inp.photo.original_size)
+            mask_png.save(os.path.join(st, "mask.png"))
+            overlay.save(os.path.join(st, "mask_overlay.png"), compress_level=1)
         cloud_preview(pts, cols).save(os.path.join(st, "preview.png"))
         if gif:
             from .preview import turntable_gif
@@ -136,10 +183,16 @@ def write_novel_view(model, image: str, out: str, azimuth: float, elevation: flo
     at ``elevation`` (default the input's). Writes OUT (and the coarse view if asked)."""
     from pc4novis.nvs.geometry import Camera
 
+    inp = load_image(image, model.cfg.image_size, mask, matte=matte, refine=refine)
+    if opts.elevation is None:
+        from dataclasses import replace
+
+        from .symmetry import resolve_elevation
+
+        opts = replace(opts, elevation=resolve_elevation(inp.rgb, inp.mask)["elevation"])
     el = opts.elevation if elevation is None else elevation
     if not -89 <= el <= 89:
         raise UserError(f"--elevation must be in -89..89, got {el}")
-    inp = load_image(image, model.cfg.image_size, mask, matte=matte, refine=refine)
     if opts.azimuth is None:
         from dataclasses import replace
 
@@ -201,7 +254,7 @@ def _reconstruct_each(model, images, job, opts, image, write, weights, progress,
         try:
             s = write_reconstruction(model, img, out, opts, mesh=write.mesh, fmt=write.format, weights=weights,
                                      mask=image.mask, fill=None if image.keep_framing else image.fill, gif=write.gif,
-                                     matte=image.matte, box=image.box, refine=image.refine)
+                                     matte=image.matte, box=image.box, refine=image.refine, force=image.force)
             for note in s.get("notes", []):
                 log(f"note: {note}")
             e = s.get("symmetry_estimate")
@@ -240,7 +293,9 @@ def write_fusion(load_model, job: FuseJob, opts: ReconOptions, image: ImageOptio
 def _fuse_files(model, job: FuseJob, poses, opts: ReconOptions, image: ImageOptions, log) -> dict:
     from .multiview import fuse_images
 
-    inps = [load_image(p, model.cfg.image_size, matte=image.matte, refine=image.refine) for p in job.images]
+    inps = [load_image(p, model.cfg.image_size, matte=image.matte, refine=image.refine, force=image.force)
+            for p in job.images]
+
     for note in (n for i in inps for n in i.notes):
         log(f"note: {note}")
     cloud, info = fuse_images(model, torch.stack([i.rgb for i in inps]), torch.stack([i.mask for i in inps]),

@@ -38,6 +38,8 @@ class Reconstruction:
     azimuth: float = 0.0  # the input azimuth used (given or estimated)
     carved: int = 0  # fused points dropped outside the input's silhouette (recon.carve)
     symmetry_estimate: dict | None = None  # resolve_azimuth's answer when estimated
+    elevation: float = 10.0  # the input elevation used (given or estimated)
+    elevation_estimate: dict | None = None  # resolve_elevation's answer when estimated
 
 
 def views_to_points(rgb: torch.Tensor, depth: torch.Tensor, mask: torch.Tensor, K: torch.Tensor, poses: torch.Tensor,
@@ -90,13 +92,18 @@ def reconstruct(model, rgb: torch.Tensor, mask: torch.Tensor, opts: ReconOptions
     Args:
         model: trained NVSModel (eval); rgb (3, S, S) on white; mask (1, S, S), S = model resolution.
     """
+    from dataclasses import replace
+
     opts = opts or ReconOptions()
     t = {}
     t0 = time.perf_counter()
-    estimate = None
-    if opts.azimuth is None:
-        from dataclasses import replace
+    estimate = el_estimate = None
+    if opts.elevation is None:
+        from .symmetry import resolve_elevation
 
+        el_estimate = resolve_elevation(rgb, mask)
+        opts = replace(opts, elevation=el_estimate["elevation"])
+    if opts.azimuth is None:
         from .symmetry import resolve_azimuth
 
         estimate = resolve_azimuth(model, rgb, mask, opts.elevation, opts.fov, opts.symmetry)
@@ -153,4 +160,5 @@ def reconstruct(model, rgb: torch.Tensor, mask: torch.Tensor, opts: ReconOptions
     t["fusion"] = time.perf_counter() - t3
     t["total"] = time.perf_counter() - t0
     return Reconstruction(cloud=cloud, orbit=orbit, depths=aligned, points=vp, alignment=log, timings=t,
-                          azimuth=float(opts.azimuth), symmetry_estimate=estimate, carved=carved)
+                          azimuth=float(opts.azimuth), symmetry_estimate=estimate, carved=carved,
+                          elevation=float(opts.elevation), elevation_estimate=el_estimate)

@@ -93,6 +93,22 @@ def estimate_input_azimuth(depth: torch.Tensor, mask: torch.Tensor, K: torch.Ten
 
 _PRIOR = {}
 DEFAULT_PRIOR = shipped("weights", "azimuth64.safetensors")
+DEFAULT_ELEVATION_PRIOR = shipped("weights", "elevation64.safetensors")
+FALLBACK_ELEVATION = 10.0  # without the elevation prior: the training renders' middle elevation
+
+
+def resolve_elevation(rgb: torch.Tensor, mask: torch.Tensor, path: str | None = None) -> dict:
+    """The input camera's elevation when the user gave none: {"elevation", "source": "prior" | "default",
+    "confidence"}: the elevation prior (``nvs.azimuth``, ``target="elevation"``) where its weights exist and
+    match the resolution, else ``FALLBACK_ELEVATION``. rgb (3, S, S) on white, mask (1, S, S)."""
+    from pc4novis.nvs.azimuth import predict_elevation
+
+    got = _prior_net(path or DEFAULT_ELEVATION_PRIOR, rgb.shape[-1])
+    if got is None or got[1].get("target") != "elevation":
+        return {"elevation": FALLBACK_ELEVATION, "source": "default"}
+    net, card = got
+    el, conf = predict_elevation(net, rgb * mask + (1 - mask), mask if card.get("framed") else None)
+    return {"elevation": round(el, 2), "source": "prior", "confidence": round(conf, 3)}
 
 
 def prior_azimuth(rgb: torch.Tensor, path: str | None = None, mask: torch.Tensor | None = None) -> float | None:

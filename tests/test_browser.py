@@ -94,6 +94,7 @@ def app_url(tmp_path_factory):
             proc.wait(10)
         except subprocess.TimeoutExpired:
             proc.kill()
+            proc.wait(10)
         log.close()
     assert proc.returncode is not None
 
@@ -105,20 +106,36 @@ def _clear(page):
         page.wait_for_selector("#upload input[type=file]", state="attached")
 
 
+STATUS = "#status [data-testid=markdown]"  # the message itself, not the progress overlay beside it
+
+
+def _request(page) -> int:
+    """The request number the status line ends with (0 before the first)."""
+    m = re.findall(r"request (\d+)", page.inner_text(STATUS))
+    return int(m[-1]) if m else 0
+
+
+def _status_past(page, n: int, timeout_s=120) -> str:
+    """The status once it answers a request after number ``n``."""
+    page.wait_for_function("([sel, n]) => { const s = document.querySelector(sel); const m = s && "
+                           "s.innerText.match(/request (\\d+)/g); return m && +m[m.length - 1].split(' ')[1] > n; }",
+                           arg=[STATUS, n], timeout=timeout_s * 1000)
+    return page.inner_text(STATUS).strip()
+
+
 def _submit(page, path, timeout_s=120):
-    """Upload ``path``, press Reconstruct; returns (status text, seconds from click to status)."""
+    """Upload ``path`` (the page cuts it out at once), press Reconstruct; returns (status text, seconds from click
+    to status)."""
     _clear(page)
+    n = _request(page)
     page.set_input_files("#upload input[type=file]", path)
     page.wait_for_selector("#upload button[aria-label=Clear]")  # the upload has arrived
-    status = "#status [data-testid=markdown]"  # the message itself, not the progress overlay beside it
-    prev = page.inner_text(status)
+    _status_past(page, n, timeout_s)  # the cut-out's answer
+    n = _request(page)
     t = time.perf_counter()
     page.click("#run")
-    page.wait_for_function(
-        "([sel, prev]) => { const s = document.querySelector(sel); "
-        "return s && s.innerText !== prev && /request \\d+/.test(s.innerText); }", arg=[status, prev],
-        timeout=timeout_s * 1000)
-    return page.inner_text(status).strip(), time.perf_counter() - t
+    status = _status_past(page, n, timeout_s)
+    return status, time.perf_counter() - t
 
 
 def _check_canvas(page, frame, name):
@@ -197,14 +214,13 @@ def test_app_upload_view_download_and_bad_uploads(browser, app_url, cli_runs, tm
     assert status.startswith("done"), status
     # a bundled example, picked instead of uploaded
     _clear(page)
+    n = _request(page)
     page.locator("#examples").get_by_text("car.png", exact=True).click()
     page.wait_for_selector("#upload button[aria-label=Clear]")
-    prev = status
+    _status_past(page, n)
+    n = _request(page)
     page.click("#run")
-    page.wait_for_function("prev => { const s = document.querySelector('#status [data-testid=markdown]');"
-                           "return s && s.innerText.trim() !== prev && /request \\d+/.test(s.innerText); }",
-                           arg=prev, timeout=120000)
-    status = page.inner_text("#status [data-testid=markdown]").strip()
+    status = _status_past(page, n)
     assert status.startswith("done"), status
     page.close()
 
@@ -214,3 +230,83 @@ def test_app_upload_view_download_and_bad_uploads(browser, app_url, cli_runs, tm
               f"CLI reconstruct: median {cli:.2f} s of {[round(t, 2) for t in cli_runs['seconds']]}; "
               f"ratio {app / cli:.2f} (bar <= 2)")
     assert app <= 2 * cli
+
+
+def _overlay(page):
+    """The mask-over-photo image the page shows, as an (H, W, 3) array."""
+    import numpy as np
+    from PIL import Image
+
+    src = page.get_attribute("#overlay img", "src")
+    return np.asarray(Image.open(io.BytesIO(page.request.get(src).body())).convert("RGB"), np.float32) / 255
+
+
+def _photo_point(page, x, y):
+    """Page coordinates of pixel (x, y) of the photo shown in #photo (scaled inside its frame)."""
+    return page.evaluate("""([x, y]) => { const im = document.querySelector('#photo img');
+        const r = im.getBoundingClientRect(), fit = getComputedStyle(im).objectFit;
+        let s = Math.min(r.width / im.naturalWidth, r.height / im.naturalHeight);
+        if (fit === 'scale-down') s = Math.min(s, 1);
+        return [r.left + (r.width - im.naturalWidth * s) / 2 + x * s, r.top + (r.height - im.naturalHeight * s) / 2 + y * s]; }""",
+                         [x, y])
+
+
+def test_app_box_dragged_on_the_photo_changes_the_mask_and_the_result(browser, app_url, tmp_path):
+    """Two armchairs in one photo: the cut-out step shows the mask over the photo (both chairs, and the doubt);
+    a box dragged with the mouse round the left one makes the mask that chair alone, and the reconstruction uses it."""
+    from test_stop import two_objects
+
+    image = two_objects(tmp_path / "two.png")  # 400 x 240: chairs at x 25-175 and 225-375, y 45-195
+    page = browser.new_page(viewport={"width": 1280, "height": 1000})
+    page.goto(app_url)
+    page.wait_for_selector("#run")
+    n = _request(page)
+    page.set_input_files("#upload input[type=file]", image)
+    status = _status_past(page, n)
+    assert status.startswith("mask") and "pieces" in status, status  # cut out on upload, the doubt said
+    page.wait_for_selector("#photo img")
+    import numpy as np
+    from PIL import Image
+
+    rgb = np.asarray(Image.open(image).convert("RGB"), np.float32) / 255
+    chair = np.abs(rgb - rgb[5, 5]).max(-1) > 0.1  # the chairs' pixels (the wall is one colour)
+    right = np.zeros_like(chair)
+    right[:, 200:] = True
+    right &= chair
+
+    def kept(overlay, where):  # the share of ``where`` the mask keeps (shown as the photo itself)
+        return float((np.abs(overlay - rgb).max(-1) < 0.03)[where].mean())
+
+    whole = _overlay(page)
+    assert whole.shape[:2] == (240, 400)  # the photo's own resolution
+    assert kept(whole, right) > 0.8, "the automatic mask should hold the right chair too"
+    status = _press_run(page)
+    assert status.startswith("done"), status
+    points_all = int(re.search(r"(\d+) points", status).group(1))
+
+    (ax, ay), (bx, by) = _photo_point(page, 12, 30), _photo_point(page, 190, 210)
+    n = _request(page)
+    page.mouse.move(ax, ay)
+    page.mouse.down()
+    page.mouse.move((ax + bx) / 2, (ay + by) / 2, steps=4)
+    page.mouse.move(bx, by, steps=4)
+    page.mouse.up()
+    status = _status_past(page, n)
+    box = [int(v) for v in page.input_value("#box textarea, #box input").split(",")]
+    assert abs(box[0] - 12) <= 3 and abs(box[1] - 30) <= 3 and abs(box[2] - 190) <= 3 and abs(box[3] - 210) <= 3, box
+    boxed = _overlay(page)
+    assert status.startswith("mask") and "+box" in status, status
+    assert kept(boxed, right) < 0.05, "the box should leave the right chair out"
+    assert kept(boxed, chair & ~right) > 0.8, "the box should keep the left chair"
+    status = _press_run(page)
+    assert status.startswith("done") and "+box" in status, status
+    assert int(re.search(r"(\d+) points", status).group(1)) != points_all
+    _screenshot(page, "app_box.png")
+    page.close()
+
+
+def _press_run(page) -> str:
+    """Press Reconstruct on what the page holds; the status it answers with."""
+    n = _request(page)
+    page.click("#run")
+    return _status_past(page, n)

@@ -7,6 +7,8 @@ import torch
 
 from pc4novis.nvs.geometry import Camera, intrinsics_from_fov, pose_from_angles, project, relative_transform
 
+pytestmark = pytest.mark.isa  # float thresholds: run again with the narrowest CPU kernels (scripts/test.sh)
+
 
 def test_from_fov_reference_values():
     c = Camera.from_fov(40.0, 64, azimuth=[0.0, 90.0], elevation=[10.0, 10.0])

@@ -26,6 +26,8 @@ from pc4novis.nvs.geometry import (
     unproject,
 )
 
+pytestmark = pytest.mark.isa  # float thresholds: run again with the narrowest CPU kernels (scripts/test.sh)
+
 
 def test_intrinsics_reference_value():
     K = intrinsics_from_fov(90.0, 64, 128)

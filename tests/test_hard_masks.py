@@ -7,6 +7,8 @@ import pytest
 from PIL import Image
 from scipy.ndimage import gaussian_filter
 
+pytestmark = pytest.mark.isa  # float thresholds: run again with the narrowest CPU kernels (scripts/test.sh)
+
 
 def scene(kind: str, seed: int = 0, H: int = 240, W: int = 320):
     """A lit round object with a stem, and its true mask, on the background the case names."""

@@ -104,7 +104,7 @@ def test_framing_centres_and_fills(input_png):
     p = os.path.join(os.path.dirname(input_png), "offcentre.png")
     Image.fromarray(np.round(img * 255).astype(np.uint8)).save(p)
     inp = load_image(p, 64)
-    assert inp.mask_source == "auto-net"
+    assert inp.mask_source == "auto-salient+net"
     ys, xs = np.nonzero(inp.mask[0].numpy())
     side = max(ys.max() - ys.min() + 1, xs.max() - xs.min() + 1)
     assert abs(side / 64 - 0.73) < 0.06
@@ -214,3 +214,58 @@ def test_clean_mask_on_the_object_box_equals_the_whole_image():
         fg &= ~(rng.random((H, W)) < 0.08)  # pinholes to fill, specks to drop
         for hf in (0.002, 0.0, 0.01):
             assert np.array_equal(clean_mask(fg, hf), _clean(fg, max(1, int(hf * H * W)) if hf > 0 else 0, 0.05))
+
+
+def test_phone_formats_heic_and_avif(tmp_path):
+    from pc4novis.nvs.photo.read import read_photo
+
+    yy, xx = np.mgrid[:48, :64]
+    im = Image.fromarray(np.stack([xx * 4, yy * 5, 128 + 0 * xx], -1).astype(np.uint8))  # smooth: lossy keeps it
+    for fmt in ("heic", "avif"):
+        p = str(tmp_path / f"photo.{fmt}")
+        if fmt == "heic":
+            import pillow_heif
+
+            pillow_heif.from_pillow(im).save(p, quality=90)
+        else:
+            im.save(p, quality=90)
+        ph = read_photo(p)
+        assert ph.rgba.shape == (48, 64, 4) and ph.scale == 1.0 and ph.original_size == (64, 48), fmt
+        assert np.abs(ph.rgba[..., :3] - np.asarray(im) / 255).mean() < 0.03, fmt
+
+
+def test_a_large_photo_is_scaled_down_and_a_huge_header_is_refused_in_our_words(tmp_path):
+    from malformed import _huge_png_header
+
+    from pc4novis.nvs.errors import UserError
+    from pc4novis.nvs.photo import read
+
+    w, h = 5000, 3600  # 18 MP: over WORK_PIXELS
+    grad = (np.linspace(0, 255, w, dtype=np.float32)[None, :, None] * np.ones((h, 1, 3), np.float32)).astype(np.uint8)
+    for fmt in ("jpg", "png"):
+        p = str(tmp_path / f"big.{fmt}")
+        Image.fromarray(grad).save(p)
+        notes: list = []
+        ph = read.read_photo(p, notes)
+        H, W = ph.rgba.shape[:2]
+        assert ph.original_size == (w, h) and W * H <= read.WORK_PIXELS and abs(ph.scale - W / w) < 1e-9, fmt
+        assert abs(W / H - w / h) < 0.01 and any("scaled down" in n for n in notes), fmt
+        assert abs(ph.rgba[H // 2, W // 2, 0] - 0.5) < 0.02, fmt  # the content, not a crop
+    p = tmp_path / "bomb.png"
+    p.write_bytes(_huge_png_header(20000, 20000))
+    with pytest.raises(UserError, match="too large to decode") as e:
+        read.read_photo(str(p))
+    assert "DOS" not in str(e.value) and "DecompressionBomb" not in str(e.value)
+
+
+def test_exif_focal_length_is_read(tmp_path):
+    from pc4novis.nvs.photo.read import read_photo
+
+    exif = Image.Exif()
+    exif.get_ifd(0x8769)[0xA405] = 26  # FocalLengthIn35mmFilm
+    p = str(tmp_path / "phone.jpg")
+    Image.new("RGB", (64, 48), "grey").save(p, exif=exif.tobytes())
+    assert read_photo(p).focal_35mm == 26.0
+    q = str(tmp_path / "plain.jpg")
+    Image.new("RGB", (64, 48), "grey").save(q)
+    assert read_photo(q).focal_35mm is None

@@ -92,7 +92,7 @@ def test_installed_wheel_reconstructs_from_another_folder(wheel, tmp_path):
     assert "missing" not in r.stderr, r.stderr  # the matting net and the symmetry prior came with the wheel
     info = json.load(open(work / "out" / "recon.json"))
     assert info["weights"].startswith(fresh_site) and info["points"] > 100
-    assert info["symmetry_estimate"]["source"] == "prior" and info["mask_source"] == "auto-net"
+    assert info["symmetry_estimate"]["source"] == "prior" and info["mask_source"] == "auto-salient+net"
     # --weights elsewhere: the auxiliary models still come from the package, not from beside the weights
     import shutil
 
@@ -103,4 +103,4 @@ def test_installed_wheel_reconstructs_from_another_folder(wheel, tmp_path):
                        env=env)
     assert r.returncode == 0 and "missing" not in r.stderr, r.stderr
     info = json.load(open(work / "out2" / "recon.json"))
-    assert info["symmetry_estimate"]["source"] == "prior" and info["mask_source"] == "auto-net"
+    assert info["symmetry_estimate"]["source"] == "prior" and info["mask_source"] == "auto-salient+net"

@@ -394,7 +394,11 @@ def test_cli_bad_input_one_line_no_partial_files(case, tiny_weights, input_png, 
     assert r.returncode == 1, (r.stdout, r.stderr)
     lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
     assert len(lines) == 1 and lines[0].startswith("error: ") and "Traceback" not in r.stderr, r.stderr
-    assert not out.exists() or os.listdir(out) == []
+    if case == "white":  # a mask was made (empty): it is left to look at, with why the run stopped (issue 57)
+        assert sorted(os.listdir(out)) == ["mask.png", "mask_overlay.png", "recon.json"]
+        assert json.load(open(out / "recon.json"))["status"] == "stopped"
+    else:
+        assert not out.exists() or os.listdir(out) == []
     assert not [p for p in os.listdir(tmp_path) if ".tmp-" in p]
 
 

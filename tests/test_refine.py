@@ -129,21 +129,6 @@ def test_refine_option_reaches_load_image_and_the_cli_checks_it(tmp_path, capsys
     assert e.value.code == 2 and "grabcut" in capsys.readouterr().err
 
 
-def test_box_prompt_grabcut_recovers_what_the_mask_missed():
-    from pc4novis.nvs.photo.refine import grabcut_from_box
-
-    rgb, true = _scene(3)
-    half = true.copy()
-    half[:, 95:] = False  # the net kept only the object's left half
-    box = (40, 25, 150, 135)  # a user's box round the disc (x0, y0, x1, y1)
-    out = grabcut_from_box(rgb, half, box)
-    assert _iou(half, true) < 0.6 and _iou(out, true) > 0.95
-    assert not out[:, :40].any() and not out[:, 150:].any() and not out[:25].any() and not out[135:].any()
-    big = np.repeat(np.repeat(rgb, 4, 0), 4, 1)  # worked at a bounded size, returned at the photo's
-    out4 = grabcut_from_box(big, np.repeat(np.repeat(half, 4, 0), 4, 1), tuple(4 * v for v in box), max_side=300)
-    assert out4.shape == big.shape[:2] and _iou(out4, np.repeat(np.repeat(true, 4, 0), 4, 1)) > 0.93
-
-
 def test_app_box_field_reaches_the_mask(tmp_path):
     from pc4novis.apps.app import AppOptions, Reconstructor, parse_box
     from pc4novis.nvs.errors import UserError
@@ -155,7 +140,7 @@ def test_app_box_field_reaches_the_mask(tmp_path):
     photo = os.path.join(ROOT, "bench", "real_photos", "images", "gcompris-hammer2.png")
     r = Reconstructor(AppOptions(workdir=str(tmp_path))).run(photo, default_weights(), 4, "", "none", "auto",
                                                               box="60,30,290,200", refine="grabcut")
-    assert r["summary"]["mask_source"] == "auto-net+box"
+    assert r["summary"]["mask_source"] == "auto-salient+net+box"
 
 
 def test_auto_refine_runs_the_random_walker_on_a_dark_background_only():
@@ -187,11 +172,10 @@ def _scene_with_patch():
     return rgb, true, (30, 20, 155, 140)
 
 
-def test_box_prompt_from_a_right_mask_keeps_it_where_grabcut_from_the_box_takes_the_patch():
+def test_box_prompt_keeps_a_right_mask_and_drops_what_lies_outside_the_box():
     """grabcut_in_box starts from the mask (probably object) and the rest of the box (probably background): a
-    right mask stays right and what lies outside the box goes; grabcut_from_box's box-wide "probably object"
-    puts the patch, whose colour its background model never sees, into the object."""
-    from pc4novis.nvs.photo.refine import grabcut_from_box, grabcut_in_box
+    right mask stays right, a patch of background inside the box stays out, and what lies outside the box goes."""
+    from pc4novis.nvs.photo.refine import grabcut_in_box
 
     rgb, true, box = _scene_with_patch()
     patch = np.zeros_like(true)
@@ -201,26 +185,23 @@ def test_box_prompt_from_a_right_mask_keeps_it_where_grabcut_from_the_box_takes_
     out = grabcut_in_box(rgb, spilled, box)
     assert _iou(out, true) > 0.95 and not out[:, 155:].any()
     assert (out & patch).sum() < 0.05 * patch.sum()
-    assert (grabcut_from_box(rgb, true, box) & patch).sum() > 0.5 * patch.sum()  # the failure it avoids
     assert not grabcut_in_box(rgb, np.zeros_like(true), box).any()  # nothing of the mask in the box: nothing
 
 
-def test_foreground_box_seeds_by_whether_the_automatic_mask_looks_wrong(monkeypatch):
-    """With --box, a doubtful automatic mask (doubtful_mask gives a reason) gets grabcut_from_box, a right-looking
-    one grabcut_in_box; both only inside the box."""
+def test_foreground_box_masks_the_box_with_its_margin_and_cuts_to_it(monkeypatch):
+    """With --box the automatic mask is made on the box and a tenth of margin (``box_context``), then GrabCut in the
+    box; nothing outside the box is foreground."""
     import pc4novis.nvs.photo.matte as M
 
     rgb, true, box = _scene_with_patch()
     rgba = np.concatenate([rgb, np.ones_like(rgb[..., :1])], -1)
-    calls = []
-    for name in ("grabcut_from_box", "grabcut_in_box"):
-        real = getattr(M, name)
-        monkeypatch.setattr(M, name, lambda *a, _r=real, _n=name, **k: calls.append(_n) or _r(*a, **k))
-    for reason, expected in (("reaches 2 image borders", "grabcut_from_box"), (None, "grabcut_in_box")):
-        monkeypatch.setattr(M, "doubtful_mask", lambda mask, rgb=None, _r=reason: _r)
-        mask, src = M.foreground(rgba, matte="colour", box=box)
-        assert calls[-1] == expected and src == "auto-colour+box"
-        assert not mask[:, 155:].any() and not mask[:20].any()
+    seen = []
+    real = M.remove_background
+    monkeypatch.setattr(M, "remove_background", lambda img, *a, **k: seen.append(img.shape[:2]) or real(img, *a, **k))
+    mask, src = M.foreground(rgba, matte="colour", box=box)
+    x0, y0, x1, y1 = M.box_context(box, rgb.shape[:2])
+    assert seen == [(y1 - y0, x1 - x0)] and src == "auto-colour+box"
+    assert not mask[:, 155:].any() and not mask[:20].any() and _iou(mask, true) > 0.9
 
 
 def test_holes_of_the_objects_colours_are_filled_and_gaps_showing_background_stay_open():
@@ -251,38 +232,3 @@ def test_box_context_grows_the_box_by_a_tenth_and_squares_it_inside_the_image():
     assert box_context((10, 20, 50, 40), (100, 200), square=True) == (6, 6, 54, 54)  # the shorter side grown
     assert box_context((0, 0, 200, 30), (100, 200), square=True) == (0, 0, 200, 100)  # clipped to the image
     assert box_context((150, 80, 198, 98), (100, 200), square=True) == (146, 46, 200, 100)  # kept inside it
-
-
-def test_box_prompt_shows_the_box_net_its_square_view_and_the_matting_net_the_plain_one(monkeypatch, tmp_path):
-    """With a box net's weights ($PC4NOVIS_MATTE_BOX) the prompt's mask of the box is the box net's, on the square
-    view it trained on; without them ("none") the matting net's, on the box and its margin only."""
-    import pc4novis.nvs.photo.matte as M
-
-    rgb, true, box = _scene_with_patch()
-    seen = []
-
-    def fake(img, method="auto", weights=None, refine="auto", fill_holes=True, info=None):
-        seen.append((img.shape[:2], weights))
-        return np.ones(img.shape[:2], bool)
-
-    monkeypatch.setattr(M, "remove_background", fake)
-    monkeypatch.setattr(M, "doubtful_mask", lambda mask, rgb=None: None)
-    weights = tmp_path / "box.safetensors"
-    weights.write_bytes(b"")
-    monkeypatch.setenv("PC4NOVIS_MATTE_BOX", str(weights))
-    inside, _ = M.box_prompt_start(rgb, box, "net")
-    (x0, y0, x1, y1) = M.box_context(box, rgb.shape[:2], square=True)
-    assert seen[0] == ((y1 - y0, x1 - x0), str(weights)) and y1 - y0 == x1 - x0
-    assert inside.sum() == (box[2] - box[0]) * (box[3] - box[1])  # cut to the box
-    seen.clear()
-    monkeypatch.setenv("PC4NOVIS_MATTE_BOX", "none")
-    M.box_prompt_start(rgb, box, "net")
-    (x0, y0, x1, y1) = M.box_context(box, rgb.shape[:2])
-    assert seen[0] == ((y1 - y0, x1 - x0), None)
-    seen.clear()
-    monkeypatch.setenv("PC4NOVIS_MATTE_BOX", str(weights))
-    M.box_prompt_start(rgb, box, "colour")  # the colour test has no box net
-    assert seen[0][1] is None
-    monkeypatch.setenv("PC4NOVIS_MATTE_BOX", str(tmp_path / "missing.safetensors"))
-    with pytest.raises(M.UserError, match="box net weights not found"):  # a path given and wrong: said, not ignored
-        M.box_prompt_start(rgb, box, "net")

@@ -54,7 +54,7 @@ def frame_object(rgb: np.ndarray, mask: np.ndarray, size: int, fill: float = FIL
 
 def box_context(box: tuple[int, int, int, int], shape: tuple[int, int], square: bool = False
                 ) -> tuple[int, int, int, int]:
-    """The view of a ``--box`` the matting net is shown (``matte.box_prompt_start``; the box net trains on it,
+    """The view of a ``--box`` the mask is made on (``matte.box_mask``; ``train-matte --box-crop`` trains on it,
     ``nvs.data.cutouts.box_view``): the box (x0, y0, x1, y1) grown by a tenth of its size per axis (at least
     2 px) so the net sees background round the object, clipped to the image ``shape`` (H, W); ``square``: its
     shorter side then grown about its centre to the longer one where the image allows. Returns (x0, y0, x1, y1)."""

@@ -25,8 +25,7 @@ from pc4novis.nvs.photo.colour import (
 )
 from pc4novis.nvs.photo.frame import box_context
 from pc4novis.nvs.photo.read import read_rgba
-from pc4novis.nvs.photo.refine import (DEFAULT_REFINE, fill_object_holes, grabcut_from_box, grabcut_in_box,
-                                      refine_mask)
+from pc4novis.nvs.photo.refine import DEFAULT_REFINE, fill_object_holes, grabcut_in_box, refine_mask
 
 
 # ---------------------------------------------------------------------------------------------- inference
@@ -236,24 +235,6 @@ DEFAULT_MATTE = shipped("weights", "matte.safetensors")
 _MATTE_NETS: dict = {}
 
 
-# the box net: the matting net fine-tuned on what the --box prompt shows it (train-matte --box-crop; R56,
-# docs/benchmarks.md); without its weights the prompt uses the matting net
-DEFAULT_BOX_MATTE = shipped("weights", "matte_box.safetensors")
-
-
-def box_matte_weights() -> str | None:
-    """The box net's weights: $PC4NOVIS_MATTE_BOX ("none": no box net; a path that is not a file: an error), else
-    ``DEFAULT_BOX_MATTE`` where that file is there; None without a box net."""
-    path = os.environ.get("PC4NOVIS_MATTE_BOX")
-    if path == "none":
-        return None
-    if path and not os.path.isfile(path):
-        raise UserError(f"box net weights not found: {path} ($PC4NOVIS_MATTE_BOX; train them with "
-                        "pc4novis train-matte --box-crop, or set it to none)")
-    path = path or DEFAULT_BOX_MATTE
-    return path if os.path.isfile(path) else None
-
-
 def matte_weights_path(weights: str | None = None) -> str:
     """The matting net's weights: ``weights``, else $PC4NOVIS_MATTE, else ``DEFAULT_MATTE``."""
     return weights or os.environ.get("PC4NOVIS_MATTE") or DEFAULT_MATTE
@@ -288,9 +269,9 @@ UNSURE_BAND = (0.3, 0.7)
 UNSURE_SHARE = 0.15
 
 
-def unsure_share(prob: np.ndarray) -> float:
-    """Pixels of ``prob`` (H, W) in ``UNSURE_BAND``, as a share of the mask's (prob > ``NET_THRESHOLD``); 0 if none."""
-    n = int((prob > NET_THRESHOLD).sum())
+def unsure_share(prob: np.ndarray, threshold: float = NET_THRESHOLD) -> float:
+    """Pixels of ``prob`` (H, W) in ``UNSURE_BAND``, as a share of the mask's (prob > ``threshold``); 0 if none."""
+    n = int((prob > threshold).sum())
     return float(((prob > UNSURE_BAND[0]) & (prob < UNSURE_BAND[1])).sum() / n) if n else 0.0
 
 
@@ -307,11 +288,12 @@ def matte_net_mask(rgb: np.ndarray, weights: str | None = None, info: dict | Non
 
 
 def unsure_reason(info: dict) -> str | None:
-    """The --box note's reason when the net was unsure of its mask (``info`` from ``remove_background``), or None."""
+    """The --box note's reason when the net was unsure of its mask (``info`` from ``remove_background``: "unsure",
+    and the method's own limit "unsure_max", default ``UNSURE_SHARE``), or None."""
     u = info.get("unsure", 0.0)
-    if u <= UNSURE_SHARE:
+    if u <= info.get("unsure_max", UNSURE_SHARE):
         return None
-    return (f"is uncertain: the net's probability lies between {UNSURE_BAND[0]} and {UNSURE_BAND[1]} on "
+    return (f"is uncertain: the nets' probability lies between {UNSURE_BAND[0]} and {UNSURE_BAND[1]} on "
             f"{100 * u:.0f} % as many pixels as the mask holds")
 
 
@@ -321,21 +303,84 @@ def colour_mask(rgb: np.ndarray, weights: str | None = None, info: dict | None =
     return remove_background_colour(rgb)
 
 
+# the salient net's foreground threshold (its raw probability, as trained)
+SALIENT_THRESHOLD = 0.5
+
+
+def salient_mask(rgb: np.ndarray, weights: str | None = None, info: dict | None = None) -> np.ndarray:
+    """U²-Net-p's mask alone (``nvs.photo.salient``; trained on real photos; ``weights``: the matting net's,
+    unused). ``info``: gets "unsure" of its probability."""
+    from .salient import salient_probability
+
+    prob = salient_probability(rgb)
+    if info is not None:
+        info["unsure"] = unsure_share(prob, SALIENT_THRESHOLD)
+    return clean_mask(prob > SALIENT_THRESHOLD, hole_fraction=0)
+
+
+def ensemble_probability(rgb: np.ndarray, weights: str | None = None, info: dict | None = None) -> np.ndarray:
+    """The mean of the salient net's probability and the matting net's (``predict_mask_probability``), (H, W).
+
+    Why both: they fail apart. The salient net, trained on real photos, finds the object in clutter and on
+    white-on-white where the renders-only net takes the table or nothing; the matting net keeps exact edges,
+    holes and every part of a several-part object where the salient net fills the holes and keeps the most
+    salient part. On the validation sets (the 12 real photos, the stamps) the mean beat either alone by .02-.07
+    of mean IoU (docs/benchmarks.md). ``info``: gets "agree" (IoU of the two masks)."""
+    from .salient import salient_probability
+
+    net, card = _required_matte_net(weights)
+    ps = salient_probability(rgb)
+    pn = predict_mask_probability(net, rgb, card.get("work_size", 160))
+    if info is not None:
+        a, b = ps > SALIENT_THRESHOLD, pn > NET_THRESHOLD
+        union = int((a | b).sum())
+        info["agree"] = float((a & b).sum() / union) if union else 1.0
+    return (ps + pn) / 2
+
+
+# the default's doubt (docs/benchmarks.md, "The salient net"): its mean probability unsure on more than this share
+# of the mask's pixels; and the two nets agreeing this well (IoU) overrules the colour test's doubt. Chosen on the
+# validation sets (real val photos, stamps): the doubt then flags .96 of masks under IoU .8 and .07 of those >= .9
+AUTO_UNSURE_SHARE = 0.2
+AGREE = 0.8
+DISAGREE = 0.5  # below this the note says the nets disagree (the same masks are flagged: a clearer reason)
+
+
+def auto_mask(rgb: np.ndarray, weights: str | None = None, info: dict | None = None) -> np.ndarray:
+    """The default: ``ensemble_probability`` > 0.5, cleaned. ``info``: "unsure" (of the mean), its limit
+    "unsure_max" and "agree"."""
+    prob = ensemble_probability(rgb, weights, info)
+    if info is not None:
+        info["unsure"], info["unsure_max"] = unsure_share(prob, 0.5), AUTO_UNSURE_SHARE
+    return clean_mask(prob > 0.5, hole_fraction=0)
+
+
 # name -> method (rgb (H, W, 3), weights, info) -> mask (H, W) bool (info: None or a dict the method may write
-# into, as matte_net_mask's "unsure"); "auto" picks one of them (resolve_matte).
-# The CLI's --matte choices, the API and the web app read this dict.
-MATTE_METHODS = {"auto": None, "net": matte_net_mask, "colour": colour_mask}
+# into, as matte_net_mask's "unsure"). The CLI's --matte choices, the API and the web app read this dict.
+# "net" is the renders-only matting net alone, kept for comparison; "auto" falls back when weights are missing
+# (resolve_matte).
+MATTE_METHODS = {"auto": auto_mask, "salient": salient_mask, "net": matte_net_mask, "colour": colour_mask}
+
+
+SOURCE = {"auto": "salient+net", "salient": "salient", "net": "net", "colour": "colour"}  # recon.json's mask_source
 
 
 def resolve_matte(method: str, weights: str | None = None) -> str:
-    """The method ``remove_background`` will use (auto: net when its weights exist, else colour)."""
+    """The method ``remove_background`` will use: ``method``, its weights checked; "auto" without the matting
+    net's weights is "salient" (without those too, "colour")."""
+    from .salient import salient_weights_path
+
     if method not in MATTE_METHODS:
         raise UserError(f"background removal must be one of {', '.join(MATTE_METHODS)}; got {method!r}")
+    has_salient = os.path.isfile(salient_weights_path())
+    if method == "net":
+        _required_matte_net(weights)
+    if method == "salient" and not has_salient:
+        raise UserError(f"salient-object net weights not found: {salient_weights_path()} (reinstall pc4novis)")
     if method != "auto":
-        if method == "net":
-            _required_matte_net(weights)
         return method
-    return "net" if _matte_net(weights) is not None else "colour"
+    has_net = _matte_net(weights) is not None
+    return "auto" if has_net and has_salient else "salient" if has_salient else "net" if has_net else "colour"
 
 
 # photos larger than this are masked at this size and the mask resized back: the methods work at a few hundred
@@ -380,56 +425,48 @@ def _remove_background(rgb: np.ndarray, used: str, weights: str | None, refine: 
     return fill_object_holes(rgb, m) if fill_holes else m
 
 
-def foreground(rgba: np.ndarray, mask_path: str | None = None, matte: str = "auto",
+def foreground(rgba: np.ndarray, mask_path: str | np.ndarray | None = None, matte: str = "auto",
                box: tuple[int, int, int, int] | None = None, refine: str = DEFAULT_REFINE,
                info: dict | None = None) -> tuple[np.ndarray, str]:
-    """(mask (H, W) bool, source): the file's alpha ("alpha"), the given mask file ("file"), or automatic
-    background removal by ``matte`` and ``refine`` (``remove_background``; source "auto-net" or "auto-colour").
+    """(mask (H, W) bool, source): the file's alpha ("alpha"), the given mask ("file": a file, or its RGBA
+    (H, W, 4) as read), or automatic
+    background removal by ``matte`` and ``refine`` (``remove_background``; source "auto-" + ``SOURCE[method]``).
 
     ``box`` (x0, y0, x1, y1), photo pixels: the object is inside it. Automatic removal then runs on the box
-    (with a margin of a tenth of its size, so the method sees background around the object) and GrabCut starts
-    from that mask and the box: where the automatic mask of the whole photo looks wrong (``doubtful_mask``, the
-    test that asks users for a box) from the box with the mask's core as sure object (``grabcut_from_box``),
-    else from the mask inside the box (``grabcut_in_box``); nothing outside the box is foreground. A given mask
-    or alpha is cut to the box too. ``info``: as ``remove_background``'s, without a box."""
+    (with a margin of a tenth of its size, so the method sees background around the object: ``box_mask``) and
+    GrabCut starts from that mask inside the box (``grabcut_in_box``); nothing outside the box is foreground. A
+    given mask or alpha is cut to the box too. ``info``: as ``remove_background``'s, without a box."""
     H, W = rgba.shape[:2]
     if box is not None:
         x0, y0, x1, y1 = box
         if x0 >= W or y0 >= H:
             raise UserError(f"the box {x0},{y0},{x1},{y1} lies outside the {W}x{H} image")
-    if mask_path:
-        m = read_rgba(mask_path)
+    if mask_path is not None and not (isinstance(mask_path, str) and not mask_path):
+        m = read_rgba(mask_path) if isinstance(mask_path, str) else mask_path
         if m.shape[:2] != (H, W):
-            raise UserError(f"mask {mask_path} is {m.shape[1]}x{m.shape[0]}, the image is {W}x{H}")
+            what = mask_path if isinstance(mask_path, str) else "the mask"
+            raise UserError(f"mask {what} is {m.shape[1]}x{m.shape[0]}, the image is {W}x{H}")
         return _in_box((m[..., :3].mean(-1) * m[..., 3]) > 0.5, box), "file"
     a = rgba[..., 3]
     if (a < 0.5).any():  # a cut-out (or, all transparent, nothing at all)
         return _in_box(a >= 0.5, box), "alpha"
     used = resolve_matte(matte)
     if box is None:
-        return remove_background(rgba[..., :3], used, refine=refine, info=info), f"auto-{used}"
+        return remove_background(rgba[..., :3], used, refine=refine, info=info), f"auto-{SOURCE[used]}"
     rgb = rgba[..., :3]
-    inside, doubt = box_prompt_start(rgb, box, used, refine)
-    # a box-wide "probably object" rescues a wrong mask and spoils a right one (validation photos, docs/benchmarks.md)
-    seed = grabcut_from_box if doubt else grabcut_in_box
-    return seed(rgb, inside, box), f"auto-{used}+box"
+    return grabcut_in_box(rgb, box_mask(rgb, box, used, refine), box), f"auto-{SOURCE[used]}+box"
 
 
-def box_prompt_start(rgb: np.ndarray, box: tuple[int, int, int, int], used: str,
-                     refine: str = DEFAULT_REFINE, info: dict | None = None) -> tuple[np.ndarray, bool]:
-    """What the box prompt starts from: the automatic mask (method ``used``) of the box seen with a margin of a
-    tenth of its size (``frame.box_context``), cut to the box (H, W) bool, and whether the automatic mask of the
-    whole photo looks wrong (``doubtful_mask``). The net's mask of the box is the box net's (``box_matte_weights``)
-    where it is there, on the square view it trained on. rgb (H, W, 3) 0..1; box (x0, y0, x1, y1); ``info``:
-    ``remove_background``'s, of the whole photo."""
+def box_mask(rgb: np.ndarray, box: tuple[int, int, int, int], used: str, refine: str = DEFAULT_REFINE) -> np.ndarray:
+    """The automatic mask (method ``used``) of the box seen with a margin of a tenth of its size
+    (``frame.box_context``), cut to the box: (H, W) bool, what the box prompt's GrabCut starts from. rgb (H, W, 3)
+    0..1; box (x0, y0, x1, y1)."""
     H, W = rgb.shape[:2]
-    boxed = box_matte_weights() if used == "net" else None
-    cx0, cy0, cx1, cy1 = box_context(box, (H, W), square=boxed is not None)
+    cx0, cy0, cx1, cy1 = box_context(box, (H, W))
     out = np.zeros((H, W), bool)
     # GrabCut's seeds without the holes filled by colour: with them the validation photos' box prompt lost (docs/benchmarks.md)
-    out[cy0:cy1, cx0:cx1] = remove_background(rgb[cy0:cy1, cx0:cx1], used, boxed, refine=refine, fill_holes=False)
-    whole = remove_background(rgb, used, refine=refine, fill_holes=False, info=info)
-    return _in_box(out, box), doubtful_mask(whole, rgb) is not None
+    out[cy0:cy1, cx0:cx1] = remove_background(rgb[cy0:cy1, cx0:cx1], used, refine=refine, fill_holes=False)
+    return _in_box(out, box)
 
 
 def _in_box(mask: np.ndarray, box: tuple[int, int, int, int] | None) -> np.ndarray:
@@ -441,11 +478,12 @@ def _in_box(mask: np.ndarray, box: tuple[int, int, int, int] | None) -> np.ndarr
     return out
 
 
-def doubtful_mask(mask: np.ndarray, rgb: np.ndarray | None = None) -> str | None:
+def doubtful_mask(mask: np.ndarray, rgb: np.ndarray | None = None, info: dict | None = None) -> str | None:
     """Why an automatic mask looks wrong (a reason to give --box), or None: it reaches two or more image borders,
-    covers almost nothing (< 0.5 %) or almost everything (> 90 %), falls apart (its largest piece < 80 %), or
-    (with the photo ``rgb``) its edge parts no two colours (``close_to_background``: white on white, black on
-    black -- where every method guesses)."""
+    covers almost nothing (< 0.5 %) or almost everything (> 90 %), falls apart (its largest piece < 80 %: several
+    objects, or one in pieces), or (with the photo ``rgb``) its edge parts no two colours (``close_to_background``:
+    white on white, black on black -- where a method guesses), unless two nets agree on it (``info["agree"]`` >=
+    ``AGREE``, from ``auto_mask``)."""
     from scipy import ndimage
 
     from .frame import borders_touched
@@ -462,8 +500,13 @@ def doubtful_mask(mask: np.ndarray, rgb: np.ndarray | None = None) -> str | None
     if n > 1:
         largest = np.bincount(lab.ravel())[1:].max()
         if largest < 0.8 * mask.sum():
-            return f"is in {n} pieces (the largest holds {100 * largest / mask.sum():.0f} %)"
-    if rgb is not None and close_to_background(rgb, mask):
+            return (f"is in {n} pieces (the largest holds {100 * largest / mask.sum():.0f} %): several objects, or "
+                    "one the mask broke apart")
+    agree = (info or {}).get("agree")
+    if agree is not None and agree < DISAGREE:
+        return (f"is a guess: the salient-object net and the matting net disagree on the object (IoU {agree:.2f}); "
+                "the photo may hold several objects or a busy background")
+    if rgb is not None and (info or {}).get("agree", 0.0) < AGREE and close_to_background(rgb, mask):
         return "holds nearly the background's colours (a light object on light, a dark one on dark)"
     return None
 

@@ -1,6 +1,9 @@
-"""Reading an image file: PNG, JPEG (EXIF orientation applied), WebP, TIFF, BMP, GIF (first frame);
-8/16-bit, float, grayscale, palette, CMYK, RGBA; decompression bombs and absurd sizes refused from the
-header, before decoding.
+"""Reading an image file: PNG, JPEG (EXIF orientation applied), HEIC / HEIF (phones; ``pillow-heif``), AVIF,
+WebP, TIFF, BMP, GIF (first frame); 8/16-bit, float, grayscale, palette, CMYK, RGBA.
+
+A photo larger than ``WORK_PIXELS`` is scaled down while it is read (a JPEG decoded at 1/2, 1/4 or 1/8 scale
+where that is enough) and its scale kept (``Photo.scale``), so masks and boxes in the original's pixels still
+fit; only what cannot be decoded within memory (``MAX_PIXELS``, read from the header before decoding) is refused.
 """
 
 from __future__ import annotations
@@ -9,21 +12,48 @@ import os
 import struct
 import warnings
 
+from dataclasses import dataclass
+
 import numpy as np
 from PIL import Image, ImageOps, ImageSequence, UnidentifiedImageError
 
 from pc4novis.nvs.errors import UserError
 
-IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".webp", ".tif", ".tiff", ".bmp", ".gif")
+IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".webp", ".tif", ".tiff", ".bmp", ".gif", ".heic", ".heif", ".avif")
 
-
-MAX_PIXELS = 64_000_000  # 8k x 8k
-
-
-MAX_SIDE = 20_000
-
-
+# the largest photo decoded at all: its 8-bit RGBA pixels take 1.2 GB (a JPEG is decoded at a fraction of that)
+MAX_PIXELS = 300_000_000
+MAX_SIDE = 65_535  # JPEG's own limit
 MIN_SIDE = 8
+# photos above this are scaled down while read: the mask works at <= 1024 px and the model at 64-128 px, and a
+# 48 MP phone photo would otherwise cost seconds of float conversion for nothing
+WORK_PIXELS = 16_000_000
+
+_HEIF = []
+
+
+def _register_heif() -> None:
+    """HEIC / HEIF through pillow-heif, registered once (Pillow reads AVIF itself)."""
+    if not _HEIF:
+        try:
+            from pillow_heif import register_heif_opener
+
+            register_heif_opener()
+            _HEIF.append(True)
+        except ImportError:  # pragma: no cover - a dependency; without it HEIC is "cannot read"
+            _HEIF.append(False)
+
+
+@dataclass
+class Photo:
+    """An image file as read: rgba (H, W, 4) float32 0..1 at working size; the file's own (width, height) after
+    EXIF orientation; ``scale`` = working / original size (1: not scaled); ``focal_35mm``: the EXIF 35 mm-equivalent
+    focal length in mm, or None."""
+
+    rgba: np.ndarray
+    original_size: tuple[int, int]
+    scale: float = 1.0
+    focal_35mm: float | None = None
 
 
 def _to_float_rgba(im: Image.Image) -> np.ndarray:
@@ -48,8 +78,35 @@ def _to_float_rgba(im: Image.Image) -> np.ndarray:
     return arr
 
 
-def read_rgba(path: str, notes: list | None = None) -> np.ndarray:
-    """An image file as float RGBA (H, W, 4) in 0..1; alpha = 1 where the file has none."""
+def _focal_35mm(im: Image.Image) -> float | None:
+    """EXIF FocalLengthIn35mmFilm (0xA405 in the Exif IFD), or None."""
+    try:
+        v = im.getexif().get_ifd(0x8769).get(0xA405)
+        return float(v) if v and float(v) > 0 else None
+    except (AttributeError, KeyError, TypeError, ValueError, ZeroDivisionError):
+        return None
+
+
+def _scaled(im: Image.Image, size: tuple[int, int]) -> Image.Image:
+    """``im`` (loaded) at ``size`` (area filter), 8-bit palette / other modes converted first."""
+    if im.size == size:
+        return im
+    if im.mode not in ("RGB", "RGBA", "L", "LA", "CMYK", "I;16", "I", "F"):
+        im = im.convert("RGBA" if "A" in im.getbands() or "transparency" in im.info else "RGB")
+    return im.resize(size, Image.Resampling.BOX, reducing_gap=2.0)
+
+
+def working_size(w: int, h: int) -> tuple[int, int]:
+    """(w, h) scaled down to at most ``WORK_PIXELS``, or as it is."""
+    if w * h <= WORK_PIXELS:
+        return w, h
+    s = (WORK_PIXELS / (w * h)) ** 0.5
+    return max(1, int(w * s)), max(1, int(h * s))
+
+
+def read_photo(path: str, notes: list | None = None) -> Photo:
+    """An image file as a ``Photo``: float RGBA at working size (alpha = 1 where the file has none), its original
+    size, scale and EXIF focal length. Anything wrong with the file is one UserError in the project's words."""
     if not os.path.exists(path):
         raise UserError(f"image not found: {path}")
     if os.path.isdir(path):
@@ -57,31 +114,55 @@ def read_rgba(path: str, notes: list | None = None) -> np.ndarray:
     if os.path.getsize(path) == 0:
         raise UserError(f"image file is empty: {path}")
     notes = notes if notes is not None else []
+    _register_heif()
+    name = os.path.basename(path)
+    limit = Image.MAX_IMAGE_PIXELS
     try:
+        # the size is checked here from the header, so Pillow's own bomb check (its message) never fires
+        Image.MAX_IMAGE_PIXELS = None
         with warnings.catch_warnings():
-            warnings.simplefilter("error", Image.DecompressionBombWarning)
+            warnings.simplefilter("ignore", Image.DecompressionBombWarning)
             with Image.open(path) as im:
                 w, h = im.size
                 if w > MAX_SIDE or h > MAX_SIDE or w * h > MAX_PIXELS:
-                    raise UserError(f"image {path} is {w}x{h}; the limit is {MAX_PIXELS // 1_000_000} MP "
-                                    f"and {MAX_SIDE} px a side")
+                    raise UserError(f"image {path} is {w}x{h} pixels ({w * h / 1e6:.0f} MP): too large to decode here "
+                                    f"(at most {MAX_PIXELS // 1_000_000} MP, {MAX_SIDE} a side); scale it down")
                 if w < MIN_SIDE or h < MIN_SIDE:
                     raise UserError(f"image {path} is {w}x{h}; need at least {MIN_SIDE}x{MIN_SIDE} pixels")
                 frames = getattr(im, "n_frames", 1)
                 if frames > 1:
                     im = next(ImageSequence.Iterator(im))
-                    notes.append(f"{os.path.basename(path)} has {frames} frames; the first is used")
+                    notes.append(f"{name} has {frames} frames; the first is used")
+                focal = _focal_35mm(im)
+                turned = im.getexif().get(0x0112) in (5, 6, 7, 8)  # EXIF orientation: a quarter turn
+                W0, H0 = (h, w) if turned else (w, h)
+                target = working_size(W0, H0)
+                if im.format == "JPEG" and target != (W0, H0):  # decoded at 1/2, 1/4, 1/8 where that is enough
+                    im.draft(im.mode, target[::-1] if turned else target)
                 im.load()
-                im = ImageOps.exif_transpose(im) or im
+                im = _scaled(ImageOps.exif_transpose(im) or im, target)
+                if target != (W0, H0):
+                    notes.append(f"{name} is {W0}x{H0}; it is used scaled down to {target[0]}x{target[1]}")
                 arr = _to_float_rgba(im)
     except UserError as exc:
         msg = str(exc)
         raise UserError(msg if path in msg else f"{path}: {msg}")
-    except (UnidentifiedImageError, Image.DecompressionBombError, Image.DecompressionBombWarning) as exc:
-        raise UserError(f"cannot read image {path}: {type(exc).__name__}: {str(exc)[:120]}")
-    except (OSError, ValueError, SyntaxError, EOFError, TypeError, KeyError, IndexError, MemoryError,
-            ZeroDivisionError, struct.error) as exc:
+    except UnidentifiedImageError:
+        raise UserError(f"cannot read image {path}: not an image format pc4novis reads (PNG, JPEG, HEIC, AVIF, "
+                        "WebP, TIFF, BMP, GIF)")
+    except MemoryError:
+        raise UserError(f"cannot read image {path}: not enough memory to decode it; scale it down")
+    except (OSError, ValueError, SyntaxError, EOFError, TypeError, KeyError, IndexError, ZeroDivisionError,
+            struct.error, RuntimeError) as exc:
         raise UserError(f"cannot read image {path} (truncated or corrupt?): {type(exc).__name__}: {str(exc)[:120]}")
+    finally:
+        Image.MAX_IMAGE_PIXELS = limit
     if not np.isfinite(arr).all():
         raise UserError(f"image {path} has NaN or infinite pixel values")
-    return arr
+    return Photo(arr, (W0, H0), target[0] / W0, focal)
+
+
+def read_rgba(path: str, notes: list | None = None) -> np.ndarray:
+    """An image file as float RGBA (H, W, 4) in 0..1 at working size (``read_photo``); alpha = 1 where the file
+    has none."""
+    return read_photo(path, notes).rgba

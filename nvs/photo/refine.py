@@ -166,34 +166,12 @@ def _box_prompt(rgb: np.ndarray, mask: np.ndarray, box: tuple[int, int, int, int
     return full
 
 
-def grabcut_from_box(rgb: np.ndarray, mask: np.ndarray, box: tuple[int, int, int, int], iters: int = 5,
-                     max_side: int = 400) -> np.ndarray:
-    """The box prompt where the automatic mask looks wrong: GrabCut as its authors meant it, from the user's box
-    (x0, y0, x1, y1) -- outside it background, inside it probably object -- with the automatic ``mask``'s core
-    (eroded by 3 % of the photo) as sure object. rgb (H, W, 3) float 0..1, mask (H, W) bool -> mask (H, W) bool,
-    nothing outside the box.
-
-    It rescues masks the net got badly wrong (on the real-photo test set with a box a user would draw: a teacup
-    0.23 -> 0.99, a hammer on granite 0.39 -> 1.00), and it spoils right ones: its colour models, started from a
-    box-wide "probably object", spread over the background (erasers on grey 0.93 -> 0.42 on the validation
-    photos); ``grabcut_in_box`` is for those.
-    """
-    import cv2
-
-    def core_is_sure(labels: np.ndarray, m: np.ndarray) -> None:
-        r = max(1, int(0.03 * max(m.shape)))
-        core = cv2.erode(m.astype(np.uint8), np.ones((2 * r + 1, 2 * r + 1), np.uint8)).astype(bool)
-        labels[core & (labels == cv2.GC_PR_FGD)] = cv2.GC_FGD
-
-    return _box_prompt(rgb, mask, box, iters, max_side, cv2.GC_PR_FGD, core_is_sure)
-
-
 def grabcut_in_box(rgb: np.ndarray, mask: np.ndarray, box: tuple[int, int, int, int], iters: int = 5,
                    max_side: int = 400) -> np.ndarray:
     """The box prompt where the automatic mask looks right: GrabCut from the automatic ``mask`` inside the box as
     probably object, the rest of the box probably background, outside it background, nothing sure -- the mask's
-    edges snap to the photo and what the box leaves out goes, without the box-wide colour model that spoils good
-    masks (``grabcut_from_box``). rgb (H, W, 3) float 0..1, mask (H, W) bool -> mask (H, W) bool, nothing outside
+    edges snap to the photo and what the box leaves out goes, without a box-wide "probably object" colour model
+    that spreads over the background (measured and dropped: docs/benchmarks.md). rgb (H, W, 3) float 0..1, mask (H, W) bool -> mask (H, W) bool, nothing outside
     the box; empty when the mask has nothing in the box."""
     import cv2
 
