@@ -132,10 +132,10 @@ def run_mesh(a) -> int | None:
 def run_fuse(a) -> int | None:
     from pc4novis.recon.pipeline import write_fusion
     info = write_fusion(lambda: load(a), opts(a, "pc4novis.recon.jobs:FuseJob"), opts(a, RECON), opts(a, IMAGE),
-                        log=log(a))
+                        log=log(a), write=opts(a, WRITE))
     for v in info["views"]:
         print(f"{v['image']:32s} fitness {v['fitness']:.3f}" + (" (reference)" if v.get("reference") else ""))
-    print(f"wrote {a.output}/cloud.ply ({info['points']} points), preview.png, viewer.html, fuse.json")
+    print(f"wrote {a.output}/cloud.ply ({info['points']} points), {', '.join(sorted(info['files']))}")
 
 
 def run_evaluate_recon(a) -> int | None:
@@ -207,7 +207,7 @@ COMMANDS = {
     "fuse": Command("several real photos of one object -> one cloud",
                     (("pc4novis.recon.jobs:FuseJob",),
                      (RECON, ("azimuth", "elevation", "fov", "symmetry", "view_depth", "voxel", "fusion", "carve")),
-                     (IMAGE, ("matte", "refine"))), NET, run_fuse, OUT_DIR),
+                     (IMAGE, ("matte", "refine", "force")), (WRITE,)), NET, run_fuse, OUT_DIR),
     "evaluate-recon": Command("Chamfer / F-score of reconstructions of held-out rendered objects",
                               (("pc4novis.recon.jobs:ReconEvalJob",),  # the input azimuths are the renders'
                                (RECON, ("elevation", "fov", "symmetry", "align", "view_depth", "voxel", "fusion", "carve")),

@@ -115,12 +115,21 @@ class FuseJob(ReconstructJob):
     """``pc4novis fuse``: several real photos of one object fused into one cloud."""
 
     EXAMPLES: ClassVar[str] = ("pc4novis fuse a.png b.png c.png -o out/multi --poses poses.json\n"
+                               "pc4novis fuse t0.jpg t1.jpg t2.jpg t3.jpg -o out/turn --turntable --azimuth-step 90\n"
                                "pc4novis fuse a.png b.png -o out/multi      (poses from the symmetry prior + free space)\n"
                                'poses.json: {"views": [{"image": "a.png", "azimuth": 0, "elevation": 10}, ...]}')
 
     images: list = O.option(help="two or more photos of one object", positional=True, nargs="+")
     poses: str | None = O.option(None, "JSON with azimuth/elevation or world_to_camera per image (default: "
                                        "estimated: symmetry prior + free space, else FPFH + RANSAC + ICP)")
+    turntable: bool = O.option(False, "without --poses: the photos were taken in this order with equal turns "
+                                      "between them (a turntable; --azimuth-step, else estimated)")
+    azimuth_step: float | None = O.option(None, "with --turntable: the turn between photos, degrees (its direction "
+                                                "is estimated)", parse=O.angle)
+    box: list | None = O.option(None, "x0,y0,x1,y1: the object's box in a photo (pixels); once per photo, in their "
+                                      "order (0,0,0,0: none)", action="append", metavar="X0,Y0,X1,Y1")
+    mask: list | None = O.option(None, "a photo's mask file (white = object); once per photo, in their order "
+                                       "(none: automatic)", action="append")
     min_fitness: float = O.option(0.3, "refuse registrations below this fitness", parse=O.probability)
 
 

@@ -84,22 +84,29 @@ def write_reconstruction(model, image: str, out_dir: str, opts: ReconOptions, *,
                                       on_stage=on_stage, t0=t0)
 
 
-def write_stopped(out_dir: str, image: str, photo: PhotoMask, reason: str, notes: list | None = None) -> None:
-    """OUT/{mask.png, mask_overlay.png, recon.json} of a run that stopped (``reason``) once the mask existed: the
+def write_stopped(out_dir: str, image: str, photo: PhotoMask, reason: str, notes: list | None = None,
+                  manifest: str = "recon.json", suffix: str = "") -> None:
+    """OUT/{mask.png, mask_overlay.png, MANIFEST} of a run that stopped (``reason``) once the mask existed: the
     mask at the photo's resolution (reusable as --mask), the mask over the photo, and why; an earlier run's
-    other files go (the folder tells this run's story, ``recon.outputs.staged_dir``)."""
+    other files go (the folder tells this run's story, ``recon.outputs.staged_dir``). ``suffix``: in the masks'
+    names (``fuse``: mask_PHOTO.png)."""
     import contextlib
 
+    # a folder we cannot write must not hide the error that stopped the run
+    with contextlib.suppress(OSError, UserError), staged_dir(out_dir, manifest) as st:
+        write_mask_pictures(st, photo, suffix)
+        with open(os.path.join(st, manifest), "w") as f:
+            json.dump({"image": os.path.abspath(image), "status": "stopped", "reason": reason,
+                       "notes": notes or []}, f, indent=1)
+
+
+def write_mask_pictures(folder: str, photo: PhotoMask, suffix: str = "") -> None:
+    """FOLDER/mask{suffix}.png (the photo's resolution) and mask_overlay{suffix}.png of a photo's mask."""
     from .preview import photo_mask_pictures
 
     mask_png, overlay = photo_mask_pictures(photo.rgb, photo.mask, photo.original_size)
-    # a folder we cannot write must not hide the error that stopped the run
-    with contextlib.suppress(OSError, UserError), staged_dir(out_dir, "recon.json") as st:
-        mask_png.save(os.path.join(st, "mask.png"))
-        overlay.save(os.path.join(st, "mask_overlay.png"), compress_level=1)
-        with open(os.path.join(st, "recon.json"), "w") as f:
-            json.dump({"image": os.path.abspath(image), "status": "stopped", "reason": reason,
-                       "notes": notes or []}, f, indent=1)
+    mask_png.save(os.path.join(folder, f"mask{suffix}.png"))
+    overlay.save(os.path.join(folder, f"mask_overlay{suffix}.png"), compress_level=1)
 
 
 def write_input_reconstruction(model, inp: InputImage, out_dir: str, opts: ReconOptions, *, mesh: str | None = None,
@@ -148,11 +155,7 @@ def _write_input_reconstruction(model, inp: InputImage, out_dir: str, opts: Reco
         contact_sheet(r.orbit.coarse, labels).save(os.path.join(st, "coarse.png"))
         to_pil(inp.mask.expand(3, -1, -1)).save(os.path.join(st, "model_mask.png"))  # what the model saw
         if inp.photo is not None:
-            from .preview import photo_mask_pictures
-
-            mask_png, overlay = photo_mask_pictures(inp.photo.rgb, inp.photo.mask, inp.photo.original_size)
-            mask_png.save(os.path.join(st, "mask.png"))
-            overlay.save(os.path.join(st, "mask_overlay.png"), compress_level=1)
+            write_mask_pictures(st, inp.photo)
         cloud_preview(pts, cols).save(os.path.join(st, "preview.png"))
         if gif:
             from .preview import turntable_gif
@@ -249,12 +252,18 @@ def _reconstruct_each(model, images, job, opts, image, write, weights, progress,
             raise UserError(f"cannot create {job.output}: {exc.strerror}")
     rows = []
     desc = f"reconstruct (rank {rank}/{world})" if world > 1 else "reconstruct"
+    t0 = time.perf_counter()
+
+    def stage(name: str, fraction: float) -> None:  # one image: its stages on stderr, as they start
+        log(f"[{time.perf_counter() - t0:5.1f} s] {name}")
+
     for img in tqdm(images[rank::world], desc=desc, disable=not (progress and several), file=sys.stderr):
         out = os.path.join(job.output, names[img]) if several else job.output
         try:
             s = write_reconstruction(model, img, out, opts, mesh=write.mesh, fmt=write.format, weights=weights,
                                      mask=image.mask, fill=None if image.keep_framing else image.fill, gif=write.gif,
-                                     matte=image.matte, box=image.box, refine=image.refine, force=image.force)
+                                     matte=image.matte, box=image.box, refine=image.refine, force=image.force,
+                                     on_stage=stage if progress and not several else None)
             for note in s.get("notes", []):
                 log(f"note: {note}")
             e = s.get("symmetry_estimate")
@@ -272,48 +281,101 @@ def _reconstruct_each(model, images, job, opts, image, write, weights, progress,
     return rows
 
 
-def write_fusion(load_model, job: FuseJob, opts: ReconOptions, image: ImageOptions, log=None) -> dict:
-    """Read ``job``'s photos, fuse them (``recon.multiview.fuse_images``; their poses from ``job.poses`` or
-    registered) and write OUT/{cloud.ply, preview.png, viewer.html, fuse.json}. ``load_model()`` gives the model,
-    called once the inputs and the output lock are checked. Returns fuse.json's content and the point count."""
+def write_fusion(load_model, job: FuseJob, opts: ReconOptions, image: ImageOptions, log=None,
+                 write: WriteOptions | None = None) -> dict:
+    """Read ``job``'s photos (each with its ``job.box`` / ``job.mask``, in order), fuse them
+    (``recon.multiview.fuse_images``; their poses from ``job.poses``, a turntable's equal turns, or registered) and
+    write OUT/{cloud.ply, views.png, preview.png, viewer.html, mask_PHOTO.png, mask_overlay_PHOTO.png, fuse.json
+    [, mesh.FMT][, turntable.gif]}. A doubtful mask stops the run before the model (``image.force`` goes on),
+    leaving that photo's mask pictures. ``load_model()`` gives the model, called once the inputs and the output
+    lock are checked. Returns fuse.json's content and the point count."""
     from .multiview import read_poses
     from .outputs import output_lock
 
     if len(job.images) < 2:
         raise UserError("fuse needs at least two images (use reconstruct for one)")
+    for what, given in (("--box", job.box), ("--mask", job.mask)):
+        if given and len(given) != len(job.images):
+            raise UserError(f"{what} is given {len(given)} times for {len(job.images)} photos: give it once per "
+                            "photo, in their order (--box 0,0,0,0 / --mask none for a photo that needs none)")
     poses = read_poses(job.poses, job.images) if job.poses else None
     log = log or (lambda message: None)
-    if poses is None:  # registration can pass its fitness check with a wrong camera (bench/bench_fuse.py)
+    if poses is None and not job.turntable:  # registration can pass its fitness check with a wrong camera
         log("note: the photos' cameras are estimated by registering their clouds; check preview.png, and give "
-            "--poses when you know them (on held-out 4-view renders the estimate is often off by 90-180 degrees)")
+            "--poses when you know them, or --turntable for photos taken in order with equal turns")
     with output_lock(job.output):  # a second run into OUT refuses now, not after the work
-        return _fuse_files(load_model(), job, poses, opts, image, log)
+        return _fuse_files(load_model(), job, poses, opts, image, write or WriteOptions(), log)
 
 
-def _fuse_files(model, job: FuseJob, poses, opts: ReconOptions, image: ImageOptions, log) -> dict:
+def _photo_box(job: FuseJob, i: int):
+    from pc4novis.nvs.options import box as parse_box
+
+    text = job.box[i] if job.box else None
+    if not text or text.strip() in ("", "0,0,0,0"):
+        return None
+    try:
+        return parse_box(text)
+    except Exception as exc:  # argparse's type error: one line
+        raise UserError(f"--box {text!r}: {exc}")
+
+
+def _fuse_inputs(model, job: FuseJob, image: ImageOptions, names: list[str]) -> list[InputImage]:
+    """Each photo's input (its box and mask), or a stop that leaves its mask pictures in OUT."""
+    inps = []
+    for i, p in enumerate(job.images):
+        mask = job.mask[i] if job.mask and job.mask[i] not in ("", "none") else None
+        try:
+            inps.append(load_image(p, model.cfg.image_size, mask, matte=image.matte, box=_photo_box(job, i),
+                                   refine=image.refine, force=image.force))
+        except MaskedError as exc:
+            write_stopped(job.output, p, exc.photo, str(exc), manifest="fuse.json", suffix=f"_{names[i]}")
+            raise
+    return inps
+
+
+def _fuse_files(model, job: FuseJob, poses, opts: ReconOptions, image: ImageOptions, write: WriteOptions,
+                log) -> dict:
     from .multiview import fuse_images
 
-    inps = [load_image(p, model.cfg.image_size, matte=image.matte, refine=image.refine, force=image.force)
-            for p in job.images]
-
+    names = output_names(job.images)
+    inps = _fuse_inputs(model, job, image, names)
     for note in (n for i in inps for n in i.notes):
         log(f"note: {note}")
+    t0 = time.perf_counter()
     cloud, info = fuse_images(model, torch.stack([i.rgb for i in inps]), torch.stack([i.mask for i in inps]),
-                              poses, opts, job.min_fitness, [os.path.basename(p) for p in job.images])
+                              poses, opts, job.min_fitness, [os.path.basename(p) for p in job.images],
+                              turntable=job.turntable, azimuth_step=job.azimuth_step)
     if len(cloud.points) < 10:
         hint = f" after the photos' silhouettes carved {info['carved']} (are the poses right? --no-carve keeps them)" \
             if info.get("carved") else ""
         raise UserError(f"the fused cloud has only {len(cloud.points)} points{hint}")
     pts, cols = np.asarray(cloud.points), np.asarray(cloud.colors)
-    info = {"images": [os.path.abspath(p) for p in job.images], **info}
+    info = {"images": [os.path.abspath(p) for p in job.images], **info,
+            "mask_sources": [i.mask_source for i in inps], "mask_doubts": [i.doubt for i in inps]}
     with staged_dir(job.output, "fuse.json") as st:
         save_cloud(cloud, os.path.join(st, "cloud.ply"))
+        for inp, name in zip(inps, names):
+            write_mask_pictures(st, inp.photo, f"_{name}")
+        shown = torch.cat([torch.stack([i.rgb * i.mask + (1 - i.mask) for i in inps]),
+                           torch.stack([i.mask.expand(3, -1, -1) for i in inps])])
+        contact_sheet(shown, names + [f"mask {n}" for n in names], cols=len(inps)).save(os.path.join(st, "views.png"))
         cloud_preview(pts, cols).save(os.path.join(st, "preview.png"))
-        write_viewer(os.path.join(st, "viewer.html"), pts, cols, title="pc4novis: fused views",
-                     info=f"{len(job.images)} views fused: {len(pts)} points")
+        if write.gif:
+            from .preview import turntable_gif
+
+            turntable_gif(pts, cols, os.path.join(st, "turntable.gif"))
+        m = None
+        if write.mesh:
+            m = mesh_cloud(cloud, write.mesh)
+            save_mesh(m, os.path.join(st, f"mesh.{write.format}"))
+            info["mesh"] = {"method": write.mesh, "file": f"mesh.{write.format}", **mesh_report(m, cloud)}
+        write_viewer(os.path.join(st, "viewer.html"), pts, cols, m, title="pc4novis: fused views",
+                     info=f"{len(job.images)} views fused: {len(pts)} points" + (f", {len(m.faces)} faces" if m else ""))
+        info["seconds"] = round(time.perf_counter() - t0, 3)
         with open(os.path.join(st, "fuse.json"), "w") as f:
             json.dump(info, f, indent=1)
-    return {**info, "points": int(len(pts))}
+    with open(os.path.join(job.output, "fuse.json")) as f:  # with the files it lists
+        return {**json.load(f), "points": int(len(pts))}
 
 
 def format_rows(rows: list[dict], output: str, rank: int = 0, world: int = 1) -> str:

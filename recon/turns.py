@@ -92,11 +92,7 @@ def search_turns(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, elev
     cands = [np.array([0.0])] + [
         np.unique(np.concatenate([grid, [prior[i] % 360.0, (prior[i] + 180.0) % 360.0]])) if prior else grid
         for i in range(1, V)]
-    degs = torch.arange(360, dtype=torch.float32)
-    table = np.zeros((V, V, 360))  # violation of i by j when j's azimuth is i's + degree
-    for i, j in itertools.permutations(range(V), 2):
-        table[i, j] = violation_by_turn(depth[i], masks[i], depth[j], masks[j], K, elevation, degs,
-                                        slack=slack).numpy()
+    table = violation_table(depth, masks, K, elevation, slack)
 
     def pair(i: int, j: int) -> np.ndarray:  # (len(cands[i]), len(cands[j])) both directions of the pair
         return _pair_cost(table, i, j, np.rint(cands[j][None, :] - cands[i][:, None]).astype(int))
@@ -135,6 +131,48 @@ def search_turns(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, elev
             break
     turns = [0.0] + [float(cands[i][pick[i]]) for i in range(1, V)]
     return _refine(turns, table, prior, prior_weight, refine)
+
+
+def violation_table(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, elevation: float, slack: int = 1
+                    ) -> np.ndarray:
+    """(V, V, 360): the free-space violation of photo i by photo j when j's azimuth is i's + d degrees."""
+    V = len(depth)
+    degs = torch.arange(360, dtype=torch.float32)
+    table = np.zeros((V, V, 360))
+    for i, j in itertools.permutations(range(V), 2):
+        table[i, j] = violation_by_turn(depth[i], masks[i], depth[j], masks[j], K, elevation, degs,
+                                        slack=slack).numpy()
+    return table
+
+
+def turntable_turns(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, elevation: float,
+                    step: float | None = None, prior: list[float] | None = None, prior_weight: float = SEARCH_WEIGHT,
+                    slack: int = 1) -> tuple[list[float], dict]:
+    """Turns of photos taken in order on a turntable: photo i at i x ``step`` degrees from the first, one direction.
+
+    ``step`` known (its magnitude; the direction is chosen), or None: every whole degree in 5..180 (and 360 / V,
+    a full turn in V photos). The pick minimises ``search_turns``' cost over these few candidates -- the summed
+    free-space violation of every ordered pair, plus the prior's pull -- instead of over every combination of free
+    turns, which a set of a few photos can fit wrongly. Returns (turns, {"step": signed degrees, "cost", "estimated"}).
+    depth, masks (V, 1, H, W); K (3, 3).
+    """
+    V = len(depth)
+    if V == 1:
+        return [0.0], {"step": 0.0, "cost": 0.0, "estimated": step is None}
+    table = violation_table(depth, masks, K, elevation, slack)
+    steps = [abs(float(step))] if step else sorted(set(np.arange(5.0, 181.0).tolist()) | {360.0 / V})
+    best: tuple | None = None
+    for st in steps:
+        for sign in (1.0, -1.0):
+            turns = np.array([sign * st * i for i in range(V)]) % 360.0
+            cost = sum(_pair_cost(table, i, j, np.rint(turns[j] - turns[i]).astype(int))
+                       for i in range(V) for j in range(i + 1, V))
+            if prior:
+                cost += prior_weight * sum(_pull(np.array([turns[i]]), prior[i])[0] for i in range(1, V))
+            if best is None or cost < best[0] - 1e-12:
+                best = (float(cost), sign * st, turns)
+    cost, signed, turns = best
+    return [float(t) for t in turns], {"step": signed, "cost": round(cost, 4), "estimated": step is None}
 
 
 def _refine(turns: list[float], table: np.ndarray, prior: list[float] | None, prior_weight: float,

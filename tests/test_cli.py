@@ -1,12 +1,15 @@
 """The command line: help, exit codes, one-line errors, an end-to-end render of the bundled examples."""
 
 import os
+import re
 import subprocess
 import sys
 
 import pytest
 
 from conftest import EXAMPLES, ROOT
+
+PROGRESS = re.compile(r"^\[ *\d+\.\d s\] ")  # a single image's stage lines on stderr (not errors)
 
 
 def run(*args, **kw):
@@ -50,7 +53,7 @@ def test_bad_input_one_error_line_exit_1(tmp_path, args, msg):
     args = tuple(str(tmp_path / a) if a == "OUT" else a for a in args)
     r = run(*args)
     assert r.returncode == 1, r.stderr
-    lines = [l for l in r.stderr.splitlines() if l.strip()]
+    lines = [l for l in r.stderr.splitlines() if l.strip() and not PROGRESS.match(l)]
     assert len(lines) == 1 and lines[0].startswith("error: ") and msg in lines[0]
 
 

@@ -2,6 +2,7 @@
 
 import json
 import os
+import re
 import random
 import signal
 import subprocess
@@ -13,6 +14,8 @@ import pytest
 
 from conftest import ROOT
 
+PROGRESS = re.compile(r"^\[ *\d+\.\d s\] ")  # a single image's stage lines on stderr (not errors)
+
 
 def cli(*args, timeout=300, **kw):
     return subprocess.run([sys.executable, "-m", "pc4novis.apps.cli", *args], cwd=ROOT, capture_output=True,
@@ -20,7 +23,7 @@ def cli(*args, timeout=300, **kw):
 
 
 def one_error_line(r, msg):
-    lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
+    lines = [ln for ln in r.stderr.splitlines() if ln.strip() and not PROGRESS.match(ln)]
     assert len(lines) == 1 and lines[0].startswith("error: ") and msg in lines[0], r.stderr
     assert "Traceback" not in r.stderr and "\x1b[" not in r.stderr + r.stdout
 

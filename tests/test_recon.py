@@ -2,6 +2,7 @@
 
 import json
 import os
+import re
 import subprocess
 import sys
 
@@ -12,6 +13,8 @@ import torch
 from conftest import ROOT, render_pair
 from pc4novis.recon.fusion import align_depth, backproject_views, cloud_depth, fuse, input_colours
 from pc4novis.recon.reconstruct import ReconOptions, azimuth_order, reconstruct, views_to_points
+
+PROGRESS = re.compile(r"^\[ *\d+\.\d s\] ")  # a single image's stage lines on stderr (not errors)
 
 
 @pytest.fixture(scope="module")
@@ -392,7 +395,7 @@ def test_cli_bad_input_one_line_no_partial_files(case, tiny_weights, input_png, 
         out.mkdir()
     r = _cli(*args)
     assert r.returncode == 1, (r.stdout, r.stderr)
-    lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
+    lines = [ln for ln in r.stderr.splitlines() if ln.strip() and not PROGRESS.match(ln)]
     assert len(lines) == 1 and lines[0].startswith("error: ") and "Traceback" not in r.stderr, r.stderr
     if case == "white":  # a mask was made (empty): it is left to look at, with why the run stopped (issue 57)
         assert sorted(os.listdir(out)) == ["mask.png", "mask_overlay.png", "recon.json"]

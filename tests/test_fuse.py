@@ -1,0 +1,72 @@
+"""``fuse`` on par with ``reconstruct`` (issue 59): a turntable's equal turns, per-photo boxes and masks, the
+same outputs (mesh, pictures, masks at the photos' resolution) and the same honest stop."""
+
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import torch
+from PIL import Image
+
+from conftest import ROOT, render_pair
+
+pytestmark = pytest.mark.isa  # float thresholds: run again with the narrowest CPU kernels (scripts/test.sh)
+
+
+@pytest.mark.parametrize("step", [90.0, 45.0])
+def test_turntable_turns_find_the_step_and_its_direction_from_true_depth(chair_mesh, step):
+    """Renders of the bundled chair at equal turns (true depth): the turntable search finds the step, unknown or
+    given, and which way the table turned."""
+    from pc4novis.recon.turns import turntable_turns
+
+    az = [30.0 + step * i for i in range(4)]
+    v = render_pair(chair_mesh, az, [10.0] * 4, size=64)
+    depth = v["depth"] * v["mask"]
+    turns, info = turntable_turns(depth, v["mask"], v["K"], 10.0)
+    assert abs(abs(info["step"]) - step) <= 3 and info["estimated"], info
+    truth = [(a - az[0]) % 360 for a in az]
+    assert max(min(abs(t - u) % 360, 360 - abs(t - u) % 360) for t, u in zip(turns, truth)) <= 9, (turns, truth)
+    _, given = turntable_turns(depth, v["mask"], v["K"], 10.0, step=step)
+    _, backwards = turntable_turns(depth.flip(0), v["mask"].flip(0), v["K"], 10.0, step=step)  # the other order
+    assert abs(given["step"]) == step and not given["estimated"] and backwards["step"] == -given["step"]
+
+
+def _cli(*args):
+    return subprocess.run([sys.executable, "-m", "pc4novis.apps.cli", *args], cwd=ROOT, capture_output=True,
+                          text=True, timeout=600)
+
+
+def test_fuse_writes_what_reconstruct_writes(tiny_weights, input_png, tmp_path):
+    """--mesh, --gif, per-photo --box: mesh.ply, views.png, preview.png, turntable.gif, viewer.html, and each
+    photo's mask at its resolution; a --box given for only one of two photos is a one-line error."""
+    (tmp_path / "p.json").write_text(json.dumps([{"azimuth": 40, "elevation": 10}, {"azimuth": 130, "elevation": 10}]))
+    out = tmp_path / "f"
+    W, H = Image.open(input_png).size
+    r = _cli("fuse", input_png, input_png, "-o", str(out), "--poses", str(tmp_path / "p.json"), "--weights",
+             tiny_weights, "--mesh", "poisson", "--gif", "--box", f"0,0,{W},{H}", "--box", "0,0,0,0")
+    assert r.returncode == 0, r.stderr
+    names = set(os.listdir(out))
+    stem = os.path.splitext(os.path.basename(input_png))[0]
+    assert {"cloud.ply", "mesh.ply", "views.png", "preview.png", "turntable.gif", "viewer.html", "fuse.json"} <= names
+    masks = sorted(n for n in names if n.startswith("mask"))
+    assert len(masks) == 4 and all(Image.open(out / n).size == (W, H) for n in masks), masks  # two photos' pairs
+    info = json.load(open(out / "fuse.json"))
+    assert info["mesh"]["faces"] > 0 and set(info["files"]) == names and len(info["mask_sources"]) == 2
+    assert masks == [f"mask_{stem}_png-2.png", f"mask_{stem}_png.png", f"mask_overlay_{stem}_png-2.png",
+                     f"mask_overlay_{stem}_png.png"]
+    r = _cli("fuse", input_png, input_png, "-o", str(tmp_path / "g"), "--weights", tiny_weights, "--box", "1,1,20,20")
+    assert r.returncode == 1 and "once per photo" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_fuse_stops_on_a_doubtful_photo_and_leaves_its_mask(tiny_weights, input_png, tmp_path):
+    from test_stop import two_objects
+
+    photo = two_objects(tmp_path / "two.png")
+    out = tmp_path / "f"
+    r = _cli("fuse", input_png, photo, "-o", str(out), "--weights", tiny_weights, "--turntable")
+    assert r.returncode == 1 and "--force" in r.stderr, r.stderr
+    assert sorted(os.listdir(out)) == ["fuse.json", "mask_overlay_two.png", "mask_two.png"]
+    assert json.load(open(out / "fuse.json"))["status"] == "stopped"
