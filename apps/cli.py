@@ -6,38 +6,33 @@ Only the chosen subcommand's modules are imported (``pc4novis --help`` does not 
 from __future__ import annotations
 
 import argparse
-import importlib
 import os
 import sys
 from typing import Callable, NamedTuple
 
-from pc4novis.apps import args as A
+from pc4novis.apps import app, args as A
+from pc4novis.nvs import config, jobs as NJ
+from pc4novis.nvs.data import sources, sweethome3d
 from pc4novis.nvs.errors import UserError
+from pc4novis.recon import jobs as RJ
 
 WEIGHTS = "model .safetensors (default: weights/pc4novis64.safetensors or $PC4NOVIS_WEIGHTS)"
-RECON = "pc4novis.recon.jobs:ReconOptions"
-IMAGE = "pc4novis.recon.jobs:ImageOptions"
-WRITE, JOBS = "pc4novis.recon.jobs:WriteOptions", "pc4novis.nvs.jobs"
+RECON, IMAGE, WRITE = RJ.ReconOptions, RJ.ImageOptions, RJ.WriteOptions
 NET = {"weights": WEIGHTS}  # add_common's flags of a command that runs the view-synthesis model
 START = "start from these weights (default: the shipped model)"  # a trainer's --weights
 
 
 class Command(NamedTuple):
     help: str
-    options: tuple  # ("module:Class", only fields, skip fields) or ("module:Class",)
+    options: tuple  # (option dataclass, only fields) or (option dataclass,), or a function adding arguments
     common: dict  # add_common's keyword arguments
     run: Callable
     outputs: tuple = ()  # (attribute, "file" | "folder"): checked right after parsing, before any work
 
 
-def _cls(spec: str):
-    module, name = spec.split(":")
-    return getattr(importlib.import_module(module), name)
-
-
-def opts(a, spec: str, **given):
-    """The option dataclass ``spec`` filled from the parsed arguments."""
-    return A.options_from(_cls(spec), a, **given)
+def opts(a, cls, **given):
+    """The option dataclass ``cls`` filled from the parsed arguments."""
+    return A.options_from(cls, a, **given)
 
 
 def log(a):
@@ -57,35 +52,37 @@ def load(a):
 # ---------------------------------------------------------------------------------------------- commands
 def run_render(a) -> int | None:
     from pc4novis.nvs.data.batch import render_meshes
-    res = render_meshes(opts(a, f"{JOBS}:RenderOptions"), progress=not a.quiet)
+    res = render_meshes(opts(a, NJ.RenderOptions), progress=not a.quiet)
     rate = res["views"] / res["seconds"] if res["seconds"] > 0 else 0.0
     print(f"rendered {res['objects']} objects ({res['views']} views, {rate:.1f} views/s), "
           f"kept {res['kept']} already rendered, skipped {len(res['skipped'])} -> {a.out_dir}")
 
 
 def run_import(a) -> int | None:
-    from pc4novis.nvs.data.sweethome3d import class_counts, import_catalogs
-    m = import_catalogs(a.out_dir, a.category, a.deb, progress=not a.quiet)
-    print(f"wrote {len(m['objects'])} models ({class_counts(m)}) and manifest.json -> {a.out_dir}")
+    src = a.command.split()[1]
+    m = sweethome3d.import_catalogs(a.out_dir, a.category, a.deb, progress=not a.quiet) if src == "sweethome3d" \
+        else sources.import_source(src, opts(a, sources.SourceImportOptions), not a.quiet)
+    print(f"wrote {len(m['objects'])} models ({sources.class_counts(m)}) and manifest.json -> {a.out_dir}"
+          + "".join(f"; dropped {n} {k}" for k, n in m.get("dropped", {}).get("counts", {}).items() if n))
 
 
 def run_warp(a) -> int | None:
     from pc4novis.nvs.visualize import write_coarse_strip
-    for name, st in write_coarse_strip(opts(a, "pc4novis.nvs.jobs:WarpOptions")).items():
+    for name, st in write_coarse_strip(opts(a, NJ.WarpOptions)).items():
         print(f"{name:16s} coverage {st['coverage']:.3f}  L1 vs target {st['l1']:.4f}")
     print(f"wrote {a.output} (source | naive | occlusion removal | + symmetry | target)")
 
 
 def run_train(a) -> int | None:
     from pc4novis.nvs.train import train
-    cfg = opts(a, "pc4novis.nvs.config:TrainOverrides").configure()
+    cfg = opts(a, config.TrainOverrides).configure()
     res = train(cfg, progress=not a.quiet, log=lambda m: print(m, file=sys.stderr))
     print(f"trained to step {res['steps']} in {res['seconds']:.0f} s -> {cfg.train.out_dir}/model.safetensors")
 
 
 def run_evaluate(a) -> int | None:
     from pc4novis.nvs.evaluate import evaluate_rows, format_table, format_variants
-    rows = evaluate_rows(opts(a, "pc4novis.nvs.jobs:EvalOptions"), progress=not a.quiet)
+    rows = evaluate_rows(opts(a, NJ.EvalOptions), progress=not a.quiet)
     print(format_table(rows))
     print(format_variants(rows, "ground-truth" if a.gt_depth else "predicted"))
 
@@ -96,7 +93,7 @@ def run_reconstruct(a) -> int | None:
 
     rank, world, _ = distributed_env()
     images = list_images(a.images)  # folders expanded once
-    job = opts(a, "pc4novis.recon.jobs:ReconstructJob", images=images)
+    job = opts(a, RJ.ReconstructJob, images=images)
     rows = reconstruct_files(lambda: load(a), job, opts(a, RECON), opts(a, IMAGE), opts(a, WRITE), weights_path(a),
                              not a.quiet, log(a), (rank, world))
     if len(images) > 1:
@@ -124,14 +121,14 @@ def run_synthesize(a) -> int | None:
 
 def run_mesh(a) -> int | None:
     from pc4novis.recon.mesh import write_mesh
-    r = write_mesh(opts(a, "pc4novis.recon.jobs:MeshingJob"))
+    r = write_mesh(opts(a, RJ.MeshingJob))
     print(f"wrote {a.output}: {r['vertices']} vertices, {r['faces']} faces, {r['components']} component(s), "
           f"mean distance to the cloud {100 * r['surface_to_cloud_mean_rel']:.2f} % of the diagonal; viewer.html")
 
 
 def run_fuse(a) -> int | None:
     from pc4novis.recon.pipeline import write_fusion
-    info = write_fusion(lambda: load(a), opts(a, "pc4novis.recon.jobs:FuseJob"), opts(a, RECON), opts(a, IMAGE),
+    info = write_fusion(lambda: load(a), opts(a, RJ.FuseJob), opts(a, RECON), opts(a, IMAGE),
                         log=log(a), write=opts(a, WRITE))
     for v in info["views"]:
         print(f"{v['image']:32s} fitness {v['fitness']:.3f}" + (" (reference)" if v.get("reference") else ""))
@@ -140,13 +137,13 @@ def run_fuse(a) -> int | None:
 
 def run_evaluate_recon(a) -> int | None:
     from pc4novis.recon.evaluate import evaluate_recon_job, format_recon_table
-    print(format_recon_table(evaluate_recon_job(load(a), opts(a, "pc4novis.recon.jobs:ReconEvalJob"),
+    print(format_recon_table(evaluate_recon_job(load(a), opts(a, RJ.ReconEvalJob),
                                                 opts(a, RECON), weights_path(a), progress=not a.quiet)))
 
 
 def run_finetune(a) -> int | None:
     from pc4novis.nvs.finetune import finetune_depth
-    o = opts(a, "pc4novis.nvs.jobs:FinetuneOptions")
+    o = opts(a, NJ.FinetuneOptions)
     info = finetune_depth(weights_path(a), a.images_dir, a.output, o, progress=not a.quiet, log=log(a))
     print(f"photometric error on the photos: {info['photometric_before']:.4f} -> {info['photometric_after']:.4f} "
           f"({info['pairs']} pairs); wrote {info['output']}")
@@ -154,13 +151,13 @@ def run_finetune(a) -> int | None:
 
 def run_train_depth(a) -> int | None:
     from pc4novis.nvs import train_depth as T
-    o = opts(a, f"{JOBS}:DepthTrainOptions")
+    o = opts(a, NJ.DepthTrainOptions)
     print(T.summary(T.train_depth(weights_path(a), a.data_dir, a.output, o, not a.quiet, log(a))))
 
 
 def run_train_matte(a) -> int | None:
     from pc4novis.nvs.train_matte import train_matte_job
-    c = train_matte_job(opts(a, "pc4novis.nvs.jobs:MatteTrainOptions"), progress=not a.quiet, log=log(a))
+    c = train_matte_job(opts(a, NJ.MatteTrainOptions), progress=not a.quiet, log=log(a))
     if c:
         print(f"wrote {c['output']} ({c['steps']} steps, {c['images']} cut-outs, {c['objects']} objects, {c['seconds']:.0f} s)")
 
@@ -173,8 +170,7 @@ def run_train_azimuth(a) -> int | None:
 
 
 def run_app(a) -> None:
-    from pc4novis.apps.app import serve
-    serve(opts(a, "pc4novis.apps.app:AppOptions"))
+    app.serve(opts(a, app.AppOptions))
 
 
 def _open_flag(p) -> None:
@@ -185,60 +181,63 @@ CPU, NO_NET = {"device_flag": False}, {"device_flag": False, "threads": False}  
 OUT_FILE, OUT_DIR = (("output", "file"),), (("output", "folder"),)
 # name: (help, option dataclasses (spec, only fields), add_common's flags, run, outputs); epilog: the first's EXAMPLES
 COMMANDS = {
-    "render": Command("render meshes into view folders (RGBA, depth, cameras)", ((f"{JOBS}:RenderOptions",),),
+    "render": Command("render meshes into view folders (RGBA, depth, cameras)", ((NJ.RenderOptions,),),
                       NO_NET, run_render, (("out_dir", "folder"),)),
     "warp": Command("coarse views from ground-truth depth (naive, culled, + symmetry) as a picture",
-                    (("pc4novis.nvs.jobs:WarpOptions",),), CPU, run_warp, OUT_FILE),
+                    ((NJ.WarpOptions,),), CPU, run_warp, OUT_FILE),
     "train": Command("train depth + completion end to end (resumes from OUT/checkpoint.safetensors)",
-                     (("pc4novis.nvs.config:TrainOverrides",),), {"device_default": None}, run_train,
+                     ((config.TrainOverrides,),), {"device_default": None}, run_train,
                      (("out", "folder"),)),
     "evaluate": Command("L1 / SSIM on held-out objects, with input and coarse-view baselines",
-                        (("pc4novis.nvs.jobs:EvalOptions",),), {}, run_evaluate,
+                        ((NJ.EvalOptions,),), {}, run_evaluate,
                         (("json", "file"), ("samples", "file"))),
     "reconstruct": Command("one image -> 360-degree views -> fused point cloud (+ mesh)",
-                           (("pc4novis.recon.jobs:ReconstructJob",), (RECON,), (IMAGE,), (WRITE,), _open_flag),
+                           ((RJ.ReconstructJob,), (RECON,), (IMAGE,), (WRITE,), _open_flag),
                            NET, run_reconstruct, OUT_DIR),
     "synthesize": Command("one novel view of the object in an image",
-                          (("pc4novis.recon.jobs:SynthesizeJob",),
+                          ((RJ.SynthesizeJob,),
                            (RECON, ("azimuth", "elevation", "fov", "symmetry", "view_depth")),
                            (IMAGE, ("mask", "matte"))), NET, run_synthesize, (("output", "file"), ("coarse", "file"))),
-    "mesh": Command("mesh a point cloud (PLY) and write PLY / OBJ / GLB", (("pc4novis.recon.jobs:MeshingJob",),),
+    "mesh": Command("mesh a point cloud (PLY) and write PLY / OBJ / GLB", ((RJ.MeshingJob,),),
                     NO_NET, run_mesh, OUT_FILE),
     "fuse": Command("several real photos of one object -> one cloud",
-                    (("pc4novis.recon.jobs:FuseJob",),
+                    ((RJ.FuseJob,),
                      (RECON, ("azimuth", "elevation", "fov", "symmetry", "view_depth", "voxel", "fusion", "carve")),
                      (IMAGE, ("matte", "refine", "force")), (WRITE,)), NET, run_fuse, OUT_DIR),
     "evaluate-recon": Command("Chamfer / F-score of reconstructions of held-out rendered objects",
-                              (("pc4novis.recon.jobs:ReconEvalJob",),  # the input azimuths are the renders'
+                              ((RJ.ReconEvalJob,),  # the input azimuths are the renders'
                                (RECON, ("elevation", "fov", "symmetry", "align", "view_depth", "voxel", "fusion", "carve")),
                                (IMAGE, ("matte",))),
                               NET, run_evaluate_recon, (("json", "file"),)),
     "finetune-depth": Command("fine-tune only the depth network on unlabelled turntable photos",
-                              (("pc4novis.nvs.jobs:FinetuneJob",), ("pc4novis.nvs.jobs:FinetuneOptions",)),
+                              ((NJ.FinetuneJob,), (NJ.FinetuneOptions,)),
                               {**CPU, "weights": START}, run_finetune, OUT_FILE),
-    "train-depth": Command("train only the depth network on the renders' true depth", ((f"{JOBS}:DepthTrainJob",),
-                           (f"{JOBS}:DepthTrainOptions",)), {"weights": START}, run_train_depth, OUT_FILE),
+    "train-depth": Command("train only the depth network on the renders' true depth", ((NJ.DepthTrainJob,),
+                           (NJ.DepthTrainOptions,)), {"weights": START}, run_train_depth, OUT_FILE),
     "train-azimuth": Command("train the symmetry-plane prior (azimuth mod 180 from the image)",
-                             (("pc4novis.nvs.jobs:AzimuthTrainOptions",),), CPU, run_train_azimuth, OUT_FILE),
+                             ((NJ.AzimuthTrainOptions,),), CPU, run_train_azimuth, OUT_FILE),
     "train-matte": Command("train the background-removal network on renders pasted on random backgrounds",
-                           (("pc4novis.nvs.jobs:MatteTrainOptions",),), {}, run_train_matte, OUT_FILE),
+                           ((NJ.MatteTrainOptions,),), {}, run_train_matte, OUT_FILE),
     "app": Command("the web app: upload a photo, turn the cloud and mesh in 3D, download them",
-                   (("pc4novis.apps.app:AppOptions",),), {}, run_app, (("workdir", "folder"),)),
+                   ((app.AppOptions,),), {}, run_app, (("workdir", "folder"),)),
     "data sweethome3d": Command("Debian's sweethome3d-furniture catalogues (CC0 / CC-BY)",
-                                (("pc4novis.nvs.data.sweethome3d:ImportOptions",),), NO_NET, run_import,
+                                ((sweethome3d.ImportOptions,),), NO_NET, run_import,
                                 (("out_dir", "folder"),)),
+    **{f"data {n}": Command(h, ((sources.SourceImportOptions,),), NO_NET, run_import,
+                            (("out_dir", "folder"),))
+       for n, h in (("quaternius", "Quaternius' CC0 model packs (GLB)"), ("ycb", "the YCB objects (CC-BY-4.0)"))},
 }
 
 
 def fill_parser(p: argparse.ArgumentParser, name: str) -> None:
     """A subcommand's arguments, from its option dataclasses."""
     c = COMMANDS[name]
-    p.epilog = "example:\n  " + _cls(c.options[0][0]).EXAMPLES.replace("\n", "\n  ")
+    p.epilog = "example:\n  " + c.options[0][0].EXAMPLES.replace("\n", "\n  ")
     for spec in c.options:
         if callable(spec):
             spec(p)
         else:
-            A.add_options(p, _cls(spec[0]), *spec[1:])
+            A.add_options(p, spec[0], *spec[1:])
     A.add_common(p, **c.common)
     p.set_defaults(func=c.run, command=name)
 

@@ -2,7 +2,7 @@
 
     python bench/bench_fuse.py data/r64-all [--objects ID,ID,...] [--azimuths 0,90,180,270] [--weights W] [--json OUT]
         [--search-weight L | --flips-only] [--refine-turns D] [--heading W --heading-ratio 2] [--min-fitness F]
-        [--no-carve]
+        [--no-carve] [--turntable [--azimuth-step DEG]]
 
 For each object (default: the 2 test cars and the first 3 test chairs, sorted), its views at the given
 azimuths and elevation 10 go through ``recon.multiview.fuse_images`` with no poses, as ``pc4novis fuse`` runs
@@ -36,7 +36,8 @@ def _angle_between(Ra, Rb) -> float:
 
 
 def bench_object(model, folder, azimuths, elevation, mesh_dir=None, heading=None, heading_ratio=2.0,
-                 search_weight=None, min_fitness: float = 0.3, carve: bool = True) -> dict:
+                 search_weight=None, min_fitness: float = 0.3, carve: bool = True, turntable: bool = False,
+                 azimuth_step: float | None = None) -> dict:
     import numpy as np
     import torch
 
@@ -74,7 +75,10 @@ def bench_object(model, folder, azimuths, elevation, mesh_dir=None, heading=None
 
     try:
         cloud, info = fuse_images(model, rgbs, masks, None, plain, min_fitness, reference=single, heading=heading,
-                                  heading_ratio=heading_ratio, search_weight=search_weight)
+                                  heading_ratio=heading_ratio, search_weight=search_weight, turntable=turntable,
+                                  azimuth_step=azimuth_step)
+        if turntable:
+            out["turntable_step"] = info["turntable"]["step"]
         score(cloud, info["poses"], "fscore@2%_estimated_poses")
         est = np.asarray(info["poses"])
         # relative rotations to the first view, estimated vs true
@@ -115,6 +119,8 @@ def main() -> int:
                          "REFINE; 0: off)")
     ap.add_argument("--no-carve", action="store_true",
                     help="the first photo's 360° reference uncarved (recon.carve; as before 2026-12-20, third stop)")
+    ap.add_argument("--turntable", action="store_true", help="as fuse --turntable: equal turns in the views' order")
+    ap.add_argument("--azimuth-step", type=float, default=None, help="with --turntable: the step given")
     ap.add_argument("--min-fitness", type=float, default=0.3,
                     help="refuse a registration below this fitness (fuse's --min-fitness; default 0.3, the CLI's)")
     a = ap.parse_args()
@@ -144,7 +150,8 @@ def main() -> int:
     rows = []
     for oid in ids:
         r = bench_object(model, RenderFolder(os.path.join(a.root, oid)), azimuths, a.elevation, a.meshes, a.heading,
-                         a.heading_ratio, None if a.flips_only else search, a.min_fitness, not a.no_carve)
+                         a.heading_ratio, None if a.flips_only else search, a.min_fitness, not a.no_carve,
+                         a.turntable, a.azimuth_step)
         rows.append(r)
         print(f"{oid:40s} registered {str(r['registered']):5s} pose errors {r.get('pose_error_deg', '-')} "
               f"F@2% known poses {r['fscore@2%_known_poses']:.3f} | estimated "

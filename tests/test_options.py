@@ -9,14 +9,15 @@ import numpy as np
 import pytest
 
 from pc4novis.apps import args as A
-from pc4novis.apps.cli import COMMANDS, _cls, build_parser, main
+from pc4novis.apps.cli import COMMANDS, build_parser, main
 
 # the least each subcommand needs to parse
 MINIMAL = {"render": ["m", "o"], "warp": ["f"], "train": [], "evaluate": ["d", "--weights", "w"],
            "reconstruct": ["i", "-o", "o"], "synthesize": ["i", "--azimuth", "90", "-o", "o.png"],
            "mesh": ["c", "-o", "m.ply"], "fuse": ["a", "b", "-o", "o"], "evaluate-recon": ["d"],
            "finetune-depth": ["d", "--azimuth-step", "20", "-o", "w"], "train-azimuth": ["d", "-o", "w"],
-           "train-matte": ["d", "-o", "w"], "train-depth": ["d", "-o", "w"], "app": [], "data sweethome3d": ["o"]}
+           "train-matte": ["d", "-o", "w"], "train-depth": ["d", "-o", "w"], "app": [], "data sweethome3d": ["o"],
+           "data quaternius": ["o"], "data ycb": ["o"]}
 
 
 def _required(f) -> bool:
@@ -31,7 +32,7 @@ def test_every_api_default_is_the_cli_default(name):
     for spec in COMMANDS[name].options:
         if callable(spec):
             continue
-        cls = _cls(spec[0])
+        cls = spec[0]
         for f in fields(cls):
             if _required(f) or not hasattr(a, f.name):
                 continue

@@ -1,0 +1,210 @@
+"""Mesh sources beside Sweet Home 3D (issue 58): ``pc4novis data SOURCE OUT [--from PATH]``.
+
+Each source is a folder layout, a licence and a way to name each mesh's class. ``import_source`` writes, like
+``data sweethome3d``::
+
+    manifest.json            {"source", "licence", "objects": [{id, name, pack, class, licence, origin, mesh,
+                              licence_file}], "dropped": {"duplicates": [...], "broken": [...]}}
+    <source>__<pack>__<name>/ the mesh file as shipped (GLB: textures inside; OBJ: with its MTL and textures)
+                             and LICENSE.txt (licence and origin)
+
+Meshes are normalised by the renderer the one way every mesh is (``nvs.data.mesh.canonicalize``: y up, front
++z, the mirror plane turned to x = 0, half-diagonal 1; glTF is y-up, so no rotation is recorded). Dropped, with a
+count and a reason each: meshes that do not load (a Draco-compressed GLB is decoded by DracoPy), have under 12 faces,
+non-finite vertices, a flat box (a floor tile, a carpet: the shortest side under 2 % of the longest), and
+duplicates (the same vertex and face counts, surface area and box shape, to 3 digits, as a mesh kept before).
+The data is not committed; this command makes it.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import shutil
+import subprocess
+import tempfile
+from dataclasses import dataclass
+from typing import Callable, ClassVar
+
+from .. import options as O
+from ..errors import UserError
+
+CLASSES = ("seating", "table", "vehicle", "other")
+_SEATING = re.compile(r"chair|stool|couch|sofa|armchair|bench|seat|throne", re.I)
+_TABLE = re.compile(r"table|desk", re.I)
+_VEHICLE = re.compile(r"car\b|car_|truck|bus\b|van\b|taxi|police|tractor|jeep|tank|ship|boat|sedan|vehicle|"
+                      r"firetruck|ambulance|forklift|pickup|suv|train|bulldozer|motorcycle|bike", re.I)
+
+
+def classify_name(name: str) -> str:
+    """seating | table | vehicle | other, from a mesh's name (and its pack's)."""
+    for cls, rx in (("seating", _SEATING), ("table", _TABLE), ("vehicle", _VEHICLE)):
+        if rx.search(name.replace(" ", "_")):
+            return cls
+    return "other"
+
+
+@dataclass(frozen=True)
+class Source:
+    """A mesh source: where its files are in a clone, their licence and origin, how to get the clone."""
+
+    repo: str  # github owner/name, cloned when no --from is given
+    licence: str
+    origin: str  # who made the meshes, for LICENSE.txt
+    files: Callable[[str], list[tuple[str, str, str]]]  # root -> [(mesh path relative to root, pack, name)]
+
+
+def _quaternius_files(root: str) -> list[tuple[str, str, str]]:
+    base = os.path.join(root, "public", "glb")
+    if not os.path.isdir(base):
+        raise UserError(f"{root} is not a clone of trebeljahr/quaternius-showcase (no public/glb)")
+    return [(os.path.join("public", "glb", pack, f), pack, os.path.splitext(f)[0]) for pack in sorted(os.listdir(base))
+            if os.path.isdir(os.path.join(base, pack)) for f in sorted(os.listdir(os.path.join(base, pack)))
+            if f.lower().endswith(".glb")]
+
+
+def _ycb_files(root: str) -> list[tuple[str, str, str]]:
+    base = os.path.join(root, "pybullet_object_models", "ycb_objects")
+    if not os.path.isdir(base):
+        raise UserError(f"{root} is not a clone of eleramp/pybullet-object-models (no pybullet_object_models/ycb_objects)")
+    out = []
+    for obj in sorted(os.listdir(base)):
+        d = os.path.join(base, obj)
+        meshes = sorted(f for f in os.listdir(d) if f.endswith(".obj") and f.startswith("textured")) \
+            if os.path.isdir(d) else []
+        if meshes:
+            out.append((os.path.join("pybullet_object_models", "ycb_objects", obj, meshes[0]), "ycb", obj))
+    return out
+
+
+SOURCES = {
+    "quaternius": Source("trebeljahr/quaternius-showcase", "CC0-1.0",
+                         "Quaternius (quaternius.com), the packs as collected in github.com/trebeljahr/quaternius-"
+                         "showcase, public/glb", _quaternius_files),
+    "ycb": Source("eleramp/pybullet-object-models", "CC-BY-4.0",
+                  "The YCB Object and Model Set (Calli, Walsman, Singh, Srinivasa, Abbeel, Dollar, 2015; ycbbenchmarks"
+                  ".com), as packaged in github.com/eleramp/pybullet-object-models", _ycb_files),
+}
+
+
+@dataclass
+class SourceImportOptions:
+    """``pc4novis data SOURCE``: a mesh source's meshes, a licence and origin each, duplicates and broken ones
+    dropped with a count."""
+
+    EXAMPLES: ClassVar[str] = ('pc4novis data quaternius data/quaternius --from ~/clones/quaternius-showcase\n'
+                               'pc4novis render data/quaternius data/r64-quaternius --size 64')
+
+    out_dir: str = O.option(help="output folder (one sub-folder per mesh, manifest.json)", positional=True)
+    source_dir: str | None = O.option(None, "a clone of the source's repository (default: git clone --depth 1 from "
+                                            "GitHub)", flag="--from")
+    limit: int | None = O.option(None, "import only the first N meshes", parse=O.positive_int)
+
+
+def _clone(repo: str, work: str) -> str:
+    if shutil.which("git") is None:
+        raise UserError("git not found: pass --from PATH to a clone")
+    dest = os.path.join(work, repo.replace("/", "+"))
+    r = subprocess.run(["git", "clone", "--depth", "1", f"https://github.com/{repo}", dest], capture_output=True,
+                       text=True)
+    if r.returncode != 0:
+        raise UserError(f"git clone {repo} failed ({(r.stderr.strip().splitlines() or ['?'])[-1]}); pass --from PATH")
+    return dest
+
+
+def mesh_check(path: str):
+    """(reason the mesh is dropped or None, its fingerprint for duplicates)."""
+    import numpy as np
+    import trimesh
+
+    from .mesh import load_mesh
+
+    with open(path, "rb") as fh:
+        draco = b"KHR_draco_mesh_compression" in fh.read(1 << 16)  # the glTF JSON header
+    if draco:
+        import importlib.util
+
+        if importlib.util.find_spec("DracoPy") is None:  # trimesh would give placeholder zeros
+            return "Draco-compressed (needs DracoPy)", None
+    try:
+        m = load_mesh(path)
+    except UserError as exc:
+        return str(exc), None
+    v, f = m.vertices, m.faces
+    if len(f) < 12:
+        return f"{len(f)} faces", None
+    if not np.isfinite(v).all():
+        return "non-finite vertices", None
+    ext = np.sort(v.max(0) - v.min(0))
+    if ext[2] <= 0 or ext[0] < 0.02 * ext[2]:
+        return "flat (a plane, not an object)", None
+    area = float(trimesh.Trimesh(v, f, process=False).area) / float(ext[2]) ** 2
+    key = (len(v), len(f), round(area, 3), tuple(np.round(ext / ext[2], 3)))
+    return None, key
+
+
+def import_source(name: str, o: SourceImportOptions, progress: bool = True) -> dict:
+    """Write source ``name``'s meshes into ``o.out_dir`` with manifest.json (module doc); returns the manifest."""
+    from tqdm import tqdm
+
+    if name not in SOURCES:
+        raise UserError(f"unknown mesh source {name!r}; one of {', '.join(SOURCES)}")
+    src = SOURCES[name]
+    work = tempfile.mkdtemp(prefix=f"pc4novis-{name}-")
+    try:
+        root = o.source_dir or _clone(src.repo, work)
+        if not os.path.isdir(root):
+            raise UserError(f"--from {root}: not a folder")
+        files = src.files(root)[:o.limit] if o.limit else src.files(root)
+        os.makedirs(o.out_dir, exist_ok=True)
+        objects, seen, dropped = [], {}, {"duplicates": [], "broken": []}
+        for rel, pack, stem in tqdm(files, desc=f"data {name}", disable=not progress):
+            path = os.path.join(root, rel)
+            reason, key = mesh_check(path)
+            label = f"{pack}/{stem}"
+            if reason:
+                dropped["broken"].append({"mesh": label, "reason": reason})
+            elif key in seen:
+                dropped["duplicates"].append({"mesh": label, "same_as": seen[key]})
+            else:
+                seen[key] = label
+                objects.append(_write_object(name, src, root, rel, pack, stem, o.out_dir))
+        manifest = {"source": f"{name}: {src.origin}", "licence": src.licence, "objects": objects,
+                    "dropped": {**dropped, "counts": {k: len(v) for k, v in dropped.items()}}}
+        tmp = os.path.join(o.out_dir, ".manifest.json.tmp")
+        with open(tmp, "w") as f:
+            json.dump(manifest, f, indent=1)
+        os.replace(tmp, os.path.join(o.out_dir, "manifest.json"))
+        return manifest
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+def _write_object(name: str, src: Source, root: str, rel: str, pack: str, stem: str, out_dir: str) -> dict:
+    """The mesh (and, for an OBJ, its folder's MTL and textures) into OUT/ID/ with LICENSE.txt; its manifest entry."""
+    oid = re.sub(r"[^A-Za-z0-9._-]+", "_", f"{name}__{pack}__{stem}")
+    dest, tmp = os.path.join(out_dir, oid), os.path.join(out_dir, oid + ".tmp")
+    shutil.rmtree(tmp, ignore_errors=True)
+    os.makedirs(tmp)
+    path = os.path.join(root, rel)
+    if rel.lower().endswith(".obj"):  # the MTL and textures it names sit beside it
+        for f in os.listdir(os.path.dirname(path)):
+            if f.lower().endswith((".mtl", ".png", ".jpg", ".jpeg")) or f == os.path.basename(path):
+                shutil.copy(os.path.join(os.path.dirname(path), f), tmp)
+    else:
+        shutil.copy(path, tmp)
+    with open(os.path.join(tmp, "LICENSE.txt"), "w") as f:
+        f.write(f"{stem} ({pack}) by {src.origin}. Licence: {src.licence}.\nFile: {rel}\n")
+    shutil.rmtree(dest, ignore_errors=True)
+    os.replace(tmp, dest)
+    return {"id": oid, "name": stem, "pack": pack, "category": pack, "class": classify_name(f"{stem} {pack}"),
+            "licence": src.licence, "origin": f"{src.repo}:{rel}", "licence_file": f"{oid}/LICENSE.txt",
+            "mesh": f"{oid}/{os.path.basename(rel)}"}
+
+
+def class_counts(manifest: dict) -> str:
+    counts: dict[str, int] = {}
+    for ob in manifest["objects"]:
+        counts[ob["class"]] = counts.get(ob["class"], 0) + 1
+    return ", ".join(f"{v} {k}" for k, v in sorted(counts.items()))
