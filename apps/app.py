@@ -29,7 +29,7 @@ from pc4novis.nvs.errors import UserError
 
 EXAMPLES_DIR = shipped("examples", "images")
 WEIGHTS_DIR = shipped("weights")
-AUX_WEIGHTS = ("matte", "azimuth64", "u2netp")  # shipped helpers, not view-synthesis models
+AUX_WEIGHTS = ("matte", "azimuth64", "elevation64", "u2netp")  # shipped helpers, not view-synthesis models
 RUN_ID = re.compile(r"^[0-9a-f]{32}$")
 
 
@@ -123,6 +123,16 @@ def parse_box(text: str | None) -> tuple[int, int, int, int] | None:
         raise UserError(str(exc))
 
 
+@dataclass
+class Prompt:
+    """What the user said about the object beyond the photo: a box ("x0,y0,x1,y1" in the preview's pixels, which
+    are ``scale`` x the photo's), or a mask file."""
+
+    box: str = ""
+    mask: str | None = None
+    scale: float = 1.0
+
+
 class Reconstructor:
     """Models loaded once per weights file; one reconstruction at a time; each run in its own folder."""
 
@@ -153,27 +163,26 @@ class Reconstructor:
                             f"{self.opts.max_upload_mb:g} MB")
         return path
 
-    def cutout(self, image: str, weights: str, matte: str = "auto", refine: str = "none", box: str = "",
-               mask: str | None = None, scale: float = 1.0):
-        """The mask of ``image`` as the reconstruction would use it: (InputImage, overlay at the photo's resolution).
-        ``box`` in the preview's pixels (``scale`` x the photo's), ``mask``: a mask file. A MaskedError carries the
-        mask of a photo it stopped on."""
+    def cutout(self, image: str, weights: str, matte: str = "auto", refine: str = "none",
+               prompt: Prompt | None = None):
+        """The mask of ``image`` as the reconstruction would use it: (InputImage, overlay at the photo's resolution),
+        with the user's ``prompt``. A MaskedError carries the mask of a photo it stopped on."""
         from pc4novis.nvs.photo.load import load_image
 
+        prompt = prompt or Prompt()
         self.check_upload(image)
-        box_t = parse_box(box)
-        if box_t is not None and scale != 1.0:
-            box_t = tuple(int(round(v / scale)) for v in box_t)
-        inp = load_image(image, self.model(weights).cfg.image_size, mask or None, matte=matte, box=box_t,
+        box_t = parse_box(prompt.box)
+        if box_t is not None and prompt.scale != 1.0:
+            box_t = tuple(int(round(v / prompt.scale)) for v in box_t)
+        inp = load_image(image, self.model(weights).cfg.image_size, prompt.mask or None, matte=matte, box=box_t,
                          refine=refine)
         return inp, photo_overlay(inp.photo)
 
     def run(self, image: str, weights: str, views: int, elevations: str, mesh: str, azimuth: str,
-            matte: str = "auto", fusion: str = "tsdf", on_stage=None, on_mask=None, refine: str = "none",
-            box: str = "", mask: str | None = None, scale: float = 1.0) -> dict:
-        """Reconstruct ``image`` into a new run folder; returns {run_id, out, summary, overlay}.
-        ``box``: "x0,y0,x1,y1" in the preview's pixels (the box prompt, as ``--box``; ``scale``: the preview's size
-        over the photo's), or empty; ``mask``: a mask file (as ``--mask``)."""
+            matte: str = "auto", fusion: str = "tsdf", on_stage=None, refine: str = "none",
+            prompt: Prompt | None = None) -> dict:
+        """Reconstruct ``image`` into a new run folder; returns {run_id, out, summary, overlay}. ``prompt``: the
+        user's box (as ``--box``) or mask file (as ``--mask``)."""
         from pc4novis.recon.pipeline import write_input_reconstruction
         from pc4novis.recon.reconstruct import ReconOptions
 
@@ -192,9 +201,7 @@ class Reconstructor:
             stage("loading the model", 0.0)
             self.model(weights)
             stage("reading the image and its mask", 0.05)
-            inp, overlay = self.cutout(image, weights, matte, refine, box, mask, scale)
-            if on_mask:
-                on_mask(overlay)
+            inp, overlay = self.cutout(image, weights, matte, refine, prompt)
             run_id = uuid.uuid4().hex
             out = os.path.join(self.workdir, run_id)
             summary = write_input_reconstruction(self.model(weights), inp, out, opts,
@@ -308,7 +315,7 @@ def _handlers(rec: Reconstructor):
             return gr.skip(), gr.skip()
         n = next(requests)
         try:
-            inp, overlay = rec.cutout(upload, weights, matte, refine, box, mask_file, float(scale or 1.0))
+            inp, overlay = rec.cutout(upload, weights, matte, refine, Prompt(box, mask_file, float(scale or 1.0)))
         except MaskedError as exc:
             return photo_overlay(exc.photo), f"**error:** {user_message(exc, upload)} (request {n})"
         except Exception as exc:
@@ -322,8 +329,8 @@ def _handlers(rec: Reconstructor):
         n = next(requests)
         try:
             r = rec.run(upload, weights, views, elevations, mesh, azimuth, matte, fusion,
-                        on_stage=lambda stage, f: progress(f, desc=stage), refine=refine, box=box, mask=mask_file,
-                        scale=float(scale or 1.0))
+                        on_stage=lambda stage, f: progress(f, desc=stage), refine=refine,
+                        prompt=Prompt(box, mask_file, float(scale or 1.0)))
         except MaskedError as exc:  # the mask it stopped on is shown
             return _outputs(None, f"**error:** {user_message(exc, upload)} (request {n})", photo_overlay(exc.photo))
         except Exception as exc:  # never a traceback, a temp path or a class name in the page

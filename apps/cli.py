@@ -164,7 +164,7 @@ def run_train_matte(a) -> int | None:
 
 def run_train_azimuth(a) -> int | None:
     from pc4novis.nvs.azimuth import train_azimuth
-    c = train_azimuth(a.data_dir, a.output, a.steps, threads=a.threads or 0, progress=not a.quiet,
+    c = train_azimuth(a.data_dir, a.output, a.steps, progress=not a.quiet,
                       **{k: getattr(a, k) for k in ("frame", "augment", "cutouts", "period", "bins", "width", "target")})
     print(f"trained on {c['views']} views of {c['train_objects']} objects in {c['seconds']:.0f} s -> {a.output}")
 

@@ -75,8 +75,8 @@ def bench_object(model, folder, azimuths, elevation, mesh_dir=None, heading=None
 
     try:
         cloud, info = fuse_images(model, rgbs, masks, None, plain, min_fitness, reference=single, heading=heading,
-                                  heading_ratio=heading_ratio, search_weight=search_weight, turntable=turntable,
-                                  azimuth_step=azimuth_step)
+                                  heading_ratio=heading_ratio, search_weight=search_weight,
+                                  turntable=(azimuth_step or 0.0) if turntable else None)
         if turntable:
             out["turntable_step"] = info["turntable"]["step"]
         score(cloud, info["poses"], "fscore@2%_estimated_poses")

@@ -135,7 +135,7 @@ def logits_to_elevation(logits: torch.Tensor) -> tuple[torch.Tensor, torch.Tenso
 
 
 def train_azimuth(root: str, out: str, steps: int = 4000, batch: int = 64, lr: float = 2e-3, seed: int = 0,
-                  bins: int | None = None, threads: int = 0, progress: bool = True, frame: bool = False,
+                  bins: int | None = None, progress: bool = True, frame: bool = False,
                   augment: bool = True, cutouts: str | None = None, period: float = 180.0, width: int = 1,
                   target: str = "azimuth") -> dict:
     """Train on the split's training objects of ``root`` (all views); write ``out`` (.safetensors + .json).
@@ -150,9 +150,7 @@ def train_azimuth(root: str, out: str, steps: int = 4000, batch: int = 64, lr: f
     from .loop import Loop, run_settings
     from .weights import save_helper_net
 
-    if threads:
-        torch.set_num_threads(threads)
-    make_output_folder(out)
+    make_output_folder(out)  # torch's threads: the caller's (the CLI's --threads)
     if target not in ("azimuth", "elevation"):
         raise UserError(f"--target must be azimuth or elevation, not {target!r}")
     if cutouts and target == "elevation":

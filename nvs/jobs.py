@@ -169,6 +169,9 @@ class DepthTrainOptions:
                                  parse=O.paths)
     extra_shapes: tuple = O.option((), "render roots of new training shapes, comma-separated, every object used, "
                                        "e.g. procedural furniture (scripts/make_shapes.py)", parse=O.paths)
+    sources: tuple = O.option((), "render roots of other mesh sources (pc4novis data SOURCE, rendered), comma-"
+                                  "separated: each root's training split (its held-out objects stay out)",
+                              parse=O.paths)
     seed: int = O.option(0, "random seed of the batches, flips and hue rotations (a run is reproducible)",
                          parse=O.int_in(0, 2**31 - 1))
     ema: float = O.option(0.0, "keep an exponential moving average of the depth network's weights with this decay "

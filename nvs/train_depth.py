@@ -111,7 +111,7 @@ def train_depth(weights: str, root: str, out: str, opts: DepthTrainOptions, prog
     model, card = load_model(weights, device)
     _grow(model, opts.depth_blocks, opts.seed)
     objects, test, rgb, depth, parts = _training_views(root, card, model.cfg.image_size, progress, opts.extra_data,
-                                                       opts.extra_shapes)
+                                                       opts.extra_shapes, opts.sources)
     elevation = view_elevations(parts) if opts.union > 0 else None  # only the union needs them
     net = model.depth
     opt = torch.optim.Adam(net.parameters(), lr=opts.lr)
@@ -209,21 +209,24 @@ def _take_average(model, ema, base: str, card: dict, info: dict, held_out_within
                 weights=f"exponential moving average, decay {info['options']['ema']}", raw_output=raw)
 
 
-def _training_views(root: str, card: dict, size: int, progress: bool, extra: tuple = (), shapes: tuple = ()):
+def _training_views(root: str, card: dict, size: int, progress: bool, extra: tuple = (), shapes: tuple = (),
+                    sources: tuple = ()):
     """(training objects, held-out objects present, rgb, depth, parts): the split's train part minus the start
     weights' own test objects, every view loaded, then the ``extra`` roots' objects rendered from those same
     meshes (``base_object_id``: a stretched copy of a held-out object stays out), then every object of the
-    ``shapes`` roots (new shapes, e.g. procedural furniture; an id of this root's split there is an error); the
-    renders must be ``size`` px.
+    ``shapes`` roots (new shapes, e.g. procedural furniture; an id of this root's split there is an error), then the
+    training split of each ``sources`` root (other mesh sources, ``source_training_in``); the renders must be
+    ``size`` px.
     ``parts``: the (root, objects) the views came from, in their order (``view_elevations``)."""
-    from .data.dataset import copies_in, load_split, new_shapes_in
+    from .data.dataset import copies_in, load_split, new_shapes_in, source_training_in
 
     if not os.path.isdir(root):
         raise UserError(f"render folder not found: {root}")
     split = load_split(root)
     held_out = set(card.get("data", {}).get("test_objects") or []) | set(split["test"])
     objects = [o for o in split["train"] if o not in held_out]
-    parts = [(root, objects), *copies_in(extra, objects), *new_shapes_in(shapes, split, card)]
+    parts = [(root, objects), *copies_in(extra, objects), *new_shapes_in(shapes, split, card),
+             *source_training_in(sources)]
     rgb, depth = load_views(parts, size, progress)
     test = [o for o in split["test"] if os.path.isdir(os.path.join(root, o))]
     return [o for _, ids in parts for o in ids], test, rgb, depth, parts

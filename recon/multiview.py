@@ -200,12 +200,12 @@ def registration_at(source: o3d.geometry.PointCloud, target: o3d.geometry.PointC
 def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Tensor | None = None,
                 opts: ReconOptions | None = None, min_fitness: float = 0.3, names: list[str] | None = None,
                 reference=None, heading: str | None = None, heading_ratio: float = 2.0,
-                search_weight: float | None = SEARCH_WEIGHT, turntable: bool = False,
-                azimuth_step: float | None = None) -> tuple[o3d.geometry.PointCloud, dict]:
+                search_weight: float | None = SEARCH_WEIGHT, turntable: float | None = None
+                ) -> tuple[o3d.geometry.PointCloud, dict]:
     """Fuse V real views (V, 3, S, S) / (V, 1, S, S). Returns (cloud, info with per-view poses and fitness).
 
-    ``turntable``: without poses, the photos were taken in order with equal turns between them (``azimuth_step``
-    degrees, or estimated; ``recon.turns.turntable_turns``) instead of each turn searched on its own.
+    ``turntable``: without poses, the photos were taken in order with equal turns between them, this many degrees
+    (0: estimated; ``recon.turns.turntable_turns``), instead of each turn searched on its own; None: not.
 
     The first photo's 360-degree reconstruction (``reference``: reuse one made with the same ``opts``)
     registers the others when ``poses`` is None, and its generated views fill what no photo sees
@@ -228,10 +228,10 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
         ref = reference or reconstruct(model, rgbs[0], masks[0], opts)  # estimates the azimuth if not given
         assumed = pose_from_angles(torch.tensor([ref.azimuth]), torch.tensor([opts.elevation]))[0]
         est = [assumed]
-        if turntable:
+        if turntable is not None:
             from .turns import turntable_turns
 
-            turns, info["turntable"] = turntable_turns(depth, masks, K, opts.elevation, azimuth_step)
+            turns, info["turntable"] = turntable_turns(depth, masks, K, opts.elevation, turntable or None)
         else:
             turns = prior_turns(rgbs, masks, depth, K, opts.elevation, heading, heading_ratio, search_weight)
         info["views"].append({"image": names[0], "fitness": 1.0, "reference": True})

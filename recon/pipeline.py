@@ -59,29 +59,29 @@ def output_names(images: list[str]) -> list[str]:
     return names
 
 
-def write_reconstruction(model, image: str, out_dir: str, opts: ReconOptions, *, mesh: str | None = None,
-                         fmt: str = "ply", weights: str = "", mask: str | None = None, fill: float | None = 0.73,
-                         gif: bool = False, matte: str = "auto", box: tuple | None = None, refine: str = DEFAULT_REFINE,
-                         force: bool = True, on_stage=None) -> dict:
+def write_reconstruction(model, image: str, out_dir: str, opts: ReconOptions, photo: ImageOptions | None = None,
+                         write: WriteOptions | None = None, *, weights: str = "", on_stage=None) -> dict:
     """Run ``reconstruct`` on one image file and write OUT_DIR/{cloud.ply, views.png, coarse.png, mask.png,
     mask_overlay.png, model_mask.png, preview.png, viewer.html, recon.json[, mesh.FMT][, turntable.gif]}. Returns
-    the summary (timings, points, mesh report).
+    the summary (timings, points, mesh report). ``photo``: how the file becomes the model's input (mask, box,
+    matte, framing, force); ``write``: mesh, format, GIF (both default: the CLI's defaults).
 
-    ``force=False``: a doubtful automatic mask stops the run before the model. Whenever the run fails once the
-    photo's mask exists (that stop included), OUT gets only mask.png, mask_overlay.png and a recon.json saying
+    Without ``photo.force`` a doubtful automatic mask stops the run before the model. Whenever the run fails once
+    the photo's mask exists (that stop included), OUT gets only mask.png, mask_overlay.png and a recon.json saying
     why (``write_stopped``), and the error is raised. ``on_stage(name, fraction)``, when given, is called as each
     stage starts (for a progress display)."""
+    photo, write = photo or ImageOptions(), write or WriteOptions()
     t0 = time.perf_counter()
     if on_stage:
         on_stage("reading the image and its mask", 0.0)
     try:
-        inp = load_image(image, model.cfg.image_size, mask, fill=fill, matte=matte, box=box, refine=refine,
-                         force=force)
+        inp = load_image(image, model.cfg.image_size, photo.mask, fill=None if photo.keep_framing else photo.fill,
+                         matte=photo.matte, box=photo.box, refine=photo.refine, force=photo.force)
     except MaskedError as exc:
         write_stopped(out_dir, image, exc.photo, str(exc))
         raise
-    return write_input_reconstruction(model, inp, out_dir, opts, mesh=mesh, fmt=fmt, weights=weights, gif=gif,
-                                      on_stage=on_stage, t0=t0)
+    return write_input_reconstruction(model, inp, out_dir, opts, mesh=write.mesh, fmt=write.format, weights=weights,
+                                      gif=write.gif, on_stage=on_stage, t0=t0)
 
 
 def write_stopped(out_dir: str, image: str, photo: PhotoMask, reason: str, notes: list | None = None,
@@ -260,9 +260,7 @@ def _reconstruct_each(model, images, job, opts, image, write, weights, progress,
     for img in tqdm(images[rank::world], desc=desc, disable=not (progress and several), file=sys.stderr):
         out = os.path.join(job.output, names[img]) if several else job.output
         try:
-            s = write_reconstruction(model, img, out, opts, mesh=write.mesh, fmt=write.format, weights=weights,
-                                     mask=image.mask, fill=None if image.keep_framing else image.fill, gif=write.gif,
-                                     matte=image.matte, box=image.box, refine=image.refine, force=image.force,
+            s = write_reconstruction(model, img, out, opts, image, write, weights=weights,
                                      on_stage=stage if progress and not several else None)
             for note in s.get("notes", []):
                 log(f"note: {note}")
@@ -344,7 +342,7 @@ def _fuse_files(model, job: FuseJob, poses, opts: ReconOptions, image: ImageOpti
     t0 = time.perf_counter()
     cloud, info = fuse_images(model, torch.stack([i.rgb for i in inps]), torch.stack([i.mask for i in inps]),
                               poses, opts, job.min_fitness, [os.path.basename(p) for p in job.images],
-                              turntable=job.turntable, azimuth_step=job.azimuth_step)
+                              turntable=(job.azimuth_step or 0.0) if job.turntable else None)
     if len(cloud.points) < 10:
         hint = f" after the photos' silhouettes carved {info['carved']} (are the poses right? --no-carve keeps them)" \
             if info.get("carved") else ""

@@ -13,9 +13,7 @@ from PIL import Image
 
 from conftest import ROOT, render_pair
 
-pytestmark = pytest.mark.isa  # float thresholds: run again with the narrowest CPU kernels (scripts/test.sh)
-
-
+@pytest.mark.isa  # float thresholds: run again with the narrowest CPU kernels (scripts/test.sh)
 @pytest.mark.parametrize("step", [90.0, 45.0])
 def test_turntable_turns_find_the_step_and_its_direction_from_true_depth(chair_mesh, step):
     """Renders of the bundled chair at equal turns (true depth): the turntable search finds the step, unknown or

@@ -80,8 +80,8 @@ def test_the_functions_behind_the_options_have_their_defaults():
     _same(evaluate_recon, ReconEvalJob, {"inputs": "inputs", "objects": "objects", "azimuths": "input_azimuths"},
           data_dir="d")
     _same(evaluate_recon, ReconOptions, {"elevation": "elevation"})
-    _same(write_reconstruction, WriteOptions, {"mesh": "mesh", "fmt": "format", "gif": "gif"})
-    _same(write_reconstruction, ImageOptions, {"fill": "fill", "matte": "matte", "mask": "mask"})
+    # write_reconstruction takes ImageOptions and WriteOptions whole: their defaults are the options' own
+    assert {"photo", "write"} <= set(inspect.signature(write_reconstruction).parameters)
     _same(load_image, ImageOptions, {"fill": "fill", "matte": "matte", "mask_path": "mask"})
 
 

@@ -22,13 +22,14 @@ from pinned import CASES, PINNED, run_case, stable
 
 POS_TOL, COL_TOL = 3e-3, 1e-2  # a twin: this near, this close in colour
 TWINNED = 0.999  # share of points with a twin, each way
-JSON_REL = 1e-3  # recon.json's floats; its counts (ints) within JSON_INT
+JSON_REL = 1e-3  # recon.json's numbers, relative; its counts (ints) also within JSON_INT absolute
 JSON_INT = 2
 pytestmark = pytest.mark.isa
 
 
 def close(a, b, path="") -> list[str]:
-    """Where two JSON values differ (floats to ``JSON_REL``, ints to ``JSON_INT``)."""
+    """Where two JSON values differ (floats to ``JSON_REL``; ints to ``JSON_INT`` or ``JSON_REL``, the larger: the
+    points the carve drops moved 30 852 -> 30 848 with the vector kernels off)."""
     if isinstance(a, dict) and isinstance(b, dict):
         if set(a) != set(b):
             return [f"{path}: keys {sorted(set(a) ^ set(b))}"]
@@ -42,7 +43,7 @@ def close(a, b, path="") -> list[str]:
                                                                                           abs_tol=JSON_REL)
         return [] if ok else [f"{path}: {a} != {b}"]
     if isinstance(a, int) and isinstance(b, int) and not isinstance(a, bool) and not isinstance(b, bool):
-        return [] if abs(a - b) <= JSON_INT else [f"{path}: {a} != {b}"]
+        return [] if abs(a - b) <= max(JSON_INT, JSON_REL * max(abs(a), abs(b))) else [f"{path}: {a} != {b}"]
     return [] if a == b else [f"{path}: {a!r} != {b!r}"]
 
 
@@ -102,6 +103,7 @@ def test_twinned_tells_a_moved_cloud_from_a_few_points_more():
     assert twinned(p + 5e-3, c, p, c, POS_TOL, COL_TOL) == 0.0  # every point moved by half a fusion voxel
     assert twinned(p, c + 2e-2, p, c, POS_TOL, COL_TOL) == 0.0  # every colour changed by 5 of 255
     assert close({"a": 1.0, "n": 23}, {"a": 1.0005, "n": 25}) == [] and close({"n": 23}, {"n": 26}) != []
+    assert close({"n": 30852}, {"n": 30848}) == [] and close({"n": 30852}, {"n": 30700}) != []
 
 
 def test_the_test_script_runs_the_second_pass_with_the_measured_setting():

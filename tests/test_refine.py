@@ -130,7 +130,7 @@ def test_refine_option_reaches_load_image_and_the_cli_checks_it(tmp_path, capsys
 
 
 def test_app_box_field_reaches_the_mask(tmp_path):
-    from pc4novis.apps.app import AppOptions, Reconstructor, parse_box
+    from pc4novis.apps.app import AppOptions, Prompt, Reconstructor, parse_box
     from pc4novis.nvs.errors import UserError
     from pc4novis.nvs.weights import default_weights
 
@@ -139,7 +139,7 @@ def test_app_box_field_reaches_the_mask(tmp_path):
         parse_box("3,3,1,1")
     photo = os.path.join(ROOT, "bench", "real_photos", "images", "gcompris-hammer2.png")
     r = Reconstructor(AppOptions(workdir=str(tmp_path))).run(photo, default_weights(), 4, "", "none", "auto",
-                                                              box="60,30,290,200", refine="grabcut")
+                                                              refine="grabcut", prompt=Prompt("60,30,290,200"))
     assert r["summary"]["mask_source"] == "auto-salient+net+box"
 
 

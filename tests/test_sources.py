@@ -49,3 +49,16 @@ def test_quaternius_import_keeps_objects_and_drops_with_reasons(tmp_path, capsys
     assert len(jobs) == 2 and all(j.meta["licence"] == "CC0-1.0" for j in jobs)
     assert classify_name("Table_Large house_interior_pack") == "table" and classify_name("Tree_1 nature") == "other"
     assert main(["data", "quaternius", str(tmp_path / "o2"), "--from", str(tmp_path / "nowhere"), "--quiet"]) == 1
+
+
+def test_a_sources_training_split_keeps_its_held_out_objects_out(tiny_renders, tmp_path):
+    import pytest
+
+    from pc4novis.nvs.data.dataset import load_split, source_training_in
+    from pc4novis.nvs.errors import UserError
+
+    (root, ids), = source_training_in([tiny_renders])
+    split = load_split(tiny_renders)
+    assert root == tiny_renders and ids == split["train"] and not set(ids) & set(split["test"])
+    with pytest.raises(UserError, match="no render folders"):
+        source_training_in([str(tmp_path)])

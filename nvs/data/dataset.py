@@ -167,6 +167,18 @@ def new_shapes_in(roots, split: dict, card: dict | None = None) -> list[tuple[st
     return parts
 
 
+def source_training_in(roots) -> list[tuple[str, list[str]]]:
+    """(root, its split's training objects) for each render root of another mesh source (``pc4novis data
+    SOURCE``, rendered): each root keeps its own held-out objects out (``load_split``, seeded, stratified by class),
+    so every source has a held-out part for evaluation."""
+    parts = []
+    for r in roots:
+        if not os.path.isdir(r) or not list_render_folders(r):
+            raise UserError(f"no render folders in {r}")
+        parts.append((r, load_split(r)["train"]))
+    return parts
+
+
 class PairDataset(Dataset):
     """(source, target) pairs of rendered views of the given objects.
 

@@ -140,18 +140,8 @@ def guided_filter(guide: np.ndarray, p: np.ndarray, r: int, eps: float = 1e-3) -
     return ((ab[:3] * I).sum(0) + ab[3]).numpy()
 
 
-# pass 2's object sizes, as factors of object_px; several: their probabilities averaged (a test-time ensemble
-# over scale; docs/benchmarks.md, Real photos)
-PASS2_SCALES: tuple[float, ...] = (1.0,)
-# copies of pass 2's crop the net also sees, each turned back before the mean (a test-time ensemble over
-# orientation; the quarter turns and the mirror were measured and not shipped: docs/benchmarks.md, Real photos, R48)
-PASS2_VIEWS: tuple[str, ...] = ("id",)
-_VIEWS = {"id": (0, False), "r90": (1, False), "r180": (2, False), "r270": (3, False), "mirror": (0, True)}
-
-
 def predict_mask_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WORK_SIZE, object_px: int = 200,
-                             margin: float = 0.15, refine: bool = True, colour: float = 12.0,
-                             scales: tuple[float, ...] | None = None) -> np.ndarray:
+                             margin: float = 0.15, refine: bool = True, colour: float = 12.0) -> np.ndarray:
     """Foreground probability (H, W) of a photo at any resolution, coarse to fine.
 
     Pass 1 at ``work_size`` finds the object; pass 2 runs on the object's box
@@ -164,9 +154,8 @@ def predict_mask_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WO
     on this photo (``colour_weight``, at most ``colour``; 0: off). Why: on clean
     backgrounds the colour test finds what the net misses on unseen objects
     (large plain parts, thin legs) and rejects what it wrongly takes (big
-    checker squares); validation share IoU >= 0.9 0.821 -> 0.875. Outside the box: 0.
-    ``scales`` (default ``PASS2_SCALES``): pass 2 at each object size ``object_px * s``, each probability
-    resized back to the crop and averaged; the guided filter's resolution and radius stay those of ``object_px``.
+    checker squares); validation share IoU >= 0.9 0.821 -> 0.875. Outside the box: 0. (Averaging pass 2 over
+    several object sizes, quarter turns or a mirror was measured and dropped: docs/benchmarks.md, R48.)
     """
     from skimage.transform import resize
 
@@ -190,7 +179,7 @@ def predict_mask_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WO
     y0, y1, x0, x1 = max(0, y0 - g), min(H, y1 + g), max(0, x0 - g), min(W, x1 + g)
     crop = rgb[y0:y1, x0:x1]
     ws2 = max(16, int(round(max(crop.shape[:2]) * object_px / side)))
-    p2 = _pass2(net, crop, ws2, background, PASS2_SCALES if scales is None else scales)
+    p2 = predict_probability(net, crop, ws2, background)
     if refine or k > 0:
         # at most at twice the pass-2 resolution (a 24 MP photo stays cheap), then back to the photo
         s = min(1.0, 2.0 * ws2 / max(crop.shape[:2]))
@@ -205,28 +194,6 @@ def predict_mask_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WO
     p = np.zeros((H, W), np.float32)
     p[y0:y1, x0:x1] = np.clip(p2, 0, 1)
     return p
-
-
-def _pass2(net: MatteNet, crop: np.ndarray, ws2: int, background, scales: tuple[float, ...]) -> np.ndarray:
-    """crop (h, w, 3) -> the mean over ``scales`` and ``PASS2_VIEWS`` of pass 2's probability (h, w) at working
-    size ``ws2 * s``."""
-    if not scales or min(scales) <= 0:  # a size of 0 would silently become the 16-px floor
-        raise ValueError(f"scales must name at least one positive object size, got {scales!r}")
-    bad = [v for v in PASS2_VIEWS if v not in _VIEWS]
-    if not PASS2_VIEWS or bad:
-        raise ValueError(f"PASS2_VIEWS must name views of {tuple(_VIEWS)}, got {PASS2_VIEWS!r}")
-    ps = [_in_view(net, crop, max(16, int(round(ws2 * s))), background, v) for s in scales for v in PASS2_VIEWS]
-    return ps[0] if len(ps) == 1 else np.mean(ps, axis=0, dtype=np.float32)
-
-
-def _in_view(net: MatteNet, crop: np.ndarray, ws: int, background, view: str) -> np.ndarray:
-    """Pass 2's probability (h, w) of ``crop`` seen turned by k quarter turns and/or mirrored, turned back."""
-    k, mirror = _VIEWS[view]
-    if not k and not mirror:
-        return predict_probability(net, crop, ws, background)
-    x = np.rot90(crop[:, ::-1] if mirror else crop, k)
-    p = np.rot90(predict_probability(net, np.ascontiguousarray(x), ws, background), -k)
-    return np.ascontiguousarray(p[:, ::-1] if mirror else p)
 
 
 DEFAULT_MATTE = shipped("weights", "matte.safetensors")
