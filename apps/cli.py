@@ -88,7 +88,7 @@ def run_evaluate(a) -> int | None:
 
 
 def run_reconstruct(a) -> int | None:
-    from pc4novis.nvs.train import distributed_env
+    from pc4novis.nvs.device import distributed_env
     from pc4novis.recon.pipeline import format_rows, list_images, reconstruct_files
 
     rank, world, _ = distributed_env()

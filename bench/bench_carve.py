@@ -1,4 +1,4 @@
-"""The input-silhouette carve of the 360° cloud, its variants on validation objects (R30, docs/benchmarks.md).
+"""The input-silhouette carve of the 360° cloud, its variants on validation objects (R30, docs/experiment-log.md).
 
     python bench/bench_carve.py data/r64-all --meshes data/sh3d-all [--every 5] [--azimuths 40] [--weights W]
         [--thresholds 0.5,0.3,0.15,0.05] [--votes 2,3,5] [--mirror-thresholds 0.3,0.1] [--mirror-grow 0,1]
@@ -14,7 +14,7 @@ recall at 1 %; Chamfer median. Where no generated view adds a point (a flat sign
 carved, as in ``reconstruct``.
 
 ``--mirror-thresholds`` / ``--mirror-grow`` add the input carve (bilinear > 0.3) and the mirrored input's (R33,
-docs/benchmarks.md): a point is also dropped where its mirror across the symmetry plane x = 0 projects onto the input's
+docs/experiment-log.md): a point is also dropped where its mirror across the symmetry plane x = 0 projects onto the input's
 background (the input camera mirrored, ``pose @ reflection_matrix()``; the mask grown by k pixels first).
 ``--estimate-azimuth`` reconstructs as the CLI does (the symmetry plane and azimuth estimated,
 ``ReconOptions(azimuth=None)``), carves in that frame and scores the cloud turned back into the mesh's frame.

@@ -1,4 +1,4 @@
-"""The TSDF volume's knobs with the carve on, on validation objects (R36, docs/benchmarks.md: "Measured, not shipped").
+"""The TSDF volume's knobs with the carve on, on validation objects (R36, docs/experiment-log.md: "Measured, not shipped").
 
     python bench/bench_fusion_weights.py data/r64-all --meshes data/sh3d-all [--every 5] [--input-weights 6,3,12]
         [--truncs 3,5] [--near-weight 2] [--ring 6,12] [--keep-every 2:6,2:3,3:4]

@@ -7,7 +7,7 @@ are real objects cut out by hand. This splits them in two by the md5 of their na
 (so frog and frog-1 fall on the same side): A (parity 0) becomes a cut-out file for ``pc4novis train-matte
 --cutouts data/matte/cutouts256.npz,OUT`` (each stamp padded square, 256², repeated ``--repeat`` times so that it is
 a share of every batch), B stays held out; the split goes to OUT's ``.json``. A net trained on it is for measuring
-only: the stamps are GPL-2 and our validation set, and pc4novis trains on Sweet Home 3D (docs/benchmarks.md, Real
+only: the stamps are GPL-2 and our validation set, and pc4novis trains on Sweet Home 3D (docs/experiment-log.md, Real
 photos: "Real objects in training").
 """
 

@@ -1,7 +1,7 @@
-# The completion network's depth and silhouette trained apart from the GAN (docs/benchmarks.md, "The completion network on the
+# The completion network's depth and silhouette trained apart from the GAN (docs/experiment-log.md, "The completion network on the
 # copies": the next thing to try). From the default (its completion network the average of three), the depth network
 # frozen, no adversarial term, the target-depth weight tripled (100 -> 300), 2000 steps on the renders and the copies.
-# Not shipped: validation 360 F@1 % / F@2 % .352 / .571 alone, .348 / .568 averaged with the default (docs/benchmarks.md).
+# Not shipped: validation 360 F@1 % / F@2 % .352 / .571 alone, .348 / .568 averaged with the default (docs/experiment-log.md).
 data:
   root: data/r64-all
   extra_roots: [data/r64-stretch]

@@ -5,7 +5,7 @@
 # stretched copies of every training mesh and the 8000 procedural shapes of data/r64-proc and data/r64-proc2
 # (scripts/make_shapes.py; docs/data.md), so the completion network sees many more backs, seats and legs.
 # Validation 360° F@1 % .359 -> .358 alone, .364 averaged with the default's completion network; the average,
-# confirmed from other input azimuths, is the default since 2026-12-18 (third stop) (docs/benchmarks.md, "The completion network on
+# confirmed from other input azimuths, is the default since 2026-12-18 (third stop) (docs/experiment-log.md, "The completion network on
 # procedural furniture").
 data:
   root: data/r64-all

@@ -3,7 +3,7 @@
 # trained further with the depth network frozen on the renders and 4000 new procedural shapes of ten kinds
 # (python scripts/make_shapes.py data/proc-shapes4 --n 4000 --seed 4 --kinds all; rendered into data/r64-proc4), no
 # stretched copies (a different recipe from the other members). Candidate: the uniform average of the three
-# completion networks, (2 S + N) / 3 (docs/benchmarks.md, "A third completion network").
+# completion networks, (2 S + N) / 3 (docs/experiment-log.md, "A third completion network").
 data:
   root: data/r64-all
   extra_shapes: [data/r64-proc4]

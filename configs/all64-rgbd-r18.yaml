@@ -3,7 +3,7 @@
 # more steps on 9 repainted copies of every training mesh and data/r64-proc4, with a moving average; validation
 # depth .7880 against the default's .7805, but its 360° F did not follow: the generated views' depth is the
 # completion network's) trained further with that depth network frozen, the recipe of all64-rgbd-proc4.yaml.
-# Candidate: R18's weights with the completion network averaged with this one (docs/benchmarks.md, "The completion network
+# Candidate: R18's weights with the completion network averaged with this one (docs/experiment-log.md, "The completion network
 # on the newer depth").
 data:
   root: data/r64-all

@@ -1,6 +1,6 @@
 # Issue 17: the default's (R20's) completion network trained further on the coarse views of its own frozen depth
 # network (R18's), the recipe of all64-rgbd-r18.yaml for twice as many steps from the shipped weights, new seed.
-# Candidate: the default with its completion network averaged with this one (docs/benchmarks.md, "The completion network,
+# Candidate: the default with its completion network averaged with this one (docs/experiment-log.md, "The completion network,
 # a second stage on the newer depth").
 data:
   root: data/r64-all

@@ -1,7 +1,7 @@
 # Issue 17: the default's (R20's) completion network trained further on the coarse views of its own frozen depth
 # network, as all64-rgbd-r21.yaml, plus 3 repainted copies of every training mesh (data/r64-repaint: `pc4novis render
 # data/sh3d-all data/r64-repaint --size 64 --workers 2 --stretch 0.3 --copies 3 --repaint`; data.extra_roots leaves
-# the copies of held-out meshes out): appearances the completion network has never seen (docs/benchmarks.md, R23).
+# the copies of held-out meshes out): appearances the completion network has never seen (docs/experiment-log.md, R23).
 data:
   root: data/r64-all
   extra_shapes: [data/r64-proc4]

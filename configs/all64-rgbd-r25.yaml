@@ -1,7 +1,7 @@
 # Issue 17, item 3: all64-rgbd-r23.yaml's recipe (the default's completion network, its depth frozen, the renders,
 # the procedural shapes and 3 repainted copies of every training mesh) with the input's colours fed to the
 # completion network (model.colour_code: mean and std RGB over the input's mask, at the bottleneck; the default
-# grows into it with zero weights on the new channels). Not shipped: docs/benchmarks.md, "The far side, measured apart" (R25).
+# grows into it with zero weights on the new channels). Not shipped: docs/experiment-log.md, "The far side, measured apart" (R25).
 data:
   root: data/r64-all
   extra_shapes: [data/r64-proc4]

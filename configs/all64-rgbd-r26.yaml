@@ -1,7 +1,7 @@
 # Issue 17, item 3: the far view's error is mostly its silhouette (bench/bench_far_side.py: IoU ~.72 at 100-180
 # degrees against ~.80 at 20). all64-rgbd-r21.yaml's recipe (the default's completion network, its depth frozen,
 # the renders and the procedural shapes) with the silhouette loss 4x (w_alpha 10 -> 40), 2500 steps, seed 16.
-# Candidate: the default with its completion network averaged with this one (docs/benchmarks.md, R26).
+# Candidate: the default with its completion network averaged with this one (docs/experiment-log.md, R26).
 data:
   root: data/r64-all
   extra_shapes: [data/r64-proc4]

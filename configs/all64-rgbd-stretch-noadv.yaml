@@ -1,6 +1,6 @@
-# The diagnostic run after configs/all64-rgbd-stretch.yaml (docs/benchmarks.md, "The completion network on the copies"): the
+# The diagnostic run after configs/all64-rgbd-stretch.yaml (docs/experiment-log.md, "The completion network on the copies"): the
 # same without the adversarial term, 2000 steps, seed 7. Scored on the first 50 validation objects; its completion
-# network is one of the three averaged into the default since 2026-12-17, evening (docs/benchmarks.md, "Averaged completion networks").
+# network is one of the three averaged into the default since 2026-12-17, evening (docs/experiment-log.md, "Averaged completion networks").
 data:
   root: data/r64-all
   extra_roots: [data/r64-stretch]

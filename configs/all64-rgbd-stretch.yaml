@@ -4,8 +4,8 @@
 # (train.freeze_depth: it runs as at inference, so the coarse views are those `reconstruct` makes), on the renders
 # and the 9 stretched copies of every training mesh (data/r64-stretch: the three render commands of docs/data.md;
 # data.extra_roots leaves the copies of held-out meshes out). Alone not shipped: validation 360° F@1 % .340 -> .325
-# (docs/benchmarks.md, "The completion network on the copies"); its completion network is one of the three averaged into the
-# default since 2026-12-17, evening (bench/average_weights.py; docs/benchmarks.md, "Averaged completion networks").
+# (docs/experiment-log.md, "The completion network on the copies"); its completion network is one of the three averaged into the
+# default since 2026-12-17, evening (bench/average_weights.py; docs/experiment-log.md, "Averaged completion networks").
 data:
   root: data/r64-all
   extra_roots: [data/r64-stretch]

@@ -12,7 +12,7 @@ The estimate is the circular mean (angles doubled) of the top classes.
 With ``period=360`` the same network tells the whole azimuth (the object's
 front from its back), which ``recon.multiview.fuse_images(heading=...)``
 can use to choose between a turn t and t + 180 when photos are registered
-(off by default: measured, not better than free space alone; docs/benchmarks.md).
+(off by default: measured, not better than free space alone; docs/experiment-log.md).
 
 With ``target="elevation"`` the same network tells the camera's elevation above the object (classes of
 ``ELEVATION_STEP`` degrees from 0, the estimate the mean over the classes): what ``reconstruct`` assumes for a

@@ -36,7 +36,7 @@ class ModelConfig:
     # problem (flipped coarse view, the mirrored image's features, F theta F), flipped back and averaged
     completion_flip_average: bool = True
     # the completion net also takes the input object's colours (mean and std over its mask, at the bottleneck),
-    # for the far side, whose coarse view is nearly empty; measured without a gain (docs/benchmarks.md, R25), off by default
+    # for the far side, whose coarse view is nearly empty; measured without a gain (docs/experiment-log.md, R25), off by default
     colour_code: bool = False
 
 

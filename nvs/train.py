@@ -58,9 +58,7 @@ def _collate(items):
     return out
 
 
-def distributed_env() -> tuple[int, int, int]:
-    """(rank, world size, local rank) from torchrun's environment; (0, 1, 0) without it."""
-    return int(os.environ.get("RANK", 0)), int(os.environ.get("WORLD_SIZE", 1)), int(os.environ.get("LOCAL_RANK", 0))
+from .device import distributed_env  # noqa: E402  (train's name for it too)
 
 
 def pick_device(name: str, local_rank: int = 0) -> torch.device:

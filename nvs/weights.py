@@ -132,7 +132,7 @@ def average_weights(paths: list[str], out: str, part: str = "completion") -> dic
     Averaging only makes sense for models fine-tuned from one start (the networks then lie in one basin), so the
     models must share the architecture and the held-out objects (``data.test_objects``: an average must not
     have seen what one of them holds out). Why: the default's completion network averaged with one trained
-    5000 more steps on the stretched copies beat both on the validation objects' 360-degree F-score (docs/benchmarks.md).
+    5000 more steps on the stretched copies beat both on the validation objects' 360-degree F-score (docs/experiment-log.md).
     """
     if part not in SOUP_PARTS:
         raise UserError(f"the part to average must be one of {', '.join(SOUP_PARTS)}; got {part!r}")

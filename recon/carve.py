@@ -4,9 +4,9 @@ The object lies inside the cone of the input's mask (a visual hull of one view).
 some points outside it (a far side drawn too wide, a blurred leg); the input camera proves them wrong, so the
 360° cloud drops every point whose projection into the input view lands on background. The mask is read
 bilinearly at the projected sub-pixel position, so a point on the silhouette's edge is kept. Chosen on
-validation (R30, docs/benchmarks.md: "The 360° cloud carved by the input's silhouette"): the generated views' own
+validation (R30, docs/experiment-log.md: "The 360° cloud carved by the input's silhouette"): the generated views' own
 silhouettes, voted, and the input's free space in front of its depth did not help. ``fuse`` carves by every
-photo's silhouette at its pose (``carve_by_views``; R31, docs/benchmarks.md: "The photos' visual hull").
+photo's silhouette at its pose (``carve_by_views``; R31, docs/experiment-log.md: "The photos' visual hull").
 """
 
 from __future__ import annotations

@@ -10,7 +10,6 @@ import os
 
 import numpy as np
 import open3d as o3d
-import trimesh
 
 from pc4novis.nvs.errors import UserError
 from pc4novis.nvs.export import atomic_path
@@ -27,6 +26,8 @@ def save_cloud(cloud: o3d.geometry.PointCloud, path: str) -> None:
             if not o3d.io.write_point_cloud(tmp, cloud, write_ascii=False):
                 raise UserError(f"Open3D could not write {path}")
     elif ext in (".glb", ".obj"):
+        import trimesh  # here, not at import: a run that writes no mesh does not pay for it (issue 59)
+
         pts = trimesh.PointCloud(np.asarray(cloud.points),
                                  colors=(np.asarray(cloud.colors) * 255).astype(np.uint8) if cloud.has_colors() else None)
         with atomic_path(path) as tmp:
@@ -53,7 +54,7 @@ def load_cloud(path: str) -> o3d.geometry.PointCloud:
     return cloud
 
 
-def save_mesh(mesh: trimesh.Trimesh, path: str) -> None:
+def save_mesh(mesh, path: str) -> None:
     ext = os.path.splitext(path)[1].lower().lstrip(".")
     if ext not in MESH_FORMATS:
         raise UserError(f"cannot write a mesh as .{ext} (use {', '.join('.' + f for f in MESH_FORMATS)})")

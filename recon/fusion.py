@@ -262,7 +262,7 @@ class FusionInput:
         """Integer weights in a volume: the photos together weigh a third of the generated views (each photo at
         least 1), a generated view 1.
 
-        Measured on the held-out chairs / cars (docs/benchmarks.md, TSDF fusion): an 18-view orbit with its input at 6
+        Measured on the held-out chairs / cars (docs/experiment-log.md, TSDF fusion): an 18-view orbit with its input at 6
         beats the input at 1 or 3, a 9-view orbit with its input at 3 beats 1; 4 photos at weight 2 with ~5
         generated views lost to weight 1."""
         V = len(self.poses)

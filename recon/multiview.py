@@ -211,7 +211,7 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
     registers the others when ``poses`` is None, and its generated views fill what no photo sees
     (``with_generated_views``). ``heading``, ``heading_ratio``, ``search_weight``: ``prior_turns``'.
     With ``opts.carve`` the fused cloud is carved by every photo's silhouette at its pose, given or estimated
-    (``recon.carve.carve_by_views``; R31, docs/benchmarks.md); ``info["carved"]``: the points dropped.
+    (``recon.carve.carve_by_views``; R31, docs/experiment-log.md); ``info["carved"]``: the points dropped.
     """
     opts = opts or ReconOptions()
     V, _, S, _ = rgbs.shape
@@ -256,7 +256,7 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
                                        replace(opts, elevation=float(_angles(poses[:1])[1][0])))
     order = azimuth_order(*_angles(poses))
     # the photos' depth is not aligned (scaled and shifted to the cloud so far, as an orbit's views are): photos lie
-    # far apart, their overlap is thin, and the fit moved good depth (4 posed views of held-out objects, docs/benchmarks.md)
+    # far apart, their overlap is thin, and the fit moved good depth (4 posed views of held-out objects, docs/experiment-log.md)
     vp, aligned, _ = views_to_points(rgbs, depth, masks, K, poses, order, align=False, max_jump=opts.max_jump)
     info["poses"] = poses.tolist()
     f = FusionInput(vp, rgbs, aligned, masks, K, poses, real=V)
@@ -282,7 +282,7 @@ def prior_turns(rgbs: torch.Tensor, masks: torch.Tensor, depth: torch.Tensor, K:
     of what another photo sees, or where it sees background. A partial cloud's nearest-point fit cannot make
     it: a back view fits the well-reconstructed front of the reference better than its generated back.
     ``heading``: weights of a heading net that fixes the flips it is sure of first (``heading_flips``; off by
-    default: measured, not better, docs/benchmarks.md; it chooses flips, so it turns the search off). ``search_weight``
+    default: measured, not better, docs/experiment-log.md; it chooses flips, so it turns the search off). ``search_weight``
     (the default): not only the flips but every turn on a 5-degree grid by free space, the prior's two pulled
     for with that weight (``recon.turns.search_turns``: mends a prior that misreads a photo, which no flip can);
     None: the flips alone (the default until 2026-12-18, fourth stop).

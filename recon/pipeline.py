@@ -18,7 +18,6 @@ from pc4novis.nvs.photo.refine import DEFAULT_REFINE
 
 from .export import save_cloud, save_mesh
 from .jobs import FuseJob, ImageOptions, ReconstructJob, WriteOptions
-from .mesh import mesh_cloud, mesh_report
 from .outputs import staged_dir
 from .preview import cloud_preview, contact_sheet, to_pil
 from .reconstruct import ReconOptions, reconstruct
@@ -164,6 +163,8 @@ def _write_input_reconstruction(model, inp: InputImage, out_dir: str, opts: Reco
             turntable_gif(pts, cols, os.path.join(st, "turntable.gif"))
         m = None
         if mesh:
+            from .mesh import mesh_cloud, mesh_report  # trimesh and PyMeshLab: only for a mesh (start-up, issue 59)
+
             stage(f"meshing ({mesh})", 0.85)
             tm = time.perf_counter()
             m = mesh_cloud(r.cloud, mesh)
@@ -364,6 +365,8 @@ def _fuse_files(model, job: FuseJob, poses, opts: ReconOptions, image: ImageOpti
             turntable_gif(pts, cols, os.path.join(st, "turntable.gif"))
         m = None
         if write.mesh:
+            from .mesh import mesh_cloud, mesh_report
+
             m = mesh_cloud(cloud, write.mesh)
             save_mesh(m, os.path.join(st, f"mesh.{write.format}"))
             info["mesh"] = {"method": write.mesh, "file": f"mesh.{write.format}", **mesh_report(m, cloud)}

@@ -7,10 +7,10 @@ exactly), the cost of a set of turns is the summed free-space violation over eve
 (``multiview.free_space_violation``, the same test) plus ``prior_weight`` times each photo's angular distance to
 the prior's nearer candidate (in units of 90 degrees: 0 on a prior candidate, 1 at the farthest). The grid's
 answer is then refined in 1-degree steps within ``REFINE`` degrees (since 2026-12-18, fifth stop: on 30 fresh
-validation sets mean F@2 % .497 -> .503, as many registered; docs/benchmarks.md).
+validation sets mean F@2 % .497 -> .503, as many registered; docs/experiment-log.md).
 
 The default of ``fuse`` without poses since 2026-12-18 (fourth stop), at ``SEARCH_WEIGHT``: on 30 validation objects'
-4-view sets never used before, the fused cloud's F@2 % .334 -> .350 at the same number of registered sets (docs/benchmarks.md).
+4-view sets never used before, the fused cloud's F@2 % .334 -> .350 at the same number of registered sets (docs/experiment-log.md).
 """
 
 from __future__ import annotations
@@ -25,7 +25,7 @@ from pc4novis.nvs.geometry import invert_pose, pose_from_angles
 from pc4novis.nvs.geometry.depth import project, transform_points, unproject
 
 SEARCH_WEIGHT = 0.2  # the prior's pull; 0 (free space alone) and .05 registered as many validation sets, 1 fewer
-REFINE = 4  # degrees: the grid's answer refined in 1-degree steps this far (R12, docs/benchmarks.md)
+REFINE = 4  # degrees: the grid's answer refined in 1-degree steps this far (R12, docs/experiment-log.md)
 
 
 def violation_by_turn(depth_i: torch.Tensor, mask_i: torch.Tensor, depth_j: torch.Tensor, mask_j: torch.Tensor,

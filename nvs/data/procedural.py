@@ -1,7 +1,7 @@
 """Procedural furniture: chairs, stools, tables, armchairs, shelves and more, built from boxes, cylinders and lathes.
 
 Why: the depth network has learnt the 656 training meshes' shapes and fails on held-out chairs of unusual build
-(docs/benchmarks.md, Geometry); these are new shapes of the kinds the product sees (legs, slats, frames, thin parts), not
+(docs/experiment-log.md, Geometry); these are new shapes of the kinds the product sees (legs, slats, frames, thin parts), not
 chimeras. Every shape is mirror-symmetric about x = 0, up +y, front +z (docs/conventions.md), coloured per part
 (vertex colours), written as PLY so ``pc4novis render`` takes the folder like any other.
 """

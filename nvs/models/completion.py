@@ -29,7 +29,7 @@ def colour_code(rgb: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
     """The input object's colours in six numbers: per-channel mean and standard deviation over its mask.
 
     For ``CompletionNet(colour=True)``: the coarse view of a far target view (the back of a chair) holds almost
-    no warped pixel, and the depth encoder's features were trained for depth. Measured (docs/benchmarks.md, R25): it did not
+    no warped pixel, and the depth encoder's features were trained for depth. Measured (docs/experiment-log.md, R25): it did not
     bring the far side's colours closer; off in the shipped models.
 
     Args:

@@ -155,7 +155,7 @@ def predict_mask_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WO
     backgrounds the colour test finds what the net misses on unseen objects
     (large plain parts, thin legs) and rejects what it wrongly takes (big
     checker squares); validation share IoU >= 0.9 0.821 -> 0.875. Outside the box: 0. (Averaging pass 2 over
-    several object sizes, quarter turns or a mirror was measured and dropped: docs/benchmarks.md, R48.)
+    several object sizes, quarter turns or a mirror was measured and dropped: docs/experiment-log.md, R48.)
     """
     from skimage.transform import resize
 
@@ -231,7 +231,7 @@ NET_THRESHOLD = 0.3
 
 # the net is unsure of a pixel whose probability lies in UNSURE_BAND; when such pixels are more than UNSURE_SHARE of
 # the mask's, the note that asks for --box says so. Read off the stamps validation set (the 95th percentile of its
-# right masks, IoU >= 0.9), decided on the others (R52, docs/benchmarks.md); the masks themselves do not change.
+# right masks, IoU >= 0.9), decided on the others (R52, docs/experiment-log.md); the masks themselves do not change.
 UNSURE_BAND = (0.3, 0.7)
 UNSURE_SHARE = 0.15
 
@@ -292,7 +292,7 @@ def ensemble_probability(rgb: np.ndarray, weights: str | None = None, info: dict
     white-on-white where the renders-only net takes the table or nothing; the matting net keeps exact edges,
     holes and every part of a several-part object where the salient net fills the holes and keeps the most
     salient part. On the validation sets (the 12 real photos, the stamps) the mean beat either alone by .02-.07
-    of mean IoU (docs/benchmarks.md). ``info``: gets "agree" (IoU of the two masks)."""
+    of mean IoU (docs/experiment-log.md). ``info``: gets "agree" (IoU of the two masks)."""
     from .salient import salient_probability
 
     net, card = _required_matte_net(weights)
@@ -305,7 +305,7 @@ def ensemble_probability(rgb: np.ndarray, weights: str | None = None, info: dict
     return (ps + pn) / 2
 
 
-# the default's doubt (docs/benchmarks.md, "The salient net"): its mean probability unsure on more than this share
+# the default's doubt (docs/experiment-log.md, "The salient net"): its mean probability unsure on more than this share
 # of the mask's pixels; and the two nets agreeing this well (IoU) overrules the colour test's doubt. Chosen on the
 # validation sets (real val photos, stamps): the doubt then flags .96 of masks under IoU .8 and .07 of those >= .9
 AUTO_UNSURE_SHARE = 0.2
@@ -431,7 +431,7 @@ def box_mask(rgb: np.ndarray, box: tuple[int, int, int, int], used: str, refine:
     H, W = rgb.shape[:2]
     cx0, cy0, cx1, cy1 = box_context(box, (H, W))
     out = np.zeros((H, W), bool)
-    # GrabCut's seeds without the holes filled by colour: with them the validation photos' box prompt lost (docs/benchmarks.md)
+    # GrabCut's seeds without the holes filled by colour: with them the validation photos' box prompt lost (docs/experiment-log.md)
     out[cy0:cy1, cx0:cx1] = remove_background(rgb[cy0:cy1, cx0:cx1], used, refine=refine, fill_holes=False)
     return _in_box(out, box)
 

@@ -171,7 +171,7 @@ def grabcut_in_box(rgb: np.ndarray, mask: np.ndarray, box: tuple[int, int, int, 
     """The box prompt where the automatic mask looks right: GrabCut from the automatic ``mask`` inside the box as
     probably object, the rest of the box probably background, outside it background, nothing sure -- the mask's
     edges snap to the photo and what the box leaves out goes, without a box-wide "probably object" colour model
-    that spreads over the background (measured and dropped: docs/benchmarks.md). rgb (H, W, 3) float 0..1, mask (H, W) bool -> mask (H, W) bool, nothing outside
+    that spreads over the background (measured and dropped: docs/experiment-log.md). rgb (H, W, 3) float 0..1, mask (H, W) bool -> mask (H, W) bool, nothing outside
     the box; empty when the mask has nothing in the box."""
     import cv2
 
@@ -186,7 +186,7 @@ def no_refine(rgb: np.ndarray, mask: np.ndarray) -> np.ndarray:
 
 
 # Below this median luminance of the photo's border the background counts as dark (``auto_refine``). The dark
-# cloth validation photos lie at 0.00-0.17; 0.15-0.25 gave the same validation figures (docs/benchmarks.md, Real photos).
+# cloth validation photos lie at 0.00-0.17; 0.15-0.25 gave the same validation figures (docs/experiment-log.md, Real photos).
 DARK_BORDER = 0.2
 
 
@@ -198,7 +198,7 @@ def dark_background(rgb: np.ndarray) -> bool:
 
 
 # The random walker's settings on dark backgrounds (``auto_refine``), chosen on the first dark-cloth draw and the
-# real validation photos, confirmed on a second draw (docs/benchmarks.md, Real photos).
+# real validation photos, confirmed on a second draw (docs/experiment-log.md, Real photos).
 AUTO_BAND, AUTO_BETA = 0.02, 400.0
 
 

@@ -22,7 +22,7 @@ from pc4novis.nvs.errors import UserError
 DEFAULT_SALIENT = shipped("weights", "u2netp.safetensors")
 FORMAT = "pc4novis-salient/1"
 # the net's input side: 256 where it trained at 320 -- 0.6x the time, and the default's masks as good on the
-# validation sets (real val photos .9233 vs .9225 mean IoU, stamps .9003 vs .8999; docs/benchmarks.md)
+# validation sets (real val photos .9233 vs .9225 mean IoU, stamps .9003 vs .8999; docs/experiment-log.md)
 WORK_SIZE = 256
 _NETS: dict = {}
 
