@@ -24,7 +24,7 @@ from pc4novis.nvs.photo.read import read_photo, read_rgba
 class PhotoMask:
     """The object's mask on the photo, before framing: rgb (H, W, 3) and mask (H, W) bool at working size (the
     photo scaled by ``scale``, 1: as it is); the file's own (width, height). What mask.png and mask_overlay.png
-    show (``recon.outputs.write_mask_files``)."""
+    show (``recon.pipeline.write_mask_pictures``)."""
 
     rgb: np.ndarray
     mask: np.ndarray
