@@ -184,14 +184,14 @@ class Reconstructor:
         """Reconstruct ``image`` into a new run folder; returns {run_id, out, summary, overlay}. ``prompt``: the
         user's box (as ``--box``) or mask file (as ``--mask``)."""
         from pc4novis.recon.pipeline import write_input_reconstruction
-        from pc4novis.recon.reconstruct import ReconOptions
+        from pc4novis.recon.jobs import ReconOptions, WriteOptions
 
         stage = on_stage or (lambda name, fraction: None)
         self.check_upload(image)
         if not 1 <= int(views) <= 360:
             raise UserError(f"views must be in 1..360, got {views}")
-        opts = ReconOptions(views=int(views), elevations=parse_elevations(elevations), azimuth=parse_azimuth(azimuth),
-                            fusion=fusion)
+        opts = ReconOptions(views=int(views), orbit_elevations=parse_elevations(elevations),
+                            input_azimuth=parse_azimuth(azimuth), fusion=fusion)
         with self._lock:
             t0 = time.perf_counter()
             if self.opts.threads:
@@ -204,9 +204,9 @@ class Reconstructor:
             inp, overlay = self.cutout(image, weights, matte, refine, prompt)
             run_id = uuid.uuid4().hex
             out = os.path.join(self.workdir, run_id)
-            summary = write_input_reconstruction(self.model(weights), inp, out, opts,
-                                                 mesh=None if mesh == "none" else mesh, fmt="glb", weights=weights,
-                                                 gif=True, on_stage=stage, t0=t0)
+            write = WriteOptions(mesh=None if mesh == "none" else mesh, format="glb", gif=True)
+            summary = write_input_reconstruction(self.model(weights), inp, out, opts, write, weights=weights,
+                                                 on_stage=stage, t0=t0)
             stage("packing the downloads", 0.95)
             zip_path = shutil.make_archive(os.path.join(self.workdir, f"pc4novis-{run_id[:8]}"), "zip", out)
         return {"run_id": run_id, "out": out, "summary": summary, "overlay": overlay, "zip": zip_path,

@@ -165,7 +165,7 @@ def run_train_matte(a) -> int | None:
 def run_train_azimuth(a) -> int | None:
     from pc4novis.nvs.azimuth import train_azimuth
     c = train_azimuth(a.data_dir, a.output, a.steps, progress=not a.quiet,
-                      **{k: getattr(a, k) for k in ("frame", "augment", "cutouts", "period", "bins", "width", "target")})
+                      **{k: getattr(a, k) for k in ("framed", "augment", "cutouts", "bins", "width", "target")})
     print(f"trained on {c['views']} views of {c['train_objects']} objects in {c['seconds']:.0f} s -> {a.output}")
 
 
@@ -196,17 +196,17 @@ COMMANDS = {
                            NET, run_reconstruct, OUT_DIR),
     "synthesize": Command("one novel view of the object in an image",
                           ((RJ.SynthesizeJob,),
-                           (RECON, ("azimuth", "elevation", "fov", "symmetry", "view_depth")),
+                           (RECON, ("input_azimuth", "input_elevation", "fov", "symmetry", "view_depth")),
                            (IMAGE, ("mask", "matte"))), NET, run_synthesize, (("output", "file"), ("coarse", "file"))),
     "mesh": Command("mesh a point cloud (PLY) and write PLY / OBJ / GLB", ((RJ.MeshingJob,),),
                     NO_NET, run_mesh, OUT_FILE),
     "fuse": Command("several real photos of one object -> one cloud",
                     ((RJ.FuseJob,),
-                     (RECON, ("azimuth", "elevation", "fov", "symmetry", "view_depth", "voxel", "fusion", "carve")),
+                     (RECON, ("input_azimuth", "input_elevation", "fov", "symmetry", "view_depth", "voxel", "fusion", "carve")),
                      (IMAGE, ("matte", "refine", "force")), (WRITE,)), NET, run_fuse, OUT_DIR),
     "evaluate-recon": Command("Chamfer / F-score of reconstructions of held-out rendered objects",
                               ((RJ.ReconEvalJob,),  # the input azimuths are the renders'
-                               (RECON, ("elevation", "fov", "symmetry", "align", "view_depth", "voxel", "fusion", "carve")),
+                               (RECON, ("input_elevation", "fov", "symmetry", "align", "view_depth", "voxel", "fusion", "carve")),
                                (IMAGE, ("matte",))),
                               NET, run_evaluate_recon, (("json", "file"),)),
     "finetune-depth": Command("fine-tune only the depth network on unlabelled turntable photos",

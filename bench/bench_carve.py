@@ -17,7 +17,7 @@ carved, as in ``reconstruct``.
 docs/experiment-log.md): a point is also dropped where its mirror across the symmetry plane x = 0 projects onto the input's
 background (the input camera mirrored, ``pose @ reflection_matrix()``; the mask grown by k pixels first).
 ``--estimate-azimuth`` reconstructs as the CLI does (the symmetry plane and azimuth estimated,
-``ReconOptions(azimuth=None)``), carves in that frame and scores the cloud turned back into the mesh's frame.
+``ReconOptions(input_azimuth=None)``), carves in that frame and scores the cloud turned back into the mesh's frame.
 """
 
 from __future__ import annotations
@@ -103,8 +103,8 @@ def main() -> None:
             i = _view_index(f, az, 10.0)
             rgb, mask, _ = load_view(f, i)
             az_true, el = float(f.azimuths[i]), float(f.elevations[i])
-            r = reconstruct(model, rgb, mask, ReconOptions(azimuth=None if a.estimate_azimuth else az_true,
-                                                           elevation=el, carve=False))
+            r = reconstruct(model, rgb, mask, ReconOptions(input_azimuth=None if a.estimate_azimuth else az_true,
+                                                           input_elevation=el, carve=False))
             pts, ob = np.asarray(r.cloud.points), r.orbit
             # the mesh's frame: the same camera coordinates under the true pose
             to_true = (invert_pose(pose_from_angles(az_true, el).double())[0] @ ob.poses[0].double()).numpy()

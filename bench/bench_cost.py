@@ -32,7 +32,7 @@ if kind == "views":
     from pc4novis.recon.reconstruct import ReconOptions, reconstruct
     inp = load_image(sys.argv[4], model.cfg.image_size)
     t0 = time.perf_counter()
-    reconstruct(model, inp.rgb, inp.mask, ReconOptions(views=int(n), azimuth=0.0, elevation=10.0))
+    reconstruct(model, inp.rgb, inp.mask, ReconOptions(views=int(n), input_azimuth=0.0, input_elevation=10.0))
 elif kind == "size":
     from pc4novis.nvs.photo.load import load_image
     load_image(sys.argv[4], model.cfg.image_size)
@@ -47,7 +47,7 @@ else:
     v = render_pair(canonicalize(load_mesh(CHAIR)), az, [10.0] * len(az), size=model.cfg.image_size)
     rgb = v["rgb"] * v["mask"] + (1 - v["mask"])
     t0 = time.perf_counter()
-    fuse_images(model, rgb, v["mask"], v["T"], ReconOptions(views=18, azimuth=0.0, elevation=10.0))
+    fuse_images(model, rgb, v["mask"], v["T"], ReconOptions(views=18, input_azimuth=0.0, input_elevation=10.0))
 print(json.dumps({"seconds": time.perf_counter() - t0, "peak_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}))
 '''
 

@@ -72,8 +72,8 @@ def _run_completion_bf16(model, rgb, mask, K, theta, src, train: bool):
         d = model.depth(rgb)
         cv = model.coarse(rgb, d["depth"], mask, K, theta, src)
         with torch.autocast("cpu", dtype=torch.bfloat16):
-            out = model.completion(cv.image, cv.mask, d["features"], theta, cv.depth if model.cfg.rgbd else None,
-                                   model.colour_of(rgb, mask)).float()[:, :3]
+            out = model.completion(cv.image, cv.mask, d["features"], theta,
+                                   cv.depth if model.cfg.rgbd else None).float()[:, :3]
         if train:
             ((out - rgb).abs().mean() + d["depth"].mean()).backward()
             model.zero_grad(set_to_none=True)

@@ -63,7 +63,7 @@ def main() -> None:
             row = {"object": oid, "elevation": true_el, "estimate": est["elevation"], "source": est["source"]}
             if model is not None:
                 for name, e in (("assumed 10", 10.0), ("prior", est["elevation"]), ("true", true_el)):
-                    r = reconstruct(model, rgb, mask, ReconOptions(azimuth=az, elevation=e))
+                    r = reconstruct(model, rgb, mask, ReconOptions(input_azimuth=az, input_elevation=e))
                     m = chamfer_fscore(np.asarray(r.cloud.points), gt)
                     row[name] = {"f1": round(m["fscore@1%"], 4), "f2": round(m["fscore@2%"], 4)}
             rows.append(row)

@@ -1,7 +1,7 @@
 """``fuse`` without poses on held-out renders (issue 17's bar: registers >= 4 of 5 objects' 4-view sets).
 
     python bench/bench_fuse.py data/r64-all [--objects ID,ID,...] [--azimuths 0,90,180,270] [--weights W] [--json OUT]
-        [--search-weight L | --flips-only] [--refine-turns D] [--heading W --heading-ratio 2] [--min-fitness F]
+        [--search-weight L | --flips-only] [--refine-turns D] [--min-fitness F]
         [--no-carve] [--turntable [--azimuth-step DEG]]
 
 For each object (default: the 2 test cars and the first 3 test chairs, sorted), its views at the given
@@ -35,8 +35,7 @@ def _angle_between(Ra, Rb) -> float:
     return math.degrees(math.acos(max(-1.0, min(1.0, c))))
 
 
-def bench_object(model, folder, azimuths, elevation, mesh_dir=None, heading=None, heading_ratio=2.0,
-                 search_weight=None, min_fitness: float = 0.3, carve: bool = True, turntable: bool = False,
+def bench_object(model, folder, azimuths, elevation, mesh_dir=None, search_weight=None, min_fitness: float = 0.3, carve: bool = True, turntable: bool = False,
                  azimuth_step: float | None = None) -> dict:
     import numpy as np
     import torch
@@ -57,11 +56,11 @@ def bench_object(model, folder, azimuths, elevation, mesh_dir=None, heading=None
     views = [load_view(folder, i) for i in idx]
     rgbs, masks = torch.stack([v[0] for v in views]), torch.stack([v[1] for v in views])
     true = torch.from_numpy(folder.poses[idx]).float()
-    opts = ReconOptions(elevation=float(folder.elevations[idx[0]]))
+    opts = ReconOptions(input_elevation=float(folder.elevations[idx[0]]))
     out = {"object": folder.object_id, "views": [float(folder.azimuths[i]) for i in idx]}
     gt = ground_truth_points(folder, mesh_dir)
     # the first view's azimuth given (as `fuse --input-azimuth`): the cloud is in the mesh's frame, F comparable
-    given = ReconOptions(**{**opts.__dict__, "azimuth": float(folder.azimuths[idx[0]]), "carve": carve})
+    given = ReconOptions(**{**opts.__dict__, "input_azimuth": float(folder.azimuths[idx[0]]), "carve": carve})
     # one reference (the first photo's 360° cloud, carved as `reconstruct` carves it) for every row; the fused
     # clouds come uncarved and are scored as they are and carved by the photos' silhouettes at their poses
     single = reconstruct(model, rgbs[0], masks[0], given)
@@ -74,8 +73,8 @@ def bench_object(model, folder, azimuths, elevation, mesh_dir=None, heading=None
         out[key + "_carved"] = round(chamfer_fscore(np.asarray(carved.points), gt)["fscore@2%"], 4)
 
     try:
-        cloud, info = fuse_images(model, rgbs, masks, None, plain, min_fitness, reference=single, heading=heading,
-                                  heading_ratio=heading_ratio, search_weight=search_weight,
+        cloud, info = fuse_images(model, rgbs, masks, None, plain, min_fitness, reference=single,
+                                  search_weight=search_weight,
                                   turntable=(azimuth_step or 0.0) if turntable else None)
         if turntable:
             out["turntable_step"] = info["turntable"]["step"]
@@ -108,8 +107,6 @@ def main() -> int:
     ap.add_argument("--weights", default=None)
     ap.add_argument("--meshes", default=None)
     ap.add_argument("--json", default=None)
-    ap.add_argument("--heading", default=None, help="a heading net's weights for the front/back choice (off by default)")
-    ap.add_argument("--heading-ratio", type=float, default=2.0)
     ap.add_argument("--search-weight", type=float, default=None,
                     help="the prior's pull in the turn search (recon.turns; default: SEARCH_WEIGHT, fuse's default)")
     ap.add_argument("--flips-only", action="store_true",
@@ -149,8 +146,8 @@ def main() -> int:
         turns.REFINE = a.refine_turns
     rows = []
     for oid in ids:
-        r = bench_object(model, RenderFolder(os.path.join(a.root, oid)), azimuths, a.elevation, a.meshes, a.heading,
-                         a.heading_ratio, None if a.flips_only else search, a.min_fitness, not a.no_carve,
+        r = bench_object(model, RenderFolder(os.path.join(a.root, oid)), azimuths, a.elevation, a.meshes,
+                         None if a.flips_only else search, a.min_fitness, not a.no_carve,
                          a.turntable, a.azimuth_step)
         rows.append(r)
         print(f"{oid:40s} registered {str(r['registered']):5s} pose errors {r.get('pose_error_deg', '-')} "

@@ -99,8 +99,8 @@ def main() -> None:
         for name, c in variants.items():
             cfg.clear()
             cfg.update(c)
-            r = reconstruct(model, rgb, mask, ReconOptions(azimuth=float(f.azimuths[i]),
-                                                           elevation=float(f.elevations[i])))
+            r = reconstruct(model, rgb, mask, ReconOptions(input_azimuth=float(f.azimuths[i]),
+                                                           input_elevation=float(f.elevations[i])))
             rows.setdefault(name, []).append(chamfer_fscore(np.asarray(r.cloud.points), gt))
     print(f"{len(ids)} objects, input azimuth 40; means (Chamfer: median)")
     summarise(rows, 40)

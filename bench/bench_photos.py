@@ -259,7 +259,7 @@ def main() -> None:
                     except UserError as exc:  # e.g. the automatic mask found too little: nothing reconstructed
                         res[f"fscore2_{name}"], res[f"error_{name}"] = 0.0, str(exc)
                         continue
-                    rec = reconstruct(model, inp.rgb, inp.mask, ReconOptions(azimuth=az, elevation=10.0))
+                    rec = reconstruct(model, inp.rgb, inp.mask, ReconOptions(input_azimuth=az, input_elevation=10.0))
                     res[f"fscore2_{name}"] = chamfer_fscore(np.asarray(rec.cloud.points), gt * scale)["fscore@2%"]
                     if name == "clean":
                         with torch.no_grad():

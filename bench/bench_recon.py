@@ -43,7 +43,7 @@ def worker(weights: str, image: str, views: int, runs: int, threads: int, carve:
         t_load = time.perf_counter() - t0
         inp = load_image(image, model.cfg.image_size)
         t_img = time.perf_counter() - t0 - t_load
-        r = reconstruct(model, inp.rgb, inp.mask, ReconOptions(views=views, azimuth=None, carve=carve))  # as the CLI: plane estimated
+        r = reconstruct(model, inp.rgb, inp.mask, ReconOptions(views=views, input_azimuth=None, carve=carve))  # as the CLI: plane estimated
         t1 = time.perf_counter()
         save_cloud(r.cloud, os.path.join(out, "cloud.ply"))
         t_save = time.perf_counter() - t1

@@ -9,10 +9,8 @@ the same) into ``bins`` classes; a left-right flip of the image is the view
 of the mirrored object from azimuth -a, so flips are exact augmentation.
 The estimate is the circular mean (angles doubled) of the top classes.
 
-With ``period=360`` the same network tells the whole azimuth (the object's
-front from its back), which ``recon.multiview.fuse_images(heading=...)``
-can use to choose between a turn t and t + 180 when photos are registered
-(off by default: measured, not better than free space alone; docs/experiment-log.md).
+With ``period=360`` (API only) the same network tells the whole azimuth; used to choose front from back in
+``fuse``, it was measured and dropped (docs/experiment-log.md, "A heading prior for the flips").
 
 With ``target="elevation"`` the same network tells the camera's elevation above the object (classes of
 ``ELEVATION_STEP`` degrees from 0, the estimate the mean over the classes): what ``reconstruct`` assumes for a
@@ -135,7 +133,7 @@ def logits_to_elevation(logits: torch.Tensor) -> tuple[torch.Tensor, torch.Tenso
 
 
 def train_azimuth(root: str, out: str, steps: int = 4000, batch: int = 64, lr: float = 2e-3, seed: int = 0,
-                  bins: int | None = None, progress: bool = True, frame: bool = False,
+                  bins: int | None = None, progress: bool = True, framed: bool = False,
                   augment: bool = True, cutouts: str | None = None, period: float = 180.0, width: int = 1,
                   target: str = "azimuth") -> dict:
     """Train on the split's training objects of ``root`` (all views); write ``out`` (.safetensors + .json).
@@ -155,10 +153,10 @@ def train_azimuth(root: str, out: str, steps: int = 4000, batch: int = 64, lr: f
         raise UserError(f"--target must be azimuth or elevation, not {target!r}")
     if cutouts and target == "elevation":
         raise UserError("--cutouts carry azimuths only; an elevation net trains on renders")
-    X, A, n_render, n_objects = _training_views(root, frame, cutouts, progress, target)
+    X, A, n_render, n_objects = _training_views(root, framed, cutouts, progress, target)
     torch.manual_seed(seed)
     if period not in (180.0, 360.0):
-        raise UserError(f"--period must be 180 (symmetry plane) or 360 (heading), not {period:g}")
+        raise UserError(f"period must be 180 (symmetry plane) or 360 (whole azimuth), not {period:g}")
     if target == "elevation":
         bins = bins or int(round(A.max() / ELEVATION_STEP)) + 1
         labels = lambda a: _elevation_label(a, bins)  # noqa: E731 - a left-right flip keeps the elevation
@@ -205,7 +203,7 @@ def train_azimuth(root: str, out: str, steps: int = 4000, batch: int = 64, lr: f
             "data": os.path.abspath(root),
             "train_objects": n_objects, "views": n_render, "cutouts": os.path.abspath(cutouts) if cutouts else None,
             "cutout_views": len(X) - n_render, "steps": steps, "batch": batch,
-            "seconds": round(res["total_seconds"], 1), "framed": frame,
+            "seconds": round(res["total_seconds"], 1), "framed": framed,
             "augment": "zoom 0.8-1.3, shift 6 %, blur sigma 0-0.7" if augment else None}
     save_helper_net(net, out, card)
     loop.finish()

@@ -35,9 +35,6 @@ class ModelConfig:
     # the same for each generated view (eval mode, with depth_flip_average): the completion of the mirrored
     # problem (flipped coarse view, the mirrored image's features, F theta F), flipped back and averaged
     completion_flip_average: bool = True
-    # the completion net also takes the input object's colours (mean and std over its mask, at the bottleneck),
-    # for the far side, whose coarse view is nearly empty; measured without a gain (docs/experiment-log.md, R25), off by default
-    colour_code: bool = False
 
 
 @dataclass
@@ -135,12 +132,18 @@ def _coerce(name: str, value, typ):
     return value
 
 
+# switches measured and removed (docs/experiment-log.md): older cards and configs that hold them off still load
+RETIRED = {"model.colour_code": (False,)}
+
+
 def _fill(obj, values: dict, prefix: str):
     if not isinstance(values, dict):
         raise UserError(f"config section {prefix.rstrip('.') or 'top'}: expected a mapping, got {values!r}")
     hints = typing.get_type_hints(type(obj))
     names = {f.name for f in dataclasses.fields(obj)}
     for k, v in values.items():
+        if RETIRED.get(prefix + k, ()) == (v,):  # a measured and removed switch, in its off position: as before
+            continue
         if k not in names:
             raise UserError(f"unknown config key {prefix}{k} (known: {', '.join(sorted(names))})")
         cur = getattr(obj, k)

@@ -15,7 +15,7 @@ Multi-view (Table 3): with K inputs, the source at azimuth a is joined by the
 views nearest to a + j * 360 / K (same elevation; on the paper's 20 degree
 grid, K = 4 takes a + 80/180/280); their predicted clouds are merged
 before splatting; the completion network is conditioned on the first source
-(its depth features and, for ``model.colour_code`` nets, its colours).
+(its depth features).
 """
 
 from __future__ import annotations
@@ -158,7 +158,7 @@ def evaluate(root: str, weights: str, protocol: str = "same-elevation", inputs: 
             mirrors = torch.stack([mirror_transform(p, M) for p in poses], 1)
         cv = coarse_view_multi(torch.stack(imgs, 1), torch.stack(deps, 1), b["K"][0], torch.stack(thetas, 1),
                                torch.stack(masks, 1), cull=model.cfg.cull, mirrors=mirrors)
-        out = split_rgbd(model.complete(cv, d, b["theta"], model.colour_of(src, ms)))[0]
+        out = split_rgbd(model.complete(cv, d, b["theta"]))[0]
         coarse = cv.image * cv.mask + (1 - cv.mask)
         far = rotation_angle_deg(b["theta"]) >= FAR_DEG
         for key, img in (("", out), ("coarse_", coarse), ("input_", src)):

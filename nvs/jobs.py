@@ -200,24 +200,20 @@ class DepthTrainJob:
 
 @dataclass
 class AzimuthTrainOptions:
-    """``pc4novis train-azimuth``: the symmetry-plane prior (azimuth mod 180 from the image), or the heading."""
+    """``pc4novis train-azimuth``: the symmetry-plane prior (azimuth mod 180 from the image), or the elevation."""
 
     EXAMPLES: ClassVar[str] = ('pc4novis train-azimuth data/r64-all -o weights/azimuth64.safetensors\n'
-                               'pc4novis train-azimuth data/r64-all --period 360 -o weights/heading64.safetensors\n'
                                'pc4novis train-azimuth data/r64-elev --target elevation --framed '
                                '-o weights/elevation64.safetensors')
 
     data_dir: str = O.option(help="render folder root (its training split is used)", positional=True)
     output: str = O.option(help="weights (.safetensors, with its .json card)", short="-o")
     steps: int = O.option(4000, "", parse=O.positive_int)
-    frame: bool = O.option(False, "train (and predict) on renders re-framed like photos (fill 0.73)", flag="--framed")
+    framed: bool = O.option(False, "train (and predict) on renders re-framed like photos (fill 0.73)")
     cutouts: str | None = O.option(None, "also train on these RGBA cut-outs framed like photos (.npz of train-matte "
                                          "/ render_cutouts)")
     augment: bool = O.option(True, "no zoom / shift / blur augmentation (the photo-like variation)",
                              flag="--no-augment")
-    period: float = O.option(180.0, "180: the symmetry plane (azimuth mod 180); 360: the heading (the whole "
-                                    "azimuth, front told from back; recon.multiview.fuse_images(heading=W))",
-                             parse=float, choices=(180.0, 360.0))
     bins: int | None = O.option(None, "classes over the period (default: one per 20 degrees)", parse=O.positive_int)
     width: int = O.option(1, "channel multiplier of the net (1: 16-32-64-128 channels)", parse=O.positive_int)
     target: str = O.option("azimuth", "what the net tells from the image: azimuth (--period), or elevation (the "
@@ -280,7 +276,7 @@ class MatteTrainOptions:
                                     "objects in it background", parse=O.probability)
     backgrounds: str | None = O.option(None, "folder of background photos/ and textures/ for --photo "
                                              "(scripts/fetch_backgrounds.py); without it studio and plain ones only")
-    enclosed_weight: float = O.option(0.0, "weigh the background inside the object's convex hull (between legs, "
+    enclosed: float = O.option(0.0, "weigh the background inside the object's convex hull (between legs, "
                                            "inside frames) 1+W times in the loss", parse=O.non_negative, metavar="W")
     size: int = O.option(160, "cut-out render size", parse=O.positive_int)
     views: int = O.option(6, "random views per object", parse=O.positive_int)

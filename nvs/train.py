@@ -186,14 +186,11 @@ class Trainer:
 
         model, card = load_model(path)
         # The nets are fully convolutional: a 64² model may start a 128² run (issue 17, item 4).
-        free = {"rgbd": False, "image_size": 0, "colour_code": False}
+        free = {"rgbd": False, "image_size": 0}
         if {**to_dict(model.cfg), **free} != {**to_dict(self.cfg.model), **free}:
             raise UserError(f"init weights {path} have another model config than this run's model section")
         if model.cfg.rgbd and not self.cfg.model.rgbd:
             raise UserError(f"init weights {path} are RGB-D (model.rgbd); this run's model is not")
-        if model.cfg.colour_code and not self.cfg.model.colour_code:
-            raise UserError(f"init weights {path} take the input's colours (model.colour_code); this run's model "
-                            f"does not")
         self.G.load_state_dict(grown_state(model.state_dict(), self.G.state_dict()))
         if self.main:
             self.log(f"generator initialised from {path} ({card.get('training', {}).get('steps', '?')} steps)")

@@ -41,10 +41,10 @@ AUGMENTATIONS = ("clutter", "wire", "holes", "enclosed", "stretch", "photo", "de
                  "close_up", "turn", "box_crop")
 
 
-def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, size: int = 128, lr: float = 2e-3,
+def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch_size: int = 10, train_size: int = 128, lr: float = 2e-3,
                 seed: int = 0, threads: int = 0, progress: bool = True, ckpt_every: int = 250,
                 channels=None, init: str | None = None, clutter: float = 0.0,
-                context: bool | None = None, border: bool | None = None, wire: float = 0.0,
+                context: bool | None = None, border_colours: bool | None = None, wire: float = 0.0,
                 holes: float = 0.0, enclosed: float = 0.0, stretch: float = 0.0, adapters=None, photo: float = 0.0,
                 backgrounds: str | None = None, decals: float = 0.0, camouflage: float = 0.0,
                 sheet: float = 0.0, close_up: float = 0.0, turn: float = 0.0, box_crop: float = 0.0,
@@ -55,7 +55,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
     first (default ``DEFAULT_CHANNELS``); ``init``: start from these matte weights (their channels are used;
     giving ``channels`` too is an error). ``context`` (default: as ``init``, else off): the extra context level of
     ``MatteNet``; asked for on a plain ``init``, the net grows it (zero-initialised: same mask at step 0).
-    ``border`` (default: as ``init``, else off): the border-colour input channel; grown the same way.
+    ``border_colours`` (default: as ``init``, else off): the border-colour input channel; grown the same way.
     ``adapters`` (default: as ``init``, else none): ``MatteNet``'s residual adapters' widths; new ones output zero.
     ``enclosed``: the BCE weighs the background inside the object's convex hull ``1 + enclosed`` times
     (``enclosed_background``). ``photo``: the share of photo-like examples (``synth_example``), with
@@ -86,7 +86,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
         bank = BackgroundBank(backgrounds)
     base = out[:-len(".safetensors")] if out.endswith(".safetensors") else out
     torch.manual_seed(seed)
-    net, channels, context, border, adapters = _matte_net_to_train(init, channels, context, border, adapters)
+    net, channels, context, border, adapters = _matte_net_to_train(init, channels, context, border_colours, adapters)
     dev = resolve_device(device)
     net.to(dev)
     aug = {k: run[k] for k in AUGMENTATIONS}  # on the card too
@@ -95,7 +95,7 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
 
     def step_fn(step: int) -> dict:
         rng = np.random.default_rng([seed, step])  # the batch depends only on the step: resuming is exact
-        x, y, w = matte_batch(cut, rng, batch, size, border=border, bank=bank, **aug)
+        x, y, w = matte_batch(cut, rng, batch_size, train_size, border=border, bank=bank, **aug)
         x, y, w = (None if t is None else t.to(dev, non_blocking=True) for t in (x, y, w))
         loss = matte_loss(net(x), y, w)
         opt.zero_grad(set_to_none=True)
@@ -111,10 +111,10 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch: int = 10, 
     res = loop.run(step_fn)
     net.eval().cpu()
     card = {"format": FORMAT, "channels": list(channels), "context": context, "border": border,
-            "adapters": list(adapters), "work_size": WORK_SIZE, "train_size": size,
+            "adapters": list(adapters), "work_size": WORK_SIZE, "train_size": train_size,
             "cutouts": [_card_path(p) for p in cutouts_npz.split(",")], "init": init and _card_path(init),
             "images": int(len(cut)), "objects": int(len(set(ids.tolist()))),
-            "steps": steps, "batch": batch, "lr": lr, "seed": seed, **aug, "seconds": round(res["total_seconds"], 1),
+            "steps": steps, "batch": batch_size, "lr": lr, "seed": seed, **aug, "seconds": round(res["total_seconds"], 1),
             "backgrounds": _backgrounds_note(photo, backgrounds, bank)}
     save_helper_net(net, out, card)
     loop.finish()
@@ -200,15 +200,15 @@ def train_matte_job(o: MatteTrainOptions, progress: bool = True, log=None) -> di
         make_output_folder(cut)  # before the render (minutes), not at its end
         exclude = set().union(*(set(load_split(root)["test"]) for root in o.exclude_test or []))
         info = render_cutouts(o.mesh_dir, cut, size=o.size, views=o.views, exclude=exclude, limit=o.limit,
-                              seed=o.render_seed, progress=progress)
+                              render_seed=o.render_seed, progress=progress)
         for w in info["skipped"]:
             log(f"warning: skipped {w}")
         log(f"rendered {info['cutouts']} cut-outs of {info['objects']} objects ({len(exclude)} excluded) -> {cut}")
     if o.render_only:
         return None
-    card = train_matte(cut, out, steps=o.steps, batch=o.batch_size, size=o.train_size, threads=o.threads or 0,
+    card = train_matte(cut, out, steps=o.steps, batch_size=o.batch_size, train_size=o.train_size, threads=o.threads or 0,
                        progress=progress, lr=o.lr, init=o.init, clutter=o.clutter, context=o.context,
-                       border=o.border_colours, seed=o.seed, wire=o.wire, holes=o.holes, enclosed=o.enclosed_weight,
+                       border_colours=o.border_colours, seed=o.seed, wire=o.wire, holes=o.holes, enclosed=o.enclosed,
                        stretch=o.stretch, adapters=o.adapters, channels=o.channels, photo=o.photo,
                        backgrounds=o.backgrounds, decals=o.decals, camouflage=o.camouflage, sheet=o.sheet,
                        close_up=o.close_up, turn=o.turn, box_crop=o.box_crop, device=o.device)

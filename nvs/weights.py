@@ -138,7 +138,7 @@ def average_weights(paths: list[str], out: str, part: str = "completion") -> dic
         raise UserError(f"the part to average must be one of {', '.join(SOUP_PARTS)}; got {part!r}")
     if len(paths) < 2:
         raise UserError("give two or more weights to average")
-    models = _grown_to_colour([load_model(p) for p in paths])  # each checks its file against its card
+    models = [load_model(p) for p in paths]  # each checks its file against its card
     first, card = models[0]
     for p, (m, c) in zip(paths[1:], models[1:]):
         if to_dict(m.cfg) != to_dict(first.cfg):  # the configs, not the cards: an older card lacks newer keys
@@ -178,26 +178,6 @@ def grown_state(old: dict, new: dict) -> dict:
         g[tuple(slice(0, n) for n in w.shape)] = w
         out[k] = g
     return out
-
-
-def _grown_to_colour(models: list) -> list:
-    """Where some models take the input's colours (``model.colour_code``) and others are the same architecture
-    without, the others grown into it (the new bottleneck inputs at zero: the same function), so they average."""
-    from dataclasses import replace
-
-    from .models import NVSModel
-
-    if not any(m.cfg.colour_code for m, _ in models):
-        return models
-    out = []
-    for m, c in models:
-        if not m.cfg.colour_code:  # the card stays: save_weights writes the model section from the config
-            g = NVSModel(replace(m.cfg, colour_code=True))
-            g.load_state_dict(grown_state(m.state_dict(), g.state_dict()))
-            m = g.eval()
-        out.append((m, c))
-    return out
-
 
 def card_without_figures(card: dict) -> dict:
     """A start card for weights trained further: what ``save_weights`` writes anew (format, model, hash,

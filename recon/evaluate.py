@@ -15,6 +15,7 @@ method does itself (the depth alignment between an orbit's views).
 from __future__ import annotations
 
 import os
+from dataclasses import replace
 
 import numpy as np
 import torch
@@ -78,13 +79,13 @@ def _generated_share(points: np.ndarray, raw_points: np.ndarray, raw_view: np.nd
 
 
 def evaluate_recon(model, data_dir: str, mesh_dir: str | None = None, inputs=(1, 2, 4, 8), objects: str = "test",
-                   azimuths=(40.0, 160.0, 280.0), elevation: float | None = None, opts: ReconOptions | None = None,
-                   progress: bool = True) -> dict:
+                   input_azimuths=(40.0, 160.0, 280.0), input_elevation: float | None = None,
+                   opts: ReconOptions | None = None, progress: bool = True) -> dict:
     """Per-row means of Chamfer-L1, precision / recall / F-score at 1 % and 2 %, over objects x input views
     (the views nearest azimuths x ``elevation``, default 10; each reconstructed at its true camera)."""
     from tqdm import tqdm
 
-    elevation = 10.0 if elevation is None else elevation
+    elevation = 10.0 if input_elevation is None else input_elevation
     ids = list_render_folders(data_dir) if objects == "all" else (
         load_split(data_dir)["test"] if objects == "test" else [o for o in objects.split(",") if o])
     if not ids:
@@ -99,12 +100,12 @@ def evaluate_recon(model, data_dir: str, mesh_dir: str | None = None, inputs=(1,
             raise UserError(f"renders in {data_dir} are {f.cameras['image_size'][0]} px, the model expects {S}")
         gt = ground_truth_points(f, mesh_dir)
         diag = float(np.linalg.norm(gt.max(0) - gt.min(0)))
-        for az in azimuths:
+        for az in input_azimuths:
             i = _view_index(f, az, elevation)
             rgb, mask, _ = load_view(f, i)
-            o = ReconOptions(**{**opts.__dict__, "azimuth": float(f.azimuths[i]), "elevation": float(f.elevations[i])})
+            o = replace(opts, input_azimuth=float(f.azimuths[i]), input_elevation=float(f.elevations[i]))
             res = {}
-            single = reconstruct(model, rgb, mask, ReconOptions(**{**o.__dict__, "input_only": True}))
+            single = reconstruct(model, rgb, mask, replace(o, input_only=True))
             res["input view"] = chamfer_fscore(np.asarray(single.cloud.points), gt)
             full = reconstruct(model, rgb, mask, o)
             pts = np.asarray(full.cloud.points)
@@ -138,7 +139,7 @@ def evaluate_recon(model, data_dir: str, mesh_dir: str | None = None, inputs=(1,
     for name in summary:
         summary[name]["n"] = len(rows[name])
         summary[name]["empty"] = int(sum(not np.isfinite(m["chamfer_l1"]) for m in rows[name]))
-    return {"data": os.path.abspath(data_dir), "objects": ids, "azimuths": list(azimuths), "elevation": elevation,
+    return {"data": os.path.abspath(data_dir), "objects": ids, "azimuths": list(input_azimuths), "elevation": elevation,
             "rows": summary, "per_object": per_object}
 
 
@@ -154,11 +155,11 @@ def format_recon_table(res: dict) -> str:
 
 
 def evaluate_recon_job(model, job: ReconEvalJob, opts: ReconOptions, weights: str = "", progress: bool = True) -> dict:
-    """``evaluate_recon`` of ``job`` (input views at ``opts.elevation``); also written to ``job.json`` when set."""
+    """``evaluate_recon`` of ``job`` (input views at ``opts.input_elevation``); also written to ``job.json`` when set."""
     from pc4novis.nvs.export import atomic_write_json
 
-    res = evaluate_recon(model, job.data_dir, job.meshes, job.inputs, job.objects, job.input_azimuths, opts.elevation,
-                         opts, progress=progress)
+    res = evaluate_recon(model, job.data_dir, job.meshes, job.inputs, job.objects, input_azimuths=job.input_azimuths,
+                         input_elevation=opts.input_elevation, opts=opts, progress=progress)
     res["weights"] = weights
     if job.json:
         atomic_write_json(job.json, res)

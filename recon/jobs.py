@@ -23,15 +23,14 @@ class ReconOptions:
     ``evaluate-recon`` made from them)."""
 
     views: int = O.option(18, "azimuths in the orbit per orbit elevation (18: every 20 degrees)", parse=O.int_in(1, 360))
-    elevations: tuple = O.option((), "orbit elevations, e.g. 0,20 (default: the input's)", parse=O.elevations,
-                                 flag="--orbit-elevations")
-    azimuth: float | None = O.option(None, "input camera azimuth in the object frame, degrees (the symmetry plane "
+    orbit_elevations: tuple = O.option((), "orbit elevations, e.g. 0,20 (default: the input's)", parse=O.elevations)
+    input_azimuth: float | None = O.option(None, "input camera azimuth in the object frame, degrees (the symmetry plane "
                                            "is x = 0 of that frame); default: estimated from the image "
-                                           "(symmetry-plane search)", parse=O.angle, flag="--input-azimuth")
-    elevation: float | None = O.option(None, "input camera elevation above the object, degrees, or auto: estimated "
+                                           "(symmetry-plane search)", parse=O.angle)
+    input_elevation: float | None = O.option(None, "input camera elevation above the object, degrees, or auto: estimated "
                                              "from the image by the elevation prior (weights/elevation64; "
                                              "without it 10); evaluate-recon: the input views' (default 10)",
-                                       parse=O.elevation_or_auto, flag="--input-elevation", short="--elevation",
+                                       parse=O.elevation_or_auto, short="--elevation",
                                        metavar="DEG|auto")
     fov: float = O.option(DEFAULT_FOV_DEG, "input camera vertical field of view", parse=O.fov)
     symmetry: bool = O.option(True, "do not mirror the cloud across the symmetry plane", flag="--no-symmetry")
@@ -104,7 +103,7 @@ class SynthesizeJob:
 
     image: str = O.option(help="input image", positional=True)
     target_azimuth: float = O.option(help="turn the camera by this many degrees about the vertical axis",
-                                     parse=O.angle, flag="--azimuth")
+                                     parse=O.angle, short="--azimuth")
     output: str = O.option(help="the view (PNG)", short="-o")
     target_elevation: float | None = O.option(None, "target elevation (default: the input's)", parse=O.elevation)
     coarse: str | None = O.option(None, "also write the coarse (warped) view here")

@@ -199,8 +199,7 @@ def registration_at(source: o3d.geometry.PointCloud, target: o3d.geometry.PointC
 @torch.no_grad()
 def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Tensor | None = None,
                 opts: ReconOptions | None = None, min_fitness: float = 0.3, names: list[str] | None = None,
-                reference=None, heading: str | None = None, heading_ratio: float = 2.0,
-                search_weight: float | None = SEARCH_WEIGHT, turntable: float | None = None
+                reference=None, search_weight: float | None = SEARCH_WEIGHT, turntable: float | None = None
                 ) -> tuple[o3d.geometry.PointCloud, dict]:
     """Fuse V real views (V, 3, S, S) / (V, 1, S, S). Returns (cloud, info with per-view poses and fitness).
 
@@ -209,16 +208,16 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
 
     The first photo's 360-degree reconstruction (``reference``: reuse one made with the same ``opts``)
     registers the others when ``poses`` is None, and its generated views fill what no photo sees
-    (``with_generated_views``). ``heading``, ``heading_ratio``, ``search_weight``: ``prior_turns``'.
+    (``with_generated_views``). ``search_weight``: ``prior_turns``'.
     With ``opts.carve`` the fused cloud is carved by every photo's silhouette at its pose, given or estimated
     (``recon.carve.carve_by_views``; R31, docs/experiment-log.md); ``info["carved"]``: the points dropped.
     """
     opts = opts or ReconOptions()
     V, _, S, _ = rgbs.shape
-    if opts.elevation is None:  # one camera height for all photos: the median of their estimates
+    if opts.input_elevation is None:  # one camera height for all photos: the median of their estimates
         from .symmetry import resolve_elevation
 
-        opts = replace(opts, elevation=float(np.median([resolve_elevation(rgbs[i], masks[i])["elevation"]
+        opts = replace(opts, input_elevation=float(np.median([resolve_elevation(rgbs[i], masks[i])["elevation"]
                                                         for i in range(V)])))
     names = names or [f"view {i}" for i in range(V)]
     K = Camera.from_fov(opts.fov, S).K[0]
@@ -226,14 +225,14 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
     info = {"views": []}
     if poses is None:
         ref = reference or reconstruct(model, rgbs[0], masks[0], opts)  # estimates the azimuth if not given
-        assumed = pose_from_angles(torch.tensor([ref.azimuth]), torch.tensor([opts.elevation]))[0]
+        assumed = pose_from_angles(torch.tensor([ref.azimuth]), torch.tensor([opts.input_elevation]))[0]
         est = [assumed]
         if turntable is not None:
             from .turns import turntable_turns
 
-            turns, info["turntable"] = turntable_turns(depth, masks, K, opts.elevation, turntable or None)
+            turns, info["turntable"] = turntable_turns(depth, masks, K, opts.input_elevation, turntable or None)
         else:
-            turns = prior_turns(rgbs, masks, depth, K, opts.elevation, heading, heading_ratio, search_weight)
+            turns = prior_turns(rgbs, masks, depth, K, opts.input_elevation, search_weight)
         info["views"].append({"image": names[0], "fitness": 1.0, "reference": True})
         for i in range(1, V):
             # the search wants clean points; a known turn only measures the overlap: every object pixel
@@ -253,7 +252,7 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
         poses = torch.stack(est)
     else:
         ref = reference or reconstruct(model, rgbs[0], masks[0],
-                                       replace(opts, elevation=float(_angles(poses[:1])[1][0])))
+                                       replace(opts, input_elevation=float(_angles(poses[:1])[1][0])))
     order = azimuth_order(*_angles(poses))
     # the photos' depth is not aligned (scaled and shifted to the cloud so far, as an orbit's views are): photos lie
     # far apart, their overlap is thin, and the fit moved good depth (4 posed views of held-out objects, docs/experiment-log.md)
@@ -270,7 +269,6 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
 
 
 def prior_turns(rgbs: torch.Tensor, masks: torch.Tensor, depth: torch.Tensor, K: torch.Tensor, elevation: float,
-                heading: str | None = None, heading_ratio: float = 2.0,
                 search_weight: float | None = SEARCH_WEIGHT) -> list[float] | None:
     """Per photo, the turn about the vertical axis (degrees) that brings its cloud onto the first photo's, from
     the symmetry-plane prior (``recon.symmetry.prior_azimuth``: each photo's azimuth modulo 180, within 10
@@ -281,8 +279,7 @@ def prior_turns(rgbs: torch.Tensor, masks: torch.Tensor, depth: torch.Tensor, K:
     choice is made for all photos together (``front_back``) by free space: no photo's surface may lie in front
     of what another photo sees, or where it sees background. A partial cloud's nearest-point fit cannot make
     it: a back view fits the well-reconstructed front of the reference better than its generated back.
-    ``heading``: weights of a heading net that fixes the flips it is sure of first (``heading_flips``; off by
-    default: measured, not better, docs/experiment-log.md; it chooses flips, so it turns the search off). ``search_weight``
+    ``search_weight``
     (the default): not only the flips but every turn on a 5-degree grid by free space, the prior's two pulled
     for with that weight (``recon.turns.search_turns``: mends a prior that misreads a photo, which no flip can);
     None: the flips alone (the default until 2026-12-18, fourth stop).
@@ -296,35 +293,10 @@ def prior_turns(rgbs: torch.Tensor, masks: torch.Tensor, depth: torch.Tensor, K:
             return None
         az.append(a)
     d = [(a - az[0]) % 180.0 for a in az]
-    if heading and not os.path.isfile(heading):
-        raise UserError(f"no heading weights at {heading}")
-    if search_weight is not None and not heading:
+    if search_weight is not None:
         return search_turns(depth, masks, K, elevation, d, search_weight)
-    fixed = heading_flips(rgbs, masks, d, heading, heading_ratio) if heading else {}
-    flips = front_back(depth, masks, K, d, elevation, fixed=fixed)
+    flips = front_back(depth, masks, K, d, elevation)
     return [d[i] + 180.0 * flips[i] for i in range(len(d))]
-
-
-def heading_flips(rgbs: torch.Tensor, masks: torch.Tensor, rel: list[float], path: str, ratio: float = 2.0
-                  ) -> dict[int, int]:
-    """The flips (photo -> 0 or 1: turn ``rel[i]`` or ``rel[i]`` + 180 degrees from the first photo) that the
-    heading net of ``path`` (``recon.symmetry.heading_probs``: the whole azimuth from the image) makes at least
-    ``ratio`` times likelier than the other; {} without its weights. A turn t is as likely as the two photos' headings
-    agree at it: sum_k p_0[k] p_i[k + t], so a photo whose front and back look alike (a stool, a table) leaves
-    the choice to free space. rgbs (V, 3, S, S), masks (V, 1, S, S)."""
-    from .symmetry import heading_probs
-
-    P = [heading_probs(rgb * m + (1 - m), m, path) for rgb, m in zip(rgbs, masks)]
-    if any(p is None for p in P):
-        return {}
-    width = 360.0 / len(P[0])
-    out = {}
-    for i in range(1, len(P)):
-        like = [float((P[0] * P[i].roll(-round((rel[i] + 180.0 * f) / width))).sum()) for f in (0, 1)]
-        f = int(like[1] > like[0])
-        if like[f] >= ratio * max(like[1 - f], 1e-12):
-            out[i] = f
-    return out
 
 
 def free_space_violation(depth_i: torch.Tensor, mask_i: torch.Tensor, pose_i: torch.Tensor, depth_j: torch.Tensor,
@@ -355,7 +327,7 @@ def front_back(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, rel: l
     over every ordered pair of photos (``free_space_violation`` with ``slack``). All 2^(V-1) choices are tried up to
     ``max_exhaustive`` photos (a pair's violation depends only on its two flips: 4 values per pair, computed
     once); beyond that each photo is flipped against the first alone. ``fixed``: photo -> flip decided already
-    (``heading_flips``), kept. depth, masks (V, 1, H, W)."""
+    (by the caller), kept. depth, masks (V, 1, H, W)."""
     import itertools
 
     V = len(rel)

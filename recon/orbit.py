@@ -63,8 +63,8 @@ def generated_mask(image: torch.Tensor, coarse_mask: torch.Tensor, threshold: fl
 
 @torch.no_grad()
 def generate_orbit(model, rgb: torch.Tensor, mask: torch.Tensor, *, views: int = 18,
-                   elevations: tuple[float, ...] | None = None, src_azimuth: float = 0.0,
-                   src_elevation: float = 10.0, fov_deg: float = DEFAULT_FOV_DEG, batch_size: int = 36,
+                   orbit_elevations: tuple[float, ...] | None = None, input_azimuth: float = 0.0,
+                   input_elevation: float = 10.0, fov: float = DEFAULT_FOV_DEG, batch_size: int = 36,
                    symmetry: bool = True) -> Orbit:
     """Synthesise the orbit of one input.
 
@@ -72,22 +72,23 @@ def generate_orbit(model, rgb: torch.Tensor, mask: torch.Tensor, *, views: int =
         model: a trained ``NVSModel`` (eval mode).
         rgb: (3, S, S) input on white; mask: (1, S, S).
         views: azimuths per elevation (18 = every 20 degrees).
-        elevations: orbit elevations in degrees (default: the input's).
-        src_azimuth, src_elevation: the input camera's angles in the object frame
-            (the symmetry plane is x = 0 of that frame).
+        orbit_elevations: orbit elevations in degrees (default: the input's).
+        input_azimuth, input_elevation: the input camera's angles in the object frame
+            (the symmetry plane is x = 0 of that frame); fov: its vertical field of view, degrees.
+        Names as ``recon.jobs.ReconOptions``' fields, which ``reconstruct`` passes by name.
         symmetry: use the mirrored cloud in the coarse views.
     """
     if rgb.ndim != 3 or rgb.shape[0] != 3 or mask.shape[-2:] != rgb.shape[-2:]:
         raise ValueError(f"rgb must be (3, H, W) and mask (1, H, W), got {tuple(rgb.shape)}, {tuple(mask.shape)}")
     dev = next(model.parameters()).device
     S = rgb.shape[-1]
-    az, el = orbit_angles(views, tuple(elevations) if elevations else (src_elevation,), src_azimuth, src_elevation)
-    cams = Camera.from_fov(fov_deg, S, az, el, device=dev)  # view 0 is the input's camera
+    az, el = orbit_angles(views, tuple(orbit_elevations) if orbit_elevations else (input_elevation,), input_azimuth,
+                          input_elevation)
+    cams = Camera.from_fov(fov, S, az, el, device=dev)  # view 0 is the input's camera
     K, poses = cams.K[0], cams.pose
     src, m = rgb[None].to(dev), mask[None].to(dev)
     d = model.depth(src)
     depth = d["depth"] * m
-    colours = model.colour_of(src, m)
     use_sym = symmetry and model.cfg.symmetry
     outs, coarse, cmask = [src.cpu()], [src.cpu()], [m.cpu()]
     tdepth, talpha = [depth.cpu()], [m.cpu()]  # RGB-D completion: each view's depth and silhouette
@@ -100,7 +101,7 @@ def generate_orbit(model, rgb: torch.Tensor, mask: torch.Tensor, *, views: int =
         cv = coarse_view(src.expand(n, -1, -1, -1), depth.expand(n, -1, -1, -1), K, theta, m.expand(n, -1, -1, -1),
                          cull=model.cfg.cull, mirror=mirror)
         dn = {k: v.expand(n, *v.shape[1:]) for k, v in d.items() if k.startswith("features")}
-        rgb_t, depth_t, alpha_t = split_rgbd(model.complete(cv, dn, theta, None if colours is None else colours.expand(n, -1)))
+        rgb_t, depth_t, alpha_t = split_rgbd(model.complete(cv, dn, theta))
         outs.append(rgb_t.clamp(0, 1).cpu())
         if depth_t is not None:
             tdepth.append(depth_t.cpu())

@@ -79,8 +79,7 @@ def write_reconstruction(model, image: str, out_dir: str, opts: ReconOptions, ph
     except MaskedError as exc:
         write_stopped(out_dir, image, exc.photo, str(exc))
         raise
-    return write_input_reconstruction(model, inp, out_dir, opts, mesh=write.mesh, fmt=write.format, weights=weights,
-                                      gif=write.gif, on_stage=on_stage, t0=t0)
+    return write_input_reconstruction(model, inp, out_dir, opts, write, weights=weights, on_stage=on_stage, t0=t0)
 
 
 def write_stopped(out_dir: str, image: str, photo: PhotoMask, reason: str, notes: list | None = None,
@@ -108,12 +107,12 @@ def write_mask_pictures(folder: str, photo: PhotoMask, suffix: str = "") -> None
     overlay.save(os.path.join(folder, f"mask_overlay{suffix}.png"), compress_level=1)
 
 
-def write_input_reconstruction(model, inp: InputImage, out_dir: str, opts: ReconOptions, *, mesh: str | None = None,
-                               fmt: str = "ply", weights: str = "", gif: bool = False, on_stage=None,
+def write_input_reconstruction(model, inp: InputImage, out_dir: str, opts: ReconOptions,
+                               write: WriteOptions | None = None, *, weights: str = "", on_stage=None,
                                t0: float | None = None) -> dict:
     """``write_reconstruction`` of an image already read by ``load_image`` (the web app shows its mask first)."""
     try:
-        return _write_input_reconstruction(model, inp, out_dir, opts, mesh, fmt, weights, gif, on_stage, t0)
+        return _write_input_reconstruction(model, inp, out_dir, opts, write or WriteOptions(), weights, on_stage, t0)
     except Exception as exc:
         if inp.photo is not None:  # what the user needs to see why: the mask on the photo
             write_stopped(out_dir, inp.path, inp.photo, str(exc) if isinstance(exc, UserError) else
@@ -121,8 +120,9 @@ def write_input_reconstruction(model, inp: InputImage, out_dir: str, opts: Recon
         raise
 
 
-def _write_input_reconstruction(model, inp: InputImage, out_dir: str, opts: ReconOptions, mesh, fmt, weights, gif,
-                                on_stage, t0) -> dict:
+def _write_input_reconstruction(model, inp: InputImage, out_dir: str, opts: ReconOptions, write: WriteOptions,
+                                weights, on_stage, t0) -> dict:
+    mesh, fmt = write.mesh, write.format
     stage = on_stage or (lambda name, fraction: None)
     image = inp.path
     t0 = time.perf_counter() if t0 is None else t0
@@ -156,7 +156,7 @@ def _write_input_reconstruction(model, inp: InputImage, out_dir: str, opts: Reco
         if inp.photo is not None:
             write_mask_pictures(st, inp.photo)
         cloud_preview(pts, cols).save(os.path.join(st, "preview.png"))
-        if gif:
+        if write.gif:
             from .preview import turntable_gif
 
             stage("rendering the turntable", 0.7)
@@ -188,25 +188,25 @@ def write_novel_view(model, image: str, out: str, azimuth: float, elevation: flo
     from pc4novis.nvs.geometry import Camera
 
     inp = load_image(image, model.cfg.image_size, mask, matte=matte, refine=refine)
-    if opts.elevation is None:
+    if opts.input_elevation is None:
         from dataclasses import replace
 
         from .symmetry import resolve_elevation
 
-        opts = replace(opts, elevation=resolve_elevation(inp.rgb, inp.mask)["elevation"])
-    el = opts.elevation if elevation is None else elevation
+        opts = replace(opts, input_elevation=resolve_elevation(inp.rgb, inp.mask)["elevation"])
+    el = opts.input_elevation if elevation is None else elevation
     if not -89 <= el <= 89:
         raise UserError(f"--elevation must be in -89..89, got {el}")
-    if opts.azimuth is None:
+    if opts.input_azimuth is None:
         from dataclasses import replace
 
         from .symmetry import resolve_azimuth
 
-        opts = replace(opts, azimuth=resolve_azimuth(model, inp.rgb, inp.mask, opts.elevation, opts.fov,
+        opts = replace(opts, input_azimuth=resolve_azimuth(model, inp.rgb, inp.mask, opts.input_elevation, opts.fov,
                                                      opts.symmetry)["azimuth"])
     S = model.cfg.image_size
-    src = Camera.from_fov(opts.fov, S, [opts.azimuth], [opts.elevation])
-    theta = src.relative_to(Camera.from_fov(opts.fov, S, [opts.azimuth + azimuth], [el]))
+    src = Camera.from_fov(opts.fov, S, [opts.input_azimuth], [opts.input_elevation])
+    theta = src.relative_to(Camera.from_fov(opts.fov, S, [opts.input_azimuth + azimuth], [el]))
     K, Ts = src.K[0], src.pose
     sym = model.cfg.symmetry
     model.cfg.symmetry = sym and opts.symmetry

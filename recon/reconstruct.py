@@ -98,27 +98,27 @@ def reconstruct(model, rgb: torch.Tensor, mask: torch.Tensor, opts: ReconOptions
     t = {}
     t0 = time.perf_counter()
     estimate = el_estimate = None
-    if opts.elevation is None:
+    if opts.input_elevation is None:
         from .symmetry import resolve_elevation
 
         el_estimate = resolve_elevation(rgb, mask)
-        opts = replace(opts, elevation=el_estimate["elevation"])
-    if opts.azimuth is None:
+        opts = replace(opts, input_elevation=el_estimate["elevation"])
+    if opts.input_azimuth is None:
         from .symmetry import resolve_azimuth
 
-        estimate = resolve_azimuth(model, rgb, mask, opts.elevation, opts.fov, opts.symmetry)
-        opts = replace(opts, azimuth=estimate["azimuth"])
+        estimate = resolve_azimuth(model, rgb, mask, opts.input_elevation, opts.fov, opts.symmetry)
+        opts = replace(opts, input_azimuth=estimate["azimuth"])
         t["symmetry"] = time.perf_counter() - t0
     if opts.input_only:
         S = rgb.shape[-1]
-        cam = Camera.from_fov(opts.fov, S, [opts.azimuth], [opts.elevation])
+        cam = Camera.from_fov(opts.fov, S, [opts.input_azimuth], [opts.input_elevation])
         K, pose = cam.K[0], cam.pose
         img = (rgb * mask + (1 - mask))[None]
-        orbit = Orbit(img, mask[None], img, mask[None], pose, torch.tensor([opts.azimuth]),
-                      torch.tensor([opts.elevation]), K, torch.zeros(1, dtype=torch.bool))
+        orbit = Orbit(img, mask[None], img, mask[None], pose, torch.tensor([opts.input_azimuth]),
+                      torch.tensor([opts.input_elevation]), K, torch.zeros(1, dtype=torch.bool))
     else:
-        orbit = generate_orbit(model, rgb, mask, views=opts.views, elevations=opts.elevations or None,
-                               src_azimuth=opts.azimuth, src_elevation=opts.elevation, fov_deg=opts.fov,
+        orbit = generate_orbit(model, rgb, mask, views=opts.views, orbit_elevations=opts.orbit_elevations or None,
+                               input_azimuth=opts.input_azimuth, input_elevation=opts.input_elevation, fov=opts.fov,
                                symmetry=opts.symmetry)
     t["orbit"] = time.perf_counter() - t0
     t1 = time.perf_counter()
@@ -160,5 +160,5 @@ def reconstruct(model, rgb: torch.Tensor, mask: torch.Tensor, opts: ReconOptions
     t["fusion"] = time.perf_counter() - t3
     t["total"] = time.perf_counter() - t0
     return Reconstruction(cloud=cloud, orbit=orbit, depths=aligned, points=vp, alignment=log, timings=t,
-                          azimuth=float(opts.azimuth), symmetry_estimate=estimate, carved=carved,
-                          elevation=float(opts.elevation), elevation_estimate=el_estimate)
+                          azimuth=float(opts.input_azimuth), symmetry_estimate=estimate, carved=carved,
+                          elevation=float(opts.input_elevation), elevation_estimate=el_estimate)

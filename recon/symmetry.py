@@ -137,19 +137,6 @@ def _prior_net(path: str, size: int):
     return _PRIOR[path]
 
 
-def heading_probs(rgb: torch.Tensor, mask: torch.Tensor, path: str) -> torch.Tensor | None:
-    """The heading net's (``train-azimuth --period 360``, weights ``path``) distribution over the whole azimuth
-    (bins,), bin k at k * 360 / bins degrees, for a photo on white (3, S, S) with its mask (1, S, S); None when
-    ``path`` is missing or the net was trained at another resolution."""
-    from pc4novis.nvs.azimuth import azimuth_probs
-
-    got = _prior_net(path, rgb.shape[-1])
-    if got is None:
-        return None
-    net, card = got
-    return azimuth_probs(net, rgb, mask if card.get("framed") else None)
-
-
 def plane_error(a: float, b: float) -> float:
     """Angle between the symmetry planes of input azimuths a and b (degrees, 0..90)."""
     d = (a - b) % 180.0

@@ -222,20 +222,20 @@ def test_reconstruct_takes_view_depth_from_an_rgbd_completion(input_png):
 
     inp = load_image(input_png, 32)
     rgbd = _tiny(True).eval()
-    r = reconstruct(rgbd, inp.rgb, inp.mask, ReconOptions(views=4, azimuth=40.0))
+    r = reconstruct(rgbd, inp.rgb, inp.mask, ReconOptions(views=4, input_azimuth=40.0))
     assert r.orbit.depths is not None and r.orbit.depths.shape == r.orbit.masks.shape
     assert ((r.depths[1:] > 0) <= (r.orbit.masks[1:] > 0)).all()  # depth only inside each view's silhouette
-    r2 = reconstruct(rgbd, inp.rgb, inp.mask, ReconOptions(views=4, azimuth=40.0, view_depth="depth-net"))
+    r2 = reconstruct(rgbd, inp.rgb, inp.mask, ReconOptions(views=4, input_azimuth=40.0, view_depth="depth-net"))
     assert not torch.equal(r.depths, r2.depths)  # the two paths give other depth
     # mean: the two estimates averaged (unaligned, to compare them pixel by pixel)
-    raw = {vd: reconstruct(rgbd, inp.rgb, inp.mask, ReconOptions(views=4, azimuth=40.0, view_depth=vd, align=False))
+    raw = {vd: reconstruct(rgbd, inp.rgb, inp.mask, ReconOptions(views=4, input_azimuth=40.0, view_depth=vd, align=False))
            for vd in ("completion", "depth-net", "mean")}
     assert torch.allclose(raw["mean"].depths, (raw["completion"].depths + raw["depth-net"].depths) / 2, atol=1e-6)
     assert not torch.allclose(raw["mean"].depths, raw["completion"].depths)
     with pytest.raises(UserError, match="RGB-D"):
-        reconstruct(_tiny(False).eval(), inp.rgb, inp.mask, ReconOptions(views=4, azimuth=40.0, view_depth="completion"))
+        reconstruct(_tiny(False).eval(), inp.rgb, inp.mask, ReconOptions(views=4, input_azimuth=40.0, view_depth="completion"))
     with pytest.raises(UserError, match="'mean' needs an RGB-D"):
-        reconstruct(_tiny(False).eval(), inp.rgb, inp.mask, ReconOptions(views=4, azimuth=40.0, view_depth="mean"))
+        reconstruct(_tiny(False).eval(), inp.rgb, inp.mask, ReconOptions(views=4, input_azimuth=40.0, view_depth="mean"))
 
 
 def _depth_opts(**kw):

@@ -53,12 +53,12 @@ def test_context_net_shapes_and_grows_from_a_plain_net(cutouts, tmp_path):
         assert not torch.allclose(grown(x), plain(x))
     assert predict_probability(grown, np.random.rand(37, 61, 3).astype(np.float32), work_size=40).shape == (37, 61)
     save_helper_net(plain, str(tmp_path / "plain.safetensors"), {"format": "pc4novis-matte/1", "channels": [4, 8, 8]})
-    card = train_matte(cutouts, str(tmp_path / "g.safetensors"), steps=2, batch=2, size=32, threads=1,
+    card = train_matte(cutouts, str(tmp_path / "g.safetensors"), steps=2, batch_size=2, train_size=32, threads=1,
                        progress=False, init=str(tmp_path / "plain.safetensors"), context=True)
     net, c2 = load_matte_net(str(tmp_path / "g.safetensors"))
     assert card["context"] is True and c2["context"] is True and net.context
     with pytest.raises(UserError, match="cannot grow"):  # a context net cannot lose its level
-        train_matte(cutouts, str(tmp_path / "h.safetensors"), steps=2, batch=2, size=32, threads=1,
+        train_matte(cutouts, str(tmp_path / "h.safetensors"), steps=2, batch_size=2, train_size=32, threads=1,
                     progress=False, init=str(tmp_path / "g.safetensors"), context=False)
 
 
@@ -106,7 +106,7 @@ def test_training_learns_the_foreground(cutouts, tmp_path):
     cut = np.load(cutouts)["rgba"]
     torch.manual_seed(0)
     before = _iou_on_synthetic(MatteNet((8, 16, 16, 16)).eval(), cut)
-    card = train_matte(cutouts, str(tmp_path / "m.safetensors"), steps=150, batch=6, size=48, lr=5e-3,
+    card = train_matte(cutouts, str(tmp_path / "m.safetensors"), steps=150, batch_size=6, train_size=48, lr=5e-3,
                        threads=2, progress=False, channels=(8, 16, 16, 16))
     net, c2 = load_matte_net(str(tmp_path / "m.safetensors"))
     after = _iou_on_synthetic(net, cut)
@@ -132,7 +132,7 @@ def test_training_resumes_exactly_after_a_kill(cutouts, tmp_path, monkeypatch):
     import pc4novis.nvs.train_matte as M
     from safetensors.torch import load_file
 
-    kw = dict(steps=12, batch=2, size=32, threads=1, progress=False, ckpt_every=4, channels=(4, 8, 8))
+    kw = dict(steps=12, batch_size=2, train_size=32, threads=1, progress=False, ckpt_every=4, channels=(4, 8, 8))
     M.train_matte(cutouts, str(tmp_path / "new" / "a.safetensors"), **kw)  # the folder is made first
     real = _die_at_batch(M, monkeypatch, 7)
     with pytest.raises(KeyboardInterrupt):
@@ -160,7 +160,7 @@ def test_training_device_is_a_session_setting(cutouts, tmp_path, monkeypatch):
 
     from pc4novis.nvs.errors import UserError
 
-    kw = dict(steps=8, batch=2, size=32, threads=1, progress=False, ckpt_every=4, channels=(4, 8, 8))
+    kw = dict(steps=8, batch_size=2, train_size=32, threads=1, progress=False, ckpt_every=4, channels=(4, 8, 8))
     M.train_matte(cutouts, str(tmp_path / "a.safetensors"), device="cpu", **kw)
     real = _die_at_batch(M, monkeypatch, 6)
     with pytest.raises(KeyboardInterrupt):
@@ -481,21 +481,21 @@ def test_adapters_grow_from_a_net_without_them_and_train(cutouts, tmp_path):
         MatteNet((4, 8), adapters=(8, 8, 8))
     save_helper_net(plain, str(tmp_path / "p.safetensors"),
                     {"format": "pc4novis-matte/1", "channels": [4, 8, 8], "context": True})
-    card = train_matte(cutouts, str(tmp_path / "a.safetensors"), steps=2, batch=2, size=32, threads=1,
+    card = train_matte(cutouts, str(tmp_path / "a.safetensors"), steps=2, batch_size=2, train_size=32, threads=1,
                        progress=False, init=str(tmp_path / "p.safetensors"), adapters=(16, 8))
     net, c2 = load_matte_net(str(tmp_path / "a.safetensors"))
     assert card["adapters"] == c2["adapters"] == [16, 8] and net.adapters == (16, 8) and net.context
     assert not torch.equal(net.adapt[0].out.weight, torch.zeros_like(net.adapt[0].out.weight))
     p = predict_mask_probability(net, np.random.rand(70, 50, 3).astype(np.float32), work_size=40, object_px=48)
     assert p.shape == (70, 50) and 0 <= p.min() and p.max() <= 1
-    card = train_matte(cutouts, str(tmp_path / "b.safetensors"), steps=1, batch=2, size=32, threads=1,
+    card = train_matte(cutouts, str(tmp_path / "b.safetensors"), steps=1, batch_size=2, train_size=32, threads=1,
                        progress=False, init=str(tmp_path / "a.safetensors"))  # default: as --init
     assert card["adapters"] == [16, 8]
     with pytest.raises(UserError, match="cannot grow"):  # adapters are kept, only added
-        train_matte(cutouts, str(tmp_path / "c.safetensors"), steps=1, batch=2, size=32, threads=1,
+        train_matte(cutouts, str(tmp_path / "c.safetensors"), steps=1, batch_size=2, train_size=32, threads=1,
                     progress=False, init=str(tmp_path / "a.safetensors"), adapters=(16,))
     with pytest.raises(UserError, match="trained from scratch"):  # an init's channels are its own
-        train_matte(cutouts, str(tmp_path / "c.safetensors"), steps=1, batch=2, size=32, threads=1,
+        train_matte(cutouts, str(tmp_path / "c.safetensors"), steps=1, batch_size=2, train_size=32, threads=1,
                     progress=False, init=str(tmp_path / "a.safetensors"), channels=(8, 8))
 
 
@@ -510,8 +510,8 @@ def test_border_net_grows_from_an_rgb_net(cutouts, tmp_path):
     plain = MatteNet((4, 8, 8), context=True).eval()
     save_helper_net(plain, str(tmp_path / "rgb.safetensors"),
                     {"format": "pc4novis-matte/1", "channels": [4, 8, 8], "context": True})
-    card = train_matte(cutouts, str(tmp_path / "b.safetensors"), steps=1, batch=2, size=32, threads=1, lr=1e-12,
-                       progress=False, init=str(tmp_path / "rgb.safetensors"), border=True)
+    card = train_matte(cutouts, str(tmp_path / "b.safetensors"), steps=1, batch_size=2, train_size=32, threads=1, lr=1e-12,
+                       progress=False, init=str(tmp_path / "rgb.safetensors"), border_colours=True)
     net, c2 = load_matte_net(str(tmp_path / "b.safetensors"))
     assert card["border"] is True and c2["border"] is True and net.border and net.context
     assert net.down[0][0].weight.shape[1] == 4
@@ -522,8 +522,8 @@ def test_border_net_grows_from_an_rgb_net(cutouts, tmp_path):
     p = predict_mask_probability(net, np.random.rand(70, 50, 3).astype(np.float32), work_size=40, object_px=48)
     assert p.shape == (70, 50) and 0 <= p.min() and p.max() <= 1
     with pytest.raises(UserError, match="cannot grow"):  # a border net cannot lose its input
-        train_matte(cutouts, str(tmp_path / "c.safetensors"), steps=1, batch=2, size=32, threads=1,
-                    progress=False, init=str(tmp_path / "b.safetensors"), border=False)
+        train_matte(cutouts, str(tmp_path / "c.safetensors"), steps=1, batch_size=2, train_size=32, threads=1,
+                    progress=False, init=str(tmp_path / "b.safetensors"), border_colours=False)
 
 
 def test_colour_evidence_is_weighted_by_its_agreement_with_the_net():

@@ -234,3 +234,13 @@ def test_average_weights_averages_one_network_and_refuses_what_does_not_average(
                  str(tmp_path / "other"), {"data": {"test_objects": ["a"]}})
     with pytest.raises(UserError, match="architecture"):
         average_weights([paths[0], str(tmp_path / "other.safetensors")], out)
+
+
+def test_a_removed_switch_still_loads_when_off_and_is_refused_when_on():
+    """Cards and configs written while ``model.colour_code`` existed (off in every shipped model) keep loading."""
+    from pc4novis.nvs.config import ModelConfig, model_config_from_dict
+    from pc4novis.nvs.errors import UserError
+
+    assert model_config_from_dict({"colour_code": False, "rgbd": True}) == ModelConfig(rgbd=True)
+    with pytest.raises(UserError, match="unknown config key model.colour_code"):
+        model_config_from_dict({"colour_code": True})

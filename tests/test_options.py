@@ -1,5 +1,6 @@
 """One source for options: every API default equals its CLI default, and a registered method is offered everywhere."""
 
+import ast
 import inspect
 import json
 import os
@@ -44,11 +45,11 @@ def test_every_api_default_is_the_cli_default(name):
     assert checked > 0 or all(getattr(a, k) is None for k in ("steps", "config", "out"))
 
 
-def _same(fn, cls, mapping: dict, **given):
-    """The keyword defaults of ``fn`` equal the option dataclass's (``mapping``: parameter -> field)."""
+def _same(fn, cls, names: tuple, **given):
+    """The keyword defaults of ``fn``'s parameters ``names`` equal the option dataclass's fields of the same names."""
     params = inspect.signature(fn).parameters
     o = cls(**given)
-    bad = {p: (params[p].default, getattr(o, f)) for p, f in mapping.items() if params[p].default != getattr(o, f)}
+    bad = {p: (params[p].default, getattr(o, p)) for p in names if params[p].default != getattr(o, p)}
     assert not bad, f"{fn.__name__}: (function, options) defaults differ: {bad}"
 
 
@@ -60,29 +61,22 @@ def test_the_functions_behind_the_options_have_their_defaults():
     from pc4novis.nvs.photo.load import load_image
     from pc4novis.nvs.train_matte import train_matte
     from pc4novis.recon.evaluate import evaluate_recon
-    from pc4novis.recon.jobs import ImageOptions, ReconEvalJob, ReconOptions, WriteOptions
+    from pc4novis.recon.jobs import ImageOptions, ReconEvalJob, ReconOptions
     from pc4novis.recon.pipeline import write_reconstruction
 
-    _same(train_azimuth, AzimuthTrainOptions, {"steps": "steps", "frame": "frame", "augment": "augment",
-                                               "cutouts": "cutouts"}, data_dir="d", output="o")
-    _same(train_matte, MatteTrainOptions, {"steps": "steps", "batch": "batch_size", "size": "train_size", "lr": "lr",
-                                           "seed": "seed", "channels": "channels", "init": "init", "clutter": "clutter",
-                                           "context": "context", "border": "border_colours", "wire": "wire",
-                                           "holes": "holes", "enclosed": "enclosed_weight", "stretch": "stretch",
-                                           "adapters": "adapters", "photo": "photo", "decals": "decals",
-                                           "camouflage": "camouflage", "sheet": "sheet", "close_up": "close_up",
-                                           "turn": "turn"},
-          mesh_dir="m", output="o")
-    _same(import_catalogs, ImportOptions, {"category": "category", "deb": "deb"}, out_dir="o")
-    _same(render_mesh_dir, RenderOptions, {"workers": "workers", "overwrite": "overwrite", "limit": "limit"},
-          mesh_dir="m", out_dir="o")
+    _same(train_azimuth, AzimuthTrainOptions, ("steps", "framed", "augment", "cutouts"), data_dir="d", output="o")
+    _same(train_matte, MatteTrainOptions, ("steps", "batch_size", "train_size", "lr", "seed", "channels", "init",
+                                           "clutter", "context", "border_colours", "wire", "holes", "enclosed",
+                                           "stretch", "adapters", "photo", "decals", "camouflage", "sheet", "close_up",
+                                           "turn"), mesh_dir="m", output="o")
+    _same(import_catalogs, ImportOptions, ("category", "deb"), out_dir="o")
+    _same(render_mesh_dir, RenderOptions, ("workers", "overwrite", "limit"), mesh_dir="m", out_dir="o")
     assert RenderOptions("m", "o").settings() == RenderSettings()
-    _same(evaluate_recon, ReconEvalJob, {"inputs": "inputs", "objects": "objects", "azimuths": "input_azimuths"},
-          data_dir="d")
-    _same(evaluate_recon, ReconOptions, {"elevation": "elevation"})
+    _same(evaluate_recon, ReconEvalJob, ("inputs", "objects", "input_azimuths"), data_dir="d")
+    _same(evaluate_recon, ReconOptions, ("input_elevation",))
     # write_reconstruction takes ImageOptions and WriteOptions whole: their defaults are the options' own
     assert {"photo", "write"} <= set(inspect.signature(write_reconstruction).parameters)
-    _same(load_image, ImageOptions, {"fill": "fill", "matte": "matte", "mask_path": "mask"})
+    _same(load_image, ImageOptions, ("fill", "matte", "mask"))
 
 
 def test_a_registered_fusion_method_runs_through_reconstruct_and_fuse(tiny_weights, input_png, tmp_path, monkeypatch):
@@ -137,3 +131,84 @@ def test_train_depth_takes_its_seed_from_the_command_line():
     with pytest.raises(SystemExit):  # argparse's one-line error, exit 2
         argv = ["train-depth", "d", "-o", "w", "--seed", "-1"]
         build_parser(argv).parse_args(argv)
+
+
+# ------------------------------------------------------------------ no option renamed on its way (issue 60)
+def _option_classes() -> dict:
+    """Name -> class of every option dataclass a command is made from."""
+    out = {}
+    for c in COMMANDS.values():
+        for spec in c.options:
+            if not callable(spec):
+                out[spec[0].__name__] = spec[0]
+    return out
+
+
+def test_every_flag_is_its_field_name():
+    """--field-name, or --no-field-name for a switch that is on by default; another spelling only as an alias."""
+    bad, seen = [], 0
+    for cls in _option_classes().values():
+        for f in fields(cls):
+            m = f.metadata
+            if not m or not m["cli"] or m["positional"]:
+                continue
+            name = "--" + f.name.replace("_", "-")
+            want = "--no-" + name[2:] if f.default is True and m["parse"] is None and not m["action"] else name
+            seen += 1
+            if (m["flag"] or name) != want:
+                bad.append(f"{cls.__name__}.{f.name}: {m['flag']} (want {want})")
+    assert seen > 100 and not bad, bad
+
+
+THEIRS = {"queue"}  # other libraries' functions, named by them: gradio's Blocks.queue(max_size=--queue-size)
+
+
+def renamed_options(source: str, classes: dict) -> list[str]:
+    """``f(a=o.b)`` with ``o`` an option object (a parameter annotated with one of ``classes``, or a name assigned
+    from one: ``opts(a, C)``, ``C(...)``, ``replace(o, ...)``, ``o or C()``) and ``a != b``: an option renamed."""
+    def cls_of(node, bound):
+        if isinstance(node, ast.Name) and node.id in bound:
+            return bound[node.id]
+        if isinstance(node, ast.BoolOp):
+            return next((c for v in node.values if (c := cls_of(v, bound))), None)
+        if isinstance(node, ast.Call):
+            names = [a.id if isinstance(a, ast.Name) else getattr(a, "attr", None) for a in [node.func, *node.args]]
+            if isinstance(node.func, ast.Name) and node.func.id == "replace" and node.args:
+                return cls_of(node.args[0], bound)
+            return next((classes[n] for n in names if n in classes), None)
+        return None
+
+    def ann(a):
+        return a.annotation and ast.unparse(a.annotation).split("|")[0].strip().split(".")[-1]
+
+    out = []
+    for fn in (n for n in ast.walk(ast.parse(source)) if isinstance(n, (ast.FunctionDef, ast.AsyncFunctionDef))):
+        args = fn.args.posonlyargs + fn.args.args + fn.args.kwonlyargs
+        bound = {a.arg: classes[ann(a)] for a in args if ann(a) in classes}
+        for n in ast.walk(fn):
+            if isinstance(n, ast.Assign) and len(n.targets) == 1 and isinstance(n.targets[0], ast.Name):
+                if (c := cls_of(n.value, bound)) is not None:
+                    bound[n.targets[0].id] = c
+        for n in (n for n in ast.walk(fn) if isinstance(n, ast.Call)):
+            for kw in n.keywords:
+                v = kw.value.values[0] if isinstance(kw.value, ast.BoolOp) else kw.value
+                if kw.arg and getattr(n.func, "attr", None) not in THEIRS and isinstance(v, ast.Attribute) and isinstance(v.value, ast.Name) and v.value.id in bound \
+                        and v.attr in {f.name for f in fields(bound[v.value.id])} and kw.arg != v.attr:
+                    out.append(f"{fn.name}:{n.lineno} {kw.arg}={v.value.id}.{v.attr}")
+    return out
+
+
+def test_no_option_is_renamed_between_the_cli_and_the_function_that_uses_it():
+    classes = _option_classes()
+    probe = "def run(o: ReconOptions, a):\n    x = opts(a, ImageOptions)\n    f(src_azimuth=o.input_azimuth, " \
+            "mask=x.mask, fov=o.fov)\n    g(fmt=x.matte or 'auto')"
+    assert renamed_options(probe, classes) == ["run:3 src_azimuth=o.input_azimuth", "run:4 fmt=x.matte"]
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    bad, files = [], 0
+    for pkg in ("nvs", "recon", "apps"):
+        for d, _, names in os.walk(os.path.join(root, pkg)):
+            for name in (n for n in names if n.endswith(".py")):
+                files += 1
+                path = os.path.join(d, name)
+                bad += [f"{os.path.relpath(path, root)} {r}" for r in renamed_options(open(path).read(), classes)]
+    assert files > 50 and not bad, bad

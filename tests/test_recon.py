@@ -176,31 +176,11 @@ def test_turn_refinement_finds_the_degree_between_grid_steps(chair_mesh):
         assert _angle(np.array(got), want).max() <= tol, got
 
 
-def test_heading_decides_front_or_back_where_it_is_sure(chair_mesh, monkeypatch):
-    """Headings (18 bins of 20 degrees) that agree at turn t + 180 fix that flip, and the fixed flip is kept by
-    ``front_back`` even against free space; a heading that looks the same from front and back decides nothing."""
-    from pc4novis.recon import multiview, symmetry
+def test_front_back_chooses_the_flips_by_free_space_and_keeps_the_ones_given(chair_mesh):
+    """Photos known up to 180 degrees: free space flips the two turned by 180; flips given (``fixed``) are kept,
+    with the exhaustive search and the pairwise one."""
+    from pc4novis.recon import multiview
 
-    def one_hot(deg, back=0.0):
-        p = torch.full((18,), 1e-4)
-        p[round(deg / 20) % 18] = 1.0
-        p[round((deg + 180) / 20) % 18] += back  # back: mass also at the opposite heading
-        return p / p.sum()
-
-    assert symmetry.heading_probs(torch.ones(3, 64, 64), torch.ones(1, 64, 64), "no/such.safetensors") is None
-    heads = [one_hot(40.0), one_hot(40.0 + 200.0), one_hot(40.0 + 90.0, back=1.0)]
-    monkeypatch.setattr(symmetry, "heading_probs", lambda rgb, m, path: heads.pop(0))
-    rgbs, masks = torch.rand(3, 3, 64, 64), torch.ones(3, 1, 64, 64)
-    # photo 1 turned 200 degrees, given as 20 (mod 180): the heading says +180; photo 2 is two-faced
-    assert multiview.heading_flips(rgbs, masks, [0.0, 20.0, 90.0], "h.safetensors") == {1: 1}
-    monkeypatch.setattr(symmetry, "heading_probs", lambda rgb, m, path: None)
-    assert multiview.heading_flips(rgbs, masks, [0.0, 20.0, 90.0], "h.safetensors") == {}  # no weights: no decision
-    from pc4novis.nvs.errors import UserError
-    from pc4novis.nvs.geometry import Camera
-
-    with pytest.raises(UserError, match="no heading weights"):  # a path given in error is said, not ignored
-        multiview.prior_turns(rgbs, masks, torch.full((3, 1, 64, 64), 3.0), Camera.from_fov(40.0, 64).K[0], 10.0,
-                              heading="no/such.safetensors")
     v = render_pair(chair_mesh, [30.0, 210.0, 120.0, 300.0], [10.0] * 4, size=64)
     free = multiview.front_back(v["depth"], v["mask"], v["K"], [0.0, 0.0, 90.0, 90.0], 10.0)
     assert free == [0, 1, 0, 1]
@@ -241,7 +221,7 @@ def test_fuse_without_poses_places_photos_by_the_prior(chair_mesh):
     model = load_model(default_weights(None))[0]
     v = render_pair(chair_mesh, [40.0, 220.0], [10.0, 10.0], size=64)
     rgbs = v["rgb"] * v["mask"] + (1 - v["mask"])
-    _, info = fuse_images(model, rgbs, v["mask"], None, ReconOptions(elevation=10.0, views=6))
+    _, info = fuse_images(model, rgbs, v["mask"], None, ReconOptions(input_elevation=10.0, views=6))
     est, true = np.asarray(info["poses"]), v["T"].numpy()
     R = (est[1][:3, :3] @ est[0][:3, :3].T).T @ (true[1][:3, :3] @ true[0][:3, :3].T)
     err = np.rad2deg(np.arccos(np.clip((np.trace(R) - 1) / 2, -1, 1)))
@@ -299,7 +279,7 @@ def test_reconstruct_runs_with_any_weights(tiny_weights, chair_views):
     v, _ = chair_views
     rgb = torch.nn.functional.interpolate(v["rgb"][:1], size=32, mode="area")[0]
     mask = (torch.nn.functional.interpolate(v["mask"][:1], size=32, mode="area")[0] > 0.5).float()
-    r = reconstruct(model, rgb, mask, ReconOptions(views=6, elevations=(10.0, 30.0)))
+    r = reconstruct(model, rgb, mask, ReconOptions(views=6, orbit_elevations=(10.0, 30.0)))
     assert r.orbit.images.shape == (12, 3, 32, 32) and r.orbit.masks.shape == (12, 1, 32, 32)
     assert r.orbit.generated.sum() == 11 and torch.equal(r.orbit.images[0], rgb * mask + (1 - mask))
     assert len(r.alignment) == 12 and set(r.timings) >= {"orbit", "depth", "fusion", "total"}
@@ -312,7 +292,7 @@ def test_reconstruct_runs_with_any_weights(tiny_weights, chair_views):
 
     pts = np.asarray(r.cloud.points)
     assert inside_silhouette(pts, r.orbit.masks[0], r.orbit.K, r.orbit.poses[0]).all()
-    raw = reconstruct(model, rgb, mask, ReconOptions(views=6, elevations=(10.0, 30.0), carve=False))
+    raw = reconstruct(model, rgb, mask, ReconOptions(views=6, orbit_elevations=(10.0, 30.0), carve=False))
     assert raw.carved == 0 and len(raw.cloud.points) == len(pts) + r.carved
 
 
@@ -426,7 +406,7 @@ def test_evaluate_recon_rows(tiny_renders, tiny_weights):
     from pc4novis.recon.evaluate import evaluate_recon, format_recon_table
 
     model, _ = load_model(tiny_weights)
-    res = evaluate_recon(model, tiny_renders, inputs=(1, 2), objects="all", azimuths=(60.0,), elevation=0.0,
+    res = evaluate_recon(model, tiny_renders, inputs=(1, 2), objects="all", input_azimuths=(60.0,), input_elevation=0.0,
                          opts=ReconOptions(views=6), progress=False)
     assert set(res["rows"]) == {"input view", "360 fused", "2 views"}
     for r in res["rows"].values():

@@ -20,7 +20,7 @@ from pc4novis.nvs.photo.colour import border_channel
 
 # ---------------------------------------------------------------------------------------------- data
 def render_cutouts(mesh_dir: str, out: str, size: int = 160, views: int = 6, exclude: set | None = None,
-                   seed: int = 0, limit: int | None = None, progress: bool = True) -> dict:
+                   render_seed: int = 0, limit: int | None = None, progress: bool = True) -> dict:
     """RGBA cut-outs (N, size, size, 4) uint8 of every mesh of ``mesh_dir`` not in ``exclude``, from
     random azimuths (0..360) and elevations (-5..40 degrees), 2x2 anti-aliased; saved to ``out`` (.npz:
     rgba, ids, azimuths, elevations in degrees; the azimuth prior trains on them too)."""
@@ -36,7 +36,7 @@ def render_cutouts(mesh_dir: str, out: str, size: int = 160, views: int = 6, exc
         jobs = jobs[:limit]
     if not jobs:
         raise UserError(f"no meshes to render in {mesh_dir}")
-    rng = np.random.default_rng(seed)
+    rng = np.random.default_rng(render_seed)
     K = intrinsics_from_fov(40.0, size, size, dtype=torch.float64).numpy()
     rgba, ids, angles, skipped = [], [], [], []
     for j in tqdm(jobs, desc="render cut-outs", disable=not progress, file=sys.stderr):

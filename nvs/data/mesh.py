@@ -246,17 +246,15 @@ def sample_surface(mesh: MeshData, n: int = 4000, seed: int = 0) -> np.ndarray:
 
 
 def sample_triangles(vertices: np.ndarray, faces: np.ndarray, n: int, seed: int = 0) -> np.ndarray:
-    """Area-weighted random points on a triangle mesh given as arrays: (n, 3)."""
-    rng = np.random.default_rng(seed)
+    """Area-weighted random points on a triangle mesh given as arrays: (n, 3) (trimesh's ``sample_surface``,
+    seeded; the one surface sampler of the package). A mesh without area: its first n vertex slots."""
+    import trimesh
+
     tri = vertices[faces]
-    area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
-    if area.sum() <= 0:
+    if len(faces) == 0 or not np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1).any():
         return tri.reshape(-1, 3)[:n]
-    idx = rng.choice(len(tri), size=n, p=area / area.sum())
-    r1, r2 = rng.random(n), rng.random(n)
-    s1 = np.sqrt(r1)
-    w = np.stack([1 - s1, s1 * (1 - r2), s1 * r2], 1)
-    return (tri[idx] * w[..., None]).sum(1)
+    mesh = trimesh.Trimesh(vertices, faces, process=False, validate=False)
+    return np.asarray(trimesh.sample.sample_surface(mesh, n, seed=seed)[0])
 
 
 def mirror_error(points: np.ndarray, yaw_deg: float, tree=None) -> float:

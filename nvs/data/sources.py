@@ -97,8 +97,8 @@ class SourceImportOptions:
                                'pc4novis render data/quaternius data/r64-quaternius --size 64')
 
     out_dir: str = O.option(help="output folder (one sub-folder per mesh, manifest.json)", positional=True)
-    source_dir: str | None = O.option(None, "a clone of the source's repository (default: git clone --depth 1 from "
-                                            "GitHub)", flag="--from")
+    clone: str | None = O.option(None, "a clone of the source's repository (default: git clone --depth 1 from "
+                                       "GitHub)", short="--from")
     limit: int | None = O.option(None, "import only the first N meshes", parse=O.positive_int)
 
 
@@ -153,7 +153,7 @@ def import_source(name: str, o: SourceImportOptions, progress: bool = True) -> d
     src = SOURCES[name]
     work = tempfile.mkdtemp(prefix=f"pc4novis-{name}-")
     try:
-        root = o.source_dir or _clone(src.repo, work)
+        root = o.clone or _clone(src.repo, work)
         if not os.path.isdir(root):
             raise UserError(f"--from {root}: not a folder")
         files = src.files(root)[:o.limit] if o.limit else src.files(root)

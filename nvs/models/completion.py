@@ -25,28 +25,6 @@ class ThetaEmbedding(nn.Module):
         return self.net(theta[:, :3, :4].reshape(-1, 12))
 
 
-def colour_code(rgb: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
-    """The input object's colours in six numbers: per-channel mean and standard deviation over its mask.
-
-    For ``CompletionNet(colour=True)``: the coarse view of a far target view (the back of a chair) holds almost
-    no warped pixel, and the depth encoder's features were trained for depth. Measured (docs/experiment-log.md, R25): it did not
-    bring the far side's colours closer; off in the shipped models.
-
-    Args:
-        rgb: (B, 3, H, W) in [0, 1]; mask: (B, 1, H, W), 1 on the object.
-    Returns:
-        (B, 6): mean R, G, B then std R, G, B (all 0 where the mask is empty).
-    """
-    if rgb.ndim != 4 or rgb.shape[1] != 3 or mask.shape != (rgb.shape[0], 1, *rgb.shape[2:]):
-        raise ValueError(f"rgb must be (B, 3, H, W) and mask (B, 1, H, W), got {tuple(rgb.shape)}, "
-                         f"{tuple(mask.shape)}")
-    w = mask.float()
-    n = w.sum((2, 3)).clamp_min(1.0)
-    mean = (rgb * w).sum((2, 3)) / n
-    var = (((rgb - mean[:, :, None, None]) ** 2) * w).sum((2, 3)) / n
-    return torch.cat([mean, var.clamp_min(0).sqrt()], 1)
-
-
 class CompletionNet(nn.Module):
     """Hourglass with skips: (coarse RGB, validity mask[, coarse depth]) -> final RGB in [0, 1][, depth, alpha].
 
@@ -56,16 +34,14 @@ class CompletionNet(nn.Module):
         theta_dim: size of the theta embedding (0 disables it).
         rgbd: RGB-D completion: the coarse view's warped depth is a 5th input, and the net also outputs the
             target view's depth (in [min_depth, max_depth]) and its silhouette (alpha in [0, 1]).
-        colour: the input object's ``colour_code`` (B, 6) joins the bottleneck (after the theta embedding, so
-            a net without it grows into one with it: ``weights.grown_state``).
     Forward:
         coarse (B, 3, H, W), mask (B, 1, H, W), features (B, Cd, H/16, W/16) or None,
-        theta (B, 4, 4) or None[, coarse_depth (B, 1, H, W), 0 where empty][, colour (B, 6)]
+        theta (B, 4, 4) or None[, coarse_depth (B, 1, H, W), 0 where empty]
         -> (B, 3, H, W); with rgbd (B, 5, H, W): RGB, depth, alpha (``split_rgbd``)
     """
 
     def __init__(self, channels=(32, 64, 128, 256), depth_features: int = 0, theta_dim: int = 0,
-                 rgbd: bool = False, min_depth: float = 1.5, max_depth: float = 4.5, colour: bool = False):
+                 rgbd: bool = False, min_depth: float = 1.5, max_depth: float = 4.5):
         super().__init__()
         c = tuple(channels)
         self.channels = c
@@ -79,8 +55,7 @@ class CompletionNet(nn.Module):
             cin = cout
         self.depth_features = depth_features
         self.theta = ThetaEmbedding(theta_dim) if theta_dim else None
-        self.colour = colour
-        self.fuse = ConvBlock(c[-1] + depth_features + theta_dim + (6 if colour else 0), c[-1])
+        self.fuse = ConvBlock(c[-1] + depth_features + theta_dim, c[-1])
         skips = [c[0]] + list(c[:-1])
         self.up = nn.ModuleList()
         cin = c[-1]
@@ -90,8 +65,7 @@ class CompletionNet(nn.Module):
         self.head = nn.Conv2d(c[0], 5 if rgbd else 3, 3, 1, 1)
 
     def forward(self, coarse: torch.Tensor, mask: torch.Tensor, features: torch.Tensor | None = None,
-                theta: torch.Tensor | None = None, coarse_depth: torch.Tensor | None = None,
-                colour: torch.Tensor | None = None) -> torch.Tensor:
+                theta: torch.Tensor | None = None, coarse_depth: torch.Tensor | None = None) -> torch.Tensor:
         inputs = [coarse * 2 - 1, mask]
         if self.rgbd:
             if coarse_depth is None:
@@ -113,10 +87,6 @@ class CompletionNet(nn.Module):
                 raise ValueError("this completion network was built with a theta embedding; pass theta")
             e = self.theta(theta)
             parts.append(e[:, :, None, None].expand(-1, -1, x.shape[2], x.shape[3]))
-        if self.colour:
-            if colour is None or colour.shape != (x.shape[0], 6):
-                raise ValueError("this completion network takes the input's colour code (B, 6); pass it")
-            parts.append((colour * 2 - 1)[:, :, None, None].expand(-1, -1, x.shape[2], x.shape[3]))
         x = self.fuse(torch.cat(parts, 1))
         for u, s in zip(self.up, reversed(skips[:-1])):
             x = u(x, s)

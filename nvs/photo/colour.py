@@ -94,21 +94,21 @@ def _distance_to_colours(x: np.ndarray, centres: np.ndarray, segments: bool = Tr
 
 
 def _kmeans(x: np.ndarray, k: int = 6, iters: int = 10, seed: int = 0) -> np.ndarray:
-    """Tiny seeded k-means (k-means++ start) for border colours."""
+    """The border's colour clusters: SciPy's k-means (k-means++ start, seeded) on at most 4000 of them; the
+    distinct colours themselves when there are no more than ``k`` (k-means++ cannot seed a flat background)."""
+    import warnings
+
+    from scipy.cluster.vq import kmeans2
+
     rng = np.random.default_rng(seed)
     if len(x) > 4000:
         x = x[rng.choice(len(x), 4000, replace=False)]
-    c = [x[rng.integers(len(x))]]
-    for _ in range(1, k):
-        d = np.min([((x - ci) ** 2).sum(1) for ci in c], 0)
-        if d.sum() <= 0:
-            break
-        c.append(x[rng.choice(len(x), p=d / d.sum())])
-    c = np.array(c)
-    for _ in range(iters):
-        lab = ((x[:, None] - c[None]) ** 2).sum(-1).argmin(1)
-        c = np.array([x[lab == j].mean(0) if (lab == j).any() else c[j] for j in range(len(c))])
-    return c
+    distinct = np.unique(x, axis=0)
+    if len(distinct) <= k:
+        return distinct
+    with warnings.catch_warnings():  # a cluster left empty keeps its centre, as intended here
+        warnings.simplefilter("ignore", UserWarning)
+        return kmeans2(x, k, iter=iters, minit="++", seed=rng)[0]
 
 
 def clean_mask(fg: np.ndarray, hole_fraction: float = 0.002, keep_fraction: float = 0.05) -> np.ndarray:

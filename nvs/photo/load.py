@@ -74,7 +74,7 @@ def _scaled_box(box: tuple[int, int, int, int] | None, scale: float) -> tuple[in
             max(int(y0 * scale) + 1, int(round(y1 * scale))))
 
 
-def load_image(path: str, size: int, mask_path: str | None = None, fill: float | None = FILL,
+def load_image(path: str, size: int, mask: str | None = None, fill: float | None = FILL,
                matte: str = "auto", box: tuple[int, int, int, int] | None = None,
                refine: str = DEFAULT_REFINE, force: bool = True) -> InputImage:
     """Read ``path``, find the object, frame it like the training renders, resize to ``size``.
@@ -91,10 +91,10 @@ def load_image(path: str, size: int, mask_path: str | None = None, fill: float |
     H, W = rgba.shape[:2]
     info: dict = {}
     given = None
-    if mask_path:  # read like the photo, so a mask of the original's size is scaled with it
-        m = read_photo(mask_path)
+    if mask:  # read like the photo, so a mask of the original's size is scaled with it
+        m = read_photo(mask)
         if m.original_size != photo.original_size:
-            raise UserError(f"mask {mask_path} is {m.original_size[0]}x{m.original_size[1]}, the image is "
+            raise UserError(f"mask {mask} is {m.original_size[0]}x{m.original_size[1]}, the image is "
                             f"{photo.original_size[0]}x{photo.original_size[1]}")
         given = m.rgba
     mask, source = foreground(rgba, given, matte, _scaled_box(box, photo.scale), refine, info)
