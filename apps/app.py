@@ -66,16 +66,16 @@ def example_images() -> list[str]:
     return [os.path.join(EXAMPLES_DIR, n) for n in sorted(os.listdir(EXAMPLES_DIR)) if n.lower().endswith(IMAGE_SUFFIXES)]
 
 
-def parse_azimuth(text: str) -> float | None:
+def parse_azimuth(text: str, what: str = "input azimuth") -> float | None:
     t = (text or "").strip().lower()
     if t in ("", "auto"):
         return None
     try:
         v = float(t)
     except ValueError:
-        raise UserError(f"input azimuth must be a number of degrees or 'auto', got {text!r}")
+        raise UserError(f"{what} must be a number of degrees or 'auto', got {text!r}")
     if v != v or abs(v) == float("inf"):
-        raise UserError(f"input azimuth must be finite, got {text!r}")
+        raise UserError(f"{what} must be finite, got {text!r}")
     return v
 
 
@@ -212,6 +212,31 @@ class Reconstructor:
         return {"run_id": run_id, "out": out, "summary": summary, "overlay": overlay, "zip": zip_path,
                 "seconds": time.perf_counter() - t0}
 
+    def fuse(self, images: list[str], weights: str, mesh: str, turntable: bool = False, step: str = "",
+             on_stage=None) -> dict:
+        """Several photos of one object fused into one cloud in a new run folder (``recon.pipeline.write_fusion``,
+        as ``pc4novis fuse [--turntable [--azimuth-step DEG]]``); returns what ``run`` returns."""
+        from pc4novis.recon.jobs import FuseJob, ImageOptions, ReconOptions, WriteOptions
+        from pc4novis.recon.pipeline import write_fusion
+
+        stage = on_stage or (lambda name, fraction: None)
+        images = [self.check_upload(p) for p in images or []]
+        if len(images) < 2:
+            raise UserError("give two or more photos of one object to fuse (one photo: Reconstruct)")
+        azimuth_step = parse_azimuth(step or "auto", "the turn between photos")
+        with self._lock:
+            t0 = time.perf_counter()
+            stage("reading the photos, fusing their clouds", 0.05)
+            run_id = uuid.uuid4().hex
+            out = os.path.join(self.workdir, run_id)
+            job = FuseJob(images=images, output=out, turntable=bool(turntable), azimuth_step=azimuth_step)
+            write = WriteOptions(mesh=None if mesh == "none" else mesh, format="glb", gif=True)
+            summary = write_fusion(lambda: self.model(weights), job, ReconOptions(), ImageOptions(), write=write)
+            stage("packing the downloads", 0.95)
+            zip_path = shutil.make_archive(os.path.join(self.workdir, f"pc4novis-{run_id[:8]}"), "zip", out)
+        return {"run_id": run_id, "out": out, "summary": summary, "overlay": None, "zip": zip_path,
+                "seconds": time.perf_counter() - t0}
+
     def viewer_path(self, run_id: str) -> str | None:
         p = os.path.join(self.workdir, run_id, "viewer.html")
         return p if RUN_ID.match(run_id) and os.path.isfile(p) else None
@@ -292,7 +317,7 @@ BOX_JS = r"""
 
 
 def _handlers(rec: Reconstructor):
-    """The page's three actions over ``rec``: (show_photo, cutout, reconstruct)."""
+    """The page's actions over ``rec``: (show_photo, cutout, reconstruct, fuse)."""
     import gradio as gr
 
     from pc4novis.nvs.photo.load import MaskedError
@@ -341,7 +366,23 @@ def _handlers(rec: Reconstructor):
         return _outputs(r, f"**done** in {r['seconds']:.1f} s: {s['points']} points{mesh_txt}; mask "
                            f"{s['mask_source']}; input azimuth {s['input_azimuth']:.0f}° (request {n}){notes}")
 
-    return show_photo, cutout, reconstruct
+    def fuse(photos, weights, mesh, turntable, step, progress=gr.Progress()):
+        n = next(requests)
+        first = (photos or [None])[0]
+        try:
+            r = rec.fuse(photos, weights, mesh, turntable, step, on_stage=lambda stage, f: progress(f, desc=stage))
+        except Exception as exc:  # as reconstruct: one line, the user's own file names
+            msg = user_message(exc, first)
+            for p in photos or []:
+                msg = msg.replace(p, os.path.basename(p))
+            return _outputs(None, f"**error:** {msg} (request {n})")
+        s = r["summary"]
+        mesh_txt = f", mesh {s['mesh']['faces']} faces" if "mesh" in s else ""
+        how = "equal turns (turntable)" if turntable else "cameras estimated"
+        return _outputs(r, f"**done** in {r['seconds']:.1f} s: {len(photos)} photos fused ({how}), {s['points']} "
+                           f"points{mesh_txt} (request {n})")
+
+    return show_photo, cutout, reconstruct, fuse
 
 
 def _options(choices, default):
@@ -375,7 +416,7 @@ def build_app(opts: AppOptions):
     choices = [(n, p) for n, p in models.items()]
     if default and default not in models.values():
         choices.insert(0, (os.path.basename(default), default))
-    show_photo, cutout, reconstruct = _handlers(rec)
+    show_photo, cutout, reconstruct, fuse = _handlers(rec)
     with gr.Blocks(title="pc4novis") as demo:
         gr.Markdown("# pc4novis\nOne photo of an object → views all around it → a coloured 3D point cloud and mesh.")
         scale = gr.State(1.0)
@@ -395,6 +436,14 @@ def build_app(opts: AppOptions):
                 with gr.Row():
                     cut = gr.Button("Cut out", elem_id="cutout")
                     go = gr.Button("Reconstruct", variant="primary", elem_id="run")
+                with gr.Accordion("several photos of one object (fuse)", open=False):
+                    photos = gr.File(label="two or more photos, in the order taken", file_count="multiple",
+                                     file_types=["image"], type="filepath", elem_id="photos")
+                    with gr.Row():
+                        table = gr.Checkbox(label="turntable: equal turns between them", elem_id="turntable_order")
+                        step = gr.Textbox(value="auto", label="turn between photos (degrees, or auto)",
+                                          elem_id="step")
+                    fuse_btn = gr.Button("Fuse photos", elem_id="fuse")
                 status = gr.Markdown(elem_id="status")
                 overlay = gr.Image(label="the mask over the photo (dark red: background)", type="pil",
                                    interactive=False, elem_id="overlay")
@@ -413,6 +462,8 @@ def build_app(opts: AppOptions):
         go.click(reconstruct, [upload, *(o[k] for k in ("weights", "views", "elevations", "mesh", "azimuth", "matte",
                                                          "fusion", "refine")), box, mask_file, scale],
                  [overlay, sheet, turntable, viewer, files, status], **one_bar)
+        fuse_btn.click(fuse, [photos, o["weights"], o["mesh"], table, step],
+                       [overlay, sheet, turntable, viewer, files, status], **one_bar)
     demo.queue(max_size=opts.queue_size, default_concurrency_limit=1)
     return demo, rec
 

@@ -68,3 +68,29 @@ def test_fuse_stops_on_a_doubtful_photo_and_leaves_its_mask(tiny_weights, input_
     assert r.returncode == 1 and "--force" in r.stderr, r.stderr
     assert sorted(os.listdir(out)) == ["fuse.json", "mask_overlay_two.png", "mask_two.png"]
     assert json.load(open(out / "fuse.json"))["status"] == "stopped"
+
+
+def test_the_web_app_fuses_several_photos_into_one_cloud(chair_mesh, tmp_path):
+    """The app's "Fuse photos": four turntable renders of the bundled chair (90 degrees apart, cut out) give one
+    cloud, its viewer and downloads, as ``pc4novis fuse --turntable``; one photo or a bad turn is a one-line error."""
+    from pc4novis.apps.app import AppOptions, Reconstructor
+    from pc4novis.nvs.errors import UserError
+    from pc4novis.nvs.weights import default_weights
+
+    v = render_pair(chair_mesh, [30.0, 120.0, 210.0, 300.0], [10.0] * 4, size=128)
+    paths = []
+    for i in range(4):
+        rgba = torch.cat([v["rgb"][i] * v["mask"][i] + (1 - v["mask"][i]), v["mask"][i]]).permute(1, 2, 0).numpy()
+        paths.append(str(tmp_path / f"turn{i}.png"))
+        Image.fromarray((rgba * 255).round().astype(np.uint8)).save(paths[-1])
+    rec = Reconstructor(AppOptions(workdir=str(tmp_path / "work")))
+    stages = []
+    r = rec.fuse(paths, default_weights(), "none", turntable=True, step="90", on_stage=lambda s, f: stages.append(s))
+    s = r["summary"]
+    assert s["points"] > 1000 and len(s["views"]) == 4 and s["turntable"]["step"] in (90.0, -90.0), s
+    assert {"cloud.ply", "viewer.html", "turntable.gif", "views.png"} <= set(os.listdir(r["out"]))
+    assert os.path.isfile(r["zip"]) and rec.viewer_path(r["run_id"]) and stages
+    with pytest.raises(UserError, match="two or more photos"):
+        rec.fuse(paths[:1], default_weights(), "none")
+    with pytest.raises(UserError, match="the turn between photos must be"):
+        rec.fuse(paths, default_weights(), "none", turntable=True, step="ninety")
