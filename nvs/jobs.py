@@ -277,7 +277,7 @@ class MatteTrainOptions:
     backgrounds: str | None = O.option(None, "folder of background photos/ and textures/ for --photo "
                                              "(scripts/fetch_backgrounds.py); without it studio and plain ones only")
     enclosed: float = O.option(0.0, "weigh the background inside the object's convex hull (between legs, "
-                                           "inside frames) 1+W times in the loss", parse=O.non_negative, metavar="W")
+                                    "inside frames) 1+W times in the loss", parse=O.non_negative, metavar="W")
     size: int = O.option(160, "cut-out render size", parse=O.positive_int)
     views: int = O.option(6, "random views per object", parse=O.positive_int)
     limit: int | None = O.option(None, "only the first N meshes", parse=O.positive_int)

@@ -36,22 +36,20 @@ def _card_path(path: str) -> str:
     return os.path.abspath(path) if rel.startswith("..") else rel
 
 
-# train_matte's arguments that matte_batch takes (and the card records)
+# the options that matte_batch takes (and the card records)
 AUGMENTATIONS = ("clutter", "wire", "holes", "enclosed", "stretch", "photo", "decals", "camouflage", "sheet",
                  "close_up", "turn", "box_crop")
+# the options train_matte reads that a resumed run must keep (threads and device may change between sessions)
+TRAINING_FIELDS = ("steps", "batch_size", "train_size", "lr", "seed", "channels", "init", "context",
+                   "border_colours", "adapters", "backgrounds", *AUGMENTATIONS)
 
 
-def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch_size: int = 10, train_size: int = 128, lr: float = 2e-3,
-                seed: int = 0, threads: int = 0, progress: bool = True, ckpt_every: int = 250,
-                channels=None, init: str | None = None, clutter: float = 0.0,
-                context: bool | None = None, border_colours: bool | None = None, wire: float = 0.0,
-                holes: float = 0.0, enclosed: float = 0.0, stretch: float = 0.0, adapters=None, photo: float = 0.0,
-                backgrounds: str | None = None, decals: float = 0.0, camouflage: float = 0.0,
-                sheet: float = 0.0, close_up: float = 0.0, turn: float = 0.0, box_crop: float = 0.0,
-                device: str = "cpu") -> dict:
+def train_matte(cutouts_npz: str, out: str, o: MatteTrainOptions, progress: bool = True,
+                ckpt_every: int = 250) -> dict:
     """Train on cut-outs (``render_cutouts``) pasted on random backgrounds; write ``out`` (.safetensors + .json).
 
-    ``cutouts_npz`` may be several files joined by commas; ``channels``: U-Net widths per level, finest
+    ``o``: the run's options (``pc4novis train-matte``'s, passed whole; the fields below are its). ``cutouts_npz``
+    may be several files joined by commas; ``channels``: U-Net widths per level, finest
     first (default ``DEFAULT_CHANNELS``); ``init``: start from these matte weights (their channels are used;
     giving ``channels`` too is an error). ``context`` (default: as ``init``, else off): the extra context level of
     ``MatteNet``; asked for on a plain ``init``, the net grows it (zero-initialised: same mask at step 0).
@@ -67,35 +65,37 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch_size: int =
 
     Resumes from ``out``'s checkpoint (``.ckpt.safetensors``: weights, AdamW state, step) after a kill.
     """
-    run = {k: v for k, v in locals().items() if k != "out"}  # the run's settings, checked on resume (not device)
+    # the run's settings, checked on resume: what shapes the batches and the net (not where, nor how fast)
+    run = {"cutouts_npz": cutouts_npz, **{k: getattr(o, k) for k in TRAINING_FIELDS}, "ckpt_every": ckpt_every}
     from pc4novis.nvs.device import resolve_device
     from pc4novis.nvs.export import make_output_folder
     from pc4novis.nvs.loop import Loop, run_settings
     from pc4novis.nvs.weights import save_helper_net
 
-    if init and channels:
+    if o.init and o.channels:
         raise UserError("channels are for a net trained from scratch; with init its channels are used")
-    if threads:
-        torch.set_num_threads(threads)
+    if o.threads:
+        torch.set_num_threads(o.threads)
     make_output_folder(out)
     cut, ids = _load_cutouts(cutouts_npz)
     bank = None
-    if backgrounds:
+    if o.backgrounds:
         from pc4novis.nvs.data.backgrounds import BackgroundBank
 
-        bank = BackgroundBank(backgrounds)
+        bank = BackgroundBank(o.backgrounds)
     base = out[:-len(".safetensors")] if out.endswith(".safetensors") else out
-    torch.manual_seed(seed)
-    net, channels, context, border, adapters = _matte_net_to_train(init, channels, context, border_colours, adapters)
-    dev = resolve_device(device)
+    torch.manual_seed(o.seed)
+    net, channels, context, border, adapters = _matte_net_to_train(o.init, o.channels, o.context, o.border_colours,
+                                                                    o.adapters)
+    dev = resolve_device(o.device)
     net.to(dev)
-    aug = {k: run[k] for k in AUGMENTATIONS}  # on the card too
-    opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=1e-4)
-    sched = torch.optim.lr_scheduler.OneCycleLR(opt, lr, total_steps=steps, pct_start=0.1)
+    aug = {k: getattr(o, k) for k in AUGMENTATIONS}  # on the card too
+    opt = torch.optim.AdamW(net.parameters(), lr=o.lr, weight_decay=1e-4)
+    sched = torch.optim.lr_scheduler.OneCycleLR(opt, o.lr, total_steps=o.steps, pct_start=0.1)
 
     def step_fn(step: int) -> dict:
-        rng = np.random.default_rng([seed, step])  # the batch depends only on the step: resuming is exact
-        x, y, w = matte_batch(cut, rng, batch_size, train_size, border=border, bank=bank, **aug)
+        rng = np.random.default_rng([o.seed, step])  # the batch depends only on the step: resuming is exact
+        x, y, w = matte_batch(cut, rng, o.batch_size, o.train_size, border=border, bank=bank, **aug)
         x, y, w = (None if t is None else t.to(dev, non_blocking=True) for t in (x, y, w))
         loss = matte_loss(net(x), y, w)
         opt.zero_grad(set_to_none=True)
@@ -104,18 +104,18 @@ def train_matte(cutouts_npz: str, out: str, steps: int = 4000, batch_size: int =
         sched.step()
         return {"loss": loss.item()}
 
-    loop = Loop(steps, base + ".ckpt.safetensors", {"net": net}, {"opt": opt}, checkpoint_every=ckpt_every,
+    loop = Loop(o.steps, base + ".ckpt.safetensors", {"net": net}, {"opt": opt}, checkpoint_every=ckpt_every,
                 log_every=20, postfix=("loss",), desc="train-matte", progress=progress,
                 on_resume=lambda start: _replay(sched, start), settings=run_settings(run))
     loop.resume()
     res = loop.run(step_fn)
     net.eval().cpu()
     card = {"format": FORMAT, "channels": list(channels), "context": context, "border": border,
-            "adapters": list(adapters), "work_size": WORK_SIZE, "train_size": train_size,
-            "cutouts": [_card_path(p) for p in cutouts_npz.split(",")], "init": init and _card_path(init),
+            "adapters": list(adapters), "work_size": WORK_SIZE, "train_size": o.train_size,
+            "cutouts": [_card_path(p) for p in cutouts_npz.split(",")], "init": o.init and _card_path(o.init),
             "images": int(len(cut)), "objects": int(len(set(ids.tolist()))),
-            "steps": steps, "batch": batch_size, "lr": lr, "seed": seed, **aug, "seconds": round(res["total_seconds"], 1),
-            "backgrounds": _backgrounds_note(photo, backgrounds, bank)}
+            "steps": o.steps, "batch": o.batch_size, "lr": o.lr, "seed": o.seed, **aug,
+            "seconds": round(res["total_seconds"], 1), "backgrounds": _backgrounds_note(o.photo, o.backgrounds, bank)}
     save_helper_net(net, out, card)
     loop.finish()
     return card
@@ -206,10 +206,5 @@ def train_matte_job(o: MatteTrainOptions, progress: bool = True, log=None) -> di
         log(f"rendered {info['cutouts']} cut-outs of {info['objects']} objects ({len(exclude)} excluded) -> {cut}")
     if o.render_only:
         return None
-    card = train_matte(cut, out, steps=o.steps, batch_size=o.batch_size, train_size=o.train_size, threads=o.threads or 0,
-                       progress=progress, lr=o.lr, init=o.init, clutter=o.clutter, context=o.context,
-                       border_colours=o.border_colours, seed=o.seed, wire=o.wire, holes=o.holes, enclosed=o.enclosed,
-                       stretch=o.stretch, adapters=o.adapters, channels=o.channels, photo=o.photo,
-                       backgrounds=o.backgrounds, decals=o.decals, camouflage=o.camouflage, sheet=o.sheet,
-                       close_up=o.close_up, turn=o.turn, box_crop=o.box_crop, device=o.device)
+    card = train_matte(cut, out, o, progress=progress)
     return {**card, "output": out}

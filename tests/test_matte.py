@@ -10,6 +10,14 @@ import torch
 from conftest import EXAMPLES
 
 
+def train_matte(cutouts, out, progress=True, ckpt_every=250, **fields):
+    """``nvs.train_matte.train_matte`` with its options given as keywords (the fields of ``MatteTrainOptions``)."""
+    import pc4novis.nvs.train_matte as M
+    from pc4novis.nvs.jobs import MatteTrainOptions
+
+    return M.train_matte(cutouts, out, MatteTrainOptions(mesh_dir="", output=out, **fields), progress, ckpt_every)
+
+
 @pytest.fixture(scope="module")
 def cutouts(tmp_path_factory):
     from pc4novis.nvs.data.cutouts import render_cutouts
@@ -35,7 +43,6 @@ def test_context_net_shapes_and_grows_from_a_plain_net(cutouts, tmp_path):
     from pc4novis.nvs.errors import UserError
     from pc4novis.nvs.models.matte import MatteNet
     from pc4novis.nvs.photo.matte import load_matte_net, predict_probability
-    from pc4novis.nvs.train_matte import train_matte
     from pc4novis.nvs.weights import save_helper_net
 
     torch.manual_seed(0)
@@ -101,7 +108,6 @@ def _iou_on_synthetic(net, cut, n=16, size=48):
 def test_training_learns_the_foreground(cutouts, tmp_path):
     from pc4novis.nvs.models.matte import MatteNet
     from pc4novis.nvs.photo.matte import load_matte_net
-    from pc4novis.nvs.train_matte import train_matte
 
     cut = np.load(cutouts)["rgba"]
     torch.manual_seed(0)
@@ -133,13 +139,13 @@ def test_training_resumes_exactly_after_a_kill(cutouts, tmp_path, monkeypatch):
     from safetensors.torch import load_file
 
     kw = dict(steps=12, batch_size=2, train_size=32, threads=1, progress=False, ckpt_every=4, channels=(4, 8, 8))
-    M.train_matte(cutouts, str(tmp_path / "new" / "a.safetensors"), **kw)  # the folder is made first
+    train_matte(cutouts, str(tmp_path / "new" / "a.safetensors"), **kw)  # the folder is made first
     real = _die_at_batch(M, monkeypatch, 7)
     with pytest.raises(KeyboardInterrupt):
-        M.train_matte(cutouts, str(tmp_path / "b.safetensors"), **kw)
+        train_matte(cutouts, str(tmp_path / "b.safetensors"), **kw)
     assert os.path.isfile(tmp_path / "b.ckpt.safetensors") and not os.path.exists(tmp_path / "b.safetensors")
     monkeypatch.setattr(M, "matte_batch", real)
-    M.train_matte(cutouts, str(tmp_path / "b.safetensors"), **kw)
+    train_matte(cutouts, str(tmp_path / "b.safetensors"), **kw)
     a, b = load_file(tmp_path / "new" / "a.safetensors"), load_file(tmp_path / "b.safetensors")
     assert all(torch.allclose(a[k], b[k], atol=1e-6) for k in a)
     assert not os.path.exists(tmp_path / "b.ckpt.safetensors")
@@ -150,7 +156,7 @@ def test_training_resumes_exactly_after_a_kill(cutouts, tmp_path, monkeypatch):
 
     save_file({"net.x": torch.zeros(1)}, str(tmp_path / "c.ckpt.safetensors"))
     with pytest.raises(UserError, match="cannot resume"):
-        M.train_matte(cutouts, str(tmp_path / "c.safetensors"), **kw)
+        train_matte(cutouts, str(tmp_path / "c.safetensors"), **kw)
     assert not os.path.exists(tmp_path / "c.safetensors")
 
 
@@ -161,19 +167,19 @@ def test_training_device_is_a_session_setting(cutouts, tmp_path, monkeypatch):
     from pc4novis.nvs.errors import UserError
 
     kw = dict(steps=8, batch_size=2, train_size=32, threads=1, progress=False, ckpt_every=4, channels=(4, 8, 8))
-    M.train_matte(cutouts, str(tmp_path / "a.safetensors"), device="cpu", **kw)
+    train_matte(cutouts, str(tmp_path / "a.safetensors"), device="cpu", **kw)
     real = _die_at_batch(M, monkeypatch, 6)
     with pytest.raises(KeyboardInterrupt):
-        M.train_matte(cutouts, str(tmp_path / "b.safetensors"), device="cpu", **kw)
+        train_matte(cutouts, str(tmp_path / "b.safetensors"), device="cpu", **kw)
     monkeypatch.setattr(M, "matte_batch", real)
     # resumed under another device name (auto: CUDA where there is one), not refused as a changed run
-    M.train_matte(cutouts, str(tmp_path / "b.safetensors"), device="auto", **kw)
+    train_matte(cutouts, str(tmp_path / "b.safetensors"), device="auto", **kw)
     a, b = load_file(tmp_path / "a.safetensors"), load_file(tmp_path / "b.safetensors")
     assert all(v.device.type == "cpu" for v in b.values())  # the weights are saved from the CPU
     if not torch.cuda.is_available():  # the same arithmetic: the same weights
         assert all(torch.allclose(a[k], b[k], atol=1e-6) for k in a)
     with pytest.raises(UserError, match="unknown device"):
-        M.train_matte(cutouts, str(tmp_path / "c.safetensors"), device="tpu", **kw)
+        train_matte(cutouts, str(tmp_path / "c.safetensors"), device="tpu", **kw)
     assert not os.path.exists(tmp_path / "c.safetensors")
 
 
@@ -463,7 +469,6 @@ def test_adapters_grow_from_a_net_without_them_and_train(cutouts, tmp_path):
     from pc4novis.nvs.errors import UserError
     from pc4novis.nvs.models.matte import MatteNet
     from pc4novis.nvs.photo.matte import load_matte_net, predict_mask_probability
-    from pc4novis.nvs.train_matte import train_matte
     from pc4novis.nvs.weights import save_helper_net
 
     torch.manual_seed(0)
@@ -503,7 +508,6 @@ def test_border_net_grows_from_an_rgb_net(cutouts, tmp_path):
     from pc4novis.nvs.errors import UserError
     from pc4novis.nvs.models.matte import MatteNet
     from pc4novis.nvs.photo.matte import load_matte_net, predict_mask_probability
-    from pc4novis.nvs.train_matte import train_matte
     from pc4novis.nvs.weights import save_helper_net
 
     torch.manual_seed(0)

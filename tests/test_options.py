@@ -59,16 +59,15 @@ def test_the_functions_behind_the_options_have_their_defaults():
     from pc4novis.nvs.data.sweethome3d import ImportOptions, import_catalogs
     from pc4novis.nvs.jobs import AzimuthTrainOptions, MatteTrainOptions, RenderOptions
     from pc4novis.nvs.photo.load import load_image
-    from pc4novis.nvs.train_matte import train_matte
+    from pc4novis.nvs.train_matte import TRAINING_FIELDS, train_matte
     from pc4novis.recon.evaluate import evaluate_recon
     from pc4novis.recon.jobs import ImageOptions, ReconEvalJob, ReconOptions
     from pc4novis.recon.pipeline import write_reconstruction
 
     _same(train_azimuth, AzimuthTrainOptions, ("steps", "framed", "augment", "cutouts"), data_dir="d", output="o")
-    _same(train_matte, MatteTrainOptions, ("steps", "batch_size", "train_size", "lr", "seed", "channels", "init",
-                                           "clutter", "context", "border_colours", "wire", "holes", "enclosed",
-                                           "stretch", "adapters", "photo", "decals", "camouflage", "sheet", "close_up",
-                                           "turn"), mesh_dir="m", output="o")
+    # train_matte takes MatteTrainOptions whole; each field it reads (TRAINING_FIELDS) is one of the options'
+    assert inspect.signature(train_matte).parameters["o"].annotation in (MatteTrainOptions, "MatteTrainOptions")
+    assert set(TRAINING_FIELDS) <= {f.name for f in fields(MatteTrainOptions)}
     _same(import_catalogs, ImportOptions, ("category", "deb"), out_dir="o")
     _same(render_mesh_dir, RenderOptions, ("workers", "overwrite", "limit"), mesh_dir="m", out_dir="o")
     assert RenderOptions("m", "o").settings() == RenderSettings()
@@ -160,7 +159,7 @@ def test_every_flag_is_its_field_name():
     assert seen > 100 and not bad, bad
 
 
-THEIRS = {"queue"}  # other libraries' functions, named by them: gradio's Blocks.queue(max_size=--queue-size)
+THEIRS = {"queue", "OneCycleLR"}  # other libraries' functions: gradio's Blocks.queue(max_size=), torch's OneCycleLR(total_steps=)
 
 
 def renamed_options(source: str, classes: dict) -> list[str]:
