@@ -34,10 +34,6 @@ from .fusion import FusionInput, ViewPoints, backproject_views, run_fusion
 from .reconstruct import ReconOptions, azimuth_order, reconstruct, views_to_points
 from .turns import SEARCH_WEIGHT, search_turns
 
-# whose orbit fills what the photos miss: "first" (the first photo's 360-degree reconstruction) or "each" (every
-# photo's own, each view from the photo nearest it)
-GENERATED_FROM = "first"
-
 o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)  # Open3D's C++ warnings are noise here
 
 
@@ -263,11 +259,7 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
     vp, aligned, _ = views_to_points(rgbs, depth, masks, K, poses, order, align=False, max_jump=opts.max_jump)
     info["poses"] = poses.tolist()
     f = FusionInput(vp, rgbs, aligned, masks, K, poses, real=V)
-    refs = [ref] + ([_photo_reconstruction(model, rgbs[i], masks[i], opts, ref, poses[0], poses[i])
-                     for i in range(1, V)] if GENERATED_FROM == "each" else [])
-    for j, r in enumerate(refs):  # each photo's generated views nearer to it than to any other photo
-        f, n = with_generated_views(f, r, poses[j], owner=j if len(refs) > 1 else None)
-        info["generated_views"] = info.get("generated_views", 0) + n
+    f, info["generated_views"] = with_generated_views(f, ref, poses[0])
     check_cloud(f.points.points, "the merged cloud of the views")
     cloud = run_fusion(opts.fusion, f, opts.voxel)
     info["carved"] = 0
@@ -359,33 +351,22 @@ def front_back(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, rel: l
     return choices[int(np.argmin(totals))].tolist()
 
 
-def _photo_reconstruction(model, rgb, mask, opts: ReconOptions, ref, pose0: torch.Tensor, pose: torch.Tensor):
-    """A photo's own ``reconstruct`` in the frame of the first photo's (``ref``): its azimuth there is ref's
-    plus the turn between the two photos, so the symmetry planes agree."""
-    az, el = _angles(torch.stack([pose0, pose]))
-    return reconstruct(model, rgb, mask, replace(opts, input_azimuth=float(ref.azimuth + az[1] - az[0]),
-                                                 input_elevation=float(el[1])))
-
-
-def with_generated_views(f: FusionInput, ref, photo_pose: torch.Tensor, min_angle: float = 30.0,
-                         owner: int | None = None) -> tuple[FusionInput, int]:
+def with_generated_views(f: FusionInput, ref, photo_pose: torch.Tensor, min_angle: float = 30.0
+                         ) -> tuple[FusionInput, int]:
     """Add the first photo's generated orbit views that no photo sees from nearby (> ``min_angle`` degrees
     between camera directions), so they fill what the photos miss and the photos' own depth wins elsewhere.
 
     ``ref`` is the first photo's ``reconstruct`` (its own frame: the photo at ``ref.orbit.poses[0]``);
     its views are moved into the photos' frame, where the first photo is at ``photo_pose`` (4, 4).
-    ``owner``: ``ref`` is the reconstruction of real photo ``owner``; only its views nearer to that photo than to
-    any other are added (``GENERATED_FROM = "each"``). Returns the enlarged input and how many views were added.
+    Returns the enlarged input and how many views were added.
     """
     o = ref.orbit
     to_ref = invert_pose(o.poses[0][None])[0] @ photo_pose  # photos' frame -> ref's frame (points)
     poses = o.poses @ to_ref
     dirs = F.normalize(invert_pose(poses)[:, :3, 3], dim=1)
     photo_dirs = F.normalize(invert_pose(f.poses)[:, :3, 3], dim=1)
-    angle = torch.rad2deg(torch.acos((dirs @ photo_dirs[:f.real].T).clamp(-1, 1)))  # to the real photos only
-    add = o.generated & (angle.min(1).values > min_angle)
-    if owner is not None:
-        add &= angle.argmin(1) == owner
+    near = torch.rad2deg(torch.acos((dirs @ photo_dirs.T).clamp(-1, 1))).min(1).values <= min_angle
+    add = o.generated & ~near
     keep = np.isin(ref.points.view, torch.nonzero(add)[:, 0].numpy())
     back = invert_pose(to_ref[None])[0].double().numpy()  # ref's frame -> photos' frame
     pts = ref.points.points[keep] @ back[:3, :3].T + back[:3, 3]
