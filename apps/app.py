@@ -368,11 +368,10 @@ def _handlers(rec: Reconstructor):
 
     def fuse(photos, weights, mesh, turntable, step, progress=gr.Progress()):
         n = next(requests)
-        first = (photos or [None])[0]
         try:
             r = rec.fuse(photos, weights, mesh, turntable, step, on_stage=lambda stage, f: progress(f, desc=stage))
         except Exception as exc:  # as reconstruct: one line, the user's own file names
-            msg = user_message(exc, first)
+            msg = user_message(exc, None)
             for p in photos or []:
                 msg = msg.replace(p, os.path.basename(p))
             return _outputs(None, f"**error:** {msg} (request {n})")

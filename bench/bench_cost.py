@@ -19,6 +19,8 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "bench"))
+from bench_whole import photo  # noqa: E402  the same synthetic photo of N megapixels
 
 CHILD = r'''
 import json, resource, sys, time, torch
@@ -50,20 +52,6 @@ else:
     fuse_images(model, rgb, v["mask"], v["T"], ReconOptions(views=18, input_azimuth=0.0, input_elevation=10.0))
 print(json.dumps({"seconds": time.perf_counter() - t0, "peak_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}))
 '''
-
-
-def photo(folder: str, mp: float) -> str:
-    from PIL import Image
-
-    W = int(round((mp * 1e6 * 4 / 3) ** 0.5))
-    H = int(round(W * 3 / 4))
-    p = os.path.join(folder, f"photo_{mp:g}.jpg")
-    src = Image.open(os.path.join(ROOT, "examples", "images", "armchair_on_checker.png")).convert("RGB")
-    canvas = Image.new("RGB", (W, H), src.getpixel((2, 2)))
-    s = min(W, H)
-    canvas.paste(src.resize((s, s), Image.BICUBIC), ((W - s) // 2, 0))
-    canvas.save(p, quality=92)
-    return p
 
 
 def run(kind: str, n: float, work: str, image: str = "") -> dict:
