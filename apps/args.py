@@ -1,5 +1,6 @@
-"""Argparse arguments generated from the API's option dataclasses (``nvs.options.option`` fields), and the
-flags every network-running subcommand shares (--quiet, --device, --threads, --weights).
+"""Argparse arguments generated from the API's option dataclasses (``nvs.options.option`` fields); the flags
+every subcommand shares (--quiet, --config; --device, --threads, --weights where they apply); ``--config``'s
+YAML values as the flags' defaults.
 
 Bad values fail at parse time (exit 2; the checks are ``nvs.options``'), unusable output paths right after
 it (exit 1, ``apps.cli.prepare``), both before any model or data is loaded.
@@ -22,7 +23,8 @@ def _default(f):
 
 
 def _help(text: str, default) -> str:
-    shown = default not in (None, MISSING, False, True, "", ()) and "(default" not in text
+    shown = not any(default is x for x in (None, MISSING, False, True)) and default not in ("", ()) \
+        and "(default" not in text
     value = ",".join(str(v) for v in default) if isinstance(default, tuple) else default
     return f"{text} (default {value})" if shown else text
 
@@ -62,10 +64,28 @@ def options_from(cls, a: argparse.Namespace, **given):
     return cls(**{**kw, **given})
 
 
+def config_path(argv: list[str]) -> str | None:
+    """``--config``'s value, read before the command line is parsed (the file's values are the flags' defaults)."""
+    pre = argparse.ArgumentParser(add_help=False)
+    pre.add_argument("--config")
+    return pre.parse_known_args(argv)[0].config
+
+
+def config_defaults(p: argparse.ArgumentParser, path: str, classes: list) -> None:
+    """A YAML file's option values (``nvs.options.values_from_mapping``) become ``p``'s defaults: flags given win."""
+    values = O.values_from_mapping(tuple(classes), O.read_yaml(path), cli=True)
+    p.set_defaults(**{k: v for d in values.values() for k, v in d.items()})
+    for action in p._actions:  # a required flag the file gives is given
+        if action.dest in {k for d in values.values() for k in d}:
+            action.required = False
+
+
 def add_common(p: argparse.ArgumentParser, *, device_flag: bool = True, threads: bool = True,
                device_default: str | None = "auto", weights: str | None = None) -> None:
-    """The flags every subcommand that can use them shares: --quiet, --device, --threads, --weights."""
+    """The flags every subcommand that can use them shares: --quiet, --config, --device, --threads, --weights."""
     p.add_argument("--quiet", action="store_true", help="no progress bars or notes (errors still show)")
+    p.add_argument("--config", metavar="YAML", help="option values from a YAML file: keys are the flags' names "
+                   "with _ (train: in sections data / model / loss / train, see configs/); flags given here win")
     if device_flag:
         p.add_argument("--device", type=O.device, default=device_default,
                        help="auto (CUDA when there is one, else the CPU) | cpu | cuda | cuda:N (default "

@@ -24,7 +24,7 @@ START = "start from these weights (default: the shipped model)"  # a trainer's -
 
 class Command(NamedTuple):
     help: str
-    options: tuple  # (option dataclass, only fields) or (option dataclass,), or a function adding arguments
+    options: tuple  # (option dataclass, only fields) or (option dataclass,)
     common: dict  # add_common's keyword arguments
     run: Callable
     outputs: tuple = ()  # (attribute, "file" | "folder"): checked right after parsing, before any work
@@ -75,7 +75,7 @@ def run_warp(a) -> int | None:
 
 def run_train(a) -> int | None:
     from pc4novis.nvs.train import train
-    cfg = opts(a, config.TrainOverrides).configure()
+    cfg = config.Config(**{c.SECTION: opts(a, c) for c in config.SECTIONS})
     res = train(cfg, progress=not a.quiet, log=lambda m: print(m, file=sys.stderr))
     print(f"trained to step {res['steps']} in {res['seconds']:.0f} s -> {cfg.train.out_dir}/model.safetensors")
 
@@ -128,8 +128,7 @@ def run_mesh(a) -> int | None:
 
 def run_fuse(a) -> int | None:
     from pc4novis.recon.pipeline import write_fusion
-    info = write_fusion(lambda: load(a), opts(a, RJ.FuseJob), opts(a, RECON), opts(a, IMAGE),
-                        log=log(a), write=opts(a, WRITE))
+    info = write_fusion(lambda: load(a), opts(a, RJ.FuseJob), opts(a, RECON), opts(a, IMAGE), log(a), opts(a, WRITE))
     for v in info["views"]:
         print(f"{v['image']:32s} fitness {v['fitness']:.3f}" + (" (reference)" if v.get("reference") else ""))
     print(f"wrote {a.output}/cloud.ply ({info['points']} points), {', '.join(sorted(info['files']))}")
@@ -173,10 +172,6 @@ def run_app(a) -> None:
     app.serve(opts(a, app.AppOptions))
 
 
-def _open_flag(p) -> None:
-    p.add_argument("--open", action="store_true", help="show the cloud in Open3D's viewer (needs a display)")
-
-
 CPU, NO_NET = {"device_flag": False}, {"device_flag": False, "threads": False}  # trainers on the CPU; no network
 OUT_FILE, OUT_DIR = (("output", "file"),), (("output", "folder"),)
 # name: (help, option dataclasses (spec, only fields), add_common's flags, run, outputs); epilog: the first's EXAMPLES
@@ -186,13 +181,11 @@ COMMANDS = {
     "warp": Command("coarse views from ground-truth depth (naive, culled, + symmetry) as a picture",
                     ((NJ.WarpOptions,),), CPU, run_warp, OUT_FILE),
     "train": Command("train depth + completion end to end (resumes from OUT/checkpoint.safetensors)",
-                     ((config.TrainOverrides,),), {"device_default": None}, run_train,
-                     (("out", "folder"),)),
+                     tuple((c,) for c in config.SECTIONS), NO_NET, run_train, (("out_dir", "folder"),)),
     "evaluate": Command("L1 / SSIM on held-out objects, with input and coarse-view baselines",
-                        ((NJ.EvalOptions,),), {}, run_evaluate,
-                        (("json", "file"), ("samples", "file"))),
+                        ((NJ.EvalOptions,),), {}, run_evaluate, (("json", "file"), ("samples", "file"))),
     "reconstruct": Command("one image -> 360-degree views -> fused point cloud (+ mesh)",
-                           ((RJ.ReconstructJob,), (RECON,), (IMAGE,), (WRITE,), _open_flag),
+                           ((RJ.ReconstructJob,), (RECON,), (IMAGE,), (WRITE,)),
                            NET, run_reconstruct, OUT_DIR),
     "synthesize": Command("one novel view of the object in an image",
                           ((RJ.SynthesizeJob,),
@@ -221,10 +214,8 @@ COMMANDS = {
     "app": Command("the web app: upload a photo, turn the cloud and mesh in 3D, download them",
                    ((app.AppOptions,),), {}, run_app, (("workdir", "folder"),)),
     "data sweethome3d": Command("Debian's sweethome3d-furniture catalogues (CC0 / CC-BY)",
-                                ((sweethome3d.ImportOptions,),), NO_NET, run_import,
-                                (("out_dir", "folder"),)),
-    **{f"data {n}": Command(h, ((sources.SourceImportOptions,),), NO_NET, run_import,
-                            (("out_dir", "folder"),))
+                                ((sweethome3d.ImportOptions,),), NO_NET, run_import, (("out_dir", "folder"),)),
+    **{f"data {n}": Command(h, ((sources.SourceImportOptions,),), NO_NET, run_import, (("out_dir", "folder"),))
        for n, h in (("quaternius", "Quaternius' CC0 model packs (GLB)"), ("ycb", "the YCB objects (CC-BY-4.0)"))},
 }
 
@@ -232,12 +223,10 @@ COMMANDS = {
 def fill_parser(p: argparse.ArgumentParser, name: str) -> None:
     """A subcommand's arguments, from its option dataclasses."""
     c = COMMANDS[name]
-    p.epilog = "example:\n  " + c.options[0][0].EXAMPLES.replace("\n", "\n  ")
+    examples = next(spec[0].EXAMPLES for spec in c.options if hasattr(spec[0], "EXAMPLES"))
+    p.epilog = "example:\n  " + examples.replace("\n", "\n  ")
     for spec in c.options:
-        if callable(spec):
-            spec(p)
-        else:
-            A.add_options(p, spec[0], *spec[1:])
+        A.add_options(p, *spec)
     A.add_common(p, **c.common)
     p.set_defaults(func=c.run, command=name)
 
@@ -247,6 +236,7 @@ def build_parser(argv: list[str] | None = None) -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="pc4novis", description="Novel views and 3D point clouds from one image.")
     p.add_argument("--version", action="version", version=f"pc4novis {__import__('pc4novis.nvs').nvs.__version__}")
     sub = p.add_subparsers(dest="command", metavar="COMMAND", required=True)
+    p.commands = {}  # name -> its parser, for --config's defaults
     data, words = None, [w for w in argv if not w.startswith("-")][:2] if argv is not None else None
     for name, c in COMMANDS.items():
         group, _, leaf = name.rpartition(" ")  # "data sweethome3d": a subcommand of "data"
@@ -256,6 +246,7 @@ def build_parser(argv: list[str] | None = None) -> argparse.ArgumentParser:
         q = (data if group else sub).add_parser(leaf, help=c.help, formatter_class=argparse.RawDescriptionHelpFormatter)
         if words is None or (words and words[:len(name.split())] == name.split()):
             fill_parser(q, name)
+            p.commands[name] = q
     return p
 
 
@@ -275,10 +266,18 @@ def prepare(a) -> None:
         torch.set_num_threads(a.threads)
 
 
+def parse(argv: list[str]) -> argparse.Namespace:
+    """The parsed command line; a ``--config`` file's values become the flags' defaults, so flags given win."""
+    parser, path = build_parser(argv), A.config_path(argv)
+    for name, sub in parser.commands.items() if path else ():
+        A.config_defaults(sub, path, [spec[0] for spec in COMMANDS[name].options])
+    return parser.parse_args(argv)
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
-    args = build_parser(argv).parse_args(argv)
     try:
+        args = parse(argv)
         prepare(args)
         return int(args.func(args) or 0)
     except UserError as exc:

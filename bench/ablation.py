@@ -2,7 +2,7 @@
 
     python bench/ablation.py [--config configs/ablation64.yaml] [--parallel 2] [--max-pairs 20]
 
-Each row is `pc4novis train --config CONFIG --out runs/ablation/ROW [--no-…]` (resumable:
+Each row is `pc4novis train --config CONFIG -o runs/ablation/ROW [--no-…]` (resumable:
 a killed run continues from its checkpoint) followed by
 `pc4novis evaluate DATA --weights runs/ablation/ROW/model.safetensors --max-pairs N --json …`.
 Rows run ``--parallel`` at a time (1 torch thread each). Writes
@@ -47,7 +47,7 @@ def main() -> None:
             r = pending.pop(0)
             os.makedirs(out[r], exist_ok=True)
             log = open(os.path.join(out[r], "train.log"), "a")
-            running[r] = subprocess.Popen(exe + ["train", "--config", a.config, "--out", out[r], "--quiet"] + ROWS[r],
+            running[r] = subprocess.Popen(exe + ["train", "--config", a.config, "-o", out[r], "--quiet"] + ROWS[r],
                                           stdout=log, stderr=subprocess.STDOUT)
             print(f"[{time.time() - t0:6.0f} s] training {r}", flush=True)
         time.sleep(5)

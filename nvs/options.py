@@ -9,8 +9,11 @@ parse time (exit 2) with one line, before any model or data is loaded.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import math
 import re
+import types
+import typing
 from dataclasses import MISSING, field
 from typing import Any, Callable
 
@@ -79,6 +82,16 @@ def positive_int(text: str) -> int:
         raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}")
     if v <= 0:
         raise argparse.ArgumentTypeError(f"expected a positive integer, got {v}")
+    return v
+
+
+def non_negative_int(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}")
+    if v < 0:
+        raise argparse.ArgumentTypeError(f"expected an integer >= 0, got {v}")
     return v
 
 
@@ -161,3 +174,97 @@ class registry:
 
     def __len__(self) -> int:
         return len(self._dict())
+
+
+# ------------------------------------------------------------------ YAML files loading into the option dataclasses
+def _field_value(name: str, value, f, hint):
+    """``value`` from a YAML file as field ``f`` takes it: the type strictly, then the flag's own check (``parse``
+    on the value's text), so a file and a flag refuse the same values."""
+    from .errors import UserError
+
+    origin = typing.get_origin(hint) or hint
+    optional = origin is typing.Union or origin is types.UnionType
+    if value is None and optional and type(None) in typing.get_args(hint):
+        return None
+    kinds = [t for t in (typing.get_args(hint) if optional else (hint,)) if t is not type(None)]
+    kind = typing.get_origin(kinds[0]) or kinds[0] if len(kinds) == 1 else None
+    if kind is bool:
+        if not isinstance(value, bool):
+            raise UserError(f"config key {name}: expected true/false, got {value!r}")
+        return value
+    if kind is int and (isinstance(value, bool) or not isinstance(value, int)):
+        raise UserError(f"config key {name}: expected an integer, got {value!r}")
+    if kind is float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise UserError(f"config key {name}: expected a number, got {value!r}")
+        value = float(value)
+    if kind is str and not isinstance(value, str):
+        raise UserError(f"config key {name}: expected a string, got {value!r}")
+    if kind in (tuple, list):
+        if not isinstance(value, (list, tuple)):
+            raise UserError(f"config key {name}: expected a list, got {value!r}")
+        value = kind(value)
+    parse, choices = (f.metadata or {}).get("parse"), (f.metadata or {}).get("choices")
+    if parse is not None and value != () and value != []:  # an empty list: none (e.g. data.objects)
+        text = ",".join(str(v) for v in value) if isinstance(value, (list, tuple)) else str(value)
+        try:
+            parsed = parse(text)
+        except (argparse.ArgumentTypeError, ValueError) as exc:
+            raise UserError(f"config key {name}: {exc}")
+        value = kind(parsed) if kind in (tuple, list) else parsed
+    if choices is not None and value not in choices:
+        raise UserError(f"config key {name}: expected one of {', '.join(map(str, choices))}, got {value!r}")
+    return value
+
+
+def values_from_mapping(classes: tuple, mapping, *, cli: bool = False) -> dict:
+    """{class: {field: value}} from a config mapping (a YAML file's): each key a field of one of ``classes``, or a
+    class's ``SECTION`` holding its fields. A class's ``RETIRED`` {field: (value,)} (switches measured and
+    removed, in their off position) are skipped; unknown keys and wrong values are errors naming the key.
+    ``cli``: the file of a command line's ``--config``, where arguments (positional) stay on the command line."""
+    from .errors import UserError
+
+    if not isinstance(mapping, dict):
+        raise UserError(f"config: expected a mapping of option names to values, got {mapping!r}")
+    out = {c: {} for c in classes}
+    owner = {f.name: c for c in classes for f in dataclasses.fields(c)}
+    sections = {c.SECTION: c for c in classes if getattr(c, "SECTION", None)}
+
+    def put(cls, key, value, prefix):
+        name = prefix + key
+        fs = {f.name: f for f in dataclasses.fields(cls)} if cls else {}
+        cls = cls or owner.get(key)
+        if cls is not None and getattr(cls, "RETIRED", {}).get(key, ()) == (value,):
+            return
+        if cls is None or (fs and key not in fs):
+            known = sorted(fs) if fs else sorted({*owner, *sections})
+            raise UserError(f"unknown config key {name} (known: {', '.join(known)})")
+        f = next(f for f in dataclasses.fields(cls) if f.name == key)
+        if cli and f.metadata and f.metadata["positional"]:
+            raise UserError(f"config key {name}: an argument, given on the command line")
+        out[cls][key] = _field_value(name, value, f, typing.get_type_hints(cls)[key])
+
+    for k, v in mapping.items():
+        if k in sections and k not in owner:
+            if not isinstance(v, dict):
+                raise UserError(f"config section {k}: expected a mapping, got {v!r}")
+            for k2, v2 in v.items():
+                put(sections[k], k2, v2, k + ".")
+        else:
+            put(None, k, v, "")
+    return out
+
+
+def read_yaml(path: str):
+    """A YAML file's content; unreadable or invalid files are one-line errors."""
+    import yaml
+
+    from .errors import UserError
+
+    try:
+        with open(path) as f:
+            return yaml.safe_load(f) or {}
+    except OSError as exc:
+        raise UserError(f"cannot read config {path}: {exc.strerror}")
+    except yaml.YAMLError as exc:
+        raise UserError(f"config {path} is not valid YAML: {str(exc).splitlines()[0]}")

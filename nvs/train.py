@@ -341,4 +341,6 @@ def params_digest(*modules) -> str:
 
 
 def train(cfg: Config, progress: bool = True, log=print) -> dict:
+    if cfg.loss.vgg_weights and not os.path.isfile(cfg.loss.vgg_weights):
+        raise UserError(f"VGG weights not found: {cfg.loss.vgg_weights}")
     return Trainer(cfg, log).fit(progress)

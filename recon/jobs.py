@@ -93,6 +93,7 @@ class ReconstructJob:
     images: list = O.option(help="image file(s) or folder(s); several: one sub-folder of OUTPUT each", positional=True,
                             nargs="+")
     output: str = O.option(help="output folder", short="-o")
+    open: bool = O.option(False, "show the cloud in Open3D's viewer (needs a display)")
 
 
 @dataclass

@@ -41,8 +41,7 @@ def test_every_api_default_is_the_cli_default(name):
             assert getattr(a, f.name) == api, f"{name} {cls.__name__}.{f.name}: CLI {getattr(a, f.name)!r}, API {api!r}"
             checked += 1
         A.options_from(cls, a, **{f.name: "x" for f in fields(cls) if _required(f) and not hasattr(a, f.name)})
-    assert checked > 0 or name == "train"  # train's flags default to None: the config's value
-    assert checked > 0 or all(getattr(a, k) is None for k in ("steps", "config", "out"))
+    assert checked > 0
 
 
 def _same(fn, cls, names: tuple, **given):
@@ -211,3 +210,39 @@ def test_no_option_is_renamed_between_the_cli_and_the_function_that_uses_it():
                 path = os.path.join(d, name)
                 bad += [f"{os.path.relpath(path, root)} {r}" for r in renamed_options(open(path).read(), classes)]
     assert files > 50 and not bad, bad
+
+
+# ------------------------------------------------------------------ one configuration system: YAML into the options
+def test_a_yaml_file_gives_any_commands_options_and_the_flags_given_win(tmp_path):
+    from pc4novis.apps.cli import parse
+    from pc4novis.nvs.config import SECTIONS, Config
+    from pc4novis.nvs.jobs import DepthTrainOptions
+
+    y = tmp_path / "d.yaml"
+    y.write_text("steps: 7\nlr: 0.001\nextra_shapes: [a, b]\n")
+    o = A.options_from(DepthTrainOptions, parse(["train-depth", "d", "-o", "w", "--config", str(y), "--steps", "9"]))
+    assert (o.steps, o.lr, o.extra_shapes) == (9, 0.001, ("a", "b"))
+    y.write_text("output: out/r\nviews: 6\nmesh: poisson\n")  # a required flag, from the file
+    a = parse(["reconstruct", "i.png", "--config", str(y)])
+    assert (a.output, a.views, a.mesh) == ("out/r", 6, "poisson")
+    # train: the same sections as configs/*.yaml, the same flags as any other command's; the old ablation names work
+    y.write_text("data: {root: r}\nloss: {perceptual: false}\ntrain: {steps: 5, out_dir: o}\n")
+    a = parse(["train", "--config", str(y), "--no-ls", "--steps", "3"])
+    cfg = Config(**{c.SECTION: A.options_from(c, a) for c in SECTIONS})
+    assert (cfg.data.root, cfg.train.steps, cfg.train.out_dir, cfg.loss.lsgan, cfg.loss.perceptual) == \
+        ("r", 3, "o", False, False)
+
+
+@pytest.mark.parametrize("text,msg", [
+    ("steps: -1\n", "config key steps: expected a positive integer"),  # the flag's own check
+    ("stepz: 3\n", "unknown config key stepz"),
+    ("data_dir: d\n", "config key data_dir: an argument, given on the command line"),
+    ("lr: fast\n", "config key lr: expected a number"),
+    ("- 1\n", "expected a mapping"),
+])
+def test_a_bad_yaml_value_is_refused_like_the_flag(tmp_path, text, msg, capsys):
+    y = tmp_path / "d.yaml"
+    y.write_text(text)
+    assert main(["train-depth", "d", "-o", str(tmp_path / "w"), "--config", str(y)]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and msg in err[0], err

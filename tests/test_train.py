@@ -126,7 +126,7 @@ def test_bad_yaml_and_missing_data(tmp_path):
     p = tmp_path / "c.yaml"
     p.write_text("train: [unclosed")
     _one_error_line(cli("train", "--config", str(p)), "not valid YAML")
-    _one_error_line(cli("train", "--data", str(tmp_path / "nope"), "--out", str(tmp_path / "o")), "data folder not found")
+    _one_error_line(cli("train", "--root", str(tmp_path / "nope"), "-o", str(tmp_path / "o")), "data folder not found")
     _one_error_line(cli("train", "--config", str(tmp_path / "missing.yaml")), "cannot read config")
 
 
