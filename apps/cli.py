@@ -163,8 +163,7 @@ def run_train_matte(a) -> int | None:
 
 def run_train_azimuth(a) -> int | None:
     from pc4novis.nvs.azimuth import train_azimuth
-    c = train_azimuth(a.data_dir, a.output, a.steps, progress=not a.quiet,
-                      **{k: getattr(a, k) for k in ("framed", "augment", "cutouts", "bins", "width", "target")})
+    c = train_azimuth(opts(a, NJ.AzimuthTrainOptions), progress=not a.quiet)
     print(f"trained on {c['views']} views of {c['train_objects']} objects in {c['seconds']:.0f} s -> {a.output}")
 
 

@@ -9,9 +9,6 @@ the same) into ``bins`` classes; a left-right flip of the image is the view
 of the mirrored object from azimuth -a, so flips are exact augmentation.
 The estimate is the circular mean (angles doubled) of the top classes.
 
-With ``period=360`` (API only) the same network tells the whole azimuth; used to choose front from back in
-``fuse``, it was measured and dropped (docs/experiment-log.md, "A heading prior for the flips").
-
 With ``target="elevation"`` the same network tells the camera's elevation above the object (classes of
 ``ELEVATION_STEP`` degrees from 0, the estimate the mean over the classes): what ``reconstruct`` assumes for a
 photo when ``--input-elevation`` is not given (``recon.reconstruct.resolve_elevation``), so a photo from above
@@ -35,6 +32,7 @@ import torch.nn as nn
 import torch.nn.functional as F
 
 from .errors import UserError
+from .jobs import AzimuthTrainOptions
 
 FORMAT = "pc4novis-azimuth/1"
 ELEVATION_STEP = 10.0  # degrees per class of an elevation net
@@ -42,7 +40,7 @@ ELEVATION_STEP = 10.0  # degrees per class of an elevation net
 
 class AzimuthNet(nn.Module):
     """image (B, 3, S, S) in 0..1 -> logits (B, bins) over azimuth mod ``period`` (bin k = k * period / bins
-    degrees; period 180: the symmetry plane, 360: the heading)."""
+    degrees; period 180: the symmetry plane)."""
 
     def __init__(self, bins: int = 9, channels=(16, 32, 64, 128), period: float = 180.0):
         super().__init__()
@@ -132,47 +130,49 @@ def logits_to_elevation(logits: torch.Tensor) -> tuple[torch.Tensor, torch.Tenso
     return (p * centres).sum(-1), p.max(-1).values
 
 
-def train_azimuth(root: str, out: str, steps: int = 4000, batch: int = 64, lr: float = 2e-3, seed: int = 0,
-                  bins: int | None = None, progress: bool = True, framed: bool = False,
-                  augment: bool = True, cutouts: str | None = None, period: float = 180.0, width: int = 1,
-                  target: str = "azimuth") -> dict:
-    """Train on the split's training objects of ``root`` (all views); write ``out`` (.safetensors + .json).
-    ``target``: "azimuth" (the symmetry plane or heading, ``period``) or "elevation" (``ELEVATION_STEP`` classes).
+# the options train_azimuth reads that a resumed run must keep
+TRAINING_FIELDS = ("data_dir", "steps", "batch_size", "lr", "seed", "bins", "framed", "augment", "cutouts", "width",
+                   "target")
 
-    ``cutouts``: also the RGBA cut-outs of ``nvs.data.cutouts.render_cutouts`` (higher resolution, with their
+
+def train_azimuth(o: AzimuthTrainOptions, progress: bool = True) -> dict:
+    """Train on the split's training objects of ``o.data_dir`` (all views); write ``o.output`` (.safetensors +
+    .json). ``o.target``: "azimuth" (the symmetry plane: azimuth mod 180) or "elevation" (``ELEVATION_STEP``
+    classes).
+
+    ``o.cutouts``: also the RGBA cut-outs of ``nvs.data.cutouts.render_cutouts`` (higher resolution, with their
     azimuths), each framed exactly as a photo is (``frame_object``, fill 0.73); half of every batch
     comes from them. Their objects must be training objects too (render_cutouts' ``exclude``).
     """
-    run = {k: v for k, v in locals().items() if k != "out"}  # the run's settings, checked on resume
+    run = {k: getattr(o, k) for k in TRAINING_FIELDS}  # the run's settings, checked on resume
     from .export import make_output_folder
     from .loop import Loop, run_settings
     from .weights import save_helper_net
 
-    make_output_folder(out)  # torch's threads: the caller's (the CLI's --threads)
+    make_output_folder(o.output)  # torch's threads: the caller's (the CLI's --threads)
+    target, batch = o.target, o.batch_size
     if target not in ("azimuth", "elevation"):
         raise UserError(f"--target must be azimuth or elevation, not {target!r}")
-    if cutouts and target == "elevation":
+    if o.cutouts and target == "elevation":
         raise UserError("--cutouts carry azimuths only; an elevation net trains on renders")
-    X, A, n_render, n_objects = _training_views(root, framed, cutouts, progress, target)
-    torch.manual_seed(seed)
-    if period not in (180.0, 360.0):
-        raise UserError(f"period must be 180 (symmetry plane) or 360 (whole azimuth), not {period:g}")
+    X, A, n_render, n_objects = _training_views(o.data_dir, o.framed, o.cutouts, progress, target)
+    torch.manual_seed(o.seed)
     if target == "elevation":
-        bins = bins or int(round(A.max() / ELEVATION_STEP)) + 1
+        bins = o.bins or int(round(A.max() / ELEVATION_STEP)) + 1
         labels = lambda a: _elevation_label(a, bins)  # noqa: E731 - a left-right flip keeps the elevation
     else:
-        bins = bins or round(period / 20)  # one class per 20 degrees
-        labels = lambda a: _label(a, bins, period)  # noqa: E731
-    net = AzimuthNet(bins, _channels(width), period=period)
-    opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=1e-4)
-    sched = torch.optim.lr_scheduler.OneCycleLR(opt, lr, total_steps=steps)
+        bins = o.bins or round(180 / 20)  # one class per 20 degrees
+        labels = lambda a: _label(a, bins)  # noqa: E731
+    net = AzimuthNet(bins, _channels(o.width))
+    opt = torch.optim.AdamW(net.parameters(), lr=o.lr, weight_decay=1e-4)
+    sched = torch.optim.lr_scheduler.OneCycleLR(opt, o.lr, total_steps=o.steps)
 
     def replay(start: int) -> None:
         for _ in range(start):
             sched.step()
 
     def step_fn(step: int) -> dict:
-        g = torch.Generator().manual_seed(seed * 1_000_003 + step)  # the batch depends only on the step
+        g = torch.Generator().manual_seed(o.seed * 1_000_003 + step)  # the batch depends only on the step
         idx = torch.randint(n_render, (batch,), generator=g)
         if len(X) > n_render:  # half the batch from the photo-framed cut-outs
             idx[batch // 2:] = n_render + torch.randint(len(X) - n_render, (batch - batch // 2,), generator=g)
@@ -182,7 +182,7 @@ def train_azimuth(root: str, out: str, steps: int = 4000, batch: int = 64, lr: f
         a = a if target == "elevation" else np.where(flip.numpy(), -a, a)
         # colour jitter: the plane does not depend on the object's colours
         x = (x * (0.8 + 0.4 * torch.rand(batch, 3, 1, 1, generator=g))).clamp(0, 1)
-        if augment:
+        if o.augment:
             x = photo_augment(x, g)
         loss = F.cross_entropy(net(x), torch.from_numpy(labels(a)), label_smoothing=0.05)
         opt.zero_grad(set_to_none=True)
@@ -191,21 +191,20 @@ def train_azimuth(root: str, out: str, steps: int = 4000, batch: int = 64, lr: f
         sched.step()
         return {"loss": loss.item()}
 
-    base = out[:-len(".safetensors")] if out.endswith(".safetensors") else out
-    loop = Loop(steps, base + ".ckpt.safetensors", {"net": net}, {"opt": opt}, checkpoint_every=250, log_every=50,
+    base = o.output[:-len(".safetensors")] if o.output.endswith(".safetensors") else o.output
+    loop = Loop(o.steps, base + ".ckpt.safetensors", {"net": net}, {"opt": opt}, checkpoint_every=250, log_every=50,
                 postfix=("loss",), desc="train-azimuth", progress=progress, on_resume=replay,
                 settings=run_settings(run))
     loop.resume()
     res = loop.run(step_fn)
     net.eval()
-    card = {"format": FORMAT, "target": target, "bins": bins, "period": float(period), "width": width,
-            "image_size": X.shape[-1],
-            "data": os.path.abspath(root),
-            "train_objects": n_objects, "views": n_render, "cutouts": os.path.abspath(cutouts) if cutouts else None,
-            "cutout_views": len(X) - n_render, "steps": steps, "batch": batch,
-            "seconds": round(res["total_seconds"], 1), "framed": framed,
-            "augment": "zoom 0.8-1.3, shift 6 %, blur sigma 0-0.7" if augment else None}
-    save_helper_net(net, out, card)
+    card = {"format": FORMAT, "target": target, "bins": bins, "period": 180.0, "width": o.width,
+            "image_size": X.shape[-1], "data": os.path.abspath(o.data_dir), "train_objects": n_objects,
+            "views": n_render, "cutouts": os.path.abspath(o.cutouts) if o.cutouts else None,
+            "cutout_views": len(X) - n_render, "steps": o.steps, "batch": batch, "lr": o.lr, "seed": o.seed,
+            "seconds": round(res["total_seconds"], 1), "framed": o.framed,
+            "augment": "zoom 0.8-1.3, shift 6 %, blur sigma 0-0.7" if o.augment else None}
+    save_helper_net(net, o.output, card)
     loop.finish()
     return card
 
@@ -259,15 +258,9 @@ def load_azimuth_net(path: str) -> tuple[AzimuthNet, dict]:
 @torch.no_grad()
 def predict_azimuth(net: AzimuthNet, rgb: torch.Tensor, mask: torch.Tensor | None = None) -> tuple[float, float]:
     """rgb (3, S, S) on white [, mask (1, S, S): re-frame first, for nets trained framed]
-    -> (azimuth mod the net's period (180 or 360) in degrees, confidence 0..1)."""
+    -> (azimuth mod the net's period (180) in degrees, confidence 0..1)."""
     az, conf = logits_to_azimuth(net(_framed_input(rgb, mask)[None]), net.period)
     return float(az[0]), float(conf[0])
-
-
-@torch.no_grad()
-def azimuth_probs(net: AzimuthNet, rgb: torch.Tensor, mask: torch.Tensor | None = None) -> torch.Tensor:
-    """The net's distribution over its bins (bins,): bin k is azimuth k * period / bins degrees."""
-    return net(_framed_input(rgb, mask)[None])[0].softmax(-1)
 
 
 @torch.no_grad()

@@ -209,6 +209,9 @@ class AzimuthTrainOptions:
     data_dir: str = O.option(help="render folder root (its training split is used)", positional=True)
     output: str = O.option(help="weights (.safetensors, with its .json card)", short="-o")
     steps: int = O.option(4000, "", parse=O.positive_int)
+    batch_size: int = O.option(64, "", parse=O.positive_int)
+    lr: float = O.option(2e-3, "peak learning rate (one-cycle schedule)", parse=O.positive)
+    seed: int = O.option(0, "random seed of the batches (a run is reproducible)", parse=O.non_negative_int)
     framed: bool = O.option(False, "train (and predict) on renders re-framed like photos (fill 0.73)")
     cutouts: str | None = O.option(None, "also train on these RGBA cut-outs framed like photos (.npz of train-matte "
                                          "/ render_cutouts)")
@@ -216,7 +219,7 @@ class AzimuthTrainOptions:
                              flag="--no-augment")
     bins: int | None = O.option(None, "classes over the period (default: one per 20 degrees)", parse=O.positive_int)
     width: int = O.option(1, "channel multiplier of the net (1: 16-32-64-128 channels)", parse=O.positive_int)
-    target: str = O.option("azimuth", "what the net tells from the image: azimuth (--period), or elevation (the "
+    target: str = O.option("azimuth", "what the net tells from the image: azimuth (mod 180), or elevation (the "
                                       "camera's, classes of 10 degrees from 0; renders at several elevations)",
                            choices=("azimuth", "elevation"))
 

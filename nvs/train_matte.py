@@ -3,13 +3,14 @@
 
 from __future__ import annotations
 
+import dataclasses
 import os
 
 import numpy as np
 import torch
 import torch.nn.functional as F
 
-from pc4novis.nvs.data.cutouts import matte_batch
+from pc4novis.nvs.data.cutouts import Augment, matte_batch
 from pc4novis.nvs.jobs import MatteTrainOptions
 from pc4novis.nvs.errors import UserError
 from pc4novis.nvs.models.matte import DEFAULT_CHANNELS, FORMAT, WORK_SIZE, MatteNet
@@ -37,8 +38,7 @@ def _card_path(path: str) -> str:
 
 
 # the options that matte_batch takes (and the card records)
-AUGMENTATIONS = ("clutter", "wire", "holes", "enclosed", "stretch", "photo", "decals", "camouflage", "sheet",
-                 "close_up", "turn", "box_crop")
+AUGMENTATIONS = tuple(Augment.__dataclass_fields__)
 # the options train_matte reads that a resumed run must keep (threads and device may change between sessions)
 TRAINING_FIELDS = ("steps", "batch_size", "train_size", "lr", "seed", "channels", "init", "context",
                    "border_colours", "adapters", "backgrounds", *AUGMENTATIONS)
@@ -89,13 +89,13 @@ def train_matte(cutouts_npz: str, out: str, o: MatteTrainOptions, progress: bool
                                                                     o.adapters)
     dev = resolve_device(o.device)
     net.to(dev)
-    aug = {k: getattr(o, k) for k in AUGMENTATIONS}  # on the card too
+    aug = Augment(**{k: getattr(o, k) for k in AUGMENTATIONS})  # on the card too
     opt = torch.optim.AdamW(net.parameters(), lr=o.lr, weight_decay=1e-4)
     sched = torch.optim.lr_scheduler.OneCycleLR(opt, o.lr, total_steps=o.steps, pct_start=0.1)
 
     def step_fn(step: int) -> dict:
         rng = np.random.default_rng([o.seed, step])  # the batch depends only on the step: resuming is exact
-        x, y, w = matte_batch(cut, rng, o.batch_size, o.train_size, border=border, bank=bank, **aug)
+        x, y, w = matte_batch(cut, rng, o.batch_size, o.train_size, aug, border, bank)
         x, y, w = (None if t is None else t.to(dev, non_blocking=True) for t in (x, y, w))
         loss = matte_loss(net(x), y, w)
         opt.zero_grad(set_to_none=True)
@@ -114,7 +114,7 @@ def train_matte(cutouts_npz: str, out: str, o: MatteTrainOptions, progress: bool
             "adapters": list(adapters), "work_size": WORK_SIZE, "train_size": o.train_size,
             "cutouts": [_card_path(p) for p in cutouts_npz.split(",")], "init": o.init and _card_path(o.init),
             "images": int(len(cut)), "objects": int(len(set(ids.tolist()))),
-            "steps": o.steps, "batch": o.batch_size, "lr": o.lr, "seed": o.seed, **aug,
+            "steps": o.steps, "batch": o.batch_size, "lr": o.lr, "seed": o.seed, **dataclasses.asdict(aug),
             "seconds": round(res["total_seconds"], 1), "backgrounds": _backgrounds_note(o.photo, o.backgrounds, bank)}
     save_helper_net(net, out, card)
     loop.finish()

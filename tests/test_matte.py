@@ -276,9 +276,10 @@ def test_coarse_to_fine_probability_shapes():
 
 def _examples(raw, n, size=48, **kw):
     """``synth_example`` for seeds 0 .. n-1: a list of (image, coverage)."""
-    from pc4novis.nvs.data.cutouts import synth_example
+    from pc4novis.nvs.data.cutouts import Augment, synth_example
 
-    return [synth_example(raw, np.random.default_rng(s), size, **kw) for s in range(n)]
+    bank = kw.pop("bank", None)
+    return [synth_example(raw, np.random.default_rng(s), size, Augment(**kw), bank) for s in range(n)]
 
 
 def _off_keeps_old_batches(raw, n, size=48, **off):
@@ -555,7 +556,7 @@ def test_photo_like_examples_are_valid_seeded_and_keep_old_batches(cutouts, tmp_
     from PIL import Image
 
     from pc4novis.nvs.data.backgrounds import BackgroundBank, photo_like_background, studio_background
-    from pc4novis.nvs.data.cutouts import camera_effects, cast_shadow, synth_example
+    from pc4novis.nvs.data.cutouts import Augment, camera_effects, cast_shadow, synth_example
     from pc4novis.nvs.errors import UserError
 
     cut = np.load(cutouts)["rgba"]
@@ -573,11 +574,11 @@ def test_photo_like_examples_are_valid_seeded_and_keep_old_batches(cutouts, tmp_
         assert bg.shape == (40, 56, 3) and bg.dtype == np.float32 and 0 <= bg.min() and bg.max() <= 1
     dark = studio_background(np.random.default_rng(1), 64, 64)
     assert 0 <= dark.min() and dark.max() <= 1
-    a = synth_example(cut, np.random.default_rng(5), 48, photo=1.0, bank=bank)
-    b = synth_example(cut, np.random.default_rng(5), 48, photo=1.0, bank=bank)
+    a = synth_example(cut, np.random.default_rng(5), 48, Augment(photo=1.0), bank)
+    b = synth_example(cut, np.random.default_rng(5), 48, Augment(photo=1.0), bank)
     assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
     for s in range(8):
-        img, al = synth_example(cut, np.random.default_rng(s), 48, photo=1.0, bank=bank)
+        img, al = synth_example(cut, np.random.default_rng(s), 48, Augment(photo=1.0), bank)
         assert img.shape == (48, 48, 3) and 0 <= img.min() and img.max() <= 1 and 0 <= al.min() and al.max() <= 1
     # a cast shadow only darkens, and only off the object's own rows above its foot
     img = np.full((40, 40, 3), 0.8, np.float32)

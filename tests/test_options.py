@@ -63,7 +63,10 @@ def test_the_functions_behind_the_options_have_their_defaults():
     from pc4novis.recon.jobs import ImageOptions, ReconEvalJob, ReconOptions
     from pc4novis.recon.pipeline import write_reconstruction
 
-    _same(train_azimuth, AzimuthTrainOptions, ("steps", "framed", "augment", "cutouts"), data_dir="d", output="o")
+    # train_azimuth takes AzimuthTrainOptions whole; each field it reads (TRAINING_FIELDS) is one of the options'
+    from pc4novis.nvs import azimuth
+    assert inspect.signature(train_azimuth).parameters["o"].annotation in (AzimuthTrainOptions, "AzimuthTrainOptions")
+    assert set(azimuth.TRAINING_FIELDS) <= {f.name for f in fields(AzimuthTrainOptions)}
     # train_matte takes MatteTrainOptions whole; each field it reads (TRAINING_FIELDS) is one of the options'
     assert inspect.signature(train_matte).parameters["o"].annotation in (MatteTrainOptions, "MatteTrainOptions")
     assert set(TRAINING_FIELDS) <= {f.name for f in fields(MatteTrainOptions)}

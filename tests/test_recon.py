@@ -459,9 +459,9 @@ def test_reconstruct_creates_missing_parent_folders(tiny_weights, input_png, tmp
 def test_azimuth_prior_reference_values_and_round_trip(tiny_renders, tmp_path):
     import math
 
-    from pc4novis.nvs.azimuth import (AzimuthNet, azimuth_probs, load_azimuth_net, logits_to_azimuth,
-                                      predict_azimuth, train_azimuth)
+    from pc4novis.nvs.azimuth import AzimuthNet, load_azimuth_net, logits_to_azimuth, predict_azimuth, train_azimuth
     from pc4novis.nvs.errors import UserError
+    from pc4novis.nvs.jobs import AzimuthTrainOptions
 
     # one-hot bins decode to their centres; 170 and 10 degrees average to 0 (planes wrap at 180)
     big = torch.full((3, 9), -1e4)
@@ -473,28 +473,24 @@ def test_azimuth_prior_reference_values_and_round_trip(tiny_renders, tmp_path):
     assert min(float(az[2]), 180 - float(az[2])) == pytest.approx(10.0, abs=1e-3)
     assert conf[0] == pytest.approx(1.0, abs=1e-4) and conf[2] < 1.0
     out = str(tmp_path / "az.safetensors")
-    card = train_azimuth(tiny_renders, out, steps=3, batch=4, progress=False)
+    card = train_azimuth(AzimuthTrainOptions(tiny_renders, out, steps=3, batch_size=4), progress=False)
     assert card["views"] == 12 and card["framed"] is False  # one training object x 12 views
     net, card2 = load_azimuth_net(out)
     assert isinstance(net, AzimuthNet) and card2["bins"] == 9
     a, c = predict_azimuth(net, torch.rand(3, 32, 32))
     assert 0 <= a < 180 and 0 <= c <= 1 + 1e-6 and math.isfinite(a)
-    # the heading (period 360): one-hot bins decode to their centres over the whole circle
+    # a period of 360 decodes one-hot bins to their centres over the whole circle
     az, _ = logits_to_azimuth(torch.where(torch.arange(18) == 13, 1e4, -1e4)[None], 360.0)
     assert az[0] == pytest.approx(260.0, abs=1e-3)
-    card = train_azimuth(tiny_renders, out, steps=2, batch=4, progress=False, period=360.0, bins=18)
-    net, card2 = load_azimuth_net(out)
-    assert net.period == 360.0 and card2["period"] == 360.0 and card2["bins"] == 18
-    a, _ = predict_azimuth(net, torch.rand(3, 32, 32))
-    p = azimuth_probs(net, torch.rand(3, 32, 32))
-    assert 0 <= a < 360 and p.shape == (18,) and float(p.sum()) == pytest.approx(1.0, abs=1e-5)
-    with pytest.raises(UserError, match="period"):
-        train_azimuth(tiny_renders, out, steps=1, batch=4, progress=False, period=90.0)
+    with pytest.raises(UserError, match="cutouts"):
+        train_azimuth(AzimuthTrainOptions(tiny_renders, out, steps=1, batch_size=4, target="elevation",
+                                          cutouts="c.npz"), progress=False)
 
 
 def test_azimuth_prior_photo_augmentation_and_cutouts(tiny_renders, tmp_path):
     from pc4novis.nvs.azimuth import photo_augment, train_azimuth
     from pc4novis.nvs.data.cutouts import render_cutouts
+    from pc4novis.nvs.jobs import AzimuthTrainOptions
 
     from conftest import EXAMPLES
 
@@ -508,8 +504,8 @@ def test_azimuth_prior_photo_augmentation_and_cutouts(tiny_renders, tmp_path):
     assert z.shape == x.shape and 0 <= z.min() and z.max() <= 1 and not torch.allclose(z, x)
     cut = str(tmp_path / "cut.npz")
     render_cutouts(EXAMPLES, cut, size=48, views=3, progress=False)
-    card = train_azimuth(tiny_renders, str(tmp_path / "az.safetensors"), steps=2, batch=4, progress=False,
-                         cutouts=cut)
+    card = train_azimuth(AzimuthTrainOptions(tiny_renders, str(tmp_path / "az.safetensors"), steps=2, batch_size=4,
+                                             cutouts=cut), progress=False)
     assert card["views"] == 12 and card["cutout_views"] == 6 and card["augment"]
 
 

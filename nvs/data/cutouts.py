@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import io
 import sys
+from dataclasses import dataclass
 
 import numpy as np
 import torch
@@ -416,12 +417,29 @@ def _dress_object(rgb: np.ndarray, a: np.ndarray, under: np.ndarray, rng, looks_
     return rgb
 
 
-def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0, wire: float = 0.0, holes: float = 0.0,
-                  stretch: float = 0.0, photo: float = 0.0, bank=None, decals: float = 0.0,
-                  camouflage: float = 0.0, sheet: float = 0.0, close_up: float = 0.0,
-                  turn: float = 0.0, box_crop: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+@dataclass(frozen=True)
+class Augment:
+    """The probabilities of a synthetic example's variations (``synth_example``), and the weight of the enclosed
+    background in the loss (``matte_batch``); the names of ``MatteTrainOptions``' fields that set them."""
+
+    clutter: float = 0.0
+    wire: float = 0.0
+    holes: float = 0.0
+    enclosed: float = 0.0
+    stretch: float = 0.0
+    photo: float = 0.0
+    decals: float = 0.0
+    camouflage: float = 0.0
+    sheet: float = 0.0
+    close_up: float = 0.0
+    turn: float = 0.0
+    box_crop: float = 0.0
+
+
+def synth_example(cutouts: np.ndarray, rng, size: int, aug: Augment = Augment(),
+                  bank=None) -> tuple[np.ndarray, np.ndarray]:
     """One training pair: image (size, size, 3) float32 and true coverage (size, size) float32 0..1.
-    ``clutter``: probability of other (non-foreground) objects in the background; ``wire``: probability
+    ``aug``'s probabilities (all 0: one cut-out, sometimes two, on a procedural ground): ``clutter``: probability of other (non-foreground) objects in the background; ``wire``: probability
     that an object is a synthetic wire frame (``wire_object``) instead of a cut-out; ``holes``: that
     a cut-out has holes punched in it (``punch_holes``); ``stretch``: that its aspect ratio is changed
     (up to 1.5x; new silhouettes from the same objects); ``photo``: that the example looks like a photo
@@ -434,8 +452,8 @@ def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0, wir
     its box, other objects intruders, not foreground)."""
     from skimage.transform import resize
 
-    boxed = bool(box_crop) and rng.random() < box_crop  # (no extra draws without box_crop: same batches)
-    looks_photo = bool(photo) and rng.random() < photo  # (no extra draws without photo: same batches)
+    boxed = bool(aug.box_crop) and rng.random() < aug.box_crop  # (no extra draws without box_crop: same batches)
+    looks_photo = bool(aug.photo) and rng.random() < aug.photo  # (no extra draws without photo: same batches)
     if looks_photo:  # the first object is drawn now: a background close to its colour needs it
         c0 = cutouts[rng.integers(len(cutouts))].astype(np.float32) / 255.0
         near = (c0[..., :3] * c0[..., 3:]).sum((0, 1)) / max(float(c0[..., 3].sum()), 1.0)
@@ -448,23 +466,23 @@ def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0, wir
     img = bg
     for i in (range(n)[::-1] if boxed else range(n)):  # boxed: the intruders first, the boxed object in front
         c = (c0 if looks_photo and i == 0 else cutouts[rng.integers(len(cutouts))].astype(np.float32) / 255.0)
-        c = _posed(c, rng, turn)
-        close = i == 0 and close_up and rng.random() < close_up  # (no extra draws without close_up)
+        c = _posed(c, rng, aug.turn)
+        close = i == 0 and aug.close_up and rng.random() < aug.close_up  # (no extra draws without close_up)
         side = (rng.uniform(1.0, 1.6) if close else rng.uniform(0.45, 0.95) if boxed and i == 0
                 else rng.uniform(0.3, 1.1)) * size
-        if i == 0 and clutter and rng.random() < clutter:  # (no extra draws without clutter: same batches)
+        if i == 0 and aug.clutter and rng.random() < aug.clutter:  # (no extra draws without clutter: same batches)
             img = _clutter(img, cutouts, rng, side)
-        if wire and not close and rng.random() < wire:  # (no extra draws without wire: same batches)
+        if aug.wire and not close and rng.random() < aug.wire:  # (no extra draws without wire: same batches)
             c = wire_object(rng, int(side))
             h, w = c.shape[:2]
         else:
             sy = sx = side / max(c.shape[:2])
-            if stretch and rng.random() < stretch:  # (no extra draws without stretch)
+            if aug.stretch and rng.random() < aug.stretch:  # (no extra draws without stretch)
                 r = float(np.exp(rng.uniform(-0.4, 0.4)))  # new silhouettes: wider / taller, same longer side
                 sy, sx = (sy, sy / r) if r > 1 else (sy * r, sx)
             h, w = max(2, int(round(c.shape[0] * sy))), max(2, int(round(c.shape[1] * sx)))
             c = resize(c, (h, w), order=1, anti_aliasing=min(sy, sx) < 1)
-            if holes and rng.random() < holes:  # (no extra draws without holes)
+            if aug.holes and rng.random() < aug.holes:  # (no extra draws without holes)
                 c = punch_holes(c, rng)
         if close:  # a close-up: the object fills the frame and leaves it on one side or more
             oy, ox = (int(rng.integers(*sorted((-m // 3, size - m + m // 3)), endpoint=True)) for m in (h, w))
@@ -473,11 +491,11 @@ def synth_example(cutouts: np.ndarray, rng, size: int, clutter: float = 0.0, wir
         y0, x0, y1, x1 = max(oy, 0), max(ox, 0), min(oy + h, size), min(ox + w, size)
         if y1 <= y0 or x1 <= x0:
             continue
-        if i == 0 and sheet and rng.random() < sheet:  # (no extra draws without sheet: same batches)
+        if i == 0 and aug.sheet and rng.random() < aug.sheet:  # (no extra draws without sheet: same batches)
             img = lay_sheet(img, (oy, oy + h, ox, ox + w), rng, bank)
         patch = c[y0 - oy:y1 - oy, x0 - ox:x1 - ox]
         a = patch[..., 3:]
-        rgb = _dress_object(patch[..., :3], a, img[y0:y1, x0:x1], rng, looks_photo, bank, decals, camouflage)
+        rgb = _dress_object(patch[..., :3], a, img[y0:y1, x0:x1], rng, looks_photo, bank, aug.decals, aug.camouflage)
         img = _paste(img, rgb, a, (y0, y1, x0, x1), (h, w), rng, looks_photo)
         alpha_all[y0:y1, x0:x1] = np.maximum(alpha_all[y0:y1, x0:x1] * (1 - a[..., 0]), a[..., 0])
         first[y0:y1, x0:x1] = a[..., 0] if i == 0 else first[y0:y1, x0:x1] * (1 - a[..., 0])
@@ -538,19 +556,16 @@ def enclosed_background(alpha: np.ndarray) -> np.ndarray:
     return convex_hull_image(m) & ~m
 
 
-def matte_batch(cutouts, rng, n: int, size: int, clutter: float = 0.0, border: bool = False, wire: float = 0.0,
-                holes: float = 0.0, enclosed: float = 0.0, stretch: float = 0.0, photo: float = 0.0,
-                bank=None, decals: float = 0.0, camouflage: float = 0.0, sheet: float = 0.0, close_up: float = 0.0,
-                turn: float = 0.0, box_crop: float = 0.0) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
-    """(x (n, 3 + border, size, size), alpha (n, 1, size, size), per-pixel BCE weight or None)."""
-    pairs = [synth_example(cutouts, rng, size, clutter=clutter, wire=wire, holes=holes, stretch=stretch,
-                           photo=photo, bank=bank, decals=decals, camouflage=camouflage, sheet=sheet,
-                           close_up=close_up, turn=turn, box_crop=box_crop) for _ in range(n)]
+def matte_batch(cutouts, rng, n: int, size: int, aug: Augment = Augment(), border: bool = False,
+                bank=None) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
+    """(x (n, 3 + border, size, size), alpha (n, 1, size, size), per-pixel BCE weight or None: ``aug.enclosed``
+    up-weights the background that the object encloses)."""
+    pairs = [synth_example(cutouts, rng, size, aug, bank) for _ in range(n)]
     imgs = [np.concatenate([p[0], border_channel(p[0])[..., None]], -1) if border else p[0] for p in pairs]
     x = torch.from_numpy(np.stack(imgs)).permute(0, 3, 1, 2).contiguous()
     y = torch.from_numpy(np.stack([p[1] for p in pairs]))[:, None]
     w = None
-    if enclosed > 0:
-        w = np.stack([1 + enclosed * enclosed_background(p[1]) for p in pairs]).astype(np.float32)
+    if aug.enclosed > 0:
+        w = np.stack([1 + aug.enclosed * enclosed_background(p[1]) for p in pairs]).astype(np.float32)
         w = torch.from_numpy(w)[:, None]
     return x, y, w
