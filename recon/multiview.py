@@ -321,13 +321,12 @@ def free_space_violation(depth_i: torch.Tensor, mask_i: torch.Tensor, pose_i: to
 
 
 def front_back(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, rel: list[float], elevation: float,
-               max_exhaustive: int = 10, slack: int = 1, fixed: dict[int, int] | None = None) -> list[int]:
+               max_exhaustive: int = 10, slack: int = 1) -> list[int]:
     """For photos at relative azimuths ``rel`` (degrees, the first 0) each known up to 180 degrees, the flips
     (0 or 1 each, the first 0: +180 degrees or not) whose cameras make the least free-space violation summed
     over every ordered pair of photos (``free_space_violation`` with ``slack``). All 2^(V-1) choices are tried up to
     ``max_exhaustive`` photos (a pair's violation depends only on its two flips: 4 values per pair, computed
-    once); beyond that each photo is flipped against the first alone. ``fixed``: photo -> flip decided already
-    (by the caller), kept. depth, masks (V, 1, H, W)."""
+    once); beyond that each photo is flipped against the first alone. depth, masks (V, 1, H, W)."""
     import itertools
 
     V = len(rel)
@@ -340,13 +339,11 @@ def front_back(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, rel: l
         if i != j and (not pairwise or 0 in (i, j)):
             cost[i, j, fi, fj] = free_space_violation(depth[i], masks[i], poses[fi * V + i], depth[j], masks[j],
                                                       poses[fj * V + j], Kd, slack=slack)
-    fixed = {i: f for i, f in (fixed or {}).items() if 0 < i < V}
     if pairwise:
-        return [0] + [fixed.get(i, int(cost[0, i, 0, 1] + cost[i, 0, 1, 0] < cost[0, i, 0, 0] + cost[i, 0, 0, 0]))
+        return [0] + [int(cost[0, i, 0, 1] + cost[i, 0, 1, 0] < cost[0, i, 0, 0] + cost[i, 0, 0, 0])
                       for i in range(1, V)]
     idx = np.arange(V)
-    choices = [np.array((0,) + bits) for bits in itertools.product((0, 1), repeat=V - 1)
-               if all(bits[i - 1] == f for i, f in fixed.items())]
+    choices = [np.array((0,) + bits) for bits in itertools.product((0, 1), repeat=V - 1)]
     totals = [cost[idx[:, None], idx[None, :], f[:, None], f[None, :]].sum() for f in choices]
     return choices[int(np.argmin(totals))].tolist()
 

@@ -176,20 +176,15 @@ def test_turn_refinement_finds_the_degree_between_grid_steps(chair_mesh):
         assert _angle(np.array(got), want).max() <= tol, got
 
 
-def test_front_back_chooses_the_flips_by_free_space_and_keeps_the_ones_given(chair_mesh):
-    """Photos known up to 180 degrees: free space flips the two turned by 180; flips given (``fixed``) are kept,
-    with the exhaustive search and the pairwise one."""
+def test_front_back_chooses_the_flips_by_free_space(chair_mesh):
+    """Photos known up to 180 degrees: free space flips the two turned by 180, with the exhaustive search and the
+    pairwise one."""
     from pc4novis.recon import multiview
 
     v = render_pair(chair_mesh, [30.0, 210.0, 120.0, 300.0], [10.0] * 4, size=64)
     free = multiview.front_back(v["depth"], v["mask"], v["K"], [0.0, 0.0, 90.0, 90.0], 10.0)
     assert free == [0, 1, 0, 1]
-    for fixed in ({1: 0}, {1: 0, 3: 0}):
-        got = multiview.front_back(v["depth"], v["mask"], v["K"], [0.0, 0.0, 90.0, 90.0], 10.0, fixed=fixed)
-        assert got[0] == 0 and all(got[i] == f for i, f in fixed.items())
-        assert multiview.front_back(v["depth"], v["mask"], v["K"], [0.0, 0.0, 90.0, 90.0], 10.0, max_exhaustive=2,
-                                    fixed=fixed) == [0] + [fixed.get(i, free[i]) for i in (1, 2, 3)]
-    assert multiview.front_back(v["depth"], v["mask"], v["K"], [0.0, 0.0, 90.0, 90.0], 10.0, fixed={1: 1}) == free
+    assert multiview.front_back(v["depth"], v["mask"], v["K"], [0.0, 0.0, 90.0, 90.0], 10.0, max_exhaustive=2) == free
 
 
 def test_registration_at_a_known_turn_keeps_the_turn_and_tolerates_an_offset(car_mesh):
