@@ -4,7 +4,8 @@ For each source/target pair: L1 (on [0, 1]) and SSIM (Gaussian 11x11,
 sigma 1.5, as skimage) of the final view, of the coarse view alone
 (composited on white) and of the input image itself, averaged over pairs;
 the same three again over the pairs turned at least 120 degrees alone
-(``far``: the target shows mostly the side the input did not).
+(``far``: the target shows mostly the side the input did not), there beside the input mirrored left-right
+(``mirror_``: the far side a model that only mirrors the input would give).
 
 Protocols:
   same-elevation  all 18 x 17 ordered azimuth pairs at each elevation (or a
@@ -135,7 +136,7 @@ def evaluate(root: str, weights: str, protocol: str = "same-elevation", inputs: 
         raise UserError(f"renders are {ds.image_size[0]}px, the model expects {model.cfg.image_size}px")
     if inputs < 1 or 360 % inputs:
         raise UserError(f"--inputs must divide 360 (1, 2, 4, 8, ...), got {inputs}")
-    metrics = ("l1", "ssim", "coarse_l1", "coarse_ssim", "input_l1", "input_ssim")
+    metrics = ("l1", "ssim", "coarse_l1", "coarse_ssim", "input_l1", "input_ssim", "mirror_l1", "mirror_ssim")
     sums = {k: 0.0 for m in metrics for k in (m, "far_" + m)}
     n = n_far = 0
     order = list(range(len(ds)))
@@ -161,7 +162,9 @@ def evaluate(root: str, weights: str, protocol: str = "same-elevation", inputs: 
         out = split_rgbd(model.complete(cv, d, b["theta"]))[0]
         coarse = cv.image * cv.mask + (1 - cv.mask)
         far = rotation_angle_deg(b["theta"]) >= FAR_DEG
-        for key, img in (("", out), ("coarse_", coarse), ("input_", src)):
+        # the mirror baseline: the input flipped left-right, the view turned 180 degrees of a left-right
+        # symmetric object up to its front / back (what a far side made of the input alone would reach)
+        for key, img in (("", out), ("coarse_", coarse), ("input_", src), ("mirror_", src.flip(-1))):
             l1, ssim = L.l1(img, tgt), L.ssim(img, tgt)
             sums[key + "l1"] += float(l1.sum())
             sums[key + "ssim"] += float(ssim.sum())
@@ -211,7 +214,7 @@ def format_table(rows: list[dict]) -> str:
         if f.get("pairs"):  # the far side alone: where the coarse view is nearly empty
             lines.append(f"{'  turned >=' + format(f['min_angle_deg'], '.0f') + ' deg':16s} {'':3s} {f['pairs']:6d} | "
                          f"{f['input_l1']:8.4f} {f['input_ssim']:6.4f} | {f['coarse_l1']:9.4f} {f['coarse_ssim']:6.4f} | "
-                         f"{f['l1']:8.4f} {f['ssim']:6.4f}")
+                         f"{f['l1']:8.4f} {f['ssim']:6.4f} | mirrored input {f['mirror_l1']:.4f} {f['mirror_ssim']:.4f}")
     return "\n".join(lines)
 
 

@@ -184,7 +184,9 @@ def test_evaluate_cli_end_to_end(tiny_renders, tmp_path):
         assert k in res[0]
     assert res[0]["pairs"] == 1 * 2 * 6 * 5  # one test object, 2 elevations x 6 x 5 azimuth pairs
     far = res[0]["far"]  # turned >= 120 degrees: 120, 180 and 240 of the 5 azimuth steps of 60 (elevations 0, 30)
-    assert far["pairs"] == 2 * 6 * 3 and {"l1", "ssim", "coarse_l1", "input_l1"} <= set(far)
+    assert far["pairs"] == 2 * 6 * 3 and {"l1", "ssim", "coarse_l1", "input_l1", "mirror_l1", "mirror_ssim"} <= set(far)
+    # the mirrored input is the far side's silhouette up to perspective: nearer the turned views than the input is
+    assert far["mirror_l1"] < far["input_l1"], far
     assert (tmp_path / "s.png").is_file()
     r = cli("evaluate", tiny_renders, "--weights", str(run / "model.safetensors"), "--protocol", "cross-elevation",
             "--quiet")
