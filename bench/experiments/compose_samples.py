@@ -4,7 +4,7 @@ import os
 
 from PIL import Image, ImageDraw
 
-R = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "docs", "results")
+R = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "docs", "results")
 a = Image.open(os.path.join(R, "samples_chairs.png")).convert("RGB")
 b = Image.open(os.path.join(R, "samples_cars.png")).convert("RGB")
 W, H = a.width + b.width + 8, max(a.height, b.height) + 14

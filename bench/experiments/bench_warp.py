@@ -1,6 +1,6 @@
 """Forward-warp (z-buffer splat) speed on the CPU against the memory-bound floor.
 
-    python bench/bench_warp.py [--size 256] [--batch 8] [--rounds 30] [--threads 2]
+    python bench/experiments/bench_warp.py [--size 256] [--batch 8] [--rounds 30] [--threads 2]
 
 Each round times, back to back, one ``Tensor.index_put_`` of B*H*W int64
 values at random positions of a flat buffer (the memory-bound floor), the bare

@@ -1,6 +1,6 @@
 """Symmetry-plane estimates on held-out renders at known azimuths.
 
-    python bench/bench_symmetry.py [--weights W] [--json OUT]
+    python bench/experiments/bench_symmetry.py [--weights W] [--json OUT]
 
 For the held-out chairs and cars (test splits of data/r64-chairs, data/r64-cars), views at every
 azimuth of elevations 0 and 10 (36 per object): the plane from the predicted cloud alone
@@ -20,7 +20,7 @@ import sys
 import numpy as np
 import torch
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, ROOT)
 
 

@@ -1,6 +1,6 @@
 """channels_last and bf16 autocast on the CPU (issue 17, item 5): speed and what they change.
 
-    python bench/bench_cpu_modes.py [--weights W] [--sizes 64,128] [--threads 2] [--runs 7] [--json OUT]
+    python bench/experiments/bench_cpu_modes.py [--weights W] [--sizes 64,128] [--threads 2] [--runs 7] [--json OUT]
 
 For each image size: the default network (the shipped weights' channels,
 random weights at sizes it was not trained for) in four modes — fp32,
@@ -21,7 +21,7 @@ import statistics
 import sys
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 MODES = ("fp32", "fp32+channels_last", "bf16", "bf16+channels_last", "bf16-completion+channels_last")
 
 

@@ -1,6 +1,6 @@
 """The TSDF volume's knobs with the carve on, on validation objects (R36, docs/experiment-log.md: "Measured, not shipped").
 
-    python bench/bench_fusion_weights.py data/r64-all --meshes data/sh3d-all [--every 5] [--input-weights 6,3,12]
+    python bench/experiments/bench_fusion_weights.py data/r64-all --meshes data/sh3d-all [--every 5] [--input-weights 6,3,12]
         [--truncs 3,5] [--near-weight 2] [--ring 6,12] [--keep-every 2:6,2:3,3:4]
 
 Each object of the split's held-out part that is neither a chair nor a car (every ``--every``-th; input azimuth 40,
@@ -20,7 +20,7 @@ import argparse
 import os
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
 def main() -> None:
@@ -43,7 +43,7 @@ def main() -> None:
     from tqdm import tqdm
 
     import pc4novis.recon.fusion as FU
-    from bench.bench_carve import summarise
+    from bench.experiments.bench_carve import summarise
     from pc4novis.nvs.geometry import invert_pose
     from pc4novis.nvs.data.dataset import load_view, split_part
     from pc4novis.nvs.data.layout import RenderFolder

@@ -1,7 +1,7 @@
 """The far side of the object (issue 17, item 3): what the completion network makes of the view turned away
 from the input, split into its silhouette and its colours.
 
-    python bench/bench_far_side.py data/r64-all [--weights W ...] [--objects val|chairs|cars] [--turn 180]
+    python bench/experiments/bench_far_side.py data/r64-all [--weights W ...] [--objects val|chairs|cars] [--turn 180]
         [--json OUT]
 
 For each object (val: the split's held-out objects that are neither chairs nor cars, 149; chairs / cars: the
@@ -23,7 +23,7 @@ import argparse
 import os
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
 def _objects(root: str, which: str) -> list[str]:

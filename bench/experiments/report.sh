@@ -3,7 +3,7 @@
 # Needs the renders: pc4novis data sweethome3d data/sh3d-{chairs,cars,all} --category {chairs,cars,all}
 #                    pc4novis render data/sh3d-X data/r64-X --size 64 --workers 2
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 P=.venv/bin/pc4novis
 R=docs/results
 mkdir -p $R
@@ -20,7 +20,7 @@ $P evaluate data/r64-cars --weights weights/pc4novis-cars64.safetensors --max-pa
 $P evaluate-recon data/r64-chairs --meshes data/sh3d-chairs --inputs 1,2,4,8 --json $R/recon_chairs.json --quiet
 $P evaluate-recon data/r64-cars --meshes data/sh3d-cars --inputs 1,2,4,8 --json $R/recon_cars.json --quiet
 $P evaluate-recon data/r64-cars --meshes data/sh3d-cars --inputs 1,2,4,8 --weights weights/pc4novis-cars64.safetensors --json $R/recon_cars_carsmodel.json --quiet
-.venv/bin/python bench/compose_samples.py
+.venv/bin/python bench/experiments/compose_samples.py
 # paper Table 1b: six rows from scratch, one budget (configs/ablation64.yaml), then the PL check on more pairs
 .venv/bin/python bench/ablation.py --parallel 2 --max-pairs 20
 for r in full no-PL; do for p in same-elevation cross-elevation; do
@@ -35,4 +35,4 @@ done; done
 .venv/bin/python bench/bench_photos.py --mask-only --kinds photo --seed 1 --json $R/photos_photobg_mask.json
 .venv/bin/python bench/bench_real_photos.py --box-all --json $R/real_photos.json --sheet docs/images/real_photo_failures.png
 .venv/bin/python bench/bench_mask_time.py --runs 7
-.venv/bin/python bench/bench_symmetry.py --json $R/symmetry.json
+.venv/bin/python bench/experiments/bench_symmetry.py --json $R/symmetry.json

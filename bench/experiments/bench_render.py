@@ -1,6 +1,6 @@
 """Rendering throughput: Sweet Home 3D chairs through ``pc4novis render``'s code path.
 
-    python bench/bench_render.py [--meshes DIR] [--objects 10] [--size 256] [--workers 1,2]
+    python bench/experiments/bench_render.py [--meshes DIR] [--objects 10] [--size 256] [--workers 1,2]
 
 Without --meshes it imports the chairs of Debian's sweethome3d-furniture
 (``pc4novis data sweethome3d``) into data/sh3d-chairs first. For each worker

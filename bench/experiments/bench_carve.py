@@ -1,6 +1,6 @@
 """The input-silhouette carve of the 360° cloud, its variants on validation objects (R30, docs/experiment-log.md).
 
-    python bench/bench_carve.py data/r64-all --meshes data/sh3d-all [--every 5] [--azimuths 40] [--weights W]
+    python bench/experiments/bench_carve.py data/r64-all --meshes data/sh3d-all [--every 5] [--azimuths 40] [--weights W]
         [--thresholds 0.5,0.3,0.15,0.05] [--votes 2,3,5] [--mirror-thresholds 0.3,0.1] [--mirror-grow 0,1]
         [--estimate-azimuth] [--json OUT]
 
@@ -26,7 +26,7 @@ import argparse
 import os
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
 def _outside_votes(points, masks, K, poses):

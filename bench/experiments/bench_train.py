@@ -1,6 +1,6 @@
 """Training and inference throughput on this machine.
 
-    python bench/bench_train.py [--sizes 64,128] [--batch 8] [--steps 12] [--threads 2] [--device cpu]
+    python bench/experiments/bench_train.py [--sizes 64,128] [--batch 8] [--steps 12] [--threads 2] [--device cpu]
 
 For each size, in a fresh subprocess (so peak memory is that configuration's
 own): the default model, synthetic batches (random images and masks, a
