@@ -128,4 +128,7 @@ if __name__ == "__main__":
     import torch
 
     torch.set_num_threads(2)
-    {"cache": cache, "fusions": fusions, "doubt": doubt, "sizes": sizes}[sys.argv[1]]()
+    steps = {"cache": cache, "fusions": fusions, "doubt": doubt, "sizes": sizes}
+    if len(sys.argv) != 2 or sys.argv[1] not in steps:
+        sys.exit(__doc__)
+    steps[sys.argv[1]]()
