@@ -73,10 +73,11 @@ def config_path(argv: list[str]) -> str | None:
 
 def config_defaults(p: argparse.ArgumentParser, path: str, classes: list) -> None:
     """A YAML file's option values (``nvs.options.values_from_mapping``) become ``p``'s defaults: flags given win."""
-    values = O.values_from_mapping(tuple(classes), O.read_yaml(path), cli=True)
-    p.set_defaults(**{k: v for d in values.values() for k, v in d.items()})
+    values = {k: v for d in O.values_from_mapping(tuple(classes), O.read_yaml(path), cli=True).values()
+              for k, v in d.items()}
+    p.set_defaults(**values)
     for action in p._actions:  # a required flag the file gives is given
-        if action.dest in {k for d in values.values() for k in d}:
+        if action.dest in values:
             action.required = False
 
 

@@ -1,6 +1,6 @@
 """Half of the photographed stamps as training cut-outs: a diagnostic of issue 18 (R58), never for a shipped net.
 
-    python bench/experiments/stamp_cutouts.py [--stamps data/stamps] [--repeat 10] [-o data/stamps/cutouts_A_x10.npz]
+    python bench/stamp_cutouts.py [--stamps data/stamps] [--repeat 10] [-o data/stamps/cutouts_A_x10.npz]
 
 Does the matting net fail on real photos because it never saw a real object? The stamps (``scripts/fetch_stamps.py``)
 are real objects cut out by hand. This splits them in two by the md5 of their name without a trailing "-N" / "_N"

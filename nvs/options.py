@@ -227,19 +227,18 @@ def values_from_mapping(classes: tuple, mapping, *, cli: bool = False) -> dict:
     if not isinstance(mapping, dict):
         raise UserError(f"config: expected a mapping of option names to values, got {mapping!r}")
     out = {c: {} for c in classes}
-    owner = {f.name: c for c in classes for f in dataclasses.fields(c)}
+    fields_of = {c: {f.name: f for f in dataclasses.fields(c)} for c in classes}
+    owner = {name: c for c in classes for name in fields_of[c]}
     sections = {c.SECTION: c for c in classes if getattr(c, "SECTION", None)}
 
-    def put(cls, key, value, prefix):
-        name = prefix + key
-        fs = {f.name: f for f in dataclasses.fields(cls)} if cls else {}
-        cls = cls or owner.get(key)
+    def put(section, key, value, prefix):  # section: the class a file's section names, else None
+        name, cls = prefix + key, section or owner.get(key)
         if cls is not None and getattr(cls, "RETIRED", {}).get(key, ()) == (value,):
             return
-        if cls is None or (fs and key not in fs):
-            known = sorted(fs) if fs else sorted({*owner, *sections})
+        if cls is None or key not in fields_of[cls]:
+            known = sorted(fields_of[section]) if section else sorted({*owner, *sections})
             raise UserError(f"unknown config key {name} (known: {', '.join(known)})")
-        f = next(f for f in dataclasses.fields(cls) if f.name == key)
+        f = fields_of[cls][key]
         if cli and f.metadata and f.metadata["positional"]:
             raise UserError(f"config key {name}: an argument, given on the command line")
         out[cls][key] = _field_value(name, value, f, typing.get_type_hints(cls)[key])

@@ -114,6 +114,8 @@ class Trainer:
     """Holds models, optimisers and the step loop. ``Trainer(cfg).fit()``."""
 
     def __init__(self, cfg: Config, log=print):
+        if cfg.loss.vgg_weights and not os.path.isfile(cfg.loss.vgg_weights):  # before any data is loaded
+            raise UserError(f"VGG weights not found: {cfg.loss.vgg_weights}")
         self.cfg = cfg
         self.log = log
         self.rank, self.world, local = distributed_env()
@@ -341,6 +343,4 @@ def params_digest(*modules) -> str:
 
 
 def train(cfg: Config, progress: bool = True, log=print) -> dict:
-    if cfg.loss.vgg_weights and not os.path.isfile(cfg.loss.vgg_weights):
-        raise UserError(f"VGG weights not found: {cfg.loss.vgg_weights}")
     return Trainer(cfg, log).fit(progress)

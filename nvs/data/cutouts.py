@@ -439,8 +439,8 @@ class Augment:
 def synth_example(cutouts: np.ndarray, rng, size: int, aug: Augment = Augment(),
                   bank=None) -> tuple[np.ndarray, np.ndarray]:
     """One training pair: image (size, size, 3) float32 and true coverage (size, size) float32 0..1.
-    ``aug``'s probabilities (all 0: one cut-out, sometimes two, on a procedural ground): ``clutter``: probability of other (non-foreground) objects in the background; ``wire``: probability
-    that an object is a synthetic wire frame (``wire_object``) instead of a cut-out; ``holes``: that
+    ``aug``'s probabilities (all 0: one cut-out, sometimes two, on a procedural ground): ``clutter``: of other
+    (non-foreground) objects in the background; ``wire``: that an object is a synthetic wire frame (``wire_object``) instead of a cut-out; ``holes``: that
     a cut-out has holes punched in it (``punch_holes``); ``stretch``: that its aspect ratio is changed
     (up to 1.5x; new silhouettes from the same objects); ``photo``: that the example looks like a photo
     (``photo_like_background`` from ``bank``, ``light_object``, ``cast_shadow``, ``camera_effects``); ``decals`` /
