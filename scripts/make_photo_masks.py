@@ -5,7 +5,9 @@ by pc4novis' own background removal, which the set measures): ``box`` (x0, y0, x
 (default: the photo inset by 2 %), ``fg`` / ``bg`` rectangles are surely object / surely background (``cut``: removed afterwards), ``t``
 a colour-distance start for plain light backgrounds (``threshold_init``; ``parts`` keeps every part of it at least
 that share of the largest, for photos of several objects), ``holes`` opens the object's holes
-that show background (``open_holes``; ``holes_t``: those within that colour distance of the border's median), ``iters``
+that show background (``open_holes``; ``holes_t``: those within that colour distance of the border's median),
+``fg_poly`` / ``bg_poly`` polygons [[x, y], ...] surely object / background (a white part on white, a shadowed
+hole: no colour tells them; they and ``fg`` hold after the holes are opened), ``iters``
 the GrabCut iterations. ``contact_sheet.png`` shows every photo with its mask's outline and the background
 dimmed, for the check by eye; a mask that looks wrong there gets more hints and is made again.
 
@@ -81,6 +83,15 @@ def open_holes(bgr: np.ndarray, out: np.ndarray, bgd: np.ndarray, fgd: np.ndarra
     return cv2.morphologyEx(keep.astype(np.uint8), cv2.MORPH_OPEN, np.ones((3, 3), np.uint8)).astype(bool)
 
 
+def polygons(polys, shape: tuple[int, int]) -> np.ndarray:
+    """(H, W) bool: inside any of the polygons [[x, y], ...] (a white part on a white background, which no colour
+    separates: drawn by hand)."""
+    out = np.zeros(shape, np.uint8)
+    for p in polys:
+        cv2.fillPoly(out, [np.asarray(p, np.int32)], 1)
+    return out.astype(bool)
+
+
 def grabcut_mask(rgb: np.ndarray, hint: dict) -> np.ndarray:
     """rgb (H, W, 3) uint8, hints -> mask (H, W) bool."""
     H, W = rgb.shape[:2]
@@ -95,6 +106,8 @@ def grabcut_mask(rgb: np.ndarray, hint: dict) -> np.ndarray:
         mask[b:d, a:c] = cv2.GC_BGD
     for a, b, c, d in hint.get("fg", ()):
         mask[b:d, a:c] = cv2.GC_FGD
+    sure, never = polygons(hint.get("fg_poly", ()), (H, W)), polygons(hint.get("bg_poly", ()), (H, W))
+    mask[sure], mask[never] = cv2.GC_FGD, cv2.GC_BGD
     bgd, fgd = np.zeros((1, 65), np.float64), np.zeros((1, 65), np.float64)
     cv2.setRNGSeed(0)  # GrabCut's k-means start: the same mask whichever photos run before
     cv2.grabCut(np.ascontiguousarray(rgb[..., ::-1]), mask, None, bgd, fgd, hint.get("iters", 8), cv2.GC_INIT_WITH_MASK)
@@ -110,6 +123,9 @@ def grabcut_mask(rgb: np.ndarray, hint: dict) -> np.ndarray:
             if stats[i, cv2.CC_STAT_AREA] >= 0.002 * out.size:
                 out[lab == i] = False
         out = cv2.morphologyEx(out.astype(np.uint8), cv2.MORPH_OPEN, np.ones((3, 3), np.uint8)).astype(bool)
+    for a, b, c, d in hint.get("fg", ()):  # surely object also after the holes are opened (a shiny blade)
+        out[b:d, a:c] = True
+    out = (out | sure) & ~never
     for a, b, c, d in hint.get("cut", ()):  # not the object, whatever GrabCut says (a thing beside it)
         out[b:d, a:c] = False
     if hint.get("largest", True):  # one object: keep its largest piece (and what touches it)
