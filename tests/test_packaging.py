@@ -104,3 +104,16 @@ def test_installed_wheel_reconstructs_from_another_folder(wheel, tmp_path):
     assert r.returncode == 0 and "missing" not in r.stderr, r.stderr
     info = json.load(open(work / "out2" / "recon.json"))
     assert info["symmetry_estimate"]["source"] == "prior" and info["mask_source"] == "auto-salient+net"
+
+
+def test_open3d_loads_without_its_plotly_viewer_until_it_is_called(tmp_path):
+    # pc4novis' stand-in for open3d.visualization.draw_plotly (pc4novis/__init__.py): Dash stays out of every
+    # command's start-up, and the viewer still works when called
+    code = ("import sys, pc4novis.recon.export, numpy as np, open3d as o3d\n"
+            "print('dash' in sys.modules, 'plotly' in sys.modules)\n"
+            "pc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(np.random.rand(5, 3)))\n"
+            "fig = o3d.visualization.get_plotly_fig([pc])\n"
+            "print(type(fig).__name__, len(fig.data), 'dash' in sys.modules)")
+    r = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.split() == ["False", "False", "Figure", "1", "True"]
