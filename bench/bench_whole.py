@@ -1,12 +1,14 @@
 """The time a user waits (issue 59): ``pc4novis reconstruct`` as a whole process, start to files written.
 
-    python bench/bench_whole.py [--runs 5] [--sizes 1,12] [--threads 2] [--json OUT]
+    python bench/bench_whole.py [--runs 5] [--sizes 1,12] [--threads 2] [--fuse] [--json OUT]
 
 The bundled armchair on a checker (examples/images/armchair_on_checker.png) resized to 1 MP and 12 MP (4:3) and
 saved as a JPEG stands in for a phone photo. Each size runs ``--runs`` times without and with ``--mesh poisson``
 (a fresh process each: imports, weights, the photo, the mask, the orbit, fusion, files). Prints the median wall
 time of each and the stages of the last run (``recon.json``'s timings, and the rest: reading, masking, start-up,
-writing, by difference).
+writing, by difference). ``--fuse`` adds ``pc4novis fuse --turntable`` of four photos without poses: the
+bundled smart car (examples/meshes, held out) rendered at 512 px, azimuths 40 / 130 / 220 / 310 (the first as
+the bundled examples'), elevation 10, on white, saved as JPEGs (issue 59's bar: <= 10 s).
 """
 
 from __future__ import annotations
@@ -37,9 +39,35 @@ def photo(folder: str, mp: float) -> str:
     return p
 
 
-def run(image: str, out: str, threads: int, extra: list[str]) -> float:
+def turntable_photos(folder: str, size: int = 512) -> list[str]:
+    """Four renders of the bundled smart car 90 degrees apart, composited on white and saved as JPEGs."""
+    import numpy as np
+    import torch
+    from PIL import Image
+
+    sys.path.insert(0, ROOT)
+    from pc4novis.nvs.data.mesh import canonicalize, load_mesh
+    from pc4novis.nvs.data.render import Renderer
+    from pc4novis.nvs.geometry import intrinsics_from_fov, pose_from_angles
+
+    mesh = canonicalize(load_mesh(os.path.join(ROOT, "examples", "meshes", "Scopia__smart-car", "smart-car.obj")))
+    K = intrinsics_from_fov(40.0, size, size, dtype=torch.float64).numpy()
+    T = pose_from_angles(torch.tensor([40.0, 130.0, 220.0, 310.0], dtype=torch.float64),
+                         torch.tensor([10.0] * 4, dtype=torch.float64)).numpy()
+    r = Renderer(mesh).render(T, K, size, size, 2)
+    paths = []
+    for i in range(4):
+        a = r["alpha"][i][..., None]
+        img = r["rgb"][i] * a + (1 - a)
+        paths.append(os.path.join(folder, f"turn{i}.jpg"))
+        Image.fromarray(np.round(img * 255).astype(np.uint8)).save(paths[-1], quality=92)
+    return paths
+
+
+def run(image: str | list[str], out: str, threads: int, extra: list[str], command: str = "reconstruct") -> float:
+    images = [image] if isinstance(image, str) else image
     t = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "pc4novis.apps.cli", "reconstruct", image, "-o", out, "--threads",
+    subprocess.run([sys.executable, "-m", "pc4novis.apps.cli", command, *images, "-o", out, "--threads",
                     str(threads), "--quiet", "--force", *extra], check=True, cwd=ROOT)
     return time.perf_counter() - t
 
@@ -49,6 +77,7 @@ def main() -> None:
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--sizes", default="1,12", help="megapixels")
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--fuse", action="store_true", help="also fuse --turntable of 4 photos without poses")
     ap.add_argument("--json", default=None)
     a = ap.parse_args()
     rows = {}
@@ -69,6 +98,16 @@ def main() -> None:
                                                  "start-up and imports": round(times[-1] - info["seconds"], 3)}}
                 print(f"{key:24s} median {rows[key]['median_s']:.2f} s of {rows[key]['runs']}; last run: "
                       + json.dumps(rows[key]["stages_last_run"]), flush=True)
+        if a.fuse:
+            imgs, out = turntable_photos(d), os.path.join(d, "out_fuse")
+            times = [run(imgs, out, a.threads, ["--turntable"], "fuse") for _ in range(a.runs)]
+            info = json.load(open(os.path.join(out, "fuse.json")))
+            key = "fuse 4 photos --turntable"
+            rows[key] = {"median_s": round(statistics.median(times), 3), "runs": [round(t, 3) for t in times],
+                         "step_estimated": info["turntable"]["step"], "true_step": "±90",
+                         "fitness": [v["fitness"] for v in info["views"]], "in_process_s_last_run": info["seconds"]}
+            print(f"{key:24s} median {rows[key]['median_s']:.2f} s of {rows[key]['runs']}; step "
+                  f"{info['turntable']['step']:g} (true ±90), fitness {rows[key]['fitness']}", flush=True)
     if a.json:
         with open(a.json, "w") as f:
             json.dump({"threads": a.threads, "rows": rows}, f, indent=1)
