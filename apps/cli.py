@@ -131,7 +131,8 @@ def run_fuse(a) -> int | None:
     info = write_fusion(lambda: load(a), opts(a, RJ.FuseJob), opts(a, RECON), opts(a, IMAGE), log(a), opts(a, WRITE))
     for v in info["views"]:
         print(f"{v['image']:32s} fitness {v['fitness']:.3f}" + (" (reference)" if v.get("reference") else ""))
-    print(f"wrote {a.output}/cloud.ply ({info['points']} points), {', '.join(sorted(info['files']))}")
+    rest = sorted(f for f in info["files"] if f != "cloud.ply")
+    print(f"wrote {a.output}/cloud.ply ({info['points']} points), {', '.join(rest)}")
 
 
 def run_evaluate_recon(a) -> int | None:

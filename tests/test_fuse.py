@@ -49,6 +49,7 @@ def test_fuse_writes_what_reconstruct_writes(tiny_weights, input_png, tmp_path):
     names = set(os.listdir(out))
     stem = os.path.splitext(os.path.basename(input_png))[0]
     assert {"cloud.ply", "mesh.ply", "views.png", "preview.png", "turntable.gif", "viewer.html", "fuse.json"} <= names
+    assert r.stdout.count("cloud.ply") == 1 and "mesh.ply" in r.stdout, r.stdout  # each file named once
     masks = sorted(n for n in names if n.startswith("mask"))
     assert len(masks) == 4 and all(Image.open(out / n).size == (W, H) for n in masks), masks  # two photos' pairs
     info = json.load(open(out / "fuse.json"))
