@@ -273,10 +273,10 @@ def main() -> None:
                       f"F@2% clean {res['fscore2_clean']:.3f} pasted {res['fscore2_pasted']:.3f}  "
                       f"plane err {res['plane_error']:.0f}", flush=True)
     icol = np.array([r["mask_iou_colour"] for r in rows])
-    from pc4novis.nvs.photo.matte import _matte_net
+    from pc4novis.nvs.photo.matte import resolve_matte
 
     summary = {"images": len(rows), "objects": a.objects, "kinds": list(kinds),
-               "mask_method": "net" if _matte_net(None) is not None else "colour", "refine": a.refine, "box": a.box, "close_up": a.close_up, "rotate": a.rotate,
+               "mask_method": resolve_matte("auto"), "refine": a.refine, "box": a.box, "close_up": a.close_up, "rotate": a.rotate,
                **mask_summary(rows, kinds),
                "mask_ms_median_320px": 1000 * float(np.median([r["mask_seconds"] for r in rows[1:]])),
                "colour_method": {"mask_iou_median": float(np.median(icol)),
