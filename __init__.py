@@ -56,7 +56,13 @@ def _defer_open3d_plotly() -> None:
     stand_in = types.ModuleType(name, "pc4novis' stand-in: the real module loads on the first call")
     for fn in ("get_plotly_fig", "draw_plotly", "draw_plotly_server"):
         setattr(stand_in, fn, deferred(fn))
-    stand_in.__getattr__ = lambda attr: getattr(real(), attr)  # any other name: the real module
+
+    def other(attr: str):  # another public name: the real module's; a private one is absent (torch's import probes
+        if attr.startswith("_"):  # modules' private names, which must not load Dash)
+            raise AttributeError(attr)
+        return getattr(real(), attr)
+
+    stand_in.__getattr__ = other
     sys.modules[name] = stand_in
 
 

@@ -109,7 +109,7 @@ def test_installed_wheel_reconstructs_from_another_folder(wheel, tmp_path):
 def test_open3d_loads_without_its_plotly_viewer_until_it_is_called(tmp_path):
     # pc4novis' stand-in for open3d.visualization.draw_plotly (pc4novis/__init__.py): Dash stays out of every
     # command's start-up, and the viewer still works when called
-    code = ("import sys, pc4novis.recon.export, numpy as np, open3d as o3d\n"
+    code = ("import sys, pc4novis.nvs.device, pc4novis.recon.export, numpy as np, open3d as o3d\n"
             "print('dash' in sys.modules, 'plotly' in sys.modules)\n"
             "pc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(np.random.rand(5, 3)))\n"
             "fig = o3d.visualization.get_plotly_fig([pc])\n"
