@@ -1,5 +1,6 @@
 """Input images: every format in, a corpus of malformed files out with one clear line, masks, framing."""
 
+import math
 import os
 import signal
 
@@ -269,3 +270,11 @@ def test_exif_focal_length_is_read(tmp_path):
     q = str(tmp_path / "plain.jpg")
     Image.new("RGB", (64, 48), "grey").save(q)
     assert read_photo(q).focal_35mm is None
+    # no 35 mm value (a Canon EOS 1100D's tags, the photo resized after capture): 55 mm on a 22.99 x 15.11 mm sensor
+    exif = Image.Exif()
+    ifd = exif.get_ifd(0x8769)
+    ifd[0x920A], ifd[0xA20E], ifd[0xA20F], ifd[0xA210] = 55.0, 4720.441988950276, 4786.55462184874, 2
+    ifd[0xA002], ifd[0xA003] = 4272, 2848
+    c = str(tmp_path / "canon.jpg")
+    Image.new("RGB", (64, 43), "grey").save(c, exif=exif.tobytes())
+    assert read_photo(c).focal_35mm == pytest.approx(55.0 * 43.2666 / math.hypot(22.987, 15.113), rel=1e-4)

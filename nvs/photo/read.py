@@ -8,6 +8,7 @@ fit; only what cannot be decoded within memory (``MAX_PIXELS``, read from the he
 
 from __future__ import annotations
 
+import math
 import os
 import struct
 import warnings
@@ -80,11 +81,27 @@ def _to_float_rgba(im: Image.Image) -> np.ndarray:
     return arr
 
 
+# EXIF FocalPlaneResolutionUnit -> millimetres (2: inch, 3: cm, 4: mm, 5: um; 1 "none" is read as inches, as
+# exiftool does for the cameras that write it)
+_PLANE_UNIT_MM = {1: 25.4, 2: 25.4, 3: 10.0, 4: 1.0, 5: 0.001}
+
+
 def _focal_35mm(im: Image.Image) -> float | None:
-    """EXIF FocalLengthIn35mmFilm (0xA405 in the Exif IFD), or None."""
+    """The 35 mm-equivalent focal length, or None: EXIF FocalLengthIn35mmFilm (0xA405 in the Exif IFD), else
+    FocalLength (0x920A) scaled by the sensor's diagonal, which FocalPlaneX/YResolution (0xA20E / 0xA20F, unit
+    0xA210) give with the image's size at capture (PixelX/YDimension 0xA002 / 0xA003, else the file's size).
+    Why the second: many cameras (Canon's among them) write no 35 mm value, and without one a photo taken at 55 mm
+    on a small sensor gets the 40-degree default instead of its 17 degrees."""
     try:
-        v = im.getexif().get_ifd(0x8769).get(0xA405)
-        return float(v) if v and float(v) > 0 else None
+        ifd = im.getexif().get_ifd(0x8769)
+        v = ifd.get(0xA405)
+        if v and float(v) > 0:
+            return float(v)
+        f, rx, ry = (float(ifd[k]) for k in (0x920A, 0xA20E, 0xA20F))
+        unit = _PLANE_UNIT_MM[int(ifd.get(0xA210, 2))]
+        w, h = int(ifd.get(0xA002, im.width)), int(ifd.get(0xA003, im.height))
+        diagonal = math.hypot(w / rx * unit, h / ry * unit)
+        return f * math.hypot(36.0, 24.0) / diagonal if f > 0 and 1.0 < diagonal < 100.0 else None
     except (AttributeError, KeyError, TypeError, ValueError, ZeroDivisionError):
         return None
 
