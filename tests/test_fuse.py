@@ -95,3 +95,36 @@ def test_the_web_app_fuses_several_photos_into_one_cloud(chair_mesh, tmp_path):
         rec.fuse(paths[:1], default_weights(), "none")
     with pytest.raises(UserError, match="the turn between photos must be"):
         rec.fuse(paths, default_weights(), "none", turntable=True, step="ninety")
+
+
+SKULL = os.path.join(ROOT, "bench", "real_turntable", "skull")  # four real photos round a skull (LICENSES there)
+
+
+@pytest.fixture(scope="module")
+def skull_fused(tmp_path_factory):
+    """``fuse --turntable`` of the real skull photos without poses, with the shipped model, as a user runs it."""
+    out = tmp_path_factory.mktemp("skull")
+    truth = json.load(open(os.path.join(SKULL, "colmap_turns.json")))["views"]
+    r = _cli("fuse", *[os.path.join(SKULL, v["image"]) for v in truth], "-o", str(out), "--turntable", "--force",
+             "--threads", "2")
+    return r, out, [v["turn"] for v in truth]
+
+
+def test_four_real_photos_round_an_object_fuse_into_one_registered_cloud(skull_fused):
+    r, out, _ = skull_fused
+    assert r.returncode == 0, r.stderr
+    info = json.load(open(out / "fuse.json"))
+    assert len(info["views"]) == 4 and all(v["fitness"] >= 0.3 for v in info["views"]), info["views"]
+    assert (out / "cloud.ply").stat().st_size > 0 and info["turntable"]["estimated"]  # (--force: the mask's doubt
+    # is a false alarm on two of the photos, the skull's stand)
+
+
+@pytest.mark.xfail(strict=True, reason="issue 59: the estimated step is 152 degrees against COLMAP's 93 (the skull's "
+                   "predicted depths agree better at a wrong turn); passing means the bar is met: drop this mark")
+def test_the_turntable_step_of_real_photos_matches_colmaps(skull_fused):
+    sys.path.insert(0, os.path.join(ROOT, "bench"))
+    from bench_real_turntable import turn_errors
+
+    r, out, true_turns = skull_fused
+    step = json.load(open(out / "fuse.json"))["turntable"]["step"]
+    assert max(turn_errors(abs(step), true_turns)) <= 20, step
