@@ -3,6 +3,7 @@
     python bench/bench_real_photos.py [--set test|val] [--methods auto,salient,net,colour] [--refine none,grabcut]
                                       [--json docs/results/real_photos.json] [--box-worst 5]
                                       [--sheet docs/images/real_photo_failures.png] [--rotations 0,90,180,270]
+                                      [--doubt]
 
 For every photo of ``bench/real_photos/images`` (50 photos of single objects from four sources, see its
 LICENSES; ``--set val``: the 12 photos of ``bench/real_photos_val``, other objects of one of those sources, for
@@ -13,7 +14,8 @@ reruns the K worst photos of the default (the first method with the default refi
 with a ``--box`` a user would draw: the true mask's bounding box grown by 4 % of its size (``--box-all``: every
 photo so, with the same method and refinement); ``--rotations``: every photo turned by each listed angle (multiples
 of 90 degrees; a tool lies at any angle: the figures pool all turns). ``--sheet`` draws the photos under 0.9 of the
-default method (photo, true mask, automatic mask) so every failure is seen.
+default method (photo, true mask, automatic mask) so every failure is seen. ``--doubt``: how often the honest
+stop of ``reconstruct`` fires on the default's right masks (IoU >= 0.9) and on its wrong ones (under 0.8).
 """
 
 from __future__ import annotations
@@ -101,6 +103,23 @@ def failure_sheet(rows, masks, path: str, tile: int = 120) -> None:
     os.replace(tmp, path)
 
 
+def doubt_rates(photos: list, matte: str, refine: str) -> dict:
+    """How often ``reconstruct``'s honest stop (``doubtful_mask`` or ``unsure_reason``, as ``load_image`` asks them)
+    fires on the default's masks: among those with IoU >= 0.9 (a stop the user did not need) and under 0.8."""
+    from pc4novis.nvs.photo.matte import doubtful_mask, foreground, unsure_reason
+
+    rows = []
+    for name, rgb, true in photos:
+        info: dict = {}
+        rgba = np.concatenate([rgb, np.ones(rgb.shape[:2] + (1,), rgb.dtype)], -1)
+        mask, _ = foreground(rgba, matte=matte, refine=refine, info=info)
+        rows.append({"photo": name, "iou": round(iou(mask, true), 4),
+                     "doubt": doubtful_mask(mask, rgb, info) or unsure_reason(info)})
+    good, bad = [r for r in rows if r["iou"] >= 0.9], [r for r in rows if r["iou"] < 0.8]
+    return {"stopped_of_right": f"{sum(r['doubt'] is not None for r in good)} of {len(good)}",
+            "stopped_of_wrong": f"{sum(r['doubt'] is not None for r in bad)} of {len(bad)}", "per_photo": rows}
+
+
 def main() -> None:
     from pc4novis.nvs.photo.matte import MATTE_METHODS, remove_background
     from pc4novis.nvs.photo.refine import DEFAULT_REFINE, REFINE_METHODS
@@ -112,6 +131,7 @@ def main() -> None:
     ap.add_argument("--refine", default=",".join(REFINE_METHODS))
     ap.add_argument("--box-worst", type=int, default=5)
     ap.add_argument("--box-all", action="store_true", help="also every photo with a user's box")
+    ap.add_argument("--doubt", action="store_true", help="also how often the honest stop fires on right / wrong masks")
     ap.add_argument("--json", default=None)
     ap.add_argument("--sheet", default=None)
     ap.add_argument("--rotations", default="0",
@@ -158,6 +178,10 @@ def main() -> None:
             ious.append(iou(box_prompt_mask(rgb, true, matte=methods[0], refine=default.split("+")[1]), true))
         results["box_all"] = summary(ious)
         print("--box on every photo: " + "  ".join(f"{k} {v}" for k, v in results["box_all"].items()))
+    if a.doubt:
+        results["doubt"] = doubt_rates(photos, methods[0], default.split("+")[1])
+        print(f"the honest stop: {results['doubt']['stopped_of_right']} masks with IoU >= 0.9, "
+              f"{results['doubt']['stopped_of_wrong']} under 0.8")
     results["default"] = default
     results["box_on_worst"] = box_rows
     results["per_photo"] = per_photo
