@@ -325,7 +325,7 @@ def _fuse_inputs(model, job: FuseJob, image: ImageOptions, names: list[str]) -> 
         mask = job.mask[i] if job.mask and job.mask[i] not in ("", "none") else None
         try:
             inps.append(load_image(p, model.cfg.image_size, mask, matte=image.matte, box=_photo_box(job, i),
-                                   refine=image.refine, force=image.force))
+                                   refine=image.refine, force=image.force, suffix=f"_{names[i]}"))
         except MaskedError as exc:
             write_stopped(job.output, p, exc.photo, str(exc), manifest="fuse.json", suffix=f"_{names[i]}")
             raise

@@ -3,6 +3,7 @@ same outputs (mesh, pictures, masks at the photos' resolution) and the same hone
 
 import json
 import os
+import re
 import subprocess
 import sys
 
@@ -117,6 +118,8 @@ def test_four_real_photos_round_an_object_fuse_into_one_registered_cloud(skull_f
     assert len(info["views"]) == 4 and all(v["fitness"] >= 0.3 for v in info["views"]), info["views"]
     assert (out / "cloud.ply").stat().st_size > 0 and info["turntable"]["estimated"]  # (--force: the mask's doubt
     # is a false alarm on two of the photos, the skull's stand)
+    named = set(re.findall(r"mask\w*\.png", r.stderr))  # the notes name the files fuse wrote, not reconstruct's
+    assert named and all((out / n).is_file() for n in named), (named, r.stderr)
 
 
 @pytest.mark.xfail(strict=True, reason="issue 59: the estimated step is 152 degrees against COLMAP's 93 (the skull's "

@@ -76,14 +76,15 @@ def _scaled_box(box: tuple[int, int, int, int] | None, scale: float) -> tuple[in
 
 def load_image(path: str, size: int, mask: str | None = None, fill: float | None = FILL,
                matte: str = "auto", box: tuple[int, int, int, int] | None = None,
-               refine: str = DEFAULT_REFINE, force: bool = True) -> InputImage:
+               refine: str = DEFAULT_REFINE, force: bool = True, suffix: str = "") -> InputImage:
     """Read ``path``, find the object, frame it like the training renders, resize to ``size``.
 
     ``fill=None`` keeps the photo's own framing (padded to a square) -- for
     inputs that already are renders with the training camera. ``box`` (x0, y0, x1, y1) in the photo's pixels:
     the object is inside it (``foreground``); the prompt for when the automatic mask fails. ``force=False``:
     a doubtful automatic mask (``InputImage.doubt``) raises ``DoubtfulMask`` instead of a note; every error once
-    the mask exists is a ``MaskedError`` carrying it.
+    the mask exists is a ``MaskedError`` carrying it. ``suffix``: what the messages call the mask's pictures,
+    mask{suffix}.png and mask_overlay{suffix}.png (``fuse`` writes one pair per photo).
     """
     notes: list = []
     photo = read_photo(path, notes)
@@ -104,16 +105,16 @@ def load_image(path: str, size: int, mask: str | None = None, fill: float | None
     pm = PhotoMask(rgba[..., :3], mask, photo.original_size, photo.scale)
     if mask.sum() < 16:
         raise MaskedError(f"no foreground object found in {path} (the image is empty or all background); see "
-                          "mask_overlay.png, give --box x0,y0,x1,y1 around the object or --mask", pm)
+                          f"mask_overlay{suffix}.png, give --box x0,y0,x1,y1 around the object or --mask", pm)
     doubt = (doubtful_mask(mask, rgba[..., :3], info) or unsure_reason(info)) \
         if source.startswith("auto") and box is None else None
     name = os.path.basename(path)
     if doubt and not force:
         raise DoubtfulMask(f"{name}: the automatic mask {doubt}; nothing was reconstructed. Look at "
-                           "mask_overlay.png, then give --box x0,y0,x1,y1 (photo pixels) around the object, --mask "
-                           "FILE (mask.png edited will do), or --force to go on with this mask", pm)
+                           f"mask_overlay{suffix}.png, then give --box x0,y0,x1,y1 (photo pixels) around the object, "
+                           f"--mask FILE (mask{suffix}.png edited will do), or --force to go on with this mask", pm)
     if doubt:  # on busy photographic backgrounds the automatic mask tends to take in background objects
-        notes.append(f"{name}: the automatic mask {doubt}; check mask_overlay.png, or give --box "
+        notes.append(f"{name}: the automatic mask {doubt}; check mask_overlay{suffix}.png, or give --box "
                      "x0,y0,x1,y1 (photo pixels) around the object, or --mask / an RGBA cut-out")
     if mask.mean() > 0.97:
         raise MaskedError(f"{path}: the whole image looks like foreground; give --mask or an image with background",
