@@ -80,9 +80,13 @@ def turn_errors(step: float, true_turns: list[float]) -> list[float]:
     return min(errs, key=sum)
 
 
-def fuse(images: list[str], out: str, threads: int, extra: list[str]) -> dict:
-    subprocess.run([sys.executable, "-m", "pc4novis.apps.cli", "fuse", *images, "-o", out, "--turntable", "--force",
-                    "--threads", str(threads), "--quiet", *extra], check=True, cwd=ROOT, stdout=subprocess.DEVNULL)
+def fuse(images: list[str], out: str, threads: int, extra: list[str]) -> dict | str:
+    """fuse.json of the run, or the one-line error of a run that stopped (a registration refused)."""
+    r = subprocess.run([sys.executable, "-m", "pc4novis.apps.cli", "fuse", *images, "-o", out, "--turntable",
+                        "--force", "--threads", str(threads), "--quiet", *extra], cwd=ROOT, capture_output=True,
+                       text=True)
+    if r.returncode != 0:
+        return (r.stderr.strip().splitlines() or ["exit code %d" % r.returncode])[-1]
     return json.load(open(os.path.join(out, "fuse.json")))
 
 
@@ -105,7 +109,11 @@ def main() -> None:
     rows, w = {}, (["--weights", a.weights] if a.weights else [])
     with tempfile.TemporaryDirectory() as d:
         for name, extra in (("step estimated", []), (f"step given ({mean_step:g})", ["--azimuth-step", str(mean_step)])):
-            info = fuse(images, os.path.join(d, "out"), a.threads, extra + w)
+            info = fuse(images, os.path.join(d, "out") + str(len(rows)), a.threads, extra + w)
+            if isinstance(info, str):
+                rows[name] = {"refused": info}
+                print(f"{name:22s} refused: {info}", flush=True)
+                continue
             step = info["turntable"]["step"]
             rows[name] = {"step": step, "turn_errors": [round(e, 1) for e in turn_errors(abs(step), true_turns)],
                           "fitness": [v["fitness"] for v in info["views"]]}
