@@ -57,8 +57,10 @@ def _defer_open3d_plotly() -> None:
     for fn in ("get_plotly_fig", "draw_plotly", "draw_plotly_server"):
         setattr(stand_in, fn, deferred(fn))
 
-    def other(attr: str):  # another public name: the real module's; a private one is absent (torch's import probes
-        if attr.startswith("_"):  # modules' private names, which must not load Dash)
+    def other(attr: str):
+        # another public name: the real module's; a private one is absent (torch's import probes every loaded
+        # module's private names, which must not load Dash)
+        if attr.startswith("_"):
             raise AttributeError(attr)
         return getattr(real(), attr)
 
