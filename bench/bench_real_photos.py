@@ -103,25 +103,17 @@ def failure_sheet(rows, masks, path: str, tile: int = 120) -> None:
     os.replace(tmp, path)
 
 
-def doubt_rates(photos: list, matte: str, refine: str) -> dict:
-    """How often ``reconstruct``'s honest stop (``doubtful_mask`` or ``unsure_reason``, as ``load_image`` asks them)
-    fires on the default's masks: among those with IoU >= 0.9 (a stop the user did not need) and under 0.8."""
-    from pc4novis.nvs.photo.matte import doubtful_mask, foreground, unsure_reason
-
-    rows = []
-    for name, rgb, true in photos:
-        info: dict = {}
-        rgba = np.concatenate([rgb, np.ones(rgb.shape[:2] + (1,), rgb.dtype)], -1)
-        mask, _ = foreground(rgba, matte=matte, refine=refine, info=info)
-        rows.append({"photo": name, "iou": round(iou(mask, true), 4),
-                     "doubt": doubtful_mask(mask, rgb, info) or unsure_reason(info)})
+def doubt_rates(rows: list[dict]) -> dict:
+    """How often ``reconstruct``'s honest stop (rows' "doubt": ``doubtful_mask`` or ``unsure_reason``, as
+    ``load_image`` asks them) fires on the default's masks: among those with IoU >= 0.9 (a stop the user did not
+    need) and under 0.8."""
     good, bad = [r for r in rows if r["iou"] >= 0.9], [r for r in rows if r["iou"] < 0.8]
     return {"stopped_of_right": f"{sum(r['doubt'] is not None for r in good)} of {len(good)}",
-            "stopped_of_wrong": f"{sum(r['doubt'] is not None for r in bad)} of {len(bad)}", "per_photo": rows}
+            "stopped_of_wrong": f"{sum(r['doubt'] is not None for r in bad)} of {len(bad)}"}  # (per photo: the rows)
 
 
 def main() -> None:
-    from pc4novis.nvs.photo.matte import MATTE_METHODS, remove_background
+    from pc4novis.nvs.photo.matte import MATTE_METHODS, doubtful_mask, remove_background, unsure_reason
     from pc4novis.nvs.photo.refine import DEFAULT_REFINE, REFINE_METHODS
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -155,10 +147,13 @@ def main() -> None:
             key = f"{m}+{r}"
             rows, times = [], []
             for name, rgb, true in photos:
+                info: dict = {}
                 t0 = time.perf_counter()
-                auto = remove_background(rgb, m, refine=r)
+                auto = remove_background(rgb, m, refine=r, info=info)
                 times.append(time.perf_counter() - t0)
                 rows.append({"photo": name, "iou": round(iou(auto, true), 4)})
+                if a.doubt and key == default:  # the honest stop's question, as load_image asks it
+                    rows[-1]["doubt"] = doubtful_mask(auto, rgb, info) or unsure_reason(info)
                 if key == default:
                     shown[name] = (rgb, true, auto)
             results["methods"][key] = {**summary([x["iou"] for x in rows]),
@@ -179,7 +174,7 @@ def main() -> None:
         results["box_all"] = summary(ious)
         print("--box on every photo: " + "  ".join(f"{k} {v}" for k, v in results["box_all"].items()))
     if a.doubt:
-        results["doubt"] = doubt_rates(photos, methods[0], default.split("+")[1])
+        results["doubt"] = doubt_rates(per_photo[default])
         print(f"the honest stop: {results['doubt']['stopped_of_right']} masks with IoU >= 0.9, "
               f"{results['doubt']['stopped_of_wrong']} under 0.8")
     results["default"] = default

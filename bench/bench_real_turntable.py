@@ -26,6 +26,7 @@ import sys
 import tempfile
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -41,9 +42,7 @@ def colmap_cameras(path: str) -> dict[int, tuple[np.ndarray, np.ndarray]]:
         nd = struct.unpack_from("<I", b, off + 56)[0]
         image_id = struct.unpack_from("<iIQ", b, off + 60)[2]
         off += 60 + 16 * nd
-        R = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-                      [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-                      [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+        R = Rotation.from_quat([x, y, z, w]).as_matrix()  # COLMAP stores (w, x, y, z)
         out[image_id] = (R, -R.T @ t)
     return out
 
