@@ -111,6 +111,7 @@ def skull_fused(tmp_path_factory):
     return r, out, [v["turn"] for v in truth]
 
 
+@pytest.mark.isa  # the fitness limit (.3) against the photos' fitness (lowest .36): run with the narrowest kernels too
 def test_four_real_photos_round_an_object_fuse_into_one_registered_cloud(skull_fused):
     r, out, _ = skull_fused
     assert r.returncode == 0, r.stderr
