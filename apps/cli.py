@@ -286,6 +286,10 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("error: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # the reader left (``pc4novis evaluate … | head``): stop quietly, as Unix tools do
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())  # so the interpreter's own flush at exit cannot raise again
+        return 141  # 128 + SIGPIPE
     except Exception as exc:  # no tracebacks for users; PC4NOVIS_DEBUG=1 shows one
         if os.environ.get("PC4NOVIS_DEBUG"):
             raise

@@ -19,7 +19,7 @@ for c in chairs cars; do
       --view-depth $vd --json ${OUT}_recon_${c}_${vd}.json --quiet | grep "360"
   done
   pc4novis evaluate data/r64-all --weights "$W" --objects $ids --max-pairs $pairs --json ${OUT}_views_${c}.json --quiet \
-    | head -4
+    | sed -n 1,4p  # not head: it closes the pipe early
 done
 # BROAD=1: also the 360° reconstruction of every test object of the split (164, all classes; input azimuths 40
 # and 220), the less noisy figure for choosing between models

@@ -91,6 +91,10 @@ class DataConfig:
     # a root holding an object of the training root's split is refused (nvs.data.dataset.new_shapes_in)
     extra_shapes: tuple = O.option((), "render roots of new shapes, every object used, comma-separated",
                                    parse=O.paths)
+    # each keeps its own seeded held-out part out (nvs.data.dataset.source_training_in)
+    sources: tuple = O.option((), "render roots of other mesh sources (pc4novis data SOURCE, rendered), comma-"
+                                  "separated: each root's training split (its held-out objects stay out)",
+                              parse=O.paths)
 
 
 @dataclass

@@ -24,7 +24,7 @@ from torch.utils.data import DataLoader, Sampler, default_collate
 from . import losses as L
 from .config import Config, to_dict
 from .data.augment import augment_batch
-from .data.dataset import PairDataset, copies_in, load_split, new_shapes_in
+from .data.dataset import PairDataset, copies_in, load_split, new_shapes_in, source_training_in
 from .errors import UserError
 from .export import atomic_write_json
 from .geometry import backward_warp
@@ -133,7 +133,8 @@ class Trainer:
         train_objects = cfg.data.objects or split["train"]
         self.data = PairDataset(root, train_objects, cfg.data.pair_mode, cfg.data.background, cache=True,
                                 extra=[*copies_in(cfg.data.extra_roots, train_objects),
-                                       *new_shapes_in(cfg.data.extra_shapes, split, self._init_card())])
+                                       *new_shapes_in(cfg.data.extra_shapes, split, self._init_card()),
+                                       *source_training_in(cfg.data.sources)])
         if self.data.image_size != (cfg.model.image_size, cfg.model.image_size):
             raise UserError(f"renders in {root} are {self.data.image_size[0]}x{self.data.image_size[1]}, the model "
                             f"expects {cfg.model.image_size}; render with --size {cfg.model.image_size}")

@@ -245,8 +245,10 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
             r = register(pc, ref.cloud, voxel) if turns is None else registration_at(pc, ref.cloud, turns[i], voxel)
             info["views"].append({"image": names[i], "fitness": round(r.fitness, 4), "rmse": round(r.rmse, 4)})
             if r.fitness < min_fitness:
+                hint = ("give the turn between photos with --azimuth-step DEG, or their poses with --poses"
+                        if turntable == 0 else "give their poses with --poses")
                 raise UserError(f"could not register {names[i]} to {names[0]} (fitness {r.fitness:.2f} < "
-                                f"{min_fitness}); give their poses with --poses")
+                                f"{min_fitness}); {hint}")
             # points x_obj' = M x_obj, so the camera that sees x' where it saw x is T M^-1
             est.append(assumed @ torch.from_numpy(np.linalg.inv(r.transform)).float())
         poses = torch.stack(est)

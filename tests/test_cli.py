@@ -70,3 +70,15 @@ def test_render_examples_end_to_end(tmp_path):
     for oid in ("BlendSwap-CC-0__chair", "Scopia__smart-car"):
         files = os.listdir(out / oid)
         assert "cameras.json" in files and sum(f.startswith("rgba_") for f in files) == 8
+
+
+def test_a_reader_that_leaves_early_stops_the_command_quietly():
+    """``pc4novis … | head``: when stdout's reader has gone, the command ends with 141 (128 + SIGPIPE) and says
+    nothing, as Unix tools do, instead of an error line about a BrokenPipeError."""
+    code = ("import sys\nfrom pc4novis.apps import cli\n"
+            "class Args:\n    func = staticmethod(lambda a: print('x' * 200000))\n"  # more than a pipe holds
+            "cli.parse = lambda argv: Args()\ncli.prepare = lambda a: None\nsys.exit(cli.main([]))\n")
+    p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, cwd=ROOT)
+    p.stdout.close()  # before the interpreter has started: its first write finds no reader
+    err = p.stderr.read().decode()
+    assert p.wait(timeout=120) == 141 and err == "", err

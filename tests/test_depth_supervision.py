@@ -526,6 +526,31 @@ def test_train_extra_shapes_add_every_new_object_to_the_pairs(tiny_renders, tmp_
         Trainer(cfg, log=lambda m: None)
 
 
+def test_train_sources_add_only_the_other_source_s_training_split(tiny_renders, tmp_path):
+    """data.sources: a root of another mesh source adds its own split's training objects to the completion
+    network's pairs and keeps its held-out ones out; a root without render folders is a one-line error."""
+    import shutil
+
+    from pc4novis.nvs.data.dataset import load_split
+    from pc4novis.nvs.errors import UserError
+    from pc4novis.nvs.train import Trainer
+
+    other = tmp_path / "other"
+    shutil.copytree(tiny_renders, other, ignore=shutil.ignore_patterns("split.json"))
+    split, other_split = load_split(tiny_renders), load_split(str(other))
+    cfg = tiny_config(tiny_renders, tmp_path / "t", steps=1, batch_size=4)
+    cfg.data.sources = [str(other)]
+    t = Trainer(cfg, log=lambda m: None)
+    parts = [(f.object_id, os.path.dirname(f.path.rstrip("/"))) for f in t.data.folders]
+    from_other = [o for o, r in parts if r == str(other)]
+    assert from_other == other_split["train"] and not set(from_other) & set(other_split["test"])
+    assert len(parts) == len(split["train"]) + len(other_split["train"])
+    assert t.fit(progress=False)["finished"]
+    cfg.data.sources = [str(tmp_path / "empty")]
+    with pytest.raises(UserError, match="no render folders"):
+        Trainer(cfg, log=lambda m: None)
+
+
 def test_depth_net_grown_by_blocks_computes_the_same_and_then_learns():
     """DepthNet.grow: new identity blocks leave depth and features bit for bit; after a step they have changed
     (the zero-initialised norm gets a gradient), and a net cannot shrink."""

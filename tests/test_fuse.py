@@ -101,34 +101,60 @@ def test_the_web_app_fuses_several_photos_into_one_cloud(chair_mesh, tmp_path):
 SKULL = os.path.join(ROOT, "bench", "real_turntable", "skull")  # four real photos round a skull (LICENSES there)
 
 
-@pytest.fixture(scope="module")
-def skull_fused(tmp_path_factory):
-    """``fuse --turntable`` of the real skull photos without poses, with the shipped model, as a user runs it."""
-    out = tmp_path_factory.mktemp("skull")
+def _fuse_skull(out, *extra):
     truth = json.load(open(os.path.join(SKULL, "colmap_turns.json")))["views"]
     r = _cli("fuse", *[os.path.join(SKULL, v["image"]) for v in truth], "-o", str(out), "--turntable", "--force",
-             "--threads", "2")
+             "--threads", "2", *extra)
     return r, out, [v["turn"] for v in truth]
 
 
-@pytest.mark.isa  # the fitness limit (.3) against the photos' fitness (lowest .36): run with the narrowest kernels too
-def test_four_real_photos_round_an_object_fuse_into_one_registered_cloud(skull_fused):
-    r, out, _ = skull_fused
+@pytest.fixture(scope="module")
+def skull_fused(tmp_path_factory):
+    """``fuse --turntable`` of the real skull photos without poses or step, with the shipped model, as a user runs
+    it (--force: the mask's doubt is a false alarm on two of the photos, the skull's stand)."""
+    return _fuse_skull(tmp_path_factory.mktemp("skull"))
+
+
+@pytest.fixture(scope="module")
+def skull_fused_with_step(tmp_path_factory):
+    """The same with the turn between photos given: 93 degrees, the mean of COLMAP's turns."""
+    return _fuse_skull(tmp_path_factory.mktemp("skull_step"), "--azimuth-step", "93")
+
+
+@pytest.mark.isa  # the fitness limit (.3) against the photos' fitness (lowest .31): run with the narrowest kernels too
+def test_four_real_photos_round_an_object_with_their_step_fuse_into_one_registered_cloud(skull_fused_with_step):
+    r, out, _ = skull_fused_with_step
     assert r.returncode == 0, r.stderr
     info = json.load(open(out / "fuse.json"))
     assert len(info["views"]) == 4 and all(v["fitness"] >= 0.3 for v in info["views"]), info["views"]
-    assert (out / "cloud.ply").stat().st_size > 0 and info["turntable"]["estimated"]  # (--force: the mask's doubt
-    # is a false alarm on two of the photos, the skull's stand)
+    assert (out / "cloud.ply").stat().st_size > 0 and info["turntable"]["step"] in (93.0, -93.0)
     named = set(re.findall(r"mask\w*\.png", r.stderr))  # the notes name the files fuse wrote, not reconstruct's
     assert named and all((out / n).is_file() for n in named), (named, r.stderr)
 
 
-@pytest.mark.xfail(strict=True, reason="issue 59: the estimated step is 152 degrees against COLMAP's 93 (the skull's "
-                   "predicted depths agree better at a wrong turn); passing means the bar is met: drop this mark")
-def test_the_turntable_step_of_real_photos_matches_colmaps(skull_fused):
+def test_real_photos_without_their_step_are_registered_right_or_refused(skull_fused):
+    """Never a cloud at a wrong turn with exit 0: either the estimated step puts every photo within 20 degrees of
+    COLMAP's turn, or fuse stops with one line that says which flags would help."""
     sys.path.insert(0, os.path.join(ROOT, "bench"))
     from bench_real_turntable import turn_errors
 
     r, out, true_turns = skull_fused
+    if r.returncode == 0:
+        step = json.load(open(out / "fuse.json"))["turntable"]["step"]
+        assert max(turn_errors(abs(step), true_turns)) <= 20, step
+    else:
+        lines = [l for l in r.stderr.splitlines() if l.startswith("error: ")]
+        assert r.returncode == 1 and len(lines) == 1 and "--azimuth-step" in lines[0], r.stderr
+
+
+@pytest.mark.xfail(strict=True, reason="issue 59: without the step the skull's photos are refused (fitness .27 < .3 "
+                   "at the estimated step; the old default registered them at a wrong 152-degree step); passing "
+                   "means the bar is met: drop this mark")
+def test_real_photos_without_their_step_fuse_at_colmaps_turns(skull_fused):
+    sys.path.insert(0, os.path.join(ROOT, "bench"))
+    from bench_real_turntable import turn_errors
+
+    r, out, true_turns = skull_fused
+    assert r.returncode == 0, r.stderr
     step = json.load(open(out / "fuse.json"))["turntable"]["step"]
     assert max(turn_errors(abs(step), true_turns)) <= 20, step
