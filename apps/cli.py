@@ -12,7 +12,7 @@ from typing import Callable, NamedTuple
 
 from pc4novis.apps import app, args as A
 from pc4novis.nvs import config, jobs as NJ
-from pc4novis.nvs.data import sources, sweethome3d
+from pc4novis.nvs.data import importers, sources
 from pc4novis.nvs.errors import UserError
 from pc4novis.recon import jobs as RJ
 
@@ -59,9 +59,8 @@ def run_render(a) -> int | None:
 
 
 def run_import(a) -> int | None:
-    src = a.command.split()[1]
-    m = sweethome3d.import_catalogs(a.out_dir, a.category, a.deb, progress=not a.quiet) if src == "sweethome3d" \
-        else sources.import_source(src, opts(a, sources.SourceImportOptions), not a.quiet)
+    _, spec, run = IMPORTERS[a.command.split()[1]]
+    m = run(opts(a, spec), not a.quiet)
     print(f"wrote {len(m['objects'])} models ({sources.class_counts(m)}) and manifest.json -> {a.out_dir}"
           + "".join(f"; dropped {n} {k}" for k, n in m.get("dropped", {}).get("counts", {}).items() if n))
 
@@ -172,6 +171,7 @@ def run_app(a) -> None:
     app.serve(opts(a, app.AppOptions))
 
 
+IMPORTERS = importers.importers()  # pc4novis data SOURCE: (help, options, run)
 CPU, NO_NET = {"device_flag": False}, {"device_flag": False, "threads": False}  # trainers on the CPU; no network
 OUT_FILE, OUT_DIR = (("output", "file"),), (("output", "folder"),)
 # name: (help, option dataclasses (spec, only fields), add_common's flags, run, outputs); epilog: the first's EXAMPLES
@@ -213,10 +213,8 @@ COMMANDS = {
                            ((NJ.MatteTrainOptions,),), {}, run_train_matte, OUT_FILE),
     "app": Command("the web app: upload a photo, turn the cloud and mesh in 3D, download them",
                    ((app.AppOptions,),), {}, run_app, (("workdir", "folder"),)),
-    "data sweethome3d": Command("Debian's sweethome3d-furniture catalogues (CC0 / CC-BY)",
-                                ((sweethome3d.ImportOptions,),), NO_NET, run_import, (("out_dir", "folder"),)),
-    **{f"data {n}": Command(h, ((sources.SourceImportOptions,),), NO_NET, run_import, (("out_dir", "folder"),))
-       for n, h in (("quaternius", "Quaternius' CC0 model packs (GLB)"), ("ycb", "the YCB objects (CC-BY-4.0)"))},
+    **{f"data {n}": Command(h, ((spec,),), NO_NET, run_import, (("out_dir", "folder"),))
+       for n, (h, spec, _) in IMPORTERS.items()},
 }
 
 

@@ -113,8 +113,9 @@ def classify(entry: dict) -> str:
     return "other"
 
 
-def _extract_deb(deb: str, dest: str) -> str:
-    """Unpack a .deb's data archive (ar + tar) without dpkg; returns the furniture dir."""
+def _extract_deb(deb: str, dest: str, suffix: str = ".sh3f") -> str:
+    """Unpack the files of a .deb's data archive (ar + tar) whose names end in ``suffix``, flat into ``dest``,
+    without dpkg; returns ``dest``."""
     with open(deb, "rb") as f:
         if f.read(8) != b"!<arch>\n":
             raise UserError(f"not a Debian package: {deb}")
@@ -129,7 +130,7 @@ def _extract_deb(deb: str, dest: str) -> str:
                 f.read(1)
             if name.startswith("data.tar"):
                 with tarfile.open(fileobj=io.BytesIO(data)) as tar:
-                    members = [m for m in tar.getmembers() if m.name.endswith(".sh3f") and m.isfile()]
+                    members = [m for m in tar.getmembers() if m.name.endswith(suffix) and m.isfile()]
                     for m in members:
                         m.name = os.path.basename(m.name)
                         tar.extract(m, dest, filter="data")
