@@ -18,7 +18,6 @@ The data is not committed; this command makes it.
 
 from __future__ import annotations
 
-import json
 import os
 import re
 import shutil
@@ -148,6 +147,8 @@ def import_source(name: str, o: SourceImportOptions, progress: bool = True) -> d
     """Write source ``name``'s meshes into ``o.out_dir`` with manifest.json (module doc); returns the manifest."""
     from tqdm import tqdm
 
+    from ..export import atomic_write_json
+
     if name not in SOURCES:
         raise UserError(f"unknown mesh source {name!r}; one of {', '.join(SOURCES)}")
     src = SOURCES[name]
@@ -172,10 +173,7 @@ def import_source(name: str, o: SourceImportOptions, progress: bool = True) -> d
                 objects.append(_write_object(name, src, root, rel, pack, stem, o.out_dir))
         manifest = {"source": f"{name}: {src.origin}", "licence": src.licence, "objects": objects,
                     "dropped": {**dropped, "counts": {k: len(v) for k, v in dropped.items()}}}
-        tmp = os.path.join(o.out_dir, ".manifest.json.tmp")
-        with open(tmp, "w") as f:
-            json.dump(manifest, f, indent=1)
-        os.replace(tmp, os.path.join(o.out_dir, "manifest.json"))
+        atomic_write_json(os.path.join(o.out_dir, "manifest.json"), manifest)
         return manifest
     finally:
         shutil.rmtree(work, ignore_errors=True)

@@ -17,7 +17,6 @@ Output (``OUT_DIR``)::
 from __future__ import annotations
 
 import io
-import json
 import os
 import re
 import shutil
@@ -138,6 +137,20 @@ def _extract_deb(deb: str, dest: str, suffix: str = ".sh3f") -> str:
     raise UserError(f"no data archive in {deb}")
 
 
+def apt_download(package: str, workdir: str) -> str:
+    """``apt-get download PACKAGE`` into ``workdir``; the .deb's path."""
+    if shutil.which("apt-get") is None:
+        raise UserError(f"apt-get not found: pass --deb PATH to a downloaded {package} .deb")
+    r = subprocess.run(["apt-get", "download", package], cwd=workdir, capture_output=True, text=True)
+    if r.returncode != 0:
+        hint = (r.stderr.strip().splitlines() or ["unknown error"])[-1]
+        raise UserError(f"apt-get download {package} failed ({hint}); run 'apt-get update' or pass --deb")
+    debs = [f for f in os.listdir(workdir) if f.endswith(".deb")]
+    if not debs:
+        raise UserError(f"apt-get download {package} produced no .deb")
+    return os.path.join(workdir, debs[0])
+
+
 def locate_catalogs(deb: str | None = None, workdir: str | None = None) -> tuple[list[str], str]:
     """Find the .sh3f files: a given .deb, the installed package, or ``apt-get download``.
 
@@ -149,16 +162,7 @@ def locate_catalogs(deb: str | None = None, workdir: str | None = None) -> tuple
             return files, f"installed {SYSTEM_DIR}"
     workdir = workdir or tempfile.mkdtemp(prefix="sh3d-")
     if deb is None:
-        if shutil.which("apt-get") is None:
-            raise UserError("apt-get not found: pass --deb PATH to a downloaded sweethome3d-furniture .deb")
-        r = subprocess.run(["apt-get", "download", DEB_PACKAGE], cwd=workdir, capture_output=True, text=True)
-        if r.returncode != 0:
-            hint = (r.stderr.strip().splitlines() or ["unknown error"])[-1]
-            raise UserError(f"apt-get download {DEB_PACKAGE} failed ({hint}); run 'apt-get update' or pass --deb")
-        debs = [f for f in os.listdir(workdir) if f.endswith(".deb")]
-        if not debs:
-            raise UserError(f"apt-get download {DEB_PACKAGE} produced no .deb")
-        deb = os.path.join(workdir, debs[0])
+        deb = apt_download(DEB_PACKAGE, workdir)
     if not os.path.isfile(deb):
         raise UserError(f"package file not found: {deb}")
     dest = _extract_deb(deb, os.path.join(workdir, "sh3f"))
@@ -232,6 +236,8 @@ def import_catalogs(out_dir: str, category: str = "all", deb: str | None = None,
         raise UserError(f"unknown category {category!r}; choose one of {', '.join(CLASSES)}")
     from tqdm import tqdm
 
+    from ..export import atomic_write_json
+
     work = tempfile.mkdtemp(prefix="sh3d-")
     try:
         files, source = locate_catalogs(deb, work)
@@ -257,10 +263,7 @@ def import_catalogs(out_dir: str, category: str = "all", deb: str | None = None,
         manifest = {"source": f"Debian {DEB_PACKAGE} ({source})", "category": category, "objects": objects,
                     "notes": "model_rotation is Sweet Home 3D's row-major 3x3 matrix taking the OBJ into "
                              "y-up, front-toward-+z; null means the OBJ already is."}
-        tmpm = os.path.join(out_dir, ".manifest.json.tmp")
-        with open(tmpm, "w") as f:
-            json.dump(manifest, f, indent=1)
-        os.replace(tmpm, os.path.join(out_dir, "manifest.json"))
+        atomic_write_json(os.path.join(out_dir, "manifest.json"), manifest)
         return manifest
     finally:
         shutil.rmtree(work, ignore_errors=True)

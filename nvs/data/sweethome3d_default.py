@@ -13,11 +13,9 @@ count. Doors, windows and the bare light sources (a point of light, no object) a
 
 from __future__ import annotations
 
-import json
 import os
 import re
 import shutil
-import subprocess
 import tempfile
 import zipfile
 from dataclasses import dataclass
@@ -58,19 +56,12 @@ def default_materials(loader_class: bytes) -> str:
 
 def locate_jar(deb: str | None, workdir: str) -> tuple[str, str]:
     """(path of sweethome3d.jar, a description of where it came from)."""
-    from .sweethome3d import _extract_deb
+    from .sweethome3d import _extract_deb, apt_download
 
     if deb is None and os.path.isfile(SYSTEM_JAR):
         return SYSTEM_JAR, f"installed {SYSTEM_JAR}"
     if deb is None:
-        if shutil.which("apt-get") is None:
-            raise UserError("apt-get not found: pass --deb PATH to a downloaded sweethome3d .deb")
-        r = subprocess.run(["apt-get", "download", DEB_PACKAGE], cwd=workdir, capture_output=True, text=True)
-        debs = [f for f in os.listdir(workdir) if f.endswith(".deb")]
-        if r.returncode != 0 or not debs:
-            hint = (r.stderr.strip().splitlines() or ["no .deb"])[-1]
-            raise UserError(f"apt-get download {DEB_PACKAGE} failed ({hint}); run 'apt-get update' or pass --deb")
-        deb = os.path.join(workdir, debs[0])
+        deb = apt_download(DEB_PACKAGE, workdir)
     if not os.path.isfile(deb):
         raise UserError(f"package file not found: {deb}")
     if deb.endswith(".jar"):  # the program's jar itself
@@ -112,6 +103,7 @@ def import_default_catalog(o: DefaultCatalogOptions, progress: bool = True) -> d
     """Write the catalogue's models into ``o.out_dir`` with manifest.json (module doc); returns the manifest."""
     from tqdm import tqdm
 
+    from ..export import atomic_write_json
     from .sources import classify_name, mesh_check
     from .sweethome3d import catalog_entries, parse_properties
 
@@ -159,10 +151,7 @@ def import_default_catalog(o: DefaultCatalogOptions, progress: bool = True) -> d
                                 "model_rotation": [float(x) for x in rot.split()] if rot else None})
         manifest = {"source": f"sweethome3d-default: {ORIGIN} ({where})", "licence": LICENCE, "objects": objects,
                     "dropped": {**dropped, "counts": {k: len(v) for k, v in dropped.items()}}}
-        tmpm = os.path.join(o.out_dir, ".manifest.json.tmp")
-        with open(tmpm, "w") as f:
-            json.dump(manifest, f, indent=1)
-        os.replace(tmpm, os.path.join(o.out_dir, "manifest.json"))
+        atomic_write_json(os.path.join(o.out_dir, "manifest.json"), manifest)
         return manifest
     finally:
         shutil.rmtree(work, ignore_errors=True)
