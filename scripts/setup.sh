@@ -22,14 +22,17 @@ if [ -z "${PC4NOVIS_NO_APT:-}" ] && ! { have_lib libusb-1.0.so.0 && have_lib lib
   fi
 fi
 
-# The browser tests (web app, viewer.html) drive the system Chromium (Debian's chromium);
-# Playwright's own browser download cannot be used offline.
-if [ -z "${PC4NOVIS_NO_APT:-}" ] && ! command -v chromium >/dev/null 2>&1 && command -v apt-get >/dev/null 2>&1; then
+# The browser tests (web app, viewer.html) drive the system Chromium (Debian's chromium); Playwright's own
+# browser download cannot be used offline. `pc4novis data kenney` converts FBX with assimp (Debian's assimp-utils).
+tools=""
+command -v chromium >/dev/null 2>&1 || tools="chromium"
+command -v assimp >/dev/null 2>&1 || tools="$tools assimp-utils"
+if [ -z "${PC4NOVIS_NO_APT:-}" ] && [ -n "$tools" ] && command -v apt-get >/dev/null 2>&1; then
   SUDO=""; [ "$(id -u)" = 0 ] || SUDO="sudo"
-  echo "setup: installing chromium (for the browser tests)" >&2
-  $SUDO apt-get install -y -qq chromium >/dev/null 2>&1 \
-    || { $SUDO apt-get update -qq >/dev/null && $SUDO apt-get install -y -qq chromium >/dev/null; } \
-    || echo "setup: warning: could not install chromium; the browser tests will be skipped" >&2
+  echo "setup: installing$tools (browser tests; FBX meshes)" >&2
+  $SUDO apt-get install -y -qq $tools >/dev/null 2>&1 \
+    || { $SUDO apt-get update -qq >/dev/null && $SUDO apt-get install -y -qq $tools >/dev/null; } \
+    || echo "setup: warning: could not install$tools; the tests that need them will be skipped" >&2
 fi
 
 [ -x .venv/bin/python ] || "$PY" -m venv .venv

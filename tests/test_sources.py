@@ -107,3 +107,113 @@ def test_sweethome3d_default_catalogue_keeps_its_colours_and_drops_doors_lights_
     assert default_materials(open(tmp_path / "sweethome3d.jar", "rb").read()).count("newmtl") == 2
     assert main(["data", "sweethome3d-default", str(tmp_path / "o2"), "--deb", str(tmp_path / "none.deb"),
                  "--quiet"]) == 1
+
+
+def test_kenney_fbx_meshes_are_converted_by_assimp_and_keep_their_colour(tmp_path, monkeypatch):
+    """The Kenney packs ship FBX only: the importer converts each to GLB with assimp (Debian assimp-utils), keeps
+    its material colour, drops what assimp cannot read, and says how to get assimp when it is missing."""
+    import shutil
+
+    import pytest
+
+    from pc4novis.nvs.data.mesh import load_mesh
+
+    if shutil.which("assimp") is None:
+        pytest.skip("assimp not installed (scripts/setup.sh installs assimp-utils where apt-get is there)")
+    models = tmp_path / "clone" / "Kenny NL Assets" / "Furniture Pack (1.0)" / "Models"
+    models.mkdir(parents=True)
+    chair = trimesh.util.concatenate([trimesh.creation.box((1.0, 0.2, 1.0)),
+                                      trimesh.creation.box((1.0, 1.0, 0.2)).apply_translation((0, 0.6, -0.4))])
+    chair.visual = trimesh.visual.TextureVisuals(material=trimesh.visual.material.PBRMaterial(
+        baseColorFactor=(204, 51, 25, 255)))
+    chair.export(tmp_path / "chair.glb")
+    import subprocess  # ASCII FBX: assimp 5.2 cannot read back the binary FBX it writes
+
+    subprocess.run(["assimp", "export", str(tmp_path / "chair.glb"), str(models / "chairDesk.fbx"), "-ffbxa"],
+                   check=True, capture_output=True)
+    (models / "lampBroken.fbx").write_bytes(b"Kaydara FBX Binary  \x00 not really")
+    out = tmp_path / "out"
+    assert main(["data", "kenney", str(out), "--from", str(tmp_path / "clone"), "--quiet"]) == 0
+    m = json.load(open(out / "manifest.json"))
+    (o,) = m["objects"]
+    assert o["id"] == "kenney__Furniture_Pack_1_0__chairDesk" and o["class"] == "seating" and o["mesh"].endswith(".glb")
+    assert o["origin"].endswith("Models/chairDesk.fbx") and o["licence"] == "CC0-1.0"
+    assert m["dropped"]["counts"]["broken"] == 1 and "lampBroken" in m["dropped"]["broken"][0]["mesh"]
+    mesh = load_mesh(str(out / o["mesh"]))
+    assert len(mesh.faces) == 24 and np.ptp(mesh.vertices, 0).max() > 0.9
+    colour = np.median([mesh.materials[i].color[:3] for i in mesh.face_material], 0)
+    assert np.allclose(colour, (0.8, 0.2, 0.1), atol=0.03), colour
+    monkeypatch.setattr(shutil, "which", lambda name: None)
+    assert main(["data", "kenney", str(tmp_path / "o2"), "--from", str(tmp_path / "clone"), "--quiet"]) == 1
+
+
+def _ac3d_box(sx: float, sy: float, sz: float, rgb=(0.8, 0.1, 0.1)) -> str:
+    """An AC3D file (FlightGear's format) of one box, one material."""
+    v = [(x * sx / 2, y * sy / 2, z * sz / 2) for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]
+    quads = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)]
+    lines = ["AC3Db", f'MATERIAL "paint" rgb {rgb[0]} {rgb[1]} {rgb[2]}  amb 0.2 0.2 0.2  emis 0 0 0  spec 0 0 0  '
+             "shi 10  trans 0", "OBJECT world", "kids 1", "OBJECT poly", 'name "box"', f"numvert {len(v)}",
+             *[f"{x} {y} {z}" for x, y, z in v], f"numsurf {len(quads)}"]
+    for q in quads:
+        lines += ["SURF 0x10", "mat 0", "refs 4", *[f"{i} 0 0" for i in q]]
+    return "\n".join(lines + ["kids 0", ""])
+
+
+def _fake_deb(path, files: dict) -> None:
+    """A .deb (ar: debian-binary, control.tar.xz, data.tar.xz) whose data archive holds ``files`` (path -> text)."""
+    import io
+    import tarfile
+
+    def tar_xz(entries: dict) -> bytes:
+        buf = io.BytesIO()
+        with tarfile.open(fileobj=buf, mode="w:xz") as t:
+            for name, text in entries.items():
+                data = text.encode()
+                info = tarfile.TarInfo("./" + name)
+                info.size = len(data)
+                t.addfile(info, io.BytesIO(data))
+        return buf.getvalue()
+
+    members = [("debian-binary", b"2.0\n"), ("control.tar.xz", tar_xz({"control": "Package: x\n"})),
+               ("data.tar.xz", tar_xz(files))]
+    with open(path, "wb") as f:
+        f.write(b"!<arch>\n")
+        for name, data in members:
+            f.write(f"{name:<16}{0:<12}{0:<6}{0:<6}{100644:<8}{len(data):<10}`\n".encode())
+            f.write(data + (b"\n" if len(data) % 2 else b""))
+
+
+def test_flightgear_vehicles_come_from_the_debian_package_converted_and_classed(tmp_path):
+    """``data flightgear --from PACKAGE.deb``: only the transport, airport-vehicle and street-furniture models are
+    unpacked (streamed, never the whole package in memory), AC3D converted by assimp with its colours, a container
+    is not a vehicle, a truck of containers is."""
+    import shutil
+
+    import pytest
+
+    from pc4novis.nvs.data.mesh import load_mesh
+
+    if shutil.which("assimp") is None:
+        pytest.skip("assimp not installed (scripts/setup.sh installs assimp-utils where apt-get is there)")
+    base = "usr/share/games/flightgear/Scenery/Models/"
+    _fake_deb(tmp_path / "fg.deb", {
+        base + "Transport/hatchback_red.ac": _ac3d_box(1.8, 1.4, 4.2),
+        base + "Transport/container_20ft_ISO.ac": _ac3d_box(2.4, 2.6, 6.1, (0.1, 0.3, 0.8)),
+        base + "Transport/BlueContainerTruck.ac": _ac3d_box(2.5, 3.5, 12.0, (0.1, 0.1, 0.8)),
+        base + "Airport/Vehicle/beltloader.ac": _ac3d_box(1.8, 2.0, 7.4),
+        base + "StreetFurniture/Bench.ac": _ac3d_box(1.8, 0.5, 0.6),
+        base + "Aircraft/plane.ac": _ac3d_box(10, 3, 12),  # not a folder the importer takes
+    })
+    out = tmp_path / "out"
+    assert main(["data", "flightgear", str(out), "--from", str(tmp_path / "fg.deb"), "--quiet"]) == 0
+    m = json.load(open(out / "manifest.json"))
+    classes = {o["name"]: o["class"] for o in m["objects"]}
+    assert classes == {"hatchback_red": "vehicle", "container_20ft_ISO": "other", "BlueContainerTruck": "vehicle",
+                       "beltloader": "vehicle", "Bench": "seating"}, classes
+    o = next(o for o in m["objects"] if o["name"] == "hatchback_red")
+    assert o["licence"] == "GPL-2.0-or-later" and o["origin"] == "flightgear-data-base:" + base + "Transport/hatchback_red.ac"
+    mesh = load_mesh(str(out / o["mesh"]))
+    assert np.allclose(np.sort(np.ptp(mesh.vertices, 0)), [1.4, 1.8, 4.2], atol=1e-3)
+    colour = np.median([mesh.materials[i].color[:3] for i in mesh.face_material], 0)
+    assert np.allclose(colour, (0.8, 0.1, 0.1), atol=0.03), colour
+    assert main(["data", "flightgear", str(tmp_path / "o2"), "--from", str(tmp_path / "none.deb"), "--quiet"]) == 1

@@ -15,4 +15,7 @@ def importers() -> dict:
             "sweethome3d-default": ("Sweet Home 3D's own default catalogue (Debian sweethome3d, GPL-2+)",
                                     sd.DefaultCatalogOptions, sd.import_default_catalog),
             **{n: (h, SourceImportOptions, partial(import_source, n))
-               for n, h in (("quaternius", "Quaternius' CC0 model packs (GLB)"), ("ycb", "the YCB objects (CC-BY-4.0)"))}}
+               for n, h in (("quaternius", "Quaternius' CC0 model packs (GLB)"), ("ycb", "the YCB objects (CC-BY-4.0)"),
+                                    ("kenney", "Kenney's CC0 Furniture Pack (FBX, converted by assimp)"),
+                                    ("flightgear", "FlightGear's vehicles and street furniture (Debian "
+                                                   "flightgear-data-base, GPL-2+; AC3D, converted by assimp)"))}}

@@ -44,14 +44,21 @@ def classify_name(name: str) -> str:
     return "other"
 
 
+def _named_class(stem: str, pack: str) -> str:
+    return classify_name(f"{stem} {pack}")
+
+
 @dataclass(frozen=True)
 class Source:
-    """A mesh source: where its files are in a clone, their licence and origin, how to get the clone."""
+    """A mesh source: where its files are in a clone (or an unpacked Debian package), their licence and origin,
+    how to get them, how to name each mesh's class."""
 
-    repo: str  # github owner/name, cloned when no --from is given
+    repo: str  # github owner/name, cloned when no --from is given; or the Debian package, with deb_keep
     licence: str
     origin: str  # who made the meshes, for LICENSE.txt
     files: Callable[[str], list[tuple[str, str, str]]]  # root -> [(mesh path relative to root, pack, name)]
+    classify: Callable[[str, str], str] = _named_class  # (name, pack) -> one of CLASSES
+    deb_keep: Callable[[str], bool] | None = None  # a Debian package: which of its files to unpack
 
 
 def _quaternius_files(root: str) -> list[tuple[str, str, str]]:
@@ -61,6 +68,55 @@ def _quaternius_files(root: str) -> list[tuple[str, str, str]]:
     return [(os.path.join("public", "glb", pack, f), pack, os.path.splitext(f)[0]) for pack in sorted(os.listdir(base))
             if os.path.isdir(os.path.join(base, pack)) for f in sorted(os.listdir(os.path.join(base, pack)))
             if f.lower().endswith(".glb")]
+
+
+KENNEY_PACKS = ("Furniture Pack (1.0)",)  # the furniture; the kits (castle, space, dungeon) are building parts
+
+
+def _kenney_files(root: str) -> list[tuple[str, str, str]]:
+    base = os.path.join(root, "Kenny NL Assets")
+    if not os.path.isdir(base):
+        raise UserError(f"{root} is not a clone of beep2bleep/FreeAssetsByKenneyNLandQuaternius (no 'Kenny NL Assets')")
+    out = []
+    for pack in KENNEY_PACKS:
+        d = os.path.join(base, pack, "Models")
+        for f in sorted(os.listdir(d)) if os.path.isdir(d) else []:
+            if f.lower().endswith(".fbx"):
+                out.append((os.path.join("Kenny NL Assets", pack, "Models", f), re.sub(r"\W+", "_", pack).strip("_"),
+                            os.path.splitext(f)[0]))
+    return out
+
+
+FLIGHTGEAR_DIR = "usr/share/games/flightgear/Scenery/Models"
+FLIGHTGEAR_FOLDERS = ("Transport", "Airport/Vehicle", "StreetFurniture")
+_NOT_A_VEHICLE = re.compile(r"contain|kontener|barrel|station|platform|tunnel|carpark|gare|caisses|flash|stairs|"
+                            r"passerelle|traffic|cone", re.I)
+
+
+def _flightgear_files(root: str) -> list[tuple[str, str, str]]:
+    base = next((b for b in (os.path.join(root, FLIGHTGEAR_DIR), os.path.join(root, "Scenery", "Models"), root)
+                 if os.path.isdir(os.path.join(b, "Transport"))), None)
+    if base is None:
+        raise UserError(f"{root} holds no FlightGear scenery models (Scenery/Models/Transport)")
+    out = []
+    for folder in FLIGHTGEAR_FOLDERS:
+        d = os.path.join(base, folder)
+        for f in sorted(os.listdir(d)) if os.path.isdir(d) else []:
+            if f.endswith(".ac"):
+                out.append((os.path.relpath(os.path.join(d, f), root), folder.replace("/", "_"), f[:-3]))
+    return out
+
+
+def _flightgear_class(stem: str, pack: str) -> str:
+    """The transport and airport folders hold vehicles but for containers, stations, stairs and the like."""
+    if pack != "StreetFurniture" and (not _NOT_A_VEHICLE.search(stem) or re.search("truck", stem, re.I)):
+        return "vehicle"
+    return "other" if _NOT_A_VEHICLE.search(stem) else classify_name(stem)
+
+
+def _flightgear_keep(name: str) -> bool:
+    name = name.lstrip("./")
+    return any(name.startswith(f"{FLIGHTGEAR_DIR}/{d}/") for d in FLIGHTGEAR_FOLDERS)
 
 
 def _ycb_files(root: str) -> list[tuple[str, str, str]]:
@@ -84,7 +140,62 @@ SOURCES = {
     "ycb": Source("eleramp/pybullet-object-models", "CC-BY-4.0",
                   "The YCB Object and Model Set (Calli, Walsman, Singh, Srinivasa, Abbeel, Dollar, 2015; ycbbenchmarks"
                   ".com), as packaged in github.com/eleramp/pybullet-object-models", _ycb_files),
+    "kenney": Source("beep2bleep/FreeAssetsByKenneyNLandQuaternius", "CC0-1.0",
+                     "Kenney (www.kenney.nl), the Furniture Pack 1.0 as collected in github.com/beep2bleep/"
+                     "FreeAssetsByKenneyNLandQuaternius; FBX converted to GLB with assimp", _kenney_files),
+    "flightgear": Source("flightgear-data-base", "GPL-2.0-or-later",
+                         "the FlightGear team (Debian package flightgear-data-base, Scenery/Models: transport, "
+                         "airport vehicles, street furniture); AC3D converted to GLB with assimp",
+                         _flightgear_files, _flightgear_class, _flightgear_keep),
 }
+
+
+CONVERTED = (".fbx", ".ac")  # formats trimesh cannot read: converted to GLB by assimp
+
+
+def assimp_to_glb(path: str, work: str) -> str:
+    """``path`` (FBX, AC3D) converted to a GLB in ``work`` by assimp (Debian ``assimp-utils``), its textures
+    embedded (assimp runs in the file's folder, where the textures it names are)."""
+    exe = shutil.which("assimp")
+    if exe is None:
+        raise UserError(f"assimp not found: the {os.path.splitext(path)[1]} meshes need it (apt-get install assimp-utils)")
+    dest = os.path.join(work, "converted", re.sub(r"[^A-Za-z0-9._-]+", "_", os.path.relpath(path, "/")) + ".glb")
+    os.makedirs(os.path.dirname(dest), exist_ok=True)
+    r = subprocess.run([exe, "export", os.path.basename(path), dest, "-embtex"], capture_output=True, text=True,
+                       cwd=os.path.dirname(os.path.abspath(path)))
+    if r.returncode != 0 or not os.path.isfile(dest):
+        raise UserError(f"assimp could not convert {os.path.basename(path)}: "
+                        f"{((r.stdout + r.stderr).strip().splitlines() or ['?'])[-1]}")
+    _drop_specular_glossiness(dest)
+    return dest
+
+
+def _drop_specular_glossiness(glb: str) -> None:
+    """Remove assimp's KHR_materials_pbrSpecularGlossiness from a GLB in place. Why: trimesh prefers that extension
+    and turns its specular into a lighter base colour (the FBX diffuse .80 / .20 / .10 read as 1.0 / .41 / .31);
+    the base colour assimp also writes is the FBX's diffuse colour itself."""
+    import json
+    import struct
+
+    with open(glb, "rb") as fh:
+        data = fh.read()
+    (n,) = struct.unpack_from("<I", data, 12)
+    doc = json.loads(data[20:20 + n])
+    ext = "KHR_materials_pbrSpecularGlossiness"
+    for m in doc.get("materials", []):
+        m.get("extensions", {}).pop(ext, None)
+        if "extensions" in m and not m["extensions"]:
+            del m["extensions"]
+    for key in ("extensionsUsed", "extensionsRequired"):
+        left = [e for e in doc.pop(key, []) if e != ext]
+        if left:
+            doc[key] = left
+    body = json.dumps(doc, separators=(",", ":")).encode()
+    body += b" " * (-len(body) % 4)  # chunks are 4-byte aligned, JSON padded with spaces
+    rest = data[20 + n:]
+    with open(glb, "wb") as fh:
+        fh.write(struct.pack("<4sII", b"glTF", 2, 12 + 8 + len(body) + len(rest)))
+        fh.write(struct.pack("<I4s", len(body), b"JSON") + body + rest)
 
 
 @dataclass
@@ -97,7 +208,8 @@ class SourceImportOptions:
 
     out_dir: str = O.option(help="output folder (one sub-folder per mesh, manifest.json)", positional=True)
     clone: str | None = O.option(None, "a clone of the source's repository (default: git clone --depth 1 from "
-                                       "GitHub)", short="--from")
+                                       "GitHub); flightgear: the .deb or its unpacked folder (default: apt-get "
+                                       "download flightgear-data-base)", short="--from")
     limit: int | None = O.option(None, "import only the first N meshes", parse=O.positive_int)
 
 
@@ -110,6 +222,18 @@ def _clone(repo: str, work: str) -> str:
     if r.returncode != 0:
         raise UserError(f"git clone {repo} failed ({(r.stderr.strip().splitlines() or ['?'])[-1]}); pass --from PATH")
     return dest
+
+
+def _unpack(src: Source, given: str | None, work: str) -> str:
+    """A Debian source's files: ``given`` (an unpacked folder or the .deb), else ``apt-get download``."""
+    from .sweethome3d import apt_download, extract_deb
+
+    if given and os.path.isdir(given):
+        return given
+    deb = given or apt_download(src.repo, work)
+    if not os.path.isfile(deb):
+        raise UserError(f"--from {deb}: not a folder or .deb")
+    return extract_deb(deb, os.path.join(work, "deb"), src.deb_keep, flat=False)
 
 
 def mesh_check(path: str):
@@ -154,7 +278,7 @@ def import_source(name: str, o: SourceImportOptions, progress: bool = True) -> d
     src = SOURCES[name]
     work = tempfile.mkdtemp(prefix=f"pc4novis-{name}-")
     try:
-        root = o.clone or _clone(src.repo, work)
+        root = _unpack(src, o.clone, work) if src.deb_keep else o.clone or _clone(src.repo, work)
         if not os.path.isdir(root):
             raise UserError(f"--from {root}: not a folder")
         files = src.files(root)[:o.limit] if o.limit else src.files(root)
@@ -162,15 +286,22 @@ def import_source(name: str, o: SourceImportOptions, progress: bool = True) -> d
         objects, seen, dropped = [], {}, {"duplicates": [], "broken": []}
         for rel, pack, stem in tqdm(files, desc=f"data {name}", disable=not progress):
             path = os.path.join(root, rel)
-            reason, key = mesh_check(path)
             label = f"{pack}/{stem}"
+            try:
+                mesh = assimp_to_glb(path, work) if rel.lower().endswith(CONVERTED) else path
+            except UserError as exc:
+                if "not found" in str(exc):
+                    raise
+                dropped["broken"].append({"mesh": label, "reason": str(exc)})
+                continue
+            reason, key = mesh_check(mesh)
             if reason:
                 dropped["broken"].append({"mesh": label, "reason": reason})
             elif key in seen:
                 dropped["duplicates"].append({"mesh": label, "same_as": seen[key]})
             else:
                 seen[key] = label
-                objects.append(_write_object(name, src, root, rel, pack, stem, o.out_dir))
+                objects.append(_write_object(name, src, root, rel, pack, stem, o.out_dir, mesh))
         manifest = {"source": f"{name}: {src.origin}", "licence": src.licence, "objects": objects,
                     "dropped": {**dropped, "counts": {k: len(v) for k, v in dropped.items()}}}
         atomic_write_json(os.path.join(o.out_dir, "manifest.json"), manifest)
@@ -179,26 +310,29 @@ def import_source(name: str, o: SourceImportOptions, progress: bool = True) -> d
         shutil.rmtree(work, ignore_errors=True)
 
 
-def _write_object(name: str, src: Source, root: str, rel: str, pack: str, stem: str, out_dir: str) -> dict:
-    """The mesh (and, for an OBJ, its folder's MTL and textures) into OUT/ID/ with LICENSE.txt; its manifest entry."""
+def _write_object(name: str, src: Source, root: str, rel: str, pack: str, stem: str, out_dir: str,
+                  mesh: str) -> dict:
+    """The mesh (``mesh``: the file at ``rel``, or its conversion; an OBJ with its folder's MTL and textures) into
+    OUT/ID/ with LICENSE.txt; its manifest entry."""
     oid = re.sub(r"[^A-Za-z0-9._-]+", "_", f"{name}__{pack}__{stem}")
     dest, tmp = os.path.join(out_dir, oid), os.path.join(out_dir, oid + ".tmp")
     shutil.rmtree(tmp, ignore_errors=True)
     os.makedirs(tmp)
     path = os.path.join(root, rel)
+    fname = os.path.basename(rel) if mesh == path else stem + os.path.splitext(mesh)[1]  # a conversion: STEM.glb
     if rel.lower().endswith(".obj"):  # the MTL and textures it names sit beside it
         for f in os.listdir(os.path.dirname(path)):
             if f.lower().endswith((".mtl", ".png", ".jpg", ".jpeg")) or f == os.path.basename(path):
                 shutil.copy(os.path.join(os.path.dirname(path), f), tmp)
     else:
-        shutil.copy(path, tmp)
+        shutil.copy(mesh, os.path.join(tmp, fname))
     with open(os.path.join(tmp, "LICENSE.txt"), "w") as f:
         f.write(f"{stem} ({pack}) by {src.origin}. Licence: {src.licence}.\nFile: {rel}\n")
     shutil.rmtree(dest, ignore_errors=True)
     os.replace(tmp, dest)
-    return {"id": oid, "name": stem, "pack": pack, "category": pack, "class": classify_name(f"{stem} {pack}"),
+    return {"id": oid, "name": stem, "pack": pack, "category": pack, "class": src.classify(stem, pack),
             "licence": src.licence, "origin": f"{src.repo}:{rel}", "licence_file": f"{oid}/LICENSE.txt",
-            "mesh": f"{oid}/{os.path.basename(rel)}"}
+            "mesh": f"{oid}/{fname}"}
 
 
 def class_counts(manifest: dict) -> str:

@@ -112,9 +112,10 @@ def classify(entry: dict) -> str:
     return "other"
 
 
-def _extract_deb(deb: str, dest: str, suffix: str = ".sh3f") -> str:
-    """Unpack the files of a .deb's data archive (ar + tar) whose names end in ``suffix``, flat into ``dest``,
-    without dpkg; returns ``dest``."""
+def extract_deb(deb: str, dest: str, keep, flat: bool = True) -> str:
+    """Unpack the files of a .deb's data archive (ar + tar, streamed: a 1.3 GB package is never held in memory)
+    for which ``keep(path in the archive)`` is true into ``dest`` (flat, or under their archive paths), without
+    dpkg; returns ``dest``."""
     with open(deb, "rb") as f:
         if f.read(8) != b"!<arch>\n":
             raise UserError(f"not a Debian package: {deb}")
@@ -124,17 +125,37 @@ def _extract_deb(deb: str, dest: str, suffix: str = ".sh3f") -> str:
                 break
             name = header[:16].decode().strip().rstrip("/")
             size = int(header[48:58].decode().strip())
-            data = f.read(size)
-            if size % 2:
-                f.read(1)
             if name.startswith("data.tar"):
-                with tarfile.open(fileobj=io.BytesIO(data)) as tar:
-                    members = [m for m in tar.getmembers() if m.name.endswith(suffix) and m.isfile()]
-                    for m in members:
-                        m.name = os.path.basename(m.name)
-                        tar.extract(m, dest, filter="data")
+                with tarfile.open(fileobj=io.BufferedReader(_Window(f, size)), mode="r|*") as tar:
+                    for m in tar:
+                        if m.isfile() and keep(m.name):
+                            if flat:
+                                m.name = os.path.basename(m.name)
+                            tar.extract(m, dest, filter="data")
                 return dest
+            f.seek(size + size % 2, os.SEEK_CUR)
     raise UserError(f"no data archive in {deb}")
+
+
+class _Window(io.RawIOBase):
+    """``size`` bytes of an open file from where it stands, as a file (a member of an ar archive)."""
+
+    def __init__(self, f, size: int):
+        self.f, self.left = f, size
+
+    def readable(self) -> bool:
+        return True
+
+    def readinto(self, b) -> int:
+        data = self.f.read(min(len(b), self.left))
+        self.left -= len(data)
+        b[:len(data)] = data
+        return len(data)
+
+
+def _extract_deb(deb: str, dest: str, suffix: str = ".sh3f") -> str:
+    """``extract_deb`` of the files whose names end in ``suffix``, flat into ``dest``."""
+    return extract_deb(deb, dest, lambda name: name.endswith(suffix))
 
 
 def apt_download(package: str, workdir: str) -> str:
