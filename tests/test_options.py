@@ -18,7 +18,7 @@ MINIMAL = {"render": ["m", "o"], "warp": ["f"], "train": [], "evaluate": ["d", "
            "mesh": ["c", "-o", "m.ply"], "fuse": ["a", "b", "-o", "o"], "evaluate-recon": ["d"],
            "finetune-depth": ["d", "--azimuth-step", "20", "-o", "w"], "train-azimuth": ["d", "-o", "w"],
            "train-matte": ["d", "-o", "w"], "train-depth": ["d", "-o", "w"], "app": [], "data sweethome3d": ["o"],
-           "data quaternius": ["o"], "data ycb": ["o"], "data kenney": ["o"], "data flightgear": ["o"], "data sweethome3d-default": ["o"]}
+           "data quaternius": ["o"], "data ycb": ["o"], "data kenney": ["o"], "data flightgear": ["o"], "data redeclipse": ["o"], "data pybullet-shapes": ["o"], "data sweethome3d-default": ["o"]}
 
 
 def _required(f) -> bool:

@@ -217,3 +217,72 @@ def test_flightgear_vehicles_come_from_the_debian_package_converted_and_classed(
     colour = np.median([mesh.materials[i].color[:3] for i in mesh.face_material], 0)
     assert np.allclose(colour, (0.8, 0.1, 0.1), atol=0.03), colour
     assert main(["data", "flightgear", str(tmp_path / "o2"), "--from", str(tmp_path / "none.deb"), "--quiet"]) == 1
+
+
+def test_redeclipse_props_get_their_textures_from_obj_cfg(tmp_path):
+    """``data redeclipse --from PACKAGE.deb``: Nieb's props ship an OBJ without its MTL; each group takes the
+    texture its obj.cfg's objskin line names (a named skin before "*"), a variant folder loads the OBJ above it,
+    an MD3-only folder is not a mesh."""
+    import base64
+    import io
+
+    from PIL import Image
+
+    from pc4novis.nvs.data.mesh import load_mesh
+
+    def png(rgb) -> str:
+        buf = io.BytesIO()
+        Image.new("RGB", (4, 4), rgb).save(buf, "PNG")
+        return base64.b64encode(buf.getvalue()).decode()
+
+    box = trimesh.creation.box((1.0, 2.0, 1.0))
+    v = "\n".join(f"v {x} {y} {z}" for x, y, z in box.vertices)
+    vt = "vt 0.5 0.5"
+    f = [" ".join(f"{i + 1}/1" for i in face) for face in box.faces]
+    obj = (f"mtllib model.mtl\no model.obj\n{v}\n{vt}\ng seat\nusemtl Default\n" + "\n".join(f"f {x}" for x in f[:6])
+           + "\ng legs\n" + "\n".join(f"f {x}" for x in f[6:]) + "\n")
+    base = "usr/share/games/redeclipse/data/nieb/"
+    files = {base + "readme.txt": "CC0 1.0", base + "chair_office/model.obj": obj,
+             base + "chair_office/obj.cfg": "objload model.obj\nobjskin legs legs.png x 0 0\nobjskin * seat.png x 0 0\n",
+             base + "chair_office/flip/obj.cfg": "objload ../model.obj\nobjskin legs ../legs.png\nobjskin * ../seat.png\n",
+             base + "computer_case_v/on/md3.cfg": "md3load model.md3\n"}
+    _fake_deb(tmp_path / "re.deb", files)
+    # textures are binary: add them beside the text files through a second, unpacked copy of the layout
+    root = tmp_path / "unpacked"
+    for name, text in files.items():
+        (root / name).parent.mkdir(parents=True, exist_ok=True)
+        (root / name).write_text(text)
+    for name, rgb in (("seat.png", (200, 30, 30)), ("legs.png", (20, 20, 200))):
+        (root / base / "chair_office" / name).write_bytes(base64.b64decode(png(rgb)))
+    out = tmp_path / "out"
+    assert main(["data", "redeclipse", str(out), "--from", str(root), "--quiet"]) == 0
+    m = json.load(open(out / "manifest.json"))
+    assert [o["name"] for o in m["objects"]] == ["chair_office"] and m["objects"][0]["class"] == "seating"
+    assert m["dropped"]["counts"] == {"duplicates": 1, "broken": 0}  # the flipped variant: the same mesh
+    o = m["objects"][0]
+    assert o["licence"] == "CC0-1.0" and o["origin"].endswith("nieb/chair_office/obj.cfg")
+    mesh = load_mesh(str(out / o["mesh"]))
+    colours = sorted(tuple(np.round(mesh.materials[i].color[:3], 1)) for i in set(mesh.face_material.tolist()))
+    assert len(colours) == 2 and colours[0][2] > 0.6 and colours[1][0] > 0.6, colours  # legs blue, seat red
+    assert main(["data", "redeclipse", str(tmp_path / "o2"), "--from", str(tmp_path / "re.deb"), "--quiet"]) == 0
+    assert len(json.load(open(tmp_path / "o2" / "manifest.json"))["objects"]) == 1  # from the .deb: no textures
+
+
+def test_pybullet_random_shapes_come_from_the_wheel(tmp_path):
+    """``data pybullet-shapes --from pybullet.whl``: the random shapes (OBJ + MTL) unpacked from the wheel alone."""
+    import zipfile
+
+    shape = trimesh.creation.icosphere(1).apply_scale((1.0, 0.6, 0.3))
+    obj = trimesh.exchange.obj.export_obj(shape, include_texture=False)
+    with zipfile.ZipFile(tmp_path / "pybullet.whl", "w") as z:
+        z.writestr("pybullet_data/random_urdfs/000/000.obj", obj)
+        z.writestr("pybullet_data/random_urdfs/000/000.urdf", "<robot/>")
+        z.writestr("pybullet_data/random_urdfs/001/001.obj", "v 0 0 0\n")  # broken: no faces
+        z.writestr("pybullet_data/r2d2.urdf", "<robot/>")
+    out = tmp_path / "out"
+    assert main(["data", "pybullet-shapes", str(out), "--from", str(tmp_path / "pybullet.whl"), "--quiet"]) == 0
+    m = json.load(open(out / "manifest.json"))
+    assert [(o["name"], o["class"], o["licence"]) for o in m["objects"]] == [("000", "other", "Zlib")]
+    assert m["dropped"]["counts"] == {"duplicates": 0, "broken": 1}
+    assert main(["data", "pybullet-shapes", str(tmp_path / "o2"), "--from", str(tmp_path / "out" / "manifest.json"),
+                 "--quiet"]) == 1  # not a wheel

@@ -18,4 +18,7 @@ def importers() -> dict:
                for n, h in (("quaternius", "Quaternius' CC0 model packs (GLB)"), ("ycb", "the YCB objects (CC-BY-4.0)"),
                                     ("kenney", "Kenney's CC0 Furniture Pack (FBX, converted by assimp)"),
                                     ("flightgear", "FlightGear's vehicles and street furniture (Debian "
-                                                   "flightgear-data-base, GPL-2+; AC3D, converted by assimp)"))}}
+                                                   "flightgear-data-base, GPL-2+; AC3D, converted by assimp)"),
+                                    ("redeclipse", "Nieb's CC0 office props from Red Eclipse (Debian "
+                                                   "redeclipse-data; OBJ, textured from their obj.cfg)"),
+                                    ("pybullet-shapes", "pybullet's 1000 random shapes (zlib; untextured OBJ)"))}}
