@@ -79,6 +79,8 @@ class WriteOptions:
     mesh: str | None = O.option(None, "also mesh the cloud with this method (recon.mesh.MESH_METHODS)",
                                 choices=O.registry("pc4novis.recon.mesh:MESH_METHODS"))
     format: str = O.option("ply", "mesh file format", choices=("ply", "obj", "glb"))
+    octree_depth: int = O.option(8, "Poisson's octree depth (poisson, screened-poisson): 7 is about 3x faster, "
+                                    "with 1/5 of the faces and a little less detail", parse=O.int_in(4, 11))
     gif: bool = O.option(False, "also write turntable.gif of the fused cloud")
 
 
@@ -156,3 +158,5 @@ class MeshingJob:
     cloud: str = O.option(help="point cloud (PLY, with normals for the Poisson methods)", positional=True)
     output: str = O.option(help="mesh file: .ply, .obj or .glb", short="-o")
     method: str = O.option("poisson", "", choices=O.registry("pc4novis.recon.mesh:MESH_METHODS"))
+    octree_depth: int = O.option(8, "Poisson's octree depth (poisson, screened-poisson): 7 is about 3x faster, "
+                                    "with 1/5 of the faces and a little less detail", parse=O.int_in(4, 11))

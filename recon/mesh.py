@@ -74,13 +74,19 @@ def _trim_to_cloud(m: trimesh.Trimesh, cloud: o3d.geometry.PointCloud, max_dist:
     return m
 
 
-def poisson(cloud: o3d.geometry.PointCloud, depth: int = 8, density_quantile: float = 0.05,
+# Poisson's octree depth: 7 is 3x faster with 1/5 of the faces, and F@1 % / F@2 % of the mesh .010 / .007 lower on
+# validation objects (bench/bench_mesh_depth.py, docs/experiment-log.md): 8 stays, --octree-depth 7 for speed
+OCTREE_DEPTH = 8
+
+
+def poisson(cloud: o3d.geometry.PointCloud, octree_depth: int = OCTREE_DEPTH, density_quantile: float = 0.05,
             trim_factor: float = 3.0) -> trimesh.Trimesh:
-    """Open3D screened Poisson, then trimming: low-density vertices (the ``density_quantile`` least
-    supported), faces far from the cloud (> trim_factor x point spacing), all but the largest component."""
+    """Open3D screened Poisson at ``octree_depth``, then trimming: low-density vertices (the ``density_quantile``
+    least supported), faces far from the cloud (> trim_factor x point spacing), all but the largest component."""
     _check(cloud)
     with native_output():  # PoissonRecon's "Found bad data" warnings for duplicate points
-        mesh, dens = o3d.geometry.TriangleMesh.create_from_point_cloud_poisson(cloud, depth=depth, linear_fit=True)
+        mesh, dens = o3d.geometry.TriangleMesh.create_from_point_cloud_poisson(cloud, depth=octree_depth,
+                                                                                 linear_fit=True)
     dens = np.asarray(dens)
     if len(dens):
         mesh.remove_vertices_by_mask(dens < np.quantile(dens, density_quantile))
@@ -89,7 +95,8 @@ def poisson(cloud: o3d.geometry.PointCloud, depth: int = 8, density_quantile: fl
     return _largest_component(m)
 
 
-def screened_poisson(cloud: o3d.geometry.PointCloud, depth: int = 8, trim_factor: float = 3.0) -> trimesh.Trimesh:
+def screened_poisson(cloud: o3d.geometry.PointCloud, octree_depth: int = OCTREE_DEPTH,
+                     trim_factor: float = 3.0) -> trimesh.Trimesh:
     """PyMeshLab's screened Poisson (``generate_surface_reconstruction_screened_poisson``), trimmed as ``poisson``."""
     import pymeshlab
 
@@ -102,7 +109,7 @@ def screened_poisson(cloud: o3d.geometry.PointCloud, depth: int = 8, trim_factor
                                v_color_matrix=vc))
     try:
         with native_output():
-            ms.generate_surface_reconstruction_screened_poisson(depth=depth, preclean=True)
+            ms.generate_surface_reconstruction_screened_poisson(depth=octree_depth, preclean=True)
     except pymeshlab.PyMeshLabException as exc:
         raise UserError(f"screened-poisson meshing failed: {native_message(exc)}")
     out = ms.current_mesh()
@@ -125,12 +132,19 @@ def ball_pivoting(cloud: o3d.geometry.PointCloud, radii_factors=(1.0, 2.0, 4.0))
 MESH_METHODS = {"poisson": poisson, "screened-poisson": screened_poisson, "ball-pivoting": ball_pivoting}
 
 
-def mesh_cloud(cloud: o3d.geometry.PointCloud, method: str = "poisson", **kw) -> trimesh.Trimesh:
-    """The registered meshing ``method`` on ``cloud``; one clean error line when it fails or makes nothing."""
+def mesh_cloud(cloud: o3d.geometry.PointCloud, method: str = "poisson", octree_depth: int = OCTREE_DEPTH,
+               **kw) -> trimesh.Trimesh:
+    """The registered meshing ``method`` on ``cloud`` (``octree_depth``: for the methods that build an octree, the
+    Poisson ones); one clean error line when it fails or makes nothing."""
+    import inspect
+
     if method not in MESH_METHODS:
         raise UserError(f"unknown meshing method {method!r}; choose one of {', '.join(MESH_METHODS)}")
+    fn = MESH_METHODS[method]
+    if "octree_depth" in inspect.signature(fn).parameters:
+        kw["octree_depth"] = octree_depth
     try:
-        m = MESH_METHODS[method](cloud, **kw)
+        m = fn(cloud, **kw)
     except RuntimeError as exc:  # Open3D / PyMeshLab: one clean line, no colour codes
         raise UserError(f"{method} meshing failed: {native_message(exc)}")
     if len(m.faces) == 0:
@@ -157,7 +171,7 @@ def write_mesh(job: MeshingJob) -> dict:
     from .viewer import write_viewer
 
     cloud = load_cloud(job.cloud)
-    m = mesh_cloud(cloud, job.method)
+    m = mesh_cloud(cloud, job.method, octree_depth=job.octree_depth)
     save_mesh(m, job.output)
     r = mesh_report(m, cloud)
     page = os.path.join(os.path.dirname(os.path.abspath(job.output)), "viewer.html")

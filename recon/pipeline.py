@@ -167,9 +167,10 @@ def _write_input_reconstruction(model, inp: InputImage, out_dir: str, opts: Reco
 
             stage(f"meshing ({mesh})", 0.85)
             tm = time.perf_counter()
-            m = mesh_cloud(r.cloud, mesh)
+            m = mesh_cloud(r.cloud, mesh, octree_depth=write.octree_depth)
             save_mesh(m, os.path.join(st, f"mesh.{fmt}"))
-            summary["mesh"] = {"method": mesh, "file": f"mesh.{fmt}", "seconds": round(time.perf_counter() - tm, 3),
+            summary["mesh"] = {"method": mesh, "file": f"mesh.{fmt}", "octree_depth": write.octree_depth,
+                               "seconds": round(time.perf_counter() - tm, 3),
                                **mesh_report(m, r.cloud)}
         write_viewer(os.path.join(st, "viewer.html"), pts, cols, m, title=f"pc4novis: {os.path.basename(image)}",
                      info=f"{os.path.basename(image)}: {len(pts)} points" + (f", {len(m.faces)} faces" if m else ""))
@@ -367,7 +368,7 @@ def _fuse_files(model, job: FuseJob, poses, opts: ReconOptions, image: ImageOpti
         if write.mesh:
             from .mesh import mesh_cloud, mesh_report
 
-            m = mesh_cloud(cloud, write.mesh)
+            m = mesh_cloud(cloud, write.mesh, octree_depth=write.octree_depth)
             save_mesh(m, os.path.join(st, f"mesh.{write.format}"))
             info["mesh"] = {"method": write.mesh, "file": f"mesh.{write.format}", **mesh_report(m, cloud)}
         write_viewer(os.path.join(st, "viewer.html"), pts, cols, m, title="pc4novis: fused views",

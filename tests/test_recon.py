@@ -81,6 +81,10 @@ def test_poisson_mesh_of_the_fused_chair_has_no_balloon(chair_mesh):
         if method != "ball-pivoting":
             assert r["components"] == 1
         assert m.visual.vertex_colors.shape == (len(m.vertices), 4)
+    coarse = mesh_cloud(pc, "poisson", octree_depth=5)  # --octree-depth: a coarser, lighter mesh of the same object
+    r5, r8 = mesh_report(coarse, pc), mesh_report(mesh_cloud(pc, "poisson"), pc)
+    assert r5["faces"] < 0.5 * r8["faces"] and r5["surface_to_cloud_mean_rel"] < 0.03, (r5, r8)
+    assert len(mesh_cloud(pc, "ball-pivoting", octree_depth=6).faces) > 0  # no octree: the depth does not apply
 
 
 def test_register_recovers_a_known_rotation(car_mesh):
