@@ -59,7 +59,7 @@ class Source:
     files: Callable[[str], list[tuple[str, str, str]]]  # root -> [(mesh path relative to root, pack, name)]
     classify: Callable[[str, str], str] = _named_class  # (name, pack) -> one of CLASSES
     keep: Callable[[str], bool] | None = None  # a package (.deb or wheel): which of its files to unpack
-    prepare: Callable[[str, str], str] | None = None  # (mesh path, work dir) -> a loadable mesh (an OBJ + MTL)
+    prepare: Callable[[str, str], str] | None = None  # (mesh path, work dir) -> a loadable mesh (a GLB, an OBJ + MTL)
 
 
 def _quaternius_files(root: str) -> list[tuple[str, str, str]]:
@@ -110,9 +110,10 @@ def _flightgear_files(root: str) -> list[tuple[str, str, str]]:
 
 def _flightgear_class(stem: str, pack: str) -> str:
     """The transport and airport folders hold vehicles but for containers, stations, stairs and the like."""
-    if pack != "StreetFurniture" and (not _NOT_A_VEHICLE.search(stem) or re.search("truck", stem, re.I)):
+    listed = bool(_NOT_A_VEHICLE.search(stem))
+    if pack != "StreetFurniture" and (not listed or re.search("truck", stem, re.I)):
         return "vehicle"
-    return "other" if _NOT_A_VEHICLE.search(stem) else classify_name(stem)
+    return "other" if listed else classify_name(stem)
 
 
 def _flightgear_keep(name: str) -> bool:
@@ -207,32 +208,8 @@ def _ycb_files(root: str) -> list[tuple[str, str, str]]:
     return out
 
 
-SOURCES = {
-    "quaternius": Source("trebeljahr/quaternius-showcase", "CC0-1.0",
-                         "Quaternius (quaternius.com), the packs as collected in github.com/trebeljahr/quaternius-"
-                         "showcase, public/glb", _quaternius_files),
-    "ycb": Source("eleramp/pybullet-object-models", "CC-BY-4.0",
-                  "The YCB Object and Model Set (Calli, Walsman, Singh, Srinivasa, Abbeel, Dollar, 2015; ycbbenchmarks"
-                  ".com), as packaged in github.com/eleramp/pybullet-object-models", _ycb_files),
-    "kenney": Source("beep2bleep/FreeAssetsByKenneyNLandQuaternius", "CC0-1.0",
-                     "Kenney (www.kenney.nl), the Furniture Pack 1.0 as collected in github.com/beep2bleep/"
-                     "FreeAssetsByKenneyNLandQuaternius; FBX converted to GLB with assimp", _kenney_files),
-    "flightgear": Source("flightgear-data-base", "GPL-2.0-or-later",
-                         "the FlightGear team (Debian package flightgear-data-base, Scenery/Models: transport, "
-                         "airport vehicles, street furniture); AC3D converted to GLB with assimp",
-                         _flightgear_files, _flightgear_class, _flightgear_keep),
-    "redeclipse": Source("redeclipse-data", "CC0-1.0",
-                         "Nieb (Red Eclipse's office props, Debian package redeclipse-data, data/nieb; readme.txt: "
-                         "CC0 1.0)", _redeclipse_files, keep=_redeclipse_keep, prepare=redeclipse_obj),
-    "pybullet-shapes": Source("pybullet==3.2.7", "Zlib",
-                              "the Bullet Physics authors (pybullet's pybullet_data/random_urdfs: random shapes, "
-                              "untextured), the PyPI wheel pybullet 3.2.7", _pybullet_files,
-                              lambda stem, pack: "other",
-                              keep=lambda n: n.startswith("pybullet_data/random_urdfs/") and n.endswith((".obj", ".mtl"))),
-}
-
-
-CONVERTED = (".fbx", ".ac")  # formats trimesh cannot read: converted to GLB by assimp
+class ToolMissing(UserError):
+    """A program the import needs is not installed (every mesh would fail alike: the import stops)."""
 
 
 def assimp_to_glb(path: str, work: str) -> str:
@@ -240,7 +217,8 @@ def assimp_to_glb(path: str, work: str) -> str:
     embedded (assimp runs in the file's folder, where the textures it names are)."""
     exe = shutil.which("assimp")
     if exe is None:
-        raise UserError(f"assimp not found: the {os.path.splitext(path)[1]} meshes need it (apt-get install assimp-utils)")
+        raise ToolMissing(f"assimp not found: the {os.path.splitext(path)[1]} meshes need it (apt-get install "
+                          "assimp-utils)")
     dest = os.path.join(work, "converted", re.sub(r"[^A-Za-z0-9._-]+", "_", os.path.relpath(path, "/")) + ".glb")
     os.makedirs(os.path.dirname(dest), exist_ok=True)
     r = subprocess.run([exe, "export", os.path.basename(path), dest, "-embtex"], capture_output=True, text=True,
@@ -278,6 +256,33 @@ def _drop_specular_glossiness(glb: str) -> None:
     with open(glb, "wb") as fh:
         fh.write(struct.pack("<4sII", b"glTF", 2, 12 + 8 + len(body) + len(rest)))
         fh.write(struct.pack("<I4s", len(body), b"JSON") + body + rest)
+
+
+SOURCES = {
+    "quaternius": Source("trebeljahr/quaternius-showcase", "CC0-1.0",
+                         "Quaternius (quaternius.com), the packs as collected in github.com/trebeljahr/quaternius-"
+                         "showcase, public/glb", _quaternius_files),
+    "ycb": Source("eleramp/pybullet-object-models", "CC-BY-4.0",
+                  "The YCB Object and Model Set (Calli, Walsman, Singh, Srinivasa, Abbeel, Dollar, 2015; ycbbenchmarks"
+                  ".com), as packaged in github.com/eleramp/pybullet-object-models", _ycb_files),
+    "kenney": Source("beep2bleep/FreeAssetsByKenneyNLandQuaternius", "CC0-1.0",
+                     "Kenney (www.kenney.nl), the Furniture Pack 1.0 as collected in github.com/beep2bleep/"
+                     "FreeAssetsByKenneyNLandQuaternius; FBX converted to GLB with assimp", _kenney_files,
+                     prepare=assimp_to_glb),
+    "flightgear": Source("flightgear-data-base", "GPL-2.0-or-later",
+                         "the FlightGear team (Debian package flightgear-data-base, Scenery/Models: transport, "
+                         "airport vehicles, street furniture); AC3D converted to GLB with assimp",
+                         _flightgear_files, _flightgear_class, _flightgear_keep,
+                         prepare=assimp_to_glb),
+    "redeclipse": Source("redeclipse-data", "CC0-1.0",
+                         "Nieb (Red Eclipse's office props, Debian package redeclipse-data, data/nieb; readme.txt: "
+                         "CC0 1.0)", _redeclipse_files, keep=_redeclipse_keep, prepare=redeclipse_obj),
+    "pybullet-shapes": Source("pybullet==3.2.7", "Zlib",
+                              "the Bullet Physics authors (pybullet's pybullet_data/random_urdfs: random shapes, "
+                              "untextured), the PyPI wheel pybullet 3.2.7", _pybullet_files,
+                              lambda stem, pack: "other",
+                              keep=lambda n: n.startswith("pybullet_data/random_urdfs/") and n.endswith((".obj", ".mtl"))),
+}
 
 
 @dataclass
@@ -395,11 +400,10 @@ def import_source(name: str, o: SourceImportOptions, progress: bool = True) -> d
             path = os.path.join(root, rel)
             label = f"{pack}/{stem}"
             try:
-                mesh = (src.prepare(path, work) if src.prepare else
-                        assimp_to_glb(path, work) if rel.lower().endswith(CONVERTED) else path)
-            except UserError as exc:
-                if "not found" in str(exc):
-                    raise
+                mesh = src.prepare(path, work) if src.prepare else path
+            except ToolMissing:
+                raise
+            except UserError as exc:  # this file alone: assimp could not read it
                 dropped["broken"].append({"mesh": label, "reason": str(exc)})
                 continue
             reason, key = mesh_check(mesh)
