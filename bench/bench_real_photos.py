@@ -1,13 +1,15 @@
 """Background removal on real photographs: the project's own test set ``bench/real_photos`` (issue 18).
 
-    python bench/bench_real_photos.py [--set test|val] [--methods auto,salient,net,colour] [--refine none,grabcut]
+    python bench/bench_real_photos.py [--set test|val|rooms] [--methods auto,salient,net,colour] [--refine none,grabcut]
                                       [--json docs/results/real_photos.json] [--box-worst 5]
                                       [--sheet docs/images/real_photo_failures.png] [--rotations 0,90,180,270]
                                       [--doubt]
 
 For every photo of ``bench/real_photos/images`` (50 photos of single objects from four sources, see its
 LICENSES; ``--set val``: the 12 photos of ``bench/real_photos_val``, other objects of one of those sources, for
-choosing settings without the test set) the automatic mask of each method (``nvs.photo.matte.MATTE_METHODS``) and refinement
+choosing settings without the test set; ``--set rooms``: 38 of the 52 photos of ``bench/real_photos_rooms``, toys,
+shoes and a backpack on grass, stone, brick, asphalt, benches and sills, issue 57's second test set, its bar mean
+>= 0.90; ``--set rooms-val``: the other 14, three subjects kept apart for choosing settings) the automatic mask of each method (``nvs.photo.matte.MATTE_METHODS``) and refinement
 (``nvs.photo.refine.REFINE_METHODS``) is compared with the hand-checked mask in ``masks/``: IoU per photo,
 the mean, the share of photos with IoU >= 0.9 (the issue's bars: >= 85 %, mean >= 0.92). ``--box-worst K``
 reruns the K worst photos of the default (the first method with the default refinement, else the first listed)
@@ -32,18 +34,29 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 
 SET = os.path.join(ROOT, "bench", "real_photos")
-SETS = {"test": SET, "val": os.path.join(ROOT, "bench", "real_photos_val")}
+SETS = {"test": SET, "val": os.path.join(ROOT, "bench", "real_photos_val"),
+        "rooms": os.path.join(ROOT, "bench", "real_photos_rooms"), "rooms-val": os.path.join(ROOT, "bench", "real_photos_rooms")}
+# the rooms folder's subjects kept for choosing settings ("rooms-val"); "rooms" is the others (the test photos)
+ROOMS_VAL = ("candle-", "poop-emoji-", "wolf-plushie-")
+
+
+def set_photos(name: str) -> list[tuple[str, np.ndarray, np.ndarray]]:
+    """``load_set`` of the set called ``name`` (a ``SETS`` key): the rooms folder split by subject."""
+    photos = load_set(SETS[name])
+    if name.startswith("rooms"):
+        photos = [p for p in photos if p[0].startswith(ROOMS_VAL) == (name == "rooms-val")]
+    return photos
 
 
 def load_set(folder: str = SET) -> list[tuple[str, np.ndarray, np.ndarray]]:
-    """[(name, rgb (H, W, 3) float32 0..1, true mask (H, W) bool)] of the test set."""
+    """[(name, rgb (H, W, 3) float32 0..1, true mask (H, W) bool)] of the test set (photos PNG or JPEG, masks PNG)."""
     from PIL import Image
 
     out = []
     for f in sorted(os.listdir(os.path.join(folder, "images"))):
         name = f[:-4]
         rgb = np.asarray(Image.open(os.path.join(folder, "images", f)).convert("RGB"), np.float32) / 255.0
-        mask = np.asarray(Image.open(os.path.join(folder, "masks", f))) > 127
+        mask = np.asarray(Image.open(os.path.join(folder, "masks", name + ".png"))) > 127
         out.append((name, rgb, mask))
     return out
 
@@ -117,7 +130,8 @@ def main() -> None:
     from pc4novis.nvs.photo.refine import DEFAULT_REFINE, REFINE_METHODS
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--set", choices=tuple(SETS), default="test", help="test: bench/real_photos; val: bench/real_photos_val")
+    ap.add_argument("--set", choices=tuple(SETS), default="test", help="test: bench/real_photos; val: bench/real_photos_val; rooms: bench/real_photos_rooms (issue 57's second "
+                    "test set: toys, shoes, a backpack where users photograph them) but for rooms-val's three subjects")
     ap.add_argument("--methods", default="auto,salient,net,colour",
                     help="nvs.photo.matte.MATTE_METHODS, the first is the default's (auto: salient + matting net)")
     ap.add_argument("--refine", default=",".join(REFINE_METHODS))
@@ -130,7 +144,7 @@ def main() -> None:
                     help="each photo turned by these multiples of 90 degrees (e.g. 0,90,180,270: objects lying at "
                          "any angle), its true mask with it; the figures pool every turn")
     a = ap.parse_args()
-    photos = turned(load_set(SETS[a.set]), [int(r) for r in a.rotations.split(",")])
+    photos = turned(set_photos(a.set), [int(r) for r in a.rotations.split(",")])
     methods = a.methods.split(",")
     if any(m not in MATTE_METHODS for m in methods):
         sys.exit(f"error: --methods takes {','.join(MATTE_METHODS)}")

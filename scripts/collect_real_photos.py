@@ -8,13 +8,19 @@ Sources (each photo's author and licence is written to ``bench/real_photos/LICEN
 - github:alicevision/dataset_buddha: a Buddha head on a table, CC BY 4.0 (Gasparini, Castan, Lanthony).
 - github:KarmenKei/HiimelOyunUhaan ``bd2/photogrammetry_backend/jobs/skull01``: a copy of "Photogrammetry Test
   Set: Skull - Cameramoves - Flash - No Background" by alansartlog, CC BY 4.0.
+- github:google/dreambooth ``dataset/``: the photos its authors took themselves (toys, shoes, a candle, a backpack
+  on grass, stone, brick, asphalt, benches, window sills, desks), CC BY 4.0 (the repository's licence); its
+  Unsplash photos are left out (another licence). ``--set rooms`` (``bench/real_photos_rooms``): issue 57's second
+  set, objects where users photograph them.
 
-Photos are resized so their longer side is at most 640 pixels (the only change) and written as PNG.
+Photos are resized so their longer side is at most 640 pixels (the only change) and written as PNG (the rooms set:
+JPEG at quality 95, as its photos came).
 Run once by a developer with the sources at hand (``--gcompris`` an extracted .deb, ``--mirror`` the fetched git
 repositories); the set itself is kept in the repository, so nothing here runs in CI.
 
     python scripts/collect_real_photos.py --gcompris /tmp/gc --mirror /work/.mirror --out bench/real_photos
     python scripts/collect_real_photos.py --gcompris /tmp/gc --set val --out bench/real_photos_val
+    python scripts/collect_real_photos.py --mirror /work/.mirror --set rooms
 
 ``--set val`` writes the validation set instead: 12 other GCompris photos (``GCOMPRIS_VAL``), for choosing
 settings on real photos without looking at the test set.
@@ -47,6 +53,17 @@ ABO = {"B074M5HPBD/dcace9b5.jpg": "led-bulb", "B0799CK52K/528c608a.jpg": "sports
        "B07GTFSCHB/844a1cce.jpg": "vitamin-jar"}
 BUDDHA = ("00007", "00018", "00046", "00052")
 SKULL = ("01", "09", "17", "25", "41", "57")
+# DreamBooth's subjects photographed by its authors (references_and_licenses.txt); dogs left out (not objects),
+# fancy_boot too (a fringe of thin strands with background between: no hand mask here would be sure enough),
+# and after two tries at their hand masks the red monster toy (long thin limbs over windows and a monitor) and
+# three photos (a sneaker's cast shadow, a sloth and a wolf with ground between their limbs): ``ROOMS_DROPPED``
+# too (an artist's drawing, permission given to the authors only)
+# red_cartoon too (an artist's drawing, permission given to the authors only); subject -> who took the photos
+DREAMBOOTH = {"backpack_dog": "Yuanzhen Li", **{s: "Nataniel Ruiz" for s in (
+    "bear_plushie candle colorful_sneaker duck_toy grey_sloth_plushie poop_emoji shiny_sneaker "
+    "wolf_plushie").split()}, **{s: "Varun Jampani" for s in ("rc_car", "robot_toy")}}
+ROOMS_DROPPED = ("colorful_sneaker/03.jpg", "grey_sloth_plushie/01.jpg", "wolf_plushie/04.jpg")
+DREAMBOOTH_CREDIT = ("DreamBooth dataset, Ruiz et al. 2023", "CC-BY-4.0", "https://github.com/google/dreambooth")
 # left out after a look: an open bag filling the frame, white tape on white, a wooden sickle handle on a beige
 # cloth, pliers whose shadow is as dark as they are, a bucket seen through its handle -- no mask we could
 # make of them by hand here was sure enough to measure others against (also: a chair against a wall of its
@@ -112,11 +129,12 @@ def readme_credits(text: str) -> dict[str, tuple[str, str, str]]:
 
 
 def save(im: Image.Image, path: str) -> None:
+    """Resized to at most ``MAX_SIDE``; a .jpg path is written at quality 95 (a set of JPEG photos stays small)."""
     im = ImageOps.exif_transpose(im).convert("RGB")
     s = MAX_SIDE / max(im.size)
     if s < 1:
         im = im.resize((round(im.width * s), round(im.height * s)), Image.LANCZOS)
-    im.save(path)
+    im.save(path, **({"quality": 95} if path.endswith(".jpg") else {}))
 
 
 def git_blob(repo: str, path: str) -> bytes:
@@ -125,15 +143,23 @@ def git_blob(repo: str, path: str) -> bytes:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--gcompris", required=True, help="gcompris-qt-data extracted (dpkg-deb -x)")
-    ap.add_argument("--mirror", help="folder of fetched repositories (owner+name/repo); the test set needs it")
-    ap.add_argument("--set", choices=("test", "val"), default="test")
-    ap.add_argument("--out", default=None, help="default: bench/real_photos (test), bench/real_photos_val (val)")
+    ap.add_argument("--gcompris", help="gcompris-qt-data extracted (dpkg-deb -x); the test and val sets need it")
+    ap.add_argument("--mirror", help="folder of fetched repositories (owner+name/repo); test and rooms need it")
+    ap.add_argument("--set", choices=("test", "val", "rooms"), default="test")
+    ap.add_argument("--out", default=None, help="default: bench/real_photos (test), bench/real_photos_val (val), "
+                    "bench/real_photos_rooms (rooms)")
     a = ap.parse_args()
-    a.out = a.out or ("bench/real_photos" if a.set == "test" else "bench/real_photos_val")
-    if a.set == "test" and not a.mirror:
-        ap.error("the test set needs --mirror")
+    a.out = a.out or {"test": "bench/real_photos", "val": "bench/real_photos_val", "rooms": "bench/real_photos_rooms"}[a.set]
+    if a.set in ("test", "rooms") and not a.mirror:
+        ap.error(f"the {a.set} set needs --mirror")
+    if a.set in ("test", "val") and not a.gcompris:
+        ap.error(f"the {a.set} set needs --gcompris")
     os.makedirs(os.path.join(a.out, "images"), exist_ok=True)
+    if a.set == "rooms":
+        rows = _dreambooth(a.mirror, a.out)
+        _write_licenses(a.out, rows, a.set)
+        print(f"{len(rows)} photos -> {a.out}")
+        return
     rows = []
     rcc = rcc_files(os.path.join(a.gcompris, "usr/share/gcompris-qt/rcc/categorization.rcc"))
     base = "/gcompris/src/activities/categorization/resource/images/"
@@ -174,9 +200,27 @@ def _other_sources(mirror: str, out_dir: str) -> list[tuple]:
     return rows
 
 
+def _dreambooth(mirror: str, out_dir: str) -> list[tuple]:
+    """The rooms set: every photo of ``DREAMBOOTH``'s subjects, their LICENSES rows."""
+    repo = os.path.join(mirror, "google+dreambooth/repo")
+    rows = []
+    for subject, author in DREAMBOOTH.items():
+        files = subprocess.run(["git", "-C", repo, "ls-tree", "--name-only", "HEAD", f"dataset/{subject}/"],
+                               check=True, capture_output=True, text=True).stdout.split()
+        for path in sorted(files):
+            if path.endswith(ROOMS_DROPPED):
+                continue
+            out = f"{subject.replace('_', '-')}-{os.path.basename(path)[:-4]}.jpg"
+            save(Image.open(io.BytesIO(git_blob(repo, path))), os.path.join(out_dir, "images", out))
+            rows.append((out, f"{author} ({DREAMBOOTH_CREDIT[0]})", DREAMBOOTH_CREDIT[1],
+                         f"{DREAMBOOTH_CREDIT[2]} ({path})"))
+    return rows
+
+
 def _write_licenses(out_dir: str, rows: list[tuple], which: str) -> None:
+    kind = {"test": "test set", "val": "validation set", "rooms": "second test set (objects where users photograph them)"}[which]
     with open(os.path.join(out_dir, "LICENSES"), "w") as f:
-        f.write(f"# Real-photo {'test' if which == 'test' else 'validation'} set of background removal: file, "
+        f.write(f"# Real-photo {kind} of background removal: file, "
                 "author, licence, source.\n"
                 "# Every photo was resized to at most 640 pixels on its longer side; the masks in masks/ are ours\n"
                 "# (made with scripts/make_photo_masks.py, checked by eye on contact_sheet.png), CC0-1.0.\n")

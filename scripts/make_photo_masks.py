@@ -145,12 +145,18 @@ def overlay(rgb: np.ndarray, mask: np.ndarray) -> Image.Image:
     return Image.fromarray(out.clip(0, 255).astype(np.uint8))
 
 
+def image_path(folder: str, name: str) -> str:
+    """The photo called ``name`` in ``folder``/images: a PNG, or a JPEG (a set collected from JPEG photos)."""
+    png = os.path.join(folder, "images", name + ".png")
+    return png if os.path.exists(png) else png[:-4] + ".jpg"
+
+
 def contact_sheet(folder: str, names: list[str], tile: int = 150, cols: int = 6) -> None:
     rows = (len(names) + cols - 1) // cols
     sheet = Image.new("RGB", (cols * 2 * tile, rows * (tile + 14)), "white")
     draw = ImageDraw.Draw(sheet)
     for i, n in enumerate(names):
-        rgb = np.asarray(Image.open(os.path.join(folder, "images", n + ".png")).convert("RGB"))
+        rgb = np.asarray(Image.open(image_path(folder, n)).convert("RGB"))
         mask = np.asarray(Image.open(os.path.join(folder, "masks", n + ".png"))) > 127
         x, y = (i % cols) * 2 * tile, (i // cols) * (tile + 14)
         for k, im in enumerate((Image.fromarray(rgb), overlay(rgb, mask))):
@@ -158,7 +164,7 @@ def contact_sheet(folder: str, names: list[str], tile: int = 150, cols: int = 6)
             sheet.paste(im, (x + k * tile, y))
         draw.text((x + 2, y + tile), n, fill="black")
     tmp = os.path.join(folder, ".contact_sheet.tmp.png")
-    sheet.save(tmp)
+    sheet.quantize(256, dither=Image.Dither.NONE).save(tmp, optimize=True)  # a picture to check by eye: 256 colours do
     os.replace(tmp, os.path.join(folder, "contact_sheet.png"))
 
 
@@ -166,13 +172,13 @@ def main() -> None:
     folder, only = sys.argv[1], set(sys.argv[2:])
     hints_path = os.path.join(folder, "hints.json")
     hints = json.load(open(hints_path)) if os.path.exists(hints_path) else {}
-    names = sorted(f[:-4] for f in os.listdir(os.path.join(folder, "images")) if f.endswith(".png"))
+    names = sorted(f[:-4] for f in os.listdir(os.path.join(folder, "images")) if f.endswith((".png", ".jpg")))
     os.makedirs(os.path.join(folder, "masks"), exist_ok=True)
     for n in names:
         out = os.path.join(folder, "masks", n + ".png")
         if only and n not in only and os.path.exists(out):
             continue
-        rgb = np.asarray(Image.open(os.path.join(folder, "images", n + ".png")).convert("RGB"))
+        rgb = np.asarray(Image.open(image_path(folder, n)).convert("RGB"))
         Image.fromarray(grabcut_mask(rgb, hints.get(n, {})).astype(np.uint8) * 255).save(out)
     contact_sheet(folder, names)
     print(f"{len(names)} masks, contact sheet {os.path.join(folder, 'contact_sheet.png')}")

@@ -92,22 +92,22 @@ def test_unknown_refinement_is_a_user_error():
     assert set(REFINE_METHODS) >= {"none", "grabcut"}
 
 
-@pytest.mark.parametrize("which, least", [("real_photos", 40), ("real_photos_val", 10)])
+@pytest.mark.parametrize("which, least", [("real_photos", 40), ("real_photos_val", 10), ("real_photos_rooms", 30)])
 def test_real_photo_set_is_complete_and_licensed(which, least):
     """Every photo has a mask of its size and a LICENSES row naming an allowed licence; at least 40 test photos,
-    10 validation photos, and no photo in both sets."""
+    10 validation photos, 30 of the second test set (issue 57's bar), and no photo in two sets."""
     from PIL import Image
 
     folder = os.path.join(ROOT, "bench", which)
-    names = sorted(f for f in os.listdir(os.path.join(folder, "images")) if f.endswith(".png"))
+    names = sorted(f for f in os.listdir(os.path.join(folder, "images")) if f.endswith((".png", ".jpg")))
     rows = {r.split("\t")[0]: r.split("\t") for r in open(os.path.join(folder, "LICENSES")).read().splitlines()
             if r and not r.startswith("#")}
     assert len(names) >= least and sorted(rows) == names
-    other = os.path.join(ROOT, "bench", "real_photos" if which.endswith("_val") else "real_photos_val", "images")
-    assert not set(names) & set(os.listdir(other))
+    for other in {"real_photos", "real_photos_val", "real_photos_rooms"} - {which}:
+        assert not set(names) & set(os.listdir(os.path.join(ROOT, "bench", other, "images"))), other
     for n in names:
         assert rows[n][2] in ("CC0-1.0", "Public Domain", "CC-BY-4.0"), rows[n]
-        im, m = Image.open(os.path.join(folder, "images", n)), Image.open(os.path.join(folder, "masks", n))
+        im, m = Image.open(os.path.join(folder, "images", n)), Image.open(os.path.join(folder, "masks", n[:-4] + ".png"))
         mask = np.asarray(m) > 127
         assert im.size == m.size and 0.01 < mask.mean() < 0.95, n
     assert os.path.isfile(os.path.join(folder, "contact_sheet.png"))

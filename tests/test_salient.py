@@ -130,3 +130,33 @@ def test_auto_falls_back_when_a_net_is_missing(monkeypatch, tmp_path):
     assert matte.resolve_matte("auto") == "salient"
     monkeypatch.setenv("PC4NOVIS_SALIENT", str(tmp_path / "none.safetensors"))
     assert matte.resolve_matte("auto") == "colour"
+
+
+def test_the_salient_net_alone_where_the_matting_net_missed_the_object(monkeypatch):
+    """The mean of the two nets, unless the matting net backs less than NET_SUPPORT_MIN of the salient net's mask:
+    then the salient probability alone (a mean with ~0 would halve the object away) and no agreement claimed."""
+    from pc4novis.nvs.photo import matte, salient
+
+    disc = (np.hypot(*np.mgrid[-20:20, -20:20]) < 12).astype(np.float32)
+    ps = 0.1 + 0.8 * disc
+    monkeypatch.setattr(salient, "salient_probability", lambda rgb: ps)
+    rgb = np.zeros((40, 40, 3), np.float32)
+    for pn, missed in ((np.zeros_like(disc), True), (0.05 * np.ones_like(disc) + 0.9 * disc * (np.arange(40) < 3), True),
+                       (0.9 * disc, False)):
+        monkeypatch.setattr(matte, "predict_mask_probability", lambda net, rgb, ws, pn=pn: pn)
+        info: dict = {}
+        p = matte.ensemble_probability(rgb, info=info)
+        assert info.get("net_missed", False) == missed and ("agree" in info) != missed
+        np.testing.assert_allclose(p, ps if missed else (ps + pn) / 2)
+
+
+def test_a_real_shoe_on_brick_the_matting_net_misses_keeps_its_mask():
+    """A photo of the rooms set where the renders-only net finds nothing (IoU 0): the default's mask is the salient
+    net's, right (IoU .95 measured; .32 with the plain mean)."""
+    from pc4novis.nvs.photo.matte import remove_background
+
+    folder = os.path.join(ROOT, "bench", "real_photos_rooms")
+    rgb = np.asarray(Image.open(os.path.join(folder, "images", "colorful-sneaker-04.jpg")).convert("RGB"), np.float32) / 255
+    truth = np.asarray(Image.open(os.path.join(folder, "masks", "colorful-sneaker-04.png"))) > 127
+    info: dict = {}
+    assert _iou(remove_background(rgb, "auto", info=info), truth) > 0.9 and info["net_missed"]

@@ -4,9 +4,11 @@
     python bench/experiments/salient_fusion.py fusions          # mean IoU / share >= 0.9 of each way to join them
     python bench/experiments/salient_fusion.py doubt            # how the doubt signals split right and wrong masks
     python bench/experiments/salient_fusion.py sizes            # the salient net's input side: 320, 256, 224
+    python bench/experiments/salient_fusion.py support          # the salient net alone when the matting net misses
 
 Validation sets: the 12 real photos of ``bench/real_photos_val`` and the 253 stamps of ``scripts/fetch_stamps.py``
-pasted as ``bench/bench_stamps.py`` pastes them (its seed 0). The test photos are never read here.
+pasted as ``bench/bench_stamps.py`` pastes them (its seed 0); ``support`` also the rooms set's validation subjects
+(``bench_real_photos.py --set rooms-val``). The test photos are never read here.
 """
 
 from __future__ import annotations
@@ -124,11 +126,33 @@ def sizes() -> None:
             print(f"{st:6s} input {size}: the default's mean IoU {np.mean(v):.4f}")
 
 
+def support() -> None:
+    """Mean IoU of ``auto`` with the salient net alone where the matting net backs less than c of its mask."""
+    from bench.bench_real_photos import set_photos
+    from pc4novis.nvs.photo.colour import clean_mask
+    from pc4novis.nvs.photo.matte import _required_matte_net, predict_mask_probability
+    from pc4novis.nvs.photo.salient import salient_probability
+
+    net, card = _required_matte_net(None)
+    sets = {st: [(salient_probability(d["rgb"].astype(np.float32) / 255), d["pn"].astype(np.float32), d["true"])
+                 for d in load(st)] for st in ("val", "stamps")}
+    sets["rooms-val"] = [(salient_probability(rgb), predict_mask_probability(net, rgb, card.get("work_size", 160)), true)
+                         for _, rgb, true in set_photos("rooms-val")]
+    for st, rows in sets.items():
+        for c in ("mean", "salient", 0.1, 0.2, 0.3, 0.5):
+            v = []
+            for ps, pn, true in rows:
+                a, b = ps > 0.5, pn > 0.3
+                alone = c == "salient" or (c != "mean" and (a & b).sum() < c * max(a.sum(), 1))
+                v.append(iou(clean_mask((ps if alone else (ps + pn) / 2) > 0.5, hole_fraction=0), true))
+            print(f"{st:9s} {c!s:8s} mean {np.mean(v):.4f}  share >= .9 {np.mean(np.array(v) >= .9):.3f}  (n {len(v)})")
+
+
 if __name__ == "__main__":
     import torch
 
     torch.set_num_threads(2)
-    steps = {"cache": cache, "fusions": fusions, "doubt": doubt, "sizes": sizes}
+    steps = {"cache": cache, "fusions": fusions, "doubt": doubt, "sizes": sizes, "support": support}
     if len(sys.argv) != 2 or sys.argv[1] not in steps:
         sys.exit(__doc__)
     steps[sys.argv[1]]()

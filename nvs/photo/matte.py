@@ -285,21 +285,36 @@ def salient_mask(rgb: np.ndarray, weights: str | None = None, info: dict | None 
     return clean_mask(prob > SALIENT_THRESHOLD, hole_fraction=0)
 
 
+# the matting net backs less than this share of the salient net's mask: it missed the object, and the default is the
+# salient net alone. Chosen on the validation sets (real val photos, stamps, the rooms set's validation subjects;
+# 0.1-0.5 tried): mean IoU .9233 / .9021 / .9407 -> .9233 / .9071 / .9466 (docs/experiment-log.md)
+NET_SUPPORT_MIN = 0.1
+
+
 def ensemble_probability(rgb: np.ndarray, weights: str | None = None, info: dict | None = None) -> np.ndarray:
-    """The mean of the salient net's probability and the matting net's (``predict_mask_probability``), (H, W).
+    """The mean of the salient net's probability and the matting net's (``predict_mask_probability``), (H, W);
+    the salient net's alone where the matting net backs less than ``NET_SUPPORT_MIN`` of its mask.
 
     Why both: they fail apart. The salient net, trained on real photos, finds the object in clutter and on
     white-on-white where the renders-only net takes the table or nothing; the matting net keeps exact edges,
     holes and every part of a several-part object where the salient net fills the holes and keeps the most
     salient part. On the validation sets (the 12 real photos, the stamps) the mean beat either alone by .02-.07
-    of mean IoU (docs/experiment-log.md). ``info``: gets "agree" (IoU of the two masks)."""
+    of mean IoU (docs/experiment-log.md). But on busy real backgrounds the renders-only net can miss the object
+    altogether, and a mean with its ~0 loses the object. ``info``: gets "agree" (IoU of the two masks), or
+    "net_missed" when the salient net's probability is returned alone."""
     from .salient import salient_probability
 
     net, card = _required_matte_net(weights)
     ps = salient_probability(rgb)
     pn = predict_mask_probability(net, rgb, card.get("work_size", 160))
+    a, b = ps > SALIENT_THRESHOLD, pn > NET_THRESHOLD
+    if a.any() and (a & b).sum() < NET_SUPPORT_MIN * a.sum():
+        # the renders-only net missed the object the salient net found (a shoe on brick, a toy on a rock): a mean
+        # with its ~0 would halve the object away; the salient net's own doubt decides, no agreement is claimed
+        if info is not None:
+            info["net_missed"] = True
+        return ps
     if info is not None:
-        a, b = ps > SALIENT_THRESHOLD, pn > NET_THRESHOLD
         union = int((a | b).sum())
         info["agree"] = float((a & b).sum() / union) if union else 1.0
     return (ps + pn) / 2
