@@ -1,6 +1,9 @@
-"""The issue's synthetic hard cases of background removal: each gives a mask with IoU >= 0.8 with the truth,
-or a note naming --box (white on white, black on black, a cast shadow on a table, an object touching one
-border, an object under 5 % of the image)."""
+"""The issue's hard cases of background removal, synthetic: each gives a mask with IoU >= 0.8 with the truth, or a
+note naming --box (white on white, black on black, a cast shadow on a table, an object touching one border, an
+object under 5 % of the image); and real (photos of ``bench/real_photos_rooms``): right, or stopped as doubtful,
+and right with the box a user would draw."""
+
+import os
 
 import numpy as np
 import pytest
@@ -8,6 +11,15 @@ from PIL import Image
 from scipy.ndimage import gaussian_filter
 
 pytestmark = pytest.mark.isa  # float thresholds: run again with the narrowest CPU kernels (scripts/test.sh)
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+# real photos of the rooms test set, by the hard case they are (issue 57, item 2)
+REAL_CASES = {"light on light": ("shiny-sneaker-01", "colorful-sneaker-01", "candle-04"),
+              "light on dark": ("robot-toy-00", "robot-toy-03", "duck-toy-00"),
+              "dark on dark": ("poop-emoji-00", "rc-car-04"),
+              "busy background": ("backpack-dog-00", "backpack-dog-02"),
+              "cast shadow": ("duck-toy-03", "wolf-plushie-00")}
+KNOWN_FAILURES = {"rc-car-04": "issue 57: the black tyres on dark asphalt are left out (IoU .85) and nothing doubts "
+                               "the mask; passing means that is fixed: drop it from KNOWN_FAILURES"}
 
 
 def scene(kind: str, seed: int = 0, H: int = 240, W: int = 320):
@@ -62,3 +74,27 @@ def test_close_colours_are_flagged_and_distinct_ones_are_not():
     assert close_to_background(img, true)
     img, true = scene("shadow")
     assert not close_to_background(img, true)
+
+
+@pytest.mark.parametrize("case, photo", [
+    pytest.param(c, p, marks=[pytest.mark.xfail(strict=True, reason=KNOWN_FAILURES[p])] if p in KNOWN_FAILURES else [])
+    for c, ps in REAL_CASES.items() for p in ps])
+def test_real_hard_case_is_right_or_stopped_and_the_box_makes_it_right(case, photo):
+    """The default mask of a real photo of each hard case has IoU >= .9 with the hand mask, or the doubt that stops
+    reconstruct fires; with the box a user would draw (the hand mask's box grown by 4 %) IoU >= .88."""
+    import sys
+
+    sys.path.insert(0, ROOT)
+    from bench.bench_real_photos import user_box
+    from pc4novis.nvs.photo.matte import doubtful_mask, foreground, remove_background, unsure_reason
+
+    folder = os.path.join(ROOT, "bench", "real_photos_rooms")
+    rgb = np.asarray(Image.open(os.path.join(folder, "images", photo + ".jpg")).convert("RGB"), np.float32) / 255
+    true = np.asarray(Image.open(os.path.join(folder, "masks", photo + ".png"))) > 127
+    iou = lambda m: (m & true).sum() / max((m | true).sum(), 1)  # noqa: E731
+    info: dict = {}
+    mask = remove_background(rgb, info=info)
+    doubt = doubtful_mask(mask, rgb, info) or unsure_reason(info)
+    assert iou(mask) >= 0.9 or doubt, (case, photo, iou(mask))
+    boxed, _ = foreground(np.concatenate([rgb, np.ones_like(rgb[..., :1])], -1), box=user_box(true))
+    assert iou(boxed) >= 0.88, (case, photo, iou(boxed))
