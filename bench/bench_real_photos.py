@@ -1,6 +1,7 @@
 """Background removal on real photographs: the project's own test set ``bench/real_photos`` (issue 18).
 
-    python bench/bench_real_photos.py [--set test|val|rooms] [--methods auto,salient,net,colour] [--refine none,grabcut]
+    python bench/bench_real_photos.py [--set test|val|rooms|rooms-val] [--methods auto,salient,net,colour]
+                                      [--refine none,grabcut]
                                       [--json docs/results/real_photos.json] [--box-worst 5]
                                       [--sheet docs/images/real_photo_failures.png] [--rotations 0,90,180,270]
                                       [--doubt]
@@ -9,7 +10,8 @@ For every photo of ``bench/real_photos/images`` (50 photos of single objects fro
 LICENSES; ``--set val``: the 12 photos of ``bench/real_photos_val``, other objects of one of those sources, for
 choosing settings without the test set; ``--set rooms``: 38 of the 52 photos of ``bench/real_photos_rooms``, toys,
 shoes and a backpack on grass, stone, brick, asphalt, benches and sills, issue 57's second test set, its bar mean
->= 0.90; ``--set rooms-val``: the other 14, three subjects kept apart for choosing settings) the automatic mask of each method (``nvs.photo.matte.MATTE_METHODS``) and refinement
+>= 0.90; ``--set rooms-val``: the other 14, three subjects kept apart for choosing settings) the automatic mask of
+each method (``nvs.photo.matte.MATTE_METHODS``) and refinement
 (``nvs.photo.refine.REFINE_METHODS``) is compared with the hand-checked mask in ``masks/``: IoU per photo,
 the mean, the share of photos with IoU >= 0.9 (the issue's bars: >= 85 %, mean >= 0.92). ``--box-worst K``
 reruns the K worst photos of the default (the first method with the default refinement, else the first listed)
@@ -34,8 +36,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 
 SET = os.path.join(ROOT, "bench", "real_photos")
-SETS = {"test": SET, "val": os.path.join(ROOT, "bench", "real_photos_val"),
-        "rooms": os.path.join(ROOT, "bench", "real_photos_rooms"), "rooms-val": os.path.join(ROOT, "bench", "real_photos_rooms")}
+ROOMS = os.path.join(ROOT, "bench", "real_photos_rooms")
+SETS = {"test": SET, "val": os.path.join(ROOT, "bench", "real_photos_val"), "rooms": ROOMS, "rooms-val": ROOMS}
 # the rooms folder's subjects kept for choosing settings ("rooms-val"); "rooms" is the others (the test photos)
 ROOMS_VAL = ("candle-", "poop-emoji-", "wolf-plushie-")
 
@@ -130,8 +132,9 @@ def main() -> None:
     from pc4novis.nvs.photo.refine import DEFAULT_REFINE, REFINE_METHODS
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--set", choices=tuple(SETS), default="test", help="test: bench/real_photos; val: bench/real_photos_val; rooms: bench/real_photos_rooms (issue 57's second "
-                    "test set: toys, shoes, a backpack where users photograph them) but for rooms-val's three subjects")
+    ap.add_argument("--set", choices=tuple(SETS), default="test",
+                    help="test: bench/real_photos; val: bench/real_photos_val; rooms: bench/real_photos_rooms (issue "
+                         "57's second test set) but rooms-val's three subjects, kept for choosing settings")
     ap.add_argument("--methods", default="auto,salient,net,colour",
                     help="nvs.photo.matte.MATTE_METHODS, the first is the default's (auto: salient + matting net)")
     ap.add_argument("--refine", default=",".join(REFINE_METHODS))

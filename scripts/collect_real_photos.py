@@ -56,9 +56,8 @@ SKULL = ("01", "09", "17", "25", "41", "57")
 # DreamBooth's subjects photographed by its authors (references_and_licenses.txt); dogs left out (not objects),
 # fancy_boot too (a fringe of thin strands with background between: no hand mask here would be sure enough),
 # and after two tries at their hand masks the red monster toy (long thin limbs over windows and a monitor) and
-# three photos (a sneaker's cast shadow, a sloth and a wolf with ground between their limbs): ``ROOMS_DROPPED``
-# too (an artist's drawing, permission given to the authors only)
-# red_cartoon too (an artist's drawing, permission given to the authors only); subject -> who took the photos
+# three photos (a sneaker's cast shadow, a sloth and a wolf with ground between their limbs): ``ROOMS_DROPPED``;
+# red_cartoon too (an artist's drawing, permission given to the authors only). Subject -> who took the photos.
 DREAMBOOTH = {"backpack_dog": "Yuanzhen Li", **{s: "Nataniel Ruiz" for s in (
     "bear_plushie candle colorful_sneaker duck_toy grey_sloth_plushie poop_emoji shiny_sneaker "
     "wolf_plushie").split()}, **{s: "Varun Jampani" for s in ("rc_car", "robot_toy")}}
@@ -149,7 +148,8 @@ def main() -> None:
     ap.add_argument("--out", default=None, help="default: bench/real_photos (test), bench/real_photos_val (val), "
                     "bench/real_photos_rooms (rooms)")
     a = ap.parse_args()
-    a.out = a.out or {"test": "bench/real_photos", "val": "bench/real_photos_val", "rooms": "bench/real_photos_rooms"}[a.set]
+    a.out = a.out or {"test": "bench/real_photos", "val": "bench/real_photos_val",
+                      "rooms": "bench/real_photos_rooms"}[a.set]
     if a.set in ("test", "rooms") and not a.mirror:
         ap.error(f"the {a.set} set needs --mirror")
     if a.set in ("test", "val") and not a.gcompris:
@@ -218,7 +218,8 @@ def _dreambooth(mirror: str, out_dir: str) -> list[tuple]:
 
 
 def _write_licenses(out_dir: str, rows: list[tuple], which: str) -> None:
-    kind = {"test": "test set", "val": "validation set", "rooms": "second test set (objects where users photograph them)"}[which]
+    kind = {"test": "test set", "val": "validation set",
+            "rooms": "second test set (objects where users photograph them)"}[which]
     with open(os.path.join(out_dir, "LICENSES"), "w") as f:
         f.write(f"# Real-photo {kind} of background removal: file, "
                 "author, licence, source.\n"

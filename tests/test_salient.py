@@ -141,8 +141,9 @@ def test_the_salient_net_alone_where_the_matting_net_missed_the_object(monkeypat
     ps = 0.1 + 0.8 * disc
     monkeypatch.setattr(salient, "salient_probability", lambda rgb: ps)
     rgb = np.zeros((40, 40, 3), np.float32)
-    for pn, missed in ((np.zeros_like(disc), True), (0.05 * np.ones_like(disc) + 0.9 * disc * (np.arange(40) < 3), True),
-                       (0.9 * disc, False)):
+    sliver = disc * (np.arange(40) < 10)  # the net holds only the disc's left edge
+    assert 0 < sliver.sum() < matte.NET_SUPPORT_MIN * disc.sum()
+    for pn, missed in ((np.zeros_like(disc), True), (0.05 + 0.9 * sliver, True), (0.9 * disc, False)):
         monkeypatch.setattr(matte, "predict_mask_probability", lambda net, rgb, ws, pn=pn: pn)
         info: dict = {}
         p = matte.ensemble_probability(rgb, info=info)
@@ -156,7 +157,8 @@ def test_a_real_shoe_on_brick_the_matting_net_misses_keeps_its_mask():
     from pc4novis.nvs.photo.matte import remove_background
 
     folder = os.path.join(ROOT, "bench", "real_photos_rooms")
-    rgb = np.asarray(Image.open(os.path.join(folder, "images", "colorful-sneaker-04.jpg")).convert("RGB"), np.float32) / 255
+    rgb = np.asarray(Image.open(os.path.join(folder, "images", "colorful-sneaker-04.jpg")).convert("RGB"),
+                     np.float32) / 255
     truth = np.asarray(Image.open(os.path.join(folder, "masks", "colorful-sneaker-04.png"))) > 127
     info: dict = {}
     assert _iou(remove_background(rgb, "auto", info=info), truth) > 0.9 and info["net_missed"]

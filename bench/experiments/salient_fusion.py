@@ -136,8 +136,8 @@ def support() -> None:
     net, card = _required_matte_net(None)
     sets = {st: [(salient_probability(d["rgb"].astype(np.float32) / 255), d["pn"].astype(np.float32), d["true"])
                  for d in load(st)] for st in ("val", "stamps")}
-    sets["rooms-val"] = [(salient_probability(rgb), predict_mask_probability(net, rgb, card.get("work_size", 160)), true)
-                         for _, rgb, true in set_photos("rooms-val")]
+    sets["rooms-val"] = [(salient_probability(rgb), predict_mask_probability(net, rgb, card.get("work_size", 160)),
+                          true) for _, rgb, true in set_photos("rooms-val")]
     for st, rows in sets.items():
         for c in ("mean", "salient", 0.1, 0.2, 0.3, 0.5):
             v = []
@@ -145,7 +145,8 @@ def support() -> None:
                 a, b = ps > 0.5, pn > 0.3
                 alone = c == "salient" or (c != "mean" and (a & b).sum() < c * max(a.sum(), 1))
                 v.append(iou(clean_mask((ps if alone else (ps + pn) / 2) > 0.5, hole_fraction=0), true))
-            print(f"{st:9s} {c!s:8s} mean {np.mean(v):.4f}  share >= .9 {np.mean(np.array(v) >= .9):.3f}  (n {len(v)})")
+            v = np.array(v)
+            print(f"{st:9s} {c!s:8s} mean {v.mean():.4f}  share >= .9 {(v >= .9).mean():.3f}  (n {len(v)})")
 
 
 if __name__ == "__main__":

@@ -287,7 +287,7 @@ def salient_mask(rgb: np.ndarray, weights: str | None = None, info: dict | None 
 
 # the matting net backs less than this share of the salient net's mask: it missed the object, and the default is the
 # salient net alone. Chosen on the validation sets (real val photos, stamps, the rooms set's validation subjects;
-# 0.1-0.5 tried): mean IoU .9233 / .9021 / .9407 -> .9233 / .9071 / .9466 (docs/experiment-log.md)
+# 0.1-0.5 tried): mean IoU .9233 / .9021 / .9369 -> .9233 / .9071 / .9429 (docs/experiment-log.md)
 NET_SUPPORT_MIN = 0.1
 
 
