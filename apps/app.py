@@ -397,7 +397,7 @@ def _options(choices, default):
         return {"weights": gr.Dropdown(choices=choices, value=default, label="weights", elem_id="weights"),
                 "views": gr.Slider(4, 72, value=18, step=1, label="views per orbit elevation"),
                 "elevations": gr.Textbox(value="", label="orbit elevations (degrees, e.g. 0,20; empty: the input's)"),
-                "mesh": gr.Dropdown(choices=["none", *MESH_METHODS], value="poisson", label="mesh"),
+                "mesh": gr.Dropdown(choices=["none", *MESH_METHODS], value="tsdf", label="mesh"),
                 "azimuth": gr.Textbox(value="auto", label="input azimuth (degrees, or auto)"),
                 "matte": gr.Dropdown(choices=list(MATTE_METHODS), value="auto", label="background removal"),
                 "fusion": gr.Dropdown(choices=list(FUSION_METHODS), value="tsdf", label="fusion"),

@@ -1,13 +1,16 @@
-"""Poisson's octree depth against the truth and the clock (issue 59: the time of ``reconstruct --mesh poisson``).
+"""The meshers against the truth and the clock (issue 59: the time of ``reconstruct --mesh``): Poisson at each
+octree depth, and the fusion volume's own surface (``--mesh tsdf``).
 
-    python bench/bench_mesh_depth.py data/r64-all --meshes data/sh3d-all [--objects val|IDS] [--every 15]
-        [--depths 6,7,8] [--threads 2] [--json OUT]
+    python bench/bench_mesh_depth.py data/r64-all --meshes data/sh3d-all [--objects val|chairs|IDS] [--every 15]
+        [--offset 0] [--depths 6,7,8] [--no-tsdf] [--threads 2] [--json OUT]
 
 Each object's cloud is made once, as ``reconstruct`` makes it from its view at azimuth 40, elevation 10, with the
-shipped model; then meshed by ``recon.mesh.poisson`` at each depth. The mesh's surface (30 000 samples) is scored
-against the mesh's ground truth like the cloud (``recon.metrics.chamfer_fscore``: F@1 %, F@2 %, Chamfer), beside
-the cloud itself; the time is Open3D's Poisson plus the trimming, median over objects. ``--objects val``: every
-``--every``-th of the validation objects (data/r64-all's test split, neither chairs nor cars).
+shipped model; then meshed by ``recon.mesh.poisson`` at each depth and by ``recon.mesh.tsdf`` (the views' volume
+integrated again, marching cubes, carved as the cloud). The mesh's surface (30 000 samples) is scored against the
+mesh's ground truth like the cloud (``recon.metrics.chamfer_fscore``: F@1 %, F@2 %, Chamfer), beside the cloud
+itself; the time is the mesher's own (Poisson plus the trimming; the volume, its surface and the carve), median over
+objects. ``--objects val``: every ``--every``-th of the validation objects (data/r64-all's test split, neither chairs
+nor cars) from the ``--offset``-th; ``chairs``: the test chairs.
 """
 
 from __future__ import annotations
@@ -29,6 +32,8 @@ def main() -> None:
     ap.add_argument("--meshes", required=True)
     ap.add_argument("--objects", default="val")
     ap.add_argument("--every", type=int, default=15)
+    ap.add_argument("--offset", type=int, default=0)
+    ap.add_argument("--no-tsdf", action="store_true", help="Poisson only")
     ap.add_argument("--depths", default="6,7,8")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--json", default=None)
@@ -44,31 +49,34 @@ def main() -> None:
     from pc4novis.nvs.weights import default_weights, load_model
     from pc4novis.recon.evaluate import _view_index, ground_truth_points
     from pc4novis.recon.jobs import ReconOptions
-    from pc4novis.recon.mesh import poisson
+    from pc4novis.recon.mesh import poisson, tsdf
     from pc4novis.recon.metrics import chamfer_fscore
     from pc4novis.recon.reconstruct import reconstruct
 
     torch.set_num_threads(a.threads)
-    ids = (split_part(a.data_dir, other_than=("chairs", "cars"))[::a.every] if a.objects == "val"
-           else a.objects.split(","))
+    ids = (split_part(a.data_dir, other_than=("chairs", "cars"))[a.offset::a.every] if a.objects == "val"
+           else split_part(a.data_dir, only=("chairs",)) if a.objects == "chairs" else a.objects.split(","))
     depths = [int(d) for d in a.depths.split(",")]
     model, _ = load_model(default_weights(), "cpu")
-    rows: dict = {"cloud": []} | {f"poisson depth {d}": [] for d in depths}
+    rows: dict = {"cloud": []} | {f"poisson depth {d}": [] for d in depths} | ({} if a.no_tsdf else {"tsdf": []})
     for oid in ids:
         f = RenderFolder(os.path.join(a.data_dir, oid))
         gt = ground_truth_points(f, a.meshes)
         i = _view_index(f, 40.0, 10.0)
         rgb, mask, _ = load_view(f, i)
         opts = ReconOptions(input_azimuth=float(f.azimuths[i]), input_elevation=float(f.elevations[i]))
-        cloud = reconstruct(model, rgb, mask, opts).cloud
+        rec = reconstruct(model, rgb, mask, opts)
+        cloud = rec.cloud
         rows["cloud"].append(chamfer_fscore(np.asarray(cloud.points), gt))
-        for d in depths:
+        meshers = [(f"poisson depth {d}", lambda d=d: poisson(cloud, octree_depth=d)) for d in depths]
+        if not a.no_tsdf:
+            meshers.append(("tsdf", lambda: tsdf(cloud, fusion=rec.fusion, voxel=opts.voxel)))
+        for name, mesher in meshers:
             t = time.perf_counter()
-            m = poisson(cloud, octree_depth=d)
+            m = mesher()
             dt = time.perf_counter() - t
             pts, _ = trimesh.sample.sample_surface(m, 30000, seed=0)
-            rows[f"poisson depth {d}"].append({**chamfer_fscore(np.asarray(pts), gt), "seconds": dt,
-                                               "faces": len(m.faces)})
+            rows[name].append({**chamfer_fscore(np.asarray(pts), gt), "seconds": dt, "faces": len(m.faces)})
         print(oid, " ".join(f"{k}: {v[-1]['fscore@1%']:.3f}/{v[-1]['fscore@2%']:.3f}" for k, v in rows.items()),
               flush=True)
     out = {"objects": ids, "rows": {}}

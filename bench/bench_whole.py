@@ -1,9 +1,10 @@
 """The time a user waits (issue 59): ``pc4novis reconstruct`` as a whole process, start to files written.
 
-    python bench/bench_whole.py [--runs 5] [--sizes 1,12] [--threads 2] [--fuse] [--json OUT]
+    python bench/bench_whole.py [--runs 5] [--sizes 1,12] [--meshes poisson,tsdf] [--threads 2] [--fuse] [--json OUT]
 
 The bundled armchair on a checker (examples/images/armchair_on_checker.png) resized to 1 MP and 12 MP (4:3) and
-saved as a JPEG stands in for a phone photo. Each size runs ``--runs`` times without and with ``--mesh poisson``
+saved as a JPEG stands in for a phone photo. Each size runs ``--runs`` times without a mesh and with each of
+``--meshes`` (``--mesh poisson``, ``--mesh tsdf``)
 (a fresh process each: imports, weights, the photo, the mask, the orbit, fusion, files). Prints the median wall
 time of each and the stages of the last run (``recon.json``'s timings, and the rest: reading, masking, start-up,
 writing, by difference). ``--fuse`` adds ``pc4novis fuse --turntable`` of four photos without poses: the
@@ -77,6 +78,7 @@ def main() -> None:
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--sizes", default="1,12", help="megapixels")
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--meshes", default="poisson,tsdf", help="the --mesh methods timed beside no mesh")
     ap.add_argument("--fuse", action="store_true", help="also fuse --turntable of 4 photos without poses")
     ap.add_argument("--json", default=None)
     a = ap.parse_args()
@@ -84,13 +86,13 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as d:
         for mp in (float(x) for x in a.sizes.split(",")):
             img = photo(d, mp)
-            for mesh in (False, True):
-                extra = ["--mesh", "poisson"] if mesh else []
+            for mesh in [None] + [m for m in a.meshes.split(",") if m]:
+                extra = ["--mesh", mesh] if mesh else []
                 out = os.path.join(d, f"out_{mp:g}_{mesh}")
                 times = [run(img, out, a.threads, extra) for _ in range(a.runs)]
                 info = json.load(open(os.path.join(out, "recon.json")))
                 core = info["timings"]
-                key = f"{mp:g} MP{' + mesh poisson' if mesh else ''}"
+                key = f"{mp:g} MP{f' + mesh {mesh}' if mesh else ''}"
                 rows[key] = {"median_s": round(statistics.median(times), 3), "runs": [round(t, 3) for t in times],
                              "stages_last_run": {**{k: round(v, 3) for k, v in core.items()},
                                                  "read+mask+write (in-process)": round(info["seconds"] - core["total"], 3),

@@ -26,12 +26,14 @@ model, card = load_model(os.path.join(ROOT, "weights", "pc4novis64.safetensors")
 inp = load_image(image, model.cfg.image_size)  # reads, removes the background, frames the object
 print(f"mask from {inp.mask_source}; frame {inp.frame}")
 
-# azimuth=None: the symmetry plane (and so the input azimuth) is estimated from the predicted cloud
-rec = reconstruct(model, inp.rgb, inp.mask, ReconOptions(views=18, azimuth=None, elevation=10.0))
+# input_azimuth / input_elevation None: estimated (the symmetry plane from the predicted cloud; the elevation prior)
+opts = ReconOptions(views=18, input_azimuth=None, input_elevation=None)
+rec = reconstruct(model, inp.rgb, inp.mask, opts)
 print(f"input azimuth {rec.azimuth:g}; {len(rec.cloud.points)} points; timings {rec.timings}")
 
 contact_sheet(rec.orbit.images).save(os.path.join(out, "views.png"))
 cloud_preview(np.asarray(rec.cloud.points), np.asarray(rec.cloud.colors)).save(os.path.join(out, "preview.png"))
 save_cloud(rec.cloud, os.path.join(out, "cloud.ply"))
-save_mesh(mesh_cloud(rec.cloud, "poisson"), os.path.join(out, "mesh.glb"))
+# the surface of the TSDF volume the cloud came from (as fast as the cloud itself; "poisson" also works)
+save_mesh(mesh_cloud(rec.cloud, "tsdf", fusion=rec.fusion, voxel=opts.voxel), os.path.join(out, "mesh.glb"))
 print(f"wrote {out}/views.png, preview.png, cloud.ply, mesh.glb")

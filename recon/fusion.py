@@ -197,7 +197,16 @@ def input_colours(points: np.ndarray, colors: np.ndarray, rgb: torch.Tensor, dep
 def tsdf_fuse(rgb: torch.Tensor, depth: torch.Tensor, mask: torch.Tensor, K: torch.Tensor, poses: torch.Tensor,
               voxel: float = 0.01, trunc: float | None = None, bounds: np.ndarray | None = None,
               max_resolution: int = 512, weights: list[int] | None = None) -> o3d.geometry.PointCloud:
-    """TSDF fusion of V RGB-D views (Open3D ``UniformTSDFVolume``); returns the extracted surface points.
+    """TSDF fusion of V RGB-D views (``tsdf_volume``); returns the extracted surface points (empty when no view
+    has a valid pixel)."""
+    vol = tsdf_volume(rgb, depth, mask, K, poses, voxel, trunc, bounds, max_resolution, weights)
+    return o3d.geometry.PointCloud() if vol is None else vol.extract_point_cloud()
+
+
+def tsdf_volume(rgb: torch.Tensor, depth: torch.Tensor, mask: torch.Tensor, K: torch.Tensor, poses: torch.Tensor,
+                voxel: float = 0.01, trunc: float | None = None, bounds: np.ndarray | None = None,
+                max_resolution: int = 512, weights: list[int] | None = None):
+    """The TSDF volume of V RGB-D views (Open3D ``UniformTSDFVolume``), or None when no view has a valid pixel.
 
     Each view's masked depth is integrated into a cube of ``voxel``-sized cells over ``bounds`` (default: the
     back-projected pixels' box), so noisy depths of the same surface are averaged, not stacked. Open3D's
@@ -210,14 +219,15 @@ def tsdf_fuse(rgb: torch.Tensor, depth: torch.Tensor, mask: torch.Tensor, K: tor
         weights: V integer weights (default 1 each): a view of weight w is integrated w times (Open3D's volume
         takes no weight).
     Returns:
-        the zero-crossing points with colours (empty when no view has a valid pixel).
+        the integrated volume (its ``extract_point_cloud``: the zero-crossing points with colours;
+        ``extract_triangle_mesh``: the same surface as triangles), or None.
     """
     V, _, H, W = rgb.shape
     d = (depth * (mask > 0.5)).float()
     if bounds is None:
         ok = d[:, 0] > 0
         if not ok.any():
-            return o3d.geometry.PointCloud()
+            return None
         P = transform_points(invert_pose(poses.float()), unproject(d, K.float()))[ok]
         bounds = np.stack([P.min(0).values.numpy(), P.max(0).values.numpy()])
     lo, hi = np.asarray(bounds, np.float64)
@@ -239,7 +249,7 @@ def tsdf_fuse(rgb: torch.Tensor, depth: torch.Tensor, mask: torch.Tensor, K: tor
             depth_trunc=1e6, convert_rgb_to_intensity=False)
         for _ in range(weights[i] if weights is not None else 1):
             vol.integrate(rgbd, intr, poses[i].double().numpy())
-    return vol.extract_point_cloud()
+    return vol
 
 
 # ---------------------------------------------------------------------------------------------- registry
@@ -275,10 +285,22 @@ def fuse_points(f: FusionInput, voxel: float) -> o3d.geometry.PointCloud:
     return fuse(f.points, voxel=voxel)
 
 
-def fuse_tsdf(f: FusionInput, voxel: float) -> o3d.geometry.PointCloud:
-    """Open3D's TSDF volume over the views' depths (``tsdf_fuse``) within the points' box, normals outwards."""
+def _views_volume(f: FusionInput, voxel: float):
+    """``tsdf_volume`` of a fusion's views within their points' box, each view at its ``view_weights`` weight."""
     bounds = np.stack([f.points.points.min(0), f.points.points.max(0)]) if len(f.points.points) else None
-    cloud = tsdf_fuse(f.images, f.depths, f.masks, f.K, f.poses, voxel=voxel, bounds=bounds, weights=f.view_weights())
+    return tsdf_volume(f.images, f.depths, f.masks, f.K, f.poses, voxel=voxel, bounds=bounds, weights=f.view_weights())
+
+
+def tsdf_mesh(f: FusionInput, voxel: float) -> o3d.geometry.TriangleMesh:
+    """The surface of ``fuse_tsdf``'s volume as triangles (marching cubes; the cloud's points are its vertices)."""
+    vol = _views_volume(f, voxel)
+    return o3d.geometry.TriangleMesh() if vol is None else vol.extract_triangle_mesh()
+
+
+def fuse_tsdf(f: FusionInput, voxel: float) -> o3d.geometry.PointCloud:
+    """Open3D's TSDF volume over the views' depths (``tsdf_volume``) within the points' box, normals outwards."""
+    vol = _views_volume(f, voxel)
+    cloud = o3d.geometry.PointCloud() if vol is None else vol.extract_point_cloud()
     if len(cloud.points) == 0:
         return cloud
     cloud.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=3 * voxel, max_nn=30))

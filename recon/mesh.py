@@ -128,21 +128,53 @@ def ball_pivoting(cloud: o3d.geometry.PointCloud, radii_factors=(1.0, 2.0, 4.0))
     return _to_trimesh(np.asarray(mesh.vertices), np.asarray(mesh.triangles), cloud)
 
 
-# name -> method (cloud -> trimesh); the CLI's --mesh / --method choices, the API and the web app read this dict
-MESH_METHODS = {"poisson": poisson, "screened-poisson": screened_poisson, "ball-pivoting": ball_pivoting}
+def tsdf(cloud: o3d.geometry.PointCloud, fusion=None, voxel: float | None = None) -> trimesh.Trimesh:
+    """The surface of the views' TSDF volume, the one the cloud was extracted from (``recon.fusion.tsdf_mesh``,
+    marching cubes), without the vertices that have no cloud point within a voxel (what the silhouettes carved
+    from the cloud), coloured from the nearest cloud point. ``fusion``: the ``FusionInput`` of the run that made
+    ``cloud`` (``reconstruct`` and ``fuse`` pass it), ``voxel``: its voxel. Why: the volume already holds the
+    surface; Poisson rebuilds one from the points at 5x the time for the same F-score (docs/experiment-log.md)."""
+    from .fusion import tsdf_mesh
+
+    if fusion is None or voxel is None:
+        raise UserError("tsdf meshing needs the views the cloud was fused from: use it with reconstruct or fuse "
+                        "(--mesh tsdf); for a cloud file choose poisson, screened-poisson or ball-pivoting")
+    _check(cloud)
+    mesh = tsdf_mesh(fusion, voxel)
+    v = np.asarray(mesh.vertices)
+    if len(v):
+        d, _ = cKDTree(np.asarray(cloud.points)).query(v, distance_upper_bound=voxel, workers=-1)
+        mesh.remove_vertices_by_mask(~np.isfinite(d))
+    return _to_trimesh(np.asarray(mesh.vertices), np.asarray(mesh.triangles), cloud)
+
+
+# name -> method (cloud -> trimesh); the CLI's --mesh / --method choices, the API and the web app read this dict.
+# A method that takes ``fusion`` and ``voxel`` gets the views the cloud came from (``mesh_cloud``).
+MESH_METHODS = {"poisson": poisson, "screened-poisson": screened_poisson, "ball-pivoting": ball_pivoting,
+                "tsdf": tsdf}
+
+
+def uses_octree(method: str) -> bool:
+    """Whether the registered meshing ``method`` builds an octree (takes ``octree_depth``: the Poisson ones)."""
+    import inspect
+
+    return method in MESH_METHODS and "octree_depth" in inspect.signature(MESH_METHODS[method]).parameters
 
 
 def mesh_cloud(cloud: o3d.geometry.PointCloud, method: str = "poisson", octree_depth: int = OCTREE_DEPTH,
-               **kw) -> trimesh.Trimesh:
+               fusion=None, voxel: float | None = None, **kw) -> trimesh.Trimesh:
     """The registered meshing ``method`` on ``cloud`` (``octree_depth``: for the methods that build an octree, the
-    Poisson ones); one clean error line when it fails or makes nothing."""
+    Poisson ones; ``fusion``, ``voxel``: the views the cloud was fused from, for the methods that mesh their volume);
+    one clean error line when it fails or makes nothing."""
     import inspect
 
     if method not in MESH_METHODS:
         raise UserError(f"unknown meshing method {method!r}; choose one of {', '.join(MESH_METHODS)}")
     fn = MESH_METHODS[method]
-    if "octree_depth" in inspect.signature(fn).parameters:
-        kw["octree_depth"] = octree_depth
+    params = inspect.signature(fn).parameters
+    for name, value in (("octree_depth", octree_depth), ("fusion", fusion), ("voxel", voxel)):
+        if name in params:
+            kw[name] = value
     try:
         m = fn(cloud, **kw)
     except RuntimeError as exc:  # Open3D / PyMeshLab: one clean line, no colour codes

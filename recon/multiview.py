@@ -199,8 +199,8 @@ def registration_at(source: o3d.geometry.PointCloud, target: o3d.geometry.PointC
 @torch.no_grad()
 def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Tensor | None = None,
                 opts: ReconOptions | None = None, min_fitness: float = 0.3, names: list[str] | None = None,
-                reference=None, search_weight: float | None = SEARCH_WEIGHT, turntable: float | None = None
-                ) -> tuple[o3d.geometry.PointCloud, dict]:
+                reference=None, search_weight: float | None = SEARCH_WEIGHT, turntable: float | None = None,
+                views_out: dict | None = None) -> tuple[o3d.geometry.PointCloud, dict]:
     """Fuse V real views (V, 3, S, S) / (V, 1, S, S). Returns (cloud, info with per-view poses and fitness).
 
     ``turntable``: without poses, the photos were taken in order with equal turns between them, this many degrees
@@ -211,6 +211,7 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
     (``with_generated_views``). ``search_weight``: ``prior_turns``'.
     With ``opts.carve`` the fused cloud is carved by every photo's silhouette at its pose, given or estimated
     (``recon.carve.carve_by_views``; R31, docs/experiment-log.md); ``info["carved"]``: the points dropped.
+    ``views_out`` (a dict): gets "fusion", the ``FusionInput`` fused (``recon.mesh.tsdf`` meshes its volume).
     """
     opts = opts or ReconOptions()
     V, _, S, _ = rgbs.shape
@@ -264,6 +265,8 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
     f, info["generated_views"] = with_generated_views(f, ref, poses[0])
     check_cloud(f.points.points, "the merged cloud of the views")
     cloud = run_fusion(opts.fusion, f, opts.voxel)
+    if views_out is not None:
+        views_out["fusion"] = f
     info["carved"] = 0
     if opts.carve:  # the photos' visual hull (R31)
         cloud, info["carved"] = carve_by_views(cloud, masks, K, poses)

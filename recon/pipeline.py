@@ -163,13 +163,14 @@ def _write_input_reconstruction(model, inp: InputImage, out_dir: str, opts: Reco
             turntable_gif(pts, cols, os.path.join(st, "turntable.gif"))
         m = None
         if mesh:
-            from .mesh import mesh_cloud, mesh_report  # trimesh and PyMeshLab: only for a mesh (start-up, issue 59)
+            from .mesh import mesh_cloud, mesh_report, uses_octree  # trimesh, PyMeshLab: only for a mesh (issue 59)
 
             stage(f"meshing ({mesh})", 0.85)
             tm = time.perf_counter()
-            m = mesh_cloud(r.cloud, mesh, octree_depth=write.octree_depth)
+            m = mesh_cloud(r.cloud, mesh, octree_depth=write.octree_depth, fusion=r.fusion, voxel=opts.voxel)
             save_mesh(m, os.path.join(st, f"mesh.{fmt}"))
-            summary["mesh"] = {"method": mesh, "file": f"mesh.{fmt}", "octree_depth": write.octree_depth,
+            summary["mesh"] = {"method": mesh, "file": f"mesh.{fmt}",
+                               **({"octree_depth": write.octree_depth} if uses_octree(mesh) else {}),
                                "seconds": round(time.perf_counter() - tm, 3),
                                **mesh_report(m, r.cloud)}
         write_viewer(os.path.join(st, "viewer.html"), pts, cols, m, title=f"pc4novis: {os.path.basename(image)}",
@@ -342,9 +343,10 @@ def _fuse_files(model, job: FuseJob, poses, opts: ReconOptions, image: ImageOpti
     for note in (n for i in inps for n in i.notes):
         log(f"note: {note}")
     t0 = time.perf_counter()
+    views: dict = {}
     cloud, info = fuse_images(model, torch.stack([i.rgb for i in inps]), torch.stack([i.mask for i in inps]),
                               poses, opts, job.min_fitness, [os.path.basename(p) for p in job.images],
-                              turntable=(job.azimuth_step or 0.0) if job.turntable else None)
+                              turntable=(job.azimuth_step or 0.0) if job.turntable else None, views_out=views)
     if len(cloud.points) < 10:
         hint = f" after the photos' silhouettes carved {info['carved']} (are the poses right? --no-carve keeps them)" \
             if info.get("carved") else ""
@@ -368,7 +370,8 @@ def _fuse_files(model, job: FuseJob, poses, opts: ReconOptions, image: ImageOpti
         if write.mesh:
             from .mesh import mesh_cloud, mesh_report
 
-            m = mesh_cloud(cloud, write.mesh, octree_depth=write.octree_depth)
+            m = mesh_cloud(cloud, write.mesh, octree_depth=write.octree_depth, fusion=views.get("fusion"),
+                           voxel=opts.voxel)
             save_mesh(m, os.path.join(st, f"mesh.{write.format}"))
             info["mesh"] = {"method": write.mesh, "file": f"mesh.{write.format}", **mesh_report(m, cloud)}
         write_viewer(os.path.join(st, "viewer.html"), pts, cols, m, title="pc4novis: fused views",

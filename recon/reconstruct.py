@@ -40,6 +40,7 @@ class Reconstruction:
     symmetry_estimate: dict | None = None  # resolve_azimuth's answer when estimated
     elevation: float = 10.0  # the input elevation used (given or estimated)
     elevation_estimate: dict | None = None  # resolve_elevation's answer when estimated
+    fusion: FusionInput | None = None  # what the fusion got (the views): ``recon.mesh.tsdf`` meshes their volume
 
 
 def views_to_points(rgb: torch.Tensor, depth: torch.Tensor, mask: torch.Tensor, K: torch.Tensor, poses: torch.Tensor,
@@ -148,8 +149,8 @@ def reconstruct(model, rgb: torch.Tensor, mask: torch.Tensor, opts: ReconOptions
         vp.colors[gen] = cols
     t["backproject"] = time.perf_counter() - t2
     t3 = time.perf_counter()
-    cloud = run_fusion(opts.fusion, FusionInput(vp, orbit.images, aligned, orbit.masks, orbit.K, orbit.poses),
-                       opts.voxel)
+    fusion = FusionInput(vp, orbit.images, aligned, orbit.masks, orbit.K, orbit.poses)
+    cloud = run_fusion(opts.fusion, fusion, opts.voxel)
     if opts.fusion != "points" and len(cloud.points) and gen.any():  # a volume's points: colour them too
         cols, _ = input_colours(np.asarray(cloud.points), np.asarray(cloud.colors), orbit.images[0], aligned[0],
                                 orbit.masks[0], orbit.K, orbit.poses[0])
@@ -161,4 +162,4 @@ def reconstruct(model, rgb: torch.Tensor, mask: torch.Tensor, opts: ReconOptions
     t["total"] = time.perf_counter() - t0
     return Reconstruction(cloud=cloud, orbit=orbit, depths=aligned, points=vp, alignment=log, timings=t,
                           azimuth=float(opts.input_azimuth), symmetry_estimate=estimate, carved=carved,
-                          elevation=float(opts.input_elevation), elevation_estimate=el_estimate)
+                          elevation=float(opts.input_elevation), elevation_estimate=el_estimate, fusion=fusion)

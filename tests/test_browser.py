@@ -25,7 +25,7 @@ from browser import CHROMIUM_ARGS, canvas_pixels, changed_share, chromium_path, 
 from conftest import ROOT
 
 EXAMPLE = os.path.join(ROOT, "examples", "images", "armchair.png")
-RECON_ARGS = ("--mesh", "poisson", "--format", "glb", "--gif", "--threads", "2")  # what the page does too
+RECON_ARGS = ("--mesh", "tsdf", "--format", "glb", "--gif", "--threads", "2")  # what the page does too
 
 
 def _screenshot(page, name):

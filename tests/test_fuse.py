@@ -45,7 +45,7 @@ def test_fuse_writes_what_reconstruct_writes(tiny_weights, input_png, tmp_path):
     out = tmp_path / "f"
     W, H = Image.open(input_png).size
     r = _cli("fuse", input_png, input_png, "-o", str(out), "--poses", str(tmp_path / "p.json"), "--weights",
-             tiny_weights, "--mesh", "poisson", "--gif", "--box", f"0,0,{W},{H}", "--box", "0,0,0,0")
+             tiny_weights, "--mesh", "tsdf", "--gif", "--box", f"0,0,{W},{H}", "--box", "0,0,0,0")
     assert r.returncode == 0, r.stderr
     names = set(os.listdir(out))
     stem = os.path.splitext(os.path.basename(input_png))[0]

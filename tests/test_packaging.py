@@ -117,3 +117,16 @@ def test_open3d_loads_without_its_plotly_viewer_until_it_is_called(tmp_path):
     r = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
     assert r.stdout.split() == ["False", "False", "Figure", "1", "True"]
+
+
+def test_the_readmes_api_example_runs(tmp_path):
+    """examples/api_example.py (the README's Python API, as a script) on its bundled photo: views, cloud and the
+    volume's mesh written."""
+    r = subprocess.run([sys.executable, os.path.join(ROOT, "examples", "api_example.py"),
+                        os.path.join(ROOT, "examples", "images", "armchair.png"), str(tmp_path)],
+                       capture_output=True, text=True, timeout=300, env={**os.environ, "OMP_NUM_THREADS": "2"})
+    assert r.returncode == 0, r.stderr
+    assert {"views.png", "preview.png", "cloud.ply", "mesh.glb"} <= set(os.listdir(tmp_path))
+    import trimesh
+
+    assert len(trimesh.load(tmp_path / "mesh.glb", force="mesh").faces) > 1000

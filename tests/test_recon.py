@@ -12,6 +12,7 @@ import torch
 
 from conftest import ROOT, render_pair
 from pc4novis.recon.fusion import align_depth, backproject_views, cloud_depth, fuse, input_colours
+from pc4novis.recon.metrics import chamfer_fscore
 from pc4novis.recon.reconstruct import ReconOptions, azimuth_order, reconstruct, views_to_points
 
 PROGRESS = re.compile(r"^\[ *\d+\.\d s\] ")  # a single image's stage lines on stderr (not errors)
@@ -85,6 +86,40 @@ def test_poisson_mesh_of_the_fused_chair_has_no_balloon(chair_mesh):
     r5, r8 = mesh_report(coarse, pc), mesh_report(mesh_cloud(pc, "poisson"), pc)
     assert r5["faces"] < 0.5 * r8["faces"] and r5["surface_to_cloud_mean_rel"] < 0.03, (r5, r8)
     assert len(mesh_cloud(pc, "ball-pivoting", octree_depth=6).faces) > 0  # no octree: the depth does not apply
+
+
+def test_tsdf_mesh_is_the_fused_volumes_surface_carved_as_the_cloud(chair_mesh):
+    """``--mesh tsdf``: the views' TSDF volume as triangles lies on the true chair (ground-truth renders, 24 views),
+    coloured; a vertex stays only where the cloud kept a point (what the silhouettes carve from the cloud leaves the
+    mesh too); without the views (a cloud file) one clean error that names what does work."""
+    import trimesh
+
+    from pc4novis.nvs.errors import UserError
+    from pc4novis.recon.fusion import FusionInput, run_fusion
+    from pc4novis.recon.mesh import mesh_cloud, mesh_report, uses_octree
+
+    az = [a for a in range(0, 360, 30) for _ in range(2)]
+    v = render_pair(chair_mesh, az, [10.0, 30.0] * 12, size=64)
+    f = FusionInput(backproject_views(v["rgb"], v["depth"], v["mask"], v["K"], v["T"]), v["rgb"], v["depth"],
+                    v["mask"], v["K"], v["T"])
+    pc = run_fusion("tsdf", f, 0.01)
+    m = mesh_cloud(pc, "tsdf", fusion=f, voxel=0.01)
+    truth, _ = trimesh.sample.sample_surface(trimesh.Trimesh(chair_mesh.vertices, chair_mesh.faces), 60000, seed=0)
+    samples, _ = trimesh.sample.sample_surface(m, 30000, seed=0)
+    score, r = chamfer_fscore(samples, truth), mesh_report(m, pc)
+    print({k: round(score[k], 3) for k in ("precision@1%", "fscore@2%")}, r["faces"], "faces")
+    # Poisson on the same cloud: precision@1% .965, F@2% .907 (the surface is as exact; the chair's unseen
+    # underside caps the recall of both)
+    assert score["precision@1%"] > 0.95 and score["fscore@2%"] > 0.88 and r["surface_to_cloud_mean_rel"] < 0.005
+    colours = m.visual.vertex_colors
+    assert colours.shape == (len(m.vertices), 4) and colours[:, :3].std(0).max() > 5  # the renders' colours
+    x = np.asarray(pc.points)[:, 0]
+    half = pc.select_by_index(np.flatnonzero(x > 0).tolist())  # a cloud carved to one side of the chair
+    mh = mesh_cloud(half, "tsdf", fusion=f, voxel=0.01)
+    assert len(mh.faces) < 0.7 * len(m.faces) and mh.vertices[:, 0].min() > -0.01
+    assert not uses_octree("tsdf") and uses_octree("poisson")
+    with pytest.raises(UserError, match="reconstruct or fuse"):
+        mesh_cloud(pc, "tsdf")
 
 
 def test_register_recovers_a_known_rotation(car_mesh):
@@ -341,7 +376,8 @@ def test_cli_reconstruct_shards_over_ranks(tiny_weights, input_png, tmp_path):
     assert sorted(os.listdir(tmp_path / "o")) == ["img1"] and "1 of 1 reconstructed" in r.stdout
 
 
-@pytest.mark.parametrize("case", ["missing", "empty", "garbage", "white", "poses", "tiny_cloud", "bad_cloud"])
+@pytest.mark.parametrize("case", ["missing", "empty", "garbage", "white", "poses", "tiny_cloud", "bad_cloud",
+                                  "tsdf_of_a_file"])
 def test_cli_bad_input_one_line_no_partial_files(case, tiny_weights, input_png, tmp_path):
     from PIL import Image
 
@@ -367,6 +403,13 @@ def test_cli_bad_input_one_line_no_partial_files(case, tiny_weights, input_png, 
         pc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(np.random.rand(5, 3)))
         o3d.io.write_point_cloud(str(tmp_path / "c.ply"), pc)
         args = ["mesh", str(tmp_path / "c.ply"), "-o", str(out / "m.ply")]
+        out.mkdir()
+    elif case == "tsdf_of_a_file":  # the volume's surface needs the views: a cloud file has none
+        import open3d as o3d
+
+        pc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(np.random.default_rng(0).random((500, 3))))
+        o3d.io.write_point_cloud(str(tmp_path / "c.ply"), pc)
+        args = ["mesh", str(tmp_path / "c.ply"), "-o", str(out / "m.ply"), "--method", "tsdf"]
         out.mkdir()
     else:
         (tmp_path / "c.ply").write_text("not a cloud")
