@@ -145,15 +145,24 @@ def violation_table(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, e
     return table
 
 
+# an estimated step is the full turn (360 / V: the photos went round once) unless another step's cost is lower than
+# (1 - this) x the full turn's. Chosen on validation renders at exact steps (bench/experiments/turntable_step.py,
+# 0-0.4 tried; docs/experiment-log.md): sets right, full turns 4 x 90 / 8 x 45 .65 / .60 -> .73 / .82, partial arcs
+# unchanged within .01; confirmed on 50 other objects (.67 / .58 -> .79 / .81, arcs within .02)
+FULL_TURN_MARGIN = 0.1
+
+
 def turntable_turns(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, elevation: float,
                     step: float | None = None, prior: list[float] | None = None, prior_weight: float = SEARCH_WEIGHT,
-                    slack: int = 1) -> tuple[list[float], dict]:
+                    slack: int = 1, full_turn_margin: float = FULL_TURN_MARGIN) -> tuple[list[float], dict]:
     """Turns of photos taken in order on a turntable: photo i at i x ``step`` degrees from the first, one direction.
 
-    ``step`` known (its magnitude; the direction is chosen), or None: every whole degree in 5..180 (and 360 / V,
-    a full turn in V photos). The pick minimises ``search_turns``' cost over these few candidates -- the summed
-    free-space violation of every ordered pair, plus the prior's pull -- instead of over every combination of free
-    turns, which a set of a few photos can fit wrongly. Returns (turns, {"step": signed degrees, "cost", "estimated"}).
+    ``step`` known (its magnitude; the direction is chosen), or None: every whole degree in 5..180 and 360 / V,
+    a full turn in V photos. The cost of each is ``search_turns``' -- the summed free-space violation of every
+    ordered pair, plus the prior's pull -- over these few candidates instead of every combination of free turns,
+    which a set of a few photos can fit wrongly; the pick is the lowest, but the full turn (the way people use a
+    turntable) unless the lowest is under (1 - ``full_turn_margin``) x its cost. Returns (turns, {"step": signed
+    degrees, "cost", "estimated", "full_turn": whether the full turn was taken over a lower cost}).
     depth, masks (V, 1, H, W); K (3, 3).
     """
     V = len(depth)
@@ -161,7 +170,7 @@ def turntable_turns(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, e
         return [0.0], {"step": 0.0, "cost": 0.0, "estimated": step is None}
     table = violation_table(depth, masks, K, elevation, slack)
     steps = [abs(float(step))] if step else sorted(set(np.arange(5.0, 181.0).tolist()) | {360.0 / V})
-    best: tuple | None = None
+    costs = {}
     for st in steps:
         for sign in (1.0, -1.0):
             turns = np.array([sign * st * i for i in range(V)]) % 360.0
@@ -169,10 +178,15 @@ def turntable_turns(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, e
                        for i in range(V) for j in range(i + 1, V))
             if prior:
                 cost += prior_weight * sum(_pull(np.array([turns[i]]), prior[i])[0] for i in range(1, V))
-            if best is None or cost < best[0] - 1e-12:
-                best = (float(cost), sign * st, turns)
-    cost, signed, turns = best
-    return [float(t) for t in turns], {"step": signed, "cost": round(cost, 4), "estimated": step is None}
+            costs.setdefault(sign * st, float(cost))  # 180 and -180 are one step: the first sign kept
+    best = min(costs, key=costs.get)  # the first of equal costs, as before
+    full = min((360.0 / V, -360.0 / V), key=lambda s: costs.get(s, np.inf))
+    held = False
+    if step is None and full != best and costs[best] >= (1 - full_turn_margin) * costs[full]:
+        best, held = full, True
+    turns = np.array([best * i for i in range(V)]) % 360.0
+    return [float(t) for t in turns], {"step": best, "cost": round(costs[best], 4), "estimated": step is None,
+                                       "full_turn": held}
 
 
 def _refine(turns: list[float], table: np.ndarray, prior: list[float] | None, prior_weight: float,

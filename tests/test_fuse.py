@@ -33,6 +33,30 @@ def test_turntable_turns_find_the_step_and_its_direction_from_true_depth(chair_m
     assert abs(given["step"]) == step and not given["estimated"] and backwards["step"] == -given["step"]
 
 
+def test_an_estimated_step_is_the_full_turn_unless_another_is_clearly_cheaper(monkeypatch):
+    """``turntable_turns``' rule on a made-up cost table (every pair the same): the full turn (90 for 4 photos)
+    costs 12 x f, a 50-degree step 12 x g; the lowest cost wins only under (1 - FULL_TURN_MARGIN) x the full
+    turn's; a given step is never overruled."""
+    import pc4novis.recon.turns as T
+
+    def table(f, g):
+        base = np.ones(360)
+        base[[90, 180, 270]] = f
+        base[[50, 100, 150, 310, 260, 210]] = g
+        return lambda *a, **k: np.broadcast_to(base, (4, 4, 360))
+
+    x = torch.zeros(4, 1, 8, 8)
+    monkeypatch.setattr(T, "violation_table", table(0.5, 0.47))  # 50 degrees 6 % cheaper: the full turn stays
+    turns, info = T.turntable_turns(x, x, torch.eye(3), 10.0)
+    assert info["step"] == 90 and info["full_turn"] and turns == [0.0, 90.0, 180.0, 270.0], info
+    monkeypatch.setattr(T, "violation_table", table(0.5, 0.4))  # 20 % cheaper: the lowest cost wins
+    turns, info = T.turntable_turns(x, x, torch.eye(3), 10.0)
+    assert info["step"] == 50 and not info["full_turn"] and info["cost"] == pytest.approx(12 * 0.4), info
+    assert T.turntable_turns(x, x, torch.eye(3), 10.0, full_turn_margin=0.0)[1]["step"] == 50
+    monkeypatch.setattr(T, "violation_table", table(0.5, 0.47))
+    assert T.turntable_turns(x, x, torch.eye(3), 10.0, step=50)[1]["step"] == 50  # given: taken as it is
+
+
 def _cli(*args):
     return subprocess.run([sys.executable, "-m", "pc4novis.apps.cli", *args], cwd=ROOT, capture_output=True,
                           text=True, timeout=600)
