@@ -68,7 +68,7 @@ def turntable_photos(folder: str, size: int = 512) -> list[str]:
 def run(image: str | list[str], out: str, threads: int, extra: list[str], command: str = "reconstruct") -> float:
     images = [image] if isinstance(image, str) else image
     t = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "pc4novis.apps.cli", command, *images, "-o", out, "--threads",
+    subprocess.run([sys.executable, "-m", "pc4novis.apps.console", command, *images, "-o", out, "--threads",
                     str(threads), "--quiet", "--force", *extra], check=True, cwd=ROOT)
     return time.perf_counter() - t
 

@@ -82,3 +82,20 @@ def test_a_reader_that_leaves_early_stops_the_command_quietly():
     p.stdout.close()  # before the interpreter has started: its first write finds no reader
     err = p.stderr.read().decode()
     assert p.wait(timeout=120) == 141 and err == "", err
+
+
+def test_the_console_command_leaves_with_mains_code_and_flushed_streams(monkeypatch, capsys):
+    """``pc4novis`` (``apps.console.run``): main's exit code through ``os._exit`` (no interpreter teardown: 0.4-0.7 s
+    with torch loaded, issue 59), what main printed flushed first."""
+    import pc4novis.apps.cli as cli
+    import pc4novis.apps.console as console
+
+    def fake_main():
+        print("wrote out/cloud.ply")
+        return 3
+
+    left = []
+    monkeypatch.setattr(cli, "main", fake_main)
+    monkeypatch.setattr(console.os, "_exit", left.append)
+    console.run()
+    assert left == [3] and capsys.readouterr().out == "wrote out/cloud.ply\n"

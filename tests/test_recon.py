@@ -122,6 +122,34 @@ def test_tsdf_mesh_is_the_fused_volumes_surface_carved_as_the_cloud(chair_mesh):
         mesh_cloud(pc, "tsdf")
 
 
+@pytest.mark.parametrize("point_px", [3, 5])
+def test_cloud_pictures_one_splat_match_every_point_splatted_at_each_offset(point_px):
+    """``render_cloud`` (one 1-px splat, each pixel the nearest point of its window) against
+    ``render_cloud_reference`` (every point copied to each pixel of its footprint): the same pictures but for
+    ties and rounding at half pixels; a point just outside the picture still covers its edge in both."""
+    from pc4novis.recon.preview import render_cloud, render_cloud_reference
+
+    g = np.random.default_rng(0)
+    pts = g.normal(size=(4000, 3))
+    pts = pts / np.linalg.norm(pts, axis=1, keepdims=True) * np.array([0.9, 0.6, 0.9])  # an ellipsoid's shell
+    cols = g.random((4000, 3))
+    az, el = [0.0, 70.0, 200.0], [20.0, -10.0, 45.0]
+    fast, ref = render_cloud(pts, cols, az, el, 48, point_px=point_px), \
+        render_cloud_reference(pts, cols, az, el, 48, point_px=point_px)
+    same = ((fast - ref).abs().amax(1) < 1e-6).float().mean()
+    assert fast.shape == ref.shape == (3, 3, 48, 48) and same > 0.995, float(same)
+    from pc4novis.nvs.geometry import Camera, invert_pose, transform_points
+
+    cam = Camera.from_fov(40.0, 24, torch.tensor([90.0]), torch.tensor([0.0]), 3.0)
+    K = cam.K[0]
+    z = 3.0  # a point whose pixel is one left of the 24 px picture's first column
+    X = torch.tensor([[[(-1.0 - K[0, 2]) * z / K[0, 0], (11.0 - K[1, 2]) * z / K[1, 1], z]]])
+    edge = transform_points(invert_pose(cam.pose), X)[0].numpy()
+    a, b = (f(edge, np.zeros((1, 3)), [90.0], [0.0], 24, point_px=point_px)
+            for f in (render_cloud, render_cloud_reference))
+    assert torch.equal(a, b) and (a[0, :, :, 0] < 1).any() and not (a[0, :, :, point_px // 2:] < 1).any()
+
+
 def test_register_recovers_a_known_rotation(car_mesh):
     import open3d as o3d
 
