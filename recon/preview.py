@@ -151,7 +151,10 @@ def photo_mask_pictures(rgb: np.ndarray, mask: np.ndarray, original_size: tuple[
     m8 = mask.astype(np.uint8) * 255
     if (m8.shape[1], m8.shape[0]) != tuple(original_size):
         m8 = (cv2.resize(m8, tuple(original_size), interpolation=cv2.INTER_LINEAR) > 127).astype(np.uint8) * 255
-    im = cv2.convertScaleAbs(np.ascontiguousarray(rgb, np.float32), alpha=255.0)  # rounds and saturates
+    from pc4novis.nvs.photo.matte import contiguous_source
+
+    src, k = contiguous_source(rgb)  # the RGBA photo itself where rgb is its view: no 12 MP copy
+    im = np.ascontiguousarray(cv2.convertScaleAbs(src, alpha=255.0)[..., :k])  # rounds and saturates
     tint = np.empty_like(im)
     tint[:] = (140, 25, 25)
     out = cv2.copyTo(im, mask.astype(np.uint8), cv2.addWeighted(im, 0.35, tint, 0.65, 0))

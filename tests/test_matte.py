@@ -795,3 +795,26 @@ def test_stamp_cutouts_split_keeps_variants_together_and_writes_half_a(tmp_path)
     with np.load(out) as z:
         assert z["rgba"].shape == (3 * len(split["A"]), 256, 256, 4)
         assert z["rgba"][0, 0, 0, 3] == 0 and z["rgba"][0, 128, 128, 3] == 200  # padded square, centred
+
+
+def test_the_photos_rgb_view_goes_to_opencv_without_a_copy_and_the_same_pictures():
+    """``contiguous_source``: the first three channels of a float RGBA photo (a view) are handed to OpenCV as the
+    RGBA array itself (a 12 MP photo's copy cost 0.3 s each time); anything else is copied. The mask pictures and
+    the downscale for the mask come out the same either way."""
+    import cv2
+
+    from pc4novis.nvs.photo.matte import contiguous_source
+    from pc4novis.recon.preview import photo_mask_pictures
+
+    g = np.random.default_rng(0)
+    rgba = g.random((300, 400, 4), dtype=np.float32)
+    view, copy = rgba[..., :3], np.ascontiguousarray(rgba[..., :3])
+    src, k = contiguous_source(view)
+    assert src is rgba and k == 3
+    assert contiguous_source(copy)[0] is copy and contiguous_source(rgba[1:, :, :3])[0] is not rgba
+    small = cv2.resize(src, (100, 75), interpolation=cv2.INTER_AREA)[..., :k]
+    assert np.array_equal(small, cv2.resize(copy, (100, 75), interpolation=cv2.INTER_AREA))
+    mask = np.zeros((300, 400), bool)
+    mask[50:250, 100:300] = True
+    for a, b in zip(photo_mask_pictures(view, mask, (800, 600)), photo_mask_pictures(copy, mask, (800, 600))):
+        assert np.array_equal(np.asarray(a), np.asarray(b))

@@ -24,9 +24,9 @@ def frame_object(rgb: np.ndarray, mask: np.ndarray, size: int, fill: float = FIL
     Returns rgb (3, size, size), mask (1, size, size) and the frame transform
     {"scale", "offset"}: original pixel (x, y) -> (scale * x + offset[0], scale * y + offset[1]).
     """
-    if box is None:
-        ys, xs = np.nonzero(mask)
-        box = (ys.min(), ys.max() + 1, xs.min(), xs.max() + 1)
+    if box is None:  # the rows' and columns' any(): a 12 MP photo's nonzero() took 0.1 s
+        ys, xs = np.flatnonzero(mask.any(1)), np.flatnonzero(mask.any(0))
+        box = (ys[0], ys[-1] + 1, xs[0], xs[-1] + 1)
     y0, y1, x0, x1 = box
     side = max(y1 - y0, x1 - x0)
     canvas_side = int(np.ceil(side / fill))
@@ -37,8 +37,9 @@ def frame_object(rgb: np.ndarray, mask: np.ndarray, size: int, fill: float = FIL
     # paste the intersection of the image and the canvas window
     sy0, sx0 = max(0, -oy), max(0, -ox)
     sy1, sx1 = min(rgb.shape[0], canvas_side - oy), min(rgb.shape[1], canvas_side - ox)
-    comp = np.where(mask[..., None], rgb, 1.0)
-    canvas[sy0 + oy:sy1 + oy, sx0 + ox:sx1 + ox] = comp[sy0:sy1, sx0:sx1]
+    # only the window: the whole 12 MP photo composited took 0.2 s
+    comp = np.where(mask[sy0:sy1, sx0:sx1, None], rgb[sy0:sy1, sx0:sx1], 1.0)
+    canvas[sy0 + oy:sy1 + oy, sx0 + ox:sx1 + ox] = comp
     mcanvas[sy0 + oy:sy1 + oy, sx0 + ox:sx1 + ox] = mask[sy0:sy1, sx0:sx1]
     t = torch.from_numpy(canvas).permute(2, 0, 1)[None]
     m = torch.from_numpy(mcanvas)[None, None]

@@ -73,7 +73,8 @@ def _to_float_rgba(im: Image.Image) -> np.ndarray:
         g = (g - lo) / (hi - lo) if hi > lo else np.zeros_like(g)
         return np.stack([g, g, g, np.ones_like(g)], -1)
     has_alpha = "A" in im.getbands() or (mode == "P" and "transparency" in im.info) or mode in ("LA", "PA")
-    u8 = np.asarray(im.convert("RGBA" if has_alpha else "RGB"))
+    target = "RGBA" if has_alpha else "RGB"
+    u8 = np.asarray(im if im.mode == target else im.convert(target))  # a JPEG is RGB already: no 12 MP copy
     arr = np.empty(u8.shape[:2] + (4,), np.float32)  # filled in place: a 12 MP photo's copy is 190 MB
     np.multiply(u8, np.float32(1 / 255), out=arr[..., :u8.shape[-1]], casting="unsafe")
     if u8.shape[-1] == 3:
