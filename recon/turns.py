@@ -178,7 +178,7 @@ def turntable_turns(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, e
                        for i in range(V) for j in range(i + 1, V))
             if prior:
                 cost += prior_weight * sum(_pull(np.array([turns[i]]), prior[i])[0] for i in range(1, V))
-            costs.setdefault(sign * st, float(cost))  # 180 and -180 are one step: the first sign kept
+            costs[sign * st] = float(cost)
     best = min(costs, key=costs.get)  # the first of equal costs, as before
     full = min((360.0 / V, -360.0 / V), key=lambda s: costs.get(s, np.inf))
     held = False
