@@ -36,11 +36,13 @@ def point_spacing(cloud: o3d.geometry.PointCloud) -> float:
     return float(np.median(np.asarray(cloud.compute_nearest_neighbor_distance())))
 
 
-def _to_trimesh(v: np.ndarray, f: np.ndarray, cloud: o3d.geometry.PointCloud) -> trimesh.Trimesh:
-    """trimesh with vertex colours taken from the nearest cloud point (meshers may move or add vertices)."""
+def _to_trimesh(v: np.ndarray, f: np.ndarray, cloud: o3d.geometry.PointCloud, tree: cKDTree | None = None
+                ) -> trimesh.Trimesh:
+    """trimesh with vertex colours taken from the nearest cloud point (meshers may move or add vertices);
+    ``tree``: the cloud's k-d tree where the mesher has one."""
     m = trimesh.Trimesh(vertices=v, faces=f, process=False)
     if cloud.has_colors() and len(v):
-        _, j = cKDTree(np.asarray(cloud.points)).query(v)
+        _, j = (tree or cKDTree(np.asarray(cloud.points))).query(v, workers=-1)
         c = np.asarray(cloud.colors)[j]
         m.visual.vertex_colors = np.concatenate([np.round(c * 255), np.full((len(c), 1), 255)], 1).astype(np.uint8)
     return m
@@ -141,11 +143,11 @@ def tsdf(cloud: o3d.geometry.PointCloud, fusion=None, voxel: float | None = None
                         "(--mesh tsdf); for a cloud file choose poisson, screened-poisson or ball-pivoting")
     _check(cloud)
     mesh = tsdf_mesh(fusion, voxel)
-    v = np.asarray(mesh.vertices)
-    if len(v):
-        d, _ = cKDTree(np.asarray(cloud.points)).query(v, distance_upper_bound=voxel, workers=-1)
+    tree = cKDTree(np.asarray(cloud.points))
+    if len(mesh.vertices):
+        d, _ = tree.query(np.asarray(mesh.vertices), distance_upper_bound=voxel, workers=-1)
         mesh.remove_vertices_by_mask(~np.isfinite(d))
-    return _to_trimesh(np.asarray(mesh.vertices), np.asarray(mesh.triangles), cloud)
+    return _to_trimesh(np.asarray(mesh.vertices), np.asarray(mesh.triangles), cloud, tree)
 
 
 # name -> method (cloud -> trimesh); the CLI's --mesh / --method choices, the API and the web app read this dict.
@@ -154,11 +156,16 @@ MESH_METHODS = {"poisson": poisson, "screened-poisson": screened_poisson, "ball-
                 "tsdf": tsdf}
 
 
-def uses_octree(method: str) -> bool:
-    """Whether the registered meshing ``method`` builds an octree (takes ``octree_depth``: the Poisson ones)."""
+def _takes(method: str) -> set[str]:
+    """The keyword arguments the registered meshing ``method`` takes."""
     import inspect
 
-    return method in MESH_METHODS and "octree_depth" in inspect.signature(MESH_METHODS[method]).parameters
+    return set(inspect.signature(MESH_METHODS[method]).parameters)
+
+
+def uses_octree(method: str) -> bool:
+    """Whether the registered meshing ``method`` builds an octree (takes ``octree_depth``: the Poisson ones)."""
+    return method in MESH_METHODS and "octree_depth" in _takes(method)
 
 
 def mesh_cloud(cloud: o3d.geometry.PointCloud, method: str = "poisson", octree_depth: int = OCTREE_DEPTH,
@@ -166,12 +173,9 @@ def mesh_cloud(cloud: o3d.geometry.PointCloud, method: str = "poisson", octree_d
     """The registered meshing ``method`` on ``cloud`` (``octree_depth``: for the methods that build an octree, the
     Poisson ones; ``fusion``, ``voxel``: the views the cloud was fused from, for the methods that mesh their volume);
     one clean error line when it fails or makes nothing."""
-    import inspect
-
     if method not in MESH_METHODS:
         raise UserError(f"unknown meshing method {method!r}; choose one of {', '.join(MESH_METHODS)}")
-    fn = MESH_METHODS[method]
-    params = inspect.signature(fn).parameters
+    fn, params = MESH_METHODS[method], _takes(method)
     for name, value in (("octree_depth", octree_depth), ("fusion", fusion), ("voxel", voxel)):
         if name in params:
             kw[name] = value

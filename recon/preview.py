@@ -20,24 +20,33 @@ def render_cloud(points: np.ndarray, colors: np.ndarray, azimuths, elevations, s
 
     An odd footprint is one 1-px splat on a canvas ``point_px // 2`` wider each side, each pixel then taking the
     nearest point of its window (``_footprint``): what ``render_cloud_reference`` gets by splatting every point at
-    each of the footprint's offsets, with one splat instead of ``point_px``² (the preview 0.2 -> 0.05 s; tested
-    against it).
+    each of the footprint's offsets, with one splat instead of ``point_px``² (the preview's six views 0.45 -> 0.07 s;
+    tested against it).
     """
+    if point_px % 2 == 0:
+        return render_cloud_reference(points, colors, azimuths, elevations, size, fov_deg, distance, point_px)
+    pc, C, K = _in_cameras(points, colors, azimuths, elevations, size, fov_deg, distance)
+    if pc is None:
+        return torch.ones(len(C), 3, size, size)
+    r = point_px // 2
+    K = K.clone()
+    K[:2, 2] += r  # the canvas is r px wider each side: points just outside the picture still cover its edge
+    return _footprint(splat(pc, C, K, size + 2 * r, size + 2 * r), r, size)
+
+
+def _in_cameras(points: np.ndarray, colors: np.ndarray, azimuths, elevations, size: int, fov_deg: float,
+                distance: float):
+    """(points (V, N, 3) in each camera's frame, colours (V, N, 3), K (3, 3)) of the viewing-sphere cameras;
+    (None, (V,) placeholder, None) for an empty cloud."""
     az = torch.as_tensor(azimuths, dtype=torch.float32).reshape(-1)
     el = torch.as_tensor(elevations, dtype=torch.float32).reshape(-1).expand_as(az)
     V = len(az)
     if len(points) == 0:
-        return torch.ones(V, 3, size, size)
-    if point_px % 2 == 0:
-        return render_cloud_reference(points, colors, az, el, size, fov_deg, distance, point_px)
-    r = point_px // 2
+        return None, torch.zeros(V), None
     cam = Camera.from_fov(fov_deg, size, az, el, distance)
-    K = cam.K[0].clone()
-    K[:2, 2] += r  # the canvas is r px wider each side: points just outside the picture still cover its edge
     P = torch.from_numpy(np.asarray(points, np.float32))[None].expand(V, -1, -1)
     C = torch.from_numpy(np.asarray(colors, np.float32))[None].expand(V, -1, -1)
-    s = splat(transform_points(cam.pose, P), C, K, size + 2 * r, size + 2 * r)
-    return _footprint(s, r, size)
+    return transform_points(cam.pose, P), C, cam.K[0]
 
 
 def _footprint(s, r: int, size: int) -> torch.Tensor:
@@ -60,16 +69,9 @@ def render_cloud_reference(points: np.ndarray, colors: np.ndarray, azimuths, ele
                            fov_deg: float = 40.0, distance: float = 3.0, point_px: int = 3) -> torch.Tensor:
     """``render_cloud`` by replicating every point at each offset of its footprint (scaled by depth / f, so a
     copy lands whole pixels away) and splatting them all: the slow reference, and the path of even footprints."""
-    az = torch.as_tensor(azimuths, dtype=torch.float32).reshape(-1)
-    el = torch.as_tensor(elevations, dtype=torch.float32).reshape(-1).expand_as(az)
-    cam = Camera.from_fov(fov_deg, size, az, el, distance)
-    T, K = cam.pose, cam.K[0]
-    V = len(az)
-    if len(points) == 0:
-        return torch.ones(V, 3, size, size)
-    P = torch.from_numpy(np.asarray(points, np.float32))[None].expand(V, -1, -1)
-    C = torch.from_numpy(np.asarray(colors, np.float32))[None].expand(V, -1, -1)
-    pc = transform_points(T, P)
+    pc, C, K = _in_cameras(points, colors, azimuths, elevations, size, fov_deg, distance)
+    if pc is None:
+        return torch.ones(len(C), 3, size, size)
     offs = [(dx, dy) for dx in range(point_px) for dy in range(point_px)]
     shift = torch.tensor(offs, dtype=torch.float32) - (point_px - 1) / 2
     # replicate each point at sub-footprint offsets in the image plane (offset scaled by depth / f)
@@ -151,7 +153,7 @@ def photo_mask_pictures(rgb: np.ndarray, mask: np.ndarray, original_size: tuple[
     m8 = mask.astype(np.uint8) * 255
     if (m8.shape[1], m8.shape[0]) != tuple(original_size):
         m8 = (cv2.resize(m8, tuple(original_size), interpolation=cv2.INTER_LINEAR) > 127).astype(np.uint8) * 255
-    from pc4novis.nvs.photo.matte import contiguous_source
+    from pc4novis.nvs.photo.read import contiguous_source
 
     src, k = contiguous_source(rgb)  # the RGBA photo itself where rgb is its view: no 12 MP copy
     im = np.ascontiguousarray(cv2.convertScaleAbs(src, alpha=255.0)[..., :k])  # rounds and saturates

@@ -798,12 +798,12 @@ def test_stamp_cutouts_split_keeps_variants_together_and_writes_half_a(tmp_path)
 
 
 def test_the_photos_rgb_view_goes_to_opencv_without_a_copy_and_the_same_pictures():
-    """``contiguous_source``: the first three channels of a float RGBA photo (a view) are handed to OpenCV as the
+    """``read.contiguous_source``: the first three channels of a float RGBA photo (a view) are handed to OpenCV as the
     RGBA array itself (a 12 MP photo's copy cost 0.3 s each time); anything else is copied. The mask pictures and
     the downscale for the mask come out the same either way."""
     import cv2
 
-    from pc4novis.nvs.photo.matte import contiguous_source
+    from pc4novis.nvs.photo.read import contiguous_source
     from pc4novis.recon.preview import photo_mask_pictures
 
     g = np.random.default_rng(0)

@@ -1,7 +1,7 @@
 """How ``fuse --turntable`` finds the step between photos, on sets of held-out renders at exact steps (issue 59).
 
     python bench/experiments/turntable_step.py data/r64-elev [--ids-from data/r64-all] [--every 3] [--offset 0]
-        [--elevation 15] [--margins 0,0.05,0.1,0.2,0.4,inf] [--colour-weights W,...] [--json OUT]
+        [--elevation 15] [--margins 0,0.05,0.1,0.2,0.4,inf] [--json OUT]
 
 ``data/r64-elev`` has every object at 8 azimuths 45 degrees apart (elevations 0-60). For each validation object
 (``--ids-from``'s test split, neither chairs nor cars: every ``--every``-th from ``--offset``) the sets below start
@@ -14,9 +14,7 @@ Only the step search runs (``recon.turns.turntable_turns``' cost on the depth ne
 at the true elevation): a set is right when every photo's turn is within 20 degrees of the truth (the turns
 go either way round: the better direction is taken, as the bench's "registered" takes the first photo's frame).
 Each ``--margins`` value m is a rule: take the full turn (360 / V, its better direction) unless another step costs
-less than (1 - m) x its cost; ``0``: the lowest cost, ``inf``: always the full turn. ``--colour-weights``: each
-rule also with the cost plus w x the pairs' colour difference where one photo's points land on the other's
-surface (``colour_by_turn``), which free space alone cannot see (a car turned half round fits its own outline).
+less than (1 - m) x its cost; ``0``: the lowest cost (as shipped), ``inf``: always the full turn.
 """
 
 from __future__ import annotations
@@ -49,49 +47,6 @@ def step_costs(table: np.ndarray, V: int) -> dict[float, float]:
     return out
 
 
-def colour_by_turn(rgb_i, depth_i, mask_i, rgb_j, depth_j, mask_j, K, elevation, turns, tol=0.1):
-    """Mean absolute colour difference between photo i's object pixels and the pixels of photo j they land on
-    where j sees them (inside j's mask, within ``tol`` of j's depth), for each turn of j from i; 1 where none."""
-    import torch
-
-    from pc4novis.nvs.geometry import invert_pose, pose_from_angles
-    from pc4novis.nvs.geometry.depth import project, transform_points, unproject
-
-    H, W = depth_j.shape[-2:]
-    sel = mask_i[0] > 0.5
-    P = unproject(depth_i[None], K)[0][sel]
-    c_i = rgb_i.permute(1, 2, 0)[sel]  # (N, 3)
-    if not len(P):
-        return torch.ones(len(turns))
-    pose_i = pose_from_angles(torch.zeros(1), torch.full((1,), float(elevation))).to(P.dtype)
-    pose_j = pose_from_angles(turns.to(P.dtype), torch.full((len(turns),), float(elevation))).to(P.dtype)
-    Q = transform_points(pose_j @ invert_pose(pose_i), P[None].expand(len(turns), -1, -1))
-    uv, z = project(Q, K.to(P.dtype))
-    u, v = uv[..., 0].round().long(), uv[..., 1].round().long()
-    inside = (u >= 0) & (u < W) & (v >= 0) & (v < H) & (z > 0)
-    uc, vc = u.clamp(0, W - 1), v.clamp(0, H - 1)
-    seen = inside & (mask_j[0][vc, uc] > 0.5) & ((z - depth_j[0][vc, uc]).abs() < tol)
-    diff = (rgb_j[:, vc, uc].permute(1, 2, 0) - c_i[None]).abs().mean(-1)  # (T, N)
-    n = seen.sum(1)
-    out = (diff * seen).sum(1) / n.clamp(min=1)
-    return torch.where(n > 0, out, torch.ones_like(out))
-
-
-def colour_table(rgbs, depth, masks, K, elevation):
-    """(V, V, 360): ``colour_by_turn`` of photo i against j for j's azimuth i's + d degrees."""
-    import itertools
-
-    import torch
-
-    V = len(depth)
-    degs = torch.arange(360, dtype=torch.float32)
-    table = np.zeros((V, V, 360))
-    for i, j in itertools.permutations(range(V), 2):
-        table[i, j] = colour_by_turn(rgbs[i], depth[i], masks[i], rgbs[j], depth[j], masks[j], K, elevation,
-                                     degs).numpy()
-    return table
-
-
 def pick(costs: dict[float, float], V: int, margin: float) -> float:
     """The signed step a rule takes: the full turn unless another costs less than (1 - margin) x its cost."""
     best = min(costs, key=costs.get)
@@ -117,7 +72,6 @@ def main() -> None:
     ap.add_argument("--elevation", type=float, default=15.0)
     ap.add_argument("--margins", default="0,0.05,0.1,0.2,0.4,inf")
     ap.add_argument("--threads", type=int, default=2)
-    ap.add_argument("--colour-weights", default="", help="also the free-space cost + w x the colour table's")
     ap.add_argument("--json", default=None)
     a = ap.parse_args()
 
@@ -130,11 +84,9 @@ def main() -> None:
 
     torch.set_num_threads(a.threads)
     margins = [float(m) for m in a.margins.split(",")]
-    weights = [float(w) for w in a.colour_weights.split(",") if w]
-    rules = [(m, 0.0) for m in margins] + [(m, w) for w in weights for m in margins]
     ids = split_part(a.ids_from, other_than=("chairs", "cars"))[a.offset::a.every]
     model, _ = load_model(default_weights(), "cpu")
-    hits = {name: {r: [] for r in rules} for name in SETS}
+    hits = {name: {m: [] for m in margins} for name in SETS}
     for oid in ids:
         path = os.path.join(a.root, oid)
         if not os.path.isdir(path):
@@ -147,18 +99,16 @@ def main() -> None:
                 rgbs, masks = torch.stack([v[0] for v in views]), torch.stack([v[1] for v in views])
                 with torch.no_grad():
                     depth = model.depth(rgbs)["depth"] * masks
-                free = violation_table(depth, masks, K, a.elevation)
-                colour = colour_table(rgbs, depth, masks, K, a.elevation) if weights else 0
-                for m, w in rules:
-                    costs = step_costs(free + w * colour, V)
-                    hits[name][(m, w)].append(right(pick(costs, V, m), step, V))
-        print(oid, " ".join(f"{n}: {''.join(str(int(hits[n][r][-1])) for r in rules)}" for n in SETS), flush=True)
-    out = {"objects": ids, "elevation": a.elevation, "sets_per_kind": len(hits["full 4 x 90"][rules[0]]), "right": {}}
-    print(f"{'full turn unless another costs < (1 - m) x; colour weight w':60s}" + "".join(f"{n:>13s}" for n in SETS))
-    for m, w in rules:
-        row = {n: float(np.mean(hits[n][(m, w)])) for n in SETS}
-        out["right"][f"m={m:g} w={w:g}"] = row
-        print(f"{f'm = {m:g}, w = {w:g}':60s}" + "".join(f"{row[n]:13.3f}" for n in SETS))
+                costs = step_costs(violation_table(depth, masks, K, a.elevation), V)
+                for m in margins:
+                    hits[name][m].append(right(pick(costs, V, m), step, V))
+        print(oid, " ".join(f"{n}: {int(hits[n][0][-1])}{int(hits[n][margins[-1]][-1])}" for n in SETS), flush=True)
+    out = {"objects": ids, "elevation": a.elevation, "sets_per_kind": len(hits["full 4 x 90"][0]), "right": {}}
+    print(f"{'rule: full turn unless another step costs < (1 - m) x':55s}" + "".join(f"{n:>13s}" for n in SETS))
+    for m in margins:
+        row = {n: float(np.mean(hits[n][m])) for n in SETS}
+        out["right"][str(m)] = row
+        print(f"m = {m:<52g}" + "".join(f"{row[n]:13.3f}" for n in SETS))
     if a.json:
         from pc4novis.nvs.export import atomic_write_json
 

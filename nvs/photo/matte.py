@@ -397,6 +397,8 @@ def _remove_background(rgb: np.ndarray, used: str, weights: str | None, refine: 
         import cv2
 
         s = MASK_MAX_SIDE / max(H, W)
+        from .read import contiguous_source
+
         src, k = contiguous_source(rgb)
         small = cv2.resize(src, (max(1, round(W * s)), max(1, round(H * s))), interpolation=cv2.INTER_AREA)[..., :k]
         m = _remove_background(small, used, weights, refine, fill_holes, info)
@@ -405,18 +407,6 @@ def _remove_background(rgb: np.ndarray, used: str, weights: str | None, refine: 
         return np.zeros(rgb.shape[:2], bool)
     m = refine_mask(rgb, MATTE_METHODS[used](rgb, weights, info), refine)
     return fill_object_holes(rgb, m) if fill_holes else m
-
-
-def contiguous_source(rgb: np.ndarray) -> tuple[np.ndarray, int]:
-    """(a C-contiguous float32 array whose first channels are ``rgb`` (H, W, k), k): ``rgb`` itself, or the RGBA
-    photo it is the first three channels of (a view), which OpenCV takes as it is -- a copy of a 12 MP photo's
-    three channels cost 0.3 s each time; OpenCV's per-channel operations give the same values either way."""
-    b = rgb.base
-    if (not rgb.flags.c_contiguous and isinstance(b, np.ndarray) and b.dtype == np.float32 == rgb.dtype
-            and b.flags.c_contiguous and b.ndim == 3 and b.shape[:2] == rgb.shape[:2] and b.shape[2] > rgb.shape[2]
-            and rgb.strides == b.strides and rgb.ctypes.data == b.ctypes.data):
-        return b, rgb.shape[2]
-    return np.ascontiguousarray(rgb, np.float32), rgb.shape[2]
 
 
 def foreground(rgba: np.ndarray, mask_path: str | np.ndarray | None = None, matte: str = "auto",

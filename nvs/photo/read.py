@@ -82,6 +82,18 @@ def _to_float_rgba(im: Image.Image) -> np.ndarray:
     return arr
 
 
+def contiguous_source(rgb: np.ndarray) -> tuple[np.ndarray, int]:
+    """(a C-contiguous float32 array whose first channels are ``rgb`` (H, W, k), k): ``rgb`` itself, or the RGBA
+    photo it is the first three channels of (a view), which OpenCV takes as it is -- a copy of a 12 MP photo's
+    three channels cost 0.3 s each time; OpenCV's per-channel operations give the same values either way."""
+    b = rgb.base
+    if (not rgb.flags.c_contiguous and isinstance(b, np.ndarray) and b.dtype == np.float32 == rgb.dtype
+            and b.flags.c_contiguous and b.ndim == 3 and b.shape[:2] == rgb.shape[:2] and b.shape[2] > rgb.shape[2]
+            and rgb.strides == b.strides and rgb.ctypes.data == b.ctypes.data):
+        return b, rgb.shape[2]
+    return np.ascontiguousarray(rgb, np.float32), rgb.shape[2]
+
+
 # EXIF FocalPlaneResolutionUnit -> millimetres (2: inch, 3: cm, 4: mm, 5: um; 1 "none" is read as inches, as
 # exiftool does for the cameras that write it)
 _PLANE_UNIT_MM = {1: 25.4, 2: 25.4, 3: 10.0, 4: 1.0, 5: 0.001}
