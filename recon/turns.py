@@ -150,6 +150,9 @@ def violation_table(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, e
 # 0-0.4 tried; docs/experiment-log.md): sets right, full turns 4 x 90 / 8 x 45 .65 / .60 -> .73 / .82, partial arcs
 # unchanged within .01; confirmed on 50 other objects (.67 / .58 -> .79 / .81, arcs within .02)
 FULL_TURN_MARGIN = 0.1
+# Estimated steps go round at most once (V x step <= 360; before: every step to 180, so 4 photos could be placed
+# at 0 / 189 / 18 / 207): sets found right on validation renders (same script, at FULL_TURN_MARGIN), full turns
+# 4 x 90 / 8 x 45 .73 / .82 -> .89 / .96, arcs 4 x 45 / 3 x 45 / 3 x 90 .29 / .20 / .60 -> .50 / .42 / .64
 
 
 def turntable_turns(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, elevation: float,
@@ -157,10 +160,11 @@ def turntable_turns(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, e
                     slack: int = 1, full_turn_margin: float = FULL_TURN_MARGIN) -> tuple[list[float], dict]:
     """Turns of photos taken in order on a turntable: photo i at i x ``step`` degrees from the first, one direction.
 
-    ``step`` known (its magnitude; the direction is chosen), or None: every whole degree in 5..180 and 360 / V,
-    a full turn in V photos. The cost of each is ``search_turns``' -- the summed free-space violation of every
-    ordered pair, plus the prior's pull -- over these few candidates instead of every combination of free turns,
-    which a set of a few photos can fit wrongly; the pick is the lowest, but the full turn (the way people use a
+    ``step`` known (its magnitude; the direction is chosen), or None: every whole degree in 5..360 / V and 360 / V
+    itself, the steps with which V photos go round at most once (a turntable is not turned past where it began;
+    on validation renders this lifted every kind of set, see above). The cost of each is ``search_turns``' -- the
+    summed free-space violation of every ordered pair, plus the prior's pull -- over these few candidates instead
+    of every combination of free turns, which a set of a few photos can fit wrongly; the pick is the lowest, but the full turn (the way people use a
     turntable) unless the lowest is under (1 - ``full_turn_margin``) x its cost. Returns (turns, {"step": signed
     degrees, "cost", "estimated", "full_turn": whether the full turn was taken over a lower cost}).
     depth, masks (V, 1, H, W); K (3, 3).
@@ -169,7 +173,7 @@ def turntable_turns(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, e
     if V == 1:
         return [0.0], {"step": 0.0, "cost": 0.0, "estimated": step is None}
     table = violation_table(depth, masks, K, elevation, slack)
-    steps = [abs(float(step))] if step else sorted(set(np.arange(5.0, 181.0).tolist()) | {360.0 / V})
+    steps = [abs(float(step))] if step else sorted(set(np.arange(5.0, 360.0 / V + 1e-9).tolist()) | {360.0 / V})
     costs = {}
     for st in steps:
         for sign in (1.0, -1.0):

@@ -57,6 +57,26 @@ def test_an_estimated_step_is_the_full_turn_unless_another_is_clearly_cheaper(mo
     assert T.turntable_turns(x, x, torch.eye(3), 10.0, step=50)[1]["step"] == 50  # given: taken as it is
 
 
+def test_an_estimated_step_goes_round_at_most_once(monkeypatch):
+    """A made-up cost table where a 171-degree step (4 photos at 0 / 171 / 342 / 153: more than once round, as the
+    bundled car was placed) costs a tenth of everything else: estimated, the step stays within 360 / V; given, it
+    is taken as it is."""
+    import pc4novis.recon.turns as T
+
+    base = np.ones(360)
+    base[[90, 180, 270]] = 0.5
+    base[[171, 342, 153, 189, 18, 207]] = 0.1  # the 171-degree step's pair differences, both directions
+    monkeypatch.setattr(T, "violation_table", lambda *a, **k: np.broadcast_to(base, (4, 4, 360)))
+    x = torch.zeros(4, 1, 8, 8)
+    turns, info = T.turntable_turns(x, x, torch.eye(3), 10.0)
+    assert abs(info["step"]) == 90 and turns in ([0.0, 90.0, 180.0, 270.0], [0.0, 270.0, 180.0, 90.0]), info
+    assert abs(T.turntable_turns(x, x, torch.eye(3), 10.0, step=171)[1]["step"]) == 171
+    base3 = np.ones(360)
+    base3[[150, 210, 300, 60]] = 0.1  # 3 photos at 150-degree steps (0 / 150 / 300): past the start too
+    monkeypatch.setattr(T, "violation_table", lambda *a, **k: np.broadcast_to(base3, (3, 3, 360)))
+    assert abs(T.turntable_turns(x[:3], x[:3], torch.eye(3), 10.0)[1]["step"]) <= 120
+
+
 def _cli(*args):
     return subprocess.run([sys.executable, "-m", "pc4novis.apps.cli", *args], cwd=ROOT, capture_output=True,
                           text=True, timeout=600)

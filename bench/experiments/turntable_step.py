@@ -34,12 +34,14 @@ SETS = {"full 4 x 90": (4, 90), "full 8 x 45": (8, 45), "arc 4 x 45": (4, 45), "
         "arc 3 x 90": (3, 90)}
 
 
-def step_costs(table: np.ndarray, V: int) -> dict[float, float]:
-    """``turntable_turns``' cost of every signed step it considers (no prior)."""
+def step_costs(table: np.ndarray, V: int, once: bool = False) -> dict[float, float]:
+    """``turntable_turns``' cost of every signed step it considers (no prior); ``once``: only steps with which the
+    photos go round at most once (V x step <= 360)."""
     from pc4novis.recon.turns import _pair_cost
 
     out = {}
-    for st in sorted(set(np.arange(5.0, 181.0).tolist()) | {360.0 / V}):
+    top = 360.0 / V if once else 180.0
+    for st in sorted(set(np.arange(5.0, top + 1e-9).tolist()) | {360.0 / V}):
         for sign in (1.0, -1.0):
             turns = np.array([sign * st * i for i in range(V)]) % 360.0
             out[sign * st] = float(sum(_pair_cost(table, i, j, np.rint(turns[j] - turns[i]).astype(int))
@@ -87,6 +89,7 @@ def main() -> None:
     ids = split_part(a.ids_from, other_than=("chairs", "cars"))[a.offset::a.every]
     model, _ = load_model(default_weights(), "cpu")
     hits = {name: {m: [] for m in margins} for name in SETS}
+    hits_once = {name: {m: [] for m in margins} for name in SETS}
     for oid in ids:
         path = os.path.join(a.root, oid)
         if not os.path.isdir(path):
@@ -99,16 +102,21 @@ def main() -> None:
                 rgbs, masks = torch.stack([v[0] for v in views]), torch.stack([v[1] for v in views])
                 with torch.no_grad():
                     depth = model.depth(rgbs)["depth"] * masks
-                costs = step_costs(violation_table(depth, masks, K, a.elevation), V)
+                table = violation_table(depth, masks, K, a.elevation)
+                costs = step_costs(table, V)
+                once = step_costs(table, V, once=True)
                 for m in margins:
                     hits[name][m].append(right(pick(costs, V, m), step, V))
+                    hits_once[name][m].append(right(pick(once, V, m), step, V))
         print(oid, " ".join(f"{n}: {int(hits[n][0][-1])}{int(hits[n][margins[-1]][-1])}" for n in SETS), flush=True)
-    out = {"objects": ids, "elevation": a.elevation, "sets_per_kind": len(hits["full 4 x 90"][0]), "right": {}}
-    print(f"{'rule: full turn unless another step costs < (1 - m) x':55s}" + "".join(f"{n:>13s}" for n in SETS))
-    for m in margins:
-        row = {n: float(np.mean(hits[n][m])) for n in SETS}
-        out["right"][str(m)] = row
-        print(f"m = {m:<52g}" + "".join(f"{row[n]:13.3f}" for n in SETS))
+    out = {"objects": ids, "elevation": a.elevation, "sets_per_kind": len(hits["full 4 x 90"][0]), "right": {},
+           "right_round_once": {}}
+    for key, h, title in (("right", hits, "steps 5-180"), ("right_round_once", hits_once, "steps 5-360/V")):
+        print(f"{title + ': full turn unless another step costs < (1 - m) x':55s}" + "".join(f"{n:>13s}" for n in SETS))
+        for m in margins:
+            row = {n: float(np.mean(h[n][m])) for n in SETS}
+            out[key][str(m)] = row
+            print(f"m = {m:<52g}" + "".join(f"{row[n]:13.3f}" for n in SETS))
     if a.json:
         from pc4novis.nvs.export import atomic_write_json
 
