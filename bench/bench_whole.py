@@ -9,7 +9,8 @@ saved as a JPEG stands in for a phone photo. Each size runs ``--runs`` times wit
 time of each and the stages of the last run (``recon.json``'s timings, and the rest: reading, masking, start-up,
 writing, by difference). ``--fuse`` adds ``pc4novis fuse --turntable`` of four photos without poses: the
 bundled smart car (examples/meshes, held out) rendered at 512 px, azimuths 40 / 130 / 220 / 310 (the first as
-the bundled examples'), elevation 10, on white, saved as JPEGs (issue 59's bar: <= 10 s).
+the bundled examples'), elevation 10, on white, saved as JPEGs (issue 59's bar: <= 10 s). The package's bytecode is written first, as ``scripts/setup.sh`` and
+pip's wheel install do (``--no-bytecode``: time every run compiling the package, as under PYTHONDONTWRITEBYTECODE).
 """
 
 from __future__ import annotations
@@ -80,8 +81,12 @@ def main() -> None:
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--meshes", default="poisson,tsdf", help="the --mesh methods timed beside no mesh")
     ap.add_argument("--fuse", action="store_true", help="also fuse --turntable of 4 photos without poses")
+    ap.add_argument("--no-bytecode", action="store_true", help="leave the package's bytecode as it is")
     ap.add_argument("--json", default=None)
     a = ap.parse_args()
+    if not a.no_bytecode:
+        subprocess.run([sys.executable, "-m", "compileall", "-q", "__init__.py", "apps", "nvs", "recon"], check=True,
+                       cwd=ROOT, stdout=subprocess.DEVNULL)
     rows = {}
     with tempfile.TemporaryDirectory() as d:
         for mp in (float(x) for x in a.sizes.split(",")):
@@ -112,7 +117,7 @@ def main() -> None:
                   f"{info['turntable']['step']:g} (true ±90), fitness {rows[key]['fitness']}", flush=True)
     if a.json:
         with open(a.json, "w") as f:
-            json.dump({"threads": a.threads, "rows": rows}, f, indent=1)
+            json.dump({"threads": a.threads, "bytecode": not a.no_bytecode, "rows": rows}, f, indent=1)
 
 
 if __name__ == "__main__":

@@ -55,3 +55,9 @@ if [ "$(cat "$stamp" 2>/dev/null || true)" != "$want" ]; then
   pip install -e ".[test,app]" >>"$log" 2>&1 || { tail -20 "$log" >&2; echo "setup: pip failed (see $log)" >&2; exit 1; }
   echo "$want" > "$stamp"
 fi
+
+# The package's bytecode, as pip writes it for an installed wheel: an editable install compiles on first import
+# only where Python may write bytecode (PYTHONDONTWRITEBYTECODE unset); without it every run compiles ~200 modules
+# again (~0.5 s of each command's start, issue 59). Up-to-date files are skipped; Python ignores a stale .pyc.
+python -m compileall -q __init__.py apps nvs recon >/dev/null \
+  || echo "setup: warning: could not write the package's bytecode" >&2
