@@ -215,7 +215,8 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
     """
     opts = opts or ReconOptions()
     V, _, S, _ = rgbs.shape
-    if opts.input_elevation is None:  # one camera height for all photos: the median of their estimates
+    elevation_given = opts.input_elevation is not None
+    if not elevation_given:  # one camera height for all photos: the median of their estimates
         from .symmetry import resolve_elevation
 
         opts = replace(opts, input_elevation=float(np.median([resolve_elevation(rgbs[i], masks[i])["elevation"]
@@ -229,9 +230,13 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
         assumed = pose_from_angles(torch.tensor([ref.azimuth]), torch.tensor([opts.input_elevation]))[0]
         est = [assumed]
         if turntable is not None:
-            from .turns import turntable_turns
+            from .turns import STEP_ELEVATIONS, turntable_turns
 
-            turns, info["turntable"] = turntable_turns(depth, masks, K, opts.input_elevation, turntable or None)
+            # the step searched at every elevation only where neither is known (validated so; a given step's
+            # direction is chosen at the estimate, as before: at the free-space elevation the skull's flipped)
+            searched = None if elevation_given or turntable else STEP_ELEVATIONS
+            turns, info["turntable"] = turntable_turns(depth, masks, K, opts.input_elevation, turntable or None,
+                                                       search_elevations=searched)
         else:
             turns = prior_turns(rgbs, masks, depth, K, opts.input_elevation, search_weight)
         info["views"].append({"image": names[0], "fitness": 1.0, "reference": True})

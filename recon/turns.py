@@ -15,7 +15,7 @@ The default of ``fuse`` without poses since 2026-12-18 (fourth stop), at ``SEARC
 
 from __future__ import annotations
 
-import itertools
+import functools
 
 import numpy as np
 import torch
@@ -37,11 +37,18 @@ def violation_by_turn(depth_i: torch.Tensor, mask_i: torch.Tensor, depth_j: torc
     violation depends only on that difference. depth, mask (1, H, W); K (3, 3); turns (T,). Returns (T,) in
     [0, 1] (1.0 where none of i is seen by j).
     """
-    H, W = depth_j.shape[-2:]
-    near = F.max_pool2d(mask_j[None], 2 * slack + 1, 1, slack)[0, 0] if slack > 0 else mask_j[0]
+    seen_at = _turned_pixels(depth_i, mask_i, K, elevation, turns, depth_j.shape[-2:])
+    return _violation(seen_at, depth_j, mask_j, tol, slack, len(turns))
+
+
+def _turned_pixels(depth_i: torch.Tensor, mask_i: torch.Tensor, K: torch.Tensor, elevation: float,
+                   turns: torch.Tensor, size: tuple[int, int]):
+    """Where photo i's object pixels land in a camera turned by each of ``turns`` (the same for every other
+    photo: computed once per photo): (flat pixel index (T, N), depth (T, N), seen (T, N)) or None (no pixels)."""
+    H, W = size
     P = unproject(depth_i[None], K)[0][mask_i[0] > 0.5]  # (N, 3) in camera i
     if not len(P):
-        return torch.ones(len(turns))
+        return None
     pose_i = pose_from_angles(torch.zeros(1), torch.full((1,), float(elevation))).to(P.dtype)
     pose_j = pose_from_angles(turns.to(P.dtype), torch.full((len(turns),), float(elevation))).to(P.dtype)
     rel = pose_j @ invert_pose(pose_i)  # (T, 4, 4): camera i -> camera j
@@ -49,8 +56,17 @@ def violation_by_turn(depth_i: torch.Tensor, mask_i: torch.Tensor, depth_j: torc
     uv, z = project(Q, K.to(P.dtype))
     u, v = uv[..., 0].round().long(), uv[..., 1].round().long()
     seen = (u >= 0) & (u < W) & (v >= 0) & (v < H) & (z > 0)
-    uc, vc = u.clamp(0, W - 1), v.clamp(0, H - 1)
-    bad = (near[vc, uc] < 0.5) | ((mask_j[0][vc, uc] >= 0.5) & (z < depth_j[0][vc, uc] - tol))
+    return v.clamp(0, H - 1) * W + u.clamp(0, W - 1), z, seen
+
+
+def _violation(seen_at, depth_j: torch.Tensor, mask_j: torch.Tensor, tol: float, slack: int, T: int) -> torch.Tensor:
+    """(T,): the share of i's seen pixels that j's free space contradicts (outside j's mask grown by ``slack``
+    pixels, or in front of j's surface by more than ``tol``)."""
+    if seen_at is None:
+        return torch.ones(T)
+    idx, z, seen = seen_at
+    near = F.max_pool2d(mask_j[None], 2 * slack + 1, 1, slack)[0, 0] if slack > 0 else mask_j[0]
+    bad = (near.reshape(-1)[idx] < 0.5) | ((mask_j.reshape(-1)[idx] >= 0.5) & (z < depth_j.reshape(-1)[idx] - tol))
     n = seen.sum(1)
     out = ((bad & seen).sum(1).float() / n.clamp(min=1)).float()
     return torch.where(n > 0, out, torch.ones_like(out))
@@ -135,13 +151,16 @@ def search_turns(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, elev
 
 def violation_table(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, elevation: float, slack: int = 1
                     ) -> np.ndarray:
-    """(V, V, 360): the free-space violation of photo i by photo j when j's azimuth is i's + d degrees."""
+    """(V, V, 360): the free-space violation of photo i by photo j when j's azimuth is i's + d degrees (each
+    photo's pixels turned once for all the others: the turn is the same whoever looks)."""
     V = len(depth)
     degs = torch.arange(360, dtype=torch.float32)
     table = np.zeros((V, V, 360))
-    for i, j in itertools.permutations(range(V), 2):
-        table[i, j] = violation_by_turn(depth[i], masks[i], depth[j], masks[j], K, elevation, degs,
-                                        slack=slack).numpy()
+    for i in range(V):
+        seen_at = _turned_pixels(depth[i], masks[i], K, elevation, degs, depth.shape[-2:])
+        for j in range(V):
+            if j != i:
+                table[i, j] = _violation(seen_at, depth[j], masks[j], 0.05, slack, 360).numpy()
     return table
 
 
@@ -153,27 +172,50 @@ FULL_TURN_MARGIN = 0.1
 # Estimated steps go round at most once (V x step <= 360; before: every step to 180, so 4 photos could be placed
 # at 0 / 189 / 18 / 207): sets found right on validation renders (same script, at FULL_TURN_MARGIN), full turns
 # 4 x 90 / 8 x 45 .73 / .82 -> .89 / .96, arcs 4 x 45 / 3 x 45 / 3 x 90 .29 / .20 / .60 -> .50 / .42 / .64
+# Where the photos' elevation is estimated, the step is searched at each of these elevations (the lowest cost
+# wins; the photos are still placed at the estimate, which free space gets worse: 16.5 deg mean error against the
+# prior's 9.4): 4 x 90 sets at true elevations 0-60 found right .71 / .81 -> .81 / .89 (two halves of the
+# validation objects; bench/experiments/turntable_elevation.py)
+STEP_ELEVATIONS = [float(e) for e in range(0, 61, 5)]
 
 
 def turntable_turns(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, elevation: float,
                     step: float | None = None, prior: list[float] | None = None, prior_weight: float = SEARCH_WEIGHT,
-                    slack: int = 1, full_turn_margin: float = FULL_TURN_MARGIN) -> tuple[list[float], dict]:
+                    slack: int = 1, full_turn_margin: float = FULL_TURN_MARGIN,
+                    search_elevations: list[float] | None = None) -> tuple[list[float], dict]:
     """Turns of photos taken in order on a turntable: photo i at i x ``step`` degrees from the first, one direction.
 
     ``step`` known (its magnitude; the direction is chosen), or None: every whole degree in 5..360 / V and 360 / V
     itself, the steps with which V photos go round at most once (a turntable is not turned past where it began;
     on validation renders this lifted every kind of set, see above). The cost of each is ``search_turns``' -- the
     summed free-space violation of every ordered pair, plus the prior's pull -- over these few candidates instead
-    of every combination of free turns, which a set of a few photos can fit wrongly; the pick is the lowest, but the full turn (the way people use a
-    turntable) unless the lowest is under (1 - ``full_turn_margin``) x its cost. Returns (turns, {"step": signed
-    degrees, "cost", "estimated", "full_turn": whether the full turn was taken over a lower cost}).
-    depth, masks (V, 1, H, W); K (3, 3).
+    of every combination of free turns, which a set of a few photos can fit wrongly; the pick is the lowest, but the
+    full turn (the way people use a turntable) unless the lowest is under (1 - ``full_turn_margin``) x its cost.
+    ``search_elevations``: the cameras' elevation is not known -- the step is the one picked at whichever of these
+    elevations gives the lowest cost (``STEP_ELEVATIONS``; the turns are about the vertical axis whatever the
+    elevation, and the caller's ``elevation`` stays the one the photos are placed at). Returns (turns, {"step":
+    signed degrees, "cost", "estimated", "full_turn": whether the full turn was taken over a lower cost[,
+    "step_elevation": the elevation the step was found at]}). depth, masks (V, 1, H, W); K (3, 3).
     """
     V = len(depth)
     if V == 1:
         return [0.0], {"step": 0.0, "cost": 0.0, "estimated": step is None}
-    table = violation_table(depth, masks, K, elevation, slack)
     steps = [abs(float(step))] if step else sorted(set(np.arange(5.0, 360.0 / V + 1e-9).tolist()) | {360.0 / V})
+    pick = functools.partial(_pick_step, V=V, steps=steps, estimated=step is None, prior=prior,
+                             prior_weight=prior_weight, full_turn_margin=full_turn_margin)
+    tables = {e: violation_table(depth, masks, K, e, slack) for e in (search_elevations or [elevation])}
+    el = min(tables, key=lambda e: pick(tables[e])[1])  # the elevation whose step costs least (the first of equal)
+    best, cost, held = pick(tables[el])
+    turns = np.array([best * i for i in range(V)]) % 360.0
+    info = {"step": best, "cost": round(cost, 4), "estimated": step is None, "full_turn": held}
+    if search_elevations:
+        info["step_elevation"] = float(el)
+    return [float(t) for t in turns], info
+
+
+def _pick_step(table: np.ndarray, *, V: int, steps: list[float], estimated: bool, prior: list[float] | None,
+               prior_weight: float, full_turn_margin: float) -> tuple[float, float, bool]:
+    """``turntable_turns``' signed step on one violation table: (step, its cost, whether the full turn was held)."""
     costs = {}
     for st in steps:
         for sign in (1.0, -1.0):
@@ -186,11 +228,9 @@ def turntable_turns(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, e
     best = min(costs, key=costs.get)  # the first of equal costs, as before
     full = min((360.0 / V, -360.0 / V), key=lambda s: costs.get(s, np.inf))
     held = False
-    if step is None and full != best and costs[best] >= (1 - full_turn_margin) * costs[full]:
+    if estimated and full != best and costs[best] >= (1 - full_turn_margin) * costs[full]:
         best, held = full, True
-    turns = np.array([best * i for i in range(V)]) % 360.0
-    return [float(t) for t in turns], {"step": best, "cost": round(costs[best], 4), "estimated": step is None,
-                                       "full_turn": held}
+    return best, costs[best], held
 
 
 def _refine(turns: list[float], table: np.ndarray, prior: list[float] | None, prior_weight: float,

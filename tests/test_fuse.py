@@ -77,6 +77,40 @@ def test_an_estimated_step_goes_round_at_most_once(monkeypatch):
     assert abs(T.turntable_turns(x[:3], x[:3], torch.eye(3), 10.0)[1]["step"]) <= 120
 
 
+def test_an_unknown_elevation_is_searched_for_the_step(monkeypatch):
+    """Made-up tables that depend on the elevation: at the estimate (10) a 50-degree step is cheapest, at 30 the
+    full turn is cheaper than anything at 10; searched, the step is the full turn found at 30; not searched, 50."""
+    import pc4novis.recon.turns as T
+
+    def table(x, x2, K, elevation, slack=1):
+        base = np.ones(360)
+        if elevation == 30.0:
+            base[[90, 180, 270]] = 0.2
+        else:
+            base[[50, 100, 150, 310, 260, 210]] = 0.4
+        return np.broadcast_to(base, (4, 4, 360))
+
+    monkeypatch.setattr(T, "violation_table", table)
+    x = torch.zeros(4, 1, 8, 8)
+    _, info = T.turntable_turns(x, x, torch.eye(3), 10.0, search_elevations=[0.0, 10.0, 30.0, 60.0])
+    assert abs(info["step"]) == 90 and info["step_elevation"] == 30.0, info
+    _, info = T.turntable_turns(x, x, torch.eye(3), 10.0)
+    assert info["step"] == 50 and "step_elevation" not in info, info
+
+
+def test_the_violation_table_equals_the_pairwise_violation(chair_mesh):
+    """The table's once-per-photo turned pixels (fast path) against ``violation_by_turn`` pair by pair."""
+    from pc4novis.recon.turns import violation_by_turn, violation_table
+
+    v = render_pair(chair_mesh, [30.0, 120.0, 210.0], [25.0] * 3, size=64)
+    table = violation_table(v["depth"], v["mask"], v["K"], 25.0)
+    degs = torch.arange(360, dtype=torch.float32)
+    for i, j in [(0, 1), (1, 0), (2, 0), (1, 2)]:
+        ref = violation_by_turn(v["depth"][i], v["mask"][i], v["depth"][j], v["mask"][j], v["K"], 25.0, degs)
+        assert np.array_equal(table[i, j], ref.numpy()), (i, j)
+    assert 0 < table[0, 1].min() < table[0, 1].max() <= 1
+
+
 def _cli(*args):
     return subprocess.run([sys.executable, "-m", "pc4novis.apps.cli", *args], cwd=ROOT, capture_output=True,
                           text=True, timeout=600)
