@@ -66,7 +66,10 @@ def _violation(seen_at, depth_j: torch.Tensor, mask_j: torch.Tensor, tol: float,
         return torch.ones(T)
     idx, z, seen = seen_at
     near = F.max_pool2d(mask_j[None], 2 * slack + 1, 1, slack)[0, 0] if slack > 0 else mask_j[0]
-    bad = (near.reshape(-1)[idx] < 0.5) | ((mask_j.reshape(-1)[idx] >= 0.5) & (z < depth_j.reshape(-1)[idx] - tol))
+    # one lookup: a pixel is contradicted below this depth (always outside the grown mask, never in its rim)
+    limit = torch.where(mask_j[0] >= 0.5, depth_j[0] - tol, torch.full_like(depth_j[0], -float("inf")))
+    limit = torch.where(near < 0.5, torch.full_like(limit, float("inf")), limit)
+    bad = z < limit.reshape(-1)[idx]
     n = seen.sum(1)
     out = ((bad & seen).sum(1).float() / n.clamp(min=1)).float()
     return torch.where(n > 0, out, torch.ones_like(out))
