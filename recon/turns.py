@@ -94,17 +94,14 @@ def _pull(turns: np.ndarray, prior: float) -> np.ndarray:
 
 def search_turns(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, elevation: float,
                  prior: list[float] | None = None, prior_weight: float = SEARCH_WEIGHT, step: float = 5.0,
-                 slack: int = 1, max_combinations: int = 2_000_000, refine: int | None = None,
-                 search_elevations: list[float] | None = None) -> list[float]:
+                 slack: int = 1, max_combinations: int = 2_000_000, refine: int | None = None) -> list[float]:
     """Each photo's turn (degrees, the first 0) that minimises the summed free-space violation over every ordered
     pair of photos, plus ``prior_weight`` * (angular distance to the nearer of ``prior[i]`` and ``prior[i]`` + 180)
     / 90 per photo. ``prior``: the symmetry prior's relative azimuths modulo 180 (``prior_turns``' ``d``) or None.
     Candidates: every ``step`` degrees and the prior's two. All combinations when there are at most
     ``max_combinations`` (4 photos: 74^3), else coordinate descent from each photo's best turn against the first.
     Then each turn is refined in 1-degree steps within ``refine`` degrees of its pick (coordinate descent on the
-    same cost; 0: off; None: ``REFINE``). ``search_elevations``: the cameras' elevation is not known -- the turns
-    of whichever of these elevations gives the lowest cost (as ``turntable_turns``). depth, masks (V, 1, H, W);
-    K (3, 3).
+    same cost; 0: off; None: ``REFINE``). depth, masks (V, 1, H, W); K (3, 3).
     """
     refine = REFINE if refine is None else refine
     V = len(depth)
@@ -114,16 +111,7 @@ def search_turns(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, elev
     cands = [np.array([0.0])] + [
         np.unique(np.concatenate([grid, [prior[i] % 360.0, (prior[i] + 180.0) % 360.0]])) if prior else grid
         for i in range(1, V)]
-    tables = {e: violation_table(depth, masks, K, e, slack) for e in (search_elevations or [elevation])}
-    found = {e: _search_table(t, cands, prior, prior_weight, max_combinations) for e, t in tables.items()}
-    el = min(found, key=lambda e: found[e][1])  # the first of equal costs
-    return _refine(found[el][0], tables[el], prior, prior_weight, refine)
-
-
-def _search_table(table: np.ndarray, cands: list[np.ndarray], prior: list[float] | None, prior_weight: float,
-                  max_combinations: int) -> tuple[list[float], float]:
-    """``search_turns``' pick on one violation table: (turns, their cost)."""
-    V = len(cands)
+    table = violation_table(depth, masks, K, elevation, slack)
 
     def pair(i: int, j: int) -> np.ndarray:  # (len(cands[i]), len(cands[j])) both directions of the pair
         return _pair_cost(table, i, j, np.rint(cands[j][None, :] - cands[i][:, None]).astype(int))
@@ -143,9 +131,9 @@ def _search_table(table: np.ndarray, cands: list[np.ndarray], prior: list[float]
             shape = [1] * (V - 1)
             shape[i - 1], shape[j - 1] = m.shape
             total = total + m.reshape(shape)
-        k = int(np.argmin(total))
-        best = np.unravel_index(k, total.shape)
-        return [0.0] + [float(cands[i][b]) for i, b in enumerate(best, start=1)], float(total.reshape(-1)[k])
+        best = np.unravel_index(int(np.argmin(total)), total.shape)
+        turns = [0.0] + [float(cands[i][k]) for i, k in enumerate(best, start=1)]
+        return _refine(turns, table, prior, prior_weight, refine)
     # many photos: start at each photo's best candidate against the first alone, then coordinate descent
     pick = [0] + [int(np.argmin(unary[i])) for i in range(1, V)]
     for _ in range(10):
@@ -160,8 +148,8 @@ def _search_table(table: np.ndarray, cands: list[np.ndarray], prior: list[float]
             pick[i] = k
         if not moved:
             break
-    cost = sum(unary[i][pick[i]] for i in range(1, V)) + sum(m[pick[i], pick[j]] for (i, j), m in pairs.items())
-    return [0.0] + [float(cands[i][pick[i]]) for i in range(1, V)], float(cost)
+    turns = [0.0] + [float(cands[i][pick[i]]) for i in range(1, V)]
+    return _refine(turns, table, prior, prior_weight, refine)
 
 
 def violation_table(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, elevation: float, slack: int = 1
