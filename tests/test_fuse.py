@@ -206,6 +206,7 @@ def test_four_real_photos_round_an_object_with_their_step_fuse_into_one_register
     info = json.load(open(out / "fuse.json"))
     assert len(info["views"]) == 4 and all(v["fitness"] >= 0.3 for v in info["views"]), info["views"]
     assert (out / "cloud.ply").stat().st_size > 0 and info["turntable"]["step"] in (93.0, -93.0)
+    assert re.search(r"turntable step -?93 deg \(given\): the photos at 0 / ", r.stdout), r.stdout
     named = set(re.findall(r"mask\w*\.png", r.stderr))  # the notes name the files fuse wrote, not reconstruct's
     assert named and all((out / n).is_file() for n in named), (named, r.stderr)
 
