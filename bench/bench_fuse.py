@@ -6,8 +6,8 @@
 
 For each object (default: the 2 test cars and the first 3 test chairs, sorted), its views at the given
 azimuths and elevation 10 go through ``recon.multiview.fuse_images`` with no poses, as ``pc4novis fuse`` runs
-them. A set counts as registered when every view is accepted (fitness >= ``--min-fitness``, default 0.3 as the
-CLI's) and each estimated camera is within 20 degrees of the true one relative to the first view (the first view's
+them. A set counts as registered when every view is accepted (fitness >= ``--min-fitness``, default as the
+CLI's: 0.3, 0.15 with ``--turntable``) and each estimated camera is within 20 degrees of the true one relative to the first view (the first view's
 own azimuth is given, as ``fuse --input-azimuth``, so the fused cloud lies in the mesh's frame; the others' are
 estimated).
 F@2 % against the mesh of that cloud (a refused set counts 0), of the same sets fused with their true poses, and
@@ -35,7 +35,7 @@ def _angle_between(Ra, Rb) -> float:
     return math.degrees(math.acos(max(-1.0, min(1.0, c))))
 
 
-def bench_object(model, folder, azimuths, elevation, mesh_dir=None, search_weight=None, min_fitness: float = 0.3, carve: bool = True, turntable: bool = False,
+def bench_object(model, folder, azimuths, elevation, mesh_dir=None, search_weight=None, min_fitness: float | None = None, carve: bool = True, turntable: bool = False,
                  azimuth_step: float | None = None) -> dict:
     import numpy as np
     import torch
@@ -118,8 +118,9 @@ def main() -> int:
                     help="the first photo's 360° reference uncarved (recon.carve; as before 2026-12-20, third stop)")
     ap.add_argument("--turntable", action="store_true", help="as fuse --turntable: equal turns in the views' order")
     ap.add_argument("--azimuth-step", type=float, default=None, help="with --turntable: the step given")
-    ap.add_argument("--min-fitness", type=float, default=0.3,
-                    help="refuse a registration below this fitness (fuse's --min-fitness; default 0.3, the CLI's)")
+    ap.add_argument("--min-fitness", type=float, default=None,
+                    help="refuse a registration below this fitness (fuse's --min-fitness; default as the CLI's: "
+                         "0.3, with --turntable 0.15)")
     a = ap.parse_args()
     import torch
 

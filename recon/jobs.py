@@ -132,7 +132,8 @@ class FuseJob(ReconstructJob):
                                       "order (0,0,0,0: none)", action="append", metavar="X0,Y0,X1,Y1")
     mask: list | None = O.option(None, "a photo's mask file (white = object); once per photo, in their order "
                                        "(none: automatic)", action="append")
-    min_fitness: float = O.option(0.3, "refuse registrations below this fitness", parse=O.probability)
+    min_fitness: float | None = O.option(None, "refuse registrations below this fitness (default: 0.3; with "
+                                               "--turntable 0.15)", parse=O.probability)
 
 
 @dataclass

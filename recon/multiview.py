@@ -196,15 +196,25 @@ def registration_at(source: o3d.geometry.PointCloud, target: o3d.geometry.PointC
     return Registration(T, float(ev.fitness), float(ev.inlier_rmse))
 
 
+MIN_FITNESS = 0.3  # a registration's fitness under this is refused (the free search, RANSAC)
+# With a turntable's step the fitness hardly tells a wrong step from a right one: on 99 validation sets (4 renders
+# 90 degrees apart, step and elevation estimated) the wrong steps' lowest fitness passed .3 in 14 of 15 sets, while
+# .3 refused 17 of 84 right ones; .15 refuses 6 (bench/experiments/turntable_fitness.py, two halves). The limit
+# stays for clouds that do not overlap at all.
+TURNTABLE_MIN_FITNESS = 0.15
+
+
 @torch.no_grad()
 def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Tensor | None = None,
-                opts: ReconOptions | None = None, min_fitness: float = 0.3, names: list[str] | None = None,
+                opts: ReconOptions | None = None, min_fitness: float | None = None, names: list[str] | None = None,
                 reference=None, search_weight: float | None = SEARCH_WEIGHT, turntable: float | None = None,
                 views_out: dict | None = None) -> tuple[o3d.geometry.PointCloud, dict]:
     """Fuse V real views (V, 3, S, S) / (V, 1, S, S). Returns (cloud, info with per-view poses and fitness).
 
     ``turntable``: without poses, the photos were taken in order with equal turns between them, this many degrees
     (0: estimated; ``recon.turns.turntable_turns``), instead of each turn searched on its own; None: not.
+    ``min_fitness``: a registration below it is refused (None: ``MIN_FITNESS``, ``TURNTABLE_MIN_FITNESS`` with
+    ``turntable``).
 
     The first photo's 360-degree reconstruction (``reference``: reuse one made with the same ``opts``)
     registers the others when ``poses`` is None, and its generated views fill what no photo sees
@@ -214,6 +224,8 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
     ``views_out`` (a dict): gets "fusion", the ``FusionInput`` fused (``recon.mesh.tsdf`` meshes its volume).
     """
     opts = opts or ReconOptions()
+    if min_fitness is None:
+        min_fitness = MIN_FITNESS if turntable is None else TURNTABLE_MIN_FITNESS
     V, _, S, _ = rgbs.shape
     elevation_given = opts.input_elevation is not None
     if not elevation_given:  # one camera height for all photos: the median of their estimates
@@ -253,7 +265,9 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
             if r.fitness < min_fitness:
                 hint = ("give the turn between photos with --azimuth-step DEG, or their poses with --poses"
                         if turntable == 0 else "give their poses with --poses")
-                raise UserError(f"could not register {names[i]} to {names[0]} (fitness {r.fitness:.2f} < "
+                at = (f" at its turn {turns[i]:g} deg (turntable step {info['turntable']['step']:g})"
+                      if turntable is not None else "")
+                raise UserError(f"could not register {names[i]} to {names[0]}{at} (fitness {r.fitness:.2f} < "
                                 f"{min_fitness}); {hint}")
             # points x_obj' = M x_obj, so the camera that sees x' where it saw x is T M^-1
             est.append(assumed @ torch.from_numpy(np.linalg.inv(r.transform)).float())

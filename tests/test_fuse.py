@@ -226,10 +226,11 @@ def test_real_photos_without_their_step_are_registered_right_or_refused(skull_fu
         assert r.returncode == 1 and len(lines) == 1 and "--azimuth-step" in lines[0], r.stderr
 
 
-@pytest.mark.xfail(strict=True, reason="issue 59: without the step the skull's photos are refused (fitness .27 < .3 "
-                   "at the estimated step; the old default registered them at a wrong 152-degree step); passing "
-                   "means the bar is met: drop this mark")
+@pytest.mark.isa  # the step search's costs and the fitness limit: run with the narrowest kernels too
 def test_real_photos_without_their_step_fuse_at_colmaps_turns(skull_fused):
+    """Issue 59's bar: four real photos round an object, no poses, no step: one registered cloud, every photo
+    within 20 degrees of COLMAP's turn (refused until the turntable's own fitness limit, .27 < .3; before that,
+    fused at a wrong 152-degree step)."""
     sys.path.insert(0, os.path.join(ROOT, "bench"))
     from bench_real_turntable import turn_errors
 
