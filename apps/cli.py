@@ -126,18 +126,9 @@ def run_mesh(a) -> int | None:
 
 
 def run_fuse(a) -> int | None:
-    from pc4novis.recon.pipeline import write_fusion
+    from pc4novis.recon.pipeline import fusion_summary, write_fusion
     info = write_fusion(lambda: load(a), opts(a, RJ.FuseJob), opts(a, RECON), opts(a, IMAGE), log(a), opts(a, WRITE))
-    tt = info.get("turntable")
-    if tt:  # the step decides where every photo sits: say which one was taken, and how
-        how = "estimated" + (f" at {tt['step_elevation']:g} deg elevation" if "step_elevation" in tt else "") \
-            if tt.get("estimated") else "given"
-        print(f"turntable step {tt['step']:g} deg ({how}): the photos at "
-              + " / ".join(f"{(i * tt['step']) % 360:g}" for i in range(len(info["views"]))) + " deg")
-    for v in info["views"]:
-        print(f"{v['image']:32s} fitness {v['fitness']:.3f}" + (" (reference)" if v.get("reference") else ""))
-    rest = sorted(f for f in info["files"] if f != "cloud.ply")
-    print(f"wrote {a.output}/cloud.ply ({info['points']} points), {', '.join(rest)}")
+    print(fusion_summary(info, a.output))
 
 
 def run_evaluate_recon(a) -> int | None:

@@ -196,6 +196,26 @@ def registration_at(source: o3d.geometry.PointCloud, target: o3d.geometry.PointC
     return Registration(T, float(ev.fitness), float(ev.inlier_rmse))
 
 
+def _turntable(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, elevation: float, step: float,
+               elevation_given: bool) -> tuple[list[float], dict]:
+    """``turntable_turns`` as ``fuse_images`` calls it: the step searched at every elevation only where neither is
+    known (validated so; a given step's direction is chosen at the estimate: at free space's elevation the skull's
+    flipped)."""
+    from .turns import STEP_ELEVATIONS, turntable_turns
+
+    searched = None if elevation_given or step else STEP_ELEVATIONS
+    return turntable_turns(depth, masks, K, elevation, step or None, search_elevations=searched)
+
+
+def _refused(name: str, first: str, fitness: float, limit: float, turntable: float | None, turn: float | None,
+             tt: dict | None) -> UserError:
+    """The one-line error of a registration under the fitness limit, naming the turn a turntable tried."""
+    hint = ("give the turn between photos with --azimuth-step DEG, or their poses with --poses"
+            if turntable == 0 else "give their poses with --poses")
+    at = f" at its turn {turn:g} deg (turntable step {tt['step']:g})" if tt else ""
+    return UserError(f"could not register {name} to {first}{at} (fitness {fitness:.2f} < {limit}); {hint}")
+
+
 MIN_FITNESS = 0.3  # a registration's fitness under this is refused (the free search, RANSAC)
 # With a turntable's step the fitness hardly tells a wrong step from a right one: on 99 validation sets (4 renders
 # 90 degrees apart, step and elevation estimated) the wrong steps' lowest fitness passed .3 in 14 of 15 sets, while
@@ -242,13 +262,7 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
         assumed = pose_from_angles(torch.tensor([ref.azimuth]), torch.tensor([opts.input_elevation]))[0]
         est = [assumed]
         if turntable is not None:
-            from .turns import STEP_ELEVATIONS, turntable_turns
-
-            # the step searched at every elevation only where neither is known (validated so; a given step's
-            # direction is chosen at the estimate, as before: at the free-space elevation the skull's flipped)
-            searched = None if elevation_given or turntable else STEP_ELEVATIONS
-            turns, info["turntable"] = turntable_turns(depth, masks, K, opts.input_elevation, turntable or None,
-                                                       search_elevations=searched)
+            turns, info["turntable"] = _turntable(depth, masks, K, opts.input_elevation, turntable, elevation_given)
         else:
             turns = prior_turns(rgbs, masks, depth, K, opts.input_elevation, search_weight)
         info["views"].append({"image": names[0], "fitness": 1.0, "reference": True})
@@ -263,12 +277,9 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
             r = register(pc, ref.cloud, voxel) if turns is None else registration_at(pc, ref.cloud, turns[i], voxel)
             info["views"].append({"image": names[i], "fitness": round(r.fitness, 4), "rmse": round(r.rmse, 4)})
             if r.fitness < min_fitness:
-                hint = ("give the turn between photos with --azimuth-step DEG, or their poses with --poses"
-                        if turntable == 0 else "give their poses with --poses")
-                at = (f" at its turn {turns[i]:g} deg (turntable step {info['turntable']['step']:g})"
-                      if turntable is not None else "")
-                raise UserError(f"could not register {names[i]} to {names[0]}{at} (fitness {r.fitness:.2f} < "
-                                f"{min_fitness}); {hint}")
+                raise _refused(names[i], names[0], r.fitness, min_fitness, turntable,
+                               None if turns is None else turns[i],
+                               info.get("turntable"))
             # points x_obj' = M x_obj, so the camera that sees x' where it saw x is T M^-1
             est.append(assumed @ torch.from_numpy(np.linalg.inv(r.transform)).float())
         poses = torch.stack(est)

@@ -334,6 +334,18 @@ def _fuse_inputs(model, job: FuseJob, image: ImageOptions, names: list[str]) -> 
     return inps
 
 
+def fusion_summary(info: dict, output: str) -> str:
+    """``pc4novis fuse``'s report: the turntable's step (it decides where every photo sits), each photo's fitness,
+    the files written."""
+    from .turns import describe_step
+
+    lines = [describe_step(info["turntable"], len(info["views"]))] if info.get("turntable") else []
+    lines += [f"{v['image']:32s} fitness {v['fitness']:.3f}" + (" (reference)" if v.get("reference") else "")
+              for v in info["views"]]
+    rest = sorted(f for f in info["files"] if f != "cloud.ply")
+    return "\n".join(lines + [f"wrote {output}/cloud.ply ({info['points']} points), {', '.join(rest)}"])
+
+
 def _fuse_files(model, job: FuseJob, poses, opts: ReconOptions, image: ImageOptions, write: WriteOptions,
                 log) -> dict:
     from .multiview import fuse_images

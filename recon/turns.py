@@ -216,6 +216,14 @@ def turntable_turns(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, e
     return [float(t) for t in turns], info
 
 
+def describe_step(info: dict, V: int) -> str:
+    """One line of ``turntable_turns``' info: the step, given or estimated (and at which elevation), each photo's turn."""
+    how = "given" if not info.get("estimated") else "estimated" + (
+        f" at {info['step_elevation']:g} deg elevation" if "step_elevation" in info else "")
+    turns = " / ".join(f"{(i * info['step']) % 360:g}" for i in range(V))
+    return f"turntable step {info['step']:g} deg ({how}): the photos at {turns} deg"
+
+
 def _pick_step(table: np.ndarray, *, V: int, steps: list[float], estimated: bool, prior: list[float] | None,
                prior_weight: float, full_turn_margin: float) -> tuple[float, float, bool]:
     """``turntable_turns``' signed step on one violation table: (step, its cost, whether the full turn was held)."""
