@@ -207,11 +207,12 @@ def _turntable(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, elevat
     return turntable_turns(depth, masks, K, elevation, step or None, search_elevations=searched)
 
 
-def _refused(name: str, first: str, fitness: float, limit: float, turntable: float | None, turn: float | None,
-             tt: dict | None) -> UserError:
-    """The one-line error of a registration under the fitness limit, naming the turn a turntable tried."""
+def _refused(name: str, first: str, fitness: float, limit: float, turn: float | None, tt: dict | None
+             ) -> UserError:
+    """The one-line error of a registration under the fitness limit, naming the turn a turntable (``tt``:
+    ``turntable_turns``' info) tried."""
     hint = ("give the turn between photos with --azimuth-step DEG, or their poses with --poses"
-            if turntable == 0 else "give their poses with --poses")
+            if tt and tt["estimated"] else "give their poses with --poses")
     at = f" at its turn {turn:g} deg (turntable step {tt['step']:g})" if tt else ""
     return UserError(f"could not register {name} to {first}{at} (fitness {fitness:.2f} < {limit}); {hint}")
 
@@ -277,8 +278,7 @@ def fuse_images(model, rgbs: torch.Tensor, masks: torch.Tensor, poses: torch.Ten
             r = register(pc, ref.cloud, voxel) if turns is None else registration_at(pc, ref.cloud, turns[i], voxel)
             info["views"].append({"image": names[i], "fitness": round(r.fitness, 4), "rmse": round(r.rmse, 4)})
             if r.fitness < min_fitness:
-                raise _refused(names[i], names[0], r.fitness, min_fitness, turntable,
-                               None if turns is None else turns[i],
+                raise _refused(names[i], names[0], r.fitness, min_fitness, None if turns is None else turns[i],
                                info.get("turntable"))
             # points x_obj' = M x_obj, so the camera that sees x' where it saw x is T M^-1
             est.append(assumed @ torch.from_numpy(np.linalg.inv(r.transform)).float())

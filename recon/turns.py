@@ -15,7 +15,6 @@ The default of ``fuse`` without poses since 2026-12-18 (fourth stop), at ``SEARC
 
 from __future__ import annotations
 
-import functools
 
 import numpy as np
 import torch
@@ -25,11 +24,12 @@ from pc4novis.nvs.geometry import invert_pose, pose_from_angles
 from pc4novis.nvs.geometry.depth import project, transform_points, unproject
 
 SEARCH_WEIGHT = 0.2  # the prior's pull; 0 (free space alone) and .05 registered as many validation sets, 1 fewer
+TOL = 0.05  # scene units a photo's surface may lie in front of another's (``multiview.free_space_violation``'s)
 REFINE = 4  # degrees: the grid's answer refined in 1-degree steps this far (R12, docs/experiment-log.md)
 
 
 def violation_by_turn(depth_i: torch.Tensor, mask_i: torch.Tensor, depth_j: torch.Tensor, mask_j: torch.Tensor,
-                      K: torch.Tensor, elevation: float, turns: torch.Tensor, tol: float = 0.05, slack: int = 1
+                      K: torch.Tensor, elevation: float, turns: torch.Tensor, tol: float = TOL, slack: int = 1
                       ) -> torch.Tensor:
     """``free_space_violation`` of photo i by photo j for each turn of j relative to i, batched.
 
@@ -163,7 +163,7 @@ def violation_table(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, e
         seen_at = _turned_pixels(depth[i], masks[i], K, elevation, degs, depth.shape[-2:])
         for j in range(V):
             if j != i:
-                table[i, j] = _violation(seen_at, depth[j], masks[j], 0.05, slack, 360).numpy()
+                table[i, j] = _violation(seen_at, depth[j], masks[j], TOL, slack, 360).numpy()
     return table
 
 
@@ -204,11 +204,10 @@ def turntable_turns(depth: torch.Tensor, masks: torch.Tensor, K: torch.Tensor, e
     if V == 1:
         return [0.0], {"step": 0.0, "cost": 0.0, "estimated": step is None}
     steps = [abs(float(step))] if step else sorted(set(np.arange(5.0, 360.0 / V + 1e-9).tolist()) | {360.0 / V})
-    pick = functools.partial(_pick_step, V=V, steps=steps, estimated=step is None, prior=prior,
-                             prior_weight=prior_weight, full_turn_margin=full_turn_margin)
-    tables = {e: violation_table(depth, masks, K, e, slack) for e in (search_elevations or [elevation])}
-    el = min(tables, key=lambda e: pick(tables[e])[1])  # the elevation whose step costs least (the first of equal)
-    best, cost, held = pick(tables[el])
+    picks = {e: _pick_step(violation_table(depth, masks, K, e, slack), V, steps, step is None, prior, prior_weight,
+                           full_turn_margin) for e in (search_elevations or [elevation])}
+    el = min(picks, key=lambda e: picks[e][1])  # the elevation whose step costs least (the first of equal)
+    best, cost, held = picks[el]
     turns = np.array([best * i for i in range(V)]) % 360.0
     info = {"step": best, "cost": round(cost, 4), "estimated": step is None, "full_turn": held}
     if search_elevations:
@@ -224,7 +223,7 @@ def describe_step(info: dict, V: int) -> str:
     return f"turntable step {info['step']:g} deg ({how}): the photos at {turns} deg"
 
 
-def _pick_step(table: np.ndarray, *, V: int, steps: list[float], estimated: bool, prior: list[float] | None,
+def _pick_step(table: np.ndarray, V: int, steps: list[float], estimated: bool, prior: list[float] | None,
                prior_weight: float, full_turn_margin: float) -> tuple[float, float, bool]:
     """``turntable_turns``' signed step on one violation table: (step, its cost, whether the full turn was held)."""
     costs = {}

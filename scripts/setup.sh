@@ -57,7 +57,7 @@ if [ "$(cat "$stamp" 2>/dev/null || true)" != "$want" ]; then
 fi
 
 # The package's bytecode, as pip writes it for an installed wheel: an editable install compiles on first import
-# only where Python may write bytecode (PYTHONDONTWRITEBYTECODE unset); without it every run compiles ~200 modules
-# again (~0.5 s of each command's start, issue 59). Up-to-date files are skipped; Python ignores a stale .pyc.
+# only where Python may write bytecode (PYTHONDONTWRITEBYTECODE unset); without it every run compiles the package's 74
+# modules again (0.24 s all of them, issue 59). Up-to-date files are skipped; Python ignores a stale .pyc.
 python -m compileall -q __init__.py apps nvs recon >/dev/null \
   || echo "setup: warning: could not write the package's bytecode" >&2

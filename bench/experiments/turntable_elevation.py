@@ -12,7 +12,6 @@ absolute error and the share of sets whose step is found right at it (every turn
 
 from __future__ import annotations
 
-import argparse
 import os
 import sys
 
@@ -22,45 +21,28 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 sys.path.insert(0, os.path.dirname(ROOT))
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-from turntable_step import pick, right, step_costs  # noqa: E402
+from turntable_step import pick, right, step_costs, validation_args, validation_folders, views_with_depth  # noqa: E402
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser()
-    ap.add_argument("root")
-    ap.add_argument("--ids-from", default="data/r64-all")
-    ap.add_argument("--every", type=int, default=6)
-    ap.add_argument("--offset", type=int, default=0)
+    ap = validation_args(every=6)
     ap.add_argument("--window", type=float, default=15.0)
-    ap.add_argument("--threads", type=int, default=2)
-    ap.add_argument("--json", default=None)
     a = ap.parse_args()
 
     import torch
 
-    from pc4novis.nvs.data.dataset import load_view, split_part
-    from pc4novis.nvs.data.layout import RenderFolder
-    from pc4novis.nvs.weights import default_weights, load_model
     from pc4novis.recon.symmetry import resolve_elevation
     from pc4novis.recon.turns import FULL_TURN_MARGIN, violation_table
 
-    torch.set_num_threads(a.threads)
-    ids = split_part(a.ids_from, other_than=("chairs", "cars"))[a.offset::a.every]
-    model, _ = load_model(default_weights(), "cpu")
+    model, folders = validation_folders(a)
     grid = np.arange(0.0, 61.0, 5.0)
     V, true_step = 4, 90.0
     rows = []
-    for oid in ids:
-        path = os.path.join(a.root, oid)
-        if not os.path.isdir(path):
-            continue
-        f = RenderFolder(path)
+    for oid, f in folders:
         K = torch.as_tensor(f.K, dtype=torch.float32)
         for el in sorted(set(np.round(f.elevations, 3).tolist())):
-            views = [load_view(f, f.find(i * true_step, el)) for i in range(V)]
-            rgbs, masks = torch.stack([v[0] for v in views]), torch.stack([v[1] for v in views])
+            rgbs, masks, depth = views_with_depth(model, f, [i * true_step for i in range(V)], el)
             with torch.no_grad():
-                depth = model.depth(rgbs)["depth"] * masks
                 prior = float(np.median([resolve_elevation(rgbs[i], masks[i])["elevation"] for i in range(V)]))
             best = {}
             for e in sorted(set(grid.tolist()) | {prior}):
@@ -76,7 +58,7 @@ def main() -> None:
             rows.append(row)
             print(oid, el, " ".join(f"{n}: {row[n]['elevation']:.0f} {int(row[n]['step_right'])}"
                                     for n in ("prior", "free space", "free space near the prior")), flush=True)
-    out = {"objects": ids, "window": a.window, "rows": rows, "summary": {}}
+    out = {"objects": [oid for oid, _ in folders], "window": a.window, "rows": rows, "summary": {}}
     for name in ("prior", "free space", "free space near the prior"):
         err = np.array([r[name]["error"] for r in rows])
         ok = np.array([r[name]["step_right"] for r in rows])

@@ -11,7 +11,6 @@ direction), then prints, for limits .15-.35, the right and wrong sets each would
 
 from __future__ import annotations
 
-import argparse
 import os
 import sys
 
@@ -19,39 +18,24 @@ import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.dirname(ROOT))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+from turntable_step import renders, validation_args, validation_folders  # noqa: E402
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser()
-    ap.add_argument("root")
-    ap.add_argument("--ids-from", default="data/r64-all")
-    ap.add_argument("--every", type=int, default=3)
-    ap.add_argument("--offset", type=int, default=0)
+    ap = validation_args()
     ap.add_argument("--elevation", type=float, default=15.0)
-    ap.add_argument("--threads", type=int, default=2)
-    ap.add_argument("--json", default=None)
     a = ap.parse_args()
 
-    import torch
-
-    from pc4novis.nvs.data.dataset import load_view, split_part
-    from pc4novis.nvs.data.layout import RenderFolder
     from pc4novis.nvs.errors import UserError
-    from pc4novis.nvs.weights import default_weights, load_model
     from pc4novis.recon.jobs import ReconOptions
     from pc4novis.recon.multiview import fuse_images
 
-    torch.set_num_threads(a.threads)
-    ids = split_part(a.ids_from, other_than=("chairs", "cars"))[a.offset::a.every]
-    model, _ = load_model(default_weights(), "cpu")
+    model, folders = validation_folders(a)
     rows = []
-    for oid in ids:
-        path = os.path.join(a.root, oid)
-        if not os.path.isdir(path):
-            continue
-        f = RenderFolder(path)
-        views = [load_view(f, f.find(90.0 * i, a.elevation)) for i in range(4)]
-        rgbs, masks = torch.stack([v[0] for v in views]), torch.stack([v[1] for v in views])
+    for oid, f in folders:
+        rgbs, masks = renders(f, [90.0 * i for i in range(4)], a.elevation)
         try:
             _, info = fuse_images(model, rgbs, masks, None, ReconOptions(), min_fitness=0.0, turntable=0.0)
         except UserError as e:  # a degenerate cloud: neither right nor wrong, counted apart
@@ -64,7 +48,7 @@ def main() -> None:
         print(oid, st, int(ok), round(fit, 3), flush=True)
     ok = np.array([r["right"] for r in rows])
     fit = np.array([r["min_fitness"] for r in rows])
-    out = {"objects": ids, "rows": rows, "limits": {}}
+    out = {"objects": [oid for oid, _ in folders], "rows": rows, "limits": {}}
     print(f"sets {len(rows)}, step right {ok.mean():.3f}")
     for lim in (0.15, 0.2, 0.25, 0.3, 0.35):
         passed = fit >= lim

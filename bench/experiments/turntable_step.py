@@ -20,7 +20,6 @@ less than (1 - m) x its cost; ``0``: the lowest cost (as shipped), ``inf``: alwa
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import os
 import sys
@@ -32,6 +31,53 @@ sys.path.insert(0, os.path.dirname(ROOT))
 
 SETS = {"full 4 x 90": (4, 90), "full 8 x 45": (8, 45), "arc 4 x 45": (4, 45), "arc 3 x 45": (3, 45),
         "arc 3 x 90": (3, 90)}
+
+
+def validation_args(every: int = 3) -> argparse.ArgumentParser:
+    """The turntable experiments' shared flags: the render root, its validation objects (``--ids-from``'s test
+    split, neither chairs nor cars: every ``--every``-th from ``--offset``), threads, a JSON for the results."""
+    ap = argparse.ArgumentParser()
+    ap.add_argument("root")
+    ap.add_argument("--ids-from", default="data/r64-all")
+    ap.add_argument("--every", type=int, default=every)
+    ap.add_argument("--offset", type=int, default=0)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--json", default=None)
+    return ap
+
+
+def validation_folders(a):
+    """(the shipped model, [(object id, RenderFolder)] of ``validation_args``' objects that were rendered)."""
+    import torch
+
+    from pc4novis.nvs.data.dataset import split_part
+    from pc4novis.nvs.data.layout import RenderFolder
+    from pc4novis.nvs.weights import default_weights, load_model
+
+    torch.set_num_threads(a.threads)
+    ids = split_part(a.ids_from, other_than=("chairs", "cars"))[a.offset::a.every]
+    model, _ = load_model(default_weights(), "cpu")
+    return model, [(oid, RenderFolder(os.path.join(a.root, oid))) for oid in ids
+                   if os.path.isdir(os.path.join(a.root, oid))]
+
+
+def renders(folder, azimuths, elevation: float):
+    """rgbs, masks (V, ., S, S) of ``folder``'s renders at ``azimuths`` / ``elevation``."""
+    import torch
+
+    from pc4novis.nvs.data.dataset import load_view
+
+    views = [load_view(folder, folder.find(az % 360, elevation)) for az in azimuths]
+    return torch.stack([v[0] for v in views]), torch.stack([v[1] for v in views])
+
+
+def views_with_depth(model, folder, azimuths, elevation: float):
+    """``renders`` and the model's depth of them (V, 1, S, S)."""
+    import torch
+
+    rgbs, masks = renders(folder, azimuths, elevation)
+    with torch.no_grad():
+        return rgbs, masks, model.depth(rgbs)["depth"] * masks
 
 
 def step_costs(table: np.ndarray, V: int, once: bool = False) -> dict[float, float]:
@@ -66,50 +112,33 @@ def right(step: float, true_step: float, V: int, tol: float = 20.0) -> bool:
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser()
-    ap.add_argument("root")
-    ap.add_argument("--ids-from", default="data/r64-all")
-    ap.add_argument("--every", type=int, default=3)
-    ap.add_argument("--offset", type=int, default=0)
+    ap = validation_args()
     ap.add_argument("--elevation", type=float, default=15.0)
     ap.add_argument("--margins", default="0,0.05,0.1,0.2,0.4,inf")
-    ap.add_argument("--threads", type=int, default=2)
-    ap.add_argument("--json", default=None)
     a = ap.parse_args()
 
     import torch
 
-    from pc4novis.nvs.data.dataset import load_view, split_part
-    from pc4novis.nvs.data.layout import RenderFolder
-    from pc4novis.nvs.weights import default_weights, load_model
     from pc4novis.recon.turns import violation_table
 
-    torch.set_num_threads(a.threads)
     margins = [float(m) for m in a.margins.split(",")]
-    ids = split_part(a.ids_from, other_than=("chairs", "cars"))[a.offset::a.every]
-    model, _ = load_model(default_weights(), "cpu")
+    model, folders = validation_folders(a)
     hits = {name: {m: [] for m in margins} for name in SETS}
     hits_once = {name: {m: [] for m in margins} for name in SETS}
-    for oid in ids:
-        path = os.path.join(a.root, oid)
-        if not os.path.isdir(path):
-            continue
-        f = RenderFolder(path)
+    for oid, f in folders:
         K = torch.as_tensor(f.K, dtype=torch.float32)
         for start in (0.0, 180.0):
             for name, (V, step) in SETS.items():
-                views = [load_view(f, f.find((start + i * step) % 360, a.elevation)) for i in range(V)]
-                rgbs, masks = torch.stack([v[0] for v in views]), torch.stack([v[1] for v in views])
-                with torch.no_grad():
-                    depth = model.depth(rgbs)["depth"] * masks
+                rgbs, masks, depth = views_with_depth(model, f, [start + i * step for i in range(V)], a.elevation)
                 table = violation_table(depth, masks, K, a.elevation)
                 costs = step_costs(table, V)
                 once = step_costs(table, V, once=True)
                 for m in margins:
                     hits[name][m].append(right(pick(costs, V, m), step, V))
                     hits_once[name][m].append(right(pick(once, V, m), step, V))
-        print(oid, " ".join(f"{n}: {int(hits[n][0][-1])}{int(hits[n][margins[-1]][-1])}" for n in SETS), flush=True)
-    out = {"objects": ids, "elevation": a.elevation, "sets_per_kind": len(hits["full 4 x 90"][0]), "right": {},
+        print(oid, " ".join(f"{n}: {int(hits[n][margins[0]][-1])}{int(hits[n][margins[-1]][-1])}" for n in SETS), flush=True)
+    out = {"objects": [oid for oid, _ in folders], "elevation": a.elevation,
+           "sets_per_kind": len(hits["full 4 x 90"][margins[0]]), "right": {},
            "right_round_once": {}}
     for key, h, title in (("right", hits, "steps 5-180"), ("right_round_once", hits_once, "steps 5-360/V")):
         print(f"{title + ': full turn unless another step costs < (1 - m) x':55s}" + "".join(f"{n:>13s}" for n in SETS))
