@@ -146,7 +146,7 @@ def photo_mask_pictures(rgb: np.ndarray, mask: np.ndarray, original_size: tuple[
                         ) -> tuple[Image.Image, Image.Image]:
     """(mask.png, mask_overlay.png) of a photo's mask: the mask (white = object, mode L) at the photo's own
     ``original_size`` (W, H), so it can be given back as ``--mask``, and the photo with the background darkened
-    and tinted and the mask's outline drawn, at the size the photo was used (its own up to 16 MP).
+    and tinted and the mask's outline drawn, at the size the photo was used (its own up to 3 MP, ``nvs.photo.read.WORK_PIXELS``).
     rgb (H, W, 3) 0..1, mask (H, W) bool. In 8-bit with OpenCV: a 12 MP photo's pair in ~0.1 s."""
     import cv2
 

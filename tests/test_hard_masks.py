@@ -98,3 +98,40 @@ def test_real_hard_case_is_right_or_stopped_and_the_box_makes_it_right(case, pho
     assert iou(mask) >= 0.9 or doubt, (case, photo, iou(mask))
     boxed, _ = foreground(np.concatenate([rgb, np.ones_like(rgb[..., :1])], -1), box=user_box(true))
     assert iou(boxed) >= 0.88, (case, photo, iou(boxed))
+
+
+# right masks on photographed grounds that the honest stop refused while the renders-only net had a vote there
+# (the rooms set's validation subjects; bench/experiments/busy_background.py)
+BUSY_RIGHT = ("candle-00", "poop-emoji-04", "wolf-plushie-01")
+
+
+@pytest.mark.parametrize("photo", BUSY_RIGHT)
+def test_a_right_mask_on_a_busy_ground_is_not_stopped(photo):
+    """On grass, stone or a sill the default is the salient net alone (``BUSY_BORDER``): IoU >= .9 and no doubt."""
+    from pc4novis.nvs.photo.colour import border_busyness
+    from pc4novis.nvs.photo.matte import BUSY_BORDER, doubtful_mask, remove_background, unsure_reason
+
+    folder = os.path.join(ROOT, "bench", "real_photos_rooms")
+    rgb = np.asarray(Image.open(os.path.join(folder, "images", photo + ".jpg")).convert("RGB"), np.float32) / 255
+    true = np.asarray(Image.open(os.path.join(folder, "masks", photo + ".png"))) > 127
+    assert border_busyness(rgb) > BUSY_BORDER
+    info: dict = {}
+    mask = remove_background(rgb, info=info)
+    assert "busy" in info and "agree" not in info
+    assert (mask & true).sum() / (mask | true).sum() >= 0.9
+    assert doubtful_mask(mask, rgb, info) is None and unsure_reason(info) is None
+
+
+def test_border_busyness_reference_values():
+    from pc4novis.nvs.photo.colour import border_busyness
+
+    yy, xx = np.mgrid[:200, :300].astype(np.float32)
+    assert border_busyness(np.full((200, 300, 3), 0.4, np.float32)) == 0.0
+    # a ramp of 0..1 over 256 px in L: 100 L units over 256 px, ~0.39 a pixel (Sobel / 8 is the per-pixel slope)
+    ramp = np.repeat((xx / 299)[..., None], 3, -1)
+    assert 0.2 < border_busyness(ramp) < 0.6
+    stripes = np.repeat((0.5 + 0.4 * np.sin(xx / 2))[..., None], 3, -1)  # a fine texture: grass, gravel
+    assert border_busyness(stripes) > 5
+    img = np.full((200, 300, 3), 0.4, np.float32)
+    img[40:160, 60:240] = stripes[40:160, 60:240]  # texture inside only: the object, not the ground
+    assert border_busyness(img) == 0.0

@@ -250,7 +250,7 @@ def test_a_large_photo_is_scaled_down_and_a_huge_header_is_refused_in_our_words(
         ph = read.read_photo(p, notes)
         H, W = ph.rgba.shape[:2]
         assert ph.original_size == (w, h) and W * H <= read.WORK_PIXELS and abs(ph.scale - W / w) < 1e-9, fmt
-        assert abs(W / H - w / h) < 0.01 and any("scaled down" in n for n in notes), fmt
+        assert abs(W / H - w / h) < 0.01 and not notes, fmt  # scaled silently: mask.png keeps the photo's size
         assert abs(ph.rgba[H // 2, W // 2, 0] - 0.5) < 0.02, fmt  # the content, not a crop
     p = tmp_path / "bomb.png"
     p.write_bytes(_huge_png_header(20000, 20000))

@@ -151,9 +151,11 @@ def test_the_salient_net_alone_where_the_matting_net_missed_the_object(monkeypat
         np.testing.assert_allclose(p, ps if missed else (ps + pn) / 2)
 
 
-def test_a_real_shoe_on_brick_the_matting_net_misses_keeps_its_mask():
+def test_a_real_shoe_on_brick_the_matting_net_misses_keeps_its_mask(monkeypatch):
     """A photo of the rooms set where the renders-only net finds nothing (IoU 0): the default's mask is the salient
-    net's, right (IoU .95 measured; .32 with the plain mean)."""
+    net's, right (IoU .95 measured; .32 with the plain mean) -- by the brick's busyness, and without that test by
+    the matting net's missing support."""
+    from pc4novis.nvs.photo import matte
     from pc4novis.nvs.photo.matte import remove_background
 
     folder = os.path.join(ROOT, "bench", "real_photos_rooms")
@@ -161,4 +163,7 @@ def test_a_real_shoe_on_brick_the_matting_net_misses_keeps_its_mask():
                      np.float32) / 255
     truth = np.asarray(Image.open(os.path.join(folder, "masks", "colorful-sneaker-04.png"))) > 127
     info: dict = {}
+    assert _iou(remove_background(rgb, "auto", info=info), truth) > 0.9 and "busy" in info
+    monkeypatch.setattr(matte, "BUSY_BORDER", float("inf"))
+    info = {}
     assert _iou(remove_background(rgb, "auto", info=info), truth) > 0.9 and info["net_missed"]

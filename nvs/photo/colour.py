@@ -149,6 +149,23 @@ def _clean(fg: np.ndarray, n_holes: int, keep_fraction: float) -> np.ndarray:
     return fg | (holes & ~big)
 
 
+def border_busyness(rgb: np.ndarray, side: int = 256, strip: float = 0.04) -> float:
+    """How textured the photo's outer strip is: the median Sobel gradient magnitude (CIE L units per pixel) of the
+    strip (``strip`` of the shorter side, at least 2 px) of ``rgb`` (H, W, 3) 0..1 seen at ``side`` px on its longer
+    side. A plain cloth, a studio sweep or a table top gives 0-1; grass, gravel, brick and asphalt 2-5."""
+    import cv2
+
+    H, W = rgb.shape[:2]
+    s = side / max(H, W)
+    small = cv2.resize(np.ascontiguousarray(rgb[..., :3], np.float32), (max(8, round(W * s)), max(8, round(H * s))),
+                       interpolation=cv2.INTER_AREA)
+    L = cv2.cvtColor(small, cv2.COLOR_RGB2Lab)[..., 0]
+    g = np.hypot(cv2.Sobel(L, cv2.CV_32F, 1, 0, ksize=3), cv2.Sobel(L, cv2.CV_32F, 0, 1, ksize=3)) / 8
+    b = max(2, round(strip * min(L.shape)))
+    ring = np.concatenate([g[:b].ravel(), g[-b:].ravel(), g[b:-b, :b].ravel(), g[b:-b, -b:].ravel()])
+    return float(np.median(ring))
+
+
 def border_background(rgb: np.ndarray) -> tuple[np.ndarray, float]:
     """(centres (k, 3) Lab, threshold) of the background colours on ``rgb``'s border, for ``border_channel``."""
 

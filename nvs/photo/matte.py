@@ -157,7 +157,7 @@ def predict_mask_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WO
     checker squares); validation share IoU >= 0.9 0.821 -> 0.875. Outside the box: 0. (Averaging pass 2 over
     several object sizes, quarter turns or a mirror was measured and dropped: docs/experiment-log.md, R48.)
     """
-    from skimage.transform import resize
+    from .resize import resize_linear
 
     H, W = rgb.shape[:2]
     small1 = _resized(rgb, work_size)[0].permute(1, 2, 0).numpy()  # what pass 1 sees
@@ -184,13 +184,13 @@ def predict_mask_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WO
         # at most at twice the pass-2 resolution (a 24 MP photo stays cheap), then back to the photo
         s = min(1.0, 2.0 * ws2 / max(crop.shape[:2]))
         h, w = max(1, round(crop.shape[0] * s)), max(1, round(crop.shape[1] * s))
-        small = crop if s == 1.0 else resize(crop, (h, w), order=1, anti_aliasing=True).astype(np.float32)
-        q = p2 if s == 1.0 else resize(p2, (h, w), order=1, anti_aliasing=True)
+        small = crop if s == 1.0 else resize_linear(crop, (h, w), anti_aliasing=True).astype(np.float32)
+        q = p2 if s == 1.0 else resize_linear(p2, (h, w), anti_aliasing=True)
         if refine:
             q = guided_filter(small, q, max(2, int(round(0.02 * side * s))))
         if k > 0:
             q = add_colour_evidence(q, small, colours, k)
-        p2 = q if s == 1.0 else resize(q, crop.shape[:2], order=1)
+        p2 = q if s == 1.0 else resize_linear(q, crop.shape[:2])
     p = np.zeros((H, W), np.float32)
     p[y0:y1, x0:x1] = np.clip(p2, 0, 1)
     return p
@@ -290,10 +290,18 @@ def salient_mask(rgb: np.ndarray, weights: str | None = None, info: dict | None 
 # 0.1-0.5 tried): mean IoU .9233 / .9021 / .9369 -> .9233 / .9071 / .9429 (docs/experiment-log.md)
 NET_SUPPORT_MIN = 0.1
 
+# above this border busyness (``colour.border_busyness``: grass, gravel, brick, asphalt) the default is the salient net
+# alone: the renders-only net, trained on procedural grounds, disagrees there with a right salient mask and the
+# honest stop fired on most right masks. Chosen on the validation sets (real val photos, rooms-val, stamps; limits
+# 1.5-8 tried, 2-3 alike): rooms-val right masks stopped 7 -> 2 of 13, means .9233 / .9429 / .9049 -> .9233 / .9503
+# / .9049 (bench/experiments/busy_background.py rule; docs/experiment-log.md)
+BUSY_BORDER = 2.5
+
 
 def ensemble_probability(rgb: np.ndarray, weights: str | None = None, info: dict | None = None) -> np.ndarray:
     """The mean of the salient net's probability and the matting net's (``predict_mask_probability``), (H, W);
-    the salient net's alone where the matting net backs less than ``NET_SUPPORT_MIN`` of its mask.
+    the salient net's alone where the photo's border is busy (``BUSY_BORDER``) or the matting net backs less than
+    ``NET_SUPPORT_MIN`` of its mask.
 
     Why both: they fail apart. The salient net, trained on real photos, finds the object in clutter and on
     white-on-white where the renders-only net takes the table or nothing; the matting net keeps exact edges,
@@ -301,11 +309,17 @@ def ensemble_probability(rgb: np.ndarray, weights: str | None = None, info: dict
     salient part. On the validation sets (the 12 real photos, the stamps) the mean beat either alone by .02-.07
     of mean IoU (docs/experiment-log.md). But on busy real backgrounds the renders-only net can miss the object
     altogether, and a mean with its ~0 loses the object. ``info``: gets "agree" (IoU of the two masks), or
-    "net_missed" when the salient net's probability is returned alone."""
+    "busy" (the border's busyness) or "net_missed" when the salient net's probability is returned alone."""
+    from .colour import border_busyness
     from .salient import salient_probability
 
     net, card = _required_matte_net(weights)
     ps = salient_probability(rgb)
+    busy = border_busyness(rgb)
+    if busy > BUSY_BORDER:  # a photographed ground: the salient net alone, its own doubt decides
+        if info is not None:
+            info["busy"] = busy
+        return ps
     pn = predict_mask_probability(net, rgb, card.get("work_size", 160))
     a, b = ps > SALIENT_THRESHOLD, pn > NET_THRESHOLD
     if a.any() and (a & b).sum() < NET_SUPPORT_MIN * a.sum():

@@ -26,9 +26,10 @@ IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".webp", ".tif", ".tiff", ".bmp", ".g
 MAX_PIXELS = 300_000_000
 MAX_SIDE = 65_535  # JPEG's own limit
 MIN_SIDE = 8
-# photos above this are scaled down while read: the mask works at <= 1024 px and the model at 64-128 px, and a
-# 48 MP phone photo would otherwise cost seconds of float conversion for nothing
-WORK_PIXELS = 16_000_000
+# photos above this are scaled down while read (a 12 MP phone JPEG decoded at half size): the mask works at <= 1024
+# px (nvs.photo.matte.MASK_MAX_SIDE) and the model at 64-128 px, so a 12 MP photo's float copy, its mask resized back
+# and its overlay's PNG cost over a second for nothing (issue 59; mask.png is still written at the photo's own size)
+WORK_PIXELS = 3_000_000
 
 _HEIF = []
 
@@ -173,8 +174,6 @@ def read_photo(path: str, notes: list | None = None) -> Photo:
                     im.draft(im.mode, target[::-1] if turned else target)
                 im.load()
                 im = _scaled(ImageOps.exif_transpose(im) or im, target)
-                if target != (W0, H0):
-                    notes.append(f"{name} is {W0}x{H0}; it is used scaled down to {target[0]}x{target[1]}")
                 arr = _to_float_rgba(im)
     except UserError as exc:
         msg = str(exc)

@@ -17,28 +17,28 @@ import numpy as np
 
 def _shrunk(rgb: np.ndarray, mask: np.ndarray, max_side: int) -> tuple[np.ndarray, np.ndarray, float]:
     """(rgb, mask, scale): both resized so the longer side is at most ``max_side`` (scale 1: unchanged)."""
-    from skimage.transform import resize
+    from .resize import resize_linear
 
     s = min(1.0, max_side / max(mask.shape))
     if s == 1.0:
         return rgb, mask, s
     shape = (max(1, round(mask.shape[0] * s)), max(1, round(mask.shape[1] * s)))
-    return (resize(rgb, shape, order=1, anti_aliasing=True),
-            resize(mask.astype(np.float32), shape, order=1, anti_aliasing=True) > 0.5, s)
+    return (resize_linear(rgb, shape, anti_aliasing=True),
+            resize_linear(mask.astype(np.float32), shape, anti_aliasing=True) > 0.5, s)
 
 
 def _grabcut(rgb: np.ndarray, labels: np.ndarray, iters: int, shape: tuple[int, int]) -> np.ndarray:
     """cv2.grabCut of ``rgb`` (h, w, 3) 0..1 from ``labels`` (GC_* per pixel) -> the object (``shape``) bool,
     resized back (bilinear, > 0.5) when ``rgb`` was shrunk."""
     import cv2
-    from skimage.transform import resize
+    from .resize import resize_linear
 
     img = np.ascontiguousarray((np.clip(rgb, 0, 1) * 255).astype(np.uint8)[..., ::-1])
     bgd, fgd = np.zeros((1, 65), np.float64), np.zeros((1, 65), np.float64)
     cv2.setRNGSeed(0)  # the k-means start of the colour models: the same photo gives the same mask
     cv2.grabCut(img, labels, None, bgd, fgd, iters, cv2.GC_INIT_WITH_MASK)
     out = ((labels == cv2.GC_FGD) | (labels == cv2.GC_PR_FGD)).astype(np.float32)
-    return (resize(out, shape, order=1) if out.shape != tuple(shape) else out) > 0.5
+    return (resize_linear(out, shape) if out.shape != tuple(shape) else out) > 0.5
 
 
 def _labels(mask: np.ndarray, r: int) -> np.ndarray:
@@ -110,7 +110,7 @@ def random_walker_refine(rgb: np.ndarray, mask: np.ndarray, band: float = 0.04, 
     thinner than the ring keeps a seed. rgb (H, W, 3) float 0..1, mask (H, W) bool -> mask (H, W) bool."""
     import cv2
     from skimage.segmentation import random_walker
-    from skimage.transform import resize
+    from .resize import resize_linear
 
     def cut(crop, labels, m, shape):
         seeds = np.where(labels == cv2.GC_FGD, 1, np.where(labels == cv2.GC_BGD, 2, 0)).astype(np.int32)
@@ -124,7 +124,7 @@ def random_walker_refine(rgb: np.ndarray, mask: np.ndarray, band: float = 0.04, 
             warnings.simplefilter("ignore", UserWarning)
             out = (random_walker(np.clip(crop, 0, 1).astype(np.float64), seeds, beta=beta, mode="cg_j", tol=1e-3,
                                  channel_axis=-1) == 1).astype(np.float32)
-        return (resize(out, shape, order=1) if out.shape != tuple(shape) else out) > 0.5
+        return (resize_linear(out, shape) if out.shape != tuple(shape) else out) > 0.5
 
     return _ring_refine(rgb, mask, band, max_side, cut)
 

@@ -1,0 +1,136 @@
+"""Issue 57: is the renders-only matting net worth its vote on busy photographed grounds? (validation sets only)
+
+    python bench/experiments/busy_background.py cache     # both nets' probabilities of every validation image, once
+    python bench/experiments/busy_background.py table     # per set: the default, the salient net alone, the border's busyness
+    python bench/experiments/busy_background.py rule      # mean IoU and the honest stop's rates under each busyness limit
+
+Validation sets: the 12 photos of ``bench/real_photos_val``, the rooms set's validation subjects (``--set
+rooms-val``, 14 photos on grass, stone and sills) and the 253 stamps pasted as ``bench/bench_stamps.py`` pastes them
+(seed 0; kinds photo / solid / gradient / checker / noise / blobs). The test photos are never read here.
+
+Busyness: the median gradient magnitude (Sobel, CIE L, per pixel) of the photo's outer strip (4 % of its shorter
+side) at 256 px: a plain cloth or studio sweep gives ~0-1, grass, gravel and brick several.
+"""
+
+from __future__ import annotations
+
+import glob
+import os
+import sys
+
+import numpy as np
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, ROOT)
+CACHE = os.path.join(ROOT, "data", "busy_cache")
+SETS = ("val", "rooms-val", "stamps")
+
+
+def images(st: str):
+    from bench.bench_real_photos import set_photos
+    from bench.experiments.salient_fusion import images as fusion_images
+
+    if st == "rooms-val":
+        yield from set_photos("rooms-val")
+    else:
+        yield from fusion_images(st)
+
+
+def busyness(rgb: np.ndarray) -> float:
+    from pc4novis.nvs.photo.colour import border_busyness
+
+    return border_busyness(rgb)
+
+
+def cache() -> None:
+    from pc4novis.nvs.photo.matte import _required_matte_net, predict_mask_probability
+    from pc4novis.nvs.photo.salient import salient_probability
+
+    os.makedirs(CACHE, exist_ok=True)
+    net, card = _required_matte_net(None)
+    for st in SETS:
+        for i, (name, rgb, true) in enumerate(images(st)):
+            np.savez_compressed(os.path.join(CACHE, f"{st}_{i:03d}.npz"), rgb=(rgb * 255).astype(np.uint8), true=true,
+                                name=name, ps=salient_probability(rgb).astype(np.float16),
+                                pn=predict_mask_probability(net, rgb, card.get("work_size", 160)).astype(np.float16))
+
+
+def load(st: str) -> list[dict]:
+    out = []
+    for f in sorted(glob.glob(os.path.join(CACHE, f"{st}_*.npz"))):
+        d = dict(np.load(f))
+        d["rgb"] = d["rgb"].astype(np.float32) / 255
+        d["ps"], d["pn"] = d["ps"].astype(np.float32), d["pn"].astype(np.float32)
+        d["busy"] = busyness(d["rgb"])
+        d["group"] = st if st != "stamps" else f"stamps:{str(d['name']).split(':')[-1]}"
+        out.append(d)
+    return out
+
+
+def iou(a, b) -> float:
+    u = (a | b).sum()
+    return float((a & b).sum() / u) if u else 1.0
+
+
+def masks(d: dict, salient_alone: bool) -> tuple[np.ndarray, str | None]:
+    """The default's mask of one cached image (as ``auto_mask`` + ``remove_background`` make it, refinement aside)
+    and its honest-stop reason (``load_image``'s), with the salient net alone or not."""
+    from pc4novis.nvs.photo.colour import clean_mask
+    from pc4novis.nvs.photo.matte import (AUTO_UNSURE_SHARE, NET_SUPPORT_MIN, NET_THRESHOLD, SALIENT_THRESHOLD,
+                                          doubtful_mask, unsure_reason, unsure_share)
+
+    ps, pn = d["ps"], d["pn"]
+    a, b = ps > SALIENT_THRESHOLD, pn > NET_THRESHOLD
+    info: dict = {}
+    if salient_alone or (a.any() and (a & b).sum() < NET_SUPPORT_MIN * a.sum()):
+        prob = ps
+    else:
+        u = (a | b).sum()
+        info["agree"] = float((a & b).sum() / u) if u else 1.0
+        prob = (ps + pn) / 2
+    info["unsure"], info["unsure_max"] = unsure_share(prob, 0.5), AUTO_UNSURE_SHARE
+    m = clean_mask(prob > 0.5, hole_fraction=0)
+    reason = (doubtful_mask(m, d["rgb"], info) or unsure_reason(info)) if m.sum() >= 16 else "empty"
+    return m, reason
+
+
+def table() -> None:
+    rows = {}
+    for st in SETS:
+        for d in load(st):
+            m0, _ = masks(d, False)
+            m1, _ = masks(d, True)
+            rows.setdefault(d["group"], []).append((iou(m0, d["true"]), iou(m1, d["true"]), d["busy"]))
+    for g, r in rows.items():
+        r = np.array(r)
+        print(f"{g:16s} n {len(r):3d}  default {r[:, 0].mean():.4f}  salient alone {r[:, 1].mean():.4f}  "
+              f"busyness median {np.median(r[:, 2]):5.2f} (min {r[:, 2].min():5.2f}, max {r[:, 2].max():5.2f})")
+
+
+LIMITS = (None, 8.0, 6.0, 5.0, 4.0, 3.0, 2.5, 2.0, 1.5)
+
+
+def rule() -> None:
+    data = {st: load(st) for st in SETS}
+    for limit in LIMITS:
+        parts = []
+        for st, ds in data.items():
+            v, right, right_stopped, wrong, wrong_stopped = [], 0, 0, 0, 0
+            for d in ds:
+                m, reason = masks(d, limit is not None and d["busy"] > limit)
+                x = iou(m, d["true"])
+                v.append(x)
+                right, right_stopped = right + (x >= 0.9), right_stopped + (x >= 0.9 and reason is not None)
+                wrong, wrong_stopped = wrong + (x < 0.8), wrong_stopped + (x < 0.8 and reason is not None)
+            parts.append(f"{st} {np.mean(v):.4f} stops {right_stopped}/{right} right, {wrong_stopped}/{wrong} wrong")
+        print(f"salient alone above {limit!s:5s}: " + " | ".join(parts))
+
+
+if __name__ == "__main__":
+    import torch
+
+    torch.set_num_threads(2)
+    steps = {"cache": cache, "table": table, "rule": rule}
+    if len(sys.argv) != 2 or sys.argv[1] not in steps:
+        sys.exit(__doc__)
+    steps[sys.argv[1]]()
