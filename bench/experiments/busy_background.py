@@ -3,6 +3,7 @@
     python bench/experiments/busy_background.py cache     # both nets' probabilities of every validation image, once
     python bench/experiments/busy_background.py table     # per set: the default, the salient net alone, the border's busyness
     python bench/experiments/busy_background.py rule      # mean IoU and the honest stop's rates under each busyness limit
+    python bench/experiments/busy_background.py doubt     # the stop's "uncertain" test without the mask's edge ring
 
 Validation sets: the 12 photos of ``bench/real_photos_val``, the rooms set's validation subjects (``--set
 rooms-val``, 14 photos on grass, stone and sills) and the 253 stamps pasted as ``bench/bench_stamps.py`` pastes them
@@ -72,9 +73,11 @@ def iou(a, b) -> float:
     return float((a & b).sum() / u) if u else 1.0
 
 
-def masks(d: dict, salient_alone: bool) -> tuple[np.ndarray, str | None]:
+def masks(d: dict, salient_alone: bool, ring: float = 0.0, limit: float | None = None) -> tuple[np.ndarray, str | None]:
     """The default's mask of one cached image (as ``auto_mask`` + ``remove_background`` make it, refinement aside)
-    and its honest-stop reason (``load_image``'s), with the salient net alone or not."""
+    and its honest-stop reason (``load_image``'s), with the salient net alone or not; ``ring`` > 0: the unsure
+    pixels within ``ring`` salient-net pixels (1/256 of the longer side) of the mask's edge left out of the count,
+    against ``limit`` (default the shipped one)."""
     from pc4novis.nvs.photo.colour import clean_mask
     from pc4novis.nvs.photo.matte import (AUTO_UNSURE_SHARE, NET_SUPPORT_MIN, NET_THRESHOLD, SALIENT_THRESHOLD,
                                           doubtful_mask, unsure_reason, unsure_share)
@@ -88,10 +91,47 @@ def masks(d: dict, salient_alone: bool) -> tuple[np.ndarray, str | None]:
         u = (a | b).sum()
         info["agree"] = float((a & b).sum() / u) if u else 1.0
         prob = (ps + pn) / 2
-    info["unsure"], info["unsure_max"] = unsure_share(prob, 0.5), AUTO_UNSURE_SHARE
+    info["unsure"], info["unsure_max"] = unsure_share(prob, 0.5), limit or AUTO_UNSURE_SHARE
     m = clean_mask(prob > 0.5, hole_fraction=0)
+    if ring > 0:
+        info["unsure"] = unsure_off_edge(prob, prob > 0.5, ring)
     reason = (doubtful_mask(m, d["rgb"], info) or unsure_reason(info)) if m.sum() >= 16 else "empty"
     return m, reason
+
+
+def unsure_off_edge(prob: np.ndarray, mask: np.ndarray, ring: float) -> float:
+    """``unsure_share`` of ``prob`` without the pixels within ``ring`` x (longer side / 256) px of ``mask``'s edge."""
+    import cv2
+
+    from pc4novis.nvs.photo.matte import UNSURE_BAND
+
+    r = max(1, int(round(ring * max(mask.shape) / 256)))
+    k = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r + 1, 2 * r + 1))
+    m8 = mask.astype(np.uint8)
+    edge = cv2.dilate(m8, k).astype(bool) & ~cv2.erode(m8, k).astype(bool)
+    band = (prob > UNSURE_BAND[0]) & (prob < UNSURE_BAND[1]) & ~edge
+    n = int(mask.sum())
+    return float(band.sum() / n) if n else 0.0
+
+
+def doubt() -> None:
+    """Right (>= .9) and wrong (< .8) masks the stop refuses, per set, with the edge ring left out of "unsure"."""
+    from pc4novis.nvs.photo.matte import BUSY_BORDER
+
+    data = {st: load(st) for st in SETS}
+    for ring, limit in ((0, None), (1, None), (2, None), (3, None), (2, 0.15), (2, 0.1), (3, 0.1), (4, 0.1)):
+        parts, tot = [], [0, 0, 0, 0]
+        for st, ds in data.items():
+            c = [0, 0, 0, 0]
+            for d in ds:
+                m, reason = masks(d, d["busy"] > BUSY_BORDER, ring, limit)
+                x = iou(m, d["true"])
+                c[0], c[1] = c[0] + (x >= 0.9), c[1] + (x >= 0.9 and reason is not None)
+                c[2], c[3] = c[2] + (x < 0.8), c[3] + (x < 0.8 and reason is not None)
+            tot = [a + b for a, b in zip(tot, c)]
+            parts.append(f"{st} right {c[1]}/{c[0]} wrong {c[3]}/{c[2]}")
+        print(f"ring {ring} limit {limit or 'shipped':7}: " + " | ".join(parts)
+              + f" || all right {tot[1]}/{tot[0]} wrong {tot[3]}/{tot[2]}")
 
 
 def table() -> None:
@@ -130,7 +170,7 @@ if __name__ == "__main__":
     import torch
 
     torch.set_num_threads(2)
-    steps = {"cache": cache, "table": table, "rule": rule}
+    steps = {"cache": cache, "table": table, "rule": rule, "doubt": doubt}
     if len(sys.argv) != 2 or sys.argv[1] not in steps:
         sys.exit(__doc__)
     steps[sys.argv[1]]()
