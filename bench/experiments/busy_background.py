@@ -37,12 +37,6 @@ def images(st: str):
         yield from fusion_images(st)
 
 
-def busyness(rgb: np.ndarray) -> float:
-    from pc4novis.nvs.photo.colour import border_busyness
-
-    return border_busyness(rgb)
-
-
 def cache() -> None:
     from pc4novis.nvs.photo.matte import _required_matte_net, predict_mask_probability
     from pc4novis.nvs.photo.salient import salient_probability
@@ -57,12 +51,14 @@ def cache() -> None:
 
 
 def load(st: str) -> list[dict]:
+    from pc4novis.nvs.photo.colour import border_busyness
+
     out = []
     for f in sorted(glob.glob(os.path.join(CACHE, f"{st}_*.npz"))):
         d = dict(np.load(f))
         d["rgb"] = d["rgb"].astype(np.float32) / 255
         d["ps"], d["pn"] = d["ps"].astype(np.float32), d["pn"].astype(np.float32)
-        d["busy"] = busyness(d["rgb"])
+        d["busy"] = border_busyness(d["rgb"])
         d["group"] = st if st != "stamps" else f"stamps:{str(d['name']).split(':')[-1]}"
         out.append(d)
     return out
@@ -79,18 +75,11 @@ def masks(d: dict, salient_alone: bool, ring: float = 0.0, limit: float | None =
     pixels within ``ring`` salient-net pixels (1/256 of the longer side) of the mask's edge left out of the count,
     against ``limit`` (default the shipped one)."""
     from pc4novis.nvs.photo.colour import clean_mask
-    from pc4novis.nvs.photo.matte import (AUTO_UNSURE_SHARE, NET_SUPPORT_MIN, NET_THRESHOLD, SALIENT_THRESHOLD,
-                                          doubtful_mask, unsure_reason, unsure_share)
+    from pc4novis.nvs.photo.matte import (AUTO_UNSURE_SHARE, doubtful_mask, joined_probability, unsure_reason,
+                                          unsure_share)
 
-    ps, pn = d["ps"], d["pn"]
-    a, b = ps > SALIENT_THRESHOLD, pn > NET_THRESHOLD
     info: dict = {}
-    if salient_alone or (a.any() and (a & b).sum() < NET_SUPPORT_MIN * a.sum()):
-        prob = ps
-    else:
-        u = (a | b).sum()
-        info["agree"] = float((a & b).sum() / u) if u else 1.0
-        prob = (ps + pn) / 2
+    prob = d["ps"] if salient_alone else joined_probability(d["ps"], d["pn"], info)
     info["unsure"], info["unsure_max"] = unsure_share(prob, 0.5), limit or AUTO_UNSURE_SHARE
     m = clean_mask(prob > 0.5, hole_fraction=0)
     if ring > 0:

@@ -184,7 +184,7 @@ def predict_mask_probability(net: MatteNet, rgb: np.ndarray, work_size: int = WO
         # at most at twice the pass-2 resolution (a 24 MP photo stays cheap), then back to the photo
         s = min(1.0, 2.0 * ws2 / max(crop.shape[:2]))
         h, w = max(1, round(crop.shape[0] * s)), max(1, round(crop.shape[1] * s))
-        small = crop if s == 1.0 else resize_linear(crop, (h, w), anti_aliasing=True).astype(np.float32)
+        small = crop if s == 1.0 else resize_linear(crop, (h, w), anti_aliasing=True).astype(np.float32, copy=False)
         q = p2 if s == 1.0 else resize_linear(p2, (h, w), anti_aliasing=True)
         if refine:
             q = guided_filter(small, q, max(2, int(round(0.02 * side * s))))
@@ -320,7 +320,12 @@ def ensemble_probability(rgb: np.ndarray, weights: str | None = None, info: dict
         if info is not None:
             info["busy"] = busy
         return ps
-    pn = predict_mask_probability(net, rgb, card.get("work_size", 160))
+    return joined_probability(ps, predict_mask_probability(net, rgb, card.get("work_size", 160)), info)
+
+
+def joined_probability(ps: np.ndarray, pn: np.ndarray, info: dict | None = None) -> np.ndarray:
+    """The salient net's probability ``ps`` and the matting net's ``pn`` (H, W) joined: their mean, or ``ps`` alone
+    where ``pn``'s mask backs less than ``NET_SUPPORT_MIN`` of its mask (``info``: "net_missed", else "agree")."""
     a, b = ps > SALIENT_THRESHOLD, pn > NET_THRESHOLD
     if a.any() and (a & b).sum() < NET_SUPPORT_MIN * a.sum():
         # the renders-only net missed the object the salient net found (a shoe on brick, a toy on a rock): a mean
